@@ -1,0 +1,113 @@
+// Total energy and forces of the bar-and-hinge model (paper §2) for a given position array: the one function
+// every solver (explicit, static, later FIRE and the GPU parity tests) evaluates.
+import { CREASE_FACET, CREASE_FOLD, type OrigamiModel, type SolverParams } from './types.ts';
+import { beamLength } from './beamForces.ts';
+import { foldAngle, unwrapAngle } from './creaseForces.ts';
+import { cornerAngle } from './faceForces.ts';
+
+/** Per-crease unwrapped fold angle, carried between evaluations so that angles pass ±π continuously. */
+export interface EvalState {
+  readonly creaseAngle: Float64Array;
+}
+
+export function createEvalState(model: OrigamiModel): EvalState {
+  return { creaseAngle: Float64Array.from(model.creaseRestAngle) };
+}
+
+/** Crease spring constant: L0·kFold for M/V, L0·kFacet for F/J, 0 for U. */
+export function creaseStiffness(model: OrigamiModel, params: SolverParams, c: number): number {
+  const kind = model.creaseKind[c];
+  const k = kind === CREASE_FOLD ? params.kFold : kind === CREASE_FACET ? params.kFacet : 0;
+  return k * model.creaseRestLength[c];
+}
+
+/** Target angle at fold fraction f = percent/100 (negative swaps M and V); facets keep their rest angle. */
+export function creaseTarget(model: OrigamiModel, foldFraction: number, c: number): number {
+  const kind = model.creaseKind[c];
+  if (kind === CREASE_FOLD) return foldFraction * model.creaseTargetAngle[c];
+  if (kind === CREASE_FACET) return model.creaseTargetAngle[c];
+  return 0;
+}
+
+const g12 = new Float64Array(12);
+const g9 = new Float64Array(9);
+const g3 = new Float64Array(3);
+
+/**
+ * Energy of `positions` (xyz per node, internal frame); forces (−∇E) are written to `outForces` when given.
+ * Fold angles are unwrapped against `state` (and stored back into it); without a state, against the rest angle.
+ * Pins and damping are not part of it: solvers add them.
+ */
+export function evaluate(
+  model: OrigamiModel,
+  params: SolverParams,
+  foldFraction: number,
+  positions: Float64Array,
+  outForces: Float64Array | null,
+  state?: EvalState,
+): number {
+  const f = outForces;
+  if (f) f.fill(0);
+  let energy = 0;
+
+  const { beams, beamRestLength } = model;
+  for (let b = 0; b < model.beamCount; b++) {
+    const p = beams[2 * b], q = beams[2 * b + 1];
+    const l0 = beamRestLength[b];
+    const l = beamLength(positions, p, q, f ? g3 : undefined);
+    const k = params.EA / l0;
+    const d = l - l0;
+    energy += 0.5 * k * d * d;
+    if (f) {
+      const s = -k * d;
+      f[3 * p] += s * g3[0]; f[3 * p + 1] += s * g3[1]; f[3 * p + 2] += s * g3[2];
+      f[3 * q] -= s * g3[0]; f[3 * q + 1] -= s * g3[1]; f[3 * q + 2] -= s * g3[2];
+    }
+  }
+
+  const { creases } = model;
+  for (let c = 0; c < model.creaseCount; c++) {
+    const k = creaseStiffness(model, params, c);
+    const i = creases[4 * c], j = creases[4 * c + 1], kk = creases[4 * c + 2], l = creases[4 * c + 3];
+    const rho = foldAngle(positions, i, j, kk, l, f && k !== 0 ? g12 : undefined);
+    const prev = state ? state.creaseAngle[c] : model.creaseRestAngle[c];
+    const theta = unwrapAngle(rho, prev);
+    if (state) state.creaseAngle[c] = theta;
+    if (k === 0) continue;
+    const d = theta - creaseTarget(model, foldFraction, c);
+    energy += 0.5 * k * d * d;
+    if (f) {
+      const s = -k * d;
+      addScaled(f, i, s, g12, 0);
+      addScaled(f, j, s, g12, 3);
+      addScaled(f, kk, s, g12, 6);
+      addScaled(f, l, s, g12, 9);
+    }
+  }
+
+  if (params.kFace !== 0) {
+    const { faces, faceRestAngles } = model;
+    for (let t = 0; t < model.faceCount; t++) {
+      for (let corner = 0; corner < 3; corner++) {
+        const a = faces[3 * t + corner], b = faces[3 * t + ((corner + 1) % 3)], c = faces[3 * t + ((corner + 2) % 3)];
+        const alpha = cornerAngle(positions, a, b, c, f ? g9 : undefined);
+        const d = alpha - faceRestAngles[3 * t + corner];
+        energy += 0.5 * params.kFace * d * d;
+        if (f) {
+          const s = -params.kFace * d;
+          addScaled(f, a, s, g9, 0);
+          addScaled(f, b, s, g9, 3);
+          addScaled(f, c, s, g9, 6);
+        }
+      }
+    }
+  }
+  return energy;
+}
+
+function addScaled(f: Float64Array, node: number, s: number, g: Float64Array, off: number): void {
+  const o = 3 * node;
+  f[o] += s * g[off];
+  f[o + 1] += s * g[off + 1];
+  f[o + 2] += s * g[off + 2];
+}

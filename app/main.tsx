@@ -1,6 +1,19 @@
+// Entry point: render the app, install window.origami (and its postMessage bridge), load the start pattern.
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
+import { createOrigamiApi, installOrigamiApi } from './api/origamiApi';
+import { App } from './App';
+import { loadExampleById, loadStartPattern } from './scene/loadExample';
+import { simulation } from './scene/simulation';
 
 const root = document.getElementById('root');
 if (!root) throw new Error('index.html has no #root element');
-createRoot(root).render(<StrictMode><div>Origami XR</div></StrictMode>);
+
+installOrigamiApi(createOrigamiApi(simulation, loadExampleById));
+createRoot(root).render(
+  <StrictMode>
+    <App />
+  </StrictMode>,
+);
+// Failures are already on the error banner (store.lastError); nothing more to do here.
+loadStartPattern(window.location.search).catch(() => undefined);

@@ -1,0 +1,53 @@
+// The app shell: a full-window WebGL2 canvas with the folding sheet, orbit controls, the panel and the
+// error banner. The sheet's world placement is worldFrame.ts's, the stepping is useSolverDriver's.
+import { OrbitControls } from '@react-three/drei';
+import { Canvas } from '@react-three/fiber';
+import { useMemo } from 'react';
+import { CameraFraming } from './scene/CameraFraming';
+import { CreaseLines } from './scene/CreaseLines';
+import { loadExampleById } from './scene/loadExample';
+import { OrigamiMesh } from './scene/OrigamiMesh';
+import { simulation } from './scene/simulation';
+import { SolverDriver } from './scene/useSolverDriver';
+import { internalToWorld } from './scene/worldFrame';
+import { useOrigami } from './store';
+import { ControlPanel } from './ui/ControlPanel';
+import { ErrorBanner } from './ui/ErrorBanner';
+
+export const BACKGROUND = '#1f242c';
+
+function Sheet() {
+  const current = useOrigami((s) => s.current);
+  const matrix = useMemo(() => (current ? internalToWorld(current.model) : null), [current]);
+  if (!current || !matrix) return null;
+  return (
+    <>
+      <group name="origami" matrixAutoUpdate={false} matrix={matrix}>
+        <OrigamiMesh model={current.model} />
+        <CreaseLines pattern={current.pattern} />
+      </group>
+      <CameraFraming model={current.model} />
+    </>
+  );
+}
+
+export function App() {
+  return (
+    <>
+      <Canvas
+        gl={{ antialias: true }}
+        dpr={[1, 2]}
+        camera={{ fov: 45, position: [0, 0.4, 0.55], near: 0.01, far: 100 }}
+        onCreated={({ gl }) => simulation.attach(gl)}
+        style={{ position: 'fixed', inset: 0 }}
+      >
+        <color attach="background" args={[BACKGROUND]} />
+        <SolverDriver />
+        <Sheet />
+        <OrbitControls makeDefault enableDamping={false} />
+      </Canvas>
+      <ControlPanel onPickExample={(id) => void loadExampleById(id).catch(() => undefined)} />
+      <ErrorBanner />
+    </>
+  );
+}

@@ -1,0 +1,28 @@
+// The paper: one vertex per solver node, triangles from the model's faces; the shader places each vertex
+// from the position texture, so the geometry never changes while the sheet folds.
+import { useEffect, useMemo } from 'react';
+import { BufferAttribute, BufferGeometry } from 'three';
+import type { OrigamiModel } from '../model/types';
+import { createPaperMaterial } from './paperMaterial';
+import { simulation } from './simulation';
+
+export function buildPaperGeometry(model: OrigamiModel): BufferGeometry {
+  const g = new BufferGeometry();
+  const n = model.nodeCount;
+  const index = new Float32Array(n);
+  for (let i = 0; i < n; i++) index[i] = i;
+  g.setAttribute('nodeIndex', new BufferAttribute(index, 1));
+  // Rest positions only give three a bounding volume (and later, picking a start); the shader ignores them.
+  g.setAttribute('position', new BufferAttribute(Float32Array.from(model.restPositions), 3));
+  g.setIndex(new BufferAttribute(n > 65535 ? Uint32Array.from(model.faces) : Uint16Array.from(model.faces), 1));
+  return g;
+}
+
+export function OrigamiMesh({ model }: { model: OrigamiModel }) {
+  const geometry = useMemo(() => buildPaperGeometry(model), [model]);
+  const material = useMemo(() => createPaperMaterial(simulation.uniforms), []);
+  useEffect(() => () => geometry.dispose(), [geometry]);
+  useEffect(() => () => material.dispose(), [material]);
+  // Folded shapes leave the rest bounds: never cull.
+  return <mesh name="origami-paper" geometry={geometry} material={material} frustumCulled={false} />;
+}

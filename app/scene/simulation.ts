@@ -1,0 +1,347 @@
+// The imperative core of the app, outside React: the current model, the solver, the texture the mesh
+// samples, pins, and the per-frame step. The scene's useFrame hook calls frame(); the window.origami API
+// calls the rest. Settings come from the zustand store (read with getState(), never subscribed per frame);
+// positions never leave the solver except on request (API positions(), the CPU path's texture upload).
+import type { WebGLRenderer } from 'three';
+import type { PatternFormat } from '../fold/types';
+import type { PositionSource } from '../gpgpu/types';
+import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
+import { useOrigami, type SolverChoice } from '../store';
+import { CpuPositionSource } from './cpuPositionSource';
+import { compileModel, createCpuSolver, createGpuSolver, hasGpuSolver, importPattern, type GpuSolverLike } from './deps';
+
+/** Uniforms shared (same objects) by every material that draws from the solver's position texture. */
+export interface PositionUniforms {
+  uPositions: { value: PositionSource['positionTexture'] | null };
+  uTexWidth: { value: number };
+  uStrain: { value: PositionSource['strainTexture'] };
+  uStrainOn: { value: boolean };
+}
+
+export interface SimStats {
+  stepsPerSecond: number;
+  stepsTotal: number;
+  frames: number;
+  nodes: number;
+  beams: number;
+  creases: number;
+  faces: number;
+  solver: string;
+  solverChoice: SolverChoice;
+  foldPercent: number;
+  paused: boolean;
+  pins: number;
+  pattern: string | null;
+  lastError: string | null;
+  warnings: string[];
+}
+
+type SyncPositions = { positions?: unknown };
+
+export class Simulation {
+  readonly uniforms: PositionUniforms = {
+    uPositions: { value: null },
+    uTexWidth: { value: 1 },
+    uStrain: { value: null },
+    uStrainOn: { value: false },
+  };
+
+  private renderer: WebGLRenderer | null = null;
+  private solver: Solver | null = null;
+  private solverKind: SolverChoice | null = null;
+  private gpu: GpuSolverLike | null = null;
+  private readonly cpuSource = new CpuPositionSource();
+  private model: OrigamiModel | null = null;
+  /** Pins keyed by node, internal frame. */
+  private readonly pins = new Map<number, Pin>();
+  private pinList: Pin[] = [];
+  private pinsDirty = false;
+
+  // What the solver was last told, to forward only changes.
+  private appliedFold = NaN;
+  private appliedParams: SolverParams | null = null;
+  private appliedStrain = false;
+
+  private uploadPending = false;
+  private stepsTotal = 0;
+  private frames = 0;
+  private windowStart = 0;
+  private windowSteps = 0;
+  private rate = 0;
+  private readyResolve: (() => void) | null = null;
+  /** Resolves once a renderer is attached, a model is loaded and one frame has been drawn. */
+  readonly ready: Promise<void> = new Promise((res) => {
+    this.readyResolve = res;
+  });
+
+  /** Called once the WebGL renderer exists (Canvas onCreated). */
+  attach(renderer: WebGLRenderer): void {
+    this.renderer = renderer;
+    this.ensureSolver();
+  }
+
+  get currentModel(): OrigamiModel | null {
+    return this.model;
+  }
+
+  /**
+   * Imports and compiles a pattern; on success it replaces the current one, on failure the error (plain words,
+   * naming the file/field/index) goes to the store and is thrown, and the previous model stays.
+   */
+  load(text: string, opts: { filename?: string; format?: PatternFormat; id?: string | null } = {}): OrigamiModel {
+    const store = useOrigami.getState();
+    const filename = opts.filename ?? (opts.format ? `pattern.${opts.format}` : undefined);
+    try {
+      if (typeof text !== 'string' || text.length === 0) throw new Error('load: expected the file contents as a non-empty string');
+      const { fold, warnings } = importPattern(text, { filename, format: opts.format });
+      const model = compileModel(fold);
+      if (model.nodeCount === 0) throw new Error(`${filename ?? 'pattern'}: it has no vertices`);
+      this.model = model;
+      this.pins.clear();
+      this.pinsDirty = true;
+      store.setCurrent({ id: opts.id ?? null, name: filename ?? 'pattern', pattern: fold, model, warnings });
+      this.cpuSource.resize(model.nodeCount);
+      this.cpuSource.upload(model.restPositions);
+      if (this.solver) this.loadIntoSolver();
+      return model;
+    } catch (e) {
+      const message = describeError(e, filename);
+      store.setError(message);
+      throw new Error(message);
+    }
+  }
+
+  /** Back to the rest state (pins kept). */
+  reset(): void {
+    this.solver?.reset();
+    this.requestUpload();
+  }
+
+  /** Per rendered frame: forward changed settings, step unless paused, refresh the texture. No allocation. */
+  frame(): void {
+    if (!this.ensureSolver() || !this.model) return;
+    const s = useOrigami.getState();
+    this.sync();
+    const now = performance.now();
+    if (!s.paused && s.stepsPerFrame > 0) this.advance(s.stepsPerFrame);
+    this.frames++;
+    if (this.windowStart === 0) this.windowStart = now;
+    if (now - this.windowStart >= 500) {
+      this.rate = (this.windowSteps * 1000) / (now - this.windowStart);
+      this.windowStart = now;
+      this.windowSteps = 0;
+    }
+    this.bindTextures();
+    if (this.frames === 2 && this.readyResolve) {
+      this.readyResolve();
+      this.readyResolve = null;
+    }
+  }
+
+  /** Runs n steps now (paused or not) and refreshes what the mesh draws. */
+  step(n: number): void {
+    if (!Number.isInteger(n) || n < 0) throw new Error(`step: n must be a non-negative integer, got ${String(n)}`);
+    if (!this.ensureSolver() || !this.model) throw new Error('step: no model loaded yet');
+    this.sync();
+    // Chunks keep each solver call bounded; the caller awaits the whole.
+    for (let done = 0; done < n; ) {
+      const k = Math.min(1000, n - done);
+      this.advance(k);
+      done += k;
+    }
+    this.bindTextures();
+  }
+
+  /** Node positions in the pattern frame and units (internal · scale + center), FOLD vertex order. */
+  async positions(): Promise<number[][]> {
+    if (!this.ensureSolver() || !this.model) throw new Error('positions: no model loaded yet');
+    const model = this.model;
+    const p = await this.solver!.readPositions();
+    const { scale, center } = model;
+    const out: number[][] = new Array(model.nodeCount);
+    for (let i = 0; i < model.nodeCount; i++) {
+      out[i] = [p[3 * i] * scale + center[0], p[3 * i + 1] * scale + center[1], p[3 * i + 2] * scale + center[2]];
+    }
+    return out;
+  }
+
+  /** Pins (stiffness undefined) or pulls a FOLD vertex toward a target given in pattern coordinates. */
+  pin(vertex: number, target: readonly number[], stiffness?: number): void {
+    const model = this.requireModel('pin');
+    checkVertex(model, vertex, 'pin');
+    if (!Array.isArray(target) || target.length !== 3 || !target.every((v) => Number.isFinite(v))) {
+      throw new Error(`pin: target must be [x, y, z] finite numbers, got ${JSON.stringify(target)}`);
+    }
+    if (stiffness !== undefined && !(stiffness > 0)) {
+      throw new Error(`pull: stiffness must be a positive number, got ${String(stiffness)}`);
+    }
+    const { scale, center } = model;
+    const pin: Pin = {
+      node: vertex,
+      x: (target[0] - center[0]) / scale,
+      y: (target[1] - center[1]) / scale,
+      z: (target[2] - center[2]) / scale,
+    };
+    if (stiffness !== undefined) pin.stiffness = stiffness;
+    this.pins.set(vertex, pin);
+    this.pinsDirty = true;
+  }
+
+  unpin(vertex: number): boolean {
+    const model = this.requireModel('unpin');
+    checkVertex(model, vertex, 'unpin');
+    const had = this.pins.delete(vertex);
+    this.pinsDirty = true;
+    return had;
+  }
+
+  stats(): SimStats {
+    const s = useOrigami.getState();
+    const m = this.model;
+    return {
+      stepsPerSecond: Math.round(this.rate),
+      stepsTotal: this.stepsTotal,
+      frames: this.frames,
+      nodes: m?.nodeCount ?? 0,
+      beams: m?.beamCount ?? 0,
+      creases: m?.creaseCount ?? 0,
+      faces: m?.faceCount ?? 0,
+      solver: this.solver?.name ?? 'none',
+      solverChoice: s.solver,
+      foldPercent: s.foldPercent,
+      paused: s.paused,
+      pins: this.pins.size,
+      pattern: s.current?.name ?? null,
+      lastError: s.lastError,
+      warnings: s.current?.warnings ?? [],
+    };
+  }
+
+  private requireModel(what: string): OrigamiModel {
+    if (!this.model) throw new Error(`${what}: no model loaded yet`);
+    return this.model;
+  }
+
+  /** Makes the solver match the store's choice; false while there is no renderer yet. */
+  private ensureSolver(): boolean {
+    if (!this.renderer) return false;
+    let want = useOrigami.getState().solver;
+    if (want === 'gpu' && !hasGpuSolver) want = 'cpu';
+    if (this.solver && this.solverKind === want) return true;
+    this.solver?.dispose();
+    this.gpu = want === 'gpu' ? createGpuSolver(this.renderer) : null;
+    this.solver = this.gpu ?? createCpuSolver();
+    this.solverKind = want;
+    if (this.model) this.loadIntoSolver();
+    return true;
+  }
+
+  private loadIntoSolver(): void {
+    const solver = this.solver!;
+    solver.load(this.model!);
+    this.appliedFold = NaN;
+    this.appliedParams = null;
+    this.appliedStrain = false;
+    this.pinsDirty = true;
+    this.sync();
+    this.requestUpload();
+    this.bindTextures();
+  }
+
+  private sync(): void {
+    const solver = this.solver!;
+    const s = useOrigami.getState();
+    if (s.params !== this.appliedParams) {
+      solver.setParams(s.params);
+      this.appliedParams = s.params;
+    }
+    if (s.foldPercent !== this.appliedFold) {
+      solver.setFoldPercent(s.foldPercent);
+      this.appliedFold = s.foldPercent;
+    }
+    if (s.strain !== this.appliedStrain) {
+      this.gpu?.setStrainEnabled?.(s.strain);
+      this.appliedStrain = s.strain;
+    }
+    if (this.pinsDirty) {
+      this.pinList = Array.from(this.pins.values());
+      solver.setPins(this.pinList);
+      this.pinsDirty = false;
+    }
+  }
+
+  private advance(n: number): void {
+    this.solver!.step(n);
+    this.stepsTotal += n;
+    this.windowSteps += n;
+    this.requestUpload();
+  }
+
+  /** CPU path: copy the solver's positions into the texture (synchronously when it exposes them). */
+  private requestUpload(): void {
+    if (this.gpu || !this.solver) return;
+    const direct = (this.solver as SyncPositions).positions;
+    if (direct instanceof Float64Array) {
+      this.uploadChecked(direct);
+      return;
+    }
+    if (this.uploadPending) return;
+    this.uploadPending = true;
+    const solver = this.solver;
+    solver.readPositions().then(
+      (p) => {
+        this.uploadPending = false;
+        if (solver === this.solver) this.uploadChecked(p);
+      },
+      (e: unknown) => {
+        this.uploadPending = false;
+        useOrigami.getState().setError(`The solver failed: ${(e as Error).message}`);
+      },
+    );
+  }
+
+  private uploadChecked(p: Float64Array): void {
+    for (let i = 0; i < p.length; i++) {
+      if (!Number.isFinite(p[i])) {
+        // Never draw a blown-up state: stop, go back to rest, say so.
+        const st = useOrigami.getState();
+        st.setPaused(true);
+        st.setError(
+          'The simulation became unstable (non-finite positions) and was reset to rest. ' +
+            'Try a lower time step factor (dtFactor), more damping, or softer stiffness.',
+        );
+        this.solver!.reset();
+        this.cpuSource.upload(this.model!.restPositions);
+        return;
+      }
+    }
+    this.cpuSource.upload(p);
+  }
+
+  private bindTextures(): void {
+    const src: PositionSource = this.gpu ?? this.cpuSource;
+    const u = this.uniforms;
+    u.uPositions.value = src.positionTexture;
+    u.uTexWidth.value = src.textureWidth;
+    u.uStrain.value = src.strainTexture;
+    u.uStrainOn.value = useOrigami.getState().strain && src.strainTexture !== null;
+  }
+}
+
+function checkVertex(model: OrigamiModel, v: number, what: string): void {
+  if (!Number.isInteger(v) || v < 0 || v >= model.nodeCount) {
+    throw new Error(`${what}: vertex must be an integer index 0…${model.nodeCount - 1}, got ${String(v)}`);
+  }
+}
+
+function describeError(e: unknown, filename: string | undefined): string {
+  const msg = e instanceof Error ? e.message : String(e);
+  // FoldError messages already name the file/field; add the file name when a plain Error lacks it.
+  if (filename && !msg.includes(filename) && !(e instanceof Error && e.name === 'FoldError')) {
+    return `${filename}: ${msg}`;
+  }
+  return msg;
+}
+
+/** The app's one simulation. */
+export const simulation = new Simulation();

@@ -1,0 +1,79 @@
+// App state that React shows and the panel edits. Deliberately small: node positions NEVER go through
+// React or this store (they live in the solver and its position texture); the per-frame loop reads this
+// with getState() and never subscribes.
+import { create } from 'zustand';
+import type { CreasePattern } from './fold/types';
+import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
+
+export type SolverChoice = 'cpu' | 'gpu';
+
+export interface LoadedPattern {
+  /** Example id, or null for a pattern given as text (API load, file drop). */
+  id: string | null;
+  name: string;
+  pattern: CreasePattern;
+  model: OrigamiModel;
+  warnings: string[];
+}
+
+export interface OrigamiState {
+  foldPercent: number;
+  params: SolverParams;
+  paused: boolean;
+  solver: SolverChoice;
+  strain: boolean;
+  /** Solver steps per rendered frame. */
+  stepsPerFrame: number;
+  current: LoadedPattern | null;
+  /** Plain-words message of the last import or solver failure; null once dismissed or after a good load. */
+  lastError: string | null;
+
+  setFoldPercent(p: number): void;
+  setParams(p: Partial<SolverParams>): void;
+  setPaused(paused: boolean): void;
+  setSolver(s: SolverChoice): void;
+  setStrain(on: boolean): void;
+  setStepsPerFrame(n: number): void;
+  setCurrent(c: LoadedPattern): void;
+  setError(message: string | null): void;
+}
+
+/** Explicit steps are cheap on the GPU and costly on the CPU; these defaults keep ~60 fps on a laptop. */
+export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = { cpu: 50, gpu: 200 };
+
+export function clampFoldPercent(p: number): number {
+  if (!Number.isFinite(p)) throw new Error(`fold percent must be a finite number, got ${String(p)}`);
+  return Math.max(-100, Math.min(100, p));
+}
+
+export const useOrigami = create<OrigamiState>()((set, get) => ({
+  foldPercent: 0,
+  params: { ...DEFAULT_PARAMS },
+  paused: false,
+  solver: 'cpu',
+  strain: false,
+  stepsPerFrame: DEFAULT_STEPS_PER_FRAME.cpu,
+  current: null,
+  lastError: null,
+
+  setFoldPercent: (p) => {
+    const v = clampFoldPercent(p);
+    if (v !== get().foldPercent) set({ foldPercent: v });
+  },
+  setParams: (p) => set({ params: { ...get().params, ...p } }),
+  setPaused: (paused) => {
+    if (paused !== get().paused) set({ paused });
+  },
+  setSolver: (s) => {
+    if (s !== get().solver) set({ solver: s, stepsPerFrame: DEFAULT_STEPS_PER_FRAME[s] });
+  },
+  setStrain: (on) => {
+    if (on !== get().strain) set({ strain: on });
+  },
+  setStepsPerFrame: (n) => {
+    const v = Math.max(0, Math.min(100_000, Math.round(n)));
+    if (v !== get().stepsPerFrame) set({ stepsPerFrame: v });
+  },
+  setCurrent: (c) => set({ current: c, lastError: null }),
+  setError: (message) => set({ lastError: message }),
+}));

@@ -1,0 +1,40 @@
+// Shows the last import or solver error in plain words, over the canvas, until dismissed or a good load.
+import { useOrigami } from '../store';
+
+export function ErrorBanner() {
+  const error = useOrigami((s) => s.lastError);
+  const dismiss = useOrigami((s) => s.setError);
+  if (!error) return null;
+  return (
+    <div
+      role="alert"
+      data-testid="error-banner"
+      style={{
+        position: 'fixed',
+        left: 12,
+        bottom: 12,
+        maxWidth: 'min(640px, calc(100vw - 24px))',
+        padding: '10px 36px 10px 14px',
+        background: '#fff1f0',
+        color: '#7a1111',
+        border: '1px solid #e5a5a0',
+        borderRadius: 6,
+        font: '14px/1.4 system-ui, sans-serif',
+        boxShadow: '0 2px 8px rgba(0,0,0,0.25)',
+        whiteSpace: 'pre-wrap',
+        zIndex: 10,
+      }}
+    >
+      <strong>Could not do that: </strong>
+      {error}
+      <button
+        type="button"
+        aria-label="Dismiss"
+        onClick={() => dismiss(null)}
+        style={{ position: 'absolute', top: 6, right: 8, border: 0, background: 'none', fontSize: 18, cursor: 'pointer', color: '#7a1111' }}
+      >
+        ×
+      </button>
+    </div>
+  );
+}

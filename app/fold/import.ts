@@ -1,0 +1,40 @@
+// Any supported pattern file → a clean, triangulated CreasePattern: detect the format, run its importer,
+// check the importer's FOLD with the same validator as FOLD files, then clean (planarize, faces, cuts, triangles).
+
+import { cleanPattern } from './clean.ts';
+import { detectFormat } from './format.ts';
+import { cpToFold, opxToFold } from './oripa.ts';
+import { parseFold } from './parseFold.ts';
+import { svgToFold } from './svg.ts';
+import type { CreasePattern, FoldFile, ImportResult, PatternFormat } from './types.ts';
+import { validateFold } from './validate.ts';
+
+export interface ImportOptions {
+  /** Names the file in messages and picks the format by extension. */
+  filename?: string;
+  /** Overrides detection. */
+  format?: PatternFormat;
+  /** Merge distance for the cleaning stage (its default when absent). */
+  epsilon?: number;
+}
+
+const IMPORTERS: Record<PatternFormat, (text: string, source: string) => ImportResult<FoldFile>> = {
+  fold: (text, source) => parseFold(text, source),
+  svg: (text, source) => svgToFold(text, { source }),
+  cp: (text, source) => cpToFold(text, { source }),
+  opx: (text, source) => opxToFold(text, { source }),
+};
+
+/**
+ * Imports a pattern of any supported format. Throws FoldError (naming the file, field or element, index);
+ * every warning starts with the file's name.
+ */
+export function importPattern(text: string, opts: ImportOptions = {}): ImportResult<CreasePattern> {
+  const format = opts.format ?? detectFormat(text, opts.filename);
+  const source = opts.filename ?? `input.${format}`;
+  const imported = IMPORTERS[format](text, source);
+  const checked = format === 'fold' ? imported : validateFold(imported.fold, source);
+  const cleaned = cleanPattern(checked.fold, { epsilon: opts.epsilon, source });
+  const warnings = [...imported.warnings, ...(checked === imported ? [] : checked.warnings), ...cleaned.warnings];
+  return { fold: cleaned.fold, warnings: warnings.map((w) => (w.startsWith(source) ? w : `${source}: ${w}`)) };
+}

@@ -1,11 +1,13 @@
-// The modules other engineers are writing (importer, compiler, CPU and GPU solvers, example library),
-// bound late through import.meta.glob so the app builds before they land: a missing file gives an empty
-// glob and a stand-in from fallbacks.ts. Replace with static imports once all of them are committed.
+// The modules other engineers are still writing (importer, GPU solver, example library), bound late through
+// import.meta.glob so the app builds before they land: a missing file gives an empty glob and a stand-in
+// from fallbacks.ts. Replace with static imports once they are committed.
 import type { WebGLRenderer } from 'three';
 import type { CreasePattern, ImportResult, PatternFormat } from '../fold/types';
 import type { PositionSource } from '../gpgpu/types';
 import type { OrigamiModel, Solver } from '../model/types';
-import { FIXTURE_FOLD, StillSolver, fallbackCompile, fallbackImport } from './fallbacks';
+import { compileModel as compile } from '../model/compile';
+import { CpuSolver } from '../model/cpuSolver';
+import { FIXTURE_FOLD, fallbackImport } from './fallbacks';
 
 export type ImportPatternFn = (
   text: string,
@@ -32,8 +34,6 @@ function firstExport<T>(mods: Record<string, unknown>, name: string): T | undefi
 }
 
 const importMods = import.meta.glob('../fold/import.ts', { eager: true });
-const compileMods = import.meta.glob('../model/compile.ts', { eager: true });
-const cpuMods = import.meta.glob('../model/cpuSolver.ts', { eager: true });
 // Not globbed until committed: a half-written GpuSolver.ts in the shared tree would break this build.
 const gpuMods: Record<string, unknown> = {};
 const catalogueMods = import.meta.glob('../../patterns/index.ts', { eager: true });
@@ -41,15 +41,14 @@ const catalogueMods = import.meta.glob('../../patterns/index.ts', { eager: true 
 const libraryFiles = import.meta.glob<string>('../../patterns/library/*.fold', { query: '?raw', import: 'default' });
 
 export const importPattern: ImportPatternFn = firstExport<ImportPatternFn>(importMods, 'importPattern') ?? fallbackImport;
-export const compileModel: CompileModelFn = firstExport<CompileModelFn>(compileMods, 'compileModel') ?? fallbackCompile;
+export const compileModel: CompileModelFn = (cp) => compile(cp);
 
-const CpuSolverClass = firstExport<new () => Solver>(cpuMods, 'CpuSolver');
 const GpuSolverClass = firstExport<new (renderer: WebGLRenderer) => GpuSolverLike>(gpuMods, 'GpuSolver');
 
 export const hasGpuSolver = GpuSolverClass !== undefined;
 
 export function createCpuSolver(): Solver {
-  return CpuSolverClass ? new CpuSolverClass() : new StillSolver();
+  return new CpuSolver();
 }
 
 export function createGpuSolver(renderer: WebGLRenderer): GpuSolverLike | null {

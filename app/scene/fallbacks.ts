@@ -1,8 +1,6 @@
-// TEMPORARY stand-ins so the shell builds and renders before the real importer (app/fold/import.ts),
-// compiler and CPU solver (app/model/) land. deps.ts picks the real ones as soon as they exist; nothing
-// here is physics: the "solver" holds the sheet at rest (pins aside). Delete once deps.ts imports statically.
+// TEMPORARY stand-in so the shell builds and renders before the real importer (app/fold/import.ts) lands:
+// reads an already-triangulated FOLD only. deps.ts picks the real one as soon as it exists.
 import { FoldError, type CreasePattern, type ImportResult } from '../fold/types';
-import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 
 /** A unit square folded along its diagonal: the smallest pattern with a driven crease. */
 export const FIXTURE_FOLD = JSON.stringify({
@@ -50,83 +48,4 @@ export function fallbackImport(text: string, opts: { filename?: string } = {}): 
     },
     warnings: ['using the built-in fallback importer (app/fold/import.ts not present yet)'],
   };
-}
-
-export function fallbackCompile(cp: CreasePattern): OrigamiModel {
-  const n = cp.vertices_coords.length;
-  const lo = [Infinity, Infinity, Infinity];
-  const hi = [-Infinity, -Infinity, -Infinity];
-  for (const c of cp.vertices_coords) {
-    for (let k = 0; k < 3; k++) {
-      const x = c[k] ?? 0;
-      lo[k] = Math.min(lo[k], x);
-      hi[k] = Math.max(hi[k], x);
-    }
-  }
-  const center: [number, number, number] = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
-  const scale = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) || 1;
-  const rest = new Float64Array(3 * n);
-  cp.vertices_coords.forEach((c, i) => {
-    for (let k = 0; k < 3; k++) rest[3 * i + k] = ((c[k] ?? 0) - center[k]) / scale;
-  });
-  const empty32 = new Uint32Array(0);
-  const zeros = new Uint32Array(n + 1);
-  return {
-    nodeCount: n,
-    restPositions: rest,
-    nodeMass: new Float64Array(n).fill(1),
-    beamCount: 0,
-    beams: empty32,
-    beamRestLength: new Float64Array(0),
-    creaseCount: 0,
-    creases: empty32,
-    creaseKind: new Uint8Array(0),
-    creaseRestLength: new Float64Array(0),
-    creaseRestAngle: new Float64Array(0),
-    creaseTargetAngle: new Float64Array(0),
-    faceCount: cp.faces_vertices.length,
-    faces: Uint32Array.from(cp.faces_vertices.flat()),
-    faceRestAngles: new Float64Array(3 * cp.faces_vertices.length),
-    beamEdge: empty32,
-    creaseEdge: empty32,
-    nodeBeamStart: zeros,
-    nodeBeams: empty32,
-    nodeCreaseStart: zeros,
-    nodeCreases: empty32,
-    nodeFaceStart: zeros,
-    nodeFaces: empty32,
-    scale,
-    center,
-  };
-}
-
-/** Holds the sheet at rest; pins move their node. Not physics. */
-export class StillSolver implements Solver {
-  readonly name = 'still (fallback: no solver present)';
-  private rest: Float64Array = new Float64Array(0);
-  positions: Float64Array = new Float64Array(0);
-  private pins: readonly Pin[] = [];
-  load(model: OrigamiModel): void {
-    this.rest = model.restPositions;
-    this.positions = new Float64Array(model.restPositions);
-  }
-  setParams(_p: Partial<SolverParams>): void {}
-  setFoldPercent(_p: number): void {}
-  setPins(pins: readonly Pin[]): void {
-    this.pins = pins.slice();
-  }
-  step(_n: number): void {
-    for (const p of this.pins) {
-      this.positions[3 * p.node] = p.x;
-      this.positions[3 * p.node + 1] = p.y;
-      this.positions[3 * p.node + 2] = p.z;
-    }
-  }
-  async readPositions(): Promise<Float64Array> {
-    return new Float64Array(this.positions);
-  }
-  reset(): void {
-    this.positions.set(this.rest);
-  }
-  dispose(): void {}
 }

@@ -1,12 +1,111 @@
-import { afterAll, beforeAll, expect, test } from 'vitest';
-import { startHarness, type Harness } from './harness';
+// The app as users get it (production build, default pattern): it loads without console errors, draws the
+// paper, and folds it out of the plane. One page load for the whole file (Chromium + SwiftShader is CPU-heavy).
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { decodePng, startHarness, type Harness, type TestPage } from './harness';
+
+// The paper colours of app/scene/paperMaterial.ts, restated as the test's own expectation.
+const FRONT = [0xf4, 0xef, 0xe4];
+const BACK = [0xe3, 0x9a, 0x2d];
+
+/**
+ * Is this pixel the paper, lit? Shading multiplies a colour by a light factor L, so c ≈ L·paper. The band
+ * L ∈ [0.35, 1.1] covers the shader's 0.42 ambient … 1.07 full light; 14/255 per channel of residual leaves
+ * room for antialiasing and 8-bit rounding but rejects the dark background (L ≈ 0.15) and the panel.
+ */
+function isPaper(r: number, g: number, b: number): boolean {
+  for (const p of [FRONT, BACK]) {
+    const L = (r * p[0] + g * p[1] + b * p[2]) / (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    if (L < 0.35 || L > 1.1) continue;
+    const dr = r - L * p[0];
+    const dg = g - L * p[1];
+    const db = b - L * p[2];
+    if (Math.sqrt(dr * dr + dg * dg + db * db) < 14) return true;
+  }
+  return false;
+}
 
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); });
-afterAll(async () => { await h?.close(); });
+let t: TestPage;
 
-test('harness serves the build', async () => {
-  const { page, errors } = await h.openPage('/index.html');
-  expect(await page.title()).toBe('Origami XR');
-  expect(errors).toEqual([]);
+beforeAll(async () => {
+  h = await startHarness();
+  t = await h.openPage('/index.html');
+  await t.page.evaluate(() => window.origami!.ready());
 });
+afterAll(async () => {
+  await h?.close();
+});
+
+describe('app shell', () => {
+  test('loads the default pattern with no console or page errors', async () => {
+    const stats = await t.page.evaluate(() => window.origami!.stats());
+    expect(stats.nodes).toBeGreaterThan(3);
+    expect(stats.faces).toBeGreaterThan(1);
+    expect(stats.lastError).toBeNull();
+    expect(stats.frames).toBeGreaterThan(1);
+    expect(t.errors).toEqual([]);
+  });
+
+  test('draws the paper: the default view is not blank and shows paper-coloured pixels', async () => {
+    // Let it fold a little so the view is the one a user sees a moment after opening.
+    await t.page.waitForTimeout(500);
+    const png = await h.screenshot(t.page, 'default-view');
+    const img = decodePng(png);
+    // Leave the leva panel out of the count: it is not the canvas.
+    const panel = await t.page.evaluate(() => {
+      const el = document.getElementById('leva__root')?.firstElementChild;
+      const r = el?.getBoundingClientRect();
+      return r ? { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom } : null;
+    });
+    const colours = new Set<number>();
+    let paper = 0;
+    let counted = 0;
+    for (let y = 0; y < img.height; y++) {
+      for (let x = 0; x < img.width; x++) {
+        if (panel && x >= panel.x0 && x <= panel.x1 && y >= panel.y0 && y <= panel.y1) continue;
+        const i = 4 * (y * img.width + x);
+        const [r, g, b] = [img.data[i], img.data[i + 1], img.data[i + 2]];
+        colours.add((r << 16) | (g << 8) | b);
+        if (isPaper(r, g, b)) paper++;
+        counted++;
+      }
+    }
+    expect(colours.size).toBeGreaterThan(10);
+    // The framed sheet covers a good part of the view; 2 % is far below that and far above stray pixels.
+    expect(paper / counted).toBeGreaterThan(0.02);
+    expect(t.errors).toEqual([]);
+  });
+
+  test('after stepping, the sheet leaves the plane', async () => {
+    const r = await t.page.evaluate(async () => {
+      const o = window.origami!;
+      await o.pause();
+      await o.reset();
+      const rest = await o.positions();
+      await o.setFoldPercent(100);
+      await o.step(3000);
+      const now = await o.positions();
+      return { rest, now };
+    });
+    const size = extent(r.rest);
+    const flatZ = Math.max(...r.rest.map((p) => Math.abs(p[2] - r.rest[0][2])));
+    const maxZ = Math.max(...r.now.map((p) => Math.abs(p[2] - r.now[0][2])));
+    // Reset puts the sheet back flat (float64 CPU: exact to rounding).
+    expect(flatZ).toBeLessThan(1e-9 * size);
+    // A pattern driven to 100 % for 3000 steps is well folded: any crease lifts its flap by a good fraction of
+    // the sheet. 5 % of the largest extent is a low bar that a flat or barely-moving sheet cannot pass.
+    expect(maxZ).toBeGreaterThan(0.05 * size);
+    expect(r.now.every((p) => p.every(Number.isFinite))).toBe(true);
+    await h.screenshot(t.page, 'folded-100');
+    expect(t.errors).toEqual([]);
+  });
+});
+
+function extent(pts: number[][]): number {
+  let e = 0;
+  for (let k = 0; k < 3; k++) {
+    const v = pts.map((p) => p[k]);
+    e = Math.max(e, Math.max(...v) - Math.min(...v));
+  }
+  return e;
+}

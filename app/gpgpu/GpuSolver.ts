@@ -1,0 +1,421 @@
+// The bar-and-hinge solver on the GPU: WebGL2 float textures through three's renderer, two passes per step
+// (crease, node), no CPU readback per step. Same physics as app/model/cpuSolver.ts (float32 instead of float64).
+import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
+import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
+import { timeStep } from '../model/dt.ts';
+import creaseShader from '../shaders/crease.frag.glsl?raw';
+import nodeShader from '../shaders/node.frag.glsl?raw';
+import copyShader from '../shaders/copy.frag.glsl?raw';
+import strainShader from '../shaders/strain.frag.glsl?raw';
+import pinSnapShader from '../shaders/pinSnap.frag.glsl?raw';
+import { FullScreenPass } from './FullScreenPass.ts';
+import { HealthMonitor, type SolverHealth } from './HealthMonitor.ts';
+import { makeFloatTarget, PingPong } from './PingPong.ts';
+import { packModel, type PackedModel } from './packModel.ts';
+import { PinTable } from './PinTable.ts';
+import { dataTexture } from './dataTexture.ts';
+import type { PositionSource } from './types.ts';
+
+export interface GpuSolverOptions {
+  /** Steps between health checks (NaN / blow-up reduction + snapshot). */
+  healthInterval?: number;
+}
+
+interface Loaded {
+  model: OrigamiModel;
+  packed: PackedModel;
+  textures: Record<
+    | 'rest'
+    | 'zero'
+    | 'adjacency'
+    | 'info'
+    | 'beamEntries'
+    | 'creaseNodes'
+    | 'creaseInfo'
+    | 'creaseInitial'
+    | 'creaseZero'
+    | 'creaseEntries'
+    | 'faceEntries'
+    | 'faceAngles',
+    Texture
+  >;
+  /** pos (0), vel (1) */
+  state: PingPong;
+  /** angle (0), flap-i force (1), flap-l force (2) */
+  crease: PingPong;
+  strain: WebGLRenderTarget | null;
+  health: HealthMonitor;
+  pins: PinTable;
+}
+
+export class GpuSolver implements Solver, PositionSource {
+  readonly name = 'gpu-webgl2-f32';
+  private readonly renderer: WebGLRenderer;
+  private readonly healthInterval: number;
+  private params: SolverParams = { ...DEFAULT_PARAMS };
+  private foldFraction = 0;
+  private loaded: Loaded | null = null;
+  private dt = 0;
+  private strainEnabled = false;
+  private strainFresh = false;
+  private pinsToSnap = false;
+  private readonly creasePass: FullScreenPass;
+  private readonly nodePass: FullScreenPass;
+  private readonly copy1: FullScreenPass;
+  private readonly copy2: FullScreenPass;
+  private readonly copy3: FullScreenPass;
+  private readonly strainPass: FullScreenPass;
+  private readonly pinSnapPass: FullScreenPass;
+  private readonly probe = new Float32Array(4);
+  /** Steps since load/reset. */
+  steps = 0;
+
+  constructor(renderer: WebGLRenderer, options: GpuSolverOptions = {}) {
+    const gl = renderer.getContext();
+    if (!(typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext)) {
+      throw new Error('GpuSolver needs a WebGL2 context');
+    }
+    if (!renderer.extensions.has('EXT_color_buffer_float')) {
+      throw new Error('GpuSolver needs EXT_color_buffer_float (render to RGBA32F)');
+    }
+    this.renderer = renderer;
+    this.healthInterval = Math.max(1, Math.floor(options.healthInterval ?? 64));
+    const u = () => ({ value: null as unknown });
+    this.creasePass = new FullScreenPass(creaseShader, {
+      uPos: u(), uCreaseNodes: u(), uCreaseInfo: u(), uAnglePrev: u(),
+      uCount: { value: 0 }, uKFold: { value: 0 }, uKFacet: { value: 0 }, uFoldFraction: { value: 0 },
+    });
+    this.nodePass = new FullScreenPass(nodeShader, {
+      uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
+      uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uFaceAngles: u(), uPins: u(),
+      uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
+    });
+    const copyUniforms = () => ({ uSrc0: u(), uSrc1: u() });
+    this.copy1 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 1 });
+    this.copy2 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 2 });
+    this.copy3 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 3 });
+    this.strainPass = new FullScreenPass(strainShader, {
+      uPos: u(), uAdjacency: u(), uBeamEntries: u(), uCount: { value: 0 },
+    });
+    this.pinSnapPass = new FullScreenPass(pinSnapShader, { uPos: u(), uVel: u(), uInfo: u(), uPins: u(), uCount: { value: 0 } });
+  }
+
+  // ---- PositionSource ----
+  get positionTexture(): Texture {
+    return this.need().state.read.textures[0];
+  }
+  get strainTexture(): Texture | null {
+    const l = this.loaded;
+    if (!l || !this.strainEnabled || !l.strain) return null;
+    if (!this.strainFresh) this.compute(() => this.runStrain(l));
+    return l.strain.texture;
+  }
+  get textureWidth(): number {
+    return this.need().packed.restPositions.layout.width;
+  }
+  get textureHeight(): number {
+    return this.need().packed.restPositions.layout.height;
+  }
+
+  /** Recoveries from NaN / blow-up so far, and the dt and damping the solver now runs with. */
+  get health(): Readonly<SolverHealth> {
+    return this.need().health.state;
+  }
+  /** The time step one step() advances by (the paper's rule, times the health monitor's dt scale). */
+  get timeStep(): number {
+    return this.dt * (this.loaded?.health.state.dtScale ?? 1);
+  }
+  get currentParams(): Readonly<SolverParams> {
+    return this.params;
+  }
+
+  // ---- Solver ----
+  load(model: OrigamiModel): void {
+    this.disposeModel();
+    const packed = packModel(model);
+    const tex = (p: PackedModel[keyof PackedModel]) => {
+      if (typeof p === 'number') throw new Error('unreachable');
+      return dataTexture(p.data, p.layout.width, p.layout.height);
+    };
+    const nodeLayout = packed.restPositions.layout;
+    const creaseLayout = packed.creaseNodes.layout;
+    const textures: Loaded['textures'] = {
+      rest: tex(packed.restPositions),
+      zero: dataTexture(new Float32Array(nodeLayout.width * nodeLayout.height * 4), nodeLayout.width, nodeLayout.height),
+      adjacency: tex(packed.nodeAdjacency),
+      info: tex(packed.nodeInfo),
+      beamEntries: tex(packed.beamEntries),
+      creaseNodes: tex(packed.creaseNodes),
+      creaseInfo: tex(packed.creaseInfo),
+      creaseInitial: tex(packed.creaseInitial),
+      creaseZero: dataTexture(
+        new Float32Array(creaseLayout.width * creaseLayout.height * 4), creaseLayout.width, creaseLayout.height,
+      ),
+      creaseEntries: tex(packed.creaseEntries),
+      faceEntries: tex(packed.faceEntries),
+      faceAngles: tex(packed.faceEntryAngles),
+    };
+    const state = new PingPong(nodeLayout.width, nodeLayout.height, 2);
+    const crease = new PingPong(creaseLayout.width, creaseLayout.height, 3);
+    // Blow-up bound: far outside anything a sheet of this size reaches by folding or pulling.
+    const bound = 1e3 * Math.max(1, packed.extent);
+    const health = new HealthMonitor(
+      this.renderer, nodeLayout, creaseLayout, model.nodeCount, bound, this.copy2, this.copy1,
+      textures.zero, textures.creaseZero,
+    );
+    this.loaded = {
+      model, packed, textures, state, crease, health,
+      strain: null,
+      pins: new PinTable(packed.nodeInfo.data, textures.info as DataTexture),
+    };
+    if (this.strainEnabled) this.loaded.strain = makeFloatTarget(nodeLayout.width, nodeLayout.height);
+    this.setParams({});
+    this.reset();
+  }
+
+  setParams(params: Partial<SolverParams>): void {
+    this.params = { ...this.params, ...params };
+    if (!this.loaded) return;
+    this.dt = timeStep(this.loaded.model, this.params);
+    this.loaded.health.clearAdaptation();
+  }
+
+  setFoldPercent(percent: number): void {
+    this.foldFraction = percent / 100;
+  }
+
+  setPins(pins: readonly Pin[]): void {
+    const l = this.need();
+    for (const p of pins) {
+      if (!Number.isInteger(p.node) || p.node < 0 || p.node >= l.model.nodeCount) {
+        throw new Error(`setPins: node ${p.node} is not a node of the model (0…${l.model.nodeCount - 1})`);
+      }
+      if (!Number.isFinite(p.x) || !Number.isFinite(p.y) || !Number.isFinite(p.z)) {
+        throw new Error(`setPins: target of node ${p.node} is not finite`);
+      }
+    }
+    l.pins.set(pins);
+    // As the CPU solver does: a fixed pin moves its node at once, not one step later.
+    this.pinsToSnap = l.pins.hasFixed;
+  }
+
+  /** Whether strainTexture is computed (a pass per step() call, not per step). */
+  setStrainEnabled(enabled: boolean): void {
+    this.strainEnabled = enabled;
+    const l = this.loaded;
+    if (!l) return;
+    if (enabled && !l.strain) {
+      const lay = l.packed.restPositions.layout;
+      l.strain = makeFloatTarget(lay.width, lay.height);
+      this.strainFresh = false;
+    } else if (!enabled && l.strain) {
+      l.strain.dispose();
+      l.strain = null;
+    }
+  }
+
+  step(n: number): void {
+    const l = this.loaded;
+    if (!l || n <= 0) return;
+    this.compute(() => {
+      if (this.pinsToSnap) {
+        this.runPinSnap(l);
+        this.pinsToSnap = false;
+      }
+      for (let s = 0; s < n; s++) {
+        this.runStep(l);
+        this.steps++;
+        if (this.steps % this.healthInterval === 0) {
+          l.health.check(l.state, l.crease, this.steps, () => this.restore(l));
+        }
+      }
+      if (this.strainEnabled && l.strain) this.runStrain(l);
+    });
+  }
+
+  async readPositions(): Promise<Float64Array> {
+    const l = this.need();
+    const lay = l.packed.restPositions.layout;
+    const buf = new Float32Array(lay.width * lay.height * 4);
+    // PBO + fence + polling: three r187 does exactly what we want (see README.md).
+    await this.renderer.readRenderTargetPixelsAsync(l.state.read, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    const n = l.model.nodeCount;
+    const out = new Float64Array(3 * n);
+    for (let v = 0; v < n; v++) {
+      out[3 * v] = buf[4 * v];
+      out[3 * v + 1] = buf[4 * v + 1];
+      out[3 * v + 2] = buf[4 * v + 2];
+    }
+    return out;
+  }
+
+  /** Unwrapped fold angle per crease (async, as readPositions). */
+  async readCreaseAngles(): Promise<Float64Array> {
+    const l = this.need();
+    const lay = l.packed.creaseNodes.layout;
+    const buf = new Float32Array(lay.width * lay.height * 4);
+    await this.renderer.readRenderTargetPixelsAsync(l.crease.read, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    const out = new Float64Array(l.model.creaseCount);
+    for (let c = 0; c < out.length; c++) out[c] = buf[4 * c];
+    return out;
+  }
+
+  /** Per-node strain (async); null while strain is off. */
+  async readStrain(): Promise<Float64Array | null> {
+    const l = this.need();
+    if (!this.strainEnabled || !l.strain) return null;
+    if (!this.strainFresh) this.compute(() => this.runStrain(l));
+    const lay = l.packed.restPositions.layout;
+    const buf = new Float32Array(lay.width * lay.height * 4);
+    await this.renderer.readRenderTargetPixelsAsync(l.strain, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    const out = new Float64Array(l.model.nodeCount);
+    for (let v = 0; v < out.length; v++) out[v] = buf[4 * v];
+    return out;
+  }
+
+  /** Resolves when the GPU has finished all work queued so far (a 1×1 async readback): for timing. */
+  async fence(): Promise<void> {
+    await this.renderer.readRenderTargetPixelsAsync(this.need().state.read, 0, 0, 1, 1, this.probe, undefined, 0);
+  }
+
+  /** Resolves once every health check issued so far has been read back (and acted on). */
+  settleHealth(): Promise<void> {
+    return this.need().health.settle();
+  }
+
+  reset(): void {
+    const l = this.loaded;
+    if (!l) return;
+    this.compute(() => {
+      this.copyInto(this.copy2, l.textures.rest, l.textures.zero, l.state.write);
+      l.state.swap();
+      this.copyInto(this.copy3, l.textures.creaseInitial, l.textures.creaseZero, l.crease.write);
+      l.crease.swap();
+      l.health.reset(l.state, l.crease);
+      if (l.pins.hasFixed) this.runPinSnap(l);
+      this.strainFresh = false;
+    });
+    this.pinsToSnap = false;
+    this.steps = 0;
+  }
+
+  dispose(): void {
+    this.disposeModel();
+    for (const p of [this.creasePass, this.nodePass, this.copy1, this.copy2, this.copy3, this.strainPass, this.pinSnapPass]) {
+      p.dispose();
+    }
+  }
+
+  // ---- passes ----
+  private runStep(l: Loaded): void {
+    const h = l.health.state;
+    const m = l.model;
+    if (m.creaseCount > 0) {
+      const cu = this.creasePass.uniforms;
+      cu.uPos.value = l.state.read.textures[0];
+      cu.uCreaseNodes.value = l.textures.creaseNodes;
+      cu.uCreaseInfo.value = l.textures.creaseInfo;
+      cu.uAnglePrev.value = l.crease.read.textures[0];
+      cu.uCount.value = m.creaseCount;
+      cu.uKFold.value = this.params.kFold;
+      cu.uKFacet.value = this.params.kFacet;
+      cu.uFoldFraction.value = this.foldFraction;
+      this.creasePass.run(this.renderer, l.crease.write);
+      l.crease.swap();
+    }
+    const nu = this.nodePass.uniforms;
+    nu.uPos.value = l.state.read.textures[0];
+    nu.uVel.value = l.state.read.textures[1];
+    nu.uAdjacency.value = l.textures.adjacency;
+    nu.uInfo.value = l.textures.info;
+    nu.uBeamEntries.value = l.textures.beamEntries;
+    nu.uCreaseEntries.value = l.textures.creaseEntries;
+    nu.uCreaseFlapI.value = l.crease.read.textures[1];
+    nu.uCreaseFlapL.value = l.crease.read.textures[2];
+    nu.uFaceEntries.value = l.textures.faceEntries;
+    nu.uFaceAngles.value = l.textures.faceAngles;
+    nu.uPins.value = l.pins.texture;
+    nu.uCount.value = m.nodeCount;
+    nu.uDt.value = this.dt * h.dtScale;
+    nu.uEA.value = this.params.EA;
+    nu.uZeta.value = Math.max(this.params.damping, h.dampingFloor);
+    nu.uKFace.value = this.params.kFace;
+    this.nodePass.run(this.renderer, l.state.write);
+    l.state.swap();
+    this.strainFresh = false;
+  }
+
+  private runStrain(l: Loaded): void {
+    if (!l.strain) return;
+    const su = this.strainPass.uniforms;
+    su.uPos.value = l.state.read.textures[0];
+    su.uAdjacency.value = l.textures.adjacency;
+    su.uBeamEntries.value = l.textures.beamEntries;
+    su.uCount.value = l.model.nodeCount;
+    this.strainPass.run(this.renderer, l.strain);
+    this.strainFresh = true;
+  }
+
+  private runPinSnap(l: Loaded): void {
+    const pu = this.pinSnapPass.uniforms;
+    pu.uPos.value = l.state.read.textures[0];
+    pu.uVel.value = l.state.read.textures[1];
+    pu.uInfo.value = l.textures.info;
+    pu.uPins.value = l.pins.texture;
+    pu.uCount.value = l.model.nodeCount;
+    this.pinSnapPass.run(this.renderer, l.state.write);
+    l.state.swap();
+  }
+
+  /** Last good snapshot back into the state; called by the health monitor when a check comes back bad. */
+  private restore(l: Loaded): void {
+    if (this.loaded !== l) return;
+    this.compute(() => {
+      l.health.restoreInto(l.state, l.crease, this.copy3);
+      if (l.pins.hasFixed) this.runPinSnap(l);
+    });
+  }
+
+  private copyInto(pass: FullScreenPass, a: Texture, b: Texture, target: WebGLRenderTarget): void {
+    pass.uniforms.uSrc0.value = a;
+    pass.uniforms.uSrc1.value = b;
+    pass.run(this.renderer, target);
+  }
+
+  /** Runs passes with the renderer's own state saved and restored (as three's GPUComputationRenderer does). */
+  private compute(fn: () => void): void {
+    const r = this.renderer;
+    const target = r.getRenderTarget();
+    const xr = r.xr.enabled;
+    const shadows = r.shadowMap.autoUpdate;
+    const autoClear = r.autoClear;
+    r.xr.enabled = false; // no XR camera substitution inside a compute pass
+    r.shadowMap.autoUpdate = false;
+    r.autoClear = false; // every pass overwrites every texel
+    try {
+      fn();
+    } finally {
+      r.xr.enabled = xr;
+      r.shadowMap.autoUpdate = shadows;
+      r.autoClear = autoClear;
+      r.setRenderTarget(target);
+    }
+  }
+
+  private need(): Loaded {
+    if (!this.loaded) throw new Error('GpuSolver: load(model) first');
+    return this.loaded;
+  }
+
+  private disposeModel(): void {
+    const l = this.loaded;
+    if (!l) return;
+    for (const t of Object.values(l.textures)) t.dispose();
+    l.state.dispose();
+    l.crease.dispose();
+    l.strain?.dispose();
+    l.health.dispose();
+    l.pins.dispose();
+    this.loaded = null;
+  }
+}

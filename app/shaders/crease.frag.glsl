@@ -1,0 +1,75 @@
+// Pass 1 of a step, one texel per crease. It exists because the fold angle must be UNWRAPPED against the previous
+// step (state per crease, written once) and because its gradient involves four nodes: computing θ, the torque and
+// the flap gradients once per crease lets the node pass gather them instead of recomputing per node.
+// Formulas: NUMERICS.md / app/model/creaseForces.ts (atan2 form; the flap height floored, never switched off).
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+
+uniform sampler2D uPos;         // node positions, xyz
+uniform sampler2D uCreaseNodes; // i, j, k, l
+uniform sampler2D uCreaseInfo;  // kind, hinge rest length, target at 100 %, rest angle
+uniform sampler2D uAnglePrev;   // .x: unwrapped fold angle of the previous step
+uniform int uCount;
+uniform float uKFold;
+uniform float uKFacet;
+uniform float uFoldFraction;    // fold percent / 100
+
+layout(location = 0) out vec4 outAngle; // θ (unwrapped), target, 0, 0
+layout(location = 1) out vec4 outFlapI; // τ ∇_i θ, a
+layout(location = 2) out vec4 outFlapL; // τ ∇_l θ, b
+
+const float PI = 3.141592653589793;
+const float TWO_PI = 6.283185307179586;
+const float MIN_FLAP_HEIGHT = 1e-8; // as app/model/creaseForces.ts
+
+vec3 nodePos(int n) {
+  int w = textureSize(uPos, 0).x;
+  return texelFetch(uPos, ivec2(n % w, n / w), 0).xyz;
+}
+
+void main() {
+  ivec2 t = ivec2(gl_FragCoord.xy);
+  int c = t.y * textureSize(uCreaseNodes, 0).x + t.x;
+  if (c >= uCount) {
+    outAngle = vec4(0.0); outFlapI = vec4(0.0); outFlapL = vec4(0.0);
+    return;
+  }
+  vec4 idx = texelFetch(uCreaseNodes, t, 0);
+  vec4 info = texelFetch(uCreaseInfo, t, 0);
+  vec3 xi = nodePos(int(idx.x));
+  vec3 xj = nodePos(int(idx.y));
+  vec3 xk = nodePos(int(idx.z));
+  vec3 xl = nodePos(int(idx.w));
+  vec3 rij = xi - xj;
+  vec3 e = xk - xj;
+  vec3 rkl = xk - xl;
+  vec3 m = cross(rij, e);
+  vec3 n = cross(rkl, e); // same direction as m when the hinge is flat
+  float e2 = dot(e, e);
+  float el = sqrt(e2);
+  float sinPart = el > 0.0 ? dot(cross(m, n), e) / el : 0.0;
+  float rho = atan(sinPart, dot(m, n));
+
+  float prev = texelFetch(uAnglePrev, t, 0).x;
+  float d = rho - prev;
+  d -= TWO_PI * floor((d + PI) / TWO_PI); // nearest branch to the previous angle
+  float theta = prev + d;
+
+  int kind = int(info.x);
+  float k = kind == 0 ? info.y * uKFold : (kind == 1 ? info.y * uKFacet : 0.0);
+  float target = kind == 0 ? uFoldFraction * info.z : info.z;
+  float tau = -k * (theta - target);
+
+  float floorH = MIN_FLAP_HEIGHT * e2;
+  float m2 = max(dot(m, m), floorH * floorH);
+  float n2 = max(dot(n, n), floorH * floorH);
+  vec3 gi = e2 > 0.0 ? (el / m2) * m : vec3(0.0);
+  vec3 gl = e2 > 0.0 ? (el / n2) * n : vec3(0.0);
+  float a = e2 > 0.0 ? dot(rij, e) / e2 : 0.0;
+  float b = e2 > 0.0 ? dot(rkl, e) / e2 : 0.0;
+
+  outAngle = vec4(theta, target, 0.0, 0.0);
+  outFlapI = vec4(tau * gi, a);
+  outFlapL = vec4(tau * gl, b);
+}

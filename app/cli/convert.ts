@@ -1,0 +1,92 @@
+// `npm run cli -- convert IN [--out OUT.fold]`: any supported pattern → clean, triangulated FOLD 1.2.
+
+import { ASSIGNMENTS, FoldError } from '../fold/types.ts';
+import type { PatternFormat } from '../fold/types.ts';
+import { importPattern } from '../fold/import.ts';
+import { creasePatternToFold, stringifyFold } from '../fold/exportFold.ts';
+import { ArgError, parseArgs, processIo } from './args.ts';
+import type { CliIo } from './args.ts';
+
+const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|svg|cp|opx] [--epsilon E]
+  Reads IN (.fold, .svg, .cp or .opx; '-' reads standard input), planarizes, builds faces and triangulates,
+  and writes FOLD 1.2.
+  --out OUT.fold   write the FOLD file there and print a one-line JSON summary on stdout:
+                   {"file","out","vertices","edges","faces","assignments":{"B","M","V","F","U","C","J"},"warnings"}
+                   without --out the FOLD goes to stdout and the summary to stderr
+  --format F       skip format detection (by extension, else by content)
+  --epsilon E      merge distance for the cleaning stage, in the file's units
+Exit status: 0 ok, 2 bad input or arguments (one line on stderr naming the file and the problem).`;
+
+const SPEC = { out: 'string', format: 'string', epsilon: 'number', help: 'boolean' } as const;
+const FORMATS: readonly PatternFormat[] = ['fold', 'svg', 'cp', 'opx'];
+
+export async function run(args: string[], io: CliIo = processIo): Promise<number> {
+  const fail = (message: string) => {
+    io.stderr(`convert: ${message.replace(/\s*\n\s*/g, ' ')}\n`);
+    return 2;
+  };
+  let parsed;
+  try {
+    parsed = parseArgs(args, SPEC);
+  } catch (e) {
+    if (e instanceof ArgError) return fail(`${e.message} (see convert --help)`);
+    throw e;
+  }
+  const { flags, positional } = parsed;
+  if (flags.help) {
+    io.stdout(HELP + '\n');
+    return 0;
+  }
+  if (positional.length !== 1) return fail(`expected one input file, got ${positional.length} (see convert --help)`);
+  const format = flags.format as PatternFormat | undefined;
+  if (format !== undefined && !FORMATS.includes(format)) return fail(`--format must be one of ${FORMATS.join(', ')}, got "${format}"`);
+  if (flags.epsilon !== undefined && !(flags.epsilon >= 0)) return fail(`--epsilon must be ≥ 0, got ${flags.epsilon}`);
+
+  const input = positional[0];
+  const filename = input === '-' ? 'stdin' : input;
+  let text: string;
+  try {
+    text = await io.readText(input);
+  } catch (e) {
+    return fail(`cannot read ${filename}: ${errorText(e)}`);
+  }
+
+  let result;
+  try {
+    result = importPattern(text, { filename, format, epsilon: flags.epsilon });
+  } catch (e) {
+    if (e instanceof FoldError) return fail(e.message);
+    // Anything else is a bug in an importer, but the user still gets one line naming the file.
+    fail(`${filename}: internal error while importing: ${errorText(e)}`);
+    return 1;
+  }
+  const cp = result.fold;
+  const assignments = Object.fromEntries(ASSIGNMENTS.map((a) => [a, 0])) as Record<string, number>;
+  for (const a of cp.edges_assignment) assignments[a]++;
+  const summary: Record<string, unknown> = { file: filename };
+  if (flags.out !== undefined) summary.out = flags.out;
+  Object.assign(summary, {
+    vertices: cp.vertices_coords.length,
+    edges: cp.edges_vertices.length,
+    faces: cp.faces_vertices.length,
+    assignments,
+    warnings: result.warnings,
+  });
+  const fold = stringifyFold(creasePatternToFold(cp));
+  if (flags.out === undefined) {
+    io.stdout(fold);
+    io.stderr(JSON.stringify(summary) + '\n');
+    return 0;
+  }
+  try {
+    await io.writeText(flags.out, fold);
+  } catch (e) {
+    return fail(`cannot write ${flags.out}: ${errorText(e)}`);
+  }
+  io.stdout(JSON.stringify(summary) + '\n');
+  return 0;
+}
+
+function errorText(e: unknown): string {
+  return e instanceof Error ? e.message : String(e);
+}

@@ -222,6 +222,7 @@ export function parseXml(text: string, opts: XmlOptions = {}): XmlDocument {
         const an = text.slice(a0, j);
         if (!an) fail(j, `unexpected character "${text[j]}" in tag <${name}>`);
         while (j < n && isSpace(text.charCodeAt(j))) j++;
+        if (j >= n) fail(start, `unclosed tag <${name}>`);
         if (text.charCodeAt(j) !== 0x3d) fail(j, `attribute "${an}" of <${name}> has no value`);
         j++;
         while (j < n && isSpace(text.charCodeAt(j))) j++;

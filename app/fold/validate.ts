@@ -83,7 +83,9 @@ export function validateFold(input: unknown, source = 'input.fold'): ImportResul
   const nf = checkFaces(fold.faces_vertices, nv, err);
 
   if (fold.edges_vertices === undefined) {
-    const stray = Object.keys(fold).find((k) => k.startsWith('edges_') || k === 'faces_edges' || k === 'vertices_edges');
+    const stray = Object.keys(fold).find(
+      (k) => fold[k] !== undefined && (k.startsWith('edges_') || k === 'faces_edges' || k === 'vertices_edges' || k === 'edgeOrders'),
+    );
     if (stray) throw err(stray, 'is given but edges_vertices is missing');
     if (fold.faces_vertices === undefined) throw err('edges_vertices', 'missing (and no faces_vertices to build edges from)');
     deriveEdges(fold, nv);

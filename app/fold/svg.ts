@@ -39,10 +39,12 @@ const CREASE_COLORS: readonly { rgb: [number, number, number]; assignment: Assig
 ];
 
 /**
- * Accept a colour within this RGB distance of one of the six. Any two of them are ≥ 255 apart, so under half
- * of that the nearest is unambiguous; it admits near-blacks like Illustrator's #231F20 and CSS "green".
+ * Accept a colour within this RGB distance (0..255 channels) of one of the six. Any two of them are ≥ 255 apart,
+ * so this is well under half the spacing and a match is never ambiguous. It admits near-blacks such as
+ * Illustrator's #231F20 (56 away) and small drifts, but not other hues: CSS "green" (#008000, 127 from #0f0)
+ * or "navy" are reported as unknown rather than guessed.
  */
-export const MAX_COLOR_DISTANCE = 127.5;
+export const MAX_COLOR_DISTANCE = 100;
 
 /** Nearest crease colour within MAX_COLOR_DISTANCE, or null. */
 export function classifyColor(c: Rgba): Assignment | null {

@@ -441,21 +441,41 @@ export function flattenPath(p: ParsedPath, tolerance: number, budget: FlattenBud
   return out;
 }
 
-/** Every coordinate pair that bounds the path's extent (end and control points; arcs add their radii). */
+/**
+ * Visits points whose bounding box contains the path: end and control points, and for each arc the square
+ * around its centre with half-side max(rx, ry) (after the spec's radius correction).
+ */
 export function pathExtentPoints(p: ParsedPath, visit: (x: number, y: number) => void): void {
   const { ops, args } = p;
   let k = 0;
+  let x = 0;
+  let y = 0;
+  let sx = 0;
+  let sy = 0;
   for (const op of ops) {
     const a = k;
     k += ARITY[op];
+    if (op === OP_Z) {
+      x = sx;
+      y = sy;
+      continue;
+    }
     if (op === OP_A) {
-      const r = Math.max(args[a], args[a + 1]);
-      const x = args[a + 5];
-      const y = args[a + 6];
-      visit(x - r, y - r);
-      visit(x + r, y + r);
+      const c = arcCenter(x, y, args[a], args[a + 1], args[a + 2], args[a + 3], args[a + 4], args[a + 5], args[a + 6]);
+      if (c) {
+        const r = Math.max(c.rx, c.ry);
+        visit(c.cx - r, c.cy - r);
+        visit(c.cx + r, c.cy + r);
+      }
     } else {
-      for (let j = a; j + 1 < k; j += 2) visit(args[j], args[j + 1]);
+      for (let j = a; j + 1 < k - 2; j += 2) visit(args[j], args[j + 1]);
+    }
+    x = args[k - 2];
+    y = args[k - 1];
+    visit(x, y);
+    if (op === OP_M) {
+      sx = x;
+      sy = y;
     }
   }
 }

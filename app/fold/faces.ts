@@ -1,0 +1,331 @@
+// Stage 2: faces of a planar straight-line graph. Half-edges are sorted by angle around each vertex and traced
+// into cycles: positive-area cycles are bounded faces, each connected component has one outer cycle. Outer cycles
+// are nested by ray casting, so a component inside a face becomes a hole ring of that face. A bounded face with
+// only boundary (B) edges and paper around it is a hole. Dangling tips inside paper get a 'J' chord to a visible
+// vertex (so faces are simple polygons earcut can take); edges with no paper on either side are dropped.
+
+import type { Assignment } from './types.ts';
+import { orient2d, pointSegmentDist2, polygonArea, segmentCrossing } from './geometry2d.ts';
+import type { PlanarGraph } from './planarize.ts';
+
+export interface Tracing {
+  /** next[h]: the half-edge after h around the face on h's left. Half-edge 2e runs ev[2e]→ev[2e+1]. */
+  next: Int32Array;
+  /** Cycle id of each half-edge. */
+  cycleOf: Int32Array;
+  /** Half-edges of each cycle, in order. */
+  cycles: number[][];
+  area: number[];
+}
+
+/** Traces all face cycles of the graph (every half-edge is in exactly one). */
+export function traceCycles(xy: readonly number[], ev: readonly number[]): Tracing {
+  const nv = xy.length / 2;
+  const nh = ev.length;
+  const deg = new Int32Array(nv + 1);
+  for (let h = 0; h < nh; h++) deg[ev[h] + 1]++; // origin of half-edge h is ev[h] (2e: ev[2e], 2e+1: ev[2e+1])
+  for (let v = 0; v < nv; v++) deg[v + 1] += deg[v];
+  const start = deg;
+  const out = new Int32Array(nh);
+  const fill = start.slice(0, nv);
+  const angle = new Float64Array(nh);
+  for (let h = 0; h < nh; h++) {
+    const o = ev[h];
+    const t = ev[h ^ 1];
+    angle[h] = Math.atan2(xy[2 * t + 1] - xy[2 * o + 1], xy[2 * t] - xy[2 * o]);
+    out[fill[o]++] = h;
+  }
+  const pos = new Int32Array(nh);
+  for (let v = 0; v < nv; v++) {
+    const s = start[v], e = start[v + 1];
+    const sub = Array.from(out.subarray(s, e)).sort((a, b) => angle[a] - angle[b]);
+    for (let i = 0; i < sub.length; i++) {
+      out[s + i] = sub[i];
+      pos[sub[i]] = i;
+    }
+  }
+  const next = new Int32Array(nh);
+  for (let h = 0; h < nh; h++) {
+    const tw = h ^ 1; // leaves the head of h
+    const v = ev[tw];
+    const s = start[v];
+    const d = start[v + 1] - s;
+    next[h] = out[s + ((pos[tw] - 1 + d) % d)];
+  }
+  const cycleOf = new Int32Array(nh).fill(-1);
+  const cycles: number[][] = [];
+  const area: number[] = [];
+  for (let h0 = 0; h0 < nh; h0++) {
+    if (cycleOf[h0] >= 0) continue;
+    const id = cycles.length;
+    const cyc: number[] = [];
+    let a = 0;
+    let h = h0;
+    // Bounded: each half-edge is visited once, so the loop ends after at most nh steps.
+    for (let guard = 0; guard <= nh && cycleOf[h] < 0; guard++) {
+      cycleOf[h] = id;
+      cyc.push(h);
+      const p = ev[h], q = ev[h ^ 1];
+      a += xy[2 * p] * xy[2 * q + 1] - xy[2 * q] * xy[2 * p + 1];
+      h = next[h];
+    }
+    cycles.push(cyc);
+    area.push(a / 2);
+  }
+  return { next, cycleOf, cycles, area };
+}
+
+export interface FaceSet {
+  /** Paper faces, CCW vertex rings. */
+  faces: number[][];
+  /** Per face, the rings of components nested inside it (vertex rings). */
+  holes: number[][][];
+  /** All-B faces with paper around them plus nested components whose inside is not paper. */
+  holeCount: number;
+}
+
+interface Classified {
+  tracing: Tracing;
+  /** Per cycle: true for a paper face. */
+  paper: boolean[];
+  /** Per cycle: for outer cycles, the bounded cycle that contains them (or −1); for bounded cycles, itself. */
+  region: number[];
+  outer: boolean[];
+  holeCount: number;
+}
+
+function ringOf(cycle: number[], ev: readonly number[]): number[] {
+  return cycle.map((h) => ev[h]);
+}
+
+function classify(xy: readonly number[], ev: readonly number[], asg: readonly Assignment[]): Classified {
+  const tracing = traceCycles(xy, ev);
+  const { cycles, area, cycleOf } = tracing;
+  const ne = ev.length / 2;
+  const nv = xy.length / 2;
+  // Components by union-find over edges.
+  const parent = new Int32Array(nv);
+  for (let v = 0; v < nv; v++) parent[v] = v;
+  const find = (x: number): number => {
+    while (parent[x] !== x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  for (let e = 0; e < ne; e++) parent[find(ev[2 * e])] = find(ev[2 * e + 1]);
+  // The outer cycle of a component is its smallest-area cycle.
+  const outerOf = new Map<number, number>();
+  for (let c = 0; c < cycles.length; c++) {
+    const comp = find(ev[cycles[c][0]]);
+    const o = outerOf.get(comp);
+    if (o === undefined || area[c] < area[o]) outerOf.set(comp, c);
+  }
+  const outer = new Array<boolean>(cycles.length).fill(false);
+  for (const c of outerOf.values()) outer[c] = true;
+
+  // Container of each outer cycle: cast a ray +x from one of its vertices, against edges of other components.
+  const region = new Array<number>(cycles.length).fill(-1);
+  for (let c = 0; c < cycles.length; c++) if (!outer[c]) region[c] = c;
+  const rawHit = new Map<number, number>(); // outer cycle → cycle directly hit (bounded or outer of other comp)
+  if (outerOf.size > 1) {
+    for (const c of outerOf.values()) {
+      const comp = find(ev[cycles[c][0]]);
+      // The lowest-then-leftmost vertex: its +x ray starts outside its own component's interior.
+      let p = ev[cycles[c][0]];
+      for (const h of cycles[c]) {
+        const v = ev[h];
+        if (xy[2 * v] < xy[2 * p] || (xy[2 * v] === xy[2 * p] && xy[2 * v + 1] < xy[2 * p + 1])) p = v;
+      }
+      const px = xy[2 * p], py = xy[2 * p + 1];
+      let best = Infinity;
+      let bestH = -1;
+      for (let e = 0; e < ne; e++) {
+        const a = ev[2 * e], b = ev[2 * e + 1];
+        const ay = xy[2 * a + 1], by = xy[2 * b + 1];
+        if (ay > py === by > py) continue;
+        if (find(a) === comp) continue;
+        const ax = xy[2 * a], bx = xy[2 * b];
+        const x = ax + ((py - ay) * (bx - ax)) / (by - ay);
+        if (x <= px || x >= best) continue;
+        best = x;
+        bestH = orient2d(ax, ay, bx, by, px, py) > 0 ? 2 * e : 2 * e + 1;
+      }
+      if (bestH >= 0) rawHit.set(c, cycleOf[bestH]);
+    }
+    const resolving = new Set<number>();
+    const resolve = (c: number): number => {
+      if (!outer[c]) return c;
+      if (region[c] !== -1 || !rawHit.has(c) || resolving.has(c)) return region[c];
+      resolving.add(c);
+      region[c] = resolve(rawHit.get(c)!);
+      resolving.delete(c);
+      return region[c];
+    };
+    for (const c of outerOf.values()) resolve(c);
+  }
+
+  // Paper: a bounded face is paper unless all its edges are B and the region across them is paper.
+  const paper = new Array<boolean>(cycles.length).fill(false);
+  const allB = cycles.map((cyc, c) => !outer[c] && cyc.every((h) => asg[h >> 1] === 'B'));
+  for (let c = 0; c < cycles.length; c++) if (!outer[c] && !allB[c]) paper[c] = true;
+  let holeCount = 0;
+  // All-B faces next to non-all-B paper, or inside a paper container, are holes; the rest (a bare sheet) paper.
+  const state = new Int8Array(cycles.length); // 0 unknown, 1 paper, 2 not paper, 3 in progress
+  const isPaper = (c: number): boolean => {
+    if (c < 0) return false;
+    if (!outer[c] && !allB[c]) return true;
+    if (outer[c]) return isPaper(region[c]);
+    if (state[c] === 1) return true;
+    if (state[c] === 2 || state[c] === 3) return false;
+    state[c] = 3;
+    let across = false;
+    for (const h of cycles[c]) {
+      if (isPaper(cycleOf[h ^ 1])) {
+        across = true;
+        break;
+      }
+    }
+    state[c] = across ? 2 : 1;
+    return !across;
+  };
+  for (let c = 0; c < cycles.length; c++) {
+    if (allB[c]) {
+      paper[c] = isPaper(c);
+      if (!paper[c] && area[c] > 0) holeCount++;
+    }
+  }
+  return { tracing, paper, region, outer, holeCount };
+}
+
+/**
+ * Faces of a planar graph; adds J chords at dangling tips and removes edges with no paper on either side,
+ * modifying `g` in place (appends edges, compacts when it removes some). Returns the faces and warnings.
+ */
+export function buildFaces(g: PlanarGraph, eps: number): FaceSet & { chords: number; removedEdges: number } {
+  let chords = 0;
+  let removedEdges = 0;
+  for (let round = 0; ; round++) {
+    const cl = classify(g.xy, g.ev, g.assignment);
+    const { tracing, paper, region, outer } = cl;
+    const { cycles, cycleOf } = tracing;
+    const ne = g.ev.length / 2;
+    // Region (face cycle) on each side of every edge.
+    const side = (h: number): number => {
+      const c = cycleOf[h];
+      return outer[c] ? region[c] : c;
+    };
+    const isPaperRegion = (r: number) => r >= 0 && paper[r];
+    const drop: number[] = [];
+    for (let e = 0; e < ne; e++) if (!isPaperRegion(side(2 * e)) && !isPaperRegion(side(2 * e + 1))) drop.push(e);
+
+    // Hole rings per paper face.
+    const holesOf = new Map<number, number[][]>();
+    for (let c = 0; c < cycles.length; c++) {
+      if (!outer[c] || region[c] < 0 || !paper[region[c]]) continue;
+      const l = holesOf.get(region[c]);
+      const ring = ringOf(cycles[c], g.ev);
+      if (l) l.push(ring);
+      else holesOf.set(region[c], [ring]);
+    }
+
+    const nv = g.xy.length / 2;
+    const degree = new Int32Array(nv);
+    for (let i = 0; i < g.ev.length; i++) degree[g.ev[i]]++;
+    const newChords: number[] = [];
+    if (drop.length === 0 && round < 6) {
+      for (let h = 0; h < g.ev.length; h++) {
+        const t = g.ev[h];
+        if (degree[t] !== 1) continue;
+        const r = side(h);
+        if (!isPaperRegion(r)) continue;
+        const rings = [ringOf(cycles[r], g.ev), ...(holesOf.get(r) ?? [])];
+        const c = visibleVertex(g.xy, t, g.ev[h ^ 1], rings, eps);
+        if (c >= 0) {
+          newChords.push(t, c);
+          degree[t] = 2;
+          degree[c]++;
+        }
+      }
+    }
+    if (drop.length > 0) {
+      removedEdges += drop.length;
+      removeEdges(g, drop);
+      continue;
+    }
+    if (newChords.length > 0) {
+      for (let i = 0; i < newChords.length; i += 2) {
+        g.ev.push(newChords[i], newChords[i + 1]);
+        g.assignment.push('J');
+        g.foldAngle.push(0);
+        chords++;
+      }
+      continue;
+    }
+    const faces: number[][] = [];
+    const holes: number[][][] = [];
+    for (let c = 0; c < cycles.length; c++) {
+      if (outer[c] || !paper[c]) continue;
+      faces.push(ringOf(cycles[c], g.ev));
+      holes.push(holesOf.get(c) ?? []);
+    }
+    return { faces, holes, holeCount: cl.holeCount, chords, removedEdges };
+  }
+}
+
+/** Nearest vertex of `rings` that tip t sees without crossing any ring edge or grazing a vertex; −1 if none. */
+function visibleVertex(xy: readonly number[], t: number, nb: number, rings: number[][], eps: number): number {
+  const tx = xy[2 * t], ty = xy[2 * t + 1];
+  const cand = new Set<number>();
+  for (const r of rings) for (const v of r) if (v !== t && v !== nb) cand.add(v);
+  const order = [...cand].sort(
+    (a, b) => Math.hypot(xy[2 * a] - tx, xy[2 * a + 1] - ty) - Math.hypot(xy[2 * b] - tx, xy[2 * b + 1] - ty),
+  );
+  const st = new Float64Array(2);
+  const eps2 = eps * eps;
+  for (const c of order) {
+    const cx = xy[2 * c], cy = xy[2 * c + 1];
+    let ok = true;
+    for (const r of rings) {
+      for (let i = 0; i < r.length && ok; i++) {
+        const a = r[i], b = r[(i + 1) % r.length];
+        if (a !== t && a !== c && pointSegmentDist2(xy[2 * a], xy[2 * a + 1], tx, ty, cx, cy) < eps2) ok = false;
+        else if (a === t || a === c || b === t || b === c) continue;
+        else if (segmentCrossing(tx, ty, cx, cy, xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], st)) ok = false;
+      }
+      if (!ok) break;
+    }
+    if (ok) return c;
+  }
+  return -1;
+}
+
+/** Removes the listed edges and then every vertex left without an edge, keeping the order of the rest. */
+export function removeEdges(g: PlanarGraph, drop: number[]): void {
+  const dead = new Set(drop);
+  const ev: number[] = [];
+  const asg: Assignment[] = [];
+  const ang: (number | null)[] = [];
+  for (let e = 0; e < g.ev.length / 2; e++) {
+    if (dead.has(e)) continue;
+    ev.push(g.ev[2 * e], g.ev[2 * e + 1]);
+    asg.push(g.assignment[e]);
+    ang.push(g.foldAngle[e]);
+  }
+  const nv = g.xy.length / 2;
+  const idx = new Int32Array(nv).fill(-1);
+  for (const v of ev) idx[v] = 0;
+  const xy: number[] = [];
+  let k = 0;
+  for (let v = 0; v < nv; v++) {
+    if (idx[v] < 0) continue;
+    idx[v] = k++;
+    xy.push(g.xy[2 * v], g.xy[2 * v + 1]);
+  }
+  g.xy = xy;
+  g.ev = ev.map((v) => idx[v]);
+  g.assignment = asg;
+  g.foldAngle = ang;
+}
+
+export { polygonArea };

@@ -1,0 +1,194 @@
+// Stage 4: triangulate one face (a CCW ring, maybe with hole rings) with earcut, put back vertices earcut
+// dropped as collinear, then Lawson-flip the new diagonals toward the largest minimum angle. Only diagonals
+// inside the face ever flip, and only when the quad around them is strictly convex, so the result stays a
+// triangulation of the same polygon.
+
+import earcut from 'earcut';
+import { orient2d, pointSegmentDist2, triangleMinAngle } from './geometry2d.ts';
+
+export interface FaceTriangulation {
+  /** Three global vertex indices per triangle, CCW in the face's plane. */
+  triangles: number[];
+  /** False when the triangles do not cover the face's area (earcut failed on a degenerate polygon). */
+  areaOk: boolean;
+  flips: number;
+}
+
+/**
+ * `rings[0]` is the face (CCW in `px`), the others are holes; `px` holds 2D coordinates (x, y) for every
+ * entry of the concatenated rings, in order (so a vertex repeated in a ring has one entry per occurrence).
+ */
+export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceTriangulation {
+  const global: number[] = [];
+  const holeStarts: number[] = [];
+  for (let r = 0; r < rings.length; r++) {
+    if (r > 0) holeStarts.push(global.length);
+    for (const v of rings[r]) global.push(v);
+  }
+  const n = global.length;
+  const flat = Array.from({ length: 2 * n }, (_, i) => px[i]);
+  let tris: number[];
+  if (rings.length === 1 && n === 3) tris = [0, 1, 2];
+  else tris = earcut(flat, holeStarts.length ? holeStarts : undefined, 2);
+  // Orient CCW.
+  for (let t = 0; t < tris.length; t += 3) {
+    const a = tris[t], b = tris[t + 1], c = tris[t + 2];
+    if (orient2d(flat[2 * a], flat[2 * a + 1], flat[2 * b], flat[2 * b + 1], flat[2 * c], flat[2 * c + 1]) < 0) {
+      tris[t + 1] = c;
+      tris[t + 2] = b;
+    }
+  }
+  repairDropped(tris, global, flat);
+
+  // Fixed edges: the sides of the rings, by global key.
+  const nvKey = Math.max(...global) + 1;
+  const key = (u: number, v: number) => Math.min(u, v) * nvKey + Math.max(u, v);
+  const fixed = new Set<number>();
+  let off = 0;
+  for (const r of rings) {
+    for (let i = 0; i < r.length; i++) fixed.add(key(r[i], r[(i + 1) % r.length]));
+    off += r.length;
+  }
+  const flips = lawsonFlips(tris, global, flat, fixed, key);
+
+  let want = 0;
+  off = 0;
+  for (const r of rings) {
+    let a = 0;
+    for (let i = 0; i < r.length; i++) {
+      const p = off + i, q = off + ((i + 1) % r.length);
+      a += flat[2 * p] * flat[2 * q + 1] - flat[2 * q] * flat[2 * p + 1];
+    }
+    want += r === rings[0] ? Math.abs(a) / 2 : -Math.abs(a) / 2;
+    off += r.length;
+  }
+  let got = 0;
+  let scale = 0;
+  for (let i = 0; i < n; i++) scale = Math.max(scale, Math.abs(flat[2 * i]), Math.abs(flat[2 * i + 1]));
+  for (let t = 0; t < tris.length; t += 3) {
+    const a = tris[t], b = tris[t + 1], c = tris[t + 2];
+    got += orient2d(flat[2 * a], flat[2 * a + 1], flat[2 * b], flat[2 * b + 1], flat[2 * c], flat[2 * c + 1]) / 2;
+  }
+  // Area agreement to 1e-9 of the coordinate scale squared: far above round-off, far below any missing triangle.
+  const areaOk = Math.abs(got - want) <= 1e-9 * Math.max(scale * scale, 1e-300) + 1e-9 * Math.abs(want);
+  return { triangles: tris.map((l) => global[l]), areaOk, flips };
+}
+
+/** Earcut drops vertices collinear with their ring neighbours; split the triangle side through each one. */
+function repairDropped(tris: number[], global: number[], flat: number[]): void {
+  const present = new Set<number>();
+  for (const l of tris) present.add(global[l]);
+  for (let l = 0; l < global.length; l++) {
+    if (present.has(global[l])) continue;
+    const x = flat[2 * l], y = flat[2 * l + 1];
+    // The triangle side nearest to the dropped vertex (it lies on it, up to round-off).
+    let best = Infinity, bt = -1, bk = -1;
+    for (let t = 0; t < tris.length; t += 3) {
+      for (let k = 0; k < 3; k++) {
+        const a = tris[t + k], b = tris[t + ((k + 1) % 3)];
+        const d = pointSegmentDist2(x, y, flat[2 * a], flat[2 * a + 1], flat[2 * b], flat[2 * b + 1]);
+        if (d < best) {
+          best = d;
+          bt = t;
+          bk = k;
+        }
+      }
+    }
+    if (bt < 0) continue;
+    const a = tris[bt + bk], b = tris[bt + ((bk + 1) % 3)];
+    // Split every triangle with side a–b (one or two of them) at l.
+    const count = tris.length;
+    for (let t = 0; t < count; t += 3) {
+      for (let k = 0; k < 3; k++) {
+        const p = tris[t + k], q = tris[t + ((k + 1) % 3)];
+        if ((p === a && q === b) || (p === b && q === a)) {
+          const r = tris[t + ((k + 2) % 3)];
+          tris[t] = p;
+          tris[t + 1] = l;
+          tris[t + 2] = r;
+          tris.push(l, q, r);
+          break;
+        }
+      }
+    }
+    present.add(global[l]);
+  }
+}
+
+/** Flips non-fixed diagonals while that raises the smaller minimum angle of the two triangles. */
+function lawsonFlips(
+  tris: number[], global: number[], flat: number[], fixed: Set<number>, key: (u: number, v: number) => number,
+): number {
+  const nt = tris.length / 3;
+  if (nt < 2) return 0;
+  // Local-index edge → the (up to two) triangles on it.
+  const n = global.length;
+  const lk = (u: number, v: number) => Math.min(u, v) * n + Math.max(u, v);
+  const on = new Map<number, number[]>();
+  const present = new Set<number>();
+  for (let t = 0; t < nt; t++) {
+    for (let k = 0; k < 3; k++) {
+      const u = tris[3 * t + k], v = tris[3 * t + ((k + 1) % 3)];
+      const kk = lk(u, v);
+      const l = on.get(kk);
+      if (l) l.push(t);
+      else on.set(kk, [t]);
+      present.add(key(global[u], global[v]));
+    }
+  }
+  const stack: number[] = [];
+  for (const [kk, l] of on) if (l.length === 2) stack.push(kk);
+  const minA = (a: number, b: number, c: number) =>
+    triangleMinAngle(flat[2 * a], flat[2 * a + 1], flat[2 * b], flat[2 * b + 1], flat[2 * c], flat[2 * c + 1]);
+  let flips = 0;
+  // Each flip raises the sorted angle vector, so this ends; the cap is a guard against round-off cycling.
+  const cap = 50 * nt + 100;
+  while (stack.length && flips < cap) {
+    const kk = stack.pop()!;
+    const l = on.get(kk);
+    if (!l || l.length !== 2) continue;
+    const [t1, t2] = l;
+    // Find the shared side a–b with t1 = (a, b, c) and t2 = (b, a, d).
+    let a = -1, b = -1, c = -1, d = -1;
+    for (let k = 0; k < 3; k++) {
+      const u = tris[3 * t1 + k], v = tris[3 * t1 + ((k + 1) % 3)];
+      if (lk(u, v) === kk) {
+        a = u;
+        b = v;
+        c = tris[3 * t1 + ((k + 2) % 3)];
+      }
+    }
+    for (let k = 0; k < 3; k++) {
+      const w = tris[3 * t2 + k];
+      if (w !== a && w !== b) d = w;
+    }
+    if (a < 0 || d < 0 || fixed.has(key(global[a], global[b]))) continue;
+    if (present.has(key(global[c], global[d])) || global[c] === global[d]) continue;
+    const ax = flat[2 * a], ay = flat[2 * a + 1], bx = flat[2 * b], by = flat[2 * b + 1];
+    const cx = flat[2 * c], cy = flat[2 * c + 1], dx = flat[2 * d], dy = flat[2 * d + 1];
+    // Strictly convex quad a, d, b, c (relative to its size) or the new diagonal leaves the face.
+    const s2 = (bx - ax) ** 2 + (by - ay) ** 2 + (dx - cx) ** 2 + (dy - cy) ** 2;
+    if (orient2d(ax, ay, dx, dy, cx, cy) <= 1e-12 * s2 || orient2d(dx, dy, bx, by, cx, cy) <= 1e-12 * s2) continue;
+    const before = Math.min(minA(a, b, c), minA(b, a, d));
+    const after = Math.min(minA(a, d, c), minA(d, b, c));
+    if (!(after > before + 1e-12)) continue;
+    tris[3 * t1] = a; tris[3 * t1 + 1] = d; tris[3 * t1 + 2] = c;
+    tris[3 * t2] = d; tris[3 * t2 + 1] = b; tris[3 * t2 + 2] = c;
+    on.delete(kk);
+    present.delete(key(global[a], global[b]));
+    on.set(lk(c, d), [t1, t2]);
+    present.add(key(global[c], global[d]));
+    const move = (u: number, v: number, from: number, to: number) => {
+      const x = on.get(lk(u, v));
+      if (x) x[x.indexOf(from)] = to;
+    };
+    move(a, d, t2, t1);
+    move(b, c, t1, t2);
+    flips++;
+    for (const [u, v] of [[a, d], [d, b], [b, c], [c, a]]) {
+      const k2 = lk(u, v);
+      if ((on.get(k2)?.length ?? 0) === 2) stack.push(k2);
+    }
+  }
+  return flips;
+}

@@ -35,8 +35,7 @@ interface Loaded {
     | 'creaseInitial'
     | 'creaseZero'
     | 'creaseEntries'
-    | 'faceEntries'
-    | 'faceAngles',
+    | 'faceEntries',
     Texture
   >;
   /** pos (0), vel (1) */
@@ -87,7 +86,7 @@ export class GpuSolver implements Solver, PositionSource {
     });
     this.nodePass = new FullScreenPass(nodeShader, {
       uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
-      uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uFaceAngles: u(), uPins: u(),
+      uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(),
       uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
     });
     const copyUniforms = () => ({ uSrc0: u(), uSrc1: u() });
@@ -153,7 +152,6 @@ export class GpuSolver implements Solver, PositionSource {
       ),
       creaseEntries: tex(packed.creaseEntries),
       faceEntries: tex(packed.faceEntries),
-      faceAngles: tex(packed.faceEntryAngles),
     };
     const state = new PingPong(nodeLayout.width, nodeLayout.height, 2);
     const crease = new PingPong(creaseLayout.width, creaseLayout.height, 3);
@@ -333,7 +331,6 @@ export class GpuSolver implements Solver, PositionSource {
     nu.uCreaseFlapI.value = l.crease.read.textures[1];
     nu.uCreaseFlapL.value = l.crease.read.textures[2];
     nu.uFaceEntries.value = l.textures.faceEntries;
-    nu.uFaceAngles.value = l.textures.faceAngles;
     nu.uPins.value = l.pins.texture;
     nu.uCount.value = m.nodeCount;
     nu.uDt.value = this.dt * h.dtScale;

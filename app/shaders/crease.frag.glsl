@@ -7,7 +7,7 @@ precision highp int;
 precision highp sampler2D;
 
 uniform sampler2D uPos;         // node positions, xyz
-uniform sampler2D uCreaseNodes; // i, j, k, l
+uniform sampler2D uCreaseNodes; // i, j, k, l as packed texels (x + 4096·y)
 uniform sampler2D uCreaseInfo;  // kind, hinge rest length, target at 100 %, rest angle
 uniform sampler2D uAnglePrev;   // .x: unwrapped fold angle of the previous step
 uniform int uCount;
@@ -23,9 +23,9 @@ const float PI = 3.141592653589793;
 const float TWO_PI = 6.283185307179586;
 const float MIN_FLAP_HEIGHT = 1e-8; // as app/model/creaseForces.ts
 
-vec3 nodePos(int n) {
-  int w = textureSize(uPos, 0).x;
-  return texelFetch(uPos, ivec2(n % w, n / w), 0).xyz;
+vec3 nodePos(float packedTexel) {
+  int p = int(packedTexel);
+  return texelFetch(uPos, ivec2(p & 4095, p >> 12), 0).xyz;
 }
 
 void main() {
@@ -37,10 +37,10 @@ void main() {
   }
   vec4 idx = texelFetch(uCreaseNodes, t, 0);
   vec4 info = texelFetch(uCreaseInfo, t, 0);
-  vec3 xi = nodePos(int(idx.x));
-  vec3 xj = nodePos(int(idx.y));
-  vec3 xk = nodePos(int(idx.z));
-  vec3 xl = nodePos(int(idx.w));
+  vec3 xi = nodePos(idx.x);
+  vec3 xj = nodePos(idx.y);
+  vec3 xk = nodePos(idx.z);
+  vec3 xl = nodePos(idx.w);
   vec3 rij = xi - xj;
   vec3 e = xk - xj;
   vec3 rkl = xk - xl;

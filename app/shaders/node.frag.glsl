@@ -10,12 +10,11 @@ uniform sampler2D uPos;           // xyz, w: sticky "went non-finite" marker
 uniform sampler2D uVel;
 uniform sampler2D uAdjacency;     // beam CSR start, end, crease CSR start, end
 uniform sampler2D uInfo;          // face CSR start, end, mass, pin slot (−1 none)
-uniform sampler2D uBeamEntries;   // other node, rest length, damping mass
-uniform sampler2D uCreaseEntries; // crease, role
+uniform sampler2D uBeamEntries;   // other node's texel xy, rest length, damping mass
+uniform sampler2D uCreaseEntries; // crease texel xy, role
 uniform sampler2D uCreaseFlapI;   // from pass 1: τ ∇_i θ, a
 uniform sampler2D uCreaseFlapL;   // from pass 1: τ ∇_l θ, b
-uniform sampler2D uFaceEntries;   // next corner, previous corner
-uniform sampler2D uFaceAngles;    // rest angles at this, next, previous corner
+uniform sampler2D uFaceEntries;   // packed texel of the next corner, of the previous corner; rest angle here, at next
 uniform sampler2D uPins;          // target xyz, stiffness (< 0: hard pin)
 uniform int uCount;
 uniform float uDt;
@@ -23,12 +22,29 @@ uniform float uEA;
 uniform float uZeta;
 uniform float uKFace;
 
+const float PI = 3.141592653589793;
+
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outVel;
 
 vec4 fetch(sampler2D s, int i) {
   int w = textureSize(s, 0).x;
   return texelFetch(s, ivec2(i % w, i / w), 0);
+}
+
+// A node's texel packed into one exact float: x + 4096·y (app/gpgpu/packModel.ts).
+ivec2 unpackTexel(float f) {
+  int p = int(f);
+  return ivec2(p & 4095, p >> 12);
+}
+
+// CSR entries are walked with a 2D cursor, so the loops do no integer division.
+ivec2 cursorAt(int i, int w) {
+  return ivec2(i % w, i / w);
+}
+void advance(inout ivec2 c, int w) {
+  c.x++;
+  if (c.x == w) { c.x = 0; c.y++; }
 }
 
 bool finite3(vec3 a) {
@@ -68,25 +84,30 @@ void main() {
 
   vec3 f = vec3(0.0);
   // Axial beams, E = ½ k (l − l0)², k = EA / l0, damped by c = 2ζ√(k m) on the neighbour's relative velocity.
+  int bw = textureSize(uBeamEntries, 0).x;
   int bEnd = int(adj.y);
+  ivec2 cur = cursorAt(int(adj.x), bw);
   for (int e = int(adj.x); e < bEnd; e++) {
-    vec4 b = fetch(uBeamEntries, e);
-    int o = int(b.x);
-    ivec2 ot = ivec2(o % w, o / w);
+    vec4 b = texelFetch(uBeamEntries, cur, 0);
+    advance(cur, bw);
+    ivec2 ot = ivec2(b.xy);
     vec3 d = texelFetch(uPos, ot, 0).xyz - x;
     float l = length(d);
-    float k = uEA / b.y;
-    if (l > 0.0) f += (k * (l - b.y) / l) * d;
-    f += (2.0 * uZeta * sqrt(k * b.z)) * (texelFetch(uVel, ot, 0).xyz - v);
+    float k = uEA / b.z;
+    if (l > 0.0) f += (k * (l - b.z) / l) * d;
+    f += (2.0 * uZeta * sqrt(k * b.w)) * (texelFetch(uVel, ot, 0).xyz - v);
   }
   // Creases: τ ∇θ with ∇_j = (a−1)∇_i − b∇_l, ∇_k = (b−1)∇_l − a∇_i.
+  int cw = textureSize(uCreaseEntries, 0).x;
   int cEnd = int(adj.w);
+  cur = cursorAt(int(adj.z), cw);
   for (int e = int(adj.z); e < cEnd; e++) {
-    vec4 ce = fetch(uCreaseEntries, e);
-    int c = int(ce.x);
-    int role = int(ce.y);
-    vec4 fi = fetch(uCreaseFlapI, c);
-    vec4 fl = fetch(uCreaseFlapL, c);
+    vec4 ce = texelFetch(uCreaseEntries, cur, 0);
+    advance(cur, cw);
+    ivec2 ct = ivec2(ce.xy);
+    int role = int(ce.z);
+    vec4 fi = texelFetch(uCreaseFlapI, ct, 0);
+    vec4 fl = texelFetch(uCreaseFlapL, ct, 0);
     if (role == 0) f += fi.xyz;
     else if (role == 1) f += (fi.w - 1.0) * fi.xyz - fl.w * fl.xyz;
     else if (role == 2) f += (fl.w - 1.0) * fl.xyz - fi.w * fi.xyz;
@@ -94,14 +115,15 @@ void main() {
   }
   // Face-angle springs, E = ½ kFace Σ (α − α0)² over the three corners of each face touching this node.
   if (uKFace != 0.0) {
+    int fw = textureSize(uFaceEntries, 0).x;
     int fEnd = int(info.y);
+    cur = cursorAt(int(info.x), fw);
     for (int e = int(info.x); e < fEnd; e++) {
-      vec4 fe = fetch(uFaceEntries, e);
-      vec3 a0 = fetch(uFaceAngles, e).xyz;
-      int n1 = int(fe.x);
-      int n2 = int(fe.y);
-      vec3 p1 = texelFetch(uPos, ivec2(n1 % w, n1 / w), 0).xyz;
-      vec3 p2 = texelFetch(uPos, ivec2(n2 % w, n2 / w), 0).xyz;
+      vec4 fe = texelFetch(uFaceEntries, cur, 0);
+      vec3 a0 = vec3(fe.z, fe.w, PI - fe.z - fe.w);
+      advance(cur, fw);
+      vec3 p1 = texelFetch(uPos, unpackTexel(fe.x), 0).xyz;
+      vec3 p2 = texelFetch(uPos, unpackTexel(fe.y), 0).xyz;
       vec3 u = p1 - x;
       vec3 vv = p2 - x;
       vec3 nrm = cross(u, vv);

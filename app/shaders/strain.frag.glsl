@@ -20,12 +20,11 @@ void main() {
   int start = int(adj.x);
   int end = int(adj.y);
   float sum = 0.0;
+  int bw = textureSize(uBeamEntries, 0).x;
   for (int e = start; e < end; e++) {
-    int bw = textureSize(uBeamEntries, 0).x;
-    vec4 b = texelFetch(uBeamEntries, ivec2(e % bw, e / bw), 0);
-    int o = int(b.x);
-    float l = length(texelFetch(uPos, ivec2(o % w, o / w), 0).xyz - x);
-    sum += abs(l - b.y) / b.y;
+    vec4 b = texelFetch(uBeamEntries, ivec2(e % bw, e / bw), 0); // entry: other node's texel xy, rest length
+    float l = length(texelFetch(uPos, ivec2(b.xy), 0).xyz - x);
+    sum += abs(l - b.z) / b.z;
   }
   outStrain = vec4(end > start ? sum / float(end - start) : 0.0, 0.0, 0.0, 1.0);
 }

@@ -80,7 +80,7 @@ export function locateJsonError(text: string): { offset: number; problem: string
   };
   const fail = (expected: string) => ({
     offset: i,
-    problem: i >= n ? `the input ends early (truncated?): expected ${expected}` : `expected ${expected}, got '${text[i]}'`,
+    problem: i >= n ? `the input ends early (truncated?): expected ${expected}` : `expected ${expected}, got ${showChar(text, i)}`,
   });
   type Mode = 'value' | 'key' | 'after';
   let mode: Mode = 'value';
@@ -112,7 +112,7 @@ export function locateJsonError(text: string): { offset: number; problem: string
       mode = 'value';
     } else {
       const top = stack[stack.length - 1];
-      if (top === undefined) return i < n ? { offset: i, problem: `unexpected '${text[i]}' after the end of the JSON value` } : null;
+      if (top === undefined) return i < n ? { offset: i, problem: `unexpected ${showChar(text, i)} after the end of the JSON value` } : null;
       const c = text.charCodeAt(i);
       if (c === 0x2c) {
         i++;
@@ -163,4 +163,10 @@ export function locateJsonError(text: string): { offset: number; problem: string
     }
     return fail('a JSON value');
   }
+}
+
+/** A character for a message: quoted when printable, else its code point (a NUL or a newline would garble it). */
+function showChar(text: string, i: number): string {
+  const c = text.codePointAt(i)!;
+  return c >= 0x20 && c !== 0x7f && !(c >= 0x80 && c < 0xa0) ? `'${String.fromCodePoint(c)}'` : `U+${c.toString(16).toUpperCase().padStart(4, '0')}`;
 }

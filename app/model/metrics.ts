@@ -82,14 +82,15 @@ const g3 = new Float64Array(3);
 /**
  * Residual force. Scale: ‖a‖₂ where a_n = Σ over elements of |force of that element on node n| — the size of the
  * forces that have to cancel — taken at `positions` and floored by the same at the rest geometry (there only the
- * fold drive pulls), so that a stress-free equilibrium (all element forces → 0) still has a meaningful scale.
+ * fold drive pulls) and by ‖loads‖, so that a stress-free equilibrium (all element forces → 0) still has a
+ * meaningful scale.
  */
 export function residual(
   model: OrigamiModel,
   params: SolverParams,
   foldFraction: number,
   positions: Float64Array,
-  opts: { state?: EvalState; pins?: readonly Pin[] } = {},
+  opts: { state?: EvalState; pins?: readonly Pin[]; loads?: Float64Array } = {},
 ): Residual {
   const n = model.nodeCount;
   const f = new Float64Array(3 * n);
@@ -102,11 +103,15 @@ export function residual(
     const o = 3 * p.node;
     f[o] += k * (p.x - positions[o]); f[o + 1] += k * (p.y - positions[o + 1]); f[o + 2] += k * (p.z - positions[o + 2]);
   }
+  const loads = opts.loads;
+  if (loads) for (let d = 0; d < 3 * n; d++) f[d] += loads[d];
   let norm2 = 0;
   for (let v = 0; v < n; v++) if (!fixed[v]) norm2 += f[3 * v] ** 2 + f[3 * v + 1] ** 2 + f[3 * v + 2] ** 2;
   const here = absoluteForceScale(model, params, foldFraction, positions, stateCopy?.creaseAngle, opts.pins, fixed);
   const atRest = absoluteForceScale(model, params, foldFraction, model.restPositions, undefined, undefined, fixed);
-  const scale = Math.max(here, atRest);
+  let loadScale = 0;
+  if (loads) for (let v = 0; v < n; v++) if (!fixed[v]) loadScale += loads[3 * v] ** 2 + loads[3 * v + 1] ** 2 + loads[3 * v + 2] ** 2;
+  const scale = Math.max(here, atRest, Math.sqrt(loadScale));
   const norm = Math.sqrt(norm2);
   return { norm, scale, relative: scale > 0 ? norm / scale : norm };
 }

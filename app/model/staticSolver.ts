@@ -22,6 +22,8 @@ export interface StaticOptions {
   /** Unwrapped fold angles that go with `initial` (default: unwrapped from the rest angles). */
   initialAngles?: Float64Array;
   pins?: readonly Pin[];
+  /** Constant external force per node (xyz, internal frame): energy −Σ F·x. */
+  loads?: Float64Array;
   /** Largest node move per Newton step, internal units (default: the mean bar length): keeps to the fold branch. */
   maxStep?: number;
 }
@@ -50,6 +52,7 @@ export function solveStatic(
   const ff = foldPercent / 100;
   const n = model.nodeCount, ndof = 3 * n;
   const pins = opts.pins ?? [];
+  const loads = opts.loads;
   let meanBar = 0;
   for (let b = 0; b < model.beamCount; b++) meanBar += model.beamRestLength[b] / model.beamCount;
   const maxStep = opts.maxStep ?? meanBar;
@@ -80,6 +83,10 @@ export function solveStatic(
       e += 0.5 * k * (ux * ux + uy * uy + uz * uz);
       if (out) { out[o] += k * ux; out[o + 1] += k * uy; out[o + 2] += k * uz; }
     }
+    if (loads) {
+      for (let d = 0; d < ndof; d++) e -= loads[d] * pos[d];
+      if (out) for (let d = 0; d < ndof; d++) out[d] += loads[d];
+    }
     if (out) for (let v = 0; v < n; v++) if (fixed[v]) out[3 * v] = out[3 * v + 1] = out[3 * v + 2] = 0;
     return e;
   };
@@ -89,7 +96,7 @@ export function solveStatic(
   let lambda = 1e-8;
   const lambdaMin = 1e-12;
   let it = 0;
-  let rel = residual(model, params, ff, x, { state, pins }).relative;
+  let rel = residual(model, params, ff, x, { state, pins, loads }).relative;
   // Stop when, already within 100× of tol, the residual has stopped falling (a round-off floor above tol).
   let best = rel, bestAt = 0;
   while (rel > tol && it < maxIter && !(rel < 100 * tol && it - bestAt >= 20)) {
@@ -125,7 +132,7 @@ export function solveStatic(
       if (accepted) lambda = Math.max(lambda / 10, lambdaMin);
       else lambda *= 10;
     }
-    rel = residual(model, params, ff, x, { state, pins }).relative;
+    rel = residual(model, params, ff, x, { state, pins, loads }).relative;
     if (rel < 0.5 * best) { best = rel; bestAt = it; }
     if (!accepted) break;
   }

@@ -33,7 +33,8 @@ function firstExport<T>(mods: Record<string, unknown>, name: string): T | undefi
   return undefined;
 }
 
-const importMods = import.meta.glob('../fold/import.ts', { eager: true });
+// import.ts is committed but needs clean.ts and oripa.ts: globbing it now would break the build.
+const importMods: Record<string, unknown> = {};
 // Not globbed until committed: a half-written GpuSolver.ts in the shared tree would break this build.
 const gpuMods: Record<string, unknown> = {};
 const catalogueMods = import.meta.glob('../../patterns/index.ts', { eager: true });

@@ -34,7 +34,10 @@ export function importPattern(text: string, opts: ImportOptions = {}): ImportRes
   const source = opts.filename ?? `input.${format}`;
   const imported = IMPORTERS[format](text, source);
   const checked = format === 'fold' ? imported : validateFold(imported.fold, source);
-  const cleaned = cleanPattern(checked.fold, { epsilon: opts.epsilon, source });
+  // cleanPattern picks its default merge distance by the source's extension: give it the detected format's
+  // when the name says otherwise (a sniffed "drawing.txt", or "stdin").
+  const cleanSource = source.toLowerCase().endsWith(`.${format}`) ? source : format;
+  const cleaned = cleanPattern(checked.fold, { epsilon: opts.epsilon, source: cleanSource });
   const warnings = [...imported.warnings, ...(checked === imported ? [] : checked.warnings), ...cleaned.warnings];
   return { fold: cleaned.fold, warnings: warnings.map((w) => (w.startsWith(source) ? w : `${source}: ${w}`)) };
 }

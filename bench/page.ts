@@ -4,7 +4,7 @@ import { WebGLRenderer } from 'three';
 import type { CreasePattern } from '../app/fold/types.ts';
 import { compileModel } from '../app/model/compile.ts';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
-import type { OrigamiModel, Pin, SolverParams } from '../app/model/types.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../app/model/types.ts';
 import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
 import type { SolverHealth } from '../app/gpgpu/HealthMonitor.ts';
 import { miuraOri, type MiuraOptions } from '../patterns/generators/miura.ts';
@@ -15,7 +15,10 @@ export interface RunOptions {
   params?: Partial<SolverParams>;
   foldPercent?: number;
   pins?: Pin[];
-  /** Start from the rest state (default true); false continues from where the last run stopped. */
+  /**
+   * Start from the rest state with DEFAULT_PARAMS overridden by `params` (default true); false continues from
+   * where the last run stopped, changing only what is given.
+   */
   reset?: boolean;
   /** Also return per-node strain (GPU: the strain pass). */
   strain?: boolean;
@@ -61,9 +64,10 @@ async function run(opts: RunOptions): Promise<RunResult> {
   const solver = opts.solver === 'gpu' ? gpu : cpu;
   if (opts.reset !== false) {
     solver.reset();
-    if (opts.params === undefined) solver.setParams({});
-  }
-  if (opts.params) solver.setParams(opts.params);
+    solver.setParams({ ...DEFAULT_PARAMS, ...opts.params });
+    solver.setPins(opts.pins ?? []);
+    solver.setFoldPercent(opts.foldPercent ?? 0);
+  } else if (opts.params) solver.setParams(opts.params);
   if (opts.foldPercent !== undefined) solver.setFoldPercent(opts.foldPercent);
   if (opts.pins) solver.setPins(opts.pins);
   if (opts.strain !== undefined) gpu.setStrainEnabled(opts.strain);

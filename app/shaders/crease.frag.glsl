@@ -28,6 +28,19 @@ vec3 nodePos(float packedTexel) {
   return texelFetch(uPos, ivec2(p & 4095, p >> 12), 0).xyz;
 }
 
+// atan2 built from the one-argument atan. SwiftShader's atan(y, x) gave −π where float64 atan2 gave ~−1e-18
+// (a nearly flat crease read as fully folded): this form keeps |ratio| ≤ 1 and takes quadrants from explicit signs.
+float atan2Safe(float y, float x) {
+  if (abs(x) >= abs(y)) {
+    if (x == 0.0) return 0.0;
+    float a = atan(y / x);
+    if (x > 0.0) return a;
+    return y >= 0.0 ? a + PI : a - PI;
+  }
+  float a = atan(x / y);
+  return (y > 0.0 ? 0.5 * PI : -0.5 * PI) - a;
+}
+
 void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
   int c = t.y * textureSize(uCreaseNodes, 0).x + t.x;
@@ -49,7 +62,7 @@ void main() {
   float e2 = dot(e, e);
   float el = sqrt(e2);
   float sinPart = el > 0.0 ? dot(cross(m, n), e) / el : 0.0;
-  float rho = atan(sinPart, dot(m, n));
+  float rho = atan2Safe(sinPart, dot(m, n));
 
   float prev = texelFetch(uAnglePrev, t, 0).x;
   float d = rho - prev;

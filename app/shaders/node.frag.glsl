@@ -22,10 +22,10 @@ uniform float uEA;
 uniform float uZeta;
 uniform float uKFace;
 
-const float PI = 3.141592653589793;
-
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outVel;
+
+const float PI = 3.141592653589793;
 
 vec4 fetch(sampler2D s, int i) {
   int w = textureSize(s, 0).x;
@@ -50,6 +50,18 @@ void advance(inout ivec2 c, int w) {
 bool finite3(vec3 a) {
   // NaN fails every comparison, so this is false for NaN and ±Inf alike.
   return all(lessThan(abs(a), vec3(1e30)));
+}
+
+// atan2 from the one-argument atan, as in crease.frag.glsl (SwiftShader's two-argument atan misbehaved near y = 0).
+float atan2Safe(float y, float x) {
+  if (abs(x) >= abs(y)) {
+    if (x == 0.0) return 0.0;
+    float a = atan(y / x);
+    if (x > 0.0) return a;
+    return y >= 0.0 ? a + PI : a - PI;
+  }
+  float a = atan(x / y);
+  return (y > 0.0 ? 0.5 * PI : -0.5 * PI) - a;
 }
 
 // ∂α/∂p0 of the corner angle at p0 of triangle (p0, p1, p2), as cornerAngle() in app/model/faceForces.ts.
@@ -133,9 +145,9 @@ void main() {
       vec3 s = p2 - p1;
       // Degenerate corner: no direction to move in (the CPU guard, |u × v| > ε·l²).
       if (!(nl > 1e-14 * sqrt(lu * lv)) || lu == 0.0 || lv == 0.0) continue;
-      float al0 = atan(nl, dot(u, vv));
-      float al1 = atan(nl, dot(s, -u));
-      float al2 = atan(nl, dot(-vv, -s));
+      float al0 = atan2Safe(nl, dot(u, vv));
+      float al1 = atan2Safe(nl, dot(s, -u));
+      float al2 = atan2Safe(nl, dot(-vv, -s));
       // Corner at me: full gradient. Corner at p1 = (p1, p2, me): me is its "p2". Corner at p2 = (p2, me, p1): me is its "p1".
       vec3 g0 = cornerGradient(u, vv, nrm, nl);
       vec3 w1 = -u;  // me − p1

@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { svgToFold } from '../../../app/fold/svg.ts';
 import { FoldError } from '../../../app/fold/types.ts';
@@ -213,5 +214,26 @@ describe('svgToFold: skipping and errors', () => {
   ])('rejects %j with a FoldError', (text, re) => {
     expect(() => svgToFold(text, { source: 'bad.svg' })).toThrow(FoldError);
     expect(() => svgToFold(text, { source: 'bad.svg' })).toThrow(re);
+  });
+
+  it('reads svg:-prefixed elements and ignores foreign namespaces', () => {
+    const text = '<svg:svg xmlns:svg="http://www.w3.org/2000/svg" xmlns:inkscape="x"><inkscape:grid/><svg:line stroke="#00f" x1="0" y1="0" x2="1" y2="0"/></svg:svg>';
+    expect(svgToFold(text).fold.edges_assignment).toEqual(['V']);
+  });
+
+  it('throws nothing but FoldError for random path data, transforms and colours (property)', () => {
+    const bits = fc.constantFrom('M', 'l', 'c', 'A', 'z', 'Q', 't', '0', '1', '-', '.', '5e3', ' ', ',', 'rotate(', 'scale(', ')', '#', 'f', 'rgb(', '%');
+    const str = fc.array(bits, { maxLength: 25 }).map((a) => a.join(''));
+    fc.assert(
+      fc.property(str, str, str, (d, tr, col) => {
+        const esc = (x: string) => x.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+        try {
+          svgToFold(svg(`<g transform="${esc(tr)}"><path stroke="${esc(col)}" d="${esc(d)}"/><line stroke="red" x1="0" y1="0" x2="1" y2="0"/></g>`));
+        } catch (e) {
+          if (!(e instanceof FoldError)) throw e;
+        }
+      }),
+      { numRuns: 1500 },
+    );
   });
 });

@@ -15,7 +15,8 @@ export interface FoldMeta {
 }
 
 /**
- * The crease pattern as a FOLD 1.2 file: geometry, assignments, angles and faces only (derived fields and
+ * The crease pattern as a FOLD 1.2 file (frame class creasePattern, or foldedForm when the input was one):
+ * geometry, assignments, angles and faces only (derived fields and
  * custom ones are not carried: after cleaning they may no longer match the geometry).
  */
 export function creasePatternToFold(cp: CreasePattern, meta: FoldMeta = {}): FoldFile {
@@ -31,7 +32,9 @@ export function creasePatternToFold(cp: CreasePattern, meta: FoldMeta = {}): Fol
   if (title !== undefined) fold.file_title = title;
   if (author !== undefined) fold.file_author = author;
   if (description !== undefined) fold.file_description = description;
-  fold.frame_classes = ['creasePattern'];
+  // A folded form that came in (3D FOLD with frame class foldedForm) stays one: calling it a crease pattern
+  // would tell other tools to flat-fold it again.
+  fold.frame_classes = cp.frame_classes?.includes('foldedForm') ? ['foldedForm'] : ['creasePattern'];
   if (unit !== undefined) fold.frame_unit = unit;
   fold.vertices_coords = cp.vertices_coords.map((c) => c.slice());
   fold.edges_vertices = cp.edges_vertices.map((e) => [e[0], e[1]]);

@@ -29,6 +29,9 @@ describe('creasePatternToFold', () => {
     expect(f.file_author).toBe('someone');
     expect(f.frame_unit).toBe('mm');
   });
+  it('a folded form stays a folded form', () => {
+    expect(creasePatternToFold({ ...cp, frame_classes: ['foldedForm'] }).frame_classes).toEqual(['foldedForm']);
+  });
   it('keeps geometry, assignments, angles and faces, drops derived and custom fields, copies arrays', () => {
     const f = creasePatternToFold(cp);
     for (const k of ['vertices_coords', 'edges_vertices', 'edges_assignment', 'edges_foldAngle', 'faces_vertices'] as const) {

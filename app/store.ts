@@ -50,9 +50,9 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   foldPercent: 0,
   params: { ...DEFAULT_PARAMS },
   paused: false,
-  solver: 'cpu',
+  solver: 'gpu',
   strain: false,
-  stepsPerFrame: DEFAULT_STEPS_PER_FRAME.cpu,
+  stepsPerFrame: DEFAULT_STEPS_PER_FRAME.gpu,
   current: null,
   lastError: null,
 

@@ -1,20 +1,22 @@
-// The modules other engineers are still writing (importer, GPU solver, example library), bound late through
-// import.meta.glob so the app builds before they land: a missing file gives an empty glob and a stand-in
-// from fallbacks.ts. Replace with static imports once they are committed.
+// The other parts the app is built from, in one place: importer (app/fold), compiler and CPU solver
+// (app/model), GPU solver (app/gpgpu) and the example library (patterns/). The catalogue is bound through
+// import.meta.glob so the app still builds while patterns/index.ts is not there; the built-in fixture
+// stands in for an empty library.
 import type { WebGLRenderer } from 'three';
+import { importPattern as importAny } from '../fold/import';
 import type { CreasePattern, ImportResult, PatternFormat } from '../fold/types';
-import type { PositionSource } from '../gpgpu/types';
-import type { OrigamiModel, Solver } from '../model/types';
+import { GpuSolver } from '../gpgpu/GpuSolver';
 import { compileModel as compile } from '../model/compile';
 import { CpuSolver } from '../model/cpuSolver';
-import { FIXTURE_FOLD, fallbackImport } from './fallbacks';
+import type { OrigamiModel, Solver } from '../model/types';
+import { FIXTURE_FOLD } from './fixture';
 
 export type ImportPatternFn = (
   text: string,
   opts?: { filename?: string; format?: PatternFormat },
 ) => ImportResult<CreasePattern>;
 export type CompileModelFn = (cp: CreasePattern) => OrigamiModel;
-export type GpuSolverLike = Solver & PositionSource & { setStrainEnabled?(on: boolean): void };
+export type GpuSolverLike = GpuSolver;
 
 export interface ExampleEntry {
   id: string;
@@ -33,27 +35,21 @@ function firstExport<T>(mods: Record<string, unknown>, name: string): T | undefi
   return undefined;
 }
 
-// import.ts is committed but needs clean.ts and oripa.ts: globbing it now would break the build.
-const importMods: Record<string, unknown> = {};
-// Not globbed until committed: a half-written GpuSolver.ts in the shared tree would break this build.
-const gpuMods: Record<string, unknown> = {};
 const catalogueMods = import.meta.glob('../../patterns/index.ts', { eager: true });
 /** Library files, loaded on demand as text. Keys are like '../../patterns/library/miura-ori.fold'. */
 const libraryFiles = import.meta.glob<string>('../../patterns/library/*.fold', { query: '?raw', import: 'default' });
 
-export const importPattern: ImportPatternFn = firstExport<ImportPatternFn>(importMods, 'importPattern') ?? fallbackImport;
+export const importPattern: ImportPatternFn = (text, opts) => importAny(text, opts);
 export const compileModel: CompileModelFn = (cp) => compile(cp);
 
-const GpuSolverClass = firstExport<new (renderer: WebGLRenderer) => GpuSolverLike>(gpuMods, 'GpuSolver');
-
-export const hasGpuSolver = GpuSolverClass !== undefined;
+export const hasGpuSolver = true;
 
 export function createCpuSolver(): Solver {
   return new CpuSolver();
 }
 
-export function createGpuSolver(renderer: WebGLRenderer): GpuSolverLike | null {
-  return GpuSolverClass ? new GpuSolverClass(renderer) : null;
+export function createGpuSolver(renderer: WebGLRenderer): GpuSolverLike {
+  return new GpuSolver(renderer);
 }
 
 export const EXAMPLES: readonly ExampleEntry[] =

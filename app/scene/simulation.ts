@@ -34,6 +34,8 @@ export interface SimStats {
   pattern: string | null;
   lastError: string | null;
   warnings: string[];
+  /** GPU solver only: NaN/blow-up checks and recoveries (see app/gpgpu/HealthMonitor.ts). */
+  health?: unknown;
 }
 
 type SyncPositions = { positions?: unknown };
@@ -214,6 +216,7 @@ export class Simulation {
       pattern: s.current?.name ?? null,
       lastError: s.lastError,
       warnings: s.current?.warnings ?? [],
+      ...(this.gpu && m ? { health: { ...this.gpu.health } } : {}),
     };
   }
 
@@ -229,7 +232,18 @@ export class Simulation {
     if (want === 'gpu' && !hasGpuSolver) want = 'cpu';
     if (this.solver && this.solverKind === want) return true;
     this.solver?.dispose();
-    this.gpu = want === 'gpu' ? createGpuSolver(this.renderer) : null;
+    this.gpu = null;
+    if (want === 'gpu') {
+      try {
+        this.gpu = createGpuSolver(this.renderer);
+      } catch (e) {
+        // No float render targets (old GPU/driver): say so and run on the CPU instead.
+        const st = useOrigami.getState();
+        st.setError(`The GPU solver could not start (${(e as Error).message}); using the CPU solver.`);
+        st.setSolver('cpu');
+        want = 'cpu';
+      }
+    }
     this.solver = this.gpu ?? createCpuSolver();
     this.solverKind = want;
     if (this.model) this.loadIntoSolver();

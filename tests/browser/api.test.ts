@@ -35,11 +35,12 @@ describe('window.origami', () => {
     }, JSON.stringify(SQUARE));
     expect(r.summary.nodes).toBe(5);
     expect(r.summary.faces).toBe(4);
-    // Rest positions come back as the file's coordinates (CPU float64: equal to rounding, 1e-9 of size 4).
+    // Rest positions come back as the file's coordinates, vertex by vertex. The GPU solver keeps internal
+    // coordinates (|x| ≤ 0.5) in float32: rounding 2^-25 ≈ 3e-8, times the scale 4 → 1.2e-7; bound 1e-6.
     r.pos.forEach((p, i) => {
-      expect(p[0]).toBeCloseTo(SQUARE.vertices_coords[i][0], 9);
-      expect(p[1]).toBeCloseTo(SQUARE.vertices_coords[i][1], 9);
-      expect(p[2]).toBeCloseTo(0, 9);
+      expect(Math.abs(p[0] - SQUARE.vertices_coords[i][0])).toBeLessThan(1e-6);
+      expect(Math.abs(p[1] - SQUARE.vertices_coords[i][1])).toBeLessThan(1e-6);
+      expect(Math.abs(p[2])).toBeLessThan(1e-6);
     });
     // Column-major pattern→world: pattern z (the sheet normal) must map to world +y, pattern x–y into x–z.
     const apply = (v: number[]) => [0, 1, 2].map((row) => r.m[row] * v[0] + r.m[4 + row] * v[1] + r.m[8 + row] * v[2] + r.m[12 + row]);

@@ -43,6 +43,8 @@ describe('app shell', () => {
     expect(stats.faces).toBeGreaterThan(1);
     expect(stats.lastError).toBeNull();
     expect(stats.frames).toBeGreaterThan(1);
+    // The GPU solver is the default; falling back to the CPU one would show here (and on the error banner).
+    expect(stats.solver).toMatch(/gpu/);
     expect(t.errors).toEqual([]);
   });
 
@@ -90,8 +92,8 @@ describe('app shell', () => {
     const size = extent(r.rest);
     const flatZ = Math.max(...r.rest.map((p) => Math.abs(p[2] - r.rest[0][2])));
     const maxZ = Math.max(...r.now.map((p) => Math.abs(p[2] - r.now[0][2])));
-    // Reset puts the sheet back flat (float64 CPU: exact to rounding).
-    expect(flatZ).toBeLessThan(1e-9 * size);
+    // Reset puts the sheet back flat: rest z is 0, exact in float32 too; 1e-6 of the size allows rounding.
+    expect(flatZ).toBeLessThan(1e-6 * size);
     // A pattern driven to 100 % for 3000 steps is well folded: any crease lifts its flap by a good fraction of
     // the sheet. 5 % of the largest extent is a low bar that a flat or barely-moving sheet cannot pass.
     expect(maxZ).toBeGreaterThan(0.05 * size);

@@ -45,6 +45,8 @@ interface Loaded {
   strain: WebGLRenderTarget | null;
   health: HealthMonitor;
   pins: PinTable;
+  /** Blow-up bound on |coordinate|, internal frame. */
+  bound: number;
 }
 
 export class GpuSolver implements Solver, PositionSource {
@@ -88,6 +90,7 @@ export class GpuSolver implements Solver, PositionSource {
       uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
       uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(),
       uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
+      uBound: { value: 0 },
     });
     const copyUniforms = () => ({ uSrc0: u(), uSrc1: u() });
     this.copy1 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 1 });
@@ -162,7 +165,7 @@ export class GpuSolver implements Solver, PositionSource {
       textures.zero, textures.creaseZero,
     );
     this.loaded = {
-      model, packed, textures, state, crease, health,
+      model, packed, textures, state, crease, health, bound,
       strain: null,
       pins: new PinTable(packed.nodeInfo.data, textures.info as DataTexture),
     };
@@ -337,6 +340,7 @@ export class GpuSolver implements Solver, PositionSource {
     nu.uEA.value = this.params.EA;
     nu.uZeta.value = Math.max(this.params.damping, h.dampingFloor);
     nu.uKFace.value = this.params.kFace;
+    nu.uBound.value = l.bound;
     this.nodePass.run(this.renderer, l.state.write);
     l.state.swap();
     this.strainFresh = false;

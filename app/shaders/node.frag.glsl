@@ -21,6 +21,7 @@ uniform float uDt;
 uniform float uEA;
 uniform float uZeta;
 uniform float uKFace;
+uniform float uBound;             // |x| beyond this is a blow-up (the health check's bound)
 
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outVel;
@@ -48,7 +49,7 @@ void advance(inout ivec2 c, int w) {
 }
 
 bool finite3(vec3 a) {
-  // NaN fails every comparison, so this is false for NaN and ±Inf alike.
+  // NaN fails every comparison, so this is false for NaN and ±Inf alike (as is the bound test on x below).
   return all(lessThan(abs(a), vec3(1e30)));
 }
 
@@ -161,12 +162,12 @@ void main() {
 
   vec3 v1 = v + (uDt / info.z) * f;
   vec3 x1 = x + uDt * v1;
-  if (finite3(x1) && finite3(v1)) {
+  if (finite3(v1) && all(lessThanEqual(abs(x1), vec3(uBound)))) {
     outPos = vec4(x1, p4.w);
     outVel = vec4(v1, 0.0);
   } else {
-    // Never write NaN/Inf into the texture that is rendered: hold the last position, mark the node for the
-    // health check (which restores the last good snapshot).
+    // Never write NaN/Inf (or a blown-up position) into the texture that is rendered: hold the last position and
+    // mark the node for the health check, which restores the last good snapshot.
     outPos = vec4(x, 1.0);
     outVel = vec4(0.0);
   }

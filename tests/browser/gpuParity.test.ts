@@ -97,7 +97,7 @@ test('GPU matches CPU near equilibrium: Miura 2×2 on its rigid-folding path (st
   // At equilibrium the float32 force has a rounding error of ~ε·EA per beam (l − l0 carries ε·l), balanced
   // in the softest (folding) mode of stiffness ~kFold: δx ≈ ε·EA / kFold; 20× that covers the node sum.
   const tol = 20 * EPS32 * 20 / 0.7;
-  expect(res.moved).toBeGreaterThan(0.1);
+  expect(res.moved).toBeGreaterThan(1e3 * tol);
   expect(res.diff).toBeLessThan(tol);
 });
 

@@ -49,6 +49,25 @@ export function rectBoundary(x0: number, y0: number, x1: number, y1: number): Li
   return polygonBoundary([[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
 }
 
+/** Clips a segment to an axis-aligned rectangle (Liang–Barsky); null when nothing of it is inside. */
+export function clipToRect(l: Line, x0: number, y0: number, x1: number, y1: number): Line | null {
+  const [ax, ay] = l.a, dx = l.b[0] - ax, dy = l.b[1] - ay;
+  let t0 = 0, t1 = 1;
+  const edges: [number, number][] = [[-dx, ax - x0], [dx, x1 - ax], [-dy, ay - y0], [dy, y1 - ay]];
+  for (const [p, q] of edges) {
+    if (p === 0) {
+      if (q < 0) return null;
+      continue;
+    }
+    const r = q / p;
+    if (p < 0) t0 = Math.max(t0, r);
+    else t1 = Math.min(t1, r);
+    if (t0 > t1) return null;
+  }
+  if ((t1 - t0) * Math.hypot(dx, dy) < 1e-12) return null;
+  return { ...l, a: [ax + t0 * dx, ay + t0 * dy], b: [ax + t1 * dx, ay + t1 * dy] };
+}
+
 /**
  * Splits lines at every intersection, merges vertices closer than `tol` × the drawing's size, and returns a FOLD
  * (vertices_coords, edges_vertices, edges_assignment, edges_foldAngle; no faces: the import pipeline builds them).

@@ -1,16 +1,17 @@
-// Which generator writes which library file. patterns/build.ts writes them; the tests regenerate them in memory.
-import type { FoldFile } from '../app/fold/types.ts';
-import { birdBase, frogBase, squareBase, waterbombBase } from './generators/bases.ts';
-import { flasher } from './generators/flasher.ts';
-import { hypar } from './generators/hypar.ts';
-import { kirigamiLattice } from './generators/kirigami.ts';
-import { kresling } from './generators/kresling.ts';
-import { miuraOri } from './generators/miura.ts';
-import { popupBox } from './generators/popup.ts';
-import { resch } from './generators/resch.ts';
-import { bookAndDiagonal, diagonalFold, singleFold } from './generators/simple.ts';
-import { squareTwist } from './generators/twist.ts';
-import { waterbombTessellation, yoshimura } from './generators/yoshimura.ts';
+// Which generator writes which file of patterns/library. patterns/build.ts writes them; the tests regenerate them
+// in memory and compare.
+import type { FoldFile } from '../../app/fold/types.ts';
+import { birdBase, frogBase, squareBase, waterbombBase } from './bases.ts';
+import { flasher } from './flasher.ts';
+import { hypar } from './hypar.ts';
+import { kirigamiLattice } from './kirigami.ts';
+import { kresling } from './kresling.ts';
+import { miuraOri } from './miura.ts';
+import { popupBox } from './popup.ts';
+import { resch } from './resch.ts';
+import { bookAndDiagonal, diagonalFold, singleFold } from './simple.ts';
+import { squareTwist } from './twist.ts';
+import { waterbombTessellation, yoshimura } from './yoshimura.ts';
 
 /** The default pattern: 5 × 5 cells (10 × 10 panels), a = b = 1, γ = 60°, fully folded targets ±180°. */
 export function miuraLibrary(): FoldFile {

@@ -1,0 +1,367 @@
+// FIRE (Bitzek, Bitzek, Gumbsch, Moseler & Koskinen, PRL 97, 170201, 2006) in float64 with per-node Gershgorin
+// masses (nodeMasses.ts), so that dt = 1 is stable for every node whatever the stiffness: the settle time grows
+// like √κ instead of the paper scheme's ζ·κ (NUMERICS.md). A minimiser, not dynamics: the path it takes is not
+// physical, only its end state is.
+//
+// One step (semi-implicit Euler, the ordering of FIRE 2.0, Guénolé et al. 2020, without its extras):
+//   F = −∇E (+ pulls; pinned nodes 0);  P = F·v
+//   P > 0: after N_min such steps in a row, dt ← min(dt·f_inc, dt_max), α ← α·f_α
+//   P ≤ 0 (and moving): v ← 0, dt ← max(dt·f_dec, dt_min), α ← α_start
+//   v ← v + dt M⁻¹F;  v ← (1 − α) v + α (|v|_M / |F|_M⁻¹) M⁻¹F;  x ← x + dt v
+// The mixing is FIRE's v ← (1−α)v + α|v|F̂ written in mass-scaled coordinates y = M^½x (unit masses there), so
+// that it steers along M⁻¹F, the direction the masses precondition, not along the raw F.
+//
+// Restart rule: any change of fold percent, pins or params (a changed value, not a repeated one) sets v = 0,
+// α = α_start, dt = dt_start and the P > 0 count to 0; params and pulls also recompute the masses. The old
+// momentum belongs to the old energy landscape; keeping it overshoots the new minimum.
+import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from './types.ts';
+import { createEvalState, evaluate, type EvalState } from './forces.ts';
+import { gershgorinMasses } from './nodeMasses.ts';
+import { residual } from './metrics.ts';
+
+export interface FireOptions {
+  /** First step, in units of the Gershgorin-stable step (ω_max ≤ 1, so Euler is stable below 2). */
+  dtStart: number;
+  /** Largest step. 1 keeps well inside the bound's stability limit of 2 (the bound is not tight: ~2× margin). */
+  dtMax: number;
+  /** Smallest step after repeated restarts: keeps a run of P ≤ 0 from freezing the solver. */
+  dtMin: number;
+  /** Steps with P > 0 before dt may grow (Bitzek: 5). */
+  nMin: number;
+  /** dt growth (Bitzek: 1.1). */
+  fInc: number;
+  /** dt cut on P ≤ 0 (Bitzek: 0.5). */
+  fDec: number;
+  /** Mixing at a restart (Bitzek: 0.1). */
+  alphaStart: number;
+  /** Mixing decay while going downhill (Bitzek: 0.99). */
+  fAlpha: number;
+}
+
+/** Bitzek et al.'s published constants; dt in units of the Gershgorin step (see FireOptions). */
+export const FIRE_DEFAULTS: Readonly<FireOptions> = Object.freeze({
+  dtStart: 1,
+  dtMax: 1,
+  dtMin: 0.02,
+  nMin: 5,
+  fInc: 1.1,
+  fDec: 0.5,
+  alphaStart: 0.1,
+  fAlpha: 0.99,
+});
+
+export interface RelaxResult {
+  /** Steps taken by this call. */
+  steps: number;
+  /** Relative residual (metrics.ts `residual`) at the end. */
+  residual: number;
+  converged: boolean;
+}
+
+export class FireSolver implements Solver {
+  readonly name: string = 'cpu-fire-f64';
+  protected model: OrigamiModel | null = null;
+  protected params: SolverParams = { ...DEFAULT_PARAMS };
+  protected foldFraction = 0;
+  protected x = new Float64Array(0);
+  protected v = new Float64Array(0);
+  protected f = new Float64Array(0);
+  protected mass = new Float64Array(0);
+  /** Last positions whose forces were finite: a non-finite evaluation falls back to them. */
+  protected xSafe = new Float64Array(0);
+  protected state: EvalState = { creaseAngle: new Float64Array(0) };
+  protected angleSafe = new Float64Array(0);
+  protected fixed = new Uint8Array(0);
+  protected pins: Pin[] = [];
+  protected pullNode = new Int32Array(0);
+  protected pullTarget = new Float64Array(0);
+  protected pullK = new Float64Array(0);
+  protected readonly opts: FireOptions;
+  protected dt = 1;
+  protected alpha = 0.1;
+  protected positiveSteps = 0;
+  /** ‖F‖₂ over free nodes at the start of the last step (pulls included). */
+  lastForceNorm = Infinity;
+  /** Elastic energy at the start of the last step. */
+  lastEnergy = 0;
+  /** Steps since load/reset. */
+  steps = 0;
+  /** Restarts caused by P ≤ 0 since load/reset (a diagnostic). */
+  restarts = 0;
+
+  constructor(opts: Partial<FireOptions> = {}) {
+    this.opts = { ...FIRE_DEFAULTS, ...opts };
+    this.restart();
+  }
+
+  load(model: OrigamiModel): void {
+    this.model = model;
+    const n3 = 3 * model.nodeCount;
+    this.x = Float64Array.from(model.restPositions);
+    this.xSafe = Float64Array.from(model.restPositions);
+    this.v = new Float64Array(n3);
+    this.f = new Float64Array(n3);
+    this.mass = new Float64Array(model.nodeCount);
+    this.fixed = new Uint8Array(model.nodeCount);
+    this.state = createEvalState(model);
+    this.angleSafe = Float64Array.from(model.creaseRestAngle);
+    this.steps = 0;
+    this.restarts = 0;
+    this.setPinsNow([]);
+    this.updateMasses();
+    this.restart();
+  }
+
+  setParams(params: Partial<SolverParams>): void {
+    const next = { ...this.params, ...params };
+    const changed = (Object.keys(next) as (keyof SolverParams)[]).some((k) => next[k] !== this.params[k]);
+    this.params = next;
+    if (!changed) return;
+    this.updateMasses();
+    this.restart();
+  }
+
+  setFoldPercent(percent: number): void {
+    const ff = percent / 100;
+    if (!Number.isFinite(ff) || ff === this.foldFraction) return;
+    this.foldFraction = ff;
+    this.restart();
+  }
+
+  setPins(pins: readonly Pin[]): void {
+    if (samePins(pins, this.pins)) return;
+    this.setPinsNow(pins);
+    this.updateMasses();
+    this.restart();
+  }
+
+  step(n: number): void {
+    const m = this.model;
+    if (!m) return;
+    for (let s = 0; s < n; s++) this.stepOnce(m);
+  }
+
+  /**
+   * Steps until the relative residual (metrics.ts `residual`, pins and pulls included) is at most `tol`, or
+   * `maxSteps` have been taken. It watches ‖F‖ each step against the last computed force scale and only runs the
+   * full residual (three evaluations) every `checkEvery` steps or when ‖F‖ says it may be done.
+   */
+  relax(tol: number, maxSteps: number, checkEvery = 100): RelaxResult {
+    const m = this.model;
+    if (!m) return { steps: 0, residual: NaN, converged: false };
+    let rel = this.residualNow();
+    let scale = rel.scale;
+    let taken = 0;
+    while (rel.relative > tol && taken < maxSteps) {
+      this.stepOnce(m);
+      taken++;
+      if (taken % checkEvery === 0 || this.lastForceNorm <= tol * scale) {
+        rel = this.residualNow();
+        scale = rel.scale;
+      }
+    }
+    if (taken > 0 && taken % checkEvery !== 0) rel = this.residualNow();
+    return { steps: taken, residual: rel.relative, converged: rel.relative <= tol };
+  }
+
+  async readPositions(): Promise<Float64Array> {
+    return Float64Array.from(this.x);
+  }
+
+  reset(): void {
+    const m = this.model;
+    if (!m) return;
+    this.x.set(m.restPositions);
+    this.xSafe.set(m.restPositions);
+    this.state.creaseAngle.set(m.creaseRestAngle);
+    this.angleSafe.set(m.creaseRestAngle);
+    this.steps = 0;
+    this.restarts = 0;
+    this.applyFixedPins();
+    this.restart();
+  }
+
+  dispose(): void {
+    this.model = null;
+  }
+
+  // Synchronous access for node code (metrics, bench, tests).
+  get positions(): Float64Array {
+    return this.x;
+  }
+  get velocities(): Float64Array {
+    return this.v;
+  }
+  get masses(): Float64Array {
+    return this.mass;
+  }
+  get timeStep(): number {
+    return this.dt;
+  }
+  get mixing(): number {
+    return this.alpha;
+  }
+  get creaseAngles(): Float64Array {
+    return this.state.creaseAngle;
+  }
+  get currentParams(): Readonly<SolverParams> {
+    return this.params;
+  }
+  get foldPercent(): number {
+    return this.foldFraction * 100;
+  }
+
+  /** Starts from the given positions and unwrapped angles (default: unwrapped against the current ones), v = 0. */
+  setState(positions: Float64Array, creaseAngles?: Float64Array): void {
+    const m = this.model;
+    if (!m) return;
+    this.x.set(positions);
+    if (creaseAngles) this.state.creaseAngle.set(creaseAngles);
+    else evaluate(m, this.params, this.foldFraction, this.x, null, this.state);
+    this.applyFixedPins();
+    this.xSafe.set(this.x);
+    this.angleSafe.set(this.state.creaseAngle);
+    this.restart();
+  }
+
+  /** Relative residual at the current positions (metrics.ts `residual`). */
+  residualNow() {
+    const m = this.model as OrigamiModel;
+    return residual(m, this.params, this.foldFraction, this.x, { state: this.state, pins: this.pins });
+  }
+
+  protected restart(): void {
+    this.v.fill(0);
+    this.dt = this.opts.dtStart;
+    this.alpha = this.opts.alphaStart;
+    this.positiveSteps = 0;
+  }
+
+  /** Forces at x into f (elastic + pulls, fixed nodes zeroed); false when they are not finite. */
+  protected computeForces(m: OrigamiModel): boolean {
+    const { x, f } = this;
+    this.lastEnergy = evaluate(m, this.params, this.foldFraction, x, f, this.state);
+    for (let t = 0; t < this.pullNode.length; t++) {
+      const o = 3 * this.pullNode[t], k = this.pullK[t];
+      f[o] += k * (this.pullTarget[3 * t] - x[o]);
+      f[o + 1] += k * (this.pullTarget[3 * t + 1] - x[o + 1]);
+      f[o + 2] += k * (this.pullTarget[3 * t + 2] - x[o + 2]);
+    }
+    let f2 = 0;
+    for (let v = 0; v < m.nodeCount; v++) {
+      const o = 3 * v;
+      if (this.fixed[v]) { f[o] = f[o + 1] = f[o + 2] = 0; continue; }
+      f2 += f[o] * f[o] + f[o + 1] * f[o + 1] + f[o + 2] * f[o + 2];
+    }
+    this.lastForceNorm = Math.sqrt(f2);
+    return Number.isFinite(f2) && Number.isFinite(this.lastEnergy);
+  }
+
+  /** Back to the last finite state, at rest, with a smaller step. */
+  protected recover(): void {
+    this.x.set(this.xSafe);
+    this.state.creaseAngle.set(this.angleSafe);
+    this.v.fill(0);
+    this.dt = Math.max(this.dt * this.opts.fDec, this.opts.dtMin);
+    this.alpha = this.opts.alphaStart;
+    this.positiveSteps = 0;
+  }
+
+  protected stepOnce(m: OrigamiModel): void {
+    if (!this.computeForces(m)) {
+      this.recover();
+      this.steps++;
+      return;
+    }
+    this.xSafe.set(this.x);
+    this.angleSafe.set(this.state.creaseAngle);
+    this.integrate(m);
+    this.steps++;
+  }
+
+  /** FIRE's velocity control and one semi-implicit Euler step (header comment). */
+  protected integrate(m: OrigamiModel): void {
+    const { x, v, f, mass, opts } = this;
+    const n = m.nodeCount;
+    let P = 0, v2 = 0;
+    for (let d = 0; d < 3 * n; d++) { P += f[d] * v[d]; v2 += v[d] * v[d]; }
+    if (P > 0) {
+      if (++this.positiveSteps > opts.nMin) {
+        this.dt = Math.min(this.dt * opts.fInc, opts.dtMax);
+        this.alpha *= opts.fAlpha;
+      }
+    } else if (v2 > 0) {
+      // Uphill: stop, and restart cautiously. (At rest, P = 0 is no sign of overshoot: nothing to undo.)
+      this.positiveSteps = 0;
+      this.dt = Math.max(this.dt * opts.fDec, opts.dtMin);
+      this.alpha = opts.alphaStart;
+      v.fill(0);
+      this.restarts++;
+    }
+    const dt = this.dt, a = this.alpha;
+    let vm2 = 0, fm2 = 0;
+    for (let node = 0; node < n; node++) {
+      const o = 3 * node, w = dt / mass[node];
+      for (let d = o; d < o + 3; d++) {
+        v[d] += w * f[d];
+        vm2 += mass[node] * v[d] * v[d];
+        fm2 += (f[d] * f[d]) / mass[node];
+      }
+    }
+    const s = fm2 > 0 ? (a * Math.sqrt(vm2)) / Math.sqrt(fm2) : 0;
+    const keep = fm2 > 0 ? 1 - a : 1;
+    for (let node = 0; node < n; node++) {
+      const o = 3 * node, w = s / mass[node];
+      for (let d = o; d < o + 3; d++) {
+        v[d] = keep * v[d] + w * f[d];
+        x[d] += dt * v[d];
+      }
+    }
+  }
+
+  protected updateMasses(): void {
+    const m = this.model;
+    if (!m) return;
+    gershgorinMasses(m, this.params, m.restPositions, this.pins, this.mass);
+  }
+
+  protected setPinsNow(pins: readonly Pin[]): void {
+    const m = this.model;
+    // Pins on nodes that do not exist, or with non-finite targets, are ignored (the caller's bug, not a crash).
+    const ok = pins.filter(
+      (p) => m !== null && Number.isInteger(p.node) && p.node >= 0 && p.node < m.nodeCount &&
+        Number.isFinite(p.x) && Number.isFinite(p.y) && Number.isFinite(p.z) && !((p.stiffness ?? Infinity) < 0),
+    );
+    this.pins = pins.map((p) => ({ ...p }));
+    const pulls = ok.filter((p) => Number.isFinite(p.stiffness ?? Infinity));
+    this.pullNode = Int32Array.from(pulls, (p) => p.node);
+    this.pullTarget = Float64Array.from(pulls.flatMap((p) => [p.x, p.y, p.z]));
+    this.pullK = Float64Array.from(pulls, (p) => p.stiffness as number);
+    this.fixed.fill(0);
+    this.fixedPins = ok.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
+    for (const p of this.fixedPins) this.fixed[p.node] = 1;
+    this.applyFixedPins();
+  }
+
+  protected fixedPins: Pin[] = [];
+
+  /** Pinned nodes sit at their targets with zero velocity (a moving boundary condition). */
+  protected applyFixedPins(): void {
+    for (const p of this.fixedPins) {
+      const o = 3 * p.node;
+      this.x[o] = p.x; this.x[o + 1] = p.y; this.x[o + 2] = p.z;
+      this.v[o] = this.v[o + 1] = this.v[o + 2] = 0;
+    }
+  }
+}
+
+function samePins(a: readonly Pin[], b: readonly Pin[]): boolean {
+  if (a.length !== b.length) return false;
+  for (let t = 0; t < a.length; t++) {
+    const p = a[t], q = b[t];
+    if (p.node !== q.node || p.x !== q.x || p.y !== q.y || p.z !== q.z || (p.stiffness ?? Infinity) !== (q.stiffness ?? Infinity)) {
+      return false;
+    }
+  }
+  return true;
+}

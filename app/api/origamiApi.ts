@@ -7,7 +7,7 @@ import type { PatternFormat } from '../fold/types';
 import { DEFAULT_PARAMS, type SolverParams } from '../model/types';
 import type { SimStats, Simulation } from '../scene/simulation';
 import { patternToWorld } from '../scene/worldFrame';
-import { useOrigami } from '../store';
+import { useOrigami, type SolverChoice } from '../store';
 
 export interface LoadSummary {
   nodes: number;
@@ -34,6 +34,10 @@ export interface OrigamiApi {
   unpin(vertex: number): Promise<boolean>;
   stats(): Promise<SimStats>;
   worldMatrix(): Promise<number[]>;
+  /** Extras for tests and tools: which solver runs (the model restarts from rest), strain colouring. */
+  setSolver(solver: SolverChoice): Promise<void>;
+  setStrain(on: boolean): Promise<void>;
+  setStepsPerFrame(n: number): Promise<void>;
 }
 
 declare global {
@@ -101,6 +105,18 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     },
     async stats() {
       return sim.stats();
+    },
+    async setSolver(solver) {
+      if (solver !== 'cpu' && solver !== 'gpu') throw new Error(`setSolver: expected 'cpu' or 'gpu', got ${JSON.stringify(solver)}`);
+      useOrigami.getState().setSolver(solver);
+      sim.syncSolver(); // now, so the next call already talks to the new solver
+    },
+    async setStrain(on) {
+      useOrigami.getState().setStrain(Boolean(on));
+    },
+    async setStepsPerFrame(n) {
+      if (typeof n !== 'number' || !Number.isFinite(n) || n < 0) throw new Error(`setStepsPerFrame: expected a non-negative number, got ${String(n)}`);
+      useOrigami.getState().setStepsPerFrame(n);
     },
     async worldMatrix() {
       const m = sim.currentModel;

@@ -57,7 +57,8 @@ void main() {
   }
   vec3 key = normalize(vec3(0.35, 0.6, 0.72));
   vec3 fill = normalize(vec3(-0.5, -0.2, 0.6));
-  float light = 0.42 + 0.5 * max(dot(n, key), 0.0) + 0.15 * max(dot(n, fill), 0.0);
+  // Light range 0.32 … 1.1: enough contrast that neighbouring facets of a fold read apart.
+  float light = 0.32 + 0.65 * max(dot(n, key), 0.0) + 0.13 * max(dot(n, fill), 0.0);
   fragColor = vec4(base * light, 1.0);
 }
 `;
@@ -76,7 +77,8 @@ export function createPaperMaterial(shared: PositionUniforms): ShaderMaterial {
       ...shared,
       uFront: { value: PAPER_FRONT.clone() },
       uBack: { value: PAPER_BACK.clone() },
-      uStrainMax: { value: 0.05 },
+      // Full red at 1 % strain: the paper's strain display saturates at a few per cent.
+      uStrainMax: { value: 0.01 },
     },
   });
 }

@@ -7,6 +7,7 @@ import type { PatternFormat } from '../fold/types';
 import type { PositionSource } from '../gpgpu/types';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import { useOrigami, type SolverChoice } from '../store';
+import { beamStrain } from '../model/metrics';
 import { CpuPositionSource } from './cpuPositionSource';
 import { compileModel, createCpuSolver, createGpuSolver, hasGpuSolver, importPattern, type GpuSolverLike } from './deps';
 
@@ -65,6 +66,9 @@ export class Simulation {
   private appliedStrain = false;
 
   private uploadPending = false;
+  /** CPU strain scratch (per beam, per node), sized on load. */
+  private beamStrainScratch = new Float64Array(0);
+  private nodeStrainScratch = new Float64Array(0);
   private stepsTotal = 0;
   private frames = 0;
   private windowStart = 0;
@@ -103,6 +107,8 @@ export class Simulation {
       this.pinsDirty = true;
       store.setCurrent({ id: opts.id ?? null, name: filename ?? 'pattern', pattern: fold, model, warnings });
       this.cpuSource.resize(model.nodeCount);
+      this.beamStrainScratch = new Float64Array(model.beamCount);
+      this.nodeStrainScratch = new Float64Array(model.nodeCount);
       this.cpuSource.upload(model.restPositions);
       if (this.solver) this.loadIntoSolver();
       return model;
@@ -220,6 +226,12 @@ export class Simulation {
     };
   }
 
+  /** Applies the store's solver choice now (instead of at the next frame); returns the running solver's name. */
+  syncSolver(): string {
+    this.ensureSolver();
+    return this.solver?.name ?? 'none';
+  }
+
   private requireModel(what: string): OrigamiModel {
     if (!this.model) throw new Error(`${what}: no model loaded yet`);
     return this.model;
@@ -276,6 +288,7 @@ export class Simulation {
     if (s.strain !== this.appliedStrain) {
       this.gpu?.setStrainEnabled?.(s.strain);
       this.appliedStrain = s.strain;
+      if (!this.gpu) this.requestUpload();
     }
     if (this.pinsDirty) {
       this.pinList = Array.from(this.pins.values());
@@ -330,6 +343,23 @@ export class Simulation {
       }
     }
     this.cpuSource.upload(p);
+    if (useOrigami.getState().strain) this.uploadCpuStrain(p);
+    else if (this.cpuSource.strainTexture) this.cpuSource.uploadStrain(null);
+  }
+
+  /** The paper's per-node strain (mean |Δl|/l0 of the node's beams) for the CPU path, into scratch arrays. */
+  private uploadCpuStrain(p: Float64Array): void {
+    const m = this.model!;
+    const beam = beamStrain(m, p, this.beamStrainScratch);
+    const node = this.nodeStrainScratch;
+    for (let v = 0; v < m.nodeCount; v++) {
+      const s = m.nodeBeamStart[v];
+      const e = m.nodeBeamStart[v + 1];
+      let sum = 0;
+      for (let t = s; t < e; t++) sum += beam[m.nodeBeams[t] >> 1];
+      node[v] = e > s ? sum / (e - s) : 0;
+    }
+    this.cpuSource.uploadStrain(node);
   }
 
   private bindTextures(): void {

@@ -9,19 +9,43 @@ const BACK = [0xe3, 0x9a, 0x2d];
 
 /**
  * Is this pixel the paper, lit? Shading multiplies a colour by a light factor L, so c ≈ L·paper. The band
- * L ∈ [0.35, 1.1] covers the shader's 0.42 ambient … 1.07 full light; 14/255 per channel of residual leaves
+ * L ∈ [0.3, 1.12] covers the shader's 0.32 ambient … 1.1 full light; 14/255 per channel of residual leaves
  * room for antialiasing and 8-bit rounding but rejects the dark background (L ≈ 0.15) and the panel.
  */
 function isPaper(r: number, g: number, b: number): boolean {
   for (const p of [FRONT, BACK]) {
     const L = (r * p[0] + g * p[1] + b * p[2]) / (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    if (L < 0.35 || L > 1.1) continue;
+    if (L < 0.3 || L > 1.12) continue;
     const dr = r - L * p[0];
     const dg = g - L * p[1];
     const db = b - L * p[2];
     if (Math.sqrt(dr * dr + dg * dg + db * db) < 14) return true;
   }
   return false;
+}
+
+type Box = { x0: number; y0: number; x1: number; y1: number } | null;
+
+/** The leva panel's box: it is not the canvas, so pixel counts leave it out. */
+async function panelBox(page: TestPage['page']): Promise<Box> {
+  return page.evaluate(() => {
+    const r = document.getElementById('leva__root')?.firstElementChild?.getBoundingClientRect();
+    return r ? { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom } : null;
+  });
+}
+
+/** Visits every pixel of a screenshot outside `skip` (CSS px = image px: the harness uses DPR 1). */
+function eachPixel(img: ReturnType<typeof decodePng>, skip: Box, f: (r: number, g: number, b: number) => void): number {
+  let n = 0;
+  for (let y = 0; y < img.height; y++) {
+    for (let x = 0; x < img.width; x++) {
+      if (skip && x >= skip.x0 && x <= skip.x1 && y >= skip.y0 && y <= skip.y1) continue;
+      const i = 4 * (y * img.width + x);
+      f(img.data[i], img.data[i + 1], img.data[i + 2]);
+      n++;
+    }
+  }
+  return n;
 }
 
 let h: Harness;
@@ -53,25 +77,12 @@ describe('app shell', () => {
     await t.page.waitForTimeout(500);
     const png = await h.screenshot(t.page, 'default-view');
     const img = decodePng(png);
-    // Leave the leva panel out of the count: it is not the canvas.
-    const panel = await t.page.evaluate(() => {
-      const el = document.getElementById('leva__root')?.firstElementChild;
-      const r = el?.getBoundingClientRect();
-      return r ? { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom } : null;
-    });
     const colours = new Set<number>();
     let paper = 0;
-    let counted = 0;
-    for (let y = 0; y < img.height; y++) {
-      for (let x = 0; x < img.width; x++) {
-        if (panel && x >= panel.x0 && x <= panel.x1 && y >= panel.y0 && y <= panel.y1) continue;
-        const i = 4 * (y * img.width + x);
-        const [r, g, b] = [img.data[i], img.data[i + 1], img.data[i + 2]];
-        colours.add((r << 16) | (g << 8) | b);
-        if (isPaper(r, g, b)) paper++;
-        counted++;
-      }
-    }
+    const counted = eachPixel(img, await panelBox(t.page), (r, g, b) => {
+      colours.add((r << 16) | (g << 8) | b);
+      if (isPaper(r, g, b)) paper++;
+    });
     expect(colours.size).toBeGreaterThan(10);
     // The framed sheet covers a good part of the view; 2 % is far below that and far above stray pixels.
     expect(paper / counted).toBeGreaterThan(0.02);
@@ -111,3 +122,40 @@ function extent(pts: number[][]): number {
   }
   return e;
 }
+
+describe('solvers and strain', () => {
+  test('both solvers fold the sheet and draw strain colours instead of paper when strain is on', async () => {
+    for (const solver of ['cpu', 'gpu'] as const) {
+      const r = await t.page.evaluate(async (which) => {
+        const o = window.origami!;
+        await o.pause();
+        await o.setSolver(which);
+        await o.setStrain(true);
+        await o.reset();
+        await o.setFoldPercent(60);
+        await o.step(1500);
+        const pos = await o.positions();
+        const stats = await o.stats();
+        return { pos, stats };
+      }, solver);
+      expect(r.stats.solver).toMatch(solver === 'gpu' ? /gpu/ : /cpu/);
+      expect(r.stats.lastError).toBeNull();
+      const z = r.pos.map((p) => p[2]);
+      expect(Math.max(...z) - Math.min(...z)).toBeGreaterThan(0.05 * extent(r.pos.map((p) => [p[0], p[1], 0])));
+      await t.page.waitForTimeout(300);
+      const img = decodePng(await h.screenshot(t.page, `strain-${solver}`));
+      let paper = 0;
+      let strainish = 0;
+      const n = eachPixel(img, await panelBox(t.page), (r0, g0, b0) => {
+        if (isPaper(r0, g0, b0)) paper++;
+        // The strain ramp runs from pale blue-white (0.85, 0.88, 0.95) to red: blue above red, or red ≫ green.
+        if ((b0 > r0 + 8 && b0 > 90) || (r0 > 120 && r0 > 2 * g0 && r0 > 2 * b0)) strainish++;
+      });
+      // Strain colouring replaces the paper colours on the sheet; the sheet covers well over 2 % of the view.
+      expect(paper / n).toBeLessThan(0.005);
+      expect(strainish / n).toBeGreaterThan(0.02);
+    }
+    await t.page.evaluate(() => window.origami!.setStrain(false));
+    expect(t.errors).toEqual([]);
+  });
+});

@@ -2,11 +2,13 @@
 //
 //   2D line soup (no faces) ─ planarize ─ faces ─ cuts ─ triangulate ─ fold angles
 //   2D FOLD with faces that is already planar at eps: keep the faces (made CCW) ─ cuts ─ triangulate
-//   3D FOLD with faces (not flat): only cuts ─ triangulate (each face in its own best-fit plane)
+//   3D FOLD with faces (not flat), or any FOLD folded form with faces: only cuts ─ triangulate (each face in
+//   its own best-fit plane, winding kept)
 //
-// Epsilon rule (opts.epsilon overrides it): a fraction of the x–y bounding-box diagonal, 3.5e-3 for SVG sources
-// (≈ 3 px on a 600 × 600 px drawing, what SVG authors expect to merge) and 1e-6 for everything else (FOLD, .cp,
-// .opx: coordinates are meant exactly, only round-off should merge).
+// Epsilon rule (opts.epsilon overrides it), from the bounding-box diagonal d: SVG sources merge at
+// min(3.5e-3·d, 3 user units) (≈ 3 px on a 600 × 600 px drawing, what SVG authors expect; never more than 3 px on
+// big drawings whose details are small); everything else (FOLD, .cp, .opx: coordinates are meant exactly) at
+// 1e-6·d, so that only round-off merges.
 // A 3D file whose z is constant (within eps) counts as 2D; its z is kept in the output.
 
 import type { Assignment, CreasePattern, FoldFile, ImportResult } from './types.ts';
@@ -19,6 +21,14 @@ import { polygonArea } from './geometry2d.ts';
 
 export const EPSILON_SVG = 3.5e-3;
 export const EPSILON_EXACT = 1e-6;
+/** SVG merge distance cap in user units (px): large drawings merge at 3 px, not at 0.35 % of their size. */
+export const SVG_CAP = 3;
+
+/** The merge distance when none is given: see the rule at the top of this file. */
+export function defaultEpsilon(ext: string, diag: number): number {
+  if (ext !== 'svg') return EPSILON_EXACT * diag;
+  return Math.min(EPSILON_SVG * diag, SVG_CAP);
+}
 
 export interface CleanOptions {
   epsilon?: number;
@@ -48,12 +58,14 @@ export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportRes
   if (opts.epsilon !== undefined) {
     if (!(Number.isFinite(opts.epsilon) && opts.epsilon >= 0)) throw new FoldError('epsilon', `must be a finite number ≥ 0, got ${opts.epsilon}`);
     eps = opts.epsilon;
-  } else eps = (ext === 'svg' ? EPSILON_SVG : EPSILON_EXACT) * diag;
+  } else eps = defaultEpsilon(ext, diag);
   // Never below round-off of the coordinates themselves.
   const mag = Math.max(Math.abs(x0), Math.abs(x1), Math.abs(y0), Math.abs(y1), 1e-300);
   eps = Math.max(eps, 1e-13 * mag);
 
-  const flat = dim === 2 || z1 - z0 <= eps;
+  // A folded form (FOLD frame class) keeps its faces as given: overlapping layers are not to be planarized.
+  const folded = Array.isArray(fold.frame_classes) && fold.frame_classes.includes('foldedForm');
+  const flat = (dim === 2 || z1 - z0 <= eps) && !(folded && fold.faces_vertices?.length);
   const given = fold.faces_vertices;
   let faces: number[][] | null = null;
   let holes: number[][][] = [];
@@ -101,6 +113,8 @@ export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportRes
       report(warnings, fs.removedEdges, `removed ${fs.removedEdges} edges outside the sheet`);
       report(warnings, fs.chords, `added ${fs.chords} joins (J) at crease ends inside faces`);
       report(warnings, fs.holeCount, `found ${fs.holeCount} holes`);
+      report(warnings, fs.toB, `${fs.toB} creases on the sheet's edge became boundary (B)`);
+      report(warnings, fs.toF, `${fs.toF} boundary lines inside the sheet became flat facet edges (F)`);
       if (fs.faces.length === 0) throw new FoldError('edges_vertices', 'the edges enclose no face (no closed boundary)');
       faces = fs.faces;
       holes = fs.holes;

@@ -168,7 +168,8 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
   // Paper: a bounded face is paper unless all its edges are B and the region across them is paper.
   const paper = new Array<boolean>(cycles.length).fill(false);
   const allB = cycles.map((cyc, c) => !outer[c] && cyc.every((h) => asg[h >> 1] === 'B'));
-  for (let c = 0; c < cycles.length; c++) if (!outer[c] && !allB[c]) paper[c] = true;
+  // A bounded cycle of zero (or round-off negative) area is degenerate (overlapping edges), never paper.
+  for (let c = 0; c < cycles.length; c++) if (!outer[c] && !allB[c] && area[c] > 0) paper[c] = true;
   let holeCount = 0;
   // All-B faces next to non-all-B paper, or inside a paper container, are holes; the rest (a bare sheet) paper.
   const state = new Int8Array(cycles.length); // 0 unknown, 1 paper, 2 not paper, 3 in progress
@@ -202,7 +203,10 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
  * Faces of a planar graph; adds J chords at dangling tips and removes edges with no paper on either side,
  * modifying `g` in place (appends edges, compacts when it removes some). Returns the faces and warnings.
  */
-export function buildFaces(g: PlanarGraph, eps: number): FaceSet & { chords: number; removedEdges: number } {
+export function buildFaces(
+  g: PlanarGraph,
+  eps: number,
+): FaceSet & { chords: number; removedEdges: number; toB: number; toF: number } {
   let chords = 0;
   let removedEdges = 0;
   for (let round = 0; ; round++) {
@@ -262,6 +266,22 @@ export function buildFaces(g: PlanarGraph, eps: number): FaceSet & { chords: num
       }
       continue;
     }
+    // An edge with paper on one side only is the sheet's edge, whatever it was drawn as; a B line with paper on
+    // both sides is inside the sheet and joins its two faces as a flat facet edge.
+    let toB = 0, toF = 0;
+    for (let e = 0; e < ne; e++) {
+      const p1 = isPaperRegion(side(2 * e)), p2 = isPaperRegion(side(2 * e + 1));
+      const a = g.assignment[e];
+      if (p1 !== p2 && a !== 'B') {
+        g.assignment[e] = 'B';
+        g.foldAngle[e] = 0;
+        toB++;
+      } else if (p1 && p2 && a === 'B') {
+        g.assignment[e] = 'F';
+        g.foldAngle[e] = 0;
+        toF++;
+      }
+    }
     const faces: number[][] = [];
     const holes: number[][][] = [];
     for (let c = 0; c < cycles.length; c++) {
@@ -269,7 +289,7 @@ export function buildFaces(g: PlanarGraph, eps: number): FaceSet & { chords: num
       faces.push(ringOf(cycles[c], g.ev));
       holes.push(holesOf.get(c) ?? []);
     }
-    return { faces, holes, holeCount: cl.holeCount, chords, removedEdges };
+    return { faces, holes, holeCount: cl.holeCount, chords, removedEdges, toB, toF };
   }
 }
 

@@ -159,13 +159,13 @@ export function planarize(
       const a = ev[2 * e], b = ev[2 * e + 1];
       const ax = xy[2 * a], ay = xy[2 * a + 1], bx = xy[2 * b], by = xy[2 * b + 1];
       egrid.forEachSegmentCell(ax, ay, bx, by, pad, (key) => {
-        // T-junctions: a vertex closer than eps to the edge (vertices are ≥ eps apart, so the foot is interior).
+        // T-junctions: a vertex closer than eps to the edge's interior.
         const vs = vgrid.cells.get(key);
         if (vs) {
           for (const w of vs) {
             if (w === a || w === b || vstamp[w] === e) continue;
             vstamp[w] = e;
-            if (pointSegmentDist2(xy[2 * w], xy[2 * w + 1], ax, ay, bx, by) < eps2) {
+            if (onEdgeInterior(xy[2 * w], xy[2 * w + 1], ax, ay, bx, by, eps, eps2)) {
               addSplit(e, w);
               stats.tJunctions++;
             }
@@ -182,8 +182,7 @@ export function planarize(
           if (!segmentCrossing(ax, ay, bx, by, cx, cy, dx, dy, st)) continue;
           const px = ax + st[0] * (bx - ax);
           const py = ay + st[0] * (by - ay);
-          // A crossing within eps of an end is a T-junction, found by the vertex test above.
-          if (near(px, py, ax, ay, eps2) || near(px, py, bx, by, eps2) || near(px, py, cx, cy, eps2) || near(px, py, dx, dy, eps2)) continue;
+          // The crossing snaps to a vertex within eps (maybe an end of one edge: then only the other splits).
           let w = set.near(px, py);
           if (w < 0) {
             w = xy.length / 2;
@@ -191,8 +190,8 @@ export function planarize(
             set.add(w);
             stats.crossings++;
           }
-          addSplit(e, w);
-          addSplit(f, w);
+          if (w !== a && w !== b) addSplit(e, w);
+          if (w !== c && w !== d) addSplit(f, w);
         }
       });
     }
@@ -256,6 +255,17 @@ export function planarize(
   ang = outAng;
   alive = [];
   return { graph: { xy: outXy, ev, assignment: asg, foldAngle: ang }, stats };
+}
+
+/**
+ * A T-junction: w within eps of the edge, and its foot at least eps from both ends along it. The margin keeps
+ * a small fat triangle (sides ≥ eps, heights < eps: eps near the feature size) from splitting back and forth.
+ */
+function onEdgeInterior(wx: number, wy: number, ax: number, ay: number, bx: number, by: number, eps: number, eps2: number): boolean {
+  if (pointSegmentDist2(wx, wy, ax, ay, bx, by) >= eps2) return false;
+  const len = Math.hypot(bx - ax, by - ay);
+  const s = projectParam(wx, wy, ax, ay, bx, by) * len;
+  return s >= eps && len - s >= eps;
 }
 
 function near(px: number, py: number, qx: number, qy: number, eps2: number): boolean {
@@ -375,7 +385,7 @@ export function planarityProblem(xy: number[], ev: number[], eps: number, skipNe
           vstamp[w] = e;
           const wx = xy[2 * w], wy = xy[2 * w + 1];
           if (near(wx, wy, ax, ay, eps2) || near(wx, wy, bx, by, eps2)) continue;
-          if (pointSegmentDist2(wx, wy, ax, ay, bx, by) < eps2) {
+          if (onEdgeInterior(wx, wy, ax, ay, bx, by, eps, eps2)) {
             problem = `vertex ${w} lies on edges_vertices[${e}]`;
             return;
           }

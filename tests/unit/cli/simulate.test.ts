@@ -1,0 +1,98 @@
+// simulate CLI: folds a Miura FOLD to its closed-form state (static and explicit), writes FOLD + report,
+// and rejects bad arguments with exit 2.
+import { describe, expect, it } from 'vitest';
+import type { CliIo } from '../../../app/cli/args.ts';
+import { run } from '../../../app/cli/simulate.ts';
+import { miuraOri } from '../../../patterns/generators/miura.ts';
+import { alignedError } from '../../../app/model/metrics.ts';
+
+function memoryIo(files: Record<string, string> = {}) {
+  const out = { stdout: '', stderr: '', written: {} as Record<string, string> };
+  const io: CliIo = {
+    stdout: (t) => void (out.stdout += t),
+    stderr: (t) => void (out.stderr += t),
+    readText: async (p) => {
+      if (p in files) return files[p];
+      throw new Error(`ENOENT: no such file or directory, open '${p}'`);
+    },
+    writeText: async (p, t) => void (out.written[p] = t),
+  };
+  return { io, out };
+}
+
+// A 2×2 Miura in pattern units with an offset (so a lost center or scale shows), rigid-path angles at θ 35°.
+const a = 1.5, b = 2;
+const { pattern, folded } = miuraOri({ cellsX: 2, cellsY: 2, a, b, gamma: Math.PI / 3, theta: (35 * Math.PI) / 180 });
+const shifted = { ...pattern, vertices_coords: pattern.vertices_coords.map(([x, y]) => [x + 10, y - 3]) };
+const input = JSON.stringify(shifted);
+
+function foldedCoords(text: string): { flat: number[][]; xyz: Float64Array } {
+  const fold = JSON.parse(text);
+  const frame = fold.file_frames[0];
+  expect(frame.frame_classes).toContain('foldedForm');
+  return { flat: fold.vertices_coords, xyz: Float64Array.from(frame.vertices_coords.flat()) };
+}
+
+describe('simulate', () => {
+  it('static: writes the closed-form folded state in pattern units, and a report', async () => {
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    const code = await run(['miura.fold', '--fold-percent', '100', '--solver', 'static', '--out', 'o.fold', '--report', 'r.json'], io);
+    expect(out.stderr).toBe('');
+    expect(code).toBe(0);
+    const { flat, xyz } = foldedCoords(out.written['o.fold']);
+    expect(flat).toEqual(shifted.vertices_coords); // crease pattern and vertex order kept
+    // Stress-free rigid state; residual 1e-9 → positions to ~1e-9 of the size; 1e-6 of a panel has margin.
+    expect(alignedError(xyz, folded).max / a).toBeLessThan(1e-6);
+    const report = JSON.parse(out.written['r.json']);
+    expect(report.converged).toBe(true);
+    expect(report.residual).toBeLessThan(1e-9);
+    expect(report.maxStrain).toBeLessThan(1e-8);
+    expect(report.maxFoldAngleErrorDeg).toBeLessThan(1e-6);
+    for (const k of ['steps', 'wallTimeMs', 'meanStrain']) expect(typeof report[k]).toBe('number');
+    expect(JSON.parse(out.stdout)).toEqual(report);
+  });
+
+  it('explicit --until-converged reaches the same state', async () => {
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    const code = await run(['miura.fold', '--fold-percent', '100', '--until-converged', '--tol', '1e-7', '--out', 'o.fold'], io);
+    expect(code).toBe(0);
+    const report = JSON.parse(out.stdout);
+    expect(report.solver).toBe('explicit');
+    expect(report.converged).toBe(true);
+    expect(report.residual).toBeLessThanOrEqual(1e-7);
+    // Relative residual 1e-7 → position error ~1e-7 of the sheet (stiffness O(1) in the internal frame).
+    expect(alignedError(foldedCoords(out.written['o.fold']).xyz, folded).max / a).toBeLessThan(1e-4);
+  });
+
+  it('explicit --steps runs exactly that many steps', async () => {
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    expect(await run(['miura.fold', '--fold-percent', '-40', '--steps', '250', '--out', 'o.fold', '--damping', '0.2'], io)).toBe(0);
+    const report = JSON.parse(out.stdout);
+    expect(report.steps).toBe(250);
+    expect(report.params.damping).toBe(0.2);
+    expect(report.foldPercent).toBe(-40);
+  });
+
+  it('rejects bad arguments and bad input with exit 2 and one line', async () => {
+    const cases: [string[], RegExp][] = [
+      [['miura.fold', '--out', 'o.fold'], /--fold-percent is required/],
+      [['miura.fold', '--fold-percent', '150', '--out', 'o.fold'], /-100 … 100/],
+      [['miura.fold', '--fold-percent', '50'], /--out/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--solver', 'magic'], /explicit or static/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--steps', '10', '--until-converged'], /not both/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--steps', '2.5'], /--steps/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--ea', '-1'], /--ea must be > 0/],
+      [['miura.fold', '--fold-percent', 'x', '--out', 'o'], /needs a number/],
+      [['missing.fold', '--fold-percent', '50', '--out', 'o'], /cannot read missing.fold/],
+      [['bad.fold', '--fold-percent', '50', '--out', 'o'], /bad.fold/],
+      [[], /one input file/],
+    ];
+    for (const [args, re] of cases) {
+      const { io, out } = memoryIo({ 'miura.fold': input, 'bad.fold': '{"vertices_coords": [[0,0]' });
+      expect(await run(args, io)).toBe(2);
+      expect(out.stderr).toMatch(re);
+      expect(out.stderr.trim().split('\n')).toHaveLength(1);
+      expect(Object.keys(out.written)).toHaveLength(0);
+    }
+  });
+});

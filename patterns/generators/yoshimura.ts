@@ -1,7 +1,8 @@
 // Yoshimura (diamond) pattern and the waterbomb tessellation: rows of triangles, alternate rows shifted by half a
 // triangle. Every interior vertex has two horizontal creases (mountain) and four diagonals (valley) at ±α, with
-// tan α = 2h / w; sectors α, π − 2α, α, α, π − 2α, α satisfy Kawasaki, and 4 V / 2 M satisfy Maekawa, so both fold
-// flat (±180°). With α = 45° every vertex is a waterbomb base: that is the waterbomb tessellation.
+// tan α = 2h / w; sectors α, π − 2α, α, α, π − 2α, α satisfy Kawasaki, and 4 V / 2 M satisfy Maekawa. Flat-foldable
+// (±180°) for α ≤ 60° (h ≤ w·√3/2); above that the sector π − 2α between two valleys is the smallest and
+// big-little-big wants them opposite. With α = 45° every vertex is a waterbomb base: the waterbomb tessellation.
 import type { FoldFile } from '../../app/fold/types.ts';
 import { type Credit, type Line, clipToRect, line, linesToFold, rectBoundary } from './lineArt.ts';
 

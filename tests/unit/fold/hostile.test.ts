@@ -20,16 +20,23 @@ function errorOf(fn: () => unknown): FoldError {
 const N = 1_000_000;
 
 /** A zigzag strip of N edges over N + 1 vertices, as FOLD text built without JSON.stringify of a big object. */
+let parts: { coords: string; edges: string[]; tail: string } | undefined;
 function stripText(lastEdge = `[${N - 1},${N}]`): string {
-  const coords = new Array<string>(N + 1);
-  for (let i = 0; i <= N; i++) coords[i] = `[${i},${i & 1}]`;
-  const edges = new Array<string>(N);
-  for (let i = 0; i < N - 1; i++) edges[i] = `[${i},${i + 1}]`;
-  edges[N - 1] = lastEdge;
-  const assign = new Array<string>(N).fill('"V"');
-  const angles = new Array<string>(N).fill('-90'); // every one contradicts its valley: one warning, not 10^6
-  return `{"vertices_coords":[${coords.join(',')}],"edges_vertices":[${edges.join(',')}],` +
-    `"edges_assignment":[${assign.join(',')}],"edges_foldAngle":[${angles.join(',')}]}`;
+  if (!parts) {
+    // Built once for both tests (the text is ~35 MB); only the last edge differs.
+    const coords = new Array<string>(N + 1);
+    for (let i = 0; i <= N; i++) coords[i] = `[${i},${i & 1}]`;
+    const edges = new Array<string>(N - 1);
+    for (let i = 0; i < N - 1; i++) edges[i] = `[${i},${i + 1}]`;
+    const assign = new Array<string>(N).fill('"V"');
+    const angles = new Array<string>(N).fill('-90'); // every one contradicts its valley: one warning, not 10^6
+    parts = {
+      coords: `{"vertices_coords":[${coords.join(',')}],"edges_vertices":[`,
+      edges,
+      tail: `],"edges_assignment":[${assign.join(',')}],"edges_foldAngle":[${angles.join(',')}]}`,
+    };
+  }
+  return `${parts.coords}${parts.edges.join(',')},${lastEdge}${parts.tail}`;
 }
 
 describe('hostile sizes', () => {

@@ -82,7 +82,7 @@ const g3 = new Float64Array(3);
 /**
  * Residual force. Scale: ‖a‖₂ where a_n = Σ over elements of |force of that element on node n| — the size of the
  * forces that have to cancel — taken at `positions` and floored by the same at the rest geometry (there only the
- * fold drive pulls) and by ‖loads‖, so that a stress-free equilibrium (all element forces → 0) still has a
+ * fold drive and the pulls act) and by ‖loads‖, so that a stress-free equilibrium (all element forces → 0) still has a
  * meaningful scale.
  */
 export function residual(
@@ -108,7 +108,7 @@ export function residual(
   let norm2 = 0;
   for (let v = 0; v < n; v++) if (!fixed[v]) norm2 += f[3 * v] ** 2 + f[3 * v + 1] ** 2 + f[3 * v + 2] ** 2;
   const here = absoluteForceScale(model, params, foldFraction, positions, stateCopy?.creaseAngle, opts.pins, fixed);
-  const atRest = absoluteForceScale(model, params, foldFraction, model.restPositions, undefined, undefined, fixed);
+  const atRest = absoluteForceScale(model, params, foldFraction, model.restPositions, undefined, opts.pins, fixed);
   let loadScale = 0;
   if (loads) for (let v = 0; v < n; v++) if (!fixed[v]) loadScale += loads[3 * v] ** 2 + loads[3 * v + 1] ** 2 + loads[3 * v + 2] ** 2;
   const scale = Math.max(here, atRest, Math.sqrt(loadScale));

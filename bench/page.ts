@@ -2,6 +2,7 @@
 // benchmark can load a pattern, run either solver on the same compiled model, and read positions back.
 import { WebGLRenderer } from 'three';
 import type { CreasePattern } from '../app/fold/types.ts';
+import { importPattern } from '../app/fold/import.ts';
 import { compileModel } from '../app/model/compile.ts';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../app/model/types.ts';
@@ -117,6 +118,10 @@ const lab = {
   /** A triangulated FOLD crease pattern (JSON text). */
   load(foldText: string) {
     return setModel(compileModel(JSON.parse(foldText) as CreasePattern));
+  },
+  /** Any supported file (FOLD, SVG, .cp, .opx) through the import pipeline (planarize, triangulate). */
+  importText(text: string, filename: string) {
+    return setModel(compileModel(importPattern(text, { filename }).fold));
   },
   loadPattern(pattern: CreasePattern) {
     return setModel(compileModel(pattern));

@@ -1,5 +1,8 @@
 // GPU (float32, WebGL2 under SwiftShader) against the CPU reference (float64, app/model/cpuSolver.ts) on the same
 // compiled model, both run inside the solver lab page (bench.html) of the production build.
+import { readFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness';
@@ -69,6 +72,18 @@ const transient: Case[] = [
   { name: 'Miura 4×2, fold −70 %, no face springs', load: 'lab.loadMiura({ cellsX: 4, cellsY: 2 })', steps: 300, foldPercent: -70, params: { kFace: 0 } },
   { name: 'Miura 2×2, γ 45°, stiff facets, low damping', load: 'lab.loadMiura({ cellsX: 2, cellsY: 2, gamma: Math.PI / 4 })', steps: 300, foldPercent: 80, params: { kFacet: 5, damping: 0.1 } },
 ];
+
+// Real patterns by other people (shared/patterns/reference, beside the checkout), through the import pipeline.
+const reference = resolve(dirname(fileURLToPath(import.meta.url)), '../../../shared/patterns/reference/origamisimulator');
+for (const file of ['Bases/birdBase.svg', 'Bases/waterbombBase.svg', 'SimpleFolds/simpleVertex.svg']) {
+  const text = readFileSync(resolve(reference, file), 'utf8');
+  transient.push({
+    name: file,
+    load: `lab.importText(${JSON.stringify(text)}, ${JSON.stringify(file)})`,
+    steps: 300,
+    foldPercent: 60,
+  });
+}
 
 for (const c of transient) {
   test(`GPU matches CPU after ${c.steps} steps: ${c.name}`, async () => {

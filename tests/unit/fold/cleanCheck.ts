@@ -6,10 +6,12 @@ import type { CreasePattern } from '../../../app/fold/types.ts';
 const orient = (a: number[], b: number[], c: number[]) => (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 
 export interface CheckOptions {
-  /** Test every edge pair up to this many edges, else a deterministic sample of pairs. */
+  /** Test every edge pair up to this many edges, else the pairs whose x- and y-ranges overlap. */
   bruteLimit?: number;
   /** Skip geometric checks (folded or 3D forms): only topology. */
   topologyOnly?: boolean;
+  /** Skip the Euler check (boundary loops ambiguous where holes touch at vertices). */
+  skipEuler?: boolean;
 }
 
 /** Returns a list of problems (empty when the pattern is good). */
@@ -71,6 +73,7 @@ export function checkPattern(cp: CreasePattern, opts: CheckOptions = {}): string
   const loops = boundaryLoops(cp);
   for (const l of loops) get(find(l[0])).bl++;
   for (const [, c] of comp) {
+    if (opts.skipEuler) break;
     const chi = c.v.size - c.e + c.f;
     if (chi !== 2 - c.bl) p.push(`component with ${c.v.size} vertices: V−E+F = ${chi}, expected 1 − holes = ${2 - c.bl}`);
   }
@@ -94,7 +97,7 @@ export function checkPattern(cp: CreasePattern, opts: CheckOptions = {}): string
   if (Math.abs(loopArea - triArea) > 1e-9 * Math.max(scale * scale, 1e-30) * Math.max(1, F.length / 1e3)) {
     p.push(`triangle area ${triArea} ≠ boundary area ${loopArea}`);
   }
-  p.push(...crossings(cp, opts.bruteLimit ?? 4000));
+  p.push(...crossings(cp, opts.bruteLimit ?? 300));
   return p;
 }
 
@@ -177,9 +180,19 @@ export function crossings(cp: CreasePattern, bruteLimit: number): string[] {
   if (n <= bruteLimit) {
     for (let i = 0; i < n && out.length < 5; i++) for (let j = i + 1; j < n; j++) test(i, j);
   } else {
-    let s = 12345;
-    const rnd = () => ((s = (s * 1103515245 + 12345) % 2147483648) / 2147483648);
-    for (let k = 0; k < 2_000_000 && out.length < 5; k++) test(Math.floor(rnd() * n), Math.floor(rnd() * n));
+    // Every pair whose x-ranges overlap (sorted by left end): exact, and fast enough for big patterns.
+    const lo = E.map(([u, v]) => Math.min(V[u][0], V[v][0]));
+    const hi = E.map(([u, v]) => Math.max(V[u][0], V[v][0]));
+    const ylo = E.map(([u, v]) => Math.min(V[u][1], V[v][1]));
+    const yhi = E.map(([u, v]) => Math.max(V[u][1], V[v][1]));
+    const order = E.map((_, i) => i).sort((a, b) => lo[a] - lo[b]);
+    for (let a = 0; a < n && out.length < 5; a++) {
+      const i = order[a];
+      for (let b = a + 1; b < n && lo[order[b]] <= hi[i]; b++) {
+        const j = order[b];
+        if (ylo[j] <= yhi[i] && ylo[i] <= yhi[j]) test(i, j);
+      }
+    }
   }
   return out;
 }

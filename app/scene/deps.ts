@@ -1,7 +1,6 @@
 // The other parts the app is built from, in one place: importer (app/fold), compiler and CPU solver
-// (app/model), GPU solver (app/gpgpu) and the example library (patterns/). The catalogue is bound through
-// import.meta.glob so the app still builds while patterns/index.ts is not there; the built-in fixture
-// stands in for an empty library.
+// (app/model), GPU solver (app/gpgpu) and the example library (patterns/: the catalogue, and the .fold files
+// bundled as text, loaded on demand). The built-in fixture stands in for an empty library.
 import type { WebGLRenderer } from 'three';
 import { importPattern as importAny } from '../fold/import';
 import type { CreasePattern, ImportResult, PatternFormat } from '../fold/types';
@@ -9,6 +8,7 @@ import { GpuSolver } from '../gpgpu/GpuSolver';
 import { compileModel as compile } from '../model/compile';
 import { CpuSolver } from '../model/cpuSolver';
 import type { OrigamiModel, Solver } from '../model/types';
+import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index';
 import { FIXTURE_FOLD } from './fixture';
 
 export type ImportPatternFn = (
@@ -18,24 +18,8 @@ export type ImportPatternFn = (
 export type CompileModelFn = (cp: CreasePattern) => OrigamiModel;
 export type GpuSolverLike = GpuSolver;
 
-export interface ExampleEntry {
-  id: string;
-  title: string;
-  file: string;
-  category?: string;
-  credit?: string;
-  defaultFoldPercent?: number;
-}
+export type ExampleEntry = Example;
 
-function firstExport<T>(mods: Record<string, unknown>, name: string): T | undefined {
-  for (const m of Object.values(mods)) {
-    const v = (m as Record<string, unknown>)[name];
-    if (v !== undefined) return v as T;
-  }
-  return undefined;
-}
-
-const catalogueMods = import.meta.glob('../../patterns/index.ts', { eager: true });
 /** Library files, loaded on demand as text. Keys are like '../../patterns/library/miura-ori.fold'. */
 const libraryFiles = import.meta.glob<string>('../../patterns/library/*.fold', { query: '?raw', import: 'default' });
 
@@ -52,15 +36,8 @@ export function createGpuSolver(renderer: WebGLRenderer): GpuSolverLike {
   return new GpuSolver(renderer);
 }
 
-export const EXAMPLES: readonly ExampleEntry[] =
-  firstExport<readonly ExampleEntry[]>(catalogueMods, 'EXAMPLES') ??
-  Object.keys(libraryFiles).map((k) => {
-    const file = k.slice(k.lastIndexOf('/') + 1);
-    return { id: file.replace(/\.fold$/, ''), title: file, file };
-  });
-
-export const DEFAULT_EXAMPLE_ID: string | undefined =
-  firstExport<string>(catalogueMods, 'DEFAULT_EXAMPLE_ID') ?? EXAMPLES[0]?.id;
+export const EXAMPLES: readonly ExampleEntry[] = CATALOGUE;
+export const DEFAULT_EXAMPLE_ID: string | undefined = CATALOGUE.length > 0 ? DEFAULT_ID : undefined;
 
 /** The text of an example, by id; the built-in fixture when the library is empty. */
 export async function loadExampleText(id: string | undefined): Promise<{ id: string; name: string; text: string }> {

@@ -66,6 +66,7 @@ export class Simulation {
   private appliedStrain = false;
 
   private uploadPending = false;
+  private recoveriesSeen = 0;
   /** CPU strain scratch (per beam, per node), sized on load. */
   private beamStrainScratch = new Float64Array(0);
   private nodeStrainScratch = new Float64Array(0);
@@ -140,6 +141,7 @@ export class Simulation {
       this.windowSteps = 0;
     }
     this.bindTextures();
+    this.reportRecoveries();
     if (this.frames === 2 && this.readyResolve) {
       this.readyResolve();
       this.readyResolve = null;
@@ -265,6 +267,7 @@ export class Simulation {
   private loadIntoSolver(): void {
     const solver = this.solver!;
     solver.load(this.model!);
+    this.recoveriesSeen = this.gpu ? this.gpu.health.recoveries : 0;
     this.appliedFold = NaN;
     this.appliedParams = null;
     this.appliedStrain = false;
@@ -302,6 +305,19 @@ export class Simulation {
     this.stepsTotal += n;
     this.windowSteps += n;
     this.requestUpload();
+  }
+
+  /** GPU path: its health monitor caught a NaN/blow-up and restored a good state; tell the user once per event. */
+  private reportRecoveries(): void {
+    if (!this.gpu) return;
+    const n = this.gpu.health.recoveries;
+    if (n > this.recoveriesSeen) {
+      this.recoveriesSeen = n;
+      useOrigami.getState().setError(
+        `The simulation became unstable and was rolled back (${n} time${n === 1 ? '' : 's'}); ` +
+          'the solver now runs with a smaller time step and more damping. Softer stiffness or a lower dtFactor avoids it.',
+      );
+    }
   }
 
   /** CPU path: copy the solver's positions into the texture (synchronously when it exposes them). */

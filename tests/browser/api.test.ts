@@ -113,10 +113,32 @@ describe('window.origami', () => {
     expect(r.bad).toMatch(/vertex/);
   });
 
-  test('postMessage from a parent page reaches the API in an iframe and gets replies', async () => {
+  test('a blow-up is never shown: the GPU solver rolls back, positions stay finite and the user is told', async () => {
+    const r = await t.page.evaluate(async () => {
+      const o = window.origami!;
+      await o.setSolver('gpu');
+      await o.reset();
+      await o.setParams({ dtFactor: 40 }); // 40× the stable step: explicit integration must diverge
+      await o.setFoldPercent(100);
+      await o.step(400);
+      // Health flags come back asynchronously over later frames.
+      const t0 = performance.now();
+      const told = async () => /unstable/.test((await o.stats()).lastError ?? '');
+      while (!(await told()) && performance.now() - t0 < 20_000) await new Promise((res) => setTimeout(res, 50));
+      const stats = await o.stats();
+      const pos = await o.positions();
+      await o.setParams({ dtFactor: 1 });
+      return { stats, finite: pos.every((p) => p.every(Number.isFinite)) };
+    });
+    expect(r.stats.lastError).toMatch(/unstable/);
+    expect((r.stats.health as { recoveries: number }).recoveries).toBeGreaterThan(0);
+    expect(r.finite).toBe(true);
+  });
+
+  test('postMessage from a parent page reaches the API in an iframe (opened with ?pattern=) and gets replies', async () => {
     const parent = await h.browser.newPage();
     try {
-      await parent.setContent(`<iframe id="app" src="${h.baseUrl}/index.html" width="400" height="300"></iframe>`);
+      await parent.setContent(`<iframe id="app" src="${h.baseUrl}/index.html?pattern=square-base" width="400" height="300"></iframe>`);
       const r = await parent.evaluate(async () => {
         const frame = document.getElementById('app') as HTMLIFrameElement;
         let next = 1;
@@ -155,8 +177,10 @@ describe('window.origami', () => {
         return { fold, stats, unknown, bad };
       });
       expect(r.fold.error).toBeUndefined();
-      const stats = r.stats.result as { nodes: number; foldPercent: number };
+      const stats = r.stats.result as { nodes: number; foldPercent: number; pattern: string };
       expect(stats.nodes).toBeGreaterThan(3);
+      // ?pattern=<id> picked the example (the default is the Miura-ori).
+      expect(stats.pattern).toBe('square-base.fold');
       expect(stats.foldPercent).toBe(42);
       expect(r.unknown.error).toMatch(/unknown method "explode"/);
       expect(r.bad.error).toMatch(/non-negative integer/);

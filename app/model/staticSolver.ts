@@ -147,6 +147,9 @@ export function solveStatic(
   };
 }
 
+const localFoldAngle = (pos: Float64Array, out: Float64Array) => foldAngle(pos, 0, 1, 2, 3, out);
+const localCornerAngle = (pos: Float64Array, out: Float64Array) => cornerAngle(pos, 0, 1, 2, out);
+
 /** The Hessian in RCM order, its envelope and factor. */
 class HessianSystem {
   private readonly perm: Int32Array;
@@ -224,7 +227,8 @@ class HessianSystem {
     // Bars: k(ê êᵀ) + k (l − l0)/l (I − ê êᵀ), exact.
     for (let b = 0; b < model.beamCount; b++) {
       const p = model.beams[2 * b], q = model.beams[2 * b + 1];
-      const d = [x[3 * p] - x[3 * q], x[3 * p + 1] - x[3 * q + 1], x[3 * p + 2] - x[3 * q + 2]];
+      const d = this.g; // scratch: the bar vector
+      d[0] = x[3 * p] - x[3 * q]; d[1] = x[3 * p + 1] - x[3 * q + 1]; d[2] = x[3 * p + 2] - x[3 * q + 2];
       const l = Math.hypot(d[0], d[1], d[2]), l0 = model.beamRestLength[b], k = params.EA / l0;
       const geo = l > 0 ? (k * (l - l0)) / l : 0;
       B.fill(0, 0, 36);
@@ -245,7 +249,7 @@ class HessianSystem {
       if (k === 0) continue;
       for (let t = 0; t < 4; t++) nodes[t] = model.creases[4 * c + t];
       const stress = k * (state.creaseAngle[c] - creaseTarget(model, this.ff, c));
-      this.secondOrder(x, nodes, 4, model.creaseRestLength[c], k, stress, (pos, out) => foldAngle(pos, 0, 1, 2, 3, out));
+      this.secondOrder(x, nodes, 4, model.creaseRestLength[c], k, stress, localFoldAngle);
       this.addBlock(nodes, 4, B);
     }
     // Face-angle springs.
@@ -262,7 +266,7 @@ class HessianSystem {
             const u = nodes[a], v = nodes[(a + 1) % 3];
             lmin = Math.min(lmin, Math.hypot(x[3 * u] - x[3 * v], x[3 * u + 1] - x[3 * v + 1], x[3 * u + 2] - x[3 * v + 2]));
           }
-          this.secondOrder(x, nodes, 3, lmin, params.kFace, stress, (pos, out) => cornerAngle(pos, 0, 1, 2, out));
+          this.secondOrder(x, nodes, 3, lmin, params.kFace, stress, localCornerAngle);
           this.addBlock(nodes, 3, B);
         }
       }

@@ -13,6 +13,7 @@ import { internalToWorld } from './scene/worldFrame';
 import { useOrigami } from './store';
 import { ControlPanel } from './ui/ControlPanel';
 import { ErrorBanner } from './ui/ErrorBanner';
+import { FileDrop } from './ui/FileDrop';
 
 export const BACKGROUND = '#1f242c';
 
@@ -48,6 +49,7 @@ export function App() {
       </Canvas>
       <ControlPanel onPickExample={(id) => void loadExampleById(id).catch(() => undefined)} />
       <ErrorBanner />
+      <FileDrop />
     </>
   );
 }

@@ -120,6 +120,11 @@ export class Simulation {
     }
   }
 
+  /** Puts a plain-words message on the error banner (store.lastError). */
+  reportError(message: string): void {
+    useOrigami.getState().setError(message);
+  }
+
   /** Back to the rest state (pins kept). */
   reset(): void {
     this.solver?.reset();

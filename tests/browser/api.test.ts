@@ -113,6 +113,30 @@ describe('window.origami', () => {
     expect(r.bad).toMatch(/vertex/);
   });
 
+  test('a file dropped on the window loads through the importer (SVG: square with a crossing M and V)', async () => {
+    // Two crossing diagonals: the importer must split them at the centre, so 5 vertices and 4 triangles.
+    const svg =
+      '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">' +
+      '<rect x="0" y="0" width="100" height="100" fill="none" stroke="#000"/>' +
+      '<line x1="0" y1="0" x2="100" y2="100" stroke="#f00"/>' +
+      '<line x1="100" y1="0" x2="0" y2="100" stroke="#00f"/></svg>';
+    const r = await t.page.evaluate(async (text) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], 'dropped.svg', { type: 'image/svg+xml' }));
+      window.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, cancelable: true }));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, cancelable: true }));
+      const o = window.origami!;
+      const t0 = performance.now();
+      while ((await o.stats()).pattern !== 'dropped.svg' && performance.now() - t0 < 10_000) {
+        await new Promise((res) => setTimeout(res, 50));
+      }
+      return o.stats();
+    }, svg);
+    expect(r.pattern).toBe('dropped.svg');
+    expect(r.nodes).toBe(5);
+    expect(r.faces).toBe(4);
+  });
+
   test('a blow-up is never shown: the GPU solver rolls back, positions stay finite and the user is told', async () => {
     const r = await t.page.evaluate(async () => {
       const o = window.origami!;

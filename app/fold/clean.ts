@@ -137,6 +137,7 @@ export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportRes
   const m = { coords: outCoords, ev: outEv, assignment: outAsg, foldAngle: outAng, faces: faces!.concat(...holes) };
   const cut = applyCuts(m);
   report(warnings, cut.cutEdges, `cut ${cut.cutEdges} edges (${cut.duplicated} vertices duplicated)`);
+  report(warnings, cut.closedSlits, `${cut.closedSlits} one-segment cuts with both ends inside the sheet cannot open: kept as free hinges (U); draw them in two pieces to open them`);
   const nf = faces!.length;
   faces = m.faces.slice(0, nf);
   let k = nf;

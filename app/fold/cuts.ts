@@ -14,11 +14,11 @@ export interface CutInput {
   faces: number[][];
 }
 
-export function applyCuts(m: CutInput): { duplicated: number; cutEdges: number } {
+export function applyCuts(m: CutInput): { duplicated: number; cutEdges: number; closedSlits: number } {
   const ne = m.ev.length / 2;
   let anyCut = false;
   for (let e = 0; e < ne; e++) if (m.assignment[e] === 'C') anyCut = true;
-  if (!anyCut) return { duplicated: 0, cutEdges: 0 };
+  if (!anyCut) return { duplicated: 0, cutEdges: 0, closedSlits: 0 };
 
   const nv = m.coords.length;
   const edgeOf = new Map<number, number>();
@@ -89,9 +89,11 @@ export function applyCuts(m: CutInput): { duplicated: number; cutEdges: number }
   const newFaces = m.faces.map((f, fi) => f.map((_, k) => cornerVertex(fi, k)));
   // Re-point edges: each edge follows the corners of the first face on it; a cut edge gets a twin for face two.
   let cutEdges = 0;
+  let closedSlits = 0;
   for (let e = 0; e < ne; e++) {
     const s = sides[e];
-    if (m.assignment[e] === 'C') {
+    const wasCut = m.assignment[e] === 'C';
+    if (wasCut) {
       m.assignment[e] = 'B';
       m.foldAngle[e] = 0;
       cutEdges++;
@@ -109,9 +111,13 @@ export function applyCuts(m: CutInput): { duplicated: number; cutEdges: number }
         m.ev.push(a, b);
         m.assignment.push('B');
         m.foldAngle.push(0);
+      } else if (wasCut) {
+        // A one-segment slit with both ends inside the sheet has no vertex to split: it stays a free hinge.
+        m.assignment[e] = 'U';
+        closedSlits++;
       }
     }
   }
   m.faces = newFaces;
-  return { duplicated, cutEdges };
+  return { duplicated, cutEdges: cutEdges - closedSlits, closedSlits };
 }

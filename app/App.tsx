@@ -5,6 +5,7 @@ import { Canvas } from '@react-three/fiber';
 import { useMemo } from 'react';
 import { CameraFraming } from './scene/CameraFraming';
 import { CreaseLines } from './scene/CreaseLines';
+import { DesktopDrag } from './scene/DesktopDrag';
 import { loadExampleById } from './scene/loadExample';
 import { OrigamiMesh } from './scene/OrigamiMesh';
 import { simulation } from './scene/simulation';
@@ -46,6 +47,7 @@ export function App() {
         <SolverDriver />
         <Sheet />
         <OrbitControls makeDefault enableDamping={false} />
+        <DesktopDrag />
       </Canvas>
       <ControlPanel onPickExample={(id) => void loadExampleById(id).catch(() => undefined)} />
       <ErrorBanner />

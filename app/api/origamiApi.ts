@@ -38,6 +38,8 @@ export interface OrigamiApi {
   setSolver(solver: SolverChoice): Promise<void>;
   setStrain(on: boolean): Promise<void>;
   setStepsPerFrame(n: number): Promise<void>;
+  /** Page coordinates (CSS px) of a vertex in the desktop view, from positions last read for picking. */
+  screenPoint(vertex: number): Promise<[number, number]>;
 }
 
 declare global {
@@ -117,6 +119,9 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     async setStepsPerFrame(n) {
       if (typeof n !== 'number' || !Number.isFinite(n) || n < 0) throw new Error(`setStepsPerFrame: expected a non-negative number, got ${String(n)}`);
       useOrigami.getState().setStepsPerFrame(n);
+    },
+    async screenPoint(vertex) {
+      return sim.screenPoint(vertex);
     },
     async worldMatrix() {
       const m = sim.currentModel;

@@ -120,6 +120,21 @@ export class Simulation {
     }
   }
 
+  private projector: ((vertex: number) => [number, number]) | null = null;
+
+  /** The desktop view registers how to put a vertex on screen (for screenPoint and UI automation). */
+  setProjector(f: ((vertex: number) => [number, number]) | null): void {
+    this.projector = f;
+  }
+
+  /** Page coordinates (CSS px) of a vertex as last read back for picking. */
+  screenPoint(vertex: number): [number, number] {
+    const model = this.requireModel('screenPoint');
+    checkVertex(model, vertex, 'screenPoint');
+    if (!this.projector) throw new Error('screenPoint: no view to project into');
+    return this.projector(vertex);
+  }
+
   /** Puts a plain-words message on the error banner (store.lastError). */
   reportError(message: string): void {
     useOrigami.getState().setError(message);

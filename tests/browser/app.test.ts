@@ -159,3 +159,48 @@ describe('solvers and strain', () => {
     expect(t.errors).toEqual([]);
   });
 });
+
+describe('desktop drag', () => {
+  test('pressing on a vertex and dragging up pins it under the pointer and drags the sheet (a free sheet follows it); release unpins', async () => {
+    const page = t.page;
+    await page.evaluate(async () => {
+      const o = window.origami!;
+      await o.setSolver('gpu');
+      await o.pause();
+      await o.setFoldPercent(0);
+      await o.reset();
+    });
+    const rest = await page.evaluate(() => window.origami!.positions());
+    // Hovering makes the view read positions back for picking (throttled, async).
+    await page.mouse.move(300, 300);
+    await page.waitForTimeout(200);
+    await page.mouse.move(310, 310);
+    await page.waitForTimeout(300);
+    const v = 0;
+    const [x, y] = await page.evaluate((i) => window.origami!.screenPoint(i), v);
+    const far = rest.length - 1;
+    const farStart = await page.evaluate((i) => window.origami!.screenPoint(i), far);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    const pinsHeld = (await page.evaluate(() => window.origami!.stats())).pins;
+    await page.evaluate(() => window.origami!.resume());
+    for (let k = 1; k <= 8; k++) await page.mouse.move(x, y - 10 * k);
+    await page.waitForTimeout(600);
+    const held = await page.evaluate(() => window.origami!.positions());
+    // The camera must not have orbited: the controls did not take the press. screenPoint projects the positions
+    // read before the press (no re-read while dragging) with the current camera, so any orbit would move it.
+    const farDuring = await page.evaluate((i) => window.origami!.screenPoint(i), far);
+    await h.screenshot(page, 'drag-corner');
+    await page.mouse.up();
+    const after = await page.evaluate(() => window.origami!.stats());
+    await page.evaluate(() => window.origami!.pause());
+    expect(pinsHeld).toBe(1);
+    expect(Math.hypot(farDuring[0] - farStart[0], farDuring[1] - farStart[1])).toBeLessThan(0.5);
+    expect(after.pins).toBe(0);
+    const size = extent(rest);
+    // Up on screen is up in the world (+y = pattern +z) for a camera above the sheet: 80 px of a ~300 px sheet
+    // lifts the corner by a good fraction of the size; 5 % is far above noise and far below what the drag gives.
+    expect(held[v][2] - rest[v][2]).toBeGreaterThan(0.05 * size);
+    expect(t.errors).toEqual([]);
+  });
+});

@@ -1,0 +1,135 @@
+// Mouse/touch pulling on the desktop: press near a vertex of the sheet and drag; the vertex is pinned to the
+// point under the pointer on a camera-facing plane through it, and released on pointer up.
+// Picking uses positions read back (async) while the pointer hovers, at most every HOVER_READ_MS: no
+// per-frame readback. The press is caught in the capture phase, before the orbit controls see it.
+import { useThree } from '@react-three/fiber';
+import { useEffect } from 'react';
+import { Matrix4, Plane, Raycaster, Vector2, Vector3 } from 'three';
+import { simulation } from './simulation';
+import { patternToWorld } from './worldFrame';
+
+/** How close (CSS px) a press must be to a vertex to grab it. */
+export const PICK_RADIUS_PX = 18;
+const HOVER_READ_MS = 120;
+
+type Enableable = { enabled: boolean };
+
+export function DesktopDrag() {
+  const gl = useThree((s) => s.gl);
+  const camera = useThree((s) => s.camera);
+  const controls = useThree((s) => s.controls) as unknown as Enableable | null;
+
+  useEffect(() => {
+    const el = gl.domElement;
+    const toWorld = new Matrix4();
+    const toPattern = new Matrix4();
+    const v = new Vector3();
+    const ndc = new Vector2();
+    const ray = new Raycaster();
+    const plane = new Plane();
+    const hit = new Vector3();
+    let cache: number[][] | null = null;
+    let cacheModel: unknown = null;
+    let lastRead = 0;
+    let reading = false;
+    let grabbed: number | null = null;
+
+    const refresh = () => {
+      const now = performance.now();
+      if (reading || now - lastRead < HOVER_READ_MS || !simulation.currentModel) return;
+      reading = true;
+      const model = simulation.currentModel;
+      simulation.positions().then(
+        (p) => {
+          cache = p;
+          cacheModel = model;
+          lastRead = performance.now();
+          reading = false;
+        },
+        () => {
+          reading = false;
+        },
+      );
+    };
+
+    /** Screen position (CSS px, relative to the page) of a point in the pattern frame. */
+    const project = (p: readonly number[]): [number, number] => {
+      const model = simulation.currentModel!;
+      patternToWorld(model, toWorld);
+      v.set(p[0], p[1], p[2]).applyMatrix4(toWorld).project(camera);
+      const r = el.getBoundingClientRect();
+      return [r.left + ((v.x + 1) / 2) * r.width, r.top + ((1 - v.y) / 2) * r.height];
+    };
+    simulation.setProjector((vertex) => {
+      const model = simulation.currentModel;
+      if (!model) throw new Error('screenPoint: no model loaded yet');
+      const p = cache && cacheModel === model ? cache[vertex] : null;
+      if (!p) throw new Error('screenPoint: positions not read yet; move the pointer over the canvas or call positions() first');
+      return project(p);
+    });
+
+    const pointerRay = (e: PointerEvent) => {
+      const r = el.getBoundingClientRect();
+      ndc.set(((e.clientX - r.left) / r.width) * 2 - 1, 1 - ((e.clientY - r.top) / r.height) * 2);
+      ray.setFromCamera(ndc, camera);
+    };
+
+    const onDown = (e: PointerEvent) => {
+      if (e.target !== el || e.button !== 0 || !cache || cacheModel !== simulation.currentModel) return;
+      let best = -1;
+      let bestD = PICK_RADIUS_PX;
+      for (let i = 0; i < cache.length; i++) {
+        const [x, y] = project(cache[i]);
+        const d = Math.hypot(x - e.clientX, y - e.clientY);
+        if (d < bestD) {
+          bestD = d;
+          best = i;
+        }
+      }
+      if (best < 0) return; // not on a vertex: let the orbit controls have it
+      grabbed = best;
+      if (controls) controls.enabled = false;
+      el.setPointerCapture(e.pointerId);
+      const model = simulation.currentModel!;
+      patternToWorld(model, toWorld);
+      const p = cache[best];
+      v.set(p[0], p[1], p[2]).applyMatrix4(toWorld);
+      plane.setFromNormalAndCoplanarPoint(camera.getWorldDirection(hit).negate(), v);
+      simulation.pin(best, p);
+    };
+
+    const onMove = (e: PointerEvent) => {
+      if (grabbed === null) {
+        refresh();
+        return;
+      }
+      pointerRay(e);
+      if (!ray.ray.intersectPlane(plane, hit)) return;
+      toPattern.copy(toWorld).invert();
+      hit.applyMatrix4(toPattern);
+      simulation.pin(grabbed, [hit.x, hit.y, hit.z]);
+    };
+
+    const onUp = (e: PointerEvent) => {
+      if (grabbed === null) return;
+      if (simulation.currentModel && grabbed < simulation.currentModel.nodeCount) simulation.unpin(grabbed);
+      grabbed = null;
+      if (controls) controls.enabled = true;
+      if (el.hasPointerCapture(e.pointerId)) el.releasePointerCapture(e.pointerId);
+      lastRead = 0;
+    };
+
+    window.addEventListener('pointerdown', onDown, { capture: true });
+    el.addEventListener('pointermove', onMove);
+    window.addEventListener('pointerup', onUp);
+    window.addEventListener('pointercancel', onUp);
+    return () => {
+      window.removeEventListener('pointerdown', onDown, { capture: true });
+      el.removeEventListener('pointermove', onMove);
+      window.removeEventListener('pointerup', onUp);
+      window.removeEventListener('pointercancel', onUp);
+      simulation.setProjector(null);
+    };
+  }, [gl, camera, controls]);
+  return null;
+}

@@ -171,7 +171,7 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
   // A bounded cycle of zero (or round-off negative) area is degenerate (overlapping edges), never paper.
   for (let c = 0; c < cycles.length; c++) if (!outer[c] && !allB[c] && area[c] > 0) paper[c] = true;
   let holeCount = 0;
-  // All-B faces next to non-all-B paper, or inside a paper container, are holes; the rest (a bare sheet) paper.
+  // All-B faces with paper all around are holes; the rest (a bare sheet, a sheet drawn all in B) are paper.
   const state = new Int8Array(cycles.length); // 0 unknown, 1 paper, 2 not paper, 3 in progress
   const isPaper = (c: number): boolean => {
     if (c < 0) return false;
@@ -180,10 +180,11 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
     if (state[c] === 1) return true;
     if (state[c] === 2 || state[c] === 3) return false;
     state[c] = 3;
-    let across = false;
+    // A hole is enclosed by paper on every side; one side on the open outside makes it paper.
+    let across = true;
     for (const h of cycles[c]) {
-      if (isPaper(cycleOf[h ^ 1])) {
-        across = true;
+      if (!isPaper(cycleOf[h ^ 1])) {
+        across = false;
         break;
       }
     }

@@ -75,3 +75,23 @@ describe('cleanPattern on random soups', () => {
     );
   });
 });
+
+// Known failures found with other seeds (RUNS=3000 SEED=4242 / SEED=777), kept here to be fixed:
+describe.skip('known counterexamples (open)', () => {
+  it('a floating tree of creases that a tip join closes into a loop: one J edge ends on a single triangle', () => {
+    const fold: FoldFile = {
+      vertices_coords: [[0, 0], [20, 0], [20, 20], [0, 20], [3, 5], [11, 13], [10, 12], [11, 1], [1, 0]],
+      edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [8, 4], [5, 7], [6, 7]],
+      edges_assignment: ['B', 'B', 'B', 'B', 'M', 'M', 'M'],
+    };
+    expect(checkPattern(cleanPattern(fold).fold)).toEqual([]);
+  });
+  it('an all-B hole touching the sheet edge at a vertex: Euler check off by one', () => {
+    const fold: FoldFile = {
+      vertices_coords: [[0, 0], [20, 0], [20, 20], [0, 20], [1, 1], [0, 1]],
+      edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [4, 0], [1, 5], [4, 5]],
+      edges_assignment: ['B', 'B', 'B', 'B', 'B', 'B', 'B'],
+    };
+    expect(checkPattern(cleanPattern(fold).fold)).toEqual([]);
+  });
+});

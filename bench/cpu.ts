@@ -1,0 +1,195 @@
+// CPU convergence curves: each solver folds the same Miura-ori from flat, and every `sampleEvery` steps the state is
+// measured against the Newton reference (staticSolver.ts). Only the stepping is timed (wall: performance.now;
+// CPU: process.cpuUsage, which a loaded shared machine disturbs far less); measuring is not.
+import { compileModel } from '../app/model/compile.ts';
+import { CpuSolver } from '../app/model/cpuSolver.ts';
+import { FireSolver } from '../app/model/fireSolver.ts';
+import { HeavyBallSolver } from '../app/model/heavyBall.ts';
+import { solveStatic } from '../app/model/staticSolver.ts';
+import { alignedError, beamStrain, creaseAngles, maxMean, residual } from '../app/model/metrics.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type Solver, type SolverParams } from '../app/model/types.ts';
+import { miuraOri } from '../patterns/generators/miura.ts';
+import type { BenchPoint, BenchSeries, Threshold } from './run.ts';
+
+export const THRESHOLDS = [1e-2, 1e-3, 1e-4, 1e-6] as const;
+
+export const STIFF_PARAMS: SolverParams = { ...DEFAULT_PARAMS, EA: 1e5, kFold: 0.1, kFacet: 1e4 };
+
+export interface CpuCase {
+  name: string;
+  description: string;
+  cells: number;
+  params: SolverParams;
+  percent: number;
+  /** Per solver: stop after this many steps or this much CPU time, whichever first. */
+  maxSteps: number;
+  maxCpuMs: number;
+  solvers: readonly SolverSpec[];
+}
+
+/** A CPU solver as the bench sees it: the shared interface plus synchronous state. */
+type CpuSteppable = Solver & { readonly positions: Float64Array; readonly creaseAngles: Float64Array };
+
+export interface SolverSpec {
+  id: string;
+  label: string;
+  settings: Record<string, number>;
+  make: () => CpuSteppable;
+}
+
+export const paper = (zeta: number): SolverSpec => ({
+  id: `paper-zeta${zeta}`,
+  label: `paper explicit, ζ ${zeta}`,
+  settings: { damping: zeta, dtFactor: 1 },
+  make: () => new CpuSolver(), // ζ and dtFactor reach it through setParams (runSolver)
+});
+
+export const fire = (dtMax = 1): SolverSpec => ({
+  id: dtMax === 1 ? 'fire' : `fire-dtmax${dtMax}`,
+  label: `FIRE, Gershgorin masses, dt_max ${dtMax}`,
+  settings: { dtStart: 1, dtMax },
+  make: () => new FireSolver({ dtMax }),
+});
+
+export const heavyBall = (beta: number): SolverSpec => ({
+  id: `heavy-ball-beta${beta}`,
+  label: `heavy ball β ${beta}, Gershgorin masses, dt 1`,
+  settings: { beta, dt: 1 },
+  make: () => new HeavyBallSolver(beta),
+});
+
+export interface Reference {
+  model: OrigamiModel;
+  positions: Float64Array;
+  creaseAngles: Float64Array;
+  iterations: number;
+  residual: number;
+  ms: number;
+}
+
+export function miuraModel(cells: number): OrigamiModel {
+  return compileModel(miuraOri({ cellsX: cells, cellsY: cells, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
+}
+
+export function newtonReference(c: CpuCase): Reference {
+  const model = miuraModel(c.cells);
+  const t0 = performance.now();
+  const r = solveStatic(model, c.params, c.percent);
+  const ms = performance.now() - t0;
+  if (!r.converged) throw new Error(`${c.name}: Newton reference did not converge (residual ${r.residual})`);
+  return { model, positions: r.positions, creaseAngles: r.creaseAngles, iterations: r.iterations, residual: r.residual, ms };
+}
+
+/**
+ * Runs one solver from flat until its error is below the last threshold or the budget is spent. Error: largest
+ * node distance after rigid alignment, in panel lengths (model units × model.scale; the Miura has a = b = 1).
+ * A threshold counts as reached at the first sample from which the error stays below it to the end of the run.
+ */
+export function runSolver(c: CpuCase, ref: Reference, spec: SolverSpec, sampleEvery = 50): BenchSeries {
+  const { model } = ref;
+  const start = () => {
+    const s = spec.make();
+    s.load(model);
+    s.setParams({ ...c.params, ...pick(spec.settings, ['damping', 'dtFactor']) });
+    s.setFoldPercent(c.percent);
+    return s;
+  };
+  // Warm-up on a throwaway copy, so that JIT compilation is not charged to the first solver measured.
+  start().step(300);
+  const solver = start();
+  const stop = THRESHOLDS[THRESHOLDS.length - 1];
+  const samples: { steps: number; ms: number; cpuMs: number; error: number }[] = [];
+  const points: BenchPoint[] = [];
+  let steps = 0, ms = 0, cpuMs = 0, nextPoint = 0;
+  let diverged = false;
+  for (;;) {
+    const w0 = performance.now(), c0 = process.cpuUsage();
+    solver.step(sampleEvery);
+    const cu = process.cpuUsage(c0);
+    ms += performance.now() - w0;
+    cpuMs += (cu.user + cu.system) / 1000;
+    steps += sampleEvery;
+    const error = alignedError(solver.positions, ref.positions).max * model.scale;
+    if (!Number.isFinite(error)) { diverged = true; break; }
+    samples.push({ steps, ms, cpuMs, error });
+    const done = error <= stop || steps >= c.maxSteps || cpuMs >= c.maxCpuMs;
+    // Detailed points on a log scale of steps (5 % apart), and the last one.
+    if (steps >= nextPoint || done) {
+      points.push(measure(c, ref, solver, steps, ms, cpuMs, error));
+      nextPoint = Math.max(steps + sampleEvery, Math.ceil(steps * 1.05));
+    }
+    if (done) break;
+  }
+  const thresholds = thresholdsOf(samples);
+  const last = points[points.length - 1];
+  return {
+    solver: spec.id,
+    label: spec.label,
+    source: 'cpu-f64',
+    settings: spec.settings,
+    sampleEvery,
+    diverged,
+    budget: { steps: c.maxSteps, cpuMs: c.maxCpuMs },
+    thresholds,
+    final: last ?? null,
+    points,
+  };
+}
+
+function measure(c: CpuCase, ref: Reference, solver: CpuSteppable, steps: number, ms: number, cpuMs: number, error: number): BenchPoint {
+  return pointFromPositions(c, ref, solver.positions, steps, ms, cpuMs, solver.creaseAngles, error);
+}
+
+/**
+ * One bench point from positions alone (xyz per node, internal frame): the hook for solvers that are not in this
+ * process (the GPU page's readback). Fold angles: the solver's own unwrapped ones when given, else unwrapped
+ * against the reference's (right unless a crease is a full turn off).
+ */
+export function pointFromPositions(
+  c: Pick<CpuCase, 'params' | 'percent'>,
+  ref: Reference,
+  positions: ArrayLike<number>,
+  steps: number,
+  ms: number,
+  cpuMs: number | null,
+  angles?: Float64Array,
+  error = alignedError(positions, ref.positions).max * ref.model.scale,
+): BenchPoint {
+  const { model } = ref;
+  const x = Float64Array.from(positions);
+  const th = angles ?? creaseAngles(model, x, ref.creaseAngles);
+  let angle = 0;
+  for (let k = 0; k < model.creaseCount; k++) angle = Math.max(angle, Math.abs(th[k] - ref.creaseAngles[k]));
+  const strain = maxMean(beamStrain(model, x)).max;
+  const res = residual(model, c.params, c.percent / 100, x, { state: { creaseAngle: th } }).relative;
+  return {
+    steps,
+    ms: round(ms),
+    cpuMs: cpuMs === null ? null : round(cpuMs),
+    error,
+    angleErrorDeg: (angle * 180) / Math.PI,
+    maxStrain: strain,
+    residual: res,
+  };
+}
+
+/** Threshold crossings (first sample from which the error stays ≤ tol) from samples in step order. */
+export function thresholdsOf(samples: readonly Pick<BenchPoint, 'steps' | 'ms' | 'cpuMs' | 'error'>[]): Threshold[] {
+  return THRESHOLDS.map((tol) => {
+    let k = samples.length;
+    while (k > 0 && samples[k - 1].error <= tol) k--;
+    if (k === samples.length) return { tol, steps: null, ms: null, cpuMs: null };
+    const s = samples[k];
+    return { tol, steps: s.steps, ms: round(s.ms), cpuMs: s.cpuMs === null ? null : round(s.cpuMs) };
+  });
+}
+
+function pick(o: Record<string, number>, keys: string[]): Partial<SolverParams> {
+  const out: Record<string, number> = {};
+  for (const k of keys) if (k in o) out[k] = o[k];
+  return out as Partial<SolverParams>;
+}
+
+function round(x: number): number {
+  return Math.round(x * 10) / 10;
+}

@@ -14,7 +14,8 @@ export function CameraFraming({ model, center = [0, 0, 0] }: { model: OrigamiMod
   useEffect(() => {
     const radius = (SHEET_SIZE_M * Math.SQRT2) / 2;
     const fov = camera instanceof PerspectiveCamera ? (camera.fov * Math.PI) / 180 : Math.PI / 4;
-    const dist = (radius / Math.sin(fov / 2)) * 1.1;
+    // 0.9: the bounding sphere is loose for a flat sheet seen from above, and folding only shrinks it.
+    const dist = (radius / Math.sin(fov / 2)) * 0.9;
     const target = new Vector3(center[0], center[1], center[2]);
     const dir = new Vector3(0, 0.75, 1).normalize();
     camera.position.copy(target).addScaledVector(dir, dist);

@@ -73,6 +73,7 @@ export class FireSolver implements Solver {
   protected angleSafe = new Float64Array(0);
   protected fixed = new Uint8Array(0);
   protected pins: Pin[] = [];
+  protected fixedPins: Pin[] = [];
   protected pullNode = new Int32Array(0);
   protected pullTarget = new Float64Array(0);
   protected pullK = new Float64Array(0);
@@ -151,16 +152,18 @@ export class FireSolver implements Solver {
     if (!m) return { steps: 0, residual: NaN, converged: false };
     let rel = this.residualNow();
     let scale = rel.scale;
-    let taken = 0;
+    let taken = 0, fresh = true;
     while (rel.relative > tol && taken < maxSteps) {
       this.stepOnce(m);
       taken++;
+      fresh = false;
       if (taken % checkEvery === 0 || this.lastForceNorm <= tol * scale) {
         rel = this.residualNow();
         scale = rel.scale;
+        fresh = true;
       }
     }
-    if (taken > 0 && taken % checkEvery !== 0) rel = this.residualNow();
+    if (!fresh) rel = this.residualNow();
     return { steps: taken, residual: rel.relative, converged: rel.relative <= tol };
   }
 
@@ -279,41 +282,49 @@ export class FireSolver implements Solver {
     this.steps++;
   }
 
-  /** FIRE's velocity control and one semi-implicit Euler step (header comment). */
+  /**
+   * FIRE's velocity control and one semi-implicit Euler step (header comment). The three global sums it needs,
+   * F·v, |v|²_M and |F|²_M⁻¹, are all taken before the kick (|v + dt M⁻¹F|²_M = |v|²_M + 2dt F·v + dt²|F|²_M⁻¹), so
+   * one reduction of three numbers per step suffices; a GPU does the same with one RGBA reduction pyramid.
+   */
   protected integrate(m: OrigamiModel): void {
     const { x, v, f, mass, opts } = this;
     const n = m.nodeCount;
-    let P = 0, v2 = 0;
-    for (let d = 0; d < 3 * n; d++) { P += f[d] * v[d]; v2 += v[d] * v[d]; }
+    let P = 0, vm2 = 0, fm2 = 0;
+    for (let node = 0; node < n; node++) {
+      const o = 3 * node, mi = mass[node];
+      for (let d = o; d < o + 3; d++) {
+        P += f[d] * v[d];
+        vm2 += mi * v[d] * v[d];
+        fm2 += (f[d] * f[d]) / mi;
+      }
+    }
+    let reset = false;
     if (P > 0) {
       if (++this.positiveSteps > opts.nMin) {
         this.dt = Math.min(this.dt * opts.fInc, opts.dtMax);
         this.alpha *= opts.fAlpha;
       }
-    } else if (v2 > 0) {
+    } else if (vm2 > 0) {
       // Uphill: stop, and restart cautiously. (At rest, P = 0 is no sign of overshoot: nothing to undo.)
       this.positiveSteps = 0;
       this.dt = Math.max(this.dt * opts.fDec, opts.dtMin);
       this.alpha = opts.alphaStart;
-      v.fill(0);
+      reset = true;
+      P = 0;
+      vm2 = 0;
       this.restarts++;
     }
     const dt = this.dt, a = this.alpha;
-    let vm2 = 0, fm2 = 0;
-    for (let node = 0; node < n; node++) {
-      const o = 3 * node, w = dt / mass[node];
-      for (let d = o; d < o + 3; d++) {
-        v[d] += w * f[d];
-        vm2 += mass[node] * v[d] * v[d];
-        fm2 += (f[d] * f[d]) / mass[node];
-      }
-    }
-    const s = fm2 > 0 ? (a * Math.sqrt(vm2)) / Math.sqrt(fm2) : 0;
+    const kicked = Math.max(vm2 + 2 * dt * P + dt * dt * fm2, 0); // |v + dt M⁻¹F|²_M
     const keep = fm2 > 0 ? 1 - a : 1;
+    const s = fm2 > 0 ? (a * Math.sqrt(kicked)) / Math.sqrt(fm2) : 0;
     for (let node = 0; node < n; node++) {
-      const o = 3 * node, w = s / mass[node];
+      const o = 3 * node, inv = 1 / mass[node];
+      const w = (keep * dt + s) * inv;
       for (let d = o; d < o + 3; d++) {
-        v[d] = keep * v[d] + w * f[d];
+        const vd = reset ? 0 : v[d];
+        v[d] = keep * vd + w * f[d];
         x[d] += dt * v[d];
       }
     }
@@ -342,8 +353,6 @@ export class FireSolver implements Solver {
     for (const p of this.fixedPins) this.fixed[p.node] = 1;
     this.applyFixedPins();
   }
-
-  protected fixedPins: Pin[] = [];
 
   /** Pinned nodes sit at their targets with zero velocity (a moving boundary condition). */
   protected applyFixedPins(): void {

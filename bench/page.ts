@@ -5,13 +5,18 @@ import type { CreasePattern } from '../app/fold/types.ts';
 import { importPattern } from '../app/fold/import.ts';
 import { compileModel } from '../app/model/compile.ts';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
+import { FireSolver } from '../app/model/fireSolver.ts';
+import { solveStatic } from '../app/model/staticSolver.ts';
+import { alignedError } from '../app/model/kabsch.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../app/model/types.ts';
 import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
+import { GpuFireSolver } from '../app/gpgpu/GpuFireSolver.ts';
 import type { SolverHealth } from '../app/gpgpu/HealthMonitor.ts';
 import { miuraOri, type MiuraOptions } from '../patterns/generators/miura.ts';
 
 export interface RunOptions {
-  solver: 'gpu' | 'cpu';
+  /** gpu / cpu: the paper's explicit scheme; gpu-fire / cpu-fire: FIRE with Gershgorin masses. */
+  solver: 'gpu' | 'cpu' | 'gpu-fire' | 'cpu-fire';
   steps: number;
   params?: Partial<SolverParams>;
   foldPercent?: number;
@@ -49,20 +54,27 @@ const rendererString = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBG
 
 const gpu = new GpuSolver(renderer);
 const cpu = new CpuSolver();
+const gpuFire = new GpuFireSolver(renderer);
+const cpuFire = new FireSolver();
+const solvers = { gpu, cpu, 'gpu-fire': gpuFire, 'cpu-fire': cpuFire } as const;
 let model: OrigamiModel | null = null;
 
 function setModel(m: OrigamiModel): { nodeCount: number; beamCount: number; creaseCount: number; faceCount: number } {
   model = m;
   gpu.load(m);
   cpu.load(m);
+  gpuFire.load(m);
+  cpuFire.load(m);
+  references.clear();
   return { nodeCount: m.nodeCount, beamCount: m.beamCount, creaseCount: m.creaseCount, faceCount: m.faceCount };
 }
 
-const gpuFence = () => gpu.fence();
 
 async function run(opts: RunOptions): Promise<RunResult> {
   if (!model) throw new Error('lab.run: load a pattern first');
-  const solver = opts.solver === 'gpu' ? gpu : cpu;
+  const solver = solvers[opts.solver];
+  if (!solver) throw new Error(`lab.run: unknown solver "${opts.solver}"`);
+  const isGpu = solver instanceof GpuSolver;
   if (opts.reset !== false) {
     solver.reset();
     solver.setParams({ ...DEFAULT_PARAMS, ...opts.params });
@@ -71,22 +83,8 @@ async function run(opts: RunOptions): Promise<RunResult> {
   } else if (opts.params) solver.setParams(opts.params);
   if (opts.foldPercent !== undefined) solver.setFoldPercent(opts.foldPercent);
   if (opts.pins) solver.setPins(opts.pins);
-  if (opts.strain !== undefined) gpu.setStrainEnabled(opts.strain);
-  let seconds: number;
-  if (solver === gpu) {
-    await gpuFence();
-    const t0 = performance.now();
-    gpu.step(opts.steps);
-    await gpuFence();
-    const t1 = performance.now();
-    await gpuFence();
-    const t2 = performance.now();
-    seconds = Math.max(1e-6, (t1 - t0 - (t2 - t1)) / 1000);
-  } else {
-    const t0 = performance.now();
-    cpu.step(opts.steps);
-    seconds = Math.max(1e-6, (performance.now() - t0) / 1000);
-  }
+  if (opts.strain !== undefined && isGpu) solver.setStrainEnabled(opts.strain);
+  const seconds = await timedSteps(solver, opts.steps);
   const positions = Array.from(await solver.readPositions());
   const result: RunResult = {
     solver: solver.name,
@@ -97,21 +95,120 @@ async function run(opts: RunOptions): Promise<RunResult> {
     timeStep: solver.timeStep,
     positions,
   };
-  if (solver === gpu) {
-    await gpu.settleHealth();
-    result.health = { ...gpu.health };
+  if (isGpu) {
+    await solver.settleHealth();
+    result.health = { ...solver.health };
     if (opts.strain) {
-      const strain = await gpu.readStrain();
+      const strain = await solver.readStrain();
       if (strain) result.strain = Array.from(strain);
     }
   }
   return result;
 }
 
+/** Seconds spent by `n` steps (GPU: up to a 1×1 readback, whose own cost is subtracted). */
+async function timedSteps(solver: (typeof solvers)[keyof typeof solvers], n: number): Promise<number> {
+  if (solver instanceof GpuSolver) {
+    await solver.fence();
+    const t0 = performance.now();
+    solver.step(n);
+    await solver.fence();
+    const t1 = performance.now();
+    await solver.fence();
+    const t2 = performance.now();
+    return Math.max(1e-6, (t1 - t0 - (t2 - t1)) / 1000);
+  }
+  const t0 = performance.now();
+  solver.step(n);
+  return Math.max(1e-6, (performance.now() - t0) / 1000);
+}
+
+/** Newton references (staticSolver.ts) of the loaded model, per params and fold percent. */
+const references = new Map<string, Float64Array>();
+function reference(params: SolverParams, percent: number): Float64Array {
+  const key = JSON.stringify([params, percent]);
+  let ref = references.get(key);
+  if (!ref) {
+    const r = solveStatic(model!, params, percent);
+    if (!r.converged) throw new Error(`lab.convergence: Newton reference did not converge (residual ${r.residual})`);
+    ref = r.positions;
+    references.set(key, ref);
+  }
+  return ref;
+}
+
+export interface ConvergenceOptions {
+  solver: RunOptions['solver'];
+  params?: Partial<SolverParams>;
+  foldPercent: number;
+  maxSteps: number;
+  /** Steps between error samples (each sample is an async readback, not timed). */
+  sampleEvery: number;
+  /** Error thresholds, panel lengths (model units × model.scale). */
+  tols: number[];
+  /** Stop once the error is below the smallest tol (default true). */
+  stopAtLast?: boolean;
+}
+
+/**
+ * One convergence series from the rest state against the Newton reference, in the shape of bench/run.ts's
+ * BenchSeries (thresholds: the first sample from which the error stays ≤ tol to the end of the run), so the
+ * GPU rows can go through H's `addResult` / `--import` hook. Only stepping is timed.
+ */
+async function convergence(opts: ConvergenceOptions) {
+  if (!model) throw new Error('lab.convergence: load a pattern first');
+  const params = { ...DEFAULT_PARAMS, ...opts.params };
+  const ref = reference(params, opts.foldPercent);
+  const solver = solvers[opts.solver];
+  solver.reset();
+  solver.setPins([]);
+  solver.setParams(params);
+  solver.setFoldPercent(opts.foldPercent);
+  const stop = Math.min(...opts.tols);
+  const samples: { steps: number; ms: number; error: number }[] = [];
+  let steps = 0, ms = 0, diverged = false;
+  while (steps < opts.maxSteps) {
+    const n = Math.min(opts.sampleEvery, opts.maxSteps - steps);
+    ms += 1000 * (await timedSteps(solver, n));
+    steps += n;
+    const error = alignedError(await solver.readPositions(), ref).max * model.scale;
+    if (!Number.isFinite(error)) { diverged = true; break; }
+    samples.push({ steps, ms, error });
+    if (opts.stopAtLast !== false && error <= stop) break;
+  }
+  const thresholds = opts.tols.map((tol) => {
+    let k = samples.length;
+    while (k > 0 && samples[k - 1].error <= tol) k--;
+    if (k === samples.length) return { tol, steps: null, ms: null, cpuMs: null };
+    return { tol, steps: samples[k].steps, ms: Math.round(samples[k].ms * 10) / 10, cpuMs: null };
+  });
+  const point = (p: { steps: number; ms: number; error: number }) => ({
+    steps: p.steps, ms: Math.round(p.ms * 10) / 10, cpuMs: null, error: p.error,
+    angleErrorDeg: null, maxStrain: null, residual: null,
+  });
+  const last = samples[samples.length - 1];
+  return {
+    solver: opts.solver === 'gpu' ? `gpu-paper-zeta${params.damping}` : opts.solver,
+    label: opts.solver === 'gpu' || opts.solver === 'cpu' ? `paper explicit, ζ ${params.damping}` : 'FIRE, Gershgorin masses, dt_max 1',
+    source: solver instanceof GpuSolver ? `gpu-f32 (${rendererString})` : 'cpu-f64 (browser)',
+    settings: opts.solver.endsWith('fire') ? { dtStart: 1, dtMax: 1 } : { damping: params.damping, dtFactor: params.dtFactor },
+    sampleEvery: opts.sampleEvery,
+    diverged,
+    budget: { steps: opts.maxSteps },
+    thresholds,
+    final: last ? point(last) : null,
+    // Log-spaced points (5 % apart in steps) and the last one, as bench/cpu.ts keeps them.
+    points: samples.filter((p, i) => i === samples.length - 1 || i === 0 ||
+      Math.floor(Math.log(p.steps) / Math.log(1.05)) !== Math.floor(Math.log(samples[i - 1].steps) / Math.log(1.05))).map(point),
+  };
+}
+
 const lab = {
   renderer: rendererString,
   gpu,
   cpu,
+  gpuFire,
+  cpuFire,
   get model(): OrigamiModel | null {
     return model;
   },
@@ -132,6 +229,7 @@ const lab = {
     return setModel(compileModel(pattern));
   },
   run,
+  convergence,
 };
 
 declare global {

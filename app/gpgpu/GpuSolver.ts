@@ -21,7 +21,8 @@ export interface GpuSolverOptions {
   healthInterval?: number;
 }
 
-interface Loaded {
+/** Per-model GPU resources (exported for GpuFireSolver, which extends this class). */
+export interface Loaded {
   model: OrigamiModel;
   packed: PackedModel;
   textures: Record<
@@ -50,15 +51,15 @@ interface Loaded {
 }
 
 export class GpuSolver implements Solver, PositionSource {
-  readonly name = 'gpu-webgl2-f32';
-  private readonly renderer: WebGLRenderer;
+  readonly name: string = 'gpu-webgl2-f32';
+  protected readonly renderer: WebGLRenderer;
   private readonly healthInterval: number;
-  private params: SolverParams = { ...DEFAULT_PARAMS };
-  private foldFraction = 0;
-  private loaded: Loaded | null = null;
+  protected params: SolverParams = { ...DEFAULT_PARAMS };
+  protected foldFraction = 0;
+  protected loaded: Loaded | null = null;
   private dt = 0;
   private strainEnabled = false;
-  private strainFresh = false;
+  protected strainFresh = false;
   private pinsToSnap = false;
   private readonly creasePass: FullScreenPass;
   private readonly nodePass: FullScreenPass;
@@ -308,8 +309,13 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   // ---- passes ----
-  private runStep(l: Loaded): void {
-    const h = l.health.state;
+  protected runStep(l: Loaded): void {
+    this.runCreasePass(l);
+    this.runNodePass(l);
+  }
+
+  /** Pass 1: fold angles (unwrapped), torques and flap gradients per crease; shared with GpuFireSolver. */
+  protected runCreasePass(l: Loaded): void {
     const m = l.model;
     if (m.creaseCount > 0) {
       const cu = this.creasePass.uniforms;
@@ -324,6 +330,11 @@ export class GpuSolver implements Solver, PositionSource {
       this.creasePass.run(this.renderer, l.crease.write);
       l.crease.swap();
     }
+  }
+
+  private runNodePass(l: Loaded): void {
+    const h = l.health.state;
+    const m = l.model;
     const nu = this.nodePass.uniforms;
     nu.uPos.value = l.state.read.textures[0];
     nu.uVel.value = l.state.read.textures[1];
@@ -346,7 +357,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.strainFresh = false;
   }
 
-  private runStrain(l: Loaded): void {
+  protected runStrain(l: Loaded): void {
     if (!l.strain) return;
     const su = this.strainPass.uniforms;
     su.uPos.value = l.state.read.textures[0];
@@ -369,7 +380,7 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   /** Last good snapshot back into the state; called by the health monitor when a check comes back bad. */
-  private restore(l: Loaded): void {
+  protected restore(l: Loaded): void {
     if (this.loaded !== l) return;
     this.compute(() => {
       l.health.restoreInto(l.state, l.crease, this.copy3);
@@ -384,7 +395,7 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   /** Runs passes with the renderer's own state saved and restored (as three's GPUComputationRenderer does). */
-  private compute(fn: () => void): void {
+  protected compute(fn: () => void): void {
     const r = this.renderer;
     const target = r.getRenderTarget();
     const xr = r.xr.enabled;
@@ -403,7 +414,7 @@ export class GpuSolver implements Solver, PositionSource {
     }
   }
 
-  private need(): Loaded {
+  protected need(): Loaded {
     if (!this.loaded) throw new Error('GpuSolver: load(model) first');
     return this.loaded;
   }

@@ -1,5 +1,7 @@
 // Pass 2 of a step, one texel per node, two outputs (MRT): gathers every force on the node through its CSR lists
 // (beams, creases from pass 1, faces), then integrates (semi-implicit Euler: v += F/m dt, x += v dt).
+// With FIRE_FORCES defined (GpuFireSolver) the same gather runs without damping and writes the force and this
+// node's share of FIRE's global sums instead of integrating: FIRE's update needs those sums first.
 // Velocity and position come out of one pass because both need only this node's force: a separate position pass
 // would only re-read what this one already has.
 precision highp float;
@@ -22,9 +24,14 @@ uniform float uEA;
 uniform float uZeta;
 uniform float uKFace;
 uniform float uBound;             // |x| beyond this is a blow-up (the health check's bound)
-
+#ifdef FIRE_FORCES
+uniform sampler2D uMass;          // .x: FIRE's per-node Gershgorin mass
+layout(location = 0) out vec4 outForce; // F (pins, pulls included), w: 1 when F was not finite (then F = 0)
+layout(location = 1) out vec4 outTerms; // F·v, m|v|², |F|²/m, |F|²: summed by app/gpgpu/Reduction.ts
+#else
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outVel;
+#endif
 
 const float PI = 3.141592653589793;
 
@@ -77,7 +84,11 @@ void main() {
   int w = textureSize(uPos, 0).x;
   int node = t.y * w + t.x;
   if (node >= uCount) {
+#ifdef FIRE_FORCES
+    outForce = vec4(0.0); outTerms = vec4(0.0);
+#else
     outPos = vec4(0.0); outVel = vec4(0.0);
+#endif
     return;
   }
   vec4 p4 = texelFetch(uPos, t, 0);
@@ -89,9 +100,14 @@ void main() {
   int slot = int(info.w);
   vec4 pin = slot >= 0 ? fetch(uPins, slot) : vec4(0.0);
   if (slot >= 0 && pin.w < 0.0) {
+#ifdef FIRE_FORCES
+    // Hard pin: no force, no velocity, nothing in the sums (the CPU FIRE zeroes pinned forces too).
+    outForce = vec4(0.0); outTerms = vec4(0.0);
+#else
     // Hard pin: the node sits exactly at its target.
     outPos = vec4(pin.xyz, p4.w);
     outVel = vec4(0.0);
+#endif
     return;
   }
 
@@ -108,7 +124,9 @@ void main() {
     float l = length(d);
     float k = uEA / b.z;
     if (l > 0.0) f += (k * (l - b.z) / l) * d;
+#ifndef FIRE_FORCES
     f += (2.0 * uZeta * sqrt(k * b.w)) * (texelFetch(uVel, ot, 0).xyz - v);
+#endif
   }
   // Creases: τ ∇θ with ∇_j = (a−1)∇_i − b∇_l, ∇_k = (b−1)∇_l − a∇_i.
   int cw = textureSize(uCreaseEntries, 0).x;
@@ -160,6 +178,16 @@ void main() {
   }
   if (slot >= 0) f += pin.w * (pin.xyz - x); // a pull: spring toward the target
 
+#ifdef FIRE_FORCES
+  // A non-finite force is dropped (and flagged, so the update holds the node and the health check recovers):
+  // one bad node must not turn the global sums, and with them every node, into NaN.
+  float bad = finite3(f) ? 0.0 : 1.0;
+  if (bad > 0.0) f = vec3(0.0);
+  float m = texelFetch(uMass, t, 0).x;
+  float f2 = dot(f, f);
+  outForce = vec4(f, bad);
+  outTerms = vec4(dot(f, v), m * dot(v, v), f2 / m, f2);
+#else
   vec3 v1 = v + (uDt / info.z) * f;
   vec3 x1 = x + uDt * v1;
   if (finite3(v1) && all(lessThanEqual(abs(x1), vec3(uBound)))) {
@@ -171,4 +199,5 @@ void main() {
     outPos = vec4(x, 1.0);
     outVel = vec4(0.0);
   }
+#endif
 }

@@ -1,0 +1,270 @@
+// FIRE (Bitzek et al., PRL 97, 170201, 2006) on the GPU with per-node Gershgorin masses: the same energy and force
+// code as GpuSolver (crease pass, node gather), with the paper's damped integration replaced by FIRE's update, so
+// the sheet settles in tens of times fewer steps, stiff material included (NUMERICS.md). The rule and constants are
+// app/model/fireSolver.ts's, so the two can be compared step for step.
+//
+// Passes per step: crease → forces (node.frag.glsl, FIRE_FORCES: F and per-node F·v, m|v|², |F|²/m, |F|²) →
+// sum pyramid to 1×1 (Reduction) → fireState (1×1: P > 0 or not, dt, α, restart; ping-pong) → fireUpdate (per node,
+// reads the 1×1 mixing texel). No CPU readback per step; the CPU only uploads masses when params or pulls change.
+import type { DataTexture, WebGLRenderTarget } from 'three';
+import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
+import { FIRE_DEFAULTS, type FireOptions } from '../model/fireSolver.ts';
+import { gershgorinMasses } from '../model/nodeMasses.ts';
+import nodeShader from '../shaders/node.frag.glsl?raw';
+import fireStateShader from '../shaders/fireState.frag.glsl?raw';
+import fireUpdateShader from '../shaders/fireUpdate.frag.glsl?raw';
+import { FullScreenPass } from './FullScreenPass.ts';
+import { GpuSolver, type GpuSolverOptions, type Loaded } from './GpuSolver.ts';
+import { makeFloatTarget, PingPong } from './PingPong.ts';
+import { Reduction } from './Reduction.ts';
+import { dataTexture } from './dataTexture.ts';
+
+/** FIRE's scalar state as the GPU holds it (read back asynchronously, for tests and diagnostics). */
+export interface GpuFireState {
+  dt: number;
+  alpha: number;
+  /** Steps with P > 0 in a row. */
+  positiveSteps: number;
+  /** Restarts caused by P ≤ 0 since the last load/reset. */
+  restarts: number;
+  /** Sums of the last step: F·v, Σ m|v|², Σ |F|²/m, and ‖F‖₂ (free nodes, pulls included). */
+  power: number;
+  velocityNorm2: number;
+  forceNorm2Weighted: number;
+  forceNorm: number;
+}
+
+interface FireResources {
+  loaded: Loaded;
+  mass: DataTexture;
+  massData: Float32Array;
+  /** F (0), per-node terms of the sums (1). */
+  forces: WebGLRenderTarget;
+  sums: Reduction;
+  /** dt, α, positive, restarts (0) · zero-v, keep, s, dt (1). */
+  scalar: PingPong;
+}
+
+export class GpuFireSolver extends GpuSolver {
+  override readonly name: string = 'gpu-fire-f32';
+  private readonly fireOpts: FireOptions;
+  private readonly forcePass: FullScreenPass;
+  private readonly statePass: FullScreenPass;
+  private readonly updatePass: FullScreenPass;
+  private fire: FireResources | null = null;
+  /** 0: none; 1: restart FIRE on the next step; 2: that, and zero the restart count (load/reset). */
+  private restartPending: 0 | 1 | 2 = 2;
+  /** Pulls (node, |k|) the uploaded masses were computed with: moving a pull's target does not change them. */
+  private massKey = '';
+  private pinList: Pin[] = [];
+
+  constructor(renderer: ConstructorParameters<typeof GpuSolver>[0], options: GpuSolverOptions & { fire?: Partial<FireOptions> } = {}) {
+    super(renderer, options);
+    this.fireOpts = { ...FIRE_DEFAULTS, ...options.fire };
+    const u = () => ({ value: null as unknown });
+    this.forcePass = new FullScreenPass(nodeShader, {
+      uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
+      uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(), uMass: u(),
+      uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
+      uBound: { value: 0 },
+    }, { FIRE_FORCES: 1 });
+    const o = this.fireOpts;
+    this.statePass = new FullScreenPass(fireStateShader, {
+      uSums: u(), uState: u(), uRestart: { value: 1 },
+      uDtStart: { value: o.dtStart }, uDtMax: { value: o.dtMax }, uDtMin: { value: o.dtMin },
+      uFInc: { value: o.fInc }, uFDec: { value: o.fDec }, uAlphaStart: { value: o.alphaStart },
+      uFAlpha: { value: o.fAlpha }, uNMin: { value: o.nMin },
+    });
+    this.updatePass = new FullScreenPass(fireUpdateShader, {
+      uPos: u(), uVel: u(), uForce: u(), uMass: u(), uMix: u(), uInfo: u(), uPins: u(),
+      uCount: { value: 0 }, uBound: { value: 0 },
+    });
+  }
+
+  /** FIRE's largest step (times the health monitor's scale); the current dt lives on the GPU (readFireState). */
+  override get timeStep(): number {
+    return this.fireOpts.dtMax * (this.loaded?.health.state.dtScale ?? 1);
+  }
+
+  /** The per-node masses in use (float32, as uploaded). */
+  get masses(): Float32Array {
+    const f = this.needFire();
+    const n = f.loaded.model.nodeCount;
+    const out = new Float32Array(n);
+    for (let v = 0; v < n; v++) out[v] = f.massData[4 * v];
+    return out;
+  }
+
+  override load(model: OrigamiModel): void {
+    this.disposeFire();
+    this.massKey = '';
+    this.pinList = [];
+    super.load(model); // calls setParams and reset: both only mark a restart while `fire` is null
+    const l = this.need();
+    const lay = l.packed.restPositions.layout;
+    const massData = new Float32Array(lay.width * lay.height * 4);
+    this.fire = {
+      loaded: l,
+      massData,
+      mass: dataTexture(massData, lay.width, lay.height),
+      forces: makeFloatTarget(lay.width, lay.height, 2),
+      sums: new Reduction(lay.width, lay.height, 'sum'),
+      scalar: new PingPong(1, 1, 2),
+    };
+    this.updateMasses(true);
+    this.restartPending = 2;
+  }
+
+  // The restart rule of app/model/fireSolver.ts: a changed value (not a repeated one) restarts; params and pulls
+  // also recompute the masses.
+  override setParams(params: Partial<SolverParams>): void {
+    const before = this.params;
+    super.setParams(params);
+    const after = this.params;
+    const changed = (Object.keys(after) as (keyof SolverParams)[]).some((k) => after[k] !== before[k]);
+    if (!changed) return;
+    this.updateMasses(true);
+    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+  }
+
+  override setFoldPercent(percent: number): void {
+    const ff = percent / 100;
+    if (!Number.isFinite(ff) || ff === this.foldFraction) return;
+    super.setFoldPercent(percent);
+    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+  }
+
+  override setPins(pins: readonly Pin[]): void {
+    if (samePins(pins, this.pinList)) return;
+    super.setPins(pins); // validates (throws on bad pins) before anything changes here
+    this.pinList = pins.map((p) => ({ ...p }));
+    this.updateMasses(false);
+    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+  }
+
+  override reset(): void {
+    super.reset();
+    this.restartPending = 2;
+  }
+
+  override dispose(): void {
+    this.disposeFire();
+    super.dispose();
+    for (const p of [this.forcePass, this.statePass, this.updatePass]) p.dispose();
+  }
+
+  /** FIRE's scalar state and last sums, read back asynchronously (never needed per step). */
+  async readFireState(): Promise<GpuFireState> {
+    const f = this.needFire();
+    const r = this.renderer;
+    const st = new Float32Array(4);
+    const sums = new Float32Array(4);
+    await r.readRenderTargetPixelsAsync(f.scalar.read, 0, 0, 1, 1, st, undefined, 0);
+    await r.readRenderTargetPixelsAsync(f.sums.resultTarget, 0, 0, 1, 1, sums, undefined, 0);
+    return {
+      dt: st[0], alpha: st[1], positiveSteps: st[2], restarts: st[3],
+      power: sums[0], velocityNorm2: sums[1], forceNorm2Weighted: sums[2], forceNorm: Math.sqrt(sums[3]),
+    };
+  }
+
+  protected override restore(l: Loaded): void {
+    super.restore(l);
+    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2; // the snapshot has no FIRE state: start it afresh (with the health's smaller dt)
+  }
+
+  protected override runStep(l: Loaded): void {
+    const f = this.fire;
+    if (!f || f.loaded !== l) return;
+    this.runCreasePass(l);
+    const m = l.model;
+
+    const fu = this.forcePass.uniforms;
+    fu.uPos.value = l.state.read.textures[0];
+    fu.uVel.value = l.state.read.textures[1];
+    fu.uAdjacency.value = l.textures.adjacency;
+    fu.uInfo.value = l.textures.info;
+    fu.uBeamEntries.value = l.textures.beamEntries;
+    fu.uCreaseEntries.value = l.textures.creaseEntries;
+    fu.uCreaseFlapI.value = l.crease.read.textures[1];
+    fu.uCreaseFlapL.value = l.crease.read.textures[2];
+    fu.uFaceEntries.value = l.textures.faceEntries;
+    fu.uPins.value = l.pins.texture;
+    fu.uMass.value = f.mass;
+    fu.uCount.value = m.nodeCount;
+    fu.uEA.value = this.params.EA;
+    fu.uKFace.value = this.params.kFace;
+    fu.uBound.value = l.bound;
+    this.forcePass.run(this.renderer, f.forces);
+
+    const sums = f.sums.run(this.renderer, f.forces.textures[1]);
+
+    const scale = l.health.state.dtScale;
+    const su = this.statePass.uniforms;
+    su.uSums.value = sums;
+    su.uState.value = f.scalar.read.textures[0];
+    su.uRestart.value = this.restartPending;
+    su.uDtStart.value = this.fireOpts.dtStart * scale;
+    su.uDtMax.value = this.fireOpts.dtMax * scale;
+    su.uDtMin.value = this.fireOpts.dtMin * scale;
+    this.statePass.run(this.renderer, f.scalar.write);
+    f.scalar.swap();
+    this.restartPending = 0;
+
+    const uu = this.updatePass.uniforms;
+    uu.uPos.value = l.state.read.textures[0];
+    uu.uVel.value = l.state.read.textures[1];
+    uu.uForce.value = f.forces.textures[0];
+    uu.uMass.value = f.mass;
+    uu.uMix.value = f.scalar.read.textures[1];
+    uu.uInfo.value = l.textures.info;
+    uu.uPins.value = l.pins.texture;
+    uu.uCount.value = m.nodeCount;
+    uu.uBound.value = l.bound;
+    this.updatePass.run(this.renderer, l.state.write);
+    l.state.swap();
+    this.strainFresh = false;
+  }
+
+  /** Gershgorin masses (nodeMasses.ts, as the CPU FIRE) into the mass texture, when params or pulls changed. */
+  private updateMasses(force: boolean): void {
+    const f = this.fire;
+    if (!f) return;
+    const key = this.pinList
+      .filter((p) => Number.isFinite(p.stiffness ?? Infinity))
+      .map((p) => `${p.node}:${Math.abs(p.stiffness as number)}`)
+      .join(',');
+    if (!force && key === this.massKey) return;
+    this.massKey = key;
+    const m = f.loaded.model;
+    const mass = gershgorinMasses(m, this.params, m.restPositions, this.pinList);
+    for (let v = 0; v < m.nodeCount; v++) f.massData[4 * v] = mass[v];
+    f.mass.needsUpdate = true;
+  }
+
+  private needFire(): FireResources {
+    const f = this.fire;
+    if (!f || f.loaded !== this.loaded) throw new Error('GpuFireSolver: load(model) first');
+    return f;
+  }
+
+  private disposeFire(): void {
+    const f = this.fire;
+    if (!f) return;
+    f.mass.dispose();
+    f.forces.dispose();
+    f.sums.dispose();
+    f.scalar.dispose();
+    this.fire = null;
+  }
+}
+
+function samePins(a: readonly Pin[], b: readonly Pin[]): boolean {
+  if (a.length !== b.length) return false;
+  for (let t = 0; t < a.length; t++) {
+    const p = a[t], q = b[t];
+    if (p.node !== q.node || p.x !== q.x || p.y !== q.y || p.z !== q.z || (p.stiffness ?? Infinity) !== (q.stiffness ?? Infinity)) {
+      return false;
+    }
+  }
+  return true;
+}

@@ -20,7 +20,8 @@ export const BACKGROUND = '#1f242c';
 
 function Sheet() {
   const current = useOrigami((s) => s.current);
-  const matrix = useMemo(() => (current ? internalToWorld(current.model) : null), [current]);
+  const placement = useOrigami((s) => s.placement);
+  const matrix = useMemo(() => (current ? internalToWorld(current.model, undefined, placement) : null), [current, placement]);
   if (!current || !matrix) return null;
   return (
     <>
@@ -28,7 +29,7 @@ function Sheet() {
         <OrigamiMesh model={current.model} />
         <CreaseLines pattern={current.pattern} />
       </group>
-      <CameraFraming model={current.model} />
+      <CameraFraming model={current.model} center={placement} />
     </>
   );
 }

@@ -27,6 +27,8 @@ export interface OrigamiState {
   current: LoadedPattern | null;
   /** Plain-words message of the last import or solver failure; null once dismissed or after a good load. */
   lastError: string | null;
+  /** World position (metres, y-up) of the sheet's centre: origin on the desktop, table height in XR. */
+  placement: readonly [number, number, number];
 
   setFoldPercent(p: number): void;
   setParams(p: Partial<SolverParams>): void;
@@ -36,6 +38,7 @@ export interface OrigamiState {
   setStepsPerFrame(n: number): void;
   setCurrent(c: LoadedPattern): void;
   setError(message: string | null): void;
+  setPlacement(p: readonly [number, number, number]): void;
 }
 
 /** Explicit steps are cheap on the GPU and costly on the CPU; these defaults keep ~60 fps on a laptop. */
@@ -55,6 +58,7 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   stepsPerFrame: DEFAULT_STEPS_PER_FRAME.gpu,
   current: null,
   lastError: null,
+  placement: [0, 0, 0],
 
   setFoldPercent: (p) => {
     const v = clampFoldPercent(p);
@@ -76,4 +80,8 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   },
   setCurrent: (c) => set({ current: c, lastError: null }),
   setError: (message) => set({ lastError: message }),
+  setPlacement: (p) => {
+    if (!p.every((v) => Number.isFinite(v))) throw new Error(`placement must be 3 finite numbers, got ${JSON.stringify(p)}`);
+    set({ placement: [p[0], p[1], p[2]] });
+  },
 }));

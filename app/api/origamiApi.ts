@@ -126,7 +126,7 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     async worldMatrix() {
       const m = sim.currentModel;
       if (!m) throw new Error('worldMatrix: no model loaded yet');
-      return Array.from(patternToWorld(m, new Matrix4()).elements);
+      return Array.from(patternToWorld(m, new Matrix4(), useOrigami.getState().placement).elements);
     },
   };
 }

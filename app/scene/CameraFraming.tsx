@@ -29,6 +29,6 @@ export function CameraFraming({ model, center = [0, 0, 0] }: { model: OrigamiMod
     }
     // Re-frame on a new model only, not on every render.
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [model, camera, controls]);
+  }, [model, camera, controls, center[0], center[1], center[2]]);
   return null;
 }

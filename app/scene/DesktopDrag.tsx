@@ -5,6 +5,7 @@
 import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import { Matrix4, Plane, Raycaster, Vector2, Vector3 } from 'three';
+import { useOrigami } from '../store';
 import { simulation } from './simulation';
 import { patternToWorld } from './worldFrame';
 
@@ -55,7 +56,7 @@ export function DesktopDrag() {
     /** Screen position (CSS px, relative to the page) of a point in the pattern frame. */
     const project = (p: readonly number[]): [number, number] => {
       const model = simulation.currentModel!;
-      patternToWorld(model, toWorld);
+      patternToWorld(model, toWorld, useOrigami.getState().placement);
       v.set(p[0], p[1], p[2]).applyMatrix4(toWorld).project(camera);
       const r = el.getBoundingClientRect();
       return [r.left + ((v.x + 1) / 2) * r.width, r.top + ((1 - v.y) / 2) * r.height];
@@ -91,7 +92,7 @@ export function DesktopDrag() {
       if (controls) controls.enabled = false;
       el.setPointerCapture(e.pointerId);
       const model = simulation.currentModel!;
-      patternToWorld(model, toWorld);
+      patternToWorld(model, toWorld, useOrigami.getState().placement);
       const p = cache[best];
       v.set(p[0], p[1], p[2]).applyMatrix4(toWorld);
       plane.setFromNormalAndCoplanarPoint(camera.getWorldDirection(hit).negate(), v);

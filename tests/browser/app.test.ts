@@ -204,3 +204,16 @@ describe('desktop drag', () => {
     expect(t.errors).toEqual([]);
   });
 });
+
+describe('harness', () => {
+  test('a missing Chromium fails loudly with what to do (never a silent skip)', async () => {
+    const saved = process.env.CHROMIUM_PATH;
+    process.env.CHROMIUM_PATH = '/nonexistent/chromium';
+    try {
+      await expect(startHarness()).rejects.toThrow(/Chromium not found at \/nonexistent\/chromium.*(install|CHROMIUM_PATH)/);
+    } finally {
+      if (saved === undefined) delete process.env.CHROMIUM_PATH;
+      else process.env.CHROMIUM_PATH = saved;
+    }
+  });
+});

@@ -67,6 +67,7 @@ export class Simulation {
 
   private uploadPending = false;
   private recoveriesSeen = 0;
+  private projector: ((vertex: number) => [number, number]) | null = null;
   /** CPU strain scratch (per beam, per node), sized on load. */
   private beamStrainScratch = new Float64Array(0);
   private nodeStrainScratch = new Float64Array(0);
@@ -120,8 +121,6 @@ export class Simulation {
     }
   }
 
-  private projector: ((vertex: number) => [number, number]) | null = null;
-
   /** The desktop view registers how to put a vertex on screen (for screenPoint and UI automation). */
   setProjector(f: ((vertex: number) => [number, number]) | null): void {
     this.projector = f;
@@ -152,7 +151,10 @@ export class Simulation {
     const s = useOrigami.getState();
     this.sync();
     const now = performance.now();
-    if (!s.paused && s.stepsPerFrame > 0) this.advance(s.stepsPerFrame);
+    if (!s.paused && s.stepsPerFrame > 0) {
+      this.advance(s.stepsPerFrame);
+      this.windowSteps += s.stepsPerFrame; // only the frame loop's steps make stepsPerSecond
+    }
     this.frames++;
     if (this.windowStart === 0) this.windowStart = now;
     if (now - this.windowStart >= 500) {
@@ -323,7 +325,6 @@ export class Simulation {
   private advance(n: number): void {
     this.solver!.step(n);
     this.stepsTotal += n;
-    this.windowSteps += n;
     this.requestUpload();
   }
 

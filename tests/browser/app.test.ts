@@ -205,6 +205,20 @@ describe('desktop drag', () => {
   });
 });
 
+describe('panel', () => {
+  test('the panel picks examples and toggles pause; API changes show in the panel', async () => {
+    const page = t.page;
+    await page.locator('#leva__root select#pattern').selectOption({ label: 'Bird base' });
+    await expect.poll(async () => (await page.evaluate(() => window.origami!.stats())).pattern, { timeout: 10_000 }).toBe('bird-base.fold');
+    await page.evaluate(() => window.origami!.setFoldPercent(-30));
+    await expect.poll(() => page.locator('#leva__root input').evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value))).toContain('-30');
+    const before = (await page.evaluate(() => window.origami!.stats())).paused;
+    await page.getByText('play / pause').click();
+    expect((await page.evaluate(() => window.origami!.stats())).paused).toBe(!before);
+    expect(t.errors).toEqual([]);
+  });
+});
+
 describe('harness', () => {
   test('a missing Chromium fails loudly with what to do (never a silent skip)', async () => {
     const saved = process.env.CHROMIUM_PATH;

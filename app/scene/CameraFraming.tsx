@@ -27,8 +27,7 @@ export function CameraFraming({ model, center = [0, 0, 0] }: { model: OrigamiMod
       controls.target.copy(target);
       controls.update();
     }
-    // Re-frame on a new model only, not on every render.
-    // eslint-disable-next-line react-hooks/exhaustive-deps
+    // Re-frame on a new model or placement only, not on every render.
   }, [model, camera, controls, center[0], center[1], center[2]]);
   return null;
 }

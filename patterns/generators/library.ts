@@ -2,6 +2,7 @@
 // in memory and compare.
 import type { FoldFile } from '../../app/fold/types.ts';
 import { birdBase, frogBase, squareBase, waterbombBase } from './bases.ts';
+import { crane } from './crane.ts';
 import { flasher } from './flasher.ts';
 import { hypar } from './hypar.ts';
 import { kirigamiLattice } from './kirigami.ts';
@@ -36,6 +37,7 @@ export const LIBRARY: Readonly<Record<string, () => FoldFile>> = {
   'waterbomb-base.fold': waterbombBase,
   'bird-base.fold': birdBase,
   'frog-base.fold': frogBase,
+  'crane.fold': crane,
   'yoshimura.fold': () => yoshimura(),
   'waterbomb-tessellation.fold': () => waterbombTessellation(),
   'resch-triangles.fold': () => resch(),

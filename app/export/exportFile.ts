@@ -1,0 +1,48 @@
+// One entry point for the UI's export buttons: the loaded pattern, its compiled model and the positions read
+// back (asynchronously) from the solver → a named file. Pure: the download itself is the UI's job.
+import { foldedStateToFold, stringifyFold } from '../fold/exportFold';
+import type { CreasePattern } from '../fold/types';
+import type { OrigamiModel } from '../model/types';
+import { creasePatternToSvg } from './creasePatternSvg';
+import { meshToGlb } from './glb';
+import { flattenPositions, type MeshData } from './meshData';
+import { meshToObj } from './obj';
+import { meshToStl } from './stl';
+
+export type ExportKind = 'fold' | 'obj' | 'stl' | 'glb' | 'svg';
+export const EXPORT_KINDS: readonly ExportKind[] = ['fold', 'obj', 'stl', 'glb', 'svg'];
+
+export interface ExportedFile {
+  filename: string;
+  mime: string;
+  data: string | ArrayBuffer;
+}
+
+export interface ExportInput {
+  pattern: CreasePattern;
+  model: OrigamiModel;
+  /** xyz per vertex, pattern frame (window.origami.positions()); not needed for 'svg'. */
+  positions?: readonly (readonly number[])[];
+  /** Base of the file name, e.g. 'miura-ori'. */
+  baseName: string;
+}
+
+export function exportFile(kind: ExportKind, input: ExportInput): ExportedFile {
+  const base = input.baseName.replace(/\.[a-z0-9]+$/i, '').replace(/[^\w.-]+/g, '_') || 'origami';
+  if (kind === 'svg') {
+    return { filename: `${base}-cp.svg`, mime: 'image/svg+xml', data: creasePatternToSvg(input.pattern) };
+  }
+  if (!input.positions) throw new Error(`${kind.toUpperCase()} export: no positions were read from the solver`);
+  const flat = flattenPositions(input.positions);
+  if (kind === 'fold') {
+    const fold = foldedStateToFold(input.pattern, flat, { title: input.pattern.file_title ?? base });
+    return { filename: `${base}-folded.fold`, mime: 'application/json', data: stringifyFold(fold) };
+  }
+  if (flat.length !== 3 * input.model.nodeCount) {
+    throw new Error(`${kind.toUpperCase()} export: got ${flat.length / 3} positions for ${input.model.nodeCount} nodes`);
+  }
+  const mesh: MeshData = { positions: flat, triangles: input.model.faces };
+  if (kind === 'obj') return { filename: `${base}.obj`, mime: 'text/plain', data: meshToObj(mesh, base) };
+  if (kind === 'stl') return { filename: `${base}.stl`, mime: 'model/stl', data: meshToStl(mesh) };
+  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: meshToGlb(mesh, { name: base }) };
+}

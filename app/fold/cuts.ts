@@ -1,7 +1,7 @@
 // Stage 3: cut (C) edges become two boundary (B) edges. Around each vertex the face corners are grouped by the
 // non-cut edges they share; every group after the first gets its own copy of the vertex (appended at the end, so
 // original indices survive). A cut ending inside the sheet leaves its end shared (one group); a vertex in the
-// middle of a cut line, or where a cut meets the boundary, splits.
+// middle of a cut line, or where a cut meets the boundary, splits. Vertices on no cut never split.
 
 import type { Assignment } from './types.ts';
 import { FoldError } from './types.ts';
@@ -65,12 +65,18 @@ export function applyCuts(m: CutInput): { duplicated: number; cutEdges: number; 
     union(base[f1] + k1, base[f2] + ((k2 + 1) % n2)); // at a
     union(base[f1] + ((k1 + 1) % n1), base[f2] + k2); // at b
   }
+  // Only a vertex on a cut splits: elsewhere corner groups are separate only where paper meets at a single point
+  // (a hole touching the sheet's edge or another hole at a vertex), which stays one shared vertex, as it is when
+  // the pattern has no cut at all.
+  const onCut = new Uint8Array(nv);
+  for (let e = 0; e < ne; e++) if (m.assignment[e] === 'C') onCut[m.ev[2 * e]] = onCut[m.ev[2 * e + 1]] = 1;
   // One copy per corner group; the group holding the vertex's first corner keeps the original index.
   const copyOfGroup = new Map<number, number>();
   const firstGroup = new Int32Array(nv).fill(-1);
   let duplicated = 0;
   const cornerVertex = (f: number, k: number): number => {
     const v = m.faces[f][k];
+    if (!onCut[v]) return v;
     const g = find(base[f] + k);
     let c = copyOfGroup.get(g);
     if (c === undefined) {

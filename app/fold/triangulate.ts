@@ -39,6 +39,7 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
     }
   }
   repairDropped(tris, global, flat);
+  repairGaps(tris, global, flat, rings);
 
   // Fixed edges: the sides of the rings, by global key.
   const nvKey = Math.max(...global) + 1;
@@ -112,6 +113,79 @@ function repairDropped(tris: number[], global: number[], flat: number[]): void {
       }
     }
     present.add(global[l]);
+  }
+}
+
+/**
+ * Earcut may emit (or silently drop) a zero-area triangle where vertices are collinear, e.g. where a hole ring
+ * has a vertex on the line between two others, leaving a diagonal that runs through a vertex and has a triangle
+ * on one side only. Zero-area triangles are removed, then every diagonal with a triangle on one side only is
+ * split at the vertex lying on it (the far side of the gap), until each diagonal has two triangles.
+ */
+function repairGaps(tris: number[], global: number[], flat: number[], rings: number[][]): void {
+  const n = global.length;
+  const nvKey = Math.max(...global) + 1;
+  const gk = (a: number, b: number) => Math.min(global[a], global[b]) * nvKey + Math.max(global[a], global[b]);
+  const area2 = (a: number, b: number, c: number) =>
+    orient2d(flat[2 * a], flat[2 * a + 1], flat[2 * b], flat[2 * b + 1], flat[2 * c], flat[2 * c + 1]);
+  const len2 = (a: number, b: number) => (flat[2 * b] - flat[2 * a]) ** 2 + (flat[2 * b + 1] - flat[2 * a + 1]) ** 2;
+  let w = 0;
+  for (let t = 0; t < tris.length; t += 3) {
+    const a = tris[t], b = tris[t + 1], c = tris[t + 2];
+    // Degenerate to round-off: twice the area below 1e-14 of the longest side squared.
+    const l2 = Math.max(len2(a, b), len2(b, c), len2(c, a));
+    if (Math.abs(area2(a, b, c)) <= 1e-14 * l2) continue;
+    tris[w++] = a; tris[w++] = b; tris[w++] = c;
+  }
+  const removed = tris.length - w;
+  tris.length = w;
+  // Ring sides (global keys): their triangles are on the inside only, so they never count as gaps.
+  const ringSide = new Set<number>();
+  let off = 0;
+  for (const r of rings) {
+    for (let i = 0; i < r.length; i++) ringSide.add(gk(off + i, off + ((i + 1) % r.length)));
+    off += r.length;
+  }
+  const count = new Map<number, number>();
+  for (let t = 0; t < tris.length; t++) {
+    const kk = gk(tris[t], tris[t - (t % 3) + ((t % 3) + 1) % 3]);
+    count.set(kk, (count.get(kk) ?? 0) + 1);
+  }
+  if (removed === 0) {
+    let gap = false;
+    for (const [kk, c] of count) if (c === 1 && !ringSide.has(kk)) gap = true;
+    if (!gap) return;
+  }
+  // Bounded: every split adds one triangle and consumes a vertex lying on a gap side.
+  for (let guard = 0, t = 0; t < tris.length && guard < 4 * n + 16; ) {
+    let split = false;
+    for (let k = 0; k < 3 && !split; k++) {
+      const a = tris[t + k], b = tris[t + ((k + 1) % 3)], r = tris[t + ((k + 2) % 3)];
+      const kk = gk(a, b);
+      if (count.get(kk) !== 1 || ringSide.has(kk)) continue;
+      // The vertex nearest to side a–b strictly between its ends, within 1e-8 of its length.
+      const ax = flat[2 * a], ay = flat[2 * a + 1], bx = flat[2 * b], by = flat[2 * b + 1];
+      const l2 = len2(a, b);
+      let best = 1e-16 * l2, m = -1;
+      for (let l = 0; l < n; l++) {
+        if (global[l] === global[a] || global[l] === global[b] || global[l] === global[r]) continue;
+        const x = flat[2 * l], y = flat[2 * l + 1];
+        const s = ((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / l2;
+        if (!(s > 1e-9 && s < 1 - 1e-9)) continue;
+        const d = pointSegmentDist2(x, y, ax, ay, bx, by);
+        if (d <= best) { best = d; m = l; }
+      }
+      if (m < 0) continue;
+      tris[t] = a; tris[t + 1] = m; tris[t + 2] = r;
+      tris.push(m, b, r);
+      count.set(kk, 0);
+      for (const kk2 of [gk(a, m), gk(m, b)]) count.set(kk2, (count.get(kk2) ?? 0) + 1);
+      const kr = gk(m, r);
+      count.set(kr, (count.get(kr) ?? 0) + 2);
+      split = true;
+      guard++;
+    }
+    if (!split) t += 3;
   }
 }
 

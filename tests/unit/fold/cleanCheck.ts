@@ -53,7 +53,8 @@ export function checkPattern(cp: CreasePattern, opts: CheckOptions = {}): string
     if (a === 'C') p.push(`edge ${e} is still a cut`);
     if (onTri[e] !== want) p.push(`edge ${e} (${a}) is on ${onTri[e]} triangles, expected ${want}`);
   });
-  // Euler per component of the triangle mesh: V − E + F = 2 − (boundary loops) = 1 − holes.
+  // Euler per component of the triangle mesh (a planar 2-complex, pinched or not): V − E + F = 1 − holes, where
+  // every hole (bounded region without paper) and the outside each have one boundary cycle: 2 − cycles.
   const parent = Array.from({ length: nv }, (_, i) => i);
   const find = (x: number): number => (parent[x] === x ? x : (parent[x] = find(parent[x])));
   for (const [u, v] of E) parent[find(u)] = find(v);
@@ -70,7 +71,7 @@ export function checkPattern(cp: CreasePattern, opts: CheckOptions = {}): string
     c.e++;
   }
   for (const f of F) get(find(f[0])).f++;
-  const loops = boundaryLoops(cp);
+  const loops = boundaryLoops(cp, !opts.topologyOnly);
   for (const l of loops) get(find(l[0])).bl++;
   for (const [, c] of comp) {
     if (opts.skipEuler) break;
@@ -79,7 +80,8 @@ export function checkPattern(cp: CreasePattern, opts: CheckOptions = {}): string
   }
   if (opts.topologyOnly) return p;
 
-  // Area from boundary loops: even-odd nesting, loop areas by the shoelace formula.
+  // Area enclosed by the boundary cycles (Green's theorem): each runs with the paper on its left, so the
+  // signed shoelace sum is the outer areas minus the holes, islands in holes included, with no nesting needed.
   let loopArea = 0;
   for (const l of loops) {
     let a = 0;
@@ -87,11 +89,7 @@ export function checkPattern(cp: CreasePattern, opts: CheckOptions = {}): string
       const q = V[l[i]], r = V[l[(i + 1) % l.length]];
       a += q[0] * r[1] - r[0] * q[1];
     }
-    a = Math.abs(a) / 2;
-    // Depth: how many other loops contain a point just off this loop (its first edge's midpoint nudged both
-    // ways; take the side that lies inside this loop, i.e. the paper side).
-    const depth = nestingDepth(l, loops, V);
-    loopArea += depth % 2 === 0 ? a : -a;
+    loopArea += a / 2;
   }
   // Tolerance: 1e-9 of the squared coordinate scale, far above round-off, far below one missing triangle.
   if (Math.abs(loopArea - triArea) > 1e-9 * Math.max(scale * scale, 1e-30) * Math.max(1, F.length / 1e3)) {
@@ -101,62 +99,57 @@ export function checkPattern(cp: CreasePattern, opts: CheckOptions = {}): string
   return p;
 }
 
-/** Closed loops of B edges (walks each B edge once). */
-export function boundaryLoops(cp: CreasePattern): number[][] {
-  const adj = new Map<number, number[]>();
-  const E = cp.edges_vertices;
-  E.forEach(([u, v], e) => {
-    if (cp.edges_assignment[e] !== 'B') return;
-    (adj.get(u) ?? adj.set(u, []).get(u)!).push(e);
-    (adj.get(v) ?? adj.set(v, []).get(v)!).push(e);
-  });
+/**
+ * Boundary cycles, each oriented with the paper on its left (from the CCW triangles): the outer boundary of a
+ * component runs CCW, a hole's runs CW. Where several boundary cycles meet at one vertex (a hole touching the
+ * sheet's edge or another hole at a point), the walk leaves along the first boundary edge counter-clockwise from
+ * the edge it came in on, i.e. it follows the empty region on its right, so each cycle goes around exactly one
+ * region of the plane without paper (the outside or a hole). Without 2D geometry (topologyOnly) it takes any.
+ */
+export function boundaryLoops(cp: CreasePattern, useAngles = true): number[][] {
+  const V = cp.vertices_coords;
+  const nv = V.length;
+  // Triangle sides u→v (paper on the left); a side whose reverse is no triangle's side is on the boundary.
+  const sides = new Set<number>();
+  for (const f of cp.faces_vertices) for (let s = 0; s < 3; s++) sides.add(f[s] * nv + f[(s + 1) % 3]);
+  const out = new Map<number, number[]>(); // vertex → heads of boundary half-edges leaving it
+  const half: [number, number][] = [];
+  for (const k of sides) {
+    const u = Math.floor(k / nv), v = k % nv;
+    if (sides.has(v * nv + u)) continue;
+    half.push([u, v]);
+    (out.get(u) ?? out.set(u, []).get(u)!).push(v);
+  }
   const used = new Set<number>();
   const loops: number[][] = [];
-  E.forEach(([u0], e0) => {
-    if (cp.edges_assignment[e0] !== 'B' || used.has(e0)) return;
+  const ang = (a: number, b: number) => Math.atan2(V[b][1] - V[a][1], V[b][0] - V[a][0]);
+  for (const [u0, v0] of half) {
+    if (used.has(u0 * nv + v0)) continue;
     const loop: number[] = [];
-    let v = u0;
-    let e = e0;
-    for (let guard = 0; guard <= E.length; guard++) {
-      used.add(e);
-      loop.push(v);
-      const [a, b] = E[e];
-      v = a === v ? b : a;
-      const nxt = (adj.get(v) ?? []).find((x) => !used.has(x));
-      if (nxt === undefined) break;
-      e = nxt;
+    let u = u0, v = v0;
+    for (let guard = 0; guard <= half.length && !used.has(u * nv + v); guard++) {
+      used.add(u * nv + v);
+      loop.push(u);
+      const all = out.get(v) ?? [];
+      let next = -1;
+      if (useAngles) {
+        // Smallest counter-clockwise turn from the direction back to u.
+        const back = ang(v, u);
+        let best = Infinity;
+        for (const w of all) {
+          let d = ang(v, w) - back;
+          while (d <= 0) d += 2 * Math.PI;
+          while (d > 2 * Math.PI) d -= 2 * Math.PI;
+          if (d < best) { best = d; next = w; }
+        }
+      } else next = all.find((w) => !used.has(v * nv + w)) ?? -1;
+      if (next < 0) break;
+      u = v;
+      v = next;
     }
     loops.push(loop);
-  });
+  }
   return loops;
-}
-
-function pointInLoop(x: number, y: number, l: number[], V: number[][]): boolean {
-  let inside = false;
-  for (let i = 0, j = l.length - 1; i < l.length; j = i++) {
-    const a = V[l[i]], b = V[l[j]];
-    if (a[1] > y !== b[1] > y && x < a[0] + ((y - a[1]) * (b[0] - a[0])) / (b[1] - a[1])) inside = !inside;
-  }
-  return inside;
-}
-
-function nestingDepth(l: number[], loops: number[][], V: number[][]): number {
-  // A point strictly inside l: nudge the midpoint of its longest edge inward (whichever side is inside).
-  let best = 0, bi = 0;
-  for (let i = 0; i < l.length; i++) {
-    const a = V[l[i]], b = V[l[(i + 1) % l.length]];
-    const d = Math.hypot(b[0] - a[0], b[1] - a[1]);
-    if (d > best) { best = d; bi = i; }
-  }
-  const a = V[l[bi]], b = V[l[(bi + 1) % l.length]];
-  const mx = (a[0] + b[0]) / 2, my = (a[1] + b[1]) / 2;
-  const nx = -(b[1] - a[1]) / best, ny = (b[0] - a[0]) / best;
-  const h = best * 1e-6;
-  let px = mx + nx * h, py = my + ny * h;
-  if (!pointInLoop(px, py, l, V)) { px = mx - nx * h; py = my - ny * h; }
-  let depth = 0;
-  for (const o of loops) if (o !== l && pointInLoop(px, py, o, V)) depth++;
-  return depth;
 }
 
 /** Proper crossings and T-junctions, brute force over pairs (or a sample of them for big patterns). */
@@ -174,6 +167,18 @@ export function crossings(cp: CreasePattern, bruteLimit: number): string[] {
     const o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
     if (((o1 > tol && o2 < -tol) || (o1 < -tol && o2 > tol)) && ((o3 > tol && o4 < -tol) || (o3 < -tol && o4 > tol))) {
       out.push(`edges ${i} and ${j} cross`);
+      return;
+    }
+    // T-junctions and collinear overlaps: an end of one edge strictly inside the other (off its ends by more
+    // than 1e-9 of its length, so the coinciding copies of a cut's end vertices do not count).
+    const inside = (p: number[], q: number[], r: number[], o: number) => {
+      const l2q = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+      if (Math.abs(o) > 1e-12 * l2q) return false;
+      const t = ((r[0] - p[0]) * (q[0] - p[0]) + (r[1] - p[1]) * (q[1] - p[1])) / l2q;
+      return t > 1e-9 && t < 1 - 1e-9;
+    };
+    if (inside(a, b, c, o1) || inside(a, b, d, o2) || inside(c, d, a, o3) || inside(c, d, b, o4)) {
+      out.push(`edges ${i} and ${j} overlap (an end of one lies on the other)`);
     }
   };
   const n = E.length;

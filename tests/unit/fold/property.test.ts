@@ -76,22 +76,64 @@ describe('cleanPattern on random soups', () => {
   });
 });
 
-// Known failures found with other seeds (RUNS=3000 SEED=4242 / SEED=777), kept here to be fixed:
-describe.skip('known counterexamples (open)', () => {
-  it('a floating tree of creases that a tip join closes into a loop: one J edge ends on a single triangle', () => {
+// Counterexamples fast-check found (RUNS=3000 with SEED=4242 and SEED=777), fixed, kept as regressions.
+describe('former counterexamples', () => {
+  it('a floating tree that a tip join closes into a loop, with a hole vertex on a diagonal: every join on two triangles', () => {
+    // (3, 5), (10, 12), (11, 13) are collinear: earcut dropped the zero-area triangle between them, leaving the
+    // join 4–5 through vertex 6 on one triangle only. Now that side is split at 6.
     const fold: FoldFile = {
       vertices_coords: [[0, 0], [20, 0], [20, 20], [0, 20], [3, 5], [11, 13], [10, 12], [11, 1], [1, 0]],
       edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [8, 4], [5, 7], [6, 7]],
       edges_assignment: ['B', 'B', 'B', 'B', 'M', 'M', 'M'],
     };
-    expect(checkPattern(cleanPattern(fold).fold)).toEqual([]);
+    const cp = cleanPattern(fold).fold;
+    expect(checkPattern(cp)).toEqual([]);
+    // No edge runs through vertex 6 = (10, 12): 4–5 is not an edge, 4–6 and 6–5 are.
+    const has = (u: number, v: number) => cp.edges_vertices.some(([a, b]) => (a === u && b === v) || (a === v && b === u));
+    expect(has(4, 5)).toBe(false);
+    expect(has(4, 6) && has(6, 5)).toBe(true);
   });
-  it('an all-B hole touching the sheet edge at a vertex: Euler check off by one', () => {
-    const fold: FoldFile = {
-      vertices_coords: [[0, 0], [20, 0], [20, 20], [0, 20], [1, 1], [0, 1]],
-      edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [4, 0], [1, 5], [4, 5]],
-      edges_assignment: ['B', 'B', 'B', 'B', 'B', 'B', 'B'],
-    };
-    expect(checkPattern(cleanPattern(fold).fold)).toEqual([]);
+
+  // The hole is the triangle (1, 1), (0.952…, 0.952…), (0, 1); its corner (0, 1) lies on the sheet's edge. The
+  // paper touches itself there at one point, so the cleaned mesh is a planar 2-complex, not a surface: by Euler's
+  // formula for the plane, V − E + F = 1 − (bounded regions without paper) = 1 − 1 = 0. The checker used to walk
+  // B edges in any order, joining the outer boundary and the hole into one closed walk through (0, 1) and
+  // expecting 2 − 1 = 1; that was the checker's mistake (that count holds only if (0, 1) were split in two).
+  const touching: FoldFile = {
+    vertices_coords: [[0, 0], [20, 0], [20, 20], [0, 20], [1, 1], [0, 1]],
+    edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [4, 0], [1, 5], [4, 5]],
+    edges_assignment: ['B', 'B', 'B', 'B', 'B', 'B', 'B'],
+  };
+  const atTouch = (cp: { vertices_coords: number[][] }) =>
+    cp.vertices_coords.filter((c) => c[0] === 0 && c[1] === 1).length;
+
+  it('an all-B hole touching the sheet edge at a vertex: one hole, Euler 0, the touching vertex shared', () => {
+    const r = cleanPattern(touching);
+    expect(checkPattern(r.fold)).toEqual([]);
+    expect(r.warnings).toContain('found 1 holes');
+    const V = r.fold.vertices_coords.length, E = r.fold.edges_vertices.length, F = r.fold.faces_vertices.length;
+    expect(V - E + F).toBe(0);
+    expect(atTouch(r.fold)).toBe(1);
+    // Area: the 20 × 20 sheet minus the hole triangle, by the shoelace formula on its three corners.
+    const h = [[1, 1], [20 / 21, 20 / 21], [0, 1]];
+    const hole = Math.abs((h[1][0] - h[0][0]) * (h[2][1] - h[0][1]) - (h[1][1] - h[0][1]) * (h[2][0] - h[0][0])) / 2;
+    let area = 0;
+    for (const [a, b, c] of r.fold.faces_vertices) {
+      const [p, q, s] = [a, b, c].map((v) => r.fold.vertices_coords[v]);
+      area += ((q[0] - p[0]) * (s[1] - p[1]) - (q[1] - p[1]) * (s[0] - p[0])) / 2;
+    }
+    expect(area).toBeCloseTo(400 - hole, 9);
+  });
+
+  it('the same touching vertex stays shared when a cut elsewhere in the sheet runs the cut stage', () => {
+    const fold = structuredClone(touching);
+    fold.vertices_coords!.push([10, 20], [10, 15]);
+    fold.edges_vertices!.push([6, 7]);
+    fold.edges_assignment!.push('C');
+    const r = cleanPattern(fold);
+    expect(checkPattern(r.fold)).toEqual([]);
+    expect(atTouch(r.fold)).toBe(1);
+    // The cut from the sheet's edge does split its end on the edge: (10, 20) twice.
+    expect(r.fold.vertices_coords.filter((c) => c[0] === 10 && c[1] === 20).length).toBe(2);
   });
 });

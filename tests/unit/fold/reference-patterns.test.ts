@@ -9,12 +9,12 @@ import { checkPattern } from './cleanCheck.ts';
 
 const ROOT = join(__dirname, '../../../../shared/patterns/reference');
 
-/** Files whose geometry the loop-based oracles cannot judge, with the reason; their topology is still checked. */
-const TOPOLOGY_ONLY: Record<string, string> = {
-  'origamisimulator/needsCollisions/rose.svg':
-    'its boundary is a lattice of holes touching at vertices (B degree 4–6 at ~700 vertices): boundary loops, ' +
-    'hence the Euler and area oracles, are ambiguous there',
-};
+/**
+ * Files whose geometry the oracles cannot judge, with the reason; their topology is still checked. None now:
+ * origamisimulator/needsCollisions/rose.svg (a lattice of holes touching at vertices) was here until the checker
+ * traced boundary cycles around each empty region instead of walking B edges in any order.
+ */
+const TOPOLOGY_ONLY: Record<string, string> = {};
 
 function walk(d: string): string[] {
   return readdirSync(d).flatMap((n) => {

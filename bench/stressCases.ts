@@ -373,12 +373,22 @@ export function buildSweep(quick: boolean): Sweep {
 }
 
 /**
- * Divergences beyond the rule (dtFactor > 1) that are a documented limit of the explicit scheme, not a bug:
- * each entry names the case ids it covers (a RegExp) and why. See docs/STRESS.md.
+ * Divergences beyond the rule (dtFactor > 1) that are a documented limit of the explicit scheme, not a bug: each
+ * entry says which cases it covers and why, with the measured figure (docs/STRESS.md, bench/results/stress.json).
  */
-export const KNOWN_LIMITS: readonly { match: RegExp; why: string }[] = [];
+export const KNOWN_LIMITS: readonly { applies: (c: StressCase) => boolean; why: string }[] = [
+  {
+    // Symplectic Euler with explicit damping is stable while (ω dt)² + 2 λ_C dt / m < 4: damping eats the margin.
+    applies: (c) => (c.params.dtFactor ?? 1) > 1.3 && (c.params.damping ?? DEFAULT_PARAMS.damping) >= 0.45,
+    why: 'explicit beam damping: at ζ 0.45 the largest stable dtFactor is 1.38–1.64 (EA 1…1e6, kFace 0…5), at ζ 1 0.75',
+  },
+  {
+    applies: (c) => (c.params.dtFactor ?? 1) > 3,
+    why: 'undamped linear limit ω_max dt < 2: dtFactor 3.3 on the Miura (the rule leaves a 3.3× margin)',
+  },
+];
 
-export function isKnownLimit(id: string): string | null {
-  for (const l of KNOWN_LIMITS) if (l.match.test(id)) return l.why;
+export function isKnownLimit(c: StressCase): string | null {
+  for (const l of KNOWN_LIMITS) if (l.applies(c)) return l.why;
   return null;
 }

@@ -148,6 +148,8 @@ export interface ConvergenceOptions {
   tols: number[];
   /** Stop once the error is below the smallest tol (default true). */
   stopAtLast?: boolean;
+  /** gpu-fire only: ζ of its axial dashpot (GpuFireSolver.axialDamping; default: as it is). */
+  axialDamping?: number;
 }
 
 /**
@@ -160,6 +162,7 @@ async function convergence(opts: ConvergenceOptions) {
   const params = { ...DEFAULT_PARAMS, ...opts.params };
   const ref = reference(params, opts.foldPercent);
   const solver = solvers[opts.solver];
+  if (solver === gpuFire && opts.axialDamping !== undefined) gpuFire.axialDamping = opts.axialDamping;
   solver.reset();
   solver.setPins([]);
   solver.setParams(params);
@@ -191,7 +194,8 @@ async function convergence(opts: ConvergenceOptions) {
     solver: opts.solver === 'gpu' ? `gpu-paper-zeta${params.damping}` : opts.solver,
     label: opts.solver === 'gpu' || opts.solver === 'cpu' ? `paper explicit, ζ ${params.damping}` : 'FIRE, Gershgorin masses, dt_max 1',
     source: solver instanceof GpuSolver ? `gpu-f32 (${rendererString})` : 'cpu-f64 (browser)',
-    settings: opts.solver.endsWith('fire') ? { dtStart: 1, dtMax: 1 } : { damping: params.damping, dtFactor: params.dtFactor },
+    settings: solver === gpuFire ? { dtStart: 1, dtMax: 1, axialDamping: gpuFire.axialDamping }
+      : opts.solver === 'cpu-fire' ? { dtStart: 1, dtMax: 1 } : { damping: params.damping, dtFactor: params.dtFactor },
     sampleEvery: opts.sampleEvery,
     diverged,
     budget: { steps: opts.maxSteps },

@@ -34,11 +34,17 @@ export interface GpuFireState {
   forceNorm: number;
 }
 
+/**
+ * Default ζ of the axial dashpot. Measured on SwiftShader (steps to 1e-3 of the Newton reference, 10×10 Miura
+ * default material / 4×4 stiff): ζ 0 → 1,200 / never (820 restarts, stalls at 1.6e-2); ζ 0.3 → 900 / 5,550.
+ */
+export const DEFAULT_AXIAL_DAMPING = 0.3;
+
 interface FireResources {
   loaded: Loaded;
   mass: DataTexture;
   massData: Float32Array;
-  /** F (0), per-node terms of the sums (1). */
+  /** F (0), per-node terms of the sums (1), v after the axial filter (2). */
   forces: WebGLRenderTarget;
   sums: Reduction;
   /** dt, α, positive, restarts (0) · zero-v, keep, s, dt (1). */
@@ -58,15 +64,35 @@ export class GpuFireSolver extends GpuSolver {
   private massKey = '';
   private pinList: Pin[] = [];
 
-  constructor(renderer: ConstructorParameters<typeof GpuSolver>[0], options: GpuSolverOptions & { fire?: Partial<FireOptions> } = {}) {
+  /**
+   * ζ of FIRE's axial dashpot (node.frag.glsl, FIRE_FORCES). 0 is exactly app/model/fireSolver.ts. Without it
+   * float32 rounding keeps feeding axial ringing that FIRE (undamped between restarts) never loses: at stiff
+   * material ‖F‖ stays ~50× the float64 run's and P's sign turns to noise. Changing it restarts FIRE.
+   */
+  get axialDamping(): number {
+    return this.axialZeta;
+  }
+  set axialDamping(zeta: number) {
+    if (!(zeta >= 0 && zeta <= 0.5)) throw new Error(`GpuFireSolver: axialDamping must be in [0, 0.5] (got ${zeta})`);
+    if (zeta === this.axialZeta) return;
+    this.axialZeta = zeta;
+    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+  }
+  private axialZeta: number;
+
+  constructor(
+    renderer: ConstructorParameters<typeof GpuSolver>[0],
+    options: GpuSolverOptions & { fire?: Partial<FireOptions>; axialDamping?: number } = {},
+  ) {
     super(renderer, options);
     this.fireOpts = { ...FIRE_DEFAULTS, ...options.fire };
+    this.axialZeta = options.axialDamping ?? DEFAULT_AXIAL_DAMPING;
     const u = () => ({ value: null as unknown });
     this.forcePass = new FullScreenPass(nodeShader, {
       uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
       uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(), uMass: u(),
       uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
-      uBound: { value: 0 },
+      uBound: { value: 0 }, uAxialDamping: { value: 0 },
     }, { FIRE_FORCES: 1 });
     const o = this.fireOpts;
     this.statePass = new FullScreenPass(fireStateShader, {
@@ -107,7 +133,7 @@ export class GpuFireSolver extends GpuSolver {
       loaded: l,
       massData,
       mass: dataTexture(massData, lay.width, lay.height),
-      forces: makeFloatTarget(lay.width, lay.height, 2),
+      forces: makeFloatTarget(lay.width, lay.height, 3),
       sums: new Reduction(lay.width, lay.height, 'sum'),
       scalar: new PingPong(1, 1, 2),
     };
@@ -194,6 +220,7 @@ export class GpuFireSolver extends GpuSolver {
     fu.uEA.value = this.params.EA;
     fu.uKFace.value = this.params.kFace;
     fu.uBound.value = l.bound;
+    fu.uAxialDamping.value = this.axialDamping;
     this.forcePass.run(this.renderer, f.forces);
 
     const sums = f.sums.run(this.renderer, f.forces.textures[1]);
@@ -212,7 +239,7 @@ export class GpuFireSolver extends GpuSolver {
 
     const uu = this.updatePass.uniforms;
     uu.uPos.value = l.state.read.textures[0];
-    uu.uVel.value = l.state.read.textures[1];
+    uu.uVel.value = f.forces.textures[2]; // v after the axial filter
     uu.uForce.value = f.forces.textures[0];
     uu.uMass.value = f.mass;
     uu.uMix.value = f.scalar.read.textures[1];

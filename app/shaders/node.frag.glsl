@@ -27,7 +27,9 @@ uniform float uBound;             // |x| beyond this is a blow-up (the health ch
 #ifdef FIRE_FORCES
 uniform sampler2D uMass;          // .x: FIRE's per-node Gershgorin mass
 layout(location = 0) out vec4 outForce; // F (pins, pulls included), w: 1 when F was not finite (then F = 0)
-layout(location = 1) out vec4 outTerms; // F·v, m|v|², |F|²/m, |F|²: summed by app/gpgpu/Reduction.ts
+layout(location = 1) out vec4 outTerms; // F·v, m|v|², |F|²/m, |F|² (v filtered): summed by app/gpgpu/Reduction.ts
+layout(location = 2) out vec4 outVelF;  // v after the axial filter (= v when uAxialDamping is 0)
+uniform float uAxialDamping;      // ζ of a dashpot along each bar, on FIRE's velocity (see below)
 #else
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outVel;
@@ -85,7 +87,7 @@ void main() {
   int node = t.y * w + t.x;
   if (node >= uCount) {
 #ifdef FIRE_FORCES
-    outForce = vec4(0.0); outTerms = vec4(0.0);
+    outForce = vec4(0.0); outTerms = vec4(0.0); outVelF = vec4(0.0);
 #else
     outPos = vec4(0.0); outVel = vec4(0.0);
 #endif
@@ -102,7 +104,7 @@ void main() {
   if (slot >= 0 && pin.w < 0.0) {
 #ifdef FIRE_FORCES
     // Hard pin: no force, no velocity, nothing in the sums (the CPU FIRE zeroes pinned forces too).
-    outForce = vec4(0.0); outTerms = vec4(0.0);
+    outForce = vec4(0.0); outTerms = vec4(0.0); outVelF = vec4(0.0);
 #else
     // Hard pin: the node sits exactly at its target.
     outPos = vec4(pin.xyz, p4.w);
@@ -112,6 +114,10 @@ void main() {
   }
 
   vec3 f = vec3(0.0);
+#ifdef FIRE_FORCES
+  float mSelf = texelFetch(uMass, t, 0).x;
+  vec3 dv = vec3(0.0);
+#endif
   // Axial beams, E = ½ k (l − l0)², k = EA / l0, damped by c = 2ζ√(k m) on the neighbour's relative velocity.
   int bw = textureSize(uBeamEntries, 0).x;
   int bEnd = int(adj.y);
@@ -124,7 +130,16 @@ void main() {
     float l = length(d);
     float k = uEA / b.z;
     if (l > 0.0) f += (k * (l - b.z) / l) * d;
-#ifndef FIRE_FORCES
+#ifdef FIRE_FORCES
+    // Axial dashpot, c = 2ζ√(k·min m), on the bar's stretching rate only: a folding mechanism does not stretch
+    // bars, so it is left undamped, while the axial ringing that float32 rounding feeds (and an undamped
+    // integrator would keep) dies out. An impulse on v before FIRE's decisions, not a force.
+    if (uAxialDamping > 0.0 && l > 0.0) {
+      vec3 dh = d / l;
+      float c = 2.0 * uAxialDamping * sqrt(k * min(mSelf, texelFetch(uMass, ot, 0).x));
+      dv += (c * dot(texelFetch(uVel, ot, 0).xyz - v, dh)) * dh;
+    }
+#else
     f += (2.0 * uZeta * sqrt(k * b.w)) * (texelFetch(uVel, ot, 0).xyz - v);
 #endif
   }
@@ -183,10 +198,11 @@ void main() {
   // one bad node must not turn the global sums, and with them every node, into NaN.
   float bad = finite3(f) ? 0.0 : 1.0;
   if (bad > 0.0) f = vec3(0.0);
-  float m = texelFetch(uMass, t, 0).x;
+  v += dv / mSelf;
   float f2 = dot(f, f);
   outForce = vec4(f, bad);
-  outTerms = vec4(dot(f, v), m * dot(v, v), f2 / m, f2);
+  outTerms = vec4(dot(f, v), mSelf * dot(v, v), f2 / mSelf, f2);
+  outVelF = vec4(v, 0.0);
 #else
   vec3 v1 = v + (uDt / info.z) * f;
   vec3 x1 = x + uDt * v1;

@@ -4,7 +4,7 @@ import { OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
 import { useMemo } from 'react';
 import { CameraFraming } from './scene/CameraFraming';
-import { CreaseLines } from './scene/CreaseLines';
+import { CreaseLayers } from './scene/CreaseLayers';
 import { DesktopDrag } from './scene/DesktopDrag';
 import { loadExampleById } from './scene/loadExample';
 import { OrigamiMesh } from './scene/OrigamiMesh';
@@ -15,21 +15,26 @@ import { useOrigami } from './store';
 import { ControlPanel } from './ui/ControlPanel';
 import { ErrorBanner } from './ui/ErrorBanner';
 import { FileDrop } from './ui/FileDrop';
+import { DesktopOverlays } from './ui/DesktopOverlays';
+import { useView } from './ui/viewStore';
+import { ViewSettings } from './scene/ViewSettings';
 
 export const BACKGROUND = '#1f242c';
 
 function Sheet() {
   const current = useOrigami((s) => s.current);
   const placement = useOrigami((s) => s.placement);
+  const recenterTick = useView((s) => s.recenterTick);
   const matrix = useMemo(() => (current ? internalToWorld(current.model, undefined, placement) : null), [current, placement]);
   if (!current || !matrix) return null;
   return (
     <>
       <group name="origami" matrixAutoUpdate={false} matrix={matrix}>
         <OrigamiMesh model={current.model} />
-        <CreaseLines pattern={current.pattern} />
+        <CreaseLayers pattern={current.pattern} />
       </group>
-      <CameraFraming model={current.model} center={placement} />
+      {/* Re-centre: a new key remounts the framing, which frames the model again. */}
+      <CameraFraming key={recenterTick} model={current.model} center={placement} />
     </>
   );
 }
@@ -45,6 +50,7 @@ export function App() {
         style={{ position: 'fixed', inset: 0 }}
       >
         <color attach="background" args={[BACKGROUND]} />
+        <ViewSettings />
         <SolverDriver />
         <Sheet />
         <OrbitControls makeDefault enableDamping={false} />
@@ -52,6 +58,7 @@ export function App() {
       </Canvas>
       <ControlPanel onPickExample={(id) => void loadExampleById(id).catch(() => undefined)} />
       <ErrorBanner />
+      <DesktopOverlays />
       <FileDrop />
     </>
   );

@@ -5,7 +5,8 @@ import { create } from 'zustand';
 import type { CreasePattern } from './fold/types';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 
-export type SolverChoice = 'cpu' | 'gpu';
+/** Ids of app/scene/deps.ts SOLVERS (the menu, the API and the driver all read that list). */
+export type SolverChoice = 'gpu' | 'gpu-fire' | 'cpu';
 
 export interface LoadedPattern {
   /** Example id, or null for a pattern given as text (API load, file drop). */
@@ -42,7 +43,7 @@ export interface OrigamiState {
 }
 
 /** Explicit steps are cheap on the GPU and costly on the CPU; these defaults keep ~60 fps on a laptop. */
-export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = { cpu: 50, gpu: 200 };
+export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = { cpu: 50, gpu: 200, 'gpu-fire': 200 };
 
 export function clampFoldPercent(p: number): number {
   if (!Number.isFinite(p)) throw new Error(`fold percent must be a finite number, got ${String(p)}`);

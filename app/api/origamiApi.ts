@@ -7,6 +7,7 @@ import type { PatternFormat } from '../fold/types';
 import { DEFAULT_PARAMS, type SolverParams } from '../model/types';
 import type { SimStats, Simulation } from '../scene/simulation';
 import { patternToWorld } from '../scene/worldFrame';
+import { SOLVERS } from '../scene/deps';
 import { useOrigami, type SolverChoice } from '../store';
 
 export interface LoadSummary {
@@ -109,7 +110,9 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
       return sim.stats();
     },
     async setSolver(solver) {
-      if (solver !== 'cpu' && solver !== 'gpu') throw new Error(`setSolver: expected 'cpu' or 'gpu', got ${JSON.stringify(solver)}`);
+      if (!SOLVERS.some((e) => e.id === solver)) {
+        throw new Error(`setSolver: expected one of ${SOLVERS.map((e) => `'${e.id}'`).join(', ')}, got ${JSON.stringify(solver)}`);
+      }
       useOrigami.getState().setSolver(solver);
       sim.syncSolver(); // now, so the next call already talks to the new solver
     },

@@ -4,10 +4,12 @@
 import type { WebGLRenderer } from 'three';
 import { importPattern as importAny } from '../fold/import';
 import type { CreasePattern, ImportResult, PatternFormat } from '../fold/types';
+import { GpuFireSolver } from '../gpgpu/GpuFireSolver';
 import { GpuSolver } from '../gpgpu/GpuSolver';
 import { compileModel as compile } from '../model/compile';
 import { CpuSolver } from '../model/cpuSolver';
 import type { OrigamiModel, Solver } from '../model/types';
+import type { SolverChoice } from '../store';
 import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index';
 import { FIXTURE_FOLD } from './fixture';
 
@@ -35,6 +37,21 @@ export function createCpuSolver(): Solver {
 export function createGpuSolver(renderer: WebGLRenderer): GpuSolverLike {
   return new GpuSolver(renderer);
 }
+
+export interface SolverEntry {
+  id: SolverChoice;
+  /** What the panel's menu shows. */
+  label: string;
+  /** GPU solvers draw from their own position texture and need float render targets; the CPU one is the fallback. */
+  create: ((renderer: WebGLRenderer) => GpuSolverLike) | null;
+}
+
+/** Every solver the app can run, in menu order; the first is the default. Adding one is one line here. */
+export const SOLVERS: readonly SolverEntry[] = [
+  { id: 'gpu', label: 'GPU explicit (paper)', create: (r) => new GpuSolver(r) },
+  { id: 'gpu-fire', label: 'GPU FIRE (static, fast)', create: (r) => new GpuFireSolver(r) },
+  { id: 'cpu', label: 'CPU explicit (float64)', create: null },
+];
 
 export const EXAMPLES: readonly ExampleEntry[] = CATALOGUE;
 export const DEFAULT_EXAMPLE_ID: string | undefined = CATALOGUE.length > 0 ? DEFAULT_ID : undefined;

@@ -9,7 +9,7 @@ import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import { useOrigami, type SolverChoice } from '../store';
 import { beamStrain } from '../model/metrics';
 import { CpuPositionSource } from './cpuPositionSource';
-import { compileModel, createCpuSolver, createGpuSolver, hasGpuSolver, importPattern, type GpuSolverLike } from './deps';
+import { compileModel, createCpuSolver, hasGpuSolver, importPattern, SOLVERS, type GpuSolverLike } from './deps';
 
 /** Uniforms shared (same objects) by every material that draws from the solver's position texture. */
 export interface PositionUniforms {
@@ -265,13 +265,15 @@ export class Simulation {
   private ensureSolver(): boolean {
     if (!this.renderer) return false;
     let want = useOrigami.getState().solver;
-    if (want === 'gpu' && !hasGpuSolver) want = 'cpu';
+    let entry = SOLVERS.find((e) => e.id === want);
+    if (!entry || (entry.create && !hasGpuSolver)) want = 'cpu';
     if (this.solver && this.solverKind === want) return true;
+    entry = SOLVERS.find((e) => e.id === want);
     this.solver?.dispose();
     this.gpu = null;
-    if (want === 'gpu') {
+    if (entry?.create) {
       try {
-        this.gpu = createGpuSolver(this.renderer);
+        this.gpu = entry.create(this.renderer);
       } catch (e) {
         // No float render targets (old GPU/driver): say so and run on the CPU instead.
         const st = useOrigami.getState();

@@ -208,7 +208,7 @@ describe('desktop drag', () => {
 describe('panel', () => {
   test('the panel picks examples and toggles pause; API changes show in the panel', async () => {
     const page = t.page;
-    await page.locator('#leva__root select#pattern').selectOption({ label: 'Bird base' });
+    await page.locator('#leva__root select#pattern').selectOption({ label: 'Bases: Bird base' });
     await expect.poll(async () => (await page.evaluate(() => window.origami!.stats())).pattern, { timeout: 10_000 }).toBe('bird-base.fold');
     await page.evaluate(() => window.origami!.setFoldPercent(-30));
     await expect.poll(() => page.locator('#leva__root input').evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value))).toContain('-30');

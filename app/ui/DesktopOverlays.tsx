@@ -1,0 +1,17 @@
+// The desktop's DOM overlays over the canvas: live figures, the strain legend and the paste dialog.
+import { StrainLegend } from '../scene/StrainLegend';
+import { PasteDialog } from './PasteDialog';
+import { StatsOverlay } from './StatsOverlay';
+import { useView } from './viewStore';
+
+export function DesktopOverlays() {
+  const pasteOpen = useView((s) => s.pasteOpen);
+  const setPasteOpen = useView((s) => s.setPasteOpen);
+  return (
+    <>
+      <StatsOverlay />
+      <StrainLegend />
+      <PasteDialog open={pasteOpen} onClose={() => setPasteOpen(false)} />
+    </>
+  );
+}

@@ -1,0 +1,84 @@
+// Live figures, top left: nodes, steps/s, frame time, max strain, convergence. Polled twice a second; the
+// positions for strain and convergence come from one async readback per poll (never a per-frame readback).
+import { useEffect, useRef, useState } from 'react';
+import { simulation } from '../scene/simulation';
+import { useOrigami } from '../store';
+import { liveFigures, SETTLED_FRACTION, StrainProbe, type Convergence } from './liveFigures';
+
+interface Figures {
+  nodes: number;
+  faces: number;
+  solver: string;
+  stepsPerSecond: number;
+  frameMs: number;
+  maxStrain: number | null;
+  convergence: Convergence;
+}
+
+const POLL_MS = 500;
+
+export function StatsOverlay() {
+  const [f, setF] = useState<Figures | null>(null);
+  const probe = useRef(new StrainProbe());
+  useEffect(() => {
+    let alive = true;
+    let busy = false;
+    const poll = async () => {
+      if (busy) return;
+      busy = true;
+      try {
+        const s = simulation.stats();
+        const model = simulation.currentModel;
+        let maxStrain: number | null = null;
+        let convergence: Convergence = 'unknown';
+        if (model) {
+          const p = await simulation.positions();
+          if (model === simulation.currentModel) {
+            const m = probe.current.measure(model, p);
+            maxStrain = m.maxStrain;
+            convergence = useOrigami.getState().paused ? 'paused' : m.moved < SETTLED_FRACTION ? 'settled' : 'moving';
+          }
+        }
+        if (alive) {
+          setF({ nodes: s.nodes, faces: s.faces, solver: s.solver, stepsPerSecond: s.stepsPerSecond, frameMs: liveFigures.frameMs, maxStrain, convergence });
+        }
+      } catch {
+        // No model or solver yet: try again at the next poll.
+      } finally {
+        busy = false;
+      }
+    };
+    const id = setInterval(() => void poll(), POLL_MS);
+    return () => {
+      alive = false;
+      clearInterval(id);
+    };
+  }, []);
+  if (!f) return null;
+  return (
+    <div
+      data-testid="stats"
+      style={{
+        position: 'fixed',
+        left: 12,
+        top: 12,
+        padding: '8px 10px',
+        background: 'rgba(24,28,34,0.82)',
+        color: '#e8e6e1',
+        borderRadius: 6,
+        font: '12px/1.5 ui-monospace, Menlo, monospace',
+        pointerEvents: 'none',
+        zIndex: 5,
+        whiteSpace: 'pre',
+      }}
+    >
+      {`nodes        ${f.nodes} (${f.faces} triangles)
+solver       ${f.solver}
+steps/s      ${f.stepsPerSecond}
+frame        ${f.frameMs.toFixed(1)} ms
+max strain   ${f.maxStrain === null ? '–' : `${(100 * f.maxStrain).toFixed(3)} %`}
+state        `}
+      <span data-testid="convergence">{f.convergence}</span>
+    </div>
+  );
+}

@@ -1,0 +1,29 @@
+// The "open file" button: a file picker for every supported format; the file is loaded like a dropped one.
+import { simulation } from '../scene/simulation';
+
+export const PATTERN_ACCEPT = '.fold,.svg,.cp,.opx,application/json,image/svg+xml';
+
+export function openPatternFile(): void {
+  const input = document.createElement('input');
+  input.type = 'file';
+  input.accept = PATTERN_ACCEPT;
+  input.style.display = 'none';
+  input.setAttribute('data-testid', 'open-file-input');
+  input.addEventListener('change', () => {
+    const file = input.files?.[0];
+    input.remove();
+    if (!file) return;
+    file.text().then(
+      (text) => {
+        try {
+          simulation.load(text, { filename: file.name });
+        } catch {
+          // On the error banner already; the previous model stays.
+        }
+      },
+      (err: Error) => simulation.reportError(`${file.name}: could not be read (${err.message})`),
+    );
+  });
+  document.body.appendChild(input);
+  input.click();
+}

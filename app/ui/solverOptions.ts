@@ -1,0 +1,7 @@
+// The solver menu, from the one list of solvers the app can run (app/scene/deps.ts SOLVERS): adding a solver
+// there adds it here.
+import { SOLVERS } from '../scene/deps';
+
+export function solverOptions(): { id: string; label: string }[] {
+  return SOLVERS.map((s) => ({ id: s.id, label: s.label }));
+}

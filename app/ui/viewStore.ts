@@ -1,0 +1,39 @@
+// Desktop view settings that only the view cares about (not the solver, not the API's contract): which crease
+// types are drawn, the strain colour scale, automatic steps per frame, and a re-centre request counter.
+import { create } from 'zustand';
+import type { Assignment } from '../fold/types';
+
+/** Full red at this strain (|Δl|/l0) unless the user sets another clip; the paper's display saturates at ~1 %. */
+export const DEFAULT_STRAIN_CLIP = 0.01;
+
+export interface ViewState {
+  lineVisible: Record<Assignment, boolean>;
+  strainClip: number;
+  autoSteps: boolean;
+  /** Bumped by the re-centre button; the camera framing re-runs on each change. */
+  recenterTick: number;
+  pasteOpen: boolean;
+  setPasteOpen(open: boolean): void;
+  setLineVisible(a: Assignment, on: boolean): void;
+  setStrainClip(v: number): void;
+  setAutoSteps(on: boolean): void;
+  recenter(): void;
+}
+
+export const useView = create<ViewState>()((set, get) => ({
+  lineVisible: { M: true, V: true, B: true, C: true, U: true, F: true, J: true },
+  strainClip: DEFAULT_STRAIN_CLIP,
+  autoSteps: false,
+  recenterTick: 0,
+  pasteOpen: false,
+  setPasteOpen: (open) => set({ pasteOpen: open }),
+  setLineVisible: (a, on) => {
+    if (get().lineVisible[a] !== on) set({ lineVisible: { ...get().lineVisible, [a]: on } });
+  },
+  setStrainClip: (v) => {
+    if (!(v > 0) || !Number.isFinite(v)) throw new Error(`strain clip must be a positive number, got ${String(v)}`);
+    set({ strainClip: v });
+  },
+  setAutoSteps: (on) => set({ autoSteps: on }),
+  recenter: () => set({ recenterTick: get().recenterTick + 1 }),
+}));

@@ -225,6 +225,8 @@ export interface RunStats {
   dt: number;
   /** Recoveries (GPU health monitor only). */
   recoveries?: number;
+  /** The GPU health monitor's dt scale at the end of the run (halved per recovery). */
+  dtScaleEnd?: number;
 }
 
 const solvers = { explicit: new CpuSolver(), fire: new FireSolver() };

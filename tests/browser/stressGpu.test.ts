@@ -1,0 +1,73 @@
+// CI short form of the GPU stress sweep (bench/stressGpu.ts) in the lab page: every case of the reduced sweep
+// (materials at the rule and at twice it, slivers, flipped/collinear/perturbed starts, holes and cuts, the fold
+// target jumping ±100 % every batch) — the rendered position texture, read back after each batch, holds no NaN/Inf
+// in any run. Recoveries by the health monitor are allowed and counted; a blow-up past the bound inside the rule
+// is allowed only where the CPU sweep documents it (the ζ > 0.7 finding in tests/unit/stress/stress.test.ts).
+import { afterAll, beforeAll, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { startHarness, type Harness } from './harness';
+import { buildSweep } from '../../bench/stressCases.ts';
+import { gpuQuickCases, runGpuCases } from '../../bench/stressGpu.ts';
+import type { RunStats } from '../../bench/stressCases.ts';
+import { DEFAULT_PARAMS } from '../../app/model/types.ts';
+
+let h: Harness;
+let page: Page;
+let errors: string[];
+const cases = gpuQuickCases(buildSweep(true).cases);
+let results: RunStats[] = [];
+
+beforeAll(async () => {
+  h = await startHarness();
+  ({ page, errors } = await h.openPage('/bench.html'));
+  await page.waitForFunction(() => !!window.lab);
+  results = await runGpuCases(page, cases);
+});
+afterAll(async () => {
+  await h?.close();
+});
+
+test('the reduced sweep ran every case to the end', () => {
+  expect(results.map((r) => r.id)).toEqual(cases.map((c) => c.id));
+  for (let i = 0; i < cases.length; i++) expect(results[i].steps).toBeGreaterThanOrEqual(cases[i].batches * cases[i].batchSteps);
+});
+
+test('0 NaN/Inf in the rendered positions, in every run', () => {
+  const bad = results.filter((r) => r.nanRenderedSteps > 0).map((r) => r.id);
+  expect(bad).toEqual([]);
+});
+
+const insideRule = (i: number) =>
+  (cases[i].params.dtFactor ?? 1) <= 1 && (cases[i].params.damping ?? DEFAULT_PARAMS.damping) <= 0.45;
+
+test('inside the rule (dtFactor ≤ 1, ζ ≤ 0.45) no run needed a recovery or left the bound', () => {
+  const inside = results.filter((r, i) => insideRule(i) && !r.id.includes('collinear'));
+  expect(inside.length).toBeGreaterThan(10);
+  expect(inside.filter((r) => r.recoveries! > 0 || r.diverged).map((r) => r.id)).toEqual([]);
+});
+
+// FINDING (GPU, float32; not in these files): a start with one node exactly on its opposite side (zero-area
+// triangle, miura2 face 5 corner 0, default material, dtFactor 1, fold target 100 %) makes the GPU health monitor
+// recover once (dt halved) where the float64 CPU runs clean. Likely cause: the flap-height floor MIN_FLAP_HEIGHT
+// = 1e-8 (creaseForces.ts) is below float32 resolution, so a flap of rounding-noise height (~1e-8 of the hinge)
+// gets |∇ρ| = 1/h ~ 1e8 and a huge kick. Nothing non-finite reaches the screen (asserted above). For the owner of
+// app/gpgpu / app/shaders to fix (a float32-sized floor, ~1e-4); then this passes and `.fails` must go.
+test.fails('a collinear (zero-area) start needs no recovery on the GPU (FINDING: it needs one)', () => {
+  const r = results.filter((x, i) => insideRule(i) && x.id.includes('collinear'));
+  expect(r.length).toBeGreaterThan(0);
+  expect(r.filter((x) => x.recoveries! > 0).map((x) => x.id)).toEqual([]);
+});
+
+test('twice the rule at the default damping is caught by the health monitor (recoveries counted, never drawn)', () => {
+  // The CPU bisection puts the limit at ζ 0.45 near dtFactor 1.6: dt×2 must blow up, and the GPU must see it.
+  const twice = results.filter((r) => /^material .*dt×2$/.test(r.id) && !/ζ=0\.0/.test(r.id));
+  expect(twice.length).toBeGreaterThan(0);
+  for (const r of twice) {
+    expect(r.recoveries, r.id).toBeGreaterThan(0);
+    expect(r.nanRenderedSteps, r.id).toBe(0);
+  }
+});
+
+test('no page errors', () => {
+  expect(errors).toEqual([]);
+});

@@ -1,0 +1,270 @@
+// The imperative side of immersive mode, outside React: per XR frame it reads both hands (controllers or
+// tracked hands) from the XRFrame, runs the grab logic, turns held nodes into pins on the simulation, and
+// sizes the solver's steps per frame to the session's frame budget. Session start/end move the sheet to
+// table height and back, and restore the desktop settings, so leaving XR returns to the view as it was.
+import { Matrix4, Quaternion, Vector3 } from 'three';
+import type { OrigamiModel } from '../model/types';
+import { simulation } from '../scene/simulation';
+import { patternToWorld } from '../scene/worldFrame';
+import { useOrigami } from '../store';
+import { GrabLogic, HAND_IDS, type GrabEffects, type GrabKind, type HandId, type HandInput } from './grabLogic';
+import { modelTransform, resetModelTransform } from './modelTransform';
+import { StepBudget } from './stepBudget';
+
+/** Where the sheet's centre sits in XR (local-floor metres): table height, 40 cm in front of a standing user. */
+export const XR_PLACEMENT: readonly [number, number, number] = [0, 1.1, -0.4];
+/** How often node positions are read back (async) for reach tests and the highlight, ms. */
+const READ_MS = 80;
+/** A pinch counts once the thumb and index tips are this close (m) — used when the hand has no pinch button. */
+const PINCH_CLOSE_M = 0.02;
+const DEFAULT_RATE_HZ = 72;
+
+export interface XrHandStats {
+  connected: boolean;
+  mode: 'controller' | 'hand' | null;
+  kind: GrabKind | null;
+  node: number;
+  hover: number;
+  /** World position of the grab point. */
+  point: [number, number, number];
+}
+
+export interface XrStats {
+  presenting: boolean;
+  /** Solver steps per frame chosen by the frame-budget controller (the store's stepsPerFrame while in XR). */
+  stepsPerFrame: number;
+  budgetMs: number;
+  meanFrameMs: number | null;
+  /** Views in the last viewer pose (2 = stereo), their eyes, and the viewports three.js drew them into. */
+  views: number;
+  eyes: string[];
+  viewports: [number, number, number, number][];
+  framebuffer: [number, number] | null;
+  frames: number;
+  hapticPulses: number;
+  hands: Record<HandId, XrHandStats>;
+  modelTransform: number[];
+}
+
+type Haptic = { pulse?: (value: number, duration: number) => Promise<boolean> };
+
+class XrRuntime {
+  readonly grab = new GrabLogic();
+  readonly budget = new StepBudget();
+  presenting = false;
+  private readonly inputs: Record<HandId, HandInput> = {
+    left: { connected: false, pose: new Matrix4(), grip: false, trigger: false },
+    right: { connected: false, pose: new Matrix4(), grip: false, trigger: false },
+  };
+  private readonly modes: Record<HandId, 'controller' | 'hand' | null> = { left: null, right: null };
+  private readonly sources: Record<HandId, XRInputSource | null> = { left: null, right: null };
+  private readonly p2w = new Matrix4();
+  private positions: Float64Array | null = null;
+  private positionsModel: OrigamiModel | null = null;
+  private reading = false;
+  private lastRead = 0;
+  private lastFrame = 0;
+  private budgetMs = 1000 / DEFAULT_RATE_HZ;
+  private saved: { placement: readonly [number, number, number]; steps: number } | null = null;
+  private views = 0;
+  private readonly eyes: string[] = [];
+  private readonly viewports: [number, number, number, number][] = [];
+  private framebuffer: [number, number] | null = null;
+  private frames = 0;
+  private hapticPulses = 0;
+  private readonly vA = new Vector3();
+  private readonly vB = new Vector3();
+  private readonly q = new Quaternion();
+  private readonly one = new Vector3(1, 1, 1);
+
+  private readonly effects: GrabEffects = {
+    pin: (node, xyz, stiffness) => simulation.pin(node, xyz, stiffness),
+    unpin: (node) => {
+      const m = simulation.currentModel;
+      if (m && node >= 0 && node < m.nodeCount) simulation.unpin(node);
+    },
+    pulse: (hand) => {
+      this.hapticPulses++;
+      const act = this.sources[hand]?.gamepad?.hapticActuators?.[0] as Haptic | undefined;
+      try {
+        void act?.pulse?.(0.6, 40)?.catch?.(() => undefined);
+      } catch {
+        // Haptics are feedback only; a runtime without them is fine.
+      }
+    },
+  };
+
+  sessionStarted(session: XRSession): void {
+    const s = useOrigami.getState();
+    this.saved = { placement: s.placement, steps: s.stepsPerFrame };
+    this.presenting = true;
+    this.frames = 0;
+    this.lastFrame = 0;
+    resetModelTransform();
+    s.setPlacement(XR_PLACEMENT);
+    this.budget.reset(s.stepsPerFrame);
+    const rate = session.frameRate;
+    this.budgetMs = 1000 / (rate && rate > 0 ? rate : DEFAULT_RATE_HZ);
+    this.positions = null;
+  }
+
+  sessionEnded(): void {
+    this.grab.releaseAll(this.effects);
+    this.presenting = false;
+    resetModelTransform();
+    const s = useOrigami.getState();
+    if (this.saved) {
+      s.setPlacement(this.saved.placement);
+      s.setStepsPerFrame(this.saved.steps);
+    }
+    this.saved = null;
+    for (const id of HAND_IDS) {
+      this.inputs[id].connected = false;
+      this.sources[id] = null;
+      this.modes[id] = null;
+    }
+  }
+
+  /** Once per XR frame, before the solver steps (so this frame's pins are in). */
+  frame(frame: XRFrame, ref: XRReferenceSpace | null, eyeCameras?: readonly { viewport?: { x: number; y: number; z: number; w: number } }[]): void {
+    if (!ref) return;
+    this.viewports.length = 0;
+    for (const c of eyeCameras ?? []) if (c.viewport) this.viewports.push([c.viewport.x, c.viewport.y, c.viewport.z, c.viewport.w]);
+    const now = performance.now();
+    if (this.lastFrame > 0) {
+      const steps = this.budget.update(now - this.lastFrame, this.budgetMs);
+      useOrigami.getState().setStepsPerFrame(steps);
+    }
+    this.lastFrame = now;
+    this.frames++;
+    this.readViews(frame, ref);
+    this.readHands(frame, ref);
+
+    const model = simulation.currentModel;
+    if (!model) return;
+    if (model !== this.positionsModel) {
+      // A new pattern: old node indices mean nothing now.
+      this.grab.releaseAll(this.effects);
+      this.positions = null;
+      this.positionsModel = model;
+      this.lastRead = 0;
+    }
+    this.refreshPositions(model, now);
+    patternToWorld(model, this.p2w, useOrigami.getState().placement);
+    this.grab.update(
+      this.inputs,
+      { positions: this.positions, nodeCount: model.nodeCount, patternToWorld: this.p2w, modelTransform },
+      this.effects,
+    );
+  }
+
+  stats(): XrStats {
+    const hands = {} as Record<HandId, XrHandStats>;
+    for (const id of HAND_IDS) {
+      const d = this.grab.describe(id);
+      const p = this.vA.setFromMatrixPosition(this.inputs[id].pose);
+      hands[id] = { connected: this.inputs[id].connected, mode: this.modes[id], ...d, point: [p.x, p.y, p.z] };
+    }
+    return {
+      presenting: this.presenting,
+      stepsPerFrame: this.presenting ? useOrigami.getState().stepsPerFrame : 0,
+      budgetMs: this.budgetMs,
+      meanFrameMs: Number.isFinite(this.budget.lastMeanMs) ? this.budget.lastMeanMs : null,
+      views: this.views,
+      eyes: [...this.eyes],
+      viewports: this.viewports.map((v) => [...v] as [number, number, number, number]),
+      framebuffer: this.framebuffer,
+      frames: this.frames,
+      hapticPulses: this.hapticPulses,
+      hands,
+      modelTransform: Array.from(modelTransform.elements),
+    };
+  }
+
+  private readViews(frame: XRFrame, ref: XRReferenceSpace): void {
+    const pose = frame.getViewerPose(ref);
+    const views = pose?.views ?? [];
+    this.views = views.length;
+    this.eyes.length = 0;
+    for (const v of views) this.eyes.push(v.eye);
+    const layer = frame.session.renderState.baseLayer;
+    this.framebuffer = layer ? [layer.framebufferWidth, layer.framebufferHeight] : null;
+  }
+
+  private readHands(frame: XRFrame, ref: XRReferenceSpace): void {
+    for (const id of HAND_IDS) {
+      this.inputs[id].connected = false;
+      this.sources[id] = null;
+      this.modes[id] = null;
+    }
+    for (const src of frame.session.inputSources) {
+      const id = src.handedness;
+      if (id !== 'left' && id !== 'right') continue;
+      const inp = this.inputs[id];
+      if (src.hand) {
+        if (!this.readTrackedHand(frame, ref, src, inp)) continue;
+        this.modes[id] = 'hand';
+      } else {
+        const pose = frame.getPose(src.targetRaySpace, ref);
+        if (!pose) continue;
+        inp.pose.fromArray(pose.transform.matrix);
+        const b = src.gamepad?.buttons;
+        inp.trigger = (b?.[0]?.value ?? 0) > 0.5;
+        inp.grip = (b?.[1]?.value ?? 0) > 0.5;
+        this.modes[id] = 'controller';
+      }
+      inp.connected = true;
+      this.sources[id] = src;
+    }
+  }
+
+  /** A tracked hand: the grab point is between thumb and index tips; a pinch acts as a grip. */
+  private readTrackedHand(frame: XRFrame, ref: XRReferenceSpace, src: XRInputSource, inp: HandInput): boolean {
+    const hand = src.hand!;
+    const thumb = hand.get('thumb-tip');
+    const index = hand.get('index-finger-tip');
+    const wrist = hand.get('wrist');
+    const getJoint = frame.getJointPose?.bind(frame);
+    const tp = thumb && getJoint ? getJoint(thumb, ref) : undefined;
+    const ip = index && getJoint ? getJoint(index, ref) : undefined;
+    const wp = wrist && getJoint ? getJoint(wrist, ref) : undefined;
+    if (!tp || !ip) return false;
+    const t = tp.transform.position;
+    const i = ip.transform.position;
+    this.vA.set((t.x + i.x) / 2, (t.y + i.y) / 2, (t.z + i.z) / 2);
+    const o = (wp ?? ip).transform.orientation;
+    this.q.set(o.x, o.y, o.z, o.w);
+    inp.pose.compose(this.vA, this.q, this.one);
+    const button = src.gamepad?.buttons?.[0];
+    const gap = this.vB.set(t.x - i.x, t.y - i.y, t.z - i.z).length();
+    inp.grip = button ? button.value > 0.5 : gap < PINCH_CLOSE_M;
+    inp.trigger = false;
+    return true;
+  }
+
+  /** Async read-back, throttled; the grab logic works on the latest one that arrived. */
+  private refreshPositions(model: OrigamiModel, now: number): void {
+    if (this.reading || now - this.lastRead < READ_MS) return;
+    this.reading = true;
+    this.lastRead = now;
+    simulation.positions().then(
+      (p) => {
+        this.reading = false;
+        if (model !== simulation.currentModel) return;
+        if (!this.positions || this.positions.length !== 3 * p.length) this.positions = new Float64Array(3 * p.length);
+        const out = this.positions;
+        for (let k = 0; k < p.length; k++) {
+          out[3 * k] = p[k][0];
+          out[3 * k + 1] = p[k][1];
+          out[3 * k + 2] = p[k][2];
+        }
+      },
+      () => {
+        this.reading = false;
+      },
+    );
+  }
+}
+
+/** The app's one XR runtime. */
+export const xrRuntime = new XrRuntime();

@@ -1,0 +1,26 @@
+// The app's one XR store (@react-three/xr v6). Never emulates by itself (`emulate: false`): emulation is
+// ours to install (emulate.ts, ?xr=emulate and the tests), because Chromium's native navigator.xr on
+// localhost would otherwise make IWER stand down. Input profiles come from the app's own xr-profiles/
+// folder (profilesPlugin.ts) via an absolute URL, since the default CDN is unreachable offline.
+import { createXRStore } from '@react-three/xr';
+import { PROFILES_URL_DIR } from './profilesConstants';
+
+function profilesBase(): string {
+  const base = typeof document !== 'undefined' ? document.baseURI : 'http://localhost/';
+  return new URL(`./${PROFILES_URL_DIR}/`, base).href;
+}
+
+export const xrStore = createXRStore({
+  emulate: false,
+  baseAssetPath: profilesBase(),
+  frameRate: 'high',
+  // Only what folding needs: fewer features, fewer ways for a session request to fail on some runtime.
+  handTracking: true,
+  anchors: false,
+  layers: false,
+  meshDetection: false,
+  planeDetection: false,
+  hitTest: false,
+  domOverlay: false,
+  offerSession: false,
+});

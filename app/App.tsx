@@ -18,6 +18,12 @@ import { FileDrop } from './ui/FileDrop';
 import { DesktopOverlays } from './ui/DesktopOverlays';
 import { useView } from './ui/viewStore';
 import { ViewSettings } from './scene/ViewSettings';
+import { XR } from '@react-three/xr';
+import { EnterVrButton } from './xr/EnterVrButton';
+import { ModelTransformGroup } from './xr/ModelTransformGroup';
+import { XrInteraction } from './xr/XrInteraction';
+import { XrPanel } from './xr/XrPanel';
+import { xrStore } from './xr/xrStore';
 
 export const BACKGROUND = '#1f242c';
 
@@ -29,10 +35,12 @@ function Sheet() {
   if (!current || !matrix) return null;
   return (
     <>
-      <group name="origami" matrixAutoUpdate={false} matrix={matrix}>
-        <OrigamiMesh model={current.model} />
-        <CreaseLayers pattern={current.pattern} />
-      </group>
+      <ModelTransformGroup>
+        <group name="origami" matrixAutoUpdate={false} matrix={matrix}>
+          <OrigamiMesh model={current.model} />
+          <CreaseLayers pattern={current.pattern} />
+        </group>
+      </ModelTransformGroup>
       {/* Re-centre: a new key remounts the framing, which frames the model again. */}
       <CameraFraming key={recenterTick} model={current.model} center={placement} />
     </>
@@ -51,11 +59,16 @@ export function App() {
       >
         <color attach="background" args={[BACKGROUND]} />
         <ViewSettings />
-        <SolverDriver />
-        <Sheet />
-        <OrbitControls makeDefault enableDamping={false} />
-        <DesktopDrag />
+        <XR store={xrStore}>
+          <SolverDriver />
+          <Sheet />
+          <OrbitControls makeDefault enableDamping={false} />
+          <DesktopDrag />
+          <XrInteraction />
+          <XrPanel />
+        </XR>
       </Canvas>
+      <EnterVrButton />
       <ControlPanel onPickExample={(id) => void loadExampleById(id).catch(() => undefined)} />
       <ErrorBanner />
       <DesktopOverlays />

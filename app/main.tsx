@@ -5,15 +5,19 @@ import { createOrigamiApi, installOrigamiApi } from './api/origamiApi';
 import { App } from './App';
 import { loadExampleById, loadStartPattern } from './scene/loadExample';
 import { simulation } from './scene/simulation';
+import { maybeInstallEmulator } from './xr/emulate';
 
 const root = document.getElementById('root');
 if (!root) throw new Error('index.html has no #root element');
 
 installOrigamiApi(createOrigamiApi(simulation, loadExampleById));
-createRoot(root).render(
-  <StrictMode>
-    <App />
-  </StrictMode>,
-);
-// Failures are already on the error banner (store.lastError); nothing more to do here.
-loadStartPattern(window.location.search).catch(() => undefined);
+// ?xr=emulate installs an emulated Quest 3 (app/xr/emulate.ts) before the app asks whether VR is supported.
+maybeInstallEmulator(window.location.search).then(() => {
+  createRoot(root).render(
+    <StrictMode>
+      <App />
+    </StrictMode>,
+  );
+  // Failures are already on the error banner (store.lastError); nothing more to do here.
+  loadStartPattern(window.location.search).catch(() => undefined);
+});

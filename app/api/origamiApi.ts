@@ -6,7 +6,8 @@ import { Matrix4 } from 'three';
 import type { PatternFormat } from '../fold/types';
 import { DEFAULT_PARAMS, type SolverParams } from '../model/types';
 import type { SimStats, Simulation } from '../scene/simulation';
-import { patternToWorld } from '../scene/worldFrame';
+import { sheetWorldMatrix } from '../xr/modelTransform';
+import { xrRuntime, type XrStats } from '../xr/xrRuntime';
 import { SOLVERS } from '../scene/deps';
 import { useOrigami, type SolverChoice } from '../store';
 
@@ -33,7 +34,8 @@ export interface OrigamiApi {
   pin(vertex: number, xyz: [number, number, number]): Promise<void>;
   pull(vertex: number, xyz: [number, number, number], stiffness: number): Promise<void>;
   unpin(vertex: number): Promise<boolean>;
-  stats(): Promise<SimStats>;
+  /** xr: immersive-mode state (presenting, views, hands, grabs); xrStepsPerFrame: steps chosen per XR frame (0 outside XR). */
+  stats(): Promise<SimStats & { xrStepsPerFrame: number; xr: XrStats }>;
   worldMatrix(): Promise<number[]>;
   /** Extras for tests and tools: which solver runs (the model restarts from rest), strain colouring. */
   setSolver(solver: SolverChoice): Promise<void>;
@@ -107,7 +109,8 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
       return sim.unpin(vertex);
     },
     async stats() {
-      return sim.stats();
+      const xr = xrRuntime.stats();
+      return { ...sim.stats(), xrStepsPerFrame: xr.stepsPerFrame, xr };
     },
     async setSolver(solver) {
       if (!SOLVERS.some((e) => e.id === solver)) {
@@ -129,7 +132,8 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     async worldMatrix() {
       const m = sim.currentModel;
       if (!m) throw new Error('worldMatrix: no model loaded yet');
-      return Array.from(patternToWorld(m, new Matrix4(), useOrigami.getState().placement).elements);
+      // Includes the XR model transform (the model carried/scaled by the hands; identity on the desktop).
+      return Array.from(sheetWorldMatrix(m, useOrigami.getState().placement, new Matrix4()).elements);
     },
   };
 }

@@ -24,22 +24,29 @@ function isPaper(r: number, g: number, b: number): boolean {
   return false;
 }
 
-type Box = { x0: number; y0: number; x1: number; y1: number } | null;
+type Box = { x0: number; y0: number; x1: number; y1: number };
 
-/** The leva panel's box: it is not the canvas, so pixel counts leave it out. */
-async function panelBox(page: TestPage['page']): Promise<Box> {
+/** The DOM overlays' boxes (leva panel, live figures, strain legend): they are not the canvas, so pixel counts leave them out. */
+async function panelBox(page: TestPage['page']): Promise<Box[]> {
   return page.evaluate(() => {
-    const r = document.getElementById('leva__root')?.firstElementChild?.getBoundingClientRect();
-    return r ? { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom } : null;
+    const els = [
+      document.getElementById('leva__root')?.firstElementChild,
+      document.querySelector('[data-testid="stats"]'),
+      document.querySelector('[data-testid="strain-legend"]'),
+    ];
+    return els.flatMap((el) => {
+      const r = el?.getBoundingClientRect();
+      return r ? [{ x0: r.left, y0: r.top, x1: r.right, y1: r.bottom }] : [];
+    });
   });
 }
 
-/** Visits every pixel of a screenshot outside `skip` (CSS px = image px: the harness uses DPR 1). */
-function eachPixel(img: ReturnType<typeof decodePng>, skip: Box, f: (r: number, g: number, b: number) => void): number {
+/** Visits every pixel of a screenshot outside the `skip` boxes (CSS px = image px: the harness uses DPR 1). */
+function eachPixel(img: ReturnType<typeof decodePng>, skip: Box[], f: (r: number, g: number, b: number) => void): number {
   let n = 0;
   for (let y = 0; y < img.height; y++) {
     for (let x = 0; x < img.width; x++) {
-      if (skip && x >= skip.x0 && x <= skip.x1 && y >= skip.y0 && y <= skip.y1) continue;
+      if (skip.some((b) => x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1)) continue;
       const i = 4 * (y * img.width + x);
       f(img.data[i], img.data[i + 1], img.data[i + 2]);
       n++;

@@ -1,0 +1,65 @@
+// Every example of the library loads through window.origami.loadExample and runs steps without NaN; one
+// is also picked from the panel's grouped menu. One page for the file.
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { EXAMPLES } from '../../patterns/index';
+import { startHarness, type Harness, type TestPage } from './harness';
+
+let h: Harness;
+let t: TestPage;
+
+beforeAll(async () => {
+  h = await startHarness();
+  t = await h.openPage('/index.html');
+  await t.page.evaluate(() => window.origami!.ready());
+  await t.page.evaluate(() => window.origami!.pause());
+});
+afterAll(async () => {
+  await h?.close();
+});
+
+describe('examples', () => {
+  test('each example loads, folds at its opening percent for 400 steps and stays finite', async () => {
+    const results: { id: string; nodes: number; finite: boolean; moved: number; error: string | null }[] = [];
+    for (const ex of EXAMPLES) {
+      const r = await t.page.evaluate(async (id) => {
+        const o = window.origami!;
+        const summary = await o.loadExample(id);
+        const rest = await o.positions();
+        // Step with folding on, whatever the example's own opening percent (the kirigami one opens flat).
+        const st = await o.stats();
+        if (st.foldPercent === 0) await o.setFoldPercent(50);
+        await o.step(400);
+        const p = await o.positions();
+        let moved = 0;
+        for (let i = 0; i < p.length; i++) moved = Math.max(moved, Math.hypot(p[i][0] - rest[i][0], p[i][1] - rest[i][1], p[i][2] - rest[i][2]));
+        return { nodes: summary.nodes, finite: p.every((q) => q.every(Number.isFinite)), moved, error: (await o.stats()).lastError };
+      }, ex.id);
+      results.push({ id: ex.id, ...r });
+    }
+    for (const r of results) {
+      expect(r.nodes, r.id).toBeGreaterThan(2);
+      expect(r.finite, r.id).toBe(true);
+      expect(r.error, r.id).toBeNull();
+    }
+    // Most examples fold visibly in 400 steps; all of them staying put would mean stepping does nothing.
+    expect(results.filter((r) => r.moved > 0).length).toBeGreaterThan(EXAMPLES.length / 2);
+    expect(t.errors).toEqual([]);
+  });
+
+  test('the menu groups examples by category and loading one from it shows that pattern', async () => {
+    const labels = await t.page.locator('#leva__root select#pattern option').allTextContents();
+    expect(labels.length).toBe(EXAMPLES.length);
+    // Grouped: each category's entries are contiguous.
+    const cats = labels.map((l) => l.split(':')[0]);
+    const seen = new Set<string>();
+    cats.forEach((c, i) => {
+      if (i > 0 && c !== cats[i - 1]) {
+        expect(seen.has(c), `category ${c} appears twice apart`).toBe(false);
+      }
+      seen.add(c);
+    });
+    await t.page.locator('#leva__root select#pattern').selectOption({ label: 'Bases: Waterbomb base' });
+    await expect.poll(async () => (await t.page.evaluate(() => window.origami!.stats())).pattern, { timeout: 10_000 }).toBe('waterbomb-base.fold');
+    expect(t.errors).toEqual([]);
+  });
+});

@@ -140,6 +140,7 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
       const px = xy[2 * p], py = xy[2 * p + 1];
       let best = Infinity;
       let bestH = -1;
+      let hitV = -1;
       for (let e = 0; e < ne; e++) {
         const a = ev[2 * e], b = ev[2 * e + 1];
         const ay = xy[2 * a + 1], by = xy[2 * b + 1];
@@ -150,7 +151,10 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
         if (x <= px || x >= best) continue;
         best = x;
         bestH = orient2d(ax, ay, bx, by, px, py) > 0 ? 2 * e : 2 * e + 1;
+        // Through a vertex (the half-open rule counts edges rising from it): that edge's side says nothing.
+        hitV = ay === py ? a : by === py ? b : -1;
       }
+      if (hitV >= 0) bestH = sectorToward(xy, ev, hitV, Math.PI);
       if (bestH >= 0) rawHit.set(c, cycleOf[bestH]);
     }
     const resolving = new Set<number>();
@@ -201,6 +205,23 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
 }
 
 /**
+ * The half-edge out of v whose left face holds the direction just clockwise of angle `dir` (radians, atan2
+ * range): the out-edge with the largest angle below `dir`, or failing that the largest of all. A ray that meets
+ * a vertex at the half-open rule's height (just above it) enters the face of that sector.
+ */
+function sectorToward(xy: readonly number[], ev: readonly number[], v: number, dir: number): number {
+  let below = -1, belowA = -Infinity, top = -1, topA = -Infinity;
+  for (let h = 0; h < ev.length; h++) {
+    if (ev[h] !== v) continue;
+    const w = ev[h ^ 1];
+    const a = Math.atan2(xy[2 * w + 1] - xy[2 * v + 1], xy[2 * w] - xy[2 * v]);
+    if (a < dir && a > belowA) { belowA = a; below = h; }
+    if (a > topA) { topA = a; top = h; }
+  }
+  return below >= 0 ? below : top;
+}
+
+/**
  * Faces of a planar graph; adds J chords at dangling tips and removes edges with no paper on either side,
  * modifying `g` in place (appends edges, compacts when it removes some). Returns the faces and warnings.
  */
@@ -238,6 +259,8 @@ export function buildFaces(
     const degree = new Int32Array(nv);
     for (let i = 0; i < g.ev.length; i++) degree[g.ev[i]]++;
     const newChords: number[] = [];
+    // Chords accepted this round, per region: later tips in the same face must not cross them.
+    const chordsIn = new Map<number, number[]>();
     if (drop.length === 0 && round < 6) {
       for (let h = 0; h < g.ev.length; h++) {
         const t = g.ev[h];
@@ -245,9 +268,12 @@ export function buildFaces(
         const r = side(h);
         if (!isPaperRegion(r)) continue;
         const rings = [ringOf(cycles[r], g.ev), ...(holesOf.get(r) ?? [])];
-        const c = visibleVertex(g.xy, t, g.ev[h ^ 1], rings, eps);
+        const taken = chordsIn.get(r) ?? [];
+        const c = visibleVertex(g.xy, t, g.ev[h ^ 1], rings, eps, taken);
         if (c >= 0) {
           newChords.push(t, c);
+          taken.push(t, c);
+          chordsIn.set(r, taken);
           degree[t] = 2;
           degree[c]++;
         }
@@ -294,8 +320,13 @@ export function buildFaces(
   }
 }
 
-/** Nearest vertex of `rings` that tip t sees without crossing any ring edge or grazing a vertex; −1 if none. */
-function visibleVertex(xy: readonly number[], t: number, nb: number, rings: number[][], eps: number): number {
+/**
+ * Nearest vertex of `rings` that tip t sees without crossing any ring edge or chord in `taken` (vertex pairs) or
+ * grazing a vertex; −1 if none.
+ */
+function visibleVertex(
+  xy: readonly number[], t: number, nb: number, rings: number[][], eps: number, taken: readonly number[],
+): number {
   const tx = xy[2 * t], ty = xy[2 * t + 1];
   const cand = new Set<number>();
   for (const r of rings) for (const v of r) if (v !== t && v !== nb) cand.add(v);
@@ -315,6 +346,11 @@ function visibleVertex(xy: readonly number[], t: number, nb: number, rings: numb
         else if (segmentCrossing(tx, ty, cx, cy, xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], st)) ok = false;
       }
       if (!ok) break;
+    }
+    for (let i = 0; i < taken.length && ok; i += 2) {
+      const a = taken[i], b = taken[i + 1];
+      if (a === t || a === c || b === t || b === c) continue;
+      if (segmentCrossing(tx, ty, cx, cy, xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], st)) ok = false;
     }
     if (ok) return c;
   }

@@ -94,6 +94,29 @@ describe('former counterexamples', () => {
     expect(has(4, 6) && has(6, 5)).toBe(true);
   });
 
+  it('two crease tips in one face get joins that do not cross each other (RUNS=3000 SEED=3)', () => {
+    // Creases (4, 2)–(20, 0), (4, 2)–(3, 1), (5, 1)–(0, 20): tips (3, 1) and (5, 1) were each joined to the
+    // nearest visible vertex in the same round, and the two joins crossed.
+    const fold: FoldFile = {
+      vertices_coords: [[0, 0], [20, 0], [20, 20], [0, 20], [4, 2], [5, 1], [3, 1]],
+      edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [4, 1], [4, 6], [5, 3]],
+      edges_assignment: ['B', 'B', 'B', 'B', 'M', 'M', 'M'],
+    };
+    expect(checkPattern(cleanPattern(fold).fold)).toEqual([]);
+  });
+
+  it('a floating crease whose nesting ray passes through a vertex lands in the right face (RUNS=3000 SEED=3)', () => {
+    // The floating crease (1, 17)–(2, 1) casts its ray +x from (1, 17) through the vertex (2, 17), where the
+    // creases to the top corners rise; the side of the first edge hit there named the small top triangle as its
+    // face, so the tip (1, 1) was joined across the floating crease.
+    const fold: FoldFile = {
+      vertices_coords: [[0, 0], [20, 0], [20, 20], [0, 20], [2, 17], [1, 17], [1, 1], [2, 1]],
+      edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [6, 0], [4, 2], [4, 3], [5, 7]],
+      edges_assignment: ['B', 'B', 'B', 'B', 'M', 'M', 'M', 'M'],
+    };
+    expect(checkPattern(cleanPattern(fold).fold)).toEqual([]);
+  });
+
   // The hole is the triangle (1, 1), (0.952…, 0.952…), (0, 1); its corner (0, 1) lies on the sheet's edge. The
   // paper touches itself there at one point, so the cleaned mesh is a planar 2-complex, not a surface: by Euler's
   // formula for the plane, V − E + F = 1 − (bounded regions without paper) = 1 − 1 = 0. The checker used to walk

@@ -192,7 +192,8 @@ async function convergence(opts: ConvergenceOptions) {
   const last = samples[samples.length - 1];
   return {
     solver: opts.solver === 'gpu' ? `gpu-paper-zeta${params.damping}` : opts.solver,
-    label: opts.solver === 'gpu' || opts.solver === 'cpu' ? `paper explicit, ζ ${params.damping}` : 'FIRE, Gershgorin masses, dt_max 1',
+    label: opts.solver === 'gpu' || opts.solver === 'cpu' ? `paper explicit, ζ ${params.damping}`
+      : `FIRE, Gershgorin masses, dt_max 1${solver === gpuFire ? `, axial ζ ${gpuFire.axialDamping}` : ''}`,
     source: solver instanceof GpuSolver ? `gpu-f32 (${rendererString})` : 'cpu-f64 (browser)',
     settings: solver === gpuFire ? { dtStart: 1, dtMax: 1, axialDamping: gpuFire.axialDamping }
       : opts.solver === 'cpu-fire' ? { dtStart: 1, dtMax: 1 } : { damping: params.damping, dtFactor: params.dtFactor },

@@ -386,7 +386,7 @@ export const KNOWN_LIMITS: readonly { applies: (c: StressCase) => boolean; why: 
   },
   {
     applies: (c) => (c.params.dtFactor ?? 1) > 3,
-    why: 'undamped linear limit ω_max dt < 2: dtFactor 3.3 on the Miura (the rule leaves a 3.3× margin)',
+    why: 'undamped, linear limit ω_max dt < 2 at rest: dtFactor 5.17 on miura2; with the fold target jumping ±100 % the nonlinear limit is lower (3.3 in 2000 steps at ζ 0.001)',
   },
 ];
 

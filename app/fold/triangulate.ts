@@ -28,12 +28,13 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
   const n = global.length;
   const flat = Array.from({ length: 2 * n }, (_, i) => px[i]);
   let tris: number[];
+  const ear = pullApart(rings, global, flat);
   if (rings.length === 1 && n === 3) tris = [0, 1, 2];
-  else tris = earcut(flat, holeStarts.length ? holeStarts : undefined, 2);
+  else tris = earcut(ear, holeStarts.length ? holeStarts : undefined, 2);
   // Orient CCW.
   for (let t = 0; t < tris.length; t += 3) {
     const a = tris[t], b = tris[t + 1], c = tris[t + 2];
-    if (orient2d(flat[2 * a], flat[2 * a + 1], flat[2 * b], flat[2 * b + 1], flat[2 * c], flat[2 * c + 1]) < 0) {
+    if (orient2d(ear[2 * a], ear[2 * a + 1], ear[2 * b], ear[2 * b + 1], ear[2 * c], ear[2 * c + 1]) < 0) {
       tris[t + 1] = c;
       tris[t + 2] = b;
     }
@@ -73,6 +74,51 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
   // Area agreement to 1e-9 of the coordinate scale squared: far above round-off, far below any missing triangle.
   const areaOk = Math.abs(got - want) <= 1e-9 * Math.max(scale * scale, 1e-300) + 1e-9 * Math.abs(want);
   return { triangles: tris.map((l) => global[l]), areaOk, flips };
+}
+
+/**
+ * Earcut wants simple rings, but a face ring may be only weakly simple: it runs both ways along a bridge (a crease
+ * from the sheet's edge to a floating loop) or passes a pinch vertex twice. For such faces earcut gets each ring
+ * corner moved into the face along its bisector by a hair (1e-6 of the shortest ring side), which opens every
+ * bridge into a thin corridor; the corridor's triangles join copies of one vertex and are removed afterwards as
+ * zero-area in the true coordinates. Faces that visit no vertex twice go to earcut unchanged.
+ */
+function pullApart(rings: number[][], global: number[], flat: number[]): number[] {
+  if (new Set(global).size === global.length) return flat;
+  const ear = flat.slice();
+  let minSide = Infinity;
+  let off = 0;
+  for (const r of rings) {
+    for (let i = 0; i < r.length; i++) {
+      const p = off + i, q = off + ((i + 1) % r.length);
+      const d = Math.hypot(flat[2 * q] - flat[2 * p], flat[2 * q + 1] - flat[2 * p + 1]);
+      if (d > 0) minSide = Math.min(minSide, d);
+    }
+    off += r.length;
+  }
+  if (!Number.isFinite(minSide)) return flat;
+  const h = 1e-6 * minSide;
+  off = 0;
+  for (const r of rings) {
+    const m = r.length;
+    for (let i = 0; i < m; i++) {
+      // The face is on the left of every ring (outer CCW, holes CW): the sum of the two sides' left normals
+      // points into the face's corner, convex or reflex; at a spike (a turn of 180°) straight ahead.
+      const p = off + ((i + m - 1) % m), c = off + i, q = off + ((i + 1) % m);
+      let ax = flat[2 * c] - flat[2 * p], ay = flat[2 * c + 1] - flat[2 * p + 1];
+      let bx = flat[2 * q] - flat[2 * c], by = flat[2 * q + 1] - flat[2 * c + 1];
+      const la = Math.hypot(ax, ay), lb = Math.hypot(bx, by);
+      if (la === 0 || lb === 0) continue;
+      ax /= la; ay /= la; bx /= lb; by /= lb;
+      let nx = -ay - by, ny = ax + bx;
+      let ln = Math.hypot(nx, ny);
+      if (ln < 1e-9) { nx = ax; ny = ay; ln = 1; }
+      ear[2 * c] += (h * nx) / ln;
+      ear[2 * c + 1] += (h * ny) / ln;
+    }
+    off += m;
+  }
+  return ear;
 }
 
 /** Earcut drops vertices collinear with their ring neighbours; split the triangle side through each one. */

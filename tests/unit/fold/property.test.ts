@@ -117,6 +117,20 @@ describe('former counterexamples', () => {
     expect(checkPattern(cleanPattern(fold).fold)).toEqual([]);
   });
 
+  it('a face whose ring runs both ways along a bridge to a floating loop triangulates fully (RUNS=3000 SEED=31337)', () => {
+    // The crease (0, 0)–(7, 6) gets its tip joined to the floating V (4, 1)–(8, 7)–(3, 1), which its own tip join
+    // closes into a triangle: the big face's ring then runs 0→7→5, round the loop, 5→7→0, and earcut alone
+    // left part of the face uncovered.
+    const fold: FoldFile = {
+      vertices_coords: [[0, 0], [20, 0], [20, 20], [0, 20], [3, 1], [8, 7], [4, 1], [7, 6]],
+      edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [7, 0], [5, 6], [5, 4]],
+      edges_assignment: ['B', 'B', 'B', 'B', 'M', 'M', 'M'],
+    };
+    const r = cleanPattern(fold);
+    expect(checkPattern(r.fold)).toEqual([]);
+    expect(r.warnings.join()).not.toMatch(/could not be fully triangulated/);
+  });
+
   // The hole is the triangle (1, 1), (0.952…, 0.952…), (0, 1); its corner (0, 1) lies on the sheet's edge. The
   // paper touches itself there at one point, so the cleaned mesh is a planar 2-complex, not a surface: by Euler's
   // formula for the plane, V − E + F = 1 − (bounded regions without paper) = 1 − 1 = 0. The checker used to walk

@@ -6,6 +6,7 @@ import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import { Matrix4, Plane, Raycaster, Vector2, Vector3 } from 'three';
 import { useOrigami } from '../store';
+import { useView } from '../ui/viewStore';
 import { simulation } from './simulation';
 import { patternToWorld } from './worldFrame';
 
@@ -76,6 +77,8 @@ export function DesktopDrag() {
     };
 
     const onDown = (e: PointerEvent) => {
+      // Shift, or the panel's "mouse: orbit" mode, leaves every press to the camera controls.
+      if (e.shiftKey || useView.getState().mouseMode === 'orbit') return;
       if (e.target !== el || e.button !== 0 || !cache || cacheModel !== simulation.currentModel) return;
       let best = -1;
       let bestD = PICK_RADIUS_PX;

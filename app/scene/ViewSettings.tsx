@@ -3,7 +3,7 @@
 // Allocation-free per frame.
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
-import type { Object3D, ShaderMaterial } from 'three';
+import { PerspectiveCamera, type Object3D, type ShaderMaterial } from 'three';
 import { useOrigami } from '../store';
 import { setCanvasHandle } from '../ui/canvasHandle';
 import { liveFigures } from '../ui/liveFigures';
@@ -19,10 +19,31 @@ export function ViewSettings() {
   const gl = useThree((s) => s.gl);
   const scene = useThree((s) => s.scene);
   const camera = useThree((s) => s.camera);
+  const size = useThree((s) => s.size);
   useEffect(() => {
     setCanvasHandle({ gl, scene, camera });
     return () => setCanvasHandle(null);
   }, [gl, scene, camera]);
+
+  // The panel floats over the right of the canvas; shift the image left by half its width so the framed model
+  // sits in the middle of the part of the window one can see. Re-applied when the panel or the window resizes.
+  useEffect(() => {
+    if (!(camera instanceof PerspectiveCamera)) return;
+    const apply = () => {
+      const panel = document.getElementById('leva__root')?.firstElementChild?.getBoundingClientRect();
+      const covered = panel && panel.width > 0 ? Math.max(0, size.left + size.width - panel.left) : 0;
+      // Only when there is room beside the panel; a narrow window keeps the plain centred view.
+      const shift = covered > 0 && size.width > 2.5 * covered ? covered / 2 : 0;
+      if (shift > 0) camera.setViewOffset(size.width, size.height, shift, 0, size.width, size.height);
+      else camera.clearViewOffset();
+      camera.updateProjectionMatrix();
+    };
+    apply();
+    const root = document.getElementById('leva__root')?.firstElementChild;
+    const ro = root ? new ResizeObserver(apply) : null;
+    if (root && ro) ro.observe(root);
+    return () => ro?.disconnect();
+  }, [camera, size]);
 
   let paper: Object3D | undefined;
   let frames = 0;

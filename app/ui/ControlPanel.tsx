@@ -93,6 +93,12 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
       },
     },
     're-centre view': button(() => useView.getState().recenter()),
+    mouse: {
+      label: 'mouse drag',
+      value: v.mouseMode,
+      options: { 'pull paper (shift: camera)': 'pull', 'camera only': 'orbit' },
+      onChange: (x: 'pull' | 'orbit') => useView.getState().setMouseMode(x),
+    },
     solver: folder(
       {
         solver: {

@@ -22,7 +22,7 @@ export function ErrorBanner() {
         font: '14px/1.4 system-ui, sans-serif',
         boxShadow: '0 2px 8px rgba(0,0,0,0.25)',
         whiteSpace: 'pre-wrap',
-        zIndex: 10,
+        zIndex: 1100, // above the leva panel (1000): the dismiss button must stay clickable
       }}
     >
       <strong>Could not do that: </strong>

@@ -51,7 +51,7 @@ export function FileDrop() {
         font: '20px system-ui, sans-serif',
         pointerEvents: 'none',
         background: 'rgba(0,0,0,0.25)',
-        zIndex: 20,
+        zIndex: 1300,
       }}
     >
       Drop a .fold, .svg, .cp or .opx file to fold it

@@ -33,7 +33,8 @@ export function PasteDialog({ open, onClose }: { open: boolean; onClose: () => v
         borderRadius: 8,
         boxShadow: '0 6px 24px rgba(0,0,0,0.5)',
         font: '13px system-ui, sans-serif',
-        zIndex: 30,
+        // Above the leva panel (z-index 1000), which may overlap the dialog in a narrow window.
+        zIndex: 1200,
       }}
     >
       <div style={{ marginBottom: 8 }}>Paste SVG, FOLD, ORIPA (.opx) or .cp text:</div>

@@ -13,6 +13,9 @@ export interface ViewState {
   /** Bumped by the re-centre button; the camera framing re-runs on each change. */
   recenterTick: number;
   pasteOpen: boolean;
+  /** Left-drag on the paper: 'pull' grabs the nearest node (shift-drag moves the camera), 'orbit' always moves the camera. */
+  mouseMode: 'pull' | 'orbit';
+  setMouseMode(m: 'pull' | 'orbit'): void;
   setPasteOpen(open: boolean): void;
   setLineVisible(a: Assignment, on: boolean): void;
   setStrainClip(v: number): void;
@@ -26,6 +29,8 @@ export const useView = create<ViewState>()((set, get) => ({
   autoSteps: false,
   recenterTick: 0,
   pasteOpen: false,
+  mouseMode: 'pull',
+  setMouseMode: (m) => set({ mouseMode: m }),
   setPasteOpen: (open) => set({ pasteOpen: open }),
   setLineVisible: (a, on) => {
     if (get().lineVisible[a] !== on) set({ lineVisible: { ...get().lineVisible, [a]: on } });

@@ -82,7 +82,7 @@ describe('app shell', () => {
   test('draws the paper: the default view is not blank and shows paper-coloured pixels', async () => {
     // Let it fold a little so the view is the one a user sees a moment after opening.
     await t.page.waitForTimeout(500);
-    const png = await h.screenshot(t.page, 'default-view');
+    const png = await h.screenshot(t.page, 'first-view');
     const img = decodePng(png);
     const colours = new Set<number>();
     let paper = 0;

@@ -1,0 +1,103 @@
+// Export buttons in the panel download files that parse: FOLD (parseFold), SVG (svgToFold), OBJ, STL, GLB
+// (counts against the loaded model), a PNG screenshot and a WebM recording of the fold. One page for the file.
+import { readFileSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { parseFold } from '../../app/fold/parseFold';
+import { svgToFold } from '../../app/fold/svg';
+import { startHarness, type Harness, type TestPage } from './harness';
+
+let h: Harness;
+let t: TestPage;
+
+beforeAll(async () => {
+  h = await startHarness();
+  t = await h.openPage('/index.html?pattern=waterbomb-base');
+  await t.page.evaluate(() => window.origami!.ready());
+  await t.page.evaluate(async () => {
+    const o = window.origami!;
+    await o.pause();
+    await o.setFoldPercent(60);
+    await o.step(1500);
+  });
+  // Open the collapsed export folder of the panel.
+  await t.page.locator('#leva__root').getByText('export', { exact: true }).click();
+});
+afterAll(async () => {
+  await h?.close();
+});
+
+async function download(label: string): Promise<{ name: string; bytes: Buffer }> {
+  const [dl] = await Promise.all([
+    t.page.waitForEvent('download', { timeout: 30_000 }),
+    t.page.locator('#leva__root').getByRole('button', { name: label, exact: true }).click(),
+  ]);
+  const path = await dl.path();
+  return { name: dl.suggestedFilename(), bytes: readFileSync(path) };
+}
+
+describe('export', () => {
+  test('folded FOLD parses and its folded frame is the solver state (positions()) vertex by vertex', async () => {
+    const { name, bytes } = await download('folded FOLD');
+    const pos = await t.page.evaluate(() => window.origami!.positions());
+    expect(name).toBe('waterbomb-base-folded.fold');
+    const fold = parseFold(bytes.toString('utf8'), name).fold;
+    const frame = fold.file_frames![0].vertices_coords!;
+    expect(frame.length).toBe(pos.length);
+    // Paused: the state does not change between the export's read and ours; both are the same float32 values.
+    frame.forEach((p, i) => expect(p).toEqual(pos[i]));
+    // And it is folded: a 60 % waterbomb base leaves the plane.
+    expect(Math.max(...frame.map((p) => Math.abs(p[2])))).toBeGreaterThan(0);
+    expect(fold.edges_assignment!.filter((a) => a === 'M' || a === 'V').length).toBeGreaterThan(0);
+  });
+
+  test('crease pattern SVG parses back to the same mountain and valley creases', async () => {
+    const { name, bytes } = await download('crease pattern SVG');
+    expect(name).toMatch(/\.svg$/);
+    const back = svgToFold(bytes.toString('utf8'), { source: name }).fold;
+    const original = parseFold(
+      readFileSync(new URL('../../patterns/library/waterbomb-base.fold', import.meta.url), 'utf8'),
+      'waterbomb-base.fold',
+    ).fold;
+    const count = (a: readonly string[], x: string) => a.filter((y) => y === x).length;
+    for (const x of ['M', 'V']) expect(count(back.edges_assignment!, x)).toBe(count(original.edges_assignment!, x));
+  });
+
+  test('OBJ, STL and GLB have the model’s vertex and triangle counts', async () => {
+    const stats = await t.page.evaluate(() => window.origami!.stats());
+    const obj = (await download('OBJ')).bytes.toString('utf8');
+    expect(obj.split('\n').filter((l) => l.startsWith('v ')).length).toBe(stats.nodes);
+    expect(obj.split('\n').filter((l) => l.startsWith('f ')).length).toBe(stats.faces);
+    const stl = (await download('STL')).bytes;
+    expect(stl.readUInt32LE(80)).toBe(stats.faces);
+    expect(stl.length).toBe(84 + 50 * stats.faces);
+    const glb = (await download('glTF (GLB)')).bytes;
+    expect(glb.subarray(0, 4).toString('latin1')).toBe('glTF');
+    expect(glb.readUInt32LE(8)).toBe(glb.length);
+    const json = JSON.parse(glb.subarray(20, 20 + glb.readUInt32LE(12)).toString('utf8'));
+    expect(json.accessors[0].count).toBe(stats.nodes);
+    expect(json.accessors[1].count).toBe(3 * stats.faces);
+  });
+
+  test('PNG screenshot is a PNG of the canvas size with more than one colour', async () => {
+    const { bytes } = await download('PNG screenshot');
+    expect([...bytes.subarray(0, 8)]).toEqual([137, 80, 78, 71, 13, 10, 26, 10]);
+    const size = await t.page.evaluate(() => {
+      const c = document.querySelector('canvas')!;
+      return [c.width, c.height];
+    });
+    expect([bytes.readUInt32BE(16), bytes.readUInt32BE(20)]).toEqual(size);
+    // An empty (cleared) drawing buffer compresses to almost nothing; the rendered sheet does not.
+    expect(bytes.length).toBeGreaterThan(5000);
+  });
+
+  test('recording the fold downloads a WebM (EBML header) and leaves the fold percent where it was', async () => {
+    const { name, bytes } = await download('record fold (WebM)');
+    expect(name).toMatch(/\.webm$/);
+    expect([...bytes.subarray(0, 4)]).toEqual([0x1a, 0x45, 0xdf, 0xa3]);
+    expect(bytes.length).toBeGreaterThan(1000);
+    const st = await t.page.evaluate(() => window.origami!.stats());
+    expect(st.foldPercent).toBe(60);
+    expect(st.lastError).toBeNull();
+    expect(t.errors).toEqual([]);
+  });
+});

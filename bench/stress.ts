@@ -2,7 +2,8 @@
 //   --quick    the CI-sized sweep (under a minute on 2 cores)
 //   --gpu      also run the sweep on the GPU solver in the lab page (needs a production build: npx vite build)
 // Output: a table on stdout, bench/results/stress.json, and the results section of docs/STRESS.md (between the
-// <!-- results --> markers; the rest of that file is written by hand and kept).
+// <!-- results --> markers; the rest of that file is written by hand and kept). --quick writes only
+// bench/results/stress-quick.json, so a quick look never replaces the full results.
 import { cpus, loadavg } from 'node:os';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -27,6 +28,7 @@ interface Row {
   explicit: RunStats;
   fire: RunStats | null;
   gpu: RunStats | null;
+  gpuFire: RunStats | null;
   limit: string | null;
 }
 
@@ -60,7 +62,7 @@ async function main(argv: string[]): Promise<number> {
     // Run to the end even after a blow-up, so that NaN reaching the positions is counted (the CPU has no guard).
     const explicit = runCpu(c, 'explicit', false);
     const fire = (c.params.dtFactor ?? 1) === 1 ? runCpu(c, 'fire', false) : null;
-    return { case: c, explicit, fire, gpu: null, limit: isKnownLimit(c) };
+    return { case: c, explicit, fire, gpu: null, gpuFire: null, limit: isKnownLimit(c) };
   });
 
   if (withGpu) {
@@ -72,6 +74,10 @@ async function main(argv: string[]): Promise<number> {
       await page.waitForFunction(() => !!window.lab);
       const gpu = await runGpuCases(page, sweep.cases);
       gpu.forEach((r, i) => (rows[i].gpu = r));
+      // GPU FIRE has its own step (dtFactor does not apply): once per case at dt×1.
+      const at1 = rows.filter((r) => (r.case.params.dtFactor ?? 1) === 1);
+      const fire = await runGpuCases(page, at1.map((r) => r.case), 'fire');
+      fire.forEach((r, i) => (at1[i].gpuFire = r));
       if (errors.length) console.error(`stress: page errors:\n  ${errors.join('\n  ')}`);
     } finally {
       await h.close();
@@ -86,16 +92,16 @@ async function main(argv: string[]): Promise<number> {
 
   // stdout table
   const w = Math.max(...rows.map((r) => r.case.id.length));
-  console.log(`\n${'case'.padEnd(w)}  ${'explicit f64'.padEnd(40)}  ${'FIRE f64'.padEnd(40)}  ${withGpu ? 'GPU f32' : ''}`);
+  console.log(`\n${'case'.padEnd(w)}  ${'explicit f64'.padEnd(40)}  ${'FIRE f64'.padEnd(40)}  ${withGpu ? `${'GPU f32'.padEnd(40)}  GPU FIRE f32` : ''}`);
   for (const r of rows) {
     const v = verdict(r.case, r.explicit);
-    console.log(`${r.case.id.padEnd(w)}  ${(fmtRun(r.explicit) + ' ' + v).padEnd(40)}  ${fmtRun(r.fire).padEnd(40)}  ${withGpu ? fmtRun(r.gpu) : ''}`);
+    console.log(`${r.case.id.padEnd(w)}  ${(fmtRun(r.explicit) + ' ' + v).padEnd(40)}  ${fmtRun(r.fire).padEnd(40)}  ${withGpu ? `${fmtRun(r.gpu).padEnd(40)}  ${fmtRun(r.gpuFire)}` : ''}`);
   }
   console.log(`\n${'material'.padEnd(24)} largest stable dtFactor (rule = 1)`);
   for (const m of materials) console.log(`${m.material.padEnd(24)} ${m.stable.toFixed(3)} (unstable at ${m.unstable.toFixed(3)})`);
   const bugs = rows.filter((r) => verdict(r.case, r.explicit).startsWith('BUG'));
   const undocumented = rows.filter((r) => verdict(r.case, r.explicit) === 'UNDOCUMENTED');
-  const gpuNaN = rows.filter((r) => r.gpu && r.gpu.nanRenderedSteps > 0);
+  const gpuNaN = rows.filter((r) => (r.gpu?.nanRenderedSteps ?? 0) > 0 || (r.gpuFire?.nanRenderedSteps ?? 0) > 0);
   console.log(`\n${bugs.length} divergences inside the rule, ${undocumented.length} undocumented beyond it` +
     (withGpu ? `, ${gpuNaN.length} GPU runs with NaN in the rendered positions` : '') + `; ${seconds.toFixed(1)} s`);
 
@@ -108,13 +114,15 @@ async function main(argv: string[]): Promise<number> {
     blowupBound: BLOWUP_BOUND,
     seconds: +seconds.toFixed(1),
     patterns: Object.fromEntries(Object.entries(PATTERNS).map(([k, p]) => [k, p.what])),
-    cases: rows.map((r) => ({ ...r.case, verdict: verdict(r.case, r.explicit), limit: r.limit, explicit: r.explicit, fire: r.fire, gpu: r.gpu })),
+    cases: rows.map((r) => ({ ...r.case, verdict: verdict(r.case, r.explicit), limit: r.limit, explicit: r.explicit, fire: r.fire, gpu: r.gpu, gpuFire: r.gpuFire })),
     materials,
   };
   mkdirSync(join(root, 'bench/results'), { recursive: true });
-  writeFileSync(join(root, 'bench/results/stress.json'), JSON.stringify(out, null, 1) + '\n');
-  writeDoc(rows, materials, out.command, out.machine, withGpu);
-  console.log('wrote bench/results/stress.json, docs/STRESS.md (results section)');
+  // The quick sweep is for CI and quick looks: it never replaces the full results or the doc.
+  const json = quick ? 'bench/results/stress-quick.json' : 'bench/results/stress.json';
+  writeFileSync(join(root, json), JSON.stringify(out, null, 1) + '\n');
+  if (!quick) writeDoc(rows, materials, out.command, out.machine, withGpu);
+  console.log(`wrote ${json}${quick ? '' : ', docs/STRESS.md (results section)'}`);
   return bugs.length || undocumented.length || gpuNaN.length ? 1 : 0;
 }
 
@@ -148,11 +156,12 @@ function writeDoc(
     '',
     '`div@N`: diverged at step N; `nan a/b`: steps with a non-finite force/velocity seen by the solver / steps with a ' +
       'non-finite value in the positions a renderer draws (GPU: recoveries / readbacks with NaN); `rec`: GPU ' +
-      'health-monitor recoveries; `|x|`: largest finite coordinate. FIRE runs only at dt×1 (it has its own step rule).',
+      'health-monitor recoveries; `|x|`: largest finite coordinate. FIRE (CPU and GPU) runs only at dt×1: it has its own step rule.',
     '',
-    `| case | explicit f64 | verdict | FIRE f64 |${withGpu ? ' GPU f32 (lab page) |' : ''}`,
-    `|---|---|---|---|${withGpu ? '---|' : ''}`,
-    ...rows.map((r) => `| ${r.case.id} | ${cell(r.explicit)} | ${verdict(r.case, r.explicit)} | ${cell(r.fire)} |${withGpu ? ` ${cell(r.gpu)} |` : ''}`),
+    `| case | explicit f64 | verdict | FIRE f64 |${withGpu ? ' GPU f32 (lab page) | GPU FIRE f32 |' : ''}`,
+    `|---|---|---|---|${withGpu ? '---|---|' : ''}`,
+    ...rows.map((r) => `| ${r.case.id} | ${cell(r.explicit)} | ${verdict(r.case, r.explicit)} | ${cell(r.fire)} |` +
+      (withGpu ? ` ${cell(r.gpu)} | ${cell(r.gpuFire)} |` : '')),
     end,
   ];
   const a = doc.indexOf(begin), b = doc.indexOf(end);

@@ -15,6 +15,7 @@ import {
   modelOf,
   type PatternKey,
   type RunStats,
+  type SolverKind,
   type StressCase,
 } from './stressCases.ts';
 
@@ -28,8 +29,11 @@ interface PageCase {
   batchSteps: number;
 }
 
-/** Runs `cases` on lab.gpu in an open bench.html page; patterns are loaded once each, in order of first use. */
-export async function runGpuCases(page: Page, cases: readonly StressCase[]): Promise<RunStats[]> {
+/**
+ * Runs `cases` on lab.gpu (the paper's explicit scheme) or lab.gpuFire (FIRE, Gershgorin masses, its own step)
+ * in an open bench.html page; patterns are loaded once each, in order of first use.
+ */
+export async function runGpuCases(page: Page, cases: readonly StressCase[], solver: SolverKind = 'explicit'): Promise<RunStats[]> {
   const byPattern = new Map<PatternKey, StressCase[]>();
   for (const c of cases) byPattern.set(c.pattern, [...(byPattern.get(c.pattern) ?? []), c]);
   const out = new Map<string, RunStats>();
@@ -44,17 +48,17 @@ export async function runGpuCases(page: Page, cases: readonly StressCase[]): Pro
       batches: c.batches,
       batchSteps: c.batchSteps,
     }));
-    const results = await page.evaluate(runInPage, { pattern, cases: pageCases, bound: BLOWUP_BOUND });
+    const results = await page.evaluate(runInPage, { pattern, cases: pageCases, bound: BLOWUP_BOUND, solver });
     for (const r of results) out.set(r.id, r);
   }
   return cases.map((c) => out.get(c.id)!);
 }
 
 /** Runs inside the page (serialised by playwright): only its arguments and window.lab are in scope. */
-async function runInPage(arg: { pattern: CreasePattern; cases: PageCase[]; bound: number }): Promise<RunStats[]> {
+async function runInPage(arg: { pattern: CreasePattern; cases: PageCase[]; bound: number; solver: SolverKind }): Promise<RunStats[]> {
   const lab = window.lab;
   lab.loadPattern(arg.pattern);
-  const gpu = lab.gpu;
+  const gpu = arg.solver === 'fire' ? lab.gpuFire : lab.gpu;
   const results: RunStats[] = [];
   for (const c of arg.cases) {
     gpu.reset();
@@ -62,7 +66,7 @@ async function runInPage(arg: { pattern: CreasePattern; cases: PageCase[]; bound
     gpu.setPins([]);
     gpu.setFoldPercent(c.schedule[0]);
     const stats: RunStats = {
-      id: c.id, solver: 'explicit', steps: 0, diverged: false, divergedAt: -1,
+      id: c.id, solver: arg.solver, steps: 0, diverged: false, divergedAt: -1,
       nanSolverSteps: 0, nanRenderedSteps: 0, maxAbs: 0, dt: gpu.timeStep, recoveries: 0,
     };
     // The health counters live as long as the loaded model (reset and setParams keep them): count this run's.

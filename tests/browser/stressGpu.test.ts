@@ -16,12 +16,17 @@ let page: Page;
 let errors: string[];
 const cases = gpuQuickCases(buildSweep(true).cases);
 let results: RunStats[] = [];
+// GPU FIRE has its own step rule (Gershgorin masses, dt ≤ 1): run it where the explicit scheme runs at the rule.
+// Two batches (one ±100 % jump between them) keep the file short on a shared CPU.
+const fireCases = cases.filter((c) => (c.params.dtFactor ?? 1) === 1).map((c) => ({ ...c, batches: 2 }));
+let fire: RunStats[] = [];
 
 beforeAll(async () => {
   h = await startHarness();
   ({ page, errors } = await h.openPage('/bench.html'));
   await page.waitForFunction(() => !!window.lab);
   results = await runGpuCases(page, cases);
+  fire = await runGpuCases(page, fireCases, 'fire');
 });
 afterAll(async () => {
   await h?.close();
@@ -66,6 +71,21 @@ test('twice the rule at the default damping is caught by the health monitor (rec
     expect(r.recoveries, r.id).toBeGreaterThan(0);
     expect(r.nanRenderedSteps, r.id).toBe(0);
   }
+});
+
+test('GPU FIRE: 0 NaN/Inf in the rendered positions in every run; no recovery or blow-up but the collinear start', () => {
+  expect(fire.length).toBe(fireCases.length);
+  expect(fire.filter((r) => r.nanRenderedSteps > 0).map((r) => r.id)).toEqual([]);
+  const clean = fire.filter((r) => !r.id.includes('collinear'));
+  expect(clean.filter((r) => r.diverged || r.recoveries! > 0).map((r) => r.id)).toEqual([]);
+});
+
+// The same FINDING as above on GPU FIRE, worse: the collinear start at the default material is recovered once but
+// a readback after 100 steps still shows |x| ≈ 100 (past the blow-up bound of 10); the float64 CPU FIRE runs clean.
+test.fails('GPU FIRE: a collinear (zero-area) start needs no recovery (FINDING: it blows up and is recovered)', () => {
+  const r = fire.filter((x) => x.id.includes('collinear'));
+  expect(r.length).toBeGreaterThan(0);
+  expect(r.filter((x) => x.recoveries! > 0 || x.diverged).map((x) => x.id)).toEqual([]);
 });
 
 test('no page errors', () => {

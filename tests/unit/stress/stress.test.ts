@@ -14,8 +14,9 @@ import { evaluate } from '../../../app/model/forces.ts';
 import { maxStiffness } from '../../../app/model/dt.ts';
 import { DEFAULT_PARAMS } from '../../../app/model/types.ts';
 
-// Quick sweep, shortened further for CI: the divergences found beyond the rule all show within ~100 steps
-// (bench/results/stress.json), so 4 × 150 steps with the fold target jumping ±100 % each batch is enough to see them.
+// Quick sweep, shortened further for CI: at dt×2 (the only factor beyond the rule in the quick sweep) every
+// divergence of the full sweep shows within 60 steps (bench/results/stress.json), so 4 × 150 steps with the fold
+// target jumping ±100 % each batch sees them; slower ones (EA 1 at dt×1.5: step 671) are for `npm run stress`.
 const sweep = buildSweep(true);
 const cases = sweep.cases.map((c) => ({ ...c, batches: 4, batchSteps: 150 }));
 const dtOf = (c: StressCase) => c.params.dtFactor ?? 1;

@@ -46,6 +46,37 @@ describe('examples', () => {
     expect(t.errors).toEqual([]);
   });
 
+  test('every solver of the panel menu runs the waterbomb base: it folds, stays finite, no error', async () => {
+    const menu = t.page.locator('#leva__root select[id="solver.solver"]');
+    const labels = await menu.locator('option').allTextContents();
+    // The menu is data-driven (SOLVERS in app/scene/deps.ts): at least a GPU and the CPU explicit solver.
+    expect(labels.length).toBeGreaterThanOrEqual(2);
+    const seen = new Set<string>();
+    for (const label of labels) {
+      await menu.selectOption({ label });
+      const r = await t.page.evaluate(async () => {
+        const o = window.origami!;
+        await o.loadExample('waterbomb-base');
+        await o.pause();
+        await o.setFoldPercent(70);
+        await o.step(1500);
+        const p = await o.positions();
+        const st = await o.stats();
+        const z = p.map((q) => q[2]);
+        return { choice: st.solverChoice, solver: st.solver, error: st.lastError, finite: p.every((q) => q.every(Number.isFinite)), lift: Math.max(...z) - Math.min(...z) };
+      });
+      seen.add(r.solver);
+      expect(r.error, label).toBeNull();
+      expect(r.finite, label).toBe(true);
+      // 1500 steps at 70 % lift the flaps well out of the plane (the sheet is 1 unit or more across): > 1 %.
+      expect(r.lift, `${label} (${r.solver})`).toBeGreaterThan(0.01);
+    }
+    // Each menu entry ran a different solver.
+    expect(seen.size).toBe(labels.length);
+    await t.page.evaluate(() => window.origami!.setSolver('gpu'));
+    expect(t.errors).toEqual([]);
+  });
+
   test('the menu groups examples by category and loading one from it shows that pattern', async () => {
     const labels = await t.page.locator('#leva__root select#pattern option').allTextContents();
     expect(labels.length).toBe(EXAMPLES.length);

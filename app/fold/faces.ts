@@ -7,6 +7,7 @@
 import type { Assignment } from './types.ts';
 import { orient2d, pointSegmentDist2, polygonArea, segmentCrossing } from './geometry2d.ts';
 import type { PlanarGraph } from './planarize.ts';
+import { SpatialGrid, cellSizeFor } from './spatialGrid.ts';
 
 export interface Tracing {
   /** next[h]: the half-edge after h around the face on h's left. Half-edge 2e runs ev[2e]→ev[2e+1]. */
@@ -127,8 +128,23 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
   // Container of each outer cycle: cast a ray +x from one of its vertices, against edges of other components.
   const region = new Array<number>(cycles.length).fill(-1);
   for (let c = 0; c < cycles.length; c++) if (!outer[c]) region[c] = c;
+  let rayGrid: SpatialGrid | null = null;
   const rawHit = new Map<number, number>(); // outer cycle → cycle directly hit (bounded or outer of other comp)
   if (outerOf.size > 1) {
+    // Edges in a grid, so each ray looks only at the cells it passes (not every edge per component).
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (let v = 0; v < nv; v++) {
+      x0 = Math.min(x0, xy[2 * v]); x1 = Math.max(x1, xy[2 * v]);
+      y0 = Math.min(y0, xy[2 * v + 1]); y1 = Math.max(y1, xy[2 * v + 1]);
+    }
+    const grid = new SpatialGrid(x0, y0, x1, y1, cellSizeFor(x0, y0, x1, y1, ne));
+    // Padded by a sliver of the cell so an edge through a cell corner is filed in the cells on both sides.
+    const pad = 1e-9 * Math.max(x1 - x0, y1 - y0);
+    for (let e = 0; e < ne; e++) {
+      const a = ev[2 * e], b = ev[2 * e + 1];
+      grid.insertSegment(e, xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], pad);
+    }
+    rayGrid = grid;
     for (const c of outerOf.values()) {
       const comp = find(ev[cycles[c][0]]);
       // The lowest-then-leftmost vertex: its +x ray starts outside its own component's interior.
@@ -141,19 +157,24 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
       let best = Infinity;
       let bestH = -1;
       let hitV = -1;
-      for (let e = 0; e < ne; e++) {
+      const tryEdge = (e: number) => {
         const a = ev[2 * e], b = ev[2 * e + 1];
         const ay = xy[2 * a + 1], by = xy[2 * b + 1];
-        if (ay > py === by > py) continue;
-        if (find(a) === comp) continue;
+        if (ay > py === by > py) return;
+        if (find(a) === comp) return;
         const ax = xy[2 * a], bx = xy[2 * b];
         const x = ax + ((py - ay) * (bx - ax)) / (by - ay);
-        if (x <= px || x >= best) continue;
+        if (x <= px || x >= best) return;
         best = x;
         bestH = orient2d(ax, ay, bx, by, px, py) > 0 ? 2 * e : 2 * e + 1;
         // Through a vertex (the half-open rule counts edges rising from it): that edge's side says nothing.
         hitV = ay === py ? a : by === py ? b : -1;
-      }
+      };
+      // Cells along the ray, nearest first; done once a hit lies within the cells already seen.
+      rayGrid!.forEachRightward(px, py, (items, right) => {
+        if (items) for (let k = 0; k < items.length; k++) tryEdge(items[k]);
+        return best <= right;
+      });
       if (hitV >= 0) bestH = sectorToward(xy, ev, hitV, Math.PI);
       if (bestH >= 0) rawHit.set(c, cycleOf[bestH]);
     }

@@ -87,6 +87,20 @@ export class SpatialGrid {
     }
   }
 
+  /**
+   * Visits the cells of the row holding y, from the column holding x rightwards; `visit` gets each cell's items
+   * (maybe none) and the cell's right edge, and returns true to stop.
+   */
+  forEachRightward(x: number, y: number, visit: (items: readonly number[] | undefined, right: number) => boolean): void {
+    const j = this.row(y);
+    const cell = 1 / this.inv;
+    for (let i = this.col(x); i < this.nx; i++) {
+      // The last column reaches to infinity: items beyond the box are clamped into it.
+      const right = i === this.nx - 1 ? Infinity : this.ox + (i + 1) * cell;
+      if (visit(this.cells.get(j * this.nx + i), right)) return;
+    }
+  }
+
   insertSegment(id: number, ax: number, ay: number, bx: number, by: number, pad: number): void {
     this.forEachSegmentCell(ax, ay, bx, by, pad, (key) => this.add(key, id));
   }

@@ -5,6 +5,7 @@
 
 import earcut from 'earcut';
 import { orient2d, pointSegmentDist2, triangleMinAngle } from './geometry2d.ts';
+import { SpatialGrid, cellSizeFor } from './spatialGrid.ts';
 
 export interface FaceTriangulation {
   /** Three global vertex indices per triangle, CCW in the face's plane. */
@@ -39,8 +40,9 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
       tris[t + 2] = b;
     }
   }
-  repairDropped(tris, global, flat);
+  // Gaps first: a vertex earcut dropped as collinear lies on a side with one triangle, which that repair splits.
   repairGaps(tris, global, flat, rings);
+  repairDropped(tris, global, flat);
 
   // Fixed edges: the sides of the rings, by global key.
   const nvKey = Math.max(...global) + 1;
@@ -202,6 +204,14 @@ function repairGaps(tris: number[], global: number[], flat: number[], rings: num
     for (const [kk, c] of count) if (c === 1 && !ringSide.has(kk)) gap = true;
     if (!gap) return;
   }
+  // Local vertices in a grid, so finding the vertex on a gap side looks only near that side.
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (let l = 0; l < n; l++) {
+    x0 = Math.min(x0, flat[2 * l]); x1 = Math.max(x1, flat[2 * l]);
+    y0 = Math.min(y0, flat[2 * l + 1]); y1 = Math.max(y1, flat[2 * l + 1]);
+  }
+  const grid = new SpatialGrid(x0, y0, x1, y1, cellSizeFor(x0, y0, x1, y1, n));
+  for (let l = 0; l < n; l++) grid.insertPoint(l, flat[2 * l], flat[2 * l + 1]);
   // Bounded: every split adds one triangle and consumes a vertex lying on a gap side.
   for (let guard = 0, t = 0; t < tris.length && guard < 4 * n + 16; ) {
     let split = false;
@@ -213,14 +223,18 @@ function repairGaps(tris: number[], global: number[], flat: number[], rings: num
       const ax = flat[2 * a], ay = flat[2 * a + 1], bx = flat[2 * b], by = flat[2 * b + 1];
       const l2 = len2(a, b);
       let best = 1e-16 * l2, m = -1;
-      for (let l = 0; l < n; l++) {
-        if (global[l] === global[a] || global[l] === global[b] || global[l] === global[r]) continue;
+      const test = (l: number) => {
+        if (global[l] === global[a] || global[l] === global[b] || global[l] === global[r]) return;
         const x = flat[2 * l], y = flat[2 * l + 1];
         const s = ((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / l2;
-        if (!(s > 1e-9 && s < 1 - 1e-9)) continue;
+        if (!(s > 1e-9 && s < 1 - 1e-9)) return;
         const d = pointSegmentDist2(x, y, ax, ay, bx, by);
         if (d <= best) { best = d; m = l; }
-      }
+      };
+      grid.forEachSegmentCell(ax, ay, bx, by, 1e-8 * Math.sqrt(l2), (key) => {
+        const list = grid.cells.get(key);
+        if (list) for (const l of list) test(l);
+      });
       if (m < 0) continue;
       tris[t] = a; tris[t + 1] = m; tris[t + 2] = r;
       tris.push(m, b, r);

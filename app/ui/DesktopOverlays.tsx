@@ -1,5 +1,6 @@
-// The desktop's DOM overlays over the canvas: live figures, the strain legend and the paste dialog.
+// The desktop's DOM overlays over the canvas: live figures, the strain legend, import warnings and the paste dialog.
 import { StrainLegend } from '../scene/StrainLegend';
+import { ImportWarnings } from './ImportWarnings';
 import { PasteDialog } from './PasteDialog';
 import { StatsOverlay } from './StatsOverlay';
 import { useView } from './viewStore';
@@ -11,6 +12,7 @@ export function DesktopOverlays() {
     <>
       <StatsOverlay />
       <StrainLegend />
+      <ImportWarnings />
       <PasteDialog open={pasteOpen} onClose={() => setPasteOpen(false)} />
     </>
   );

@@ -57,6 +57,17 @@ describe('pattern input', () => {
     expect(await t.page.getByTestId('paste-dialog').count()).toBe(0);
   });
 
+  test('non-fatal import problems are shown in plain words (an SVG line in an unknown colour is skipped and named)', async () => {
+    await paste(GOOD_SVG.replace('</svg>', '  <line x1="0" y1="30" x2="100" y2="30" stroke="#808080"/>\n</svg>'));
+    const box = t.page.getByTestId('import-warnings');
+    await expect.poll(() => box.isVisible()).toBe(true);
+    expect(await box.innerText()).toMatch(/skipped 1 element.*#808080/s);
+    // The skipped line did not become a crease: still the one-valley square.
+    expect((await stats()).nodes).toBe(6);
+    await box.getByRole('button', { name: 'Dismiss warnings' }).click();
+    expect(await box.count()).toBe(0);
+  });
+
   test('the open-file picker loads a good .svg and reports a broken .cp in the page, keeping the model', async () => {
     const pick = async (name: string, body: string) => {
       const [chooser] = await Promise.all([

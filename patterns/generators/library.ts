@@ -7,6 +7,7 @@ import { flasher } from './flasher.ts';
 import { hypar } from './hypar.ts';
 import { kirigamiLattice } from './kirigami.ts';
 import { kresling } from './kresling.ts';
+import { kreslingTower } from './kreslingTower.ts';
 import { miuraOri } from './miura.ts';
 import { popupBox } from './popup.ts';
 import { resch } from './resch.ts';
@@ -44,6 +45,7 @@ export const LIBRARY: Readonly<Record<string, () => FoldFile>> = {
   'square-twist.fold': () => squareTwist(),
   'hypar.fold': () => hypar(),
   'kresling.fold': () => kresling(),
+  'kresling-tower.fold': () => kreslingTower(),
   'flasher.fold': () => flasher(),
   'kirigami-lattice.fold': () => kirigamiLattice(),
   'popup-box.fold': () => popupBox(),

@@ -216,7 +216,14 @@ describe('panel', () => {
   test('the panel picks examples and toggles pause; API changes show in the panel', async () => {
     const page = t.page;
     await page.locator('#leva__root select#pattern').selectOption({ label: 'Bases: Bird base' });
-    await expect.poll(async () => (await page.evaluate(() => window.origami!.stats())).pattern, { timeout: 10_000 }).toBe('bird-base.fold');
+    // The example's file is a lazy chunk: on a loaded 2-core machine fetching and compiling it can take seconds.
+    // The polled value carries lastError so a failed load says why.
+    await expect
+      .poll(async () => {
+        const st = await page.evaluate(() => window.origami!.stats());
+        return st.pattern === 'bird-base.fold' ? st.pattern : `${st.pattern} (lastError: ${st.lastError})`;
+      }, { timeout: 20_000 })
+      .toBe('bird-base.fold');
     await page.evaluate(() => window.origami!.setFoldPercent(-30));
     await expect.poll(() => page.locator('#leva__root input').evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value))).toContain('-30');
     const before = (await page.evaluate(() => window.origami!.stats())).paused;

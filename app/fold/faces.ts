@@ -282,15 +282,24 @@ export function buildFaces(
     const newChords: number[] = [];
     // Chords accepted this round, per region: later tips in the same face must not cross them.
     const chordsIn = new Map<number, number[]>();
+    // Ring vertices of each paper region with a tip, and grids for the visibility search (built on first use).
+    const ringVerts = new Map<number, Set<number>>();
+    let vis: Visibility | undefined;
     if (drop.length === 0 && round < 6) {
       for (let h = 0; h < g.ev.length; h++) {
         const t = g.ev[h];
         if (degree[t] !== 1) continue;
         const r = side(h);
         if (!isPaperRegion(r)) continue;
-        const rings = [ringOf(cycles[r], g.ev), ...(holesOf.get(r) ?? [])];
+        let verts = ringVerts.get(r);
+        if (!verts) {
+          verts = new Set(ringOf(cycles[r], g.ev));
+          for (const hr of holesOf.get(r) ?? []) for (const v of hr) verts.add(v);
+          ringVerts.set(r, verts);
+        }
         const taken = chordsIn.get(r) ?? [];
-        const c = visibleVertex(g.xy, t, g.ev[h ^ 1], rings, eps, taken);
+        vis ??= new Visibility(g.xy, g.ev, eps);
+        const c = vis.nearestVisible(t, g.ev[h ^ 1], verts, taken);
         if (c >= 0) {
           newChords.push(t, c);
           taken.push(t, c);
@@ -342,40 +351,89 @@ export function buildFaces(
 }
 
 /**
- * Nearest vertex of `rings` that tip t sees without crossing any ring edge or chord in `taken` (vertex pairs) or
- * grazing a vertex; −1 if none.
+ * Visibility from crease tips, in grids of the vertices and edges: candidates come nearest first from squares of
+ * doubling size, and a sight line is tested only against the edges filed in the cells it passes. Testing every
+ * nearby edge, not only the face's own, is the same test: an edge crossing a sight line inside the face would be
+ * one of the face's ring edges, and a sight line that leaves the face crosses one.
  */
-function visibleVertex(
-  xy: readonly number[], t: number, nb: number, rings: number[][], eps: number, taken: readonly number[],
-): number {
-  const tx = xy[2 * t], ty = xy[2 * t + 1];
-  const cand = new Set<number>();
-  for (const r of rings) for (const v of r) if (v !== t && v !== nb) cand.add(v);
-  const order = [...cand].sort(
-    (a, b) => Math.hypot(xy[2 * a] - tx, xy[2 * a + 1] - ty) - Math.hypot(xy[2 * b] - tx, xy[2 * b + 1] - ty),
-  );
-  const st = new Float64Array(2);
-  const eps2 = eps * eps;
-  for (const c of order) {
-    const cx = xy[2 * c], cy = xy[2 * c + 1];
+class Visibility {
+  private readonly points: SpatialGrid;
+  private readonly edges: SpatialGrid;
+  private readonly cell: number;
+  private readonly span: number;
+  private readonly stamp: Int32Array;
+  private query = 0;
+  private readonly st = new Float64Array(2);
+
+  constructor(private readonly xy: readonly number[], private readonly ev: readonly number[], private readonly eps: number) {
+    const nv = xy.length / 2, ne = ev.length / 2;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (let v = 0; v < nv; v++) {
+      x0 = Math.min(x0, xy[2 * v]); x1 = Math.max(x1, xy[2 * v]);
+      y0 = Math.min(y0, xy[2 * v + 1]); y1 = Math.max(y1, xy[2 * v + 1]);
+    }
+    this.cell = cellSizeFor(x0, y0, x1, y1, Math.max(nv, ne));
+    this.span = Math.hypot(x1 - x0, y1 - y0);
+    this.points = new SpatialGrid(x0, y0, x1, y1, this.cell);
+    this.edges = new SpatialGrid(x0, y0, x1, y1, this.cell);
+    for (let v = 0; v < nv; v++) this.points.insertPoint(v, xy[2 * v], xy[2 * v + 1]);
+    for (let e = 0; e < ne; e++) {
+      const a = ev[2 * e], b = ev[2 * e + 1];
+      this.edges.insertSegment(e, xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], eps);
+    }
+    this.stamp = new Int32Array(ne);
+  }
+
+  /** Nearest vertex of `verts` that tip t sees without crossing an edge or a chord in `taken` (vertex pairs) or
+   * passing within eps of a vertex; −1 if none. `nb` is the tip's neighbour. */
+  nearestVisible(t: number, nb: number, verts: ReadonlySet<number>, taken: readonly number[]): number {
+    const xy = this.xy;
+    const tx = xy[2 * t], ty = xy[2 * t + 1];
+    const d = (v: number) => Math.hypot(xy[2 * v] - tx, xy[2 * v + 1] - ty);
+    // Every candidate within `lo` has been tried; each pass tries those in (lo, r], nearest first.
+    let lo = -1;
+    for (let r = 2 * this.cell; ; r *= 2) {
+      const batch: number[] = [];
+      this.points.forEachNear(tx, ty, r, (v) => {
+        if (v === t || v === nb || !verts.has(v)) return;
+        const dv = d(v);
+        if (dv > lo && dv <= r) batch.push(v);
+      });
+      batch.sort((a, b) => d(a) - d(b));
+      for (const c of batch) if (this.sees(t, c, taken)) return c;
+      if (r > this.span) return -1;
+      lo = r;
+    }
+  }
+
+  private sees(t: number, c: number, taken: readonly number[]): boolean {
+    const { xy, ev, st } = this;
+    const tx = xy[2 * t], ty = xy[2 * t + 1], cx = xy[2 * c], cy = xy[2 * c + 1];
+    const eps2 = this.eps * this.eps;
+    const q = ++this.query;
     let ok = true;
-    for (const r of rings) {
-      for (let i = 0; i < r.length && ok; i++) {
-        const a = r[i], b = r[(i + 1) % r.length];
-        if (a !== t && a !== c && pointSegmentDist2(xy[2 * a], xy[2 * a + 1], tx, ty, cx, cy) < eps2) ok = false;
+    const near = (w: number) =>
+      w !== t && w !== c && pointSegmentDist2(xy[2 * w], xy[2 * w + 1], tx, ty, cx, cy) < eps2;
+    this.edges.forEachSegmentCell(tx, ty, cx, cy, this.eps, (key) => {
+      const list = ok ? this.edges.cells.get(key) : undefined;
+      if (!list) return;
+      for (let k = 0; k < list.length && ok; k++) {
+        const e = list[k];
+        if (this.stamp[e] === q) continue;
+        this.stamp[e] = q;
+        const a = ev[2 * e], b = ev[2 * e + 1];
+        if (near(a) || near(b)) ok = false;
         else if (a === t || a === c || b === t || b === c) continue;
         else if (segmentCrossing(tx, ty, cx, cy, xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], st)) ok = false;
       }
-      if (!ok) break;
-    }
+    });
     for (let i = 0; i < taken.length && ok; i += 2) {
       const a = taken[i], b = taken[i + 1];
       if (a === t || a === c || b === t || b === c) continue;
       if (segmentCrossing(tx, ty, cx, cy, xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], st)) ok = false;
     }
-    if (ok) return c;
+    return ok;
   }
-  return -1;
 }
 
 /** Removes the listed edges and then every vertex left without an edge, keeping the order of the rest. */

@@ -175,3 +175,53 @@ describe('bad input is a FoldError naming the element', () => {
     });
   }
 });
+
+describe('many floating pieces', () => {
+  it('a 32 × 32 grid of disconnected crease squares inside a sheet: each nested, joined and triangulated', () => {
+    // Exercises the grid-based nesting rays (1,024 components) and one face with 1,024 hole rings.
+    const N = 32;
+    const coords: number[][] = [[0, 0], [N, 0], [N, N], [0, N]];
+    const e: [number, number][] = [[0, 1], [1, 2], [2, 3], [3, 0]];
+    const a: Assignment[] = ['B', 'B', 'B', 'B'];
+    for (let i = 0; i < N; i++) {
+      for (let j = 0; j < N; j++) {
+        const k = coords.length;
+        coords.push([i + 0.3, j + 0.3], [i + 0.7, j + 0.3], [i + 0.7, j + 0.7], [i + 0.3, j + 0.7]);
+        e.push([k, k + 1], [k + 1, k + 2], [k + 2, k + 3], [k + 3, k]);
+        const s: Assignment = (i + j) % 2 ? 'M' : 'V';
+        a.push(s, s, s, s);
+      }
+    }
+    const r = cleanPattern(soup(coords, e, a));
+    // Nothing merged, split or dropped: the input indices survive.
+    expect(r.fold.vertices_coords.slice(0, coords.length)).toEqual(coords);
+    expect(r.fold.edges_vertices.slice(0, e.length)).toEqual(e);
+    // A triangulated disk with V vertices, b of them on the boundary, has 2V − b − 2 triangles.
+    const V = coords.length;
+    expect(r.fold.faces_vertices.length).toBe(2 * V - 4 - 2);
+    expect(checkPattern(r.fold).slice(0, 5)).toEqual([]);
+  });
+
+  it('a 30 × 30 grid of floating V-shaped creases: every one of the 1,800 tips gets a join, none crossing', () => {
+    // Exercises the grid-based visibility search for crease-end joins: 900 components, 1,800 tips, one face.
+    const N = 30;
+    const coords: number[][] = [[0, 0], [N, 0], [N, N], [0, N]];
+    const e: [number, number][] = [[0, 1], [1, 2], [2, 3], [3, 0]];
+    const a: Assignment[] = ['B', 'B', 'B', 'B'];
+    for (let i = 0; i < N; i++) {
+      for (let j = 0; j < N; j++) {
+        const k = coords.length;
+        coords.push([i + 0.2, j + 0.3], [i + 0.5, j + 0.8], [i + 0.8, j + 0.3]);
+        e.push([k, k + 1], [k + 1, k + 2]);
+        a.push('M', 'V');
+      }
+    }
+    const r = cleanPattern(soup(coords, e, a));
+    // No vertex of degree 1 is left (every tip joined), and the result passes the independent checks.
+    const deg = new Int32Array(r.fold.vertices_coords.length);
+    for (const [u, v] of r.fold.edges_vertices) { deg[u]++; deg[v]++; }
+    expect(deg.filter((d) => d === 1).length).toBe(0);
+    expect(r.fold.faces_vertices.length).toBe(2 * coords.length - 4 - 2);
+    expect(checkPattern(r.fold).slice(0, 5)).toEqual([]);
+  });
+});

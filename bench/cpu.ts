@@ -1,6 +1,10 @@
 // CPU convergence curves: each solver folds the same Miura-ori from flat, and every `sampleEvery` steps the state is
 // measured against the Newton reference (staticSolver.ts). Only the stepping is timed (wall: performance.now;
 // CPU: process.cpuUsage, which a loaded shared machine disturbs far less); measuring is not.
+import { readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { importPattern } from '../app/fold/import.ts';
 import { compileModel } from '../app/model/compile.ts';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { FireSolver } from '../app/model/fireSolver.ts';
@@ -18,7 +22,10 @@ export const STIFF_PARAMS: SolverParams = { ...DEFAULT_PARAMS, EA: 1e5, kFold: 0
 export interface CpuCase {
   name: string;
   description: string;
+  /** Miura-ori cells per side (γ 60°, a = b = 1); ignored when `file` is given. */
   cells: number;
+  /** A pattern file, relative to the repository root, instead of the Miura generator. */
+  file?: string;
   params: SolverParams;
   percent: number;
   /** Per solver: stop after this many steps or this much CPU time, whichever first. */
@@ -71,8 +78,16 @@ export function miuraModel(cells: number): OrigamiModel {
   return compileModel(miuraOri({ cellsX: cells, cellsY: cells, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
 }
 
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+
+/** The case's pattern as a model: its file through the import pipeline, else the Miura generator. */
+export function caseModel(c: Pick<CpuCase, 'cells' | 'file'>): OrigamiModel {
+  if (!c.file) return miuraModel(c.cells);
+  return compileModel(importPattern(readFileSync(join(ROOT, c.file), 'utf8'), { filename: c.file }).fold);
+}
+
 export function newtonReference(c: CpuCase): Reference {
-  const model = miuraModel(c.cells);
+  const model = caseModel(c);
   const t0 = performance.now();
   const r = solveStatic(model, c.params, c.percent);
   const ms = performance.now() - t0;

@@ -13,6 +13,7 @@ import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
 import { GpuFireSolver } from '../app/gpgpu/GpuFireSolver.ts';
 import type { SolverHealth } from '../app/gpgpu/HealthMonitor.ts';
 import { miuraOri, type MiuraOptions } from '../patterns/generators/miura.ts';
+import { LegacyReadbackSolver } from './legacy.ts';
 
 export interface RunOptions {
   /** gpu / cpu: the paper's explicit scheme; gpu-fire / cpu-fire: FIRE with Gershgorin masses. */
@@ -51,6 +52,7 @@ const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, pow
 const gl = renderer.getContext() as WebGL2RenderingContext;
 const info = gl.getExtension('WEBGL_debug_renderer_info');
 const rendererString = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+const vendorString = String(gl.getParameter(info ? info.UNMASKED_VENDOR_WEBGL : gl.VENDOR));
 
 const gpu = new GpuSolver(renderer);
 const cpu = new CpuSolver();
@@ -58,6 +60,9 @@ const gpuFire = new GpuFireSolver(renderer);
 const cpuFire = new FireSolver();
 const solvers = { gpu, cpu, 'gpu-fire': gpuFire, 'cpu-fire': cpuFire } as const;
 let model: OrigamiModel | null = null;
+// Loaded only when lab.legacy runs (the benchmark), so tests do not pay for a fifth copy of every model.
+const legacySolver = new LegacyReadbackSolver(renderer);
+let legacyModel: OrigamiModel | null = null;
 
 function setModel(m: OrigamiModel): { nodeCount: number; beamCount: number; creaseCount: number; faceCount: number } {
   model = m;
@@ -150,6 +155,13 @@ export interface ConvergenceOptions {
   stopAtLast?: boolean;
   /** gpu-fire only: ζ of its axial dashpot (GpuFireSolver.axialDamping; default: as it is). */
   axialDamping?: number;
+  /** Also stop once this much (timed) stepping wall time is spent, ms. */
+  maxMs?: number;
+  /**
+   * Also stop once the best error has not dropped by 10 % for this many steps (float32 reaches a rounding floor
+   * that a smaller tol would wait on forever).
+   */
+  stallSteps?: number;
 }
 
 /**
@@ -170,14 +182,21 @@ async function convergence(opts: ConvergenceOptions) {
   const stop = Math.min(...opts.tols);
   const samples: { steps: number; ms: number; error: number }[] = [];
   let steps = 0, ms = 0, diverged = false;
+  let best = Infinity, bestAt = 0;
+  let positions: Float64Array | null = null;
+  let stopped: 'tol' | 'steps' | 'time' | 'stall' | 'diverged' = 'steps';
   while (steps < opts.maxSteps) {
     const n = Math.min(opts.sampleEvery, opts.maxSteps - steps);
     ms += 1000 * (await timedSteps(solver, n));
     steps += n;
-    const error = alignedError(await solver.readPositions(), ref).max * model.scale;
-    if (!Number.isFinite(error)) { diverged = true; break; }
+    positions = await solver.readPositions();
+    const error = alignedError(positions, ref).max * model.scale;
+    if (!Number.isFinite(error)) { diverged = true; stopped = 'diverged'; break; }
     samples.push({ steps, ms, error });
-    if (opts.stopAtLast !== false && error <= stop) break;
+    if (error < 0.9 * best) { best = error; bestAt = steps; }
+    if (opts.stopAtLast !== false && error <= stop) { stopped = 'tol'; break; }
+    if (opts.maxMs !== undefined && ms >= opts.maxMs) { stopped = 'time'; break; }
+    if (opts.stallSteps !== undefined && steps - bestAt >= opts.stallSteps) { stopped = 'stall'; break; }
   }
   const thresholds = opts.tols.map((tol) => {
     let k = samples.length;
@@ -199,12 +218,66 @@ async function convergence(opts: ConvergenceOptions) {
       : opts.solver === 'cpu-fire' ? { dtStart: 1, dtMax: 1 } : { damping: params.damping, dtFactor: params.dtFactor },
     sampleEvery: opts.sampleEvery,
     diverged,
-    budget: { steps: opts.maxSteps },
+    budget: opts.maxMs === undefined ? { steps: opts.maxSteps } : { steps: opts.maxSteps, ms: opts.maxMs },
+    stopped,
     thresholds,
     final: last ? point(last) : null,
     // Log-spaced points (5 % apart in steps) and the last one, as bench/cpu.ts keeps them.
     points: samples.filter((p, i) => i === samples.length - 1 || i === 0 ||
       Math.floor(Math.log(p.steps) / Math.log(1.05)) !== Math.floor(Math.log(samples[i - 1].steps) / Math.log(1.05))).map(point),
+    /** xyz per node of the last sample (internal frame), so the caller can measure strain, angles, residual. */
+    finalPositions: positions && !diverged ? Array.from(positions) : null,
+  };
+}
+
+export interface LegacyOptions {
+  steps: number;
+  /** Steps per frame, each frame ending in a synchronous full readback (the original app: 100). */
+  stepsPerFrame: number;
+  params?: Partial<SolverParams>;
+  foldPercent?: number;
+}
+
+/**
+ * Our GPU explicit solver with the original app's per-frame synchronous full readback (bench/legacy.ts), from the
+ * rest state. Wall time covers the steps and every readback; the last readback blocks, so nothing is subtracted.
+ */
+async function legacy(opts: LegacyOptions) {
+  if (!model) throw new Error('lab.legacy: load a pattern first');
+  if (legacyModel !== model) {
+    legacySolver.load(model);
+    legacyModel = model;
+  }
+  legacySolver.reset();
+  legacySolver.setPins([]);
+  legacySolver.setParams({ ...DEFAULT_PARAMS, ...opts.params });
+  legacySolver.setFoldPercent(opts.foldPercent ?? 0);
+  await legacySolver.fence();
+  const t0 = performance.now();
+  const readbacks = legacySolver.stepFrames(opts.steps, opts.stepsPerFrame);
+  const seconds = Math.max(1e-6, (performance.now() - t0) / 1000);
+  const finite = legacySolver.lastPositions.every(Number.isFinite);
+  await legacySolver.settleHealth();
+  return {
+    solver: legacySolver.name,
+    nodeCount: model.nodeCount,
+    steps: opts.steps,
+    readbacks,
+    seconds,
+    stepsPerSecond: opts.steps / seconds,
+    finite,
+    health: { ...legacySolver.health },
+  };
+}
+
+/** What the benchmark records about the browser's WebGL (UNMASKED_* where the extension is there). */
+function glInfo() {
+  return {
+    renderer: rendererString,
+    vendor: vendorString,
+    version: String(gl.getParameter(gl.VERSION)),
+    unmasked: info !== null,
+    maxTextureSize: Number(gl.getParameter(gl.MAX_TEXTURE_SIZE)),
   };
 }
 
@@ -235,6 +308,8 @@ const lab = {
   },
   run,
   convergence,
+  legacy,
+  glInfo,
 };
 
 declare global {

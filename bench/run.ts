@@ -1,24 +1,30 @@
-// `npm run bench` (tsx bench/run.ts): convergence of every solver on the Miura-ori against a Newton reference.
-//   --quick            small sheets and tight caps (a few minutes on 2 cores)
+// `npm run bench` (tsx bench/run.ts): convergence of every solver against a Newton reference, CPU (here) and GPU
+// (Chromium, bench/gpu.ts) in one run, then scaling (steps/s against nodes) and the legacy comparison
+// (bench/scaling.ts).
+//   --quick            small sheets and tight caps (a quarter of an hour on 2 shared cores)
 //   --case <name>      run only the named case(s) (repeatable)
+//   --skip <part>      skip a part: cpu, gpu (the GPU convergence rows), scaling (repeatable)
+//   --build            rebuild dist/ even when it looks fresh
 //   --report           run nothing: rebuild the charts and docs/BENCHMARKS.md from bench/results/*.json
-//   --import <file>    add a result file from another source (e.g. the GPU page) and rebuild the report
-// Results: bench/results/<source>-<case>.json (source "cpu" here), bench/results/<case>.svg (error vs wall time,
-// all sources), docs/BENCHMARKS.md (tables for every case found in bench/results).
+//   --import <file>    add a result file from another source and rebuild the report
+// Results: bench/results/<source>-<case>.json (source "cpu" or "gpu"), bench/results/<case>.svg (error vs wall
+// time, all sources), bench/results/scaling.json + scaling.svg (scaling-quick.* with --quick),
+// docs/BENCHMARKS.md (tables for everything found in bench/results).
 //
-// The hook for other sources is `addResult` (or --import): it takes a CaseResult whose series came from anywhere
-// (bench/page.ts in Chromium for the GPU), stores it beside the CPU one and rebuilds the report. To build one:
-// `newtonReference(case)` for the reference, `pointFromPositions` per readback (error, fold-angle error, strain,
-// residual from positions alone), `thresholdsOf(points)`, then a BenchSeries with its own `source` label
-// ("gpu-f32 …") and a CaseResult with source "gpu" and the same case name (all in bench/cpu.ts and here).
+// The hook for other sources is `addResult` (or --import): it takes a CaseResult whose series came from anywhere,
+// stores it beside the others and rebuilds the report. To build one: `newtonReference(case)` for the reference,
+// `pointFromPositions` per readback (error, fold-angle error, strain, residual from positions alone),
+// `thresholdsOf(points)`, then a BenchSeries with its own `source` label and a CaseResult with the same case name.
 import { cpus, loadavg, platform, release, totalmem } from 'node:os';
 import { mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { lineChart } from './chart.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
+import { type ScalingResult, machineLine, scalingChart, scalingMarkdown } from './scaling.ts';
 import {
   type CpuCase,
+  type Reference,
   STIFF_PARAMS,
   THRESHOLDS,
   fire,
@@ -62,6 +68,8 @@ export interface BenchSeries {
   sampleEvery: number;
   diverged: boolean;
   budget: { steps: number; cpuMs?: number; ms?: number };
+  /** Why the run ended (GPU rows): tol, steps, time, stall, diverged. */
+  stopped?: string;
   thresholds: Threshold[];
   final: BenchPoint | null;
   points: BenchPoint[];
@@ -75,7 +83,16 @@ export interface Machine {
   node: string;
   /** 1-minute load average at the start: a loaded machine makes wall times unreliable. */
   loadAverage: number;
+  /** 1-minute load average when the result was written. */
+  loadAverageEnd?: number;
   gpu?: string;
+  /** GPU rows: e.g. "Chromium 156.0.7632.0". */
+  browser?: string;
+  /** GPU rows: UNMASKED_RENDERER_WEBGL (RENDERER where the extension is missing). */
+  webglRenderer?: string;
+  webglVendor?: string;
+  /** GPU rows: the renderer is a software rasteriser (SwiftShader…): a CPU emulating a GPU. */
+  gpuEmulated?: boolean;
 }
 
 export interface CaseResult {
@@ -85,7 +102,8 @@ export interface CaseResult {
   /** File prefix: "cpu", "gpu", … */
   source: string;
   description: string;
-  pattern: { generator: string; cells: number; a: number; b: number; gammaDeg: number; foldPercent: number };
+  /** Miura cases: generator, cells, a, b, gammaDeg; file cases: file. Both: foldPercent, nodes. */
+  pattern: { generator?: string; file?: string; cells?: number; a?: number; b?: number; gammaDeg?: number; foldPercent: number; nodes?: number };
   params: Record<string, number>;
   errorUnit: string;
   reference: { solver: string; iterations: number; residual: number; ms: number };
@@ -95,6 +113,8 @@ export interface CaseResult {
   series: BenchSeries[];
   /** Stiff cases: paper scheme (ζ 0.45) time to 1e-3, or its whole budget if never, over FIRE's time to 1e-3. */
   speedup?: Speedup;
+  /** GPU rows: how dist/ was obtained. */
+  build?: string;
 }
 
 export interface Speedup {
@@ -126,6 +146,7 @@ export function machineInfo(): Machine {
 export function cases(quick: boolean): CpuCase[] {
   const base = 'Miura-ori, a = b = 1, γ 60°, every M/V crease driven to 50 % fold percent, from flat';
   const solvers = (beta: number) => [paper(0.45), paper(0.1), fire(1), fire(1.5), heavyBall(beta)];
+  const fileBase = 'every M/V crease driven to 50 % fold percent, from flat; default material';
   if (quick) {
     return [
       { name: 'miura4-default', description: `${base}; default material`, cells: 4, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 150_000, maxCpuMs: 20_000, solvers: solvers(0.99) },
@@ -135,14 +156,32 @@ export function cases(quick: boolean): CpuCase[] {
   return [
     { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 240_000, solvers: solvers(0.99) },
     { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 400_000, maxCpuMs: 200_000, solvers: solvers(0.999) },
+    { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 60_000, solvers: solvers(0.99) },
+    { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 60_000, solvers: solvers(0.99) },
   ];
 }
 
-export function runCpuCase(c: CpuCase, quick: boolean, log: (s: string) => void = console.log): CaseResult {
-  const machine = machineInfo();
+export function reference(c: CpuCase, log: (s: string) => void = console.log): Reference {
   log(`${c.name}: Newton reference…`);
   const ref = newtonReference(c);
-  log(`  ${ref.iterations} iterations, residual ${ref.residual.toExponential(2)}, ${ref.ms.toFixed(0)} ms`);
+  log(`  ${ref.model.nodeCount} nodes, ${ref.iterations} iterations, residual ${ref.residual.toExponential(2)}, ${ref.ms.toFixed(0)} ms`);
+  return ref;
+}
+
+/** What every source's result of a case says about the case itself. */
+export function caseHeader(c: CpuCase, ref: Reference): Pick<CaseResult, 'description' | 'pattern' | 'errorUnit' | 'reference'> {
+  return {
+    description: c.description,
+    pattern: c.file
+      ? { file: c.file, foldPercent: c.percent, nodes: ref.model.nodeCount }
+      : { generator: 'patterns/generators/miura.ts', cells: c.cells, a: 1, b: 1, gammaDeg: 60, foldPercent: c.percent, nodes: ref.model.nodeCount },
+    errorUnit: c.file ? 'the file\'s own units (model units × model.scale)' : 'panel lengths (Miura a = b = 1); model units × model.scale',
+    reference: { solver: 'Newton (app/model/staticSolver.ts)', iterations: ref.iterations, residual: ref.residual, ms: Math.round(ref.ms) },
+  };
+}
+
+export function runCpuCase(c: CpuCase, quick: boolean, log: (s: string) => void = console.log, ref: Reference = reference(c, log)): CaseResult {
+  const machine = machineInfo();
   const series: BenchSeries[] = [];
   for (const spec of c.solvers) {
     const s = runSolver(c, ref, spec);
@@ -155,12 +194,9 @@ export function runCpuCase(c: CpuCase, quick: boolean, log: (s: string) => void 
     version: 1,
     case: c.name,
     source: 'cpu',
-    description: c.description,
-    pattern: { generator: 'patterns/generators/miura.ts', cells: c.cells, a: 1, b: 1, gammaDeg: 60, foldPercent: c.percent },
+    ...caseHeader(c, ref),
     params: { ...c.params },
-    errorUnit: 'panel lengths (Miura a = b = 1); model units × model.scale',
-    reference: { solver: 'Newton (app/model/staticSolver.ts)', iterations: ref.iterations, residual: ref.residual, ms: Math.round(ref.ms) },
-    machine,
+    machine: { ...machine, loadAverageEnd: machineInfo().loadAverage },
     date: new Date().toISOString(),
     quick,
     series,
@@ -169,22 +205,37 @@ export function runCpuCase(c: CpuCase, quick: boolean, log: (s: string) => void 
   return result;
 }
 
-/** Paper scheme (ζ 0.45) vs FIRE (dt_max 1) to 1e-3, CPU time (wall time beside it). */
-export function speedup(series: readonly BenchSeries[]): Speedup | null {
-  const p = series.find((s) => s.solver === 'paper-zeta0.45');
-  const f = series.find((s) => s.solver === 'fire');
+/**
+ * Paper scheme (ζ 0.45) vs FIRE (dt_max 1) to 1e-3: CPU time where both series have it (wall time beside it),
+ * else wall time (the GPU, where process CPU time says nothing). The paper scheme's whole run stands in when it
+ * never got there, making the value a lower bound. Null when FIRE did not reach 1e-3 either.
+ */
+export function speedup(series: readonly BenchSeries[], ids = { paper: 'paper-zeta0.45', fire: 'fire' }): Speedup | null {
+  const p = series.find((s) => s.solver === ids.paper);
+  const f = series.find((s) => s.solver === ids.fire);
   const pt = p?.thresholds.find((t) => t.tol === 1e-3), ft = f?.thresholds.find((t) => t.tol === 1e-3);
-  if (!p || !f || !pt || !ft || ft.cpuMs === null || ft.ms === null || !p.final) return null;
-  const reached = pt.cpuMs !== null;
-  const paperMs = pt.cpuMs ?? (p.final.cpuMs as number);
+  if (!p || !f || !pt || !ft || ft.ms === null || !p.final) return null;
+  const reached = pt.ms !== null;
   const paperWall = pt.ms ?? p.final.ms;
+  const wall = { paperMs: paperWall, fireMs: ft.ms, value: round3(paperWall / ft.ms) };
+  const paperCpu = reached ? pt.cpuMs : p.final.cpuMs;
+  if (ft.cpuMs !== null && paperCpu !== null) {
+    return {
+      basis: 'CPU ms stepping to error 1e-3 (paper scheme: its whole run when it never got there)',
+      paperMs: paperCpu,
+      paperReached: reached,
+      fireMs: ft.cpuMs,
+      value: round3(paperCpu / ft.cpuMs),
+      wall,
+    };
+  }
   return {
-    basis: 'CPU ms stepping to error 1e-3 (paper scheme: its whole run when it never got there)',
-    paperMs,
+    basis: 'wall ms stepping to error 1e-3 (paper scheme: its whole run when it never got there)',
+    paperMs: paperWall,
     paperReached: reached,
-    fireMs: ft.cpuMs,
-    value: round3(paperMs / ft.cpuMs),
-    wall: { paperMs: paperWall, fireMs: ft.ms, value: round3(paperWall / ft.ms) },
+    fireMs: ft.ms,
+    value: wall.value,
+    wall,
   };
 }
 
@@ -245,23 +296,49 @@ export function writeReport(results: CaseResult[] = loadResults()): void {
     mkdirSync(RESULTS, { recursive: true });
     writeFileSync(join(RESULTS, `${name}.svg`), svg);
   }
+  const scaling: [ScalingResult, string][] = [];
+  for (const name of ['scaling', 'scaling-quick']) {
+    const r = loadScaling(name);
+    if (!r) continue;
+    writeFileSync(join(RESULTS, `${name}.svg`), scalingChart(r));
+    scaling.push([r, `${name}.svg`]);
+  }
   mkdirSync(dirname(DOC), { recursive: true });
-  writeFileSync(DOC, markdown(caseNames.map((n) => [n, byCase.get(n) ?? []] as const)));
+  // The full scaling run when there is one; the quick one only in its absence.
+  writeFileSync(DOC, markdown(caseNames.map((n) => [n, byCase.get(n) ?? []] as const), scaling.slice(0, 1)));
 }
 
-function markdown(groups: readonly (readonly [string, CaseResult[]])[]): string {
+export function saveScaling(r: ScalingResult): void {
+  mkdirSync(RESULTS, { recursive: true });
+  writeFileSync(join(RESULTS, `${r.quick ? 'scaling-quick' : 'scaling'}.json`), JSON.stringify(r, null, 1) + '\n');
+}
+
+function loadScaling(name: string): ScalingResult | null {
+  try {
+    const r = JSON.parse(readFileSync(join(RESULTS, `${name}.json`), 'utf8')) as ScalingResult;
+    return r.kind === 'origami-xr-scaling' ? r : null;
+  } catch {
+    return null;
+  }
+}
+
+function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling: readonly [ScalingResult, string][]): string {
   const L: string[] = [];
   L.push('# Benchmarks', '');
   L.push('<!-- Generated by `npm run bench` (bench/run.ts) from bench/results/*.json. Edit the generator, not this file. -->', '');
   L.push('## How to run', '');
   L.push('```sh');
-  L.push('npm run bench              # full: 10×10 Miura-ori, default and stiff material (tens of minutes)');
-  L.push('npm run bench -- --quick   # 4×4 default and 3×3 stiff, capped (a few minutes on 2 cores)');
+  L.push('npm run bench              # full: CPU and GPU convergence (Miura 10×10 default/stiff, waterbomb, crane), scaling, legacy');
+  L.push('npm run bench -- --quick   # 4×4 default and 3×3 stiff, capped; fewer sizes and shorter timings');
+  L.push('npm run bench -- --skip cpu --skip scaling   # parts: cpu, gpu, scaling; --case <name> for one case');
   L.push('npm run bench -- --report  # rebuild this file and the charts from bench/results/*.json');
-  L.push('npm run bench -- --import some-gpu-result.json   # add another source (same JSON shape), rebuild');
+  L.push('npm run bench -- --import some-result.json   # add another source (same JSON shape), rebuild');
   L.push('```', '');
-  L.push('Other sources (the GPU solver through bench/page.ts) add rows with `addResult` in bench/run.ts or `--import`:');
-  L.push('one JSON per source and case, `bench/results/<source>-<case>.json`, same shape as the CPU ones.', '');
+  L.push('One run does the CPU rows (node) and the GPU rows (Chromium driving bench.html → bench/page.ts through');
+  L.push('tests/browser/harness.ts). It first runs `vite build` unless dist/index.html and dist/bench.html are both');
+  L.push('newer than every file under app/, bench/, patterns/, public/ and the root HTML/config files (mtimes; `--build`');
+  L.push('forces it). GPU rows under SwiftShader are a CPU emulating a GPU: compare them with each other in one run, never');
+  L.push('read them as GPU speed. One JSON per source and case, `bench/results/<source>-<case>.json`.', '');
   L.push('Each solver folds the sheet from flat; every 50 steps its state is compared with a Newton reference');
   L.push('(app/model/staticSolver.ts, relative residual ≤ 1e-9). **Error** = largest node distance after best rigid');
   L.push('alignment (Kabsch), in panel lengths (a = b = 1). A threshold counts as reached at the first sample from which');
@@ -272,12 +349,13 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[]): string 
   for (const [name, results] of groups) {
     const first = results[0];
     L.push(`## ${name}`, '');
-    L.push(`${first.description}. ${first.pattern.cells}×${first.pattern.cells} cells. Material: ${paramText(first.params)}.`);
+    const size = first.pattern.cells ? ` ${first.pattern.cells}×${first.pattern.cells} cells.` : '';
+    L.push(`${first.description}.${size}${first.pattern.nodes ? ` ${first.pattern.nodes} nodes.` : ''} Material: ${paramText(first.params)}. Error unit: ${first.errorUnit}.`);
     L.push(`Reference: ${first.reference.solver}, ${first.reference.iterations} iterations, residual ${first.reference.residual.toExponential(1)}.`, '');
     for (const r of results) {
       const m = r.machine;
-      L.push(`- \`${r.source}\` (${r.date.slice(0, 10)}${r.quick ? ', quick' : ''}): ${m.cpu}, ${m.cores} cores, ${m.os}, node ${m.node}` +
-        `${m.gpu ? `, GPU ${m.gpu}` : ''}, load average ${m.loadAverage} at start.`);
+      const legacyGpu = !m.webglRenderer && m.gpu ? ` GPU ${m.gpu}.` : '';
+      L.push(`- \`${r.source}\` (${r.date.slice(0, 10)}${r.quick ? ', quick' : ''}): ${machineLine(m)}${legacyGpu}${r.build ? ` Build: ${r.build}.` : ''}`);
     }
     L.push('');
     const tols = THRESHOLDS.map((t) => t.toExponential(0).replace('e-', 'e−'));
@@ -305,7 +383,8 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[]): string 
     }
     L.push(`![${name}](../bench/results/${name}.svg)`, '');
   }
-  if (groups.length === 0) L.push('No results yet: run `npm run bench -- --quick`.', '');
+  for (const [r, svg] of scaling) L.push(...scalingMarkdown(r, svg));
+  if (groups.length === 0 && scaling.length === 0) L.push('No results yet: run `npm run bench -- --quick`.', '');
   return L.join('\n');
 }
 
@@ -322,12 +401,22 @@ function round3(x: number): number {
   return Math.round(x * 1000) / 1000;
 }
 
+const PARTS = ['cpu', 'gpu', 'scaling'] as const;
+type Part = (typeof PARTS)[number];
+
 async function main(argv: string[]): Promise<number> {
   const quick = argv.includes('--quick');
   const only: string[] = [];
+  const skip = new Set<Part>();
+  let forceBuild = false;
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     if (a === '--case') only.push(argv[++i] ?? '');
+    else if (a === '--skip') {
+      const p = argv[++i] as Part;
+      if (!PARTS.includes(p)) { console.error(`--skip takes one of ${PARTS.join(', ')} (got "${p ?? ''}")`); return 2; }
+      skip.add(p);
+    } else if (a === '--build') forceBuild = true;
     else if (a === '--import') {
       const file = argv[++i];
       if (!file) { console.error('--import needs a file'); return 2; }
@@ -339,16 +428,57 @@ async function main(argv: string[]): Promise<number> {
       console.log('report rebuilt from bench/results/*.json');
       return 0;
     } else if (a !== '--quick') {
-      console.error(`unknown argument "${a}" (use --quick, --case <name>, --report, --import <file>)`);
+      console.error(`unknown argument "${a}" (use --quick, --case <name>, --skip cpu|gpu|scaling, --build, --report, --import <file>)`);
       return 2;
     }
   }
   const list = cases(quick).filter((c) => only.length === 0 || only.includes(c.name));
   if (list.length === 0) { console.error(`no case named ${only.join(', ')}`); return 2; }
+  const t0 = performance.now();
   const m = machineInfo();
   console.log(`${m.cpu}, ${m.cores} cores, node ${m.node}, load ${m.loadAverage}`);
-  for (const c of list) addResult(runCpuCase(c, quick));
-  console.log(`wrote bench/results/ and docs/BENCHMARKS.md`);
+  const refs = new Map<string, Reference>();
+  const ref = (c: CpuCase) => {
+    let r = refs.get(c.name);
+    if (!r) { r = reference(c); refs.set(c.name, r); }
+    return r;
+  };
+  if (!skip.has('cpu')) for (const c of list) addResult(runCpuCase(c, quick, console.log, ref(c)));
+
+  if (!skip.has('gpu') || !skip.has('scaling')) {
+    // Loaded here so that --report and CPU-only runs need neither vite nor Chromium.
+    const { ensureBuild, labMachine, openLab, runGpuCase } = await import('./gpu.ts');
+    const { runScaling } = await import('./scaling.ts');
+    const build = await ensureBuild(forceBuild, console.log);
+    console.log(`build: ${build.built ? 'rebuilt' : 'reused'} (${build.reason})`);
+    const lab = await openLab();
+    try {
+      console.log(`${lab.browser}, WebGL renderer "${lab.renderer}"${lab.emulated ? ' (emulated: a CPU running the shaders)' : ''}`);
+      if (!skip.has('gpu')) {
+        for (const c of list) {
+          const r = ref(c);
+          console.log(`${c.name}: GPU rows`);
+          const machine = labMachine(machineInfo(), lab);
+          const g = await runGpuCase(lab, c, r, quick, machine, console.log);
+          const result: CaseResult = { ...g, ...caseHeader(c, r), build: build.reason, machine: { ...machine, loadAverageEnd: machineInfo().loadAverage } };
+          if (c.params.EA !== DEFAULT_PARAMS.EA) result.speedup = speedup(result.series, { paper: 'gpu-paper-zeta0.45', fire: 'gpu-fire' }) ?? undefined;
+          addResult(result);
+        }
+      }
+      if (!skip.has('scaling')) {
+        console.log('scaling and legacy comparison');
+        const machine = labMachine(machineInfo(), lab);
+        const s = await runScaling({ page: lab.page, gpuSource: `gpu-f32 (${lab.renderer})`, log: console.log }, quick, machine);
+        s.machine.loadAverageEnd = machineInfo().loadAverage;
+        saveScaling(s);
+        writeReport();
+      }
+      if (lab.errors.length) console.warn(`page errors:\n  ${lab.errors.join('\n  ')}`);
+    } finally {
+      await lab.harness.close();
+    }
+  }
+  console.log(`wrote bench/results/ and docs/BENCHMARKS.md in ${((performance.now() - t0) / 1000).toFixed(0)} s`);
   return 0;
 }
 

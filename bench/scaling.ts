@@ -1,0 +1,360 @@
+// Scaling: steps per second against node count (Miura-ori sheets of growing size) for the GPU explicit solver,
+// GPU FIRE (both in Chromium through bench/page.ts) and the CPU explicit solver (float64, here in node); and the
+// comparison with the original Origami Simulator: our GPU explicit solver with that app's per-frame synchronous
+// readback (bench/legacy.ts) on its own 182-node Miura-ori and on a 2,704-node box pleat, next to the figures
+// the issue quotes (measured elsewhere). Pure parts (rates, chart, tables) are unit-tested; timing is not.
+import { readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import type { Page } from 'playwright-core';
+import { CpuSolver } from '../app/model/cpuSolver.ts';
+import { DEFAULT_PARAMS, type OrigamiModel } from '../app/model/types.ts';
+import { lineChart } from './chart.ts';
+import { caseModel, miuraModel } from './cpu.ts';
+import type { Machine } from './run.ts';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+
+/** One measured rate: `steps` steps in one go, `ms` of wall time for them (best of the repeats). */
+export interface RateRow {
+  /** "gpu", "gpu-fire", "cpu", "gpu-legacy-readback". */
+  solver: string;
+  label: string;
+  /** Where it ran: "gpu-f32 (<renderer>)", "cpu-f64 (node)". */
+  source: string;
+  pattern: string;
+  nodes: number;
+  steps: number;
+  ms: number;
+  msPerStep: number;
+  stepsPerSecond: number;
+  /** ms per step of every timed repeat, in order (the row reports the fastest). */
+  repeatsMsPerStep: number[];
+  /** GPU: health-monitor recoveries during the timed runs (a recovery changes dt, hence the work). */
+  recoveries?: number;
+  /** Legacy emulation: synchronous full readbacks per timed run. */
+  readbacks?: number;
+  error?: string;
+}
+
+export interface IssueFigure {
+  what: string;
+  nodes: number;
+  stepsPerSecond: [number, number];
+}
+
+/** The original app's figures as the issue gives them (SwiftShader, this kind of machine): not measured here. */
+export const ISSUE_FIGURES: readonly IssueFigure[] = [
+  { what: 'original app, its 182-node Miura-ori, render loop paused', nodes: 182, stepsPerSecond: [1850, 1850] },
+  { what: 'original app, its 182-node Miura-ori, as the app runs it (100 steps a frame, rendering)', nodes: 182, stepsPerSecond: [800, 800] },
+  { what: 'original app, a 2,704-node box-pleating pattern', nodes: 2704, stepsPerSecond: [170, 320] },
+];
+
+/** The original app's own patterns (shared reference copies) for the legacy comparison. */
+export const LEGACY_PATTERNS = [
+  { name: 'miura-ori.svg (the original app\'s)', file: '../shared/patterns/reference/origamisimulator/Tessellations/miura-ori.svg' },
+  { name: 'BoxPleatPyramid.fold', file: '../shared/patterns/reference/origamisimulator/Pleating/BoxPleatPyramid.fold' },
+] as const;
+
+export const STEPS_PER_FRAME = 100;
+export const FOLD_PERCENT = 50;
+
+export interface ScalingResult {
+  kind: 'origami-xr-scaling';
+  version: 1;
+  date: string;
+  quick: boolean;
+  machine: Machine;
+  method: string;
+  rows: RateRow[];
+  legacy: { rows: RateRow[]; issueFigures: readonly IssueFigure[]; note: string };
+}
+
+export function scalingSizes(quick: boolean): number[] {
+  return quick ? [5, 20, 50] : [5, 10, 20, 50, 100, 200];
+}
+
+/** A row from one best timed run and all repeats (pure). */
+export function rateRow(
+  base: Pick<RateRow, 'solver' | 'label' | 'source' | 'pattern' | 'nodes'>,
+  steps: number,
+  repeatsMs: readonly number[],
+  extra: Partial<Pick<RateRow, 'recoveries' | 'readbacks'>> = {},
+): RateRow {
+  if (!(steps > 0) || repeatsMs.length === 0) throw new Error(`rateRow: ${base.solver} on ${base.pattern}: no timed run`);
+  const ms = Math.min(...repeatsMs);
+  return {
+    ...base,
+    steps,
+    ms: round(ms, 1),
+    msPerStep: round(ms / steps, 4),
+    stepsPerSecond: Math.round((1000 * steps) / ms),
+    repeatsMsPerStep: repeatsMs.map((m) => round(m / steps, 4)),
+    ...extra,
+  };
+}
+
+/**
+ * Steps for a timed run of about `targetMs`, from a calibration run (pure): at least `min`, at most `max`,
+ * rounded up to a multiple of `multiple` (the legacy emulation times whole frames).
+ */
+export function stepsFor(targetMs: number, calibSteps: number, calibMs: number, min: number, max: number, multiple = 1): number {
+  const per = Math.max(calibMs, 1e-3) / calibSteps;
+  const n = Math.min(max, Math.max(min, Math.round(targetMs / per)));
+  return Math.ceil(n / multiple) * multiple;
+}
+
+interface Timing {
+  targetMs: number;
+  repeats: number;
+}
+
+export function timing(quick: boolean): Timing {
+  return quick ? { targetMs: 800, repeats: 1 } : { targetMs: 1500, repeats: 3 };
+}
+
+type TimedRun = (steps: number) => Promise<{ ms: number; recoveries?: number; readbacks?: number }>;
+
+/** A warm-up run, a calibration run, then `repeats` timed runs of the calibrated length (at least 20 steps). */
+async function measure(run: TimedRun, t: Timing, calibSteps: number, multiple = 1) {
+  await run(calibSteps); // shaders compiled, JIT warm: the calibration below is not charged for it
+  const calib = await run(calibSteps);
+  const steps = stepsFor(t.targetMs, calibSteps, calib.ms, Math.max(20, multiple), 200_000, multiple);
+  const ms: number[] = [];
+  let recoveries = 0, readbacks: number | undefined;
+  for (let r = 0; r < t.repeats; r++) {
+    const x = await run(steps);
+    ms.push(x.ms);
+    recoveries += x.recoveries ?? 0;
+    readbacks = x.readbacks;
+  }
+  return { steps, ms, recoveries, readbacks };
+}
+
+/** CPU explicit (float64, the paper's scheme) in this process, from flat towards 50 %. */
+function cpuRun(model: OrigamiModel): TimedRun {
+  const s = new CpuSolver();
+  s.load(model);
+  return async (steps) => {
+    s.reset();
+    s.setParams({ ...DEFAULT_PARAMS });
+    s.setFoldPercent(FOLD_PERCENT);
+    const t0 = performance.now();
+    s.step(steps);
+    return { ms: performance.now() - t0 };
+  };
+}
+
+/** A GPU solver in the page: lab.run times the steps up to a 1×1 readback (bench/page.ts timedSteps). */
+function gpuRun(page: Page, solver: 'gpu' | 'gpu-fire'): TimedRun {
+  return (steps) =>
+    page.evaluate(
+      async ({ solver, steps, percent }) => {
+        const r = await window.lab.run({ solver, steps, foldPercent: percent });
+        if (!r.positions.every(Number.isFinite)) throw new Error(`${solver}: non-finite positions after ${steps} steps`);
+        return { ms: r.seconds * 1000, recoveries: r.health?.recoveries ?? 0 };
+      },
+      { solver, steps, percent: FOLD_PERCENT },
+    );
+}
+
+/** Our GPU explicit solver with a synchronous full readback every 100 steps (lab.legacy). */
+function legacyRun(page: Page): TimedRun {
+  return (steps) =>
+    page.evaluate(
+      async ({ steps, perFrame, percent }) => {
+        const r = await window.lab.legacy({ steps, stepsPerFrame: perFrame, foldPercent: percent });
+        if (!r.finite) throw new Error(`legacy: non-finite positions after ${steps} steps`);
+        return { ms: r.seconds * 1000, recoveries: r.health.recoveries, readbacks: r.readbacks };
+      },
+      { steps, perFrame: STEPS_PER_FRAME, percent: FOLD_PERCENT },
+    );
+}
+
+export interface ScalingContext {
+  page: Page;
+  /** "gpu-f32 (<renderer>)" */
+  gpuSource: string;
+  log: (s: string) => void;
+}
+
+const LABELS = {
+  gpu: 'GPU explicit (paper scheme), f32',
+  'gpu-fire': 'GPU FIRE, f32',
+  cpu: 'CPU explicit (paper scheme), f64',
+  'gpu-legacy-readback': 'legacy emulation: GPU explicit + sync full readback every 100 steps',
+} as const;
+
+type Which = keyof typeof LABELS;
+
+async function measureAll(ctx: ScalingContext, pattern: string, model: OrigamiModel, which: readonly Which[], t: Timing): Promise<RateRow[]> {
+  const rows: RateRow[] = [];
+  for (const solver of which) {
+    const base = {
+      solver,
+      label: LABELS[solver],
+      source: solver === 'cpu' ? 'cpu-f64 (node)' : ctx.gpuSource,
+      pattern,
+      nodes: model.nodeCount,
+    };
+    try {
+      const run = solver === 'cpu' ? cpuRun(model) : solver === 'gpu-legacy-readback' ? legacyRun(ctx.page) : gpuRun(ctx.page, solver);
+      const calib = solver === 'gpu-legacy-readback' ? STEPS_PER_FRAME : model.nodeCount > 20_000 ? 10 : 50;
+      const m = await measure(run, t, calib, solver === 'gpu-legacy-readback' ? STEPS_PER_FRAME : 1);
+      const row = rateRow(base, m.steps, m.ms, {
+        ...(solver === 'cpu' ? {} : { recoveries: m.recoveries }),
+        ...(m.readbacks === undefined ? {} : { readbacks: m.readbacks }),
+      });
+      ctx.log(`  ${pattern} (${model.nodeCount} nodes) ${row.label}: ${row.msPerStep} ms/step, ${row.stepsPerSecond} steps/s (${row.steps} steps)`);
+      rows.push(row);
+    } catch (e) {
+      const msg = (e as Error).message.split('\n')[0];
+      ctx.log(`  ${pattern} ${LABELS[solver]}: FAILED ${msg}`);
+      rows.push({ ...base, steps: 0, ms: 0, msPerStep: NaN, stepsPerSecond: 0, repeatsMsPerStep: [], error: msg });
+    }
+  }
+  return rows;
+}
+
+/** Loads `model`'s pattern into the page (the same compile as here, so the same node count). */
+async function loadInPage(page: Page, spec: { cells: number } | { file: string }): Promise<number> {
+  if ('cells' in spec) {
+    return page.evaluate((n) => window.lab.loadMiura({ cellsX: n, cellsY: n }).nodeCount, spec.cells);
+  }
+  const text = readFileSync(join(ROOT, spec.file), 'utf8');
+  return page.evaluate(({ text, name }) => window.lab.importText(text, name).nodeCount, { text, name: spec.file });
+}
+
+export async function runScaling(ctx: ScalingContext, quick: boolean, machine: Machine): Promise<ScalingResult> {
+  const t = timing(quick);
+  const rows: RateRow[] = [];
+  for (const n of scalingSizes(quick)) {
+    const model = miuraModel(n);
+    const pattern = `Miura ${n}×${n}`;
+    try {
+      const pageNodes = await loadInPage(ctx.page, { cells: n });
+      if (pageNodes !== model.nodeCount) throw new Error(`page compiled ${pageNodes} nodes, node ${model.nodeCount}`);
+    } catch (e) {
+      ctx.log(`  ${pattern}: could not load in the page (${(e as Error).message.split('\n')[0]}); GPU rows skipped`);
+      rows.push(...(await measureAll(ctx, pattern, model, ['cpu'], t)));
+      continue;
+    }
+    rows.push(...(await measureAll(ctx, pattern, model, ['gpu', 'gpu-fire', 'cpu'], t)));
+  }
+  const legacyRows: RateRow[] = [];
+  for (const p of LEGACY_PATTERNS) {
+    const model = caseModel({ cells: 0, file: p.file });
+    const pageNodes = await loadInPage(ctx.page, { file: p.file });
+    if (pageNodes !== model.nodeCount) throw new Error(`${p.name}: page compiled ${pageNodes} nodes, node ${model.nodeCount}`);
+    legacyRows.push(...(await measureAll(ctx, p.name, model, ['gpu', 'gpu-legacy-readback', 'gpu-fire', 'cpu'], t)));
+  }
+  return {
+    kind: 'origami-xr-scaling',
+    version: 1,
+    date: new Date().toISOString(),
+    quick,
+    machine,
+    method:
+      `Default material, every M/V crease driven to ${FOLD_PERCENT} % from flat, no pins. Each row: a warm-up run ` +
+      `(shaders compiled, JIT warm), a calibration run, then ${t.repeats} timed run(s) of about ${t.targetMs} ms ` +
+      '(at least 20 steps) from the rest state, fastest reported. GPU explicit / FIRE: all steps issued in one call, timed up to a 1×1 readback ' +
+      '(gl.finish does not block in Chromium), minus the cost of one more 1×1 readback. Legacy emulation: the same GPU ' +
+      `explicit solver, frames of ${STEPS_PER_FRAME} steps each ending in a synchronous full readback ` +
+      '(readRenderTargetPixels) of the position texture, wall time of the whole, nothing subtracted. CPU: ' +
+      'app/model/cpuSolver.ts in node, performance.now around step(n).',
+    rows,
+    legacy: {
+      rows: legacyRows,
+      issueFigures: ISSUE_FIGURES,
+      note: 'Issue figures: the original Origami Simulator (WebGL1, five passes a step, a synchronous full readback ' +
+        'each frame of 100 steps) under SwiftShader on this kind of machine, measured elsewhere, not in this run.',
+    },
+  };
+}
+
+/** Log–log chart: nodes against ms per step, one polyline per solver (pure). */
+export function scalingChart(r: Pick<ScalingResult, 'rows' | 'quick'>): string {
+  const solvers = [...new Set(r.rows.map((x) => x.solver))];
+  return lineChart({
+    title: `Scaling on Miura-ori sheets${r.quick ? ' (quick)' : ''}: time per step vs nodes`,
+    xLabel: 'nodes',
+    yLabel: 'ms per step',
+    series: solvers.map((s) => {
+      const rows = r.rows.filter((x) => x.solver === s && !x.error).sort((a, b) => a.nodes - b.nodes);
+      return { label: `${rows[0]?.label ?? s} [${rows[0]?.source ?? ''}]`, points: rows.map((x) => [x.nodes, x.msPerStep] as const) };
+    }),
+  });
+}
+
+/** The BENCHMARKS.md section for a scaling result (pure). */
+export function scalingMarkdown(r: ScalingResult, svgName: string): string[] {
+  const L: string[] = [];
+  const m = r.machine;
+  L.push(`## Scaling${r.quick ? ' (quick)' : ''}`, '');
+  L.push(`${r.date.slice(0, 10)}: ${machineLine(m)}`, '');
+  L.push(r.method, '');
+  const patterns = [...new Set(r.rows.map((x) => x.pattern))];
+  const solvers = [...new Set(r.rows.map((x) => x.solver))];
+  const label = (s: string) => r.rows.find((x) => x.solver === s)?.label ?? s;
+  L.push(`| pattern | nodes | ${solvers.map((s) => `${label(s)}: ms/step (steps/s)`).join(' | ')} |`);
+  L.push(`|---|---|${solvers.map(() => '---|').join('')}`);
+  for (const p of patterns) {
+    const rows = r.rows.filter((x) => x.pattern === p);
+    const cells = solvers.map((s) => cell(rows.find((x) => x.solver === s)));
+    L.push(`| ${p} | ${fmt(rows[0].nodes)} | ${cells.join(' | ')} |`);
+  }
+  L.push('');
+  const ratios = patterns.map((p) => {
+    const g = r.rows.find((x) => x.pattern === p && x.solver === 'gpu' && !x.error);
+    const c = r.rows.find((x) => x.pattern === p && x.solver === 'cpu' && !x.error);
+    return g && c ? `${p} ${round(c.msPerStep / g.msPerStep, 2)}×` : null;
+  }).filter((x) => x !== null);
+  if (ratios.length) L.push(`GPU explicit over CPU explicit, steps/s: ${ratios.join(', ')}.`, '');
+  L.push(`![scaling](../bench/results/${svgName})`, '');
+
+  L.push(`## Against the original app${r.quick ? ' (quick)' : ''}`, '');
+  L.push(r.legacy.note, '');
+  L.push('| pattern | nodes | solver | steps/s | ms/step | note |', '|---|---|---|---|---|---|');
+  for (const x of r.legacy.rows) {
+    const note = x.error ? `failed: ${x.error}` : x.readbacks !== undefined ? `${x.readbacks} full readbacks in ${fmt(x.steps)} steps` : `${fmt(x.steps)} steps`;
+    L.push(`| ${x.pattern} | ${fmt(x.nodes)} | ${x.label} [${x.solver === 'cpu' ? 'node, f64' : 'Chromium, f32'}] | ${x.error ? '—' : fmt(x.stepsPerSecond)} | ${x.error ? '—' : x.msPerStep} | ${note} |`);
+  }
+  for (const f of r.legacy.issueFigures) {
+    const sps = f.stepsPerSecond[0] === f.stepsPerSecond[1] ? `~${fmt(f.stepsPerSecond[0])}` : `~${fmt(f.stepsPerSecond[0])}–${fmt(f.stepsPerSecond[1])}`;
+    L.push(`| (figures from the issue, measured elsewhere) | ${fmt(f.nodes)} | ${f.what} | ${sps} | — | not measured in this run |`);
+  }
+  L.push('');
+  for (const p of LEGACY_PATTERNS) {
+    const g = r.legacy.rows.find((x) => x.pattern === p.name && x.solver === 'gpu' && !x.error);
+    const l = r.legacy.rows.find((x) => x.pattern === p.name && x.solver === 'gpu-legacy-readback' && !x.error);
+    if (g && l) {
+      L.push(`${p.name}: the per-frame synchronous readback costs ${round(100 * (1 - g.msPerStep / l.msPerStep), 1)} % of ` +
+        `our GPU explicit solver's steps/s (${fmt(g.stepsPerSecond)} → ${fmt(l.stepsPerSecond)}).`);
+    }
+  }
+  L.push('');
+  return L;
+}
+
+export function machineLine(m: Machine): string {
+  const gpu = m.webglRenderer
+    ? `, ${m.browser ?? 'browser ?'}, WebGL renderer "${m.webglRenderer}" (${m.gpuEmulated ? 'emulated GPU: a CPU running the shaders; use ratios within one run, not as GPU speed' : 'real GPU'})`
+    : '';
+  return `${m.cpu}, ${m.cores} cores, ${m.os}, node ${m.node}${gpu}, load average ${m.loadAverage} at start` +
+    `${m.loadAverageEnd !== undefined ? `, ${m.loadAverageEnd} at end` : ''}.`;
+}
+
+function cell(x: RateRow | undefined): string {
+  if (!x) return '—';
+  if (x.error) return `failed: ${x.error}`;
+  return `${x.msPerStep} (${fmt(x.stepsPerSecond)})`;
+}
+
+function fmt(x: number): string {
+  return Math.round(x).toLocaleString('en-US');
+}
+
+function round(x: number, digits: number): number {
+  const f = 10 ** digits;
+  return Math.round(x * f) / f;
+}

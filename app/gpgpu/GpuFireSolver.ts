@@ -6,7 +6,7 @@
 // Passes per step: crease → forces (node.frag.glsl, FIRE_FORCES: F and per-node F·v, m|v|², |F|²/m, |F|²) →
 // sum pyramid to 1×1 (Reduction) → fireState (1×1: P > 0 or not, dt, α, restart; ping-pong) → fireUpdate (per node,
 // reads the 1×1 mixing texel). No CPU readback per step; the CPU only uploads masses when params or pulls change.
-import type { DataTexture, WebGLRenderTarget } from 'three';
+import type { DataTexture, Texture, WebGLRenderTarget } from 'three';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
 import { FIRE_DEFAULTS, type FireOptions } from '../model/fireSolver.ts';
 import { gershgorinMasses } from '../model/nodeMasses.ts';
@@ -191,6 +191,11 @@ export class GpuFireSolver extends GpuSolver {
       dt: st[0], alpha: st[1], positiveSteps: st[2], restarts: st[3],
       power: sums[0], velocityNorm2: sums[1], forceNorm2Weighted: sums[2], forceNorm: Math.sqrt(sums[3]),
     };
+  }
+
+  /** The rest metric reads FIRE's force directly (its velocity mixing breaks F = m Δv / dt). */
+  protected override restForceTexture(): Texture | null {
+    return this.fire?.forces.textures[0] ?? null;
   }
 
   protected override restore(l: Loaded): void {

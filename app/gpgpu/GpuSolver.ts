@@ -8,17 +8,37 @@ import nodeShader from '../shaders/node.frag.glsl?raw';
 import copyShader from '../shaders/copy.frag.glsl?raw';
 import strainShader from '../shaders/strain.frag.glsl?raw';
 import pinSnapShader from '../shaders/pinSnap.frag.glsl?raw';
+import restShader from '../shaders/restMetric.frag.glsl?raw';
 import { FullScreenPass } from './FullScreenPass.ts';
 import { HealthMonitor, type SolverHealth } from './HealthMonitor.ts';
 import { makeFloatTarget, PingPong } from './PingPong.ts';
 import { packModel, type PackedModel } from './packModel.ts';
 import { PinTable } from './PinTable.ts';
+import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
 import type { PositionSource } from './types.ts';
 
 export interface GpuSolverOptions {
   /** Steps between health checks (NaN / blow-up reduction + snapshot). */
   healthInterval?: number;
+  /** Steps between rest-metric checks while a restListener is set (app/scene/sleep.ts). */
+  restInterval?: number;
+}
+
+/**
+ * Receives the rest metric (max ½m|v|² and max |F| over the free nodes) read back asynchronously. `tag()` is asked
+ * when a check is ISSUED and handed back with its result, so the listener can drop results issued before a change.
+ */
+export interface RestListener {
+  tag(): number;
+  sample(kinetic: number, residual: number, tag: number): void;
+}
+
+interface RestResources {
+  loaded: Loaded;
+  perNode: WebGLRenderTarget;
+  max: Reduction;
+  pending: boolean;
 }
 
 /** Per-model GPU resources (exported for GpuFireSolver, which extends this class). */
@@ -69,6 +89,14 @@ export class GpuSolver implements Solver, PositionSource {
   private readonly strainPass: FullScreenPass;
   private readonly pinSnapPass: FullScreenPass;
   private readonly probe = new Float32Array(4);
+  /** Set by the solver host to get rest samples; null: no rest metric passes at all. */
+  restListener: RestListener | null = null;
+  private readonly restInterval: number;
+  private restPass: FullScreenPass | null = null;
+  private rest: RestResources | null = null;
+  private readonly restBuffer = new Float32Array(4);
+  /** Rest-metric reductions run (each is 1 + Reduction levels passes and one 1×1 async read). */
+  restChecks = 0;
   /** Steps since load/reset. */
   steps = 0;
 
@@ -82,6 +110,7 @@ export class GpuSolver implements Solver, PositionSource {
     }
     this.renderer = renderer;
     this.healthInterval = Math.max(1, Math.floor(options.healthInterval ?? 64));
+    this.restInterval = Math.max(1, Math.floor(options.restInterval ?? 32));
     const u = () => ({ value: null as unknown });
     this.creasePass = new FullScreenPass(creaseShader, {
       uPos: u(), uCreaseNodes: u(), uCreaseInfo: u(), uAnglePrev: u(),
@@ -230,6 +259,7 @@ export class GpuSolver implements Solver, PositionSource {
         if (this.steps % this.healthInterval === 0) {
           l.health.check(l.state, l.crease, this.steps, () => this.restore(l));
         }
+        if (this.restListener && this.steps % this.restInterval === 0) this.runRestCheck(l);
       }
       if (this.strainEnabled && l.strain) this.runStrain(l);
     });
@@ -306,6 +336,66 @@ export class GpuSolver implements Solver, PositionSource {
     for (const p of [this.creasePass, this.nodePass, this.copy1, this.copy2, this.copy3, this.strainPass, this.pinSnapPass]) {
       p.dispose();
     }
+    this.restPass?.dispose();
+    this.restListener = null;
+  }
+
+  /**
+   * The force texture of the step just taken, when the solver keeps one (GpuFireSolver); null: the rest metric
+   * recovers F from the velocity change of the last step (the explicit scheme's v₁ = v₀ + dt F / m).
+   */
+  protected restForceTexture(): Texture | null {
+    return null;
+  }
+
+  /**
+   * Rest metric of the step just taken: per node (restMetric.frag.glsl) → max pyramid to 1×1 → async 1×1 read.
+   * Skipped, passes included, while the previous read is in flight: its result would have nowhere to go.
+   */
+  private runRestCheck(l: Loaded): void {
+    const listener = this.restListener;
+    if (!listener) return;
+    let r = this.rest;
+    if (!r || r.loaded !== l) {
+      r?.perNode.dispose();
+      r?.max.dispose();
+      const lay = l.packed.restPositions.layout;
+      r = this.rest = { loaded: l, perNode: makeFloatTarget(lay.width, lay.height), max: new Reduction(lay.width, lay.height, 'max'), pending: false };
+    }
+    if (r.pending) return;
+    const force = this.restForceTexture();
+    if (!this.restPass) {
+      const u = () => ({ value: null as unknown });
+      this.restPass = new FullScreenPass(
+        restShader,
+        { uVel: u(), uInfo: u(), uPins: u(), uCount: { value: 0 }, uForce: u(), uVelPrev: u(), uDt: { value: 1 } },
+        force ? { FORCE_TEXTURE: 1 } : {},
+      );
+    }
+    const ru = this.restPass.uniforms;
+    ru.uVel.value = l.state.read.textures[1];
+    ru.uInfo.value = l.textures.info;
+    ru.uPins.value = l.pins.texture;
+    ru.uCount.value = l.model.nodeCount;
+    ru.uForce.value = force;
+    ru.uVelPrev.value = l.state.write.textures[1]; // after the node pass's swap: the state before this step
+    ru.uDt.value = this.dt * l.health.state.dtScale;
+    this.restPass.run(this.renderer, r.perNode);
+    r.max.run(this.renderer, r.perNode.texture);
+    this.restChecks++;
+    r.pending = true;
+    const tag = listener.tag();
+    const res = r;
+    this.renderer
+      .readRenderTargetPixelsAsync(r.max.resultTarget, 0, 0, 1, 1, this.restBuffer, undefined, 0)
+      .then(() => {
+        res.pending = false;
+        if (this.rest !== res || this.restListener !== listener) return; // reloaded or disposed meanwhile
+        listener.sample(this.restBuffer[0], this.restBuffer[1], tag);
+      })
+      .catch(() => {
+        res.pending = false;
+      });
   }
 
   // ---- passes ----
@@ -428,6 +518,11 @@ export class GpuSolver implements Solver, PositionSource {
     l.strain?.dispose();
     l.health.dispose();
     l.pins.dispose();
+    if (this.rest) {
+      this.rest.perNode.dispose();
+      this.rest.max.dispose();
+      this.rest = null;
+    }
     this.loaded = null;
   }
 }

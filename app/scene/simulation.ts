@@ -10,6 +10,16 @@ import { useOrigami, type SolverChoice } from '../store';
 import { beamStrain } from '../model/metrics';
 import { CpuPositionSource } from './cpuPositionSource';
 import { compileModel, createCpuSolver, hasGpuSolver, importPattern, SOLVERS, type GpuSolverLike } from './deps';
+import {
+  cpuRestSample,
+  PerSecondCounter,
+  restThresholds,
+  settingsChange,
+  SleepController,
+  type RestSample,
+  type RestThresholds,
+  type WakeReason,
+} from './sleep';
 
 /** Uniforms shared (same objects) by every material that draws from the solver's position texture. */
 export interface PositionUniforms {
@@ -37,6 +47,21 @@ export interface SimStats {
   warnings: string[];
   /** GPU solver only: NaN/blow-up checks and recoveries (see app/gpgpu/HealthMonitor.ts). */
   health?: unknown;
+  /** The model is at rest (two rest checks in a row, app/scene/sleep.ts): no solver steps, frames only on change. */
+  asleep: boolean;
+  /** Solver steps (frame loop and step() alike) in the last second; 0 while asleep or paused. */
+  stepsLastSecond: number;
+  /** Frames drawn in the last second (0 while a desktop scene sleeps and nothing changes). */
+  framesLastSecond: number;
+  /** WebGL render() calls in the last second less the frames' scene draws: the solver's GPU passes. */
+  solverPassesLastSecond: number;
+  rest: {
+    checks: number;
+    last: RestSample;
+    thresholds: RestThresholds;
+    lastWake: WakeReason | null;
+    wakes: number;
+  };
 }
 
 type SyncPositions = { positions?: unknown };
@@ -73,6 +98,23 @@ export class Simulation {
   private nodeStrainScratch = new Float64Array(0);
   private stepsTotal = 0;
   private frames = 0;
+  /** Rest detection; samples come from cpuRestSample (CPU) or the GPU solver's async rest metric. */
+  private readonly sleep = new SleepController(2);
+  private requestFrame: (() => void) | null = null;
+  private fixed = new Uint8Array(0);
+  private readonly restScratch: RestSample = { kinetic: 0, residual: 0 };
+  private readonly restListener = {
+    tag: () => this.sleep.epoch,
+    sample: (kinetic: number, residual: number, tag: number) => {
+      this.restScratch.kinetic = kinetic;
+      this.restScratch.residual = residual;
+      this.sleep.observe(this.restScratch, tag);
+    },
+  };
+  private readonly stepCounter = new PerSecondCounter();
+  private readonly frameCounter = new PerSecondCounter();
+  private readonly passCounter = new PerSecondCounter();
+  private renderCallsSeen = 0;
   private windowStart = 0;
   private windowSteps = 0;
   private rate = 0;
@@ -82,10 +124,44 @@ export class Simulation {
     this.readyResolve = res;
   });
 
+  constructor() {
+    // Every settings change wakes the solver or at least asks for a frame, even while the loop is stopped.
+    useOrigami.subscribe((next, prev) => {
+      const change = settingsChange(prev, next);
+      if (change === 'render') this.requestRender();
+      else if (change) this.wake(change);
+    });
+  }
+
   /** Called once the WebGL renderer exists (Canvas onCreated). */
   attach(renderer: WebGLRenderer): void {
     this.renderer = renderer;
+    this.renderCallsSeen = renderer.info.render.frame;
     this.ensureSolver();
+  }
+
+  /**
+   * How to ask for one more frame (R3F's invalidate, with frameloop 'demand'): the loop runs while the solver
+   * steps and stops when it sleeps or pauses. In an XR session R3F draws every frame regardless.
+   */
+  setFrameRequester(f: (() => void) | null): void {
+    this.requestFrame = f;
+    this.requestRender();
+  }
+
+  /** One more frame, solver untouched (camera, view settings, resize). */
+  requestRender(): void {
+    this.requestFrame?.();
+  }
+
+  /** Something changed: step again until the model is at rest, and draw. */
+  wake(reason: WakeReason): void {
+    this.sleep.wake(reason);
+    this.requestRender();
+  }
+
+  get asleep(): boolean {
+    return this.sleep.asleep;
   }
 
   get currentModel(): OrigamiModel | null {
@@ -112,7 +188,9 @@ export class Simulation {
       this.beamStrainScratch = new Float64Array(model.beamCount);
       this.nodeStrainScratch = new Float64Array(model.nodeCount);
       this.cpuSource.upload(model.restPositions);
+      this.fixed = new Uint8Array(model.nodeCount);
       if (this.solver) this.loadIntoSolver();
+      this.wake('load');
       return model;
     } catch (e) {
       const message = describeError(e, filename);
@@ -143,6 +221,7 @@ export class Simulation {
   reset(): void {
     this.solver?.reset();
     this.requestUpload();
+    this.wake('reset');
   }
 
   /** Per rendered frame: forward changed settings, step unless paused, refresh the texture. No allocation. */
@@ -151,11 +230,14 @@ export class Simulation {
     const s = useOrigami.getState();
     this.sync();
     const now = performance.now();
-    if (!s.paused && s.stepsPerFrame > 0) {
+    const stepping = !s.paused && s.stepsPerFrame > 0 && !this.sleep.asleep;
+    if (stepping) {
       this.advance(s.stepsPerFrame);
       this.windowSteps += s.stepsPerFrame; // only the frame loop's steps make stepsPerSecond
+      this.checkRestCpu();
     }
     this.frames++;
+    this.frameCounter.add(now);
     if (this.windowStart === 0) this.windowStart = now;
     if (now - this.windowStart >= 500) {
       this.rate = (this.windowSteps * 1000) / (now - this.windowStart);
@@ -164,6 +246,14 @@ export class Simulation {
     }
     this.bindTextures();
     this.reportRecoveries();
+    this.countPasses(now, 1);
+    if (stepping && !this.sleep.asleep) this.requestRender();
+    else {
+      // The loop stops after this frame: no rate to report until it runs again.
+      this.rate = 0;
+      this.windowStart = 0;
+      this.windowSteps = 0;
+    }
     if (this.frames === 2 && this.readyResolve) {
       this.readyResolve();
       this.readyResolve = null;
@@ -182,6 +272,8 @@ export class Simulation {
       done += k;
     }
     this.bindTextures();
+    this.countPasses(performance.now(), 0);
+    this.wake('step');
   }
 
   /** Node positions in the pattern frame and units (internal · scale + center), FOLD vertex order. */
@@ -217,6 +309,7 @@ export class Simulation {
     if (stiffness !== undefined) pin.stiffness = stiffness;
     this.pins.set(vertex, pin);
     this.pinsDirty = true;
+    this.wake('pins');
   }
 
   unpin(vertex: number): boolean {
@@ -224,11 +317,13 @@ export class Simulation {
     checkVertex(model, vertex, 'unpin');
     const had = this.pins.delete(vertex);
     this.pinsDirty = true;
+    this.wake('pins');
     return had;
   }
 
   stats(): SimStats {
     const s = useOrigami.getState();
+    const now = performance.now();
     const m = this.model;
     return {
       stepsPerSecond: Math.round(this.rate),
@@ -247,6 +342,17 @@ export class Simulation {
       lastError: s.lastError,
       warnings: s.current?.warnings ?? [],
       ...(this.gpu && m ? { health: { ...this.gpu.health } } : {}),
+      asleep: this.sleep.asleep,
+      stepsLastSecond: this.stepCounter.total(now),
+      framesLastSecond: this.frameCounter.total(now),
+      solverPassesLastSecond: this.passCounter.total(now),
+      rest: {
+        checks: this.sleep.checks,
+        last: { ...this.sleep.lastSample },
+        thresholds: { ...this.sleep.thresholds },
+        lastWake: this.sleep.lastWake,
+        wakes: this.sleep.wakes,
+      },
     };
   }
 
@@ -271,6 +377,7 @@ export class Simulation {
     entry = SOLVERS.find((e) => e.id === want);
     this.solver?.dispose();
     this.gpu = null;
+    if (this.solver) this.wake('solver');
     if (entry?.create) {
       try {
         this.gpu = entry.create(this.renderer);
@@ -283,6 +390,7 @@ export class Simulation {
       }
     }
     this.solver = this.gpu ?? createCpuSolver();
+    if (this.gpu) this.gpu.restListener = this.restListener;
     this.solverKind = want;
     if (this.model) this.loadIntoSolver();
     return true;
@@ -307,6 +415,7 @@ export class Simulation {
     if (s.params !== this.appliedParams) {
       solver.setParams(s.params);
       this.appliedParams = s.params;
+      if (this.model) this.sleep.thresholds = restThresholds(this.model, s.params, { float32: this.gpu !== null });
     }
     if (s.foldPercent !== this.appliedFold) {
       solver.setFoldPercent(s.foldPercent);
@@ -321,14 +430,38 @@ export class Simulation {
       this.pinList = Array.from(this.pins.values());
       solver.setPins(this.pinList);
       this.pinsDirty = false;
+      this.fixed.fill(0);
+      for (const p of this.pinList) if (!Number.isFinite(p.stiffness ?? Infinity)) this.fixed[p.node] = 1;
     }
   }
 
   private advance(n: number): void {
     this.solver!.step(n);
     this.stepsTotal += n;
+    this.stepCounter.add(performance.now(), n);
     this.requestUpload();
   }
+
+  /** CPU path: the rest sample straight from the solver's arrays, once per frame (O(nodes), no readback needed). */
+  private checkRestCpu(): void {
+    if (this.gpu || !this.model) return;
+    const cpu = this.solver as { velocities?: unknown; forces?: unknown };
+    if (!(cpu.velocities instanceof Float64Array) || !(cpu.forces instanceof Float64Array)) return;
+    cpuRestSample(this.model.nodeMass, cpu.velocities, cpu.forces, this.fixed, this.restScratch);
+    this.sleep.observe(this.restScratch, this.sleep.epoch);
+  }
+
+  /** WebGL render() calls since the last count, less the `sceneDraws` this frame adds (R3F draws after frame()). */
+  private countPasses(now: number, sceneDraws: number): void {
+    const r = this.renderer;
+    if (!r) return;
+    const calls = r.info.render.frame;
+    // Calls since the last count include the previous frame's scene draw, counted there as `sceneDraws`.
+    this.passCounter.add(now, Math.max(0, calls - this.renderCallsSeen - (this.lastSceneDraws)));
+    this.lastSceneDraws = sceneDraws;
+    this.renderCallsSeen = calls;
+  }
+  private lastSceneDraws = 0;
 
   /** GPU path: its health monitor caught a NaN/blow-up and restored a good state; tell the user once per event. */
   private reportRecoveries(): void {
@@ -336,6 +469,7 @@ export class Simulation {
     const n = this.gpu.health.recoveries;
     if (n > this.recoveriesSeen) {
       this.recoveriesSeen = n;
+      this.wake('recovery');
       useOrigami.getState().setError(
         `The simulation became unstable and was rolled back (${n} time${n === 1 ? '' : 's'}); ` +
           'the solver now runs with a smaller time step and more damping. Softer stiffness or a lower dtFactor avoids it.',

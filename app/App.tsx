@@ -50,7 +50,9 @@ function Sheet() {
 export function App() {
   return (
     <>
+      {/* 'demand': frames only while the solver steps or something changes (app/scene/sleep.ts); XR always draws. */}
       <Canvas
+        frameloop="demand"
         gl={{ antialias: true }}
         dpr={[1, 2]}
         camera={{ fov: 45, position: [0, 0.4, 0.55], near: 0.01, far: 100 }}

@@ -8,6 +8,7 @@ import { resolve } from 'node:path';
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness';
+import { add, dist, xrHelpers } from './xrHelpers';
 
 let h: Harness;
 let page: Page;
@@ -25,41 +26,7 @@ afterAll(async () => {
   await h?.close();
 });
 
-/** Pattern → world with the column-major matrix of worldMatrix(). */
-function toWorld(m: number[], p: readonly number[]): V3 {
-  return [
-    m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12],
-    m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13],
-    m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14],
-  ];
-}
-const dist = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-const add = (a: readonly number[], b: readonly number[]): V3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-
-async function stats() {
-  return page.evaluate(() => window.origami!.stats());
-}
-/** Polls `pred` on stats() (evaluated in node) until it holds; fails with the last stats after `timeoutMs`. */
-async function until(pred: (s: Awaited<ReturnType<typeof stats>>) => boolean, what: string, timeoutMs = 20_000) {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await stats();
-    if (pred(s)) return s;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}; xr stats: ${JSON.stringify(s.xr)}`);
-    await new Promise((r) => setTimeout(r, 25));
-  }
-}
-/** Waits for n XR frames to have passed (the app counts them). */
-async function frames(n: number) {
-  const start = (await stats()).xr.frames;
-  await until((s) => s.xr.frames >= start + n, `${n} XR frames`);
-}
-async function worldPositions(): Promise<{ world: V3[]; matrix: number[] }> {
-  return page.evaluate(async () => {
-    const o = window.origami!;
-    return { world: [] as [number, number, number][], matrix: await o.worldMatrix(), pattern: await o.positions() };
-  }).then((r: any) => ({ matrix: r.matrix, world: r.pattern.map((p: number[]) => toWorld(r.matrix, p)) }));
-}
+const { stats, until, frames, worldPositions, settle, setController, button, waitHand } = xrHelpers(() => page);
 
 let desktopMatrix: number[] = [];
 
@@ -85,25 +52,6 @@ test('Enter VR appears, enters an immersive-vr session, and renders in stereo', 
   await h.screenshot(page, 'xr-stereo');
   expect(errors).toEqual([]);
 });
-
-/** Settles the sheet with the solver paused (frames still apply the XR pins): the test steps it itself. */
-async function settle(n: number) {
-  await page.evaluate(async (k) => {
-    await window.origami!.pause();
-    await window.origami!.step(k);
-  }, n);
-}
-
-async function setController(hand: 'left' | 'right', p: readonly number[]) {
-  await page.evaluate(([hd, x, y, z]) => window.__xrDevice!.controllers[hd as 'left']!.position.set(x as number, y as number, z as number), [hand, ...p]);
-}
-async function button(hand: 'left' | 'right', id: 'squeeze' | 'trigger', v: number) {
-  await page.evaluate(([hd, b, val]) => window.__xrDevice!.controllers[hd as 'left']!.updateButtonValue(b as string, val as number), [hand, id, v] as const);
-}
-type HandStats = Awaited<ReturnType<typeof stats>>['xr']['hands']['left'];
-async function waitHand(hand: 'left' | 'right', pred: (h: HandStats) => boolean, what: string) {
-  return until((s) => pred(s.xr.hands[hand]), `${hand} hand: ${what}`);
-}
 
 test('squeeze near a node pins it to the controller; it follows a 10 cm move; released, it is free again', async () => {
   await page.evaluate(() => window.origami!.loadExample('miura-ori'));

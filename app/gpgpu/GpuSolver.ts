@@ -439,7 +439,7 @@ export class GpuSolver implements Solver, PositionSource {
     nu.uCount.value = m.nodeCount;
     nu.uDt.value = this.dt * h.dtScale;
     nu.uEA.value = this.params.EA;
-    nu.uZeta.value = Math.max(this.params.damping, h.dampingFloor);
+    nu.uZeta.value = this.params.damping;
     nu.uKFace.value = this.params.kFace;
     nu.uBound.value = l.bound;
     this.nodePass.run(this.renderer, l.state.write);

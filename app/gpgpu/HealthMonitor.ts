@@ -1,7 +1,8 @@
 // Numerical health on the GPU: every K steps a reduction pyramid (state → … → 1×1) flags NaN/Inf or blow-up; a
 // snapshot of the state is kept ON THE GPU only when that flag is clean (a conditional copy, no readback), so the
 // snapshot is always the last good state. The 1×1 flag is read back asynchronously; when it comes back bad the
-// solver restores the snapshot with zero velocity, halves dt and raises the damping floor.
+// solver restores the snapshot with zero velocity, halves dt. (It does not raise the damping: the beams'
+// damping is applied explicitly, so more of it shrinks the stable step instead of helping — docs/STRESS.md.)
 import type { WebGLRenderer, WebGLRenderTarget, Texture } from 'three';
 import blockShader from '../shaders/healthBlock.frag.glsl?raw';
 import reduceShader from '../shaders/reduceMax.frag.glsl?raw';
@@ -20,7 +21,6 @@ export interface SolverHealth {
   /** Multiplies the paper's dt; halved on each recovery (floor 1/1024). */
   dtScale: number;
   /** Damping ratio ζ is at least this; raised on each recovery. */
-  dampingFloor: number;
   /** Largest |coordinate| of any node at the last clean check (internal frame). */
   maxAbsPosition: number;
 }
@@ -80,10 +80,9 @@ export class HealthMonitor {
     this.snapAngle.swap();
   }
 
-  /** Clears the dt/damping adaptations (new parameters get a fresh start). */
+  /** Clears the dt adaptation (new parameters get a fresh start). */
   clearAdaptation(): void {
     this.state.dtScale = 1;
-    this.state.dampingFloor = 0;
   }
 
   /** Runs the reduction and the conditional snapshot; reads the flag back asynchronously. */
@@ -114,7 +113,6 @@ export class HealthMonitor {
           this.state.recoveries++;
           this.state.lastBadStep = step;
           this.state.dtScale = Math.max(this.state.dtScale / 2, 1 / 1024);
-          this.state.dampingFloor = Math.min(1, this.state.dampingFloor + 0.25);
           onBad();
         } else {
           this.state.maxAbsPosition = this.flagBuffer[1];
@@ -168,5 +166,5 @@ export class HealthMonitor {
 }
 
 function freshHealth(): SolverHealth {
-  return { checks: 0, recoveries: 0, lastBadStep: -1, dtScale: 1, dampingFloor: 0, maxAbsPosition: 0 };
+  return { checks: 0, recoveries: 0, lastBadStep: -1, dtScale: 1, maxAbsPosition: 0 };
 }

@@ -472,7 +472,7 @@ export class Simulation {
       this.wake('recovery');
       useOrigami.getState().setError(
         `The simulation became unstable and was rolled back (${n} time${n === 1 ? '' : 's'}); ` +
-          'the solver now runs with a smaller time step and more damping. Softer stiffness or a lower dtFactor avoids it.',
+          'the solver now runs with a smaller time step. Softer stiffness or a lower dtFactor avoids it.',
       );
     }
   }
@@ -508,7 +508,7 @@ export class Simulation {
         st.setPaused(true);
         st.setError(
           'The simulation became unstable (non-finite positions) and was reset to rest. ' +
-            'Try a lower time step factor (dtFactor), more damping, or softer stiffness.',
+            'Try a lower time step factor (dtFactor) or softer stiffness.',
         );
         this.solver!.reset();
         this.cpuSource.upload(this.model!.restPositions);

@@ -50,7 +50,6 @@ test('an unstable step (dtFactor 40) is detected on the GPU, the last good state
   expect(r.bad).toBe(0); // the node pass never writes NaN/Inf into the rendered texture
   expect(r.health.recoveries).toBeGreaterThan(0);
   expect(r.health.dtScale).toBeLessThan(1);
-  expect(r.health.dampingFloor).toBeGreaterThan(0);
   // The node pass holds any node that would leave the blow-up bound (1e3 × the sheet's extent ≤ 1).
   expect(r.maxAbs).toBeLessThanOrEqual(1e3);
 });

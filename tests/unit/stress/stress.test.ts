@@ -20,11 +20,8 @@ import { DEFAULT_PARAMS } from '../../../app/model/types.ts';
 const sweep = buildSweep(true);
 const cases = sweep.cases.map((c) => ({ ...c, batches: 4, batchSteps: 150 }));
 const dtOf = (c: StressCase) => c.params.dtFactor ?? 1;
-// ζ above ~0.7 is unstable inside the rule: a bug in the rule (below, it.fails), not a property of these cases.
-const zetaOk = (c: StressCase) => (c.params.damping ?? DEFAULT_PARAMS.damping) <= 0.45;
-
 describe('inside the dt rule (dtFactor ≤ 1): no divergence, no NaN, at any material and geometry', () => {
-  const inside = cases.filter((c) => dtOf(c) <= 1 && zetaOk(c));
+  const inside = cases.filter((c) => dtOf(c) <= 1);
   it.each(inside.map((c) => [c.id, c] as const))('%s', (_id, c) => {
     const r = runCpu(c, 'explicit');
     expect(r.nanRenderedSteps).toBe(0);
@@ -105,8 +102,8 @@ describe('the bisection agrees with linear stability theory', () => {
 // Miura (γ 60°, EA 20, kFold/kFacet 0.7, kFace 0.2, dtFactor 1, fold target jumped to 100 % from rest) the
 // sheet blows past |x| = 10 at step 18; even fold 50 % diverges (step 20), and on patterns/library/miura-ori.fold
 // ζ = 0.7 diverges at step 544. Largest stable dtFactor measured: ζ 0.001 → 3.3, 0.45 → 1.58, 1 → 0.75.
-// To be fixed by the owner of dt.ts (fold the damping into the rule); then this passes and `.fails` must go.
-it.fails('ζ = 1 at dtFactor 1 stays finite and bounded (FINDING: diverges; dt rule ignores damping)', () => {
+// Fixed: app/model/dt.ts now caps dt by the damped stability limit (dampedStepLimit).
+it('ζ = 1 at dtFactor 1 stays finite and bounded (the dt rule accounts for damping)', () => {
   const c = cases.find((x) => x.id === 'material ζ=1 dt×1')!;
   const r = runCpu(c, 'explicit');
   expect(r.diverged).toBe(false);

@@ -1,4 +1,5 @@
 // Loading an example of the library by id: at start (?pattern=<id> or the default) and from the panel.
+import { DEFAULT_PARAMS } from '../model/types';
 import { useOrigami } from '../store';
 import { DEFAULT_EXAMPLE_ID, EXAMPLES, loadExampleText } from './deps';
 import { simulation } from './simulation';
@@ -17,7 +18,10 @@ export async function loadExampleById(id: string | undefined): Promise<void> {
   }
   simulation.load(ex.text, { filename: ex.name, id: ex.id });
   const entry = EXAMPLES.find((e) => e.id === ex.id);
-  useOrigami.getState().setFoldPercent(entry?.defaultFoldPercent ?? OPENING_FOLD_PERCENT);
+  const store = useOrigami.getState();
+  // Each example brings its material: the defaults, plus what it needs (the Kresling tower snaps only with soft creases).
+  store.setParams({ ...DEFAULT_PARAMS, ...entry?.params });
+  store.setFoldPercent(entry?.defaultFoldPercent ?? OPENING_FOLD_PERCENT);
 }
 
 /** The example the page asks for (?pattern=<id>), else the default; an unknown id shows an error and loads the default. */

@@ -1,6 +1,7 @@
 // Every example of the library loads through window.origami.loadExample and runs steps without NaN; one
 // is also picked from the panel's grouped menu. One page for the file.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { DEFAULT_PARAMS } from '../../app/model/types';
 import { EXAMPLES } from '../../patterns/index';
 import { startHarness, type Harness, type TestPage } from './harness';
 
@@ -44,6 +45,23 @@ describe('examples', () => {
     // Most examples fold visibly in 400 steps; all of them staying put would mean stepping does nothing.
     expect(results.filter((r) => r.moved > 0).length).toBeGreaterThan(EXAMPLES.length / 2);
     expect(t.errors).toEqual([]);
+  });
+
+  test('an example brings its material: the Kresling tower its soft creases, the next example the defaults', async () => {
+    const tower = EXAMPLES.find((e) => e.id === 'kresling-tower');
+    expect(tower?.params?.kFold).toBeDefined();
+    const r = await t.page.evaluate(async () => {
+      const o = window.origami!;
+      await o.setParams({ EA: 55 }); // a user's own setting, replaced by the example's material
+      await o.loadExample('kresling-tower');
+      const soft = await o.setParams({});
+      await o.loadExample('miura-ori');
+      const plain = await o.setParams({});
+      return { soft, plain };
+    });
+    expect(r.soft.kFold).toBe(tower!.params!.kFold);
+    expect(r.soft.EA).toBe(DEFAULT_PARAMS.EA);
+    expect(r.plain.kFold).toBe(DEFAULT_PARAMS.kFold);
   });
 
   test('every solver of the panel menu runs the waterbomb base: it folds, stays finite, no error', async () => {

@@ -27,7 +27,8 @@ export interface ExportInput {
   baseName: string;
 }
 
-export function exportFile(kind: ExportKind, input: ExportInput): ExportedFile {
+/** Async because the GLB writer (three's GLTFExporter) is. */
+export async function exportFile(kind: ExportKind, input: ExportInput): Promise<ExportedFile> {
   const base = input.baseName.replace(/\.[a-z0-9]+$/i, '').replace(/[^\w.-]+/g, '_') || 'origami';
   if (kind === 'svg') {
     return { filename: `${base}-cp.svg`, mime: 'image/svg+xml', data: creasePatternToSvg(input.pattern) };
@@ -44,5 +45,5 @@ export function exportFile(kind: ExportKind, input: ExportInput): ExportedFile {
   const mesh: MeshData = { positions: flat, triangles: input.model.faces };
   if (kind === 'obj') return { filename: `${base}.obj`, mime: 'text/plain', data: meshToObj(mesh, base) };
   if (kind === 'stl') return { filename: `${base}.stl`, mime: 'model/stl', data: meshToStl(mesh) };
-  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: meshToGlb(mesh, { name: base }) };
+  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: await meshToGlb(mesh, base) };
 }

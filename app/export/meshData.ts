@@ -1,6 +1,6 @@
 // The one input every mesh exporter takes: positions (xyz per vertex, flat, pattern frame and units) and
-// triangles (three vertex indices each, CCW seen from the front of the paper). Checked once, here, so the
-// writers can assume good data and report bad data in plain words.
+// triangles (three vertex indices each, CCW seen from the front of the paper). Checked once, here, so bad
+// data is reported in plain words before three's exporters see it.
 
 export interface MeshData {
   /** x, y, z per vertex. */
@@ -38,23 +38,4 @@ export function checkMesh(mesh: MeshData, what: string): { vertexCount: number; 
     }
   }
   return { vertexCount, triangleCount: triangles.length / 3 };
-}
-
-/** Unit normal of triangle t (right-hand rule on its vertex order) into out[0..2]; zeros for a degenerate one. */
-export function triangleNormal(mesh: MeshData, t: number, out: Float64Array | Float32Array): void {
-  const p = mesh.positions;
-  const a = 3 * mesh.triangles[3 * t];
-  const b = 3 * mesh.triangles[3 * t + 1];
-  const c = 3 * mesh.triangles[3 * t + 2];
-  const ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
-  const vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
-  const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-  const len = Math.hypot(nx, ny, nz);
-  if (len > 0) {
-    out[0] = nx / len;
-    out[1] = ny / len;
-    out[2] = nz / len;
-  } else {
-    out[0] = out[1] = out[2] = 0;
-  }
 }

@@ -16,7 +16,7 @@ export async function exportCurrent(kind: ExportKind): Promise<void> {
     const c = useOrigami.getState().current;
     if (!c) throw new Error('no pattern is loaded');
     const positions = kind === 'svg' ? undefined : await simulation.positions();
-    const f = exportFile(kind, { pattern: c.pattern, model: c.model, positions, baseName: baseName() });
+    const f = await exportFile(kind, { pattern: c.pattern, model: c.model, positions, baseName: baseName() });
     downloadFile(f.filename, f.data, f.mime);
   } catch (e) {
     simulation.reportError(`Export ${kind.toUpperCase()} failed: ${(e as Error).message}`);

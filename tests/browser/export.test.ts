@@ -1,5 +1,6 @@
-// Export buttons in the panel download files that parse: FOLD (parseFold), SVG (svgToFold), OBJ, STL, GLB
-// (counts against the loaded model), a PNG screenshot and a WebM recording of the fold. One page for the file.
+// Export buttons in the panel download files that parse: FOLD (parseFold), SVG (svgToFold), OBJ, STL (counts
+// against the loaded model), GLB (container, counts, POSITION data), a PNG screenshot and a WebM recording
+// of the fold. One page for the file.
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { parseFold } from '../../app/fold/parseFold';
@@ -62,7 +63,7 @@ describe('export', () => {
     for (const x of ['M', 'V']) expect(count(back.edges_assignment!, x)).toBe(count(original.edges_assignment!, x));
   });
 
-  test('OBJ, STL and GLB have the model’s vertex and triangle counts', async () => {
+  test('OBJ and STL have the model’s vertex and triangle counts', async () => {
     const stats = await t.page.evaluate(() => window.origami!.stats());
     const obj = (await download('OBJ')).bytes.toString('utf8');
     expect(obj.split('\n').filter((l) => l.startsWith('v ')).length).toBe(stats.nodes);
@@ -70,12 +71,46 @@ describe('export', () => {
     const stl = (await download('STL')).bytes;
     expect(stl.readUInt32LE(80)).toBe(stats.faces);
     expect(stl.length).toBe(84 + 50 * stats.faces);
+  });
+
+  test('GLB (three’s GLTFExporter) is a valid glTF 2.0 container whose POSITION data is the solver state', async () => {
+    const stats = await t.page.evaluate(() => window.origami!.stats());
+    const pos = await t.page.evaluate(() => window.origami!.positions());
     const glb = (await download('glTF (GLB)')).bytes;
+    // glTF 2.0 §4.4: 12-byte header (magic 'glTF', version 2, total length), then a JSON chunk and a BIN chunk.
     expect(glb.subarray(0, 4).toString('latin1')).toBe('glTF');
+    expect(glb.readUInt32LE(4)).toBe(2);
     expect(glb.readUInt32LE(8)).toBe(glb.length);
-    const json = JSON.parse(glb.subarray(20, 20 + glb.readUInt32LE(12)).toString('utf8'));
-    expect(json.accessors[0].count).toBe(stats.nodes);
-    expect(json.accessors[1].count).toBe(3 * stats.faces);
+    const jsonLen = glb.readUInt32LE(12);
+    expect(glb.subarray(16, 20).toString('latin1')).toBe('JSON');
+    const json = JSON.parse(glb.subarray(20, 20 + jsonLen).toString('utf8'));
+    const binLen = glb.readUInt32LE(20 + jsonLen);
+    expect(glb.subarray(24 + jsonLen, 28 + jsonLen).toString('latin1')).toBe('BIN\0');
+    expect(28 + jsonLen + binLen).toBe(glb.length);
+    const bin = glb.subarray(28 + jsonLen);
+    const prim = json.meshes[0].primitives[0];
+    const posAcc = json.accessors[prim.attributes.POSITION];
+    expect(posAcc.count).toBe(stats.nodes);
+    expect(json.accessors[prim.indices].count).toBe(3 * stats.faces);
+    // The stored floats are the float32 of positions() in FOLD vertex order (paused: same state as the export's).
+    const view = json.bufferViews[posAcc.bufferView];
+    const off = (view.byteOffset ?? 0) + (posAcc.byteOffset ?? 0);
+    const stride = view.byteStride ?? 12;
+    pos.forEach((p, i) => {
+      for (let k = 0; k < 3; k++) expect(bin.readFloatLE(off + i * stride + 4 * k)).toBe(Math.fround(p[k]));
+    });
+    // glTF is y-up: the node rotation (unit quaternion) must take the pattern normal +z to +y.
+    const node = json.nodes[json.scenes[json.scene ?? 0].nodes[0]];
+    const [x, y, z, w] = node.rotation;
+    const cross = (a: number[], b: number[]) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    const q = [x, y, z];
+    const tv = cross(q, [0, 0, 1]).map((c) => 2 * c);
+    const r = [0, 0, 1].map((c, i) => c + w * tv[i] + cross(q, tv)[i]);
+    // The quaternion components are printed doubles of cos/sin 45°: the rotated vector is exact to ~1e-15.
+    expect(r[0]).toBeCloseTo(0, 12);
+    expect(r[1]).toBeCloseTo(1, 12);
+    expect(r[2]).toBeCloseTo(0, 12);
+    expect(json.materials[prim.material].doubleSided).toBe(true);
   });
 
   test('PNG screenshot is a PNG of the canvas size with more than one colour', async () => {

@@ -12,8 +12,8 @@ const model = compileModel(cp);
 const positions = cp.vertices_coords.map(([x, y]) => [x, y, 0.25 * x * x - y]);
 
 describe('exportFile', () => {
-  it('folded FOLD: parses, keeps the crease pattern as frame 0 and the given positions as the folded frame', () => {
-    const f = exportFile('fold', { pattern: cp, model, positions, baseName: 'waterbomb-base.fold' });
+  it('folded FOLD: parses, keeps the crease pattern as frame 0 and the given positions as the folded frame', async () => {
+    const f = await exportFile('fold', { pattern: cp, model, positions, baseName: 'waterbomb-base.fold' });
     expect(f.filename).toBe('waterbomb-base-folded.fold');
     const parsed = parseFold(f.data as string, f.filename).fold;
     expect(parsed.vertices_coords!.length).toBe(cp.vertices_coords.length);
@@ -23,20 +23,20 @@ describe('exportFile', () => {
     expect(frame.vertices_coords).toEqual(positions);
   });
 
-  it('OBJ/STL/GLB have one vertex per node and one triangle per model face', () => {
-    const obj = exportFile('obj', { pattern: cp, model, positions, baseName: 'wb' }).data as string;
+  // GLB needs FileReader (three's GLTFExporter), which node 20 lacks: tests/browser/export.test.ts checks it.
+  it('OBJ/STL have one vertex per node and one triangle per model face', async () => {
+    const obj = (await exportFile('obj', { pattern: cp, model, positions, baseName: 'wb' })).data as string;
     expect(obj.split('\n').filter((l) => l.startsWith('v ')).length).toBe(model.nodeCount);
     expect(obj.split('\n').filter((l) => l.startsWith('f ')).length).toBe(model.faceCount);
-    const stl = exportFile('stl', { pattern: cp, model, positions, baseName: 'wb' }).data as ArrayBuffer;
+    const stl = (await exportFile('stl', { pattern: cp, model, positions, baseName: 'wb' })).data as ArrayBuffer;
     expect(new DataView(stl).getUint32(80, true)).toBe(model.faceCount);
-    const glb = exportFile('glb', { pattern: cp, model, positions, baseName: 'wb' });
-    expect(glb.filename).toBe('wb.glb');
-    expect(new DataView(glb.data as ArrayBuffer).getUint32(0, true)).toBe(0x46546c67);
+    expect(stl.byteLength).toBe(84 + 50 * model.faceCount);
   });
 
-  it('says what is missing rather than writing a broken file', () => {
-    expect(() => exportFile('obj', { pattern: cp, model, baseName: 'wb' })).toThrow(/no positions/);
-    expect(() => exportFile('stl', { pattern: cp, model, positions: positions.slice(1), baseName: 'wb' })).toThrow(/positions for/);
-    expect(() => exportFile('fold', { pattern: cp, model, positions: [[NaN, 0, 0], ...positions.slice(1)], baseName: 'wb' })).toThrow(/vertex 0/);
+  it('says what is missing rather than writing a broken file', async () => {
+    await expect(exportFile('obj', { pattern: cp, model, baseName: 'wb' })).rejects.toThrow(/no positions/);
+    await expect(exportFile('glb', { pattern: cp, model, positions: positions.slice(1), baseName: 'wb' })).rejects.toThrow(/positions for/);
+    await expect(exportFile('stl', { pattern: cp, model, positions: positions.slice(1), baseName: 'wb' })).rejects.toThrow(/positions for/);
+    await expect(exportFile('fold', { pattern: cp, model, positions: [[NaN, 0, 0], ...positions.slice(1)], baseName: 'wb' })).rejects.toThrow(/vertex 0/);
   });
 });

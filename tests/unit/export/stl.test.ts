@@ -1,9 +1,16 @@
 import { describe, expect, it } from 'vitest';
-import { meshToStl, STL_HEADER_BYTES, STL_TRIANGLE_BYTES } from '../../../app/export/stl';
+import { meshToStl } from '../../../app/export/stl';
 import type { MeshData } from '../../../app/export/meshData';
 import { foldedSquare, randomMesh, SQUARE } from './meshFixtures';
 
+// Binary STL layout (little-endian): 80-byte header, uint32 triangle count, then 50 bytes per triangle.
+const STL_HEADER_BYTES = 80;
+const STL_TRIANGLE_BYTES = 50;
+
 /** Reads a binary STL (test's own reader): normal and three vertices per triangle. */
+/** −0 and +0 are the same normal component (three's cross product can give −0); the test compares vectors. */
+const unsignedZero = (n: number[]) => n.map((c) => c + 0);
+
 function readStl(buf: ArrayBuffer): { n: number[]; v: number[][] }[] {
   const view = new DataView(buf);
   const count = view.getUint32(STL_HEADER_BYTES, true);
@@ -25,12 +32,12 @@ describe('STL export', () => {
   });
 
   it('flat CCW square: both normals are exactly +z', () => {
-    for (const t of readStl(meshToStl(SQUARE))) expect(t.n).toEqual([0, 0, 1]);
+    for (const t of readStl(meshToStl(SQUARE))) expect(unsignedZero(t.n)).toEqual([0, 0, 1]);
   });
 
   it('square folded 90° on its diagonal: the standing flap has the closed-form normal (1, −1, 0)/√2', () => {
     const [a, b] = readStl(meshToStl(foldedSquare()));
-    expect(a.n).toEqual([0, 0, 1]);
+    expect(unsignedZero(a.n)).toEqual([0, 0, 1]);
     // Triangle (0, 2, 3) with 2 = (1,1,0), 3 = (½,½,√½): (2−0)×(3−0) = (√½, −√½, 0), unit (√½, −√½, 0).
     // float32 of √½ is good to ~6e-8.
     expect(b.n[0]).toBeCloseTo(Math.SQRT1_2, 6);

@@ -1,0 +1,18 @@
+// The folded sheet as a plain three.js mesh, the input three's own exporters (OBJ, STL, glTF) take:
+// positions in FOLD vertex order as float32 (what the solver holds), the model's triangle index, and a
+// double-sided paper material. The mesh data is checked first so bad input fails with a named element.
+import { BufferAttribute, BufferGeometry, DoubleSide, Mesh, MeshStandardMaterial } from 'three';
+import { PAPER_FRONT } from '../scene/paperMaterial';
+import { checkMesh, type MeshData } from './meshData';
+
+export function meshToThree(mesh: MeshData, what: string, name = 'origami'): Mesh {
+  checkMesh(mesh, what);
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new BufferAttribute(Float32Array.from(mesh.positions), 3));
+  geometry.setIndex(new BufferAttribute(Uint32Array.from(mesh.triangles), 1));
+  // glTF has one colour per material, so the front colour stands for both sides.
+  const material = new MeshStandardMaterial({ color: PAPER_FRONT, side: DoubleSide, metalness: 0, roughness: 0.9 });
+  const out = new Mesh(geometry, material);
+  out.name = name;
+  return out;
+}

@@ -253,6 +253,7 @@ export class Simulation {
       this.rate = 0;
       this.windowStart = 0;
       this.windowSteps = 0;
+      this.watchHealth();
     }
     if (this.frames === 2 && this.readyResolve) {
       this.readyResolve();
@@ -274,6 +275,7 @@ export class Simulation {
     this.bindTextures();
     this.countPasses(performance.now(), 0);
     this.wake('step');
+    this.watchHealth();
   }
 
   /** Node positions in the pattern frame and units (internal · scale + center), FOLD vertex order. */
@@ -462,6 +464,26 @@ export class Simulation {
     this.renderCallsSeen = calls;
   }
   private lastSceneDraws = 0;
+
+  /**
+   * With the frame loop stopped (paused, asleep) a health flag still in flight must reach reportRecoveries, which
+   * runs per frame: ask for one frame when the reads settle with a recovery among them.
+   */
+  private watchHealth(): void {
+    const gpu = this.gpu;
+    if (!gpu || !this.model || this.healthWatch) return;
+    this.healthWatch = true;
+    gpu.settleHealth().then(
+      () => {
+        this.healthWatch = false;
+        if (gpu === this.gpu && gpu.health.recoveries > this.recoveriesSeen) this.requestRender();
+      },
+      () => {
+        this.healthWatch = false;
+      },
+    );
+  }
+  private healthWatch = false;
 
   /** GPU path: its health monitor caught a NaN/blow-up and restored a good state; tell the user once per event. */
   private reportRecoveries(): void {

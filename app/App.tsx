@@ -2,7 +2,7 @@
 // error banner. The sheet's world placement is worldFrame.ts's, the stepping is useSolverDriver's.
 import { OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
-import { useMemo } from 'react';
+import { useMemo, useRef } from 'react';
 import { CameraFraming } from './scene/CameraFraming';
 import { CreaseLayers } from './scene/CreaseLayers';
 import { DesktopDrag } from './scene/DesktopDrag';
@@ -32,6 +32,9 @@ function Sheet() {
   const placement = useOrigami((s) => s.placement);
   const recenterTick = useView((s) => s.recenterTick);
   const matrix = useMemo(() => (current ? internalToWorld(current.model, undefined, placement) : null), [current, placement]);
+  // The re-centre count when this model loaded: a later count means the user asked to re-centre on it.
+  const loadTick = useRef<{ model: unknown; tick: number }>({ model: null, tick: 0 });
+  if (current && loadTick.current.model !== current.model) loadTick.current = { model: current.model, tick: recenterTick };
   if (!current || !matrix) return null;
   return (
     <>
@@ -41,8 +44,13 @@ function Sheet() {
           <CreaseLayers pattern={current.pattern} />
         </group>
       </ModelTransformGroup>
-      {/* Re-centre: a new key remounts the framing, which frames the model again. */}
-      <CameraFraming key={recenterTick} model={current.model} center={placement} />
+      {/* Re-centre: a new key remounts the framing, which frames the model's current shape. */}
+      <CameraFraming
+        key={recenterTick}
+        model={current.model}
+        center={placement}
+        recentre={recenterTick !== loadTick.current.tick}
+      />
     </>
   );
 }

@@ -8,12 +8,9 @@ import { useOrigami } from '../store';
 import { setCanvasHandle } from '../ui/canvasHandle';
 import { liveFigures } from '../ui/liveFigures';
 import { useView } from '../ui/viewStore';
-
-/** Auto steps: back off above this frame interval (ms), grow below the lower one; 60 Hz frames are ~16.7 ms. */
-const SLOW_MS = 21;
-const FAST_MS = 18;
-const AUTO_MIN = 5;
-const AUTO_MAX = 5000;
+import { FrameClock, nextAutoSteps } from './autoSteps';
+import { panelCover } from './panelCover';
+import { simulation } from './simulation';
 
 export function ViewSettings() {
   const gl = useThree((s) => s.gl);
@@ -30,10 +27,7 @@ export function ViewSettings() {
   useEffect(() => {
     if (!(camera instanceof PerspectiveCamera)) return;
     const apply = () => {
-      const panel = document.getElementById('leva__root')?.firstElementChild?.getBoundingClientRect();
-      const covered = panel && panel.width > 0 ? Math.max(0, size.left + size.width - panel.left) : 0;
-      // Only when there is room beside the panel; a narrow window keeps the plain centred view.
-      const shift = covered > 0 && size.width > 2.5 * covered ? covered / 2 : 0;
+      const shift = panelCover(size).shift;
       if (shift > 0) camera.setViewOffset(size.width, size.height, shift, 0, size.width, size.height);
       else camera.clearViewOffset();
       camera.updateProjectionMatrix();
@@ -46,21 +40,18 @@ export function ViewSettings() {
   }, [camera, size]);
 
   let paper: Object3D | undefined;
-  let frames = 0;
+  const clock = new FrameClock();
   useFrame((_, delta) => {
-    const ms = delta * 1000;
-    // EMA over ~20 frames: steady enough to read, quick enough to follow a change of pattern.
-    liveFigures.frameMs = liveFigures.frameMs === 0 ? ms : liveFigures.frameMs + 0.05 * (ms - liveFigures.frameMs);
+    const st = useOrigami.getState();
+    // Runs after the simulation's frame (priority −1): does this frame ask for the next one? Only then is the next
+    // frame's delta a frame time and not the idle time of a sleeping or paused loop (autoSteps.ts FrameClock).
+    const looping = gl.xr.isPresenting || (!st.paused && st.stepsPerFrame > 0 && !simulation.asleep);
+    const act = clock.frame(delta, looping);
+    liveFigures.frameMs = clock.frameMs;
     if (!paper || !paper.parent) paper = scene.getObjectByName('origami-paper');
     const mat = (paper as { material?: ShaderMaterial } | undefined)?.material;
     if (mat?.uniforms?.uStrainMax) mat.uniforms.uStrainMax.value = useView.getState().strainClip;
-    if (useView.getState().autoSteps && ++frames % 10 === 0) {
-      const st = useOrigami.getState();
-      const f = liveFigures.frameMs;
-      const n = st.stepsPerFrame;
-      if (f > SLOW_MS && n > AUTO_MIN) st.setStepsPerFrame(Math.max(AUTO_MIN, n * 0.85));
-      else if (f < FAST_MS && n < AUTO_MAX) st.setStepsPerFrame(Math.min(AUTO_MAX, Math.ceil(n * 1.05)));
-    }
+    if (act && useView.getState().autoSteps) st.setStepsPerFrame(nextAutoSteps(st.stepsPerFrame, clock.frameMs));
   });
   return null;
 }

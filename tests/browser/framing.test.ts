@@ -1,0 +1,165 @@
+// Camera framing and the frame clock through the production build:
+//  - re-centre frames the CURRENT (folded) shape, not the flat rest sheet: after folding a Miura-ori to 90 % (much
+//    narrower than the flat sheet), re-centre makes the model's pixels cover a larger part of the view, and it stays
+//    on screen, clear of the panel;
+//  - on load the model is framed again once it first comes to rest (the default view shows the folded shape);
+//  - auto steps per frame is not cut by a sleep/wake cycle (the wake frame's clock delta spans the whole sleep).
+//    Under Playwright's fake clock every frame is 16 ms of page time whatever SwiftShader costs, so the controller's
+//    input is known exactly: it must keep raising the steps across the wake.
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { decodePng, startHarness, type Harness, type TestPage } from './harness';
+
+let h: Harness;
+let t: TestPage;
+
+beforeAll(async () => {
+  h = await startHarness();
+  t = await h.openPage('/index.html');
+  await t.page.evaluate(() => window.origami!.ready());
+});
+afterAll(async () => {
+  await h?.close();
+});
+
+type Box = { x0: number; y0: number; x1: number; y1: number };
+
+/** The DOM overlays (leva panel, live figures, strain legend): not the canvas, so left out of the pixel box. */
+async function overlays(page: Page): Promise<{ panel: Box | null; all: Box[] }> {
+  return page.evaluate(() => {
+    const box = (el: Element | null | undefined) => {
+      const r = el?.getBoundingClientRect();
+      return r && r.width > 0 ? { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom } : null;
+    };
+    const panel = box(document.getElementById('leva__root')?.firstElementChild);
+    const all = [panel, box(document.querySelector('[data-testid="stats"]')), box(document.querySelector('[data-testid="strain-legend"]'))];
+    return { panel, all: all.filter((b): b is NonNullable<typeof b> => b !== null) };
+  });
+}
+
+/**
+ * Bounding box of the non-background pixels outside the overlays, and its area as a fraction of the image.
+ * Background #1f242c; 24/255 in any channel is far above 8-bit noise and far below the paper's and the creases'.
+ */
+async function modelBox(page: Page, name: string): Promise<Box & { fraction: number; width: number; height: number }> {
+  const { all } = await overlays(page);
+  const img = decodePng(await h.screenshot(page, name));
+  const bg = [0x1f, 0x24, 0x2c];
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (let y = 0; y < img.height; y++) {
+    for (let x = 0; x < img.width; x++) {
+      if (all.some((b) => x >= b.x0 - 1 && x <= b.x1 + 1 && y >= b.y0 - 1 && y <= b.y1 + 1)) continue;
+      const i = 4 * (y * img.width + x);
+      if (Math.max(Math.abs(img.data[i] - bg[0]), Math.abs(img.data[i + 1] - bg[1]), Math.abs(img.data[i + 2] - bg[2])) > 24) {
+        if (x < x0) x0 = x;
+        if (x > x1) x1 = x;
+        if (y < y0) y0 = y;
+        if (y > y1) y1 = y;
+      }
+    }
+  }
+  if (!(x1 >= x0)) throw new Error(`${name}: no model pixels in the screenshot`);
+  return { x0, y0, x1, y1, fraction: ((x1 - x0 + 1) * (y1 - y0 + 1)) / (img.width * img.height), width: img.width, height: img.height };
+}
+
+async function expectOnScreen(page: Page, b: Box & { width: number; height: number }) {
+  const { panel } = await overlays(page);
+  // Fully on screen: 2 px clear of every canvas edge, and left of the panel (the framing keeps clear of it).
+  expect(b.x0).toBeGreaterThan(2);
+  expect(b.y0).toBeGreaterThan(2);
+  expect(b.y1).toBeLessThan(b.height - 3);
+  expect(b.x1).toBeLessThan((panel ? panel.x0 : b.width) - 2);
+}
+
+describe('framing', () => {
+  test('re-centre frames the folded shape: a Miura-ori at 90 % fills more of the view than the flat-sheet framing', async () => {
+    const page = t.page;
+    await page.evaluate(async () => {
+      const o = window.origami!;
+      // Paused: the model never falls asleep, so only the load framing (rest bounds) and re-centre move the camera.
+      await o.pause();
+      await o.loadExample('miura-ori');
+      await o.pause();
+      await o.setFoldPercent(90);
+      await o.step(3000);
+    });
+    await page.waitForTimeout(300);
+    const before = await modelBox(page, 'framing-before-recentre');
+    await page.locator('#leva__root').getByRole('button', { name: 're-centre view', exact: true }).click();
+    await page.waitForTimeout(500);
+    const after = await modelBox(page, 'framing-after-recentre');
+    // The folded Miura is several times narrower than the flat sheet; framing its bounds must enlarge it clearly.
+    // 1.5× the screen area is far above pixel noise and well below what framing the fold gives (~3–4×).
+    expect(after.fraction).toBeGreaterThan(1.5 * before.fraction);
+    await expectOnScreen(page, after);
+    expect(t.errors).toEqual([]);
+  });
+
+  test('on load, the model is framed again when it first comes to rest: the default view shows the folded shape large', async () => {
+    const page = t.page;
+    await page.evaluate(async () => {
+      const o = window.origami!;
+      await o.setStepsPerFrame(1000);
+      await o.loadExample('miura-ori');
+      await o.setFoldPercent(80);
+      await o.resume();
+    });
+    const flat = await modelBox(page, 'framing-on-load');
+    const t0 = Date.now();
+    while (!(await page.evaluate(() => window.origami!.stats())).asleep) {
+      if (Date.now() - t0 > 90_000) throw new Error('the Miura-ori did not come to rest in 90 s');
+      await page.waitForTimeout(200);
+    }
+    await page.waitForTimeout(500);
+    const settled = await modelBox(page, 'framing-settled');
+    expect(settled.fraction).toBeGreaterThan(1.5 * flat.fraction);
+    // "A good part of the viewport": the model's box covers over 20 % of the 800×600 view.
+    expect(settled.fraction).toBeGreaterThan(0.2);
+    await expectOnScreen(page, settled);
+    expect(t.errors).toEqual([]);
+  });
+});
+
+describe('auto steps per frame', () => {
+  test('a sleep/wake cycle does not cut the steps (fake clock: every frame is 16 ms of page time)', async () => {
+    const page = await h.browser.newPage({ viewport: { width: 800, height: 600 } });
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    try {
+      await page.clock.install();
+      await page.goto(`${h.baseUrl}/index.html?pattern=valley-fold`, { waitUntil: 'load' });
+      await page.evaluate(() => window.origami!.ready());
+      await page.evaluate(() => window.origami!.pause());
+      const now = await page.evaluate(() => Date.now());
+      await page.clock.pauseAt(now + 1000);
+      // Warm-up, auto off: the frames of the real-time page load (hundreds of ms in SwiftShader) leave the average;
+      // one step per frame keeps the fold moving. 300 frames of 16 ms: 0.95^300 of a 500 ms start is < 0.01 ms.
+      await page.evaluate(() => window.origami!.setStepsPerFrame(1));
+      await page.evaluate(() => window.origami!.resume());
+      await page.clock.runFor(16 * 300);
+      await page.evaluate(() => window.origami!.setStepsPerFrame(100));
+      const auto = page.locator('#leva__root input[id="solver.autoSteps"]');
+      await auto.evaluate((el) => (el as HTMLInputElement).click());
+      expect(await auto.isChecked()).toBe(true);
+      const steps = () => page.locator('#leva__root input[id="solver.stepsPerFrame"]').evaluate((el) => Number((el as HTMLInputElement).value));
+      // Awake, frames of 16 ms (< 18 ms): the controller raises the steps every 10 frames; run until the model sleeps.
+      for (let i = 0; !(await page.evaluate(() => window.origami!.stats())).asleep; i++) {
+        if (i > 400) throw new Error('valley fold did not come to rest in 4,000 fake frames');
+        await page.clock.runFor(160);
+      }
+      const beforeSleep = await steps();
+      expect(beforeSleep).toBeGreaterThan(100);
+      // Asleep for 5 s of page time (no frames), then a fold change wakes it.
+      await page.clock.runFor(5000);
+      await page.evaluate(() => window.origami!.setFoldPercent(70));
+      await page.clock.runFor(16 * 31);
+      const afterWake = await steps();
+      // 30 measured frames of 16 ms: three more raises. Without the rule the 5 s delta lifts the average to ~260 ms
+      // and the same three decisions each cut by 15 %.
+      expect(afterWake).toBeGreaterThan(beforeSleep);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});

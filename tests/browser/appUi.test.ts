@@ -94,14 +94,21 @@ describe('pattern input', () => {
 
 describe('views', () => {
   test('default and strain views: screenshots, a legend with the clip as its top tick', async () => {
+    // What a user sees: the example folds and comes to rest, and the camera frames the folded shape then
+    // (CameraFraming). 1000 steps per frame only to settle sooner under SwiftShader.
     await t.page.evaluate(async () => {
       const o = window.origami!;
+      await o.setStepsPerFrame(1000);
       await o.loadExample('miura-ori');
       await o.setFoldPercent(80);
-      await o.pause();
-      await o.step(2000);
+      await o.resume();
     });
-    await t.page.waitForTimeout(300);
+    await expect.poll(async () => (await stats()).asleep, { timeout: 60_000 }).toBe(true);
+    await t.page.evaluate(async () => {
+      await window.origami!.pause();
+      await window.origami!.setStepsPerFrame(200);
+    });
+    await t.page.waitForTimeout(500);
     await h.screenshot(t.page, 'default-view');
     expect(await t.page.getByTestId('strain-legend').count()).toBe(0);
     await t.page.evaluate(() => window.origami!.setStrain(true));
@@ -157,6 +164,10 @@ describe('camera and figures', () => {
       await o.setFoldPercent(0);
       await o.reset();
     });
+    // Frame the flat sheet first (the camera last framed the folded Miura when it came to rest).
+    const recentre = page.locator('#leva__root').getByRole('button', { name: 're-centre view', exact: true });
+    await recentre.click();
+    await page.waitForTimeout(300);
     await page.mouse.move(300, 300);
     await page.waitForTimeout(200);
     await page.mouse.move(310, 310);
@@ -173,10 +184,10 @@ describe('camera and figures', () => {
     expect(pins).toBe(0);
     // The camera moved, so the same vertex (positions unchanged: paused) is elsewhere on screen.
     expect(Math.hypot(moved[0] - start[0], moved[1] - start[1])).toBeGreaterThan(10);
-    await page.locator('#leva__root').getByRole('button', { name: 're-centre view', exact: true }).click();
-    await page.waitForTimeout(200);
+    await recentre.click();
+    await page.waitForTimeout(300);
     const back = await page.evaluate(() => window.origami!.screenPoint(0));
-    // Framing is a pure function of the model and placement: the same screen point as before, to a pixel.
+    // Framing is a pure function of the shape's bounds and placement: the same screen point as before, to a pixel.
     expect(Math.hypot(back[0] - start[0], back[1] - start[1])).toBeLessThan(1);
   });
 

@@ -128,10 +128,13 @@ export function gpuSpecs(c: CpuCase, quick: boolean): GpuSpec[] {
   const stiff = c.params.EA !== DEFAULT_PARAMS.EA;
   const paperMs = quick ? 20_000 : stiff ? 60_000 : 120_000;
   const fireMs = quick ? 10_000 : 40_000;
+  // FIRE's error can sit on a plateau for thousands of steps between restarts (CPU stiff: 10,800 → 19,600 steps
+  // from 1e-2 to 1e-3), so its stall window is wide; the float32 floor is what it is meant to catch.
+  const fireStall = stiff ? 20_000 : 10_000;
   return [
     { id: 'gpu-paper-zeta0.45', solver: 'gpu', params: { damping: 0.45 }, sampleEvery: stiff ? 1000 : 250, maxSteps: c.maxSteps, maxMs: paperMs, stallSteps: stiff ? 1e9 : 30_000 },
-    { id: 'gpu-fire', solver: 'gpu-fire', params: {}, axialDamping: 0.3, sampleEvery: 25, maxSteps: 100_000, maxMs: fireMs, stallSteps: 5000 },
-    { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: 25, maxSteps: 100_000, maxMs: fireMs, stallSteps: 5000 },
+    { id: 'gpu-fire', solver: 'gpu-fire', params: {}, axialDamping: 0.3, sampleEvery: 25, maxSteps: 100_000, maxMs: fireMs, stallSteps: fireStall },
+    { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: 25, maxSteps: 100_000, maxMs: fireMs, stallSteps: fireStall },
   ];
 }
 

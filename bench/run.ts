@@ -111,8 +111,11 @@ export interface CaseResult {
   date: string;
   quick: boolean;
   series: BenchSeries[];
-  /** Stiff cases: paper scheme (ζ 0.45) time to 1e-3, or its whole budget if never, over FIRE's time to 1e-3. */
-  speedup?: Speedup;
+  /**
+   * Stiff cases: paper scheme (ζ 0.45) time to 1e-3, or its whole budget if never, over FIRE's time to 1e-3;
+   * null when FIRE itself never got to 1e-3 in its budget (no honest ratio).
+   */
+  speedup?: Speedup | null;
   /** GPU rows: how dist/ was obtained. */
   build?: string;
 }
@@ -201,7 +204,7 @@ export function runCpuCase(c: CpuCase, quick: boolean, log: (s: string) => void 
     quick,
     series,
   };
-  if (c.params.EA !== DEFAULT_PARAMS.EA) result.speedup = speedup(series) ?? undefined;
+  if (c.params.EA !== DEFAULT_PARAMS.EA) result.speedup = speedup(series);
   return result;
 }
 
@@ -376,6 +379,9 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
     }
     L.push('');
     for (const r of results) {
+      if (r.speedup === null) {
+        L.push(`**Speedup** (\`${r.source}\`): none — FIRE (dt_max 1) did not reach error 1e-3 within its budget, so there is no time to divide by.`, '');
+      }
       if (!r.speedup) continue;
       const sp = r.speedup;
       L.push(`**Speedup** (\`${r.source}\`, ${sp.basis}): paper scheme ζ 0.45 ${fmtInt(sp.paperMs)} ms${sp.paperReached ? '' : ' (never reached: lower bound)'}` +
@@ -461,7 +467,7 @@ async function main(argv: string[]): Promise<number> {
           const machine = labMachine(machineInfo(), lab);
           const g = await runGpuCase(lab, c, r, quick, machine, console.log);
           const result: CaseResult = { ...g, ...caseHeader(c, r), build: build.reason, machine: { ...machine, loadAverageEnd: machineInfo().loadAverage } };
-          if (c.params.EA !== DEFAULT_PARAMS.EA) result.speedup = speedup(result.series, { paper: 'gpu-paper-zeta0.45', fire: 'gpu-fire' }) ?? undefined;
+          if (c.params.EA !== DEFAULT_PARAMS.EA) result.speedup = speedup(result.series, { paper: 'gpu-paper-zeta0.45', fire: 'gpu-fire' });
           addResult(result);
         }
       }

@@ -2,14 +2,13 @@
 // (materials at the rule and at twice it, slivers, flipped/collinear/perturbed starts, holes and cuts, the fold
 // target jumping ±100 % every batch) — the rendered position texture, read back after each batch, holds no NaN/Inf
 // in any run. Recoveries by the health monitor are allowed and counted; a blow-up past the bound inside the rule
-// is allowed only where the CPU sweep documents it (the ζ > 0.7 finding in tests/unit/stress/stress.test.ts).
+// is allowed nowhere (the dt rule accounts for the explicit damping since the ζ > 0.7 finding, app/model/dt.ts).
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness';
-import { buildSweep } from '../../bench/stressCases.ts';
+import { buildSweep, runCpu } from '../../bench/stressCases.ts';
 import { gpuQuickCases, runGpuCases } from '../../bench/stressGpu.ts';
 import type { RunStats } from '../../bench/stressCases.ts';
-import { DEFAULT_PARAMS } from '../../app/model/types.ts';
 
 let h: Harness;
 let page: Page;
@@ -42,10 +41,9 @@ test('0 NaN/Inf in the rendered positions, in every run', () => {
   expect(bad).toEqual([]);
 });
 
-const insideRule = (i: number) =>
-  (cases[i].params.dtFactor ?? 1) <= 1 && (cases[i].params.damping ?? DEFAULT_PARAMS.damping) <= 0.45;
+const insideRule = (i: number) => (cases[i].params.dtFactor ?? 1) <= 1;
 
-test('inside the rule (dtFactor ≤ 1, ζ ≤ 0.45) no run needed a recovery or left the bound', () => {
+test('inside the rule (dtFactor ≤ 1, any damping) no run needed a recovery or left the bound', () => {
   const inside = results.filter((r, i) => insideRule(i) && !r.id.includes('collinear'));
   expect(inside.length).toBeGreaterThan(10);
   expect(inside.filter((r) => r.recoveries! > 0 || r.diverged).map((r) => r.id)).toEqual([]);
@@ -63,11 +61,12 @@ test.fails('a collinear (zero-area) start needs no recovery on the GPU (FINDING:
   expect(r.filter((x) => x.recoveries! > 0).map((x) => x.id)).toEqual([]);
 });
 
-test('twice the rule at the default damping is caught by the health monitor (recoveries counted, never drawn)', () => {
-  // The CPU bisection puts the limit at ζ 0.45 near dtFactor 1.6: dt×2 must blow up, and the GPU must see it.
-  const twice = results.filter((r) => /^material .*dt×2$/.test(r.id) && !/ζ=0\.0/.test(r.id));
-  expect(twice.length).toBeGreaterThan(0);
-  for (const r of twice) {
+test('beyond the rule, every run the float64 CPU sees diverge is caught by the GPU health monitor, never drawn', () => {
+  // Which runs blow up past the rule depends on the material (docs/STRESS.md); the CPU run of the same case says.
+  const beyond = cases.map((c, i) => ({ c, r: results[i] })).filter(({ c }) => (c.params.dtFactor ?? 1) > 1);
+  const diverging = beyond.filter(({ c }) => runCpu({ ...c }, 'explicit').diverged);
+  expect(diverging.length).toBeGreaterThan(0);
+  for (const { r } of diverging) {
     expect(r.recoveries, r.id).toBeGreaterThan(0);
     expect(r.nanRenderedSteps, r.id).toBe(0);
   }

@@ -1,5 +1,6 @@
 // The bar-and-hinge solver on the GPU: WebGL2 float textures through three's renderer, two passes per step
-// (crease, node), no CPU readback per step. Same physics as app/model/cpuSolver.ts (float32 instead of float64).
+// (crease, node), no CPU readback per step. Same physics as app/model/cpuSolver.ts (float32 instead of float64),
+// the position update compensated (Kahan) so that the slow creep near rest is not lost to rounding.
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
 import { timeStep } from '../model/dt.ts';
@@ -59,7 +60,7 @@ export interface Loaded {
     | 'faceEntries',
     Texture
   >;
-  /** pos (0), vel (1) */
+  /** pos (0), vel (1), and with compensated positions the low part x could not hold (2) */
   state: PingPong;
   /** angle (0), flap-i force (1), flap-l force (2) */
   crease: PingPong;
@@ -83,11 +84,20 @@ export class GpuSolver implements Solver, PositionSource {
   private pinsToSnap = false;
   private readonly creasePass: FullScreenPass;
   private readonly nodePass: FullScreenPass;
+  private readonly nodePassPlain: FullScreenPass;
   private readonly copy1: FullScreenPass;
   private readonly copy2: FullScreenPass;
   private readonly copy3: FullScreenPass;
   private readonly strainPass: FullScreenPass;
   private readonly pinSnapPass: FullScreenPass;
+  private readonly pinSnapPassPlain: FullScreenPass;
+  /**
+   * Kahan-compensated position update (default): float32 x += dt·v drops any update below half an ulp of x, and
+   * the paper's over-damped creep toward rest gets that small long before it is converged (app/gpgpu/README.md).
+   * false: the plain update with two state attachments, kept for comparisons. Takes effect at the next load().
+   * Ignored by subclasses that replace runStep (GpuFireSolver): their state has two attachments.
+   */
+  compensatedPositions = true;
   private readonly probe = new Float32Array(4);
   /** Set by the solver host to get rest samples; null: no rest metric passes at all. */
   restListener: RestListener | null = null;
@@ -116,12 +126,15 @@ export class GpuSolver implements Solver, PositionSource {
       uPos: u(), uCreaseNodes: u(), uCreaseInfo: u(), uAnglePrev: u(),
       uCount: { value: 0 }, uKFold: { value: 0 }, uKFacet: { value: 0 }, uFoldFraction: { value: 0 },
     });
-    this.nodePass = new FullScreenPass(nodeShader, {
-      uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
+    const nodeUniforms = () => ({
+      uPos: u(), uVel: u(), uLo: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
       uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(),
       uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
-      uBound: { value: 0 },
+      uBound: { value: 0 }, uOne: { value: 1 },
     });
+    // Materials compile on first use, so the variant never run costs nothing.
+    this.nodePass = new FullScreenPass(nodeShader, nodeUniforms(), { COMPENSATED: 1 });
+    this.nodePassPlain = new FullScreenPass(nodeShader, nodeUniforms());
     const copyUniforms = () => ({ uSrc0: u(), uSrc1: u() });
     this.copy1 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 1 });
     this.copy2 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 2 });
@@ -129,7 +142,9 @@ export class GpuSolver implements Solver, PositionSource {
     this.strainPass = new FullScreenPass(strainShader, {
       uPos: u(), uAdjacency: u(), uBeamEntries: u(), uCount: { value: 0 },
     });
-    this.pinSnapPass = new FullScreenPass(pinSnapShader, { uPos: u(), uVel: u(), uInfo: u(), uPins: u(), uCount: { value: 0 } });
+    const pinUniforms = () => ({ uPos: u(), uVel: u(), uLo: u(), uInfo: u(), uPins: u(), uCount: { value: 0 } });
+    this.pinSnapPass = new FullScreenPass(pinSnapShader, pinUniforms(), { COMPENSATED: 1 });
+    this.pinSnapPassPlain = new FullScreenPass(pinSnapShader, pinUniforms());
   }
 
   // ---- PositionSource ----
@@ -186,7 +201,10 @@ export class GpuSolver implements Solver, PositionSource {
       creaseEntries: tex(packed.creaseEntries),
       faceEntries: tex(packed.faceEntries),
     };
-    const state = new PingPong(nodeLayout.width, nodeLayout.height, 2);
+    // A subclass with its own integration (GpuFireSolver replaces runStep) writes two state outputs, and a draw that
+    // leaves an attachment unwritten is lost under ANGLE/SwiftShader: only this class's node pass gets the third.
+    const compensated = this.compensatedPositions && this.runStep === GpuSolver.prototype.runStep;
+    const state = new PingPong(nodeLayout.width, nodeLayout.height, compensated ? 3 : 2);
     const crease = new PingPong(creaseLayout.width, creaseLayout.height, 3);
     // Blow-up bound: far outside anything a sheet of this size reaches by folding or pulling.
     const bound = 1e3 * Math.max(1, packed.extent);
@@ -319,7 +337,8 @@ export class GpuSolver implements Solver, PositionSource {
     const l = this.loaded;
     if (!l) return;
     this.compute(() => {
-      this.copyInto(this.copy2, l.textures.rest, l.textures.zero, l.state.write);
+      // Three attachments: copy3 also zeroes the compensation.
+      this.copyInto(this.stateCopy(l), l.textures.rest, l.textures.zero, l.state.write);
       l.state.swap();
       this.copyInto(this.copy3, l.textures.creaseInitial, l.textures.creaseZero, l.crease.write);
       l.crease.swap();
@@ -333,7 +352,10 @@ export class GpuSolver implements Solver, PositionSource {
 
   dispose(): void {
     this.disposeModel();
-    for (const p of [this.creasePass, this.nodePass, this.copy1, this.copy2, this.copy3, this.strainPass, this.pinSnapPass]) {
+    for (const p of [
+      this.creasePass, this.nodePass, this.nodePassPlain, this.copy1, this.copy2, this.copy3, this.strainPass,
+      this.pinSnapPass, this.pinSnapPassPlain,
+    ]) {
       p.dispose();
     }
     this.restPass?.dispose();
@@ -425,9 +447,12 @@ export class GpuSolver implements Solver, PositionSource {
   private runNodePass(l: Loaded): void {
     const h = l.health.state;
     const m = l.model;
-    const nu = this.nodePass.uniforms;
+    const compensated = l.state.read.textures.length > 2;
+    const pass = compensated ? this.nodePass : this.nodePassPlain;
+    const nu = pass.uniforms;
     nu.uPos.value = l.state.read.textures[0];
     nu.uVel.value = l.state.read.textures[1];
+    nu.uLo.value = compensated ? l.state.read.textures[2] : null;
     nu.uAdjacency.value = l.textures.adjacency;
     nu.uInfo.value = l.textures.info;
     nu.uBeamEntries.value = l.textures.beamEntries;
@@ -442,7 +467,7 @@ export class GpuSolver implements Solver, PositionSource {
     nu.uZeta.value = this.params.damping;
     nu.uKFace.value = this.params.kFace;
     nu.uBound.value = l.bound;
-    this.nodePass.run(this.renderer, l.state.write);
+    pass.run(this.renderer, l.state.write);
     l.state.swap();
     this.strainFresh = false;
   }
@@ -459,13 +484,16 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   private runPinSnap(l: Loaded): void {
-    const pu = this.pinSnapPass.uniforms;
+    const compensated = l.state.read.textures.length > 2;
+    const pass = compensated ? this.pinSnapPass : this.pinSnapPassPlain;
+    const pu = pass.uniforms;
     pu.uPos.value = l.state.read.textures[0];
     pu.uVel.value = l.state.read.textures[1];
+    pu.uLo.value = compensated ? l.state.read.textures[2] : null;
     pu.uInfo.value = l.textures.info;
     pu.uPins.value = l.pins.texture;
     pu.uCount.value = l.model.nodeCount;
-    this.pinSnapPass.run(this.renderer, l.state.write);
+    pass.run(this.renderer, l.state.write);
     l.state.swap();
   }
 
@@ -473,9 +501,14 @@ export class GpuSolver implements Solver, PositionSource {
   protected restore(l: Loaded): void {
     if (this.loaded !== l) return;
     this.compute(() => {
-      l.health.restoreInto(l.state, l.crease, this.copy3);
+      l.health.restoreInto(l.state, l.crease, this.stateCopy(l), this.copy3);
       if (l.pins.hasFixed) this.runPinSnap(l);
     });
+  }
+
+  /** The copy pass that fills every state attachment (the compensation, when there is one, with zero). */
+  private stateCopy(l: Loaded): FullScreenPass {
+    return l.state.read.textures.length > 2 ? this.copy3 : this.copy2;
   }
 
   private copyInto(pass: FullScreenPass, a: Texture, b: Texture, target: WebGLRenderTarget): void {

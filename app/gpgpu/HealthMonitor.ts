@@ -128,9 +128,12 @@ export class HealthMonitor {
     while (this.pending) await this.pending;
   }
 
-  /** Snapshot → state (zero velocity), snapshot angles → crease state. */
-  restoreInto(state: PingPong, crease: PingPong, copy3: FullScreenPass): void {
-    this.copy(this.copy2, this.snapState.read.textures[0], this.nodeZero, state.write);
+  /**
+   * Snapshot → state (zero velocity; `stateCopy` writes every state attachment, so a position compensation, when
+   * the state has one, is zeroed), snapshot angles → crease state.
+   */
+  restoreInto(state: PingPong, crease: PingPong, stateCopy: FullScreenPass, copy3: FullScreenPass): void {
+    this.copy(stateCopy, this.snapState.read.textures[0], this.nodeZero, state.write);
     state.swap();
     this.copy(copy3, this.snapAngle.read.textures[0], this.creaseZero, crease.write);
     crease.swap();

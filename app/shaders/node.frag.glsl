@@ -1,5 +1,9 @@
-// Pass 2 of a step, one texel per node, two outputs (MRT): gathers every force on the node through its CSR lists
-// (beams, creases from pass 1, faces), then integrates (semi-implicit Euler: v += F/m dt, x += v dt).
+// Pass 2 of a step, one texel per node, three outputs (MRT): gathers every force on the node through its CSR lists
+// (beams, creases from pass 1, faces), then integrates (semi-implicit Euler: v += F/m dt, x += v dt), the position
+// update compensated (Kahan): near rest the over-damped creep dt·v falls below half an ulp of x and a plain
+// float32 x += dt·v drops it, so the solver stalls (bench/f32Creep.ts); the part x could not take is kept in a
+// third output and added to the next update. Without COMPENSATED (GpuSolver.compensatedPositions = false, for
+// comparisons) the update is the plain one and there are two outputs.
 // With FIRE_FORCES defined (GpuFireSolver) the same gather runs without damping and writes the force and this
 // node's share of FIRE's global sums instead of integrating: FIRE's update needs those sums first.
 // Velocity and position come out of one pass because both need only this node's force: a separate position pass
@@ -30,9 +34,20 @@ layout(location = 0) out vec4 outForce; // F (pins, pulls included), w: 1 when F
 layout(location = 1) out vec4 outTerms; // F·v, m|v|², |F|²/m, |F|² (v filtered): summed by app/gpgpu/Reduction.ts
 layout(location = 2) out vec4 outVelF;  // v after the axial filter (= v when uAxialDamping is 0)
 uniform float uAxialDamping;      // ζ of a dashpot along each bar, on FIRE's velocity (see below)
+#elif defined(COMPENSATED)
+uniform sampler2D uLo;            // xyz: the low part of the position that x could not hold (Kahan compensation)
+uniform float uOne;               // 1.0, opaque to the compiler: keeps (x1 − x) from being simplified to the update
+layout(location = 0) out vec4 outPos;
+layout(location = 1) out vec4 outVel;
+layout(location = 2) out vec4 outLo;
 #else
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outVel;
+#endif
+#if !defined(FIRE_FORCES) && defined(COMPENSATED)
+#define WRITE_LO(value) outLo = value
+#else
+#define WRITE_LO(value)
 #endif
 
 const float PI = 3.141592653589793;
@@ -89,7 +104,7 @@ void main() {
 #ifdef FIRE_FORCES
     outForce = vec4(0.0); outTerms = vec4(0.0); outVelF = vec4(0.0);
 #else
-    outPos = vec4(0.0); outVel = vec4(0.0);
+    outPos = vec4(0.0); outVel = vec4(0.0); WRITE_LO(vec4(0.0));
 #endif
     return;
   }
@@ -109,6 +124,7 @@ void main() {
     // Hard pin: the node sits exactly at its target.
     outPos = vec4(pin.xyz, p4.w);
     outVel = vec4(0.0);
+    WRITE_LO(vec4(0.0));
 #endif
     return;
   }
@@ -205,15 +221,25 @@ void main() {
   outVelF = vec4(v, 0.0);
 #else
   vec3 v1 = v + (uDt / info.z) * f;
+  // Compensated x += dt·v: y is the update plus what earlier updates left over; x1 − x is what x actually took.
+#ifdef COMPENSATED
+  vec3 y = uDt * v1 + texelFetch(uLo, t, 0).xyz;
+  vec3 x1 = (x + y) * uOne;
+  vec3 lo1 = y - (x1 - x);
+#else
   vec3 x1 = x + uDt * v1;
-  if (finite3(v1) && all(lessThanEqual(abs(x1), vec3(uBound)))) {
+  vec3 lo1 = vec3(0.0);
+#endif
+  if (finite3(v1) && finite3(lo1) && all(lessThanEqual(abs(x1), vec3(uBound)))) {
     outPos = vec4(x1, p4.w);
     outVel = vec4(v1, 0.0);
+    WRITE_LO(vec4(lo1, 0.0));
   } else {
     // Never write NaN/Inf (or a blown-up position) into the texture that is rendered: hold the last position and
     // mark the node for the health check, which restores the last good snapshot.
     outPos = vec4(x, 1.0);
     outVel = vec4(0.0);
+    WRITE_LO(vec4(0.0));
   }
 #endif
 }

@@ -48,7 +48,10 @@ export function waterbombBase(): FoldFile {
  * Bird base: the square base with the front flap (corner D) and back flap (corner B) petal-folded; A and C are the
  * legs. Kite creases from every corner at 22.5° to the edges meet the midlines at P = ½·tan 22.5° from the edge;
  * the petal hinges join the two P beside D (and beside B). The outer parts of the midlines and the diagonal BD
- * open flat in the base, so they are not creased.
+ * open flat in the base, so they are not creased. The kite creases are mountain: in the petal fold the edge flaps
+ * (the triangles between two kite creases and a raw edge) swing in over the lifted petal and the legs, raw edges
+ * meeting on the centre line. Valley kite creases are locally flat-foldable too, but tuck the edge flaps inside
+ * the legs, which is not the traditional base (and disagrees with the crane folded from it, crane.ts).
  */
 export function birdBaseLines(): Line[] {
   const pTop: Point = [0.5, 1 - T / 2], pLeft: Point = [T / 2, 0.5];
@@ -57,10 +60,10 @@ export function birdBaseLines(): Line[] {
     ...rectBoundary(0, 0, 1, 1),
     ...[pTop, pLeft, pBottom, pRight].map((p) => line(O, p, 'M')),
     line(A, C, 'V'),
-    line(D, pTop, 'V'), line(D, pLeft, 'V'),
-    line(C, pTop, 'V'), line(C, pRight, 'V'),
-    line(B, pRight, 'V'), line(B, pBottom, 'V'),
-    line(A, pBottom, 'V'), line(A, pLeft, 'V'),
+    line(D, pTop, 'M'), line(D, pLeft, 'M'),
+    line(C, pTop, 'M'), line(C, pRight, 'M'),
+    line(B, pRight, 'M'), line(B, pBottom, 'M'),
+    line(A, pBottom, 'M'), line(A, pLeft, 'M'),
     line(pTop, pLeft, 'V'), // petal hinge of D
     line(pRight, pBottom, 'V'), // petal hinge of B
   ];
@@ -71,7 +74,7 @@ export function birdBase(): FoldFile {
     title: 'Bird base',
     author: `traditional; ${GEN}`,
     description:
-      'Square base with front and back flaps petal-folded (wings D and B, legs A and C). Kite creases at 22.5°, petal hinges through the kite points.',
+      'Square base with front and back flaps petal-folded (wings D and B, legs A and C). Kite creases at 22.5° (mountain: the edge flaps lie outside, raw edges on the centre line), petal hinges through the kite points.',
   });
 }
 

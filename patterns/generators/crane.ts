@@ -250,22 +250,15 @@ function spineLines(flips: [number, number][]): Line[] {
   return out;
 }
 
-const CORNERS = new Set([A, B, C, D].map(key));
-const KITE_POINTS = new Set([pT, pL, pB, pR].map(key));
-
 /**
- * The bird base's lines with the traditional assignment, seen from the base's outside (+z): bases.ts draws the
- * kite creases (corner to kite point) valley, which is locally flat-foldable too but tucks the legs' edge flaps
- * inside; in the traditional base they lie outside, raw edges meeting on the centre line, so each kite crease
- * folds the outside away from itself: mountain. The diagonal AC is left out: spineLines draws it.
+ * The bird base's lines (bases.ts, traditional assignment: kite creases mountain, the edge flaps outside) without
+ * the diagonal AC, which spineLines draws.
  */
 export function traditionalBirdBaseLines(): Line[] {
   const isAC = (l: Line) => key(l.a) === key(A) && key(l.b) === key(C);
-  const isKite = (l: Line) =>
-    (CORNERS.has(key(l.a)) && KITE_POINTS.has(key(l.b))) || (CORNERS.has(key(l.b)) && KITE_POINTS.has(key(l.a)));
   const all = birdBaseLines();
-  const out = all.filter((l) => !isAC(l)).map((l) => (isKite(l) ? line(l.a, l.b, 'M') : l));
-  if (out.length !== all.length - 1 || all.filter(isKite).length !== 8) throw new Error('crane: unexpected bird base lines');
+  const out = all.filter((l) => !isAC(l));
+  if (out.length !== all.length - 1) throw new Error('crane: unexpected bird base lines');
   return out;
 }
 

@@ -2,12 +2,13 @@
 // SwiftShader via the test harness; needs a fresh `npx vite build`): error vs steps against the Newton reference
 // on an n×n Miura (γ 60°, 50 %, default material) with GpuSolver.compensatedPositions false and true, then the
 // cost per step of each (alternating timed runs of `timing` steps, median).
-//   npx tsx bench/f32CreepGpu.ts [cells=10] [maxSteps=120000] [timing=4000]
+//   npx tsx bench/f32CreepGpu.ts [cells=10] [maxSteps=120000] [timing=4000] [reps=5]
 import { startHarness } from '../tests/browser/harness.ts';
 
 const cells = Number(process.argv[2] ?? 10);
 const maxSteps = Number(process.argv[3] ?? 120_000);
 const timing = Number(process.argv[4] ?? 4000);
+const reps = Number(process.argv[5] ?? 5);
 
 const h = await startHarness();
 try {
@@ -26,10 +27,10 @@ try {
     console.log(`\ncompensated ${compensated}: ${r.thresholds.map((t) => `${t.tol} at ${t.steps ?? 'never'}`).join(', ')}; final ${r.final?.error.toExponential(3)} at ${r.final?.steps}`);
     console.log(r.points.map((p) => `${p.steps}:${p.error.toExponential(2)}`).join(' '));
   }
-  const cost = await page.evaluate(async ({ cells, timing }) => {
+  const cost = await page.evaluate(async ({ cells, timing, reps }) => {
     const lab = window.lab;
     const out: Record<string, number[]> = { plain: [], compensated: [] };
-    for (let rep = 0; rep < 5; rep++) {
+    for (let rep = 0; rep < reps; rep++) {
       for (const compensated of [false, true]) {
         lab.gpu.compensatedPositions = compensated;
         lab.loadMiura({ cellsX: cells, cellsY: cells });
@@ -40,9 +41,9 @@ try {
     }
     lab.gpu.compensatedPositions = true;
     return out;
-  }, { cells, timing });
+  }, { cells, timing, reps });
   const median = (a: number[]) => [...a].sort((x, y) => x - y)[a.length >> 1];
-  console.log(`\ncost per step (µs, ${timing} steps × 5, median): plain ${median(cost.plain).toFixed(1)} [${cost.plain.map((c) => c.toFixed(1))}], compensated ${median(cost.compensated).toFixed(1)} [${cost.compensated.map((c) => c.toFixed(1))}]`);
+  console.log(`\ncost per step (µs, ${timing} steps × ${reps} alternating, median): plain ${median(cost.plain).toFixed(1)} [${cost.plain.map((c) => c.toFixed(1))}], compensated ${median(cost.compensated).toFixed(1)} [${cost.compensated.map((c) => c.toFixed(1))}]`);
   if (errors.length) console.log('page errors:', errors);
 } finally {
   await h.close();

@@ -40,7 +40,8 @@ export interface GpuFireState {
  */
 export const DEFAULT_AXIAL_DAMPING = 0.3;
 
-interface FireResources {
+/** Per-model resources of FIRE (exported for GpuHeavyBallSolver, which reuses them). */
+export interface FireResources {
   loaded: Loaded;
   mass: DataTexture;
   massData: Float32Array;
@@ -57,9 +58,9 @@ export class GpuFireSolver extends GpuSolver {
   private readonly forcePass: FullScreenPass;
   private readonly statePass: FullScreenPass;
   private readonly updatePass: FullScreenPass;
-  private fire: FireResources | null = null;
+  protected fire: FireResources | null = null;
   /** 0: none; 1: restart FIRE on the next step; 2: that, and zero the restart count (load/reset). */
-  private restartPending: 0 | 1 | 2 = 2;
+  protected restartPending: 0 | 1 | 2 = 2;
   /** Pulls (node, |k|) the uploaded masses were computed with: moving a pull's target does not change them. */
   private massKey = '';
   private pinList: Pin[] = [];
@@ -228,8 +229,30 @@ export class GpuFireSolver extends GpuSolver {
     fu.uAxialDamping.value = this.axialDamping;
     this.forcePass.run(this.renderer, f.forces);
 
-    const sums = f.sums.run(this.renderer, f.forces.textures[1]);
+    const mix = this.mixTexture(l, f);
+    this.restartPending = 0;
 
+    const uu = this.updatePass.uniforms;
+    uu.uPos.value = l.state.read.textures[0];
+    uu.uVel.value = f.forces.textures[2]; // v after the axial filter
+    uu.uForce.value = f.forces.textures[0];
+    uu.uMass.value = f.mass;
+    uu.uMix.value = mix;
+    uu.uInfo.value = l.textures.info;
+    uu.uPins.value = l.pins.texture;
+    uu.uCount.value = m.nodeCount;
+    uu.uBound.value = l.bound;
+    this.updatePass.run(this.renderer, l.state.write);
+    l.state.swap();
+    this.strainFresh = false;
+  }
+
+  /**
+   * The 1×1 mixing texel (zero v, keep, s, dt) fireUpdate.frag.glsl applies after this step's force pass: FIRE's
+   * global decision (sum pyramid, then fireState). GpuHeavyBallSolver replaces it with a constant one.
+   */
+  protected mixTexture(l: Loaded, f: FireResources): Texture {
+    const sums = f.sums.run(this.renderer, f.forces.textures[1]);
     const scale = l.health.state.dtScale;
     const su = this.statePass.uniforms;
     su.uSums.value = sums;
@@ -240,21 +263,7 @@ export class GpuFireSolver extends GpuSolver {
     su.uDtMin.value = this.fireOpts.dtMin * scale;
     this.statePass.run(this.renderer, f.scalar.write);
     f.scalar.swap();
-    this.restartPending = 0;
-
-    const uu = this.updatePass.uniforms;
-    uu.uPos.value = l.state.read.textures[0];
-    uu.uVel.value = f.forces.textures[2]; // v after the axial filter
-    uu.uForce.value = f.forces.textures[0];
-    uu.uMass.value = f.mass;
-    uu.uMix.value = f.scalar.read.textures[1];
-    uu.uInfo.value = l.textures.info;
-    uu.uPins.value = l.pins.texture;
-    uu.uCount.value = m.nodeCount;
-    uu.uBound.value = l.bound;
-    this.updatePass.run(this.renderer, l.state.write);
-    l.state.swap();
-    this.strainFresh = false;
+    return f.scalar.read.textures[1];
   }
 
   /** Gershgorin masses (nodeMasses.ts, as the CPU FIRE) into the mass texture, when params or pulls changed. */

@@ -6,18 +6,22 @@ import { importPattern } from '../app/fold/import.ts';
 import { compileModel } from '../app/model/compile.ts';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { FireSolver } from '../app/model/fireSolver.ts';
+import { HeavyBallSolver } from '../app/model/heavyBall.ts';
 import { solveStatic } from '../app/model/staticSolver.ts';
 import { alignedError } from '../app/model/kabsch.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../app/model/types.ts';
 import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
 import { GpuFireSolver } from '../app/gpgpu/GpuFireSolver.ts';
+import { DEFAULT_HEAVY_BALL_BETA, GpuHeavyBallSolver } from '../app/gpgpu/GpuHeavyBallSolver.ts';
 import type { SolverHealth } from '../app/gpgpu/HealthMonitor.ts';
 import { miuraOri, type MiuraOptions } from '../patterns/generators/miura.ts';
 import { LegacyReadbackSolver } from './legacy.ts';
 
 export interface RunOptions {
-  /** gpu / cpu: the paper's explicit scheme; gpu-fire / cpu-fire: FIRE with Gershgorin masses. */
-  solver: 'gpu' | 'cpu' | 'gpu-fire' | 'cpu-fire';
+  /** gpu / cpu: the paper's explicit scheme; gpu-fire / cpu-fire: FIRE; *-heavy-ball: heavy ball (both Gershgorin masses). */
+  solver: 'gpu' | 'cpu' | 'gpu-fire' | 'cpu-fire' | 'gpu-heavy-ball' | 'cpu-heavy-ball';
+  /** Heavy ball's β (default DEFAULT_HEAVY_BALL_BETA); set before the run, it restarts the iteration. */
+  beta?: number;
   steps: number;
   params?: Partial<SolverParams>;
   foldPercent?: number;
@@ -58,7 +62,22 @@ const gpu = new GpuSolver(renderer);
 const cpu = new CpuSolver();
 const gpuFire = new GpuFireSolver(renderer);
 const cpuFire = new FireSolver();
-const solvers = { gpu, cpu, 'gpu-fire': gpuFire, 'cpu-fire': cpuFire } as const;
+const gpuHeavyBall = new GpuHeavyBallSolver(renderer);
+// HeavyBallSolver's β is fixed at construction: one instance per β asked for, loaded on first use.
+const cpuHeavyBalls = new Map<number, { solver: HeavyBallSolver; model: OrigamiModel | null }>();
+function cpuHeavyBall(beta: number): HeavyBallSolver {
+  let e = cpuHeavyBalls.get(beta);
+  if (!e) cpuHeavyBalls.set(beta, (e = { solver: new HeavyBallSolver(beta), model: null }));
+  if (model && e.model !== model) { e.solver.load(model); e.model = model; }
+  return e.solver;
+}
+const solvers = { gpu, cpu, 'gpu-fire': gpuFire, 'cpu-fire': cpuFire, 'gpu-heavy-ball': gpuHeavyBall } as const;
+/** The solver a run asks for; heavy ball gets its β here (GPU: set, restarting only when it changed). */
+function solverFor(name: RunOptions['solver'], beta: number | undefined) {
+  if (name === 'cpu-heavy-ball') return cpuHeavyBall(beta ?? DEFAULT_HEAVY_BALL_BETA);
+  if (name === 'gpu-heavy-ball') gpuHeavyBall.beta = beta ?? DEFAULT_HEAVY_BALL_BETA;
+  return solvers[name];
+}
 let model: OrigamiModel | null = null;
 // Loaded only when lab.legacy runs (the benchmark), so tests do not pay for a fifth copy of every model.
 const legacySolver = new LegacyReadbackSolver(renderer);
@@ -70,6 +89,7 @@ function setModel(m: OrigamiModel): { nodeCount: number; beamCount: number; crea
   cpu.load(m);
   gpuFire.load(m);
   cpuFire.load(m);
+  gpuHeavyBall.load(m);
   references.clear();
   return { nodeCount: m.nodeCount, beamCount: m.beamCount, creaseCount: m.creaseCount, faceCount: m.faceCount };
 }
@@ -77,7 +97,7 @@ function setModel(m: OrigamiModel): { nodeCount: number; beamCount: number; crea
 
 async function run(opts: RunOptions): Promise<RunResult> {
   if (!model) throw new Error('lab.run: load a pattern first');
-  const solver = solvers[opts.solver];
+  const solver = solverFor(opts.solver, opts.beta);
   if (!solver) throw new Error(`lab.run: unknown solver "${opts.solver}"`);
   const isGpu = solver instanceof GpuSolver;
   if (opts.reset !== false) {
@@ -112,7 +132,7 @@ async function run(opts: RunOptions): Promise<RunResult> {
 }
 
 /** Seconds spent by `n` steps (GPU: up to a 1×1 readback, whose own cost is subtracted). */
-async function timedSteps(solver: (typeof solvers)[keyof typeof solvers], n: number): Promise<number> {
+async function timedSteps(solver: (typeof solvers)[keyof typeof solvers] | HeavyBallSolver, n: number): Promise<number> {
   if (solver instanceof GpuSolver) {
     await solver.fence();
     const t0 = performance.now();
@@ -144,6 +164,8 @@ function reference(params: SolverParams, percent: number): Float64Array {
 
 export interface ConvergenceOptions {
   solver: RunOptions['solver'];
+  /** Heavy ball's β (default DEFAULT_HEAVY_BALL_BETA). */
+  beta?: number;
   params?: Partial<SolverParams>;
   foldPercent: number;
   maxSteps: number;
@@ -173,8 +195,11 @@ async function convergence(opts: ConvergenceOptions) {
   if (!model) throw new Error('lab.convergence: load a pattern first');
   const params = { ...DEFAULT_PARAMS, ...opts.params };
   const ref = reference(params, opts.foldPercent);
-  const solver = solvers[opts.solver];
-  if (solver === gpuFire && opts.axialDamping !== undefined) gpuFire.axialDamping = opts.axialDamping;
+  const solver = solverFor(opts.solver, opts.beta);
+  if (opts.axialDamping !== undefined) {
+    if (solver === gpuFire) gpuFire.axialDamping = opts.axialDamping;
+    if (solver === gpuHeavyBall) gpuHeavyBall.axialDamping = opts.axialDamping;
+  }
   solver.reset();
   solver.setPins([]);
   solver.setParams(params);
@@ -212,9 +237,13 @@ async function convergence(opts: ConvergenceOptions) {
   return {
     solver: opts.solver === 'gpu' ? `gpu-paper-zeta${params.damping}` : opts.solver,
     label: opts.solver === 'gpu' || opts.solver === 'cpu' ? `paper explicit, ζ ${params.damping}`
+      : solver instanceof HeavyBallSolver ? `heavy ball β ${solver.beta}, Gershgorin masses, dt 1`
+      : solver === gpuHeavyBall ? `heavy ball β ${gpuHeavyBall.beta}, Gershgorin masses, dt 1`
       : `FIRE, Gershgorin masses, dt_max 1${solver === gpuFire ? `, axial ζ ${gpuFire.axialDamping}` : ''}`,
     source: solver instanceof GpuSolver ? `gpu-f32 (${rendererString})` : 'cpu-f64 (browser)',
-    settings: solver === gpuFire ? { dtStart: 1, dtMax: 1, axialDamping: gpuFire.axialDamping }
+    settings: solver === gpuHeavyBall ? { beta: gpuHeavyBall.beta, dt: 1, axialDamping: gpuHeavyBall.axialDamping }
+      : solver instanceof HeavyBallSolver ? { beta: solver.beta, dt: 1 }
+      : solver === gpuFire ? { dtStart: 1, dtMax: 1, axialDamping: gpuFire.axialDamping }
       : opts.solver === 'cpu-fire' ? { dtStart: 1, dtMax: 1 } : { damping: params.damping, dtFactor: params.dtFactor },
     sampleEvery: opts.sampleEvery,
     diverged,
@@ -287,6 +316,7 @@ const lab = {
   cpu,
   gpuFire,
   cpuFire,
+  gpuHeavyBall,
   get model(): OrigamiModel | null {
     return model;
   },

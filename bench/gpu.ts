@@ -114,16 +114,21 @@ export function labMachine(base: Machine, lab: Lab): Machine {
 
 export interface GpuSpec {
   id: string;
-  solver: 'gpu' | 'gpu-fire';
+  solver: 'gpu' | 'gpu-fire' | 'gpu-heavy-ball';
   params: { damping?: number };
   axialDamping?: number;
+  /** gpu-heavy-ball: its momentum β. */
+  beta?: number;
   sampleEvery: number;
   maxSteps: number;
   maxMs: number;
   stallSteps: number;
 }
 
-/** The GPU rows of a case: the paper's scheme (ζ 0.45) and GPU FIRE with and without its axial dashpot. */
+/**
+ * The GPU rows of a case: the paper's scheme (ζ 0.45), GPU FIRE with and without its axial dashpot, and GPU heavy
+ * ball with the β of the case's CPU heavy-ball row (0.99 default material, 0.999 stiff), for comparison.
+ */
 export function gpuSpecs(c: CpuCase, quick: boolean): GpuSpec[] {
   const stiff = c.params.EA !== DEFAULT_PARAMS.EA;
   const paperMs = quick ? 20_000 : stiff ? 60_000 : 120_000;
@@ -131,10 +136,12 @@ export function gpuSpecs(c: CpuCase, quick: boolean): GpuSpec[] {
   // FIRE's error can sit on a plateau for thousands of steps between restarts (CPU stiff: 10,800 → 19,600 steps
   // from 1e-2 to 1e-3), so its stall window is wide; the float32 floor is what it is meant to catch.
   const fireStall = stiff ? 20_000 : 10_000;
+  const beta = c.solvers.find((s) => s.settings.beta !== undefined)?.settings.beta ?? (stiff ? 0.999 : 0.99);
   return [
     { id: 'gpu-paper-zeta0.45', solver: 'gpu', params: { damping: 0.45 }, sampleEvery: stiff ? 1000 : 250, maxSteps: c.maxSteps, maxMs: paperMs, stallSteps: stiff ? 1e9 : 30_000 },
     { id: 'gpu-fire', solver: 'gpu-fire', params: {}, axialDamping: 0.3, sampleEvery: 25, maxSteps: 100_000, maxMs: fireMs, stallSteps: fireStall },
     { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: 25, maxSteps: 100_000, maxMs: fireMs, stallSteps: fireStall },
+    { id: `gpu-heavy-ball-beta${beta}`, solver: 'gpu-heavy-ball', params: {}, beta, sampleEvery: stiff ? 250 : 25, maxSteps: c.maxSteps, maxMs: fireMs, stallSteps: fireStall },
   ];
 }
 
@@ -168,6 +175,7 @@ export async function runGpuCase(
         maxMs: spec.maxMs,
         stallSteps: spec.stallSteps,
         ...(spec.axialDamping === undefined ? {} : { axialDamping: spec.axialDamping }),
+        ...(spec.beta === undefined ? {} : { beta: spec.beta }),
       },
     )) as unknown as PageSeries;
     const { finalPositions, ...rest } = s;

@@ -25,7 +25,7 @@ export interface CreepSample {
   medianRatio: number;
 }
 
-/** ulp of a float32 value (spacing of float32 numbers at |x|). */
+/** ulp of a float32 value: the spacing of float32 numbers from |x| up. */
 export function ulp32(x: number): number {
   const a = Math.abs(Math.fround(x));
   if (a < 2 ** -126) return 2 ** -149;

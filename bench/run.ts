@@ -349,6 +349,9 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   L.push('(measurement excluded); CPU ms (process.cpuUsage) is the robust figure on a shared machine, wall ms is what a');
   L.push('user waits. Per-node Gershgorin masses (app/model/nodeMasses.ts) make dt = 1 stable for FIRE and heavy ball.');
   L.push('');
+  L.push("The explicit (animation) mode's damping, ζ 0.45 to 0.02 on the 10×10 Miura and the crane, and the app's default:");
+  L.push('[DAMPING.md](DAMPING.md) (`npx tsx bench/dampingSweep.ts`).');
+  L.push('');
   for (const [name, results] of groups) {
     const first = results[0];
     L.push(`## ${name}`, '');

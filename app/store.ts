@@ -6,7 +6,7 @@ import type { CreasePattern } from './fold/types';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 
 /** Ids of app/scene/deps.ts SOLVERS (the menu, the API and the driver all read that list). */
-export type SolverChoice = 'gpu' | 'gpu-fire' | 'cpu';
+export type SolverChoice = 'gpu' | 'gpu-fire' | 'gpu-heavy-ball' | 'cpu';
 
 export interface LoadedPattern {
   /** Example id, or null for a pattern given as text (API load, file drop). */
@@ -43,7 +43,17 @@ export interface OrigamiState {
 }
 
 /** Explicit steps are cheap on the GPU and costly on the CPU; these defaults keep ~60 fps on a laptop. */
-export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = { cpu: 50, gpu: 200, 'gpu-fire': 200 };
+export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = { cpu: 50, gpu: 200, 'gpu-fire': 200, 'gpu-heavy-ball': 200 };
+
+/**
+ * The material the app starts with: the model's DEFAULT_PARAMS (the paper's, ζ 0.45) with the explicit mode's
+ * damping lowered to ζ 0.1, measured in docs/DAMPING.md (bench/dampingSweep.ts): ζ 0.45 over-damps the folding
+ * mode (the damping scales with the bars' stiffness, not the creases'); 0.1 reaches 1e-3 in 5.6× fewer steps on
+ * the 10×10 Miura (7,530 vs 42,350) and 4.5× on the crane, ringing back past 1e-2 by at most 1.9e-2 panel lengths
+ * (the Miura; the crane not at all); below 0.1 the Miura rings visibly (ζ 0.05: 7.9e-2, 14 times) and is slower
+ * again. Only the explicit solvers read ζ (FIRE and heavy ball ignore it).
+ */
+export const APP_DEFAULT_PARAMS: Readonly<SolverParams> = Object.freeze({ ...DEFAULT_PARAMS, damping: 0.1 });
 
 export function clampFoldPercent(p: number): number {
   if (!Number.isFinite(p)) throw new Error(`fold percent must be a finite number, got ${String(p)}`);
@@ -52,8 +62,11 @@ export function clampFoldPercent(p: number): number {
 
 export const useOrigami = create<OrigamiState>()((set, get) => ({
   foldPercent: 0,
-  params: { ...DEFAULT_PARAMS },
+  params: { ...APP_DEFAULT_PARAMS },
   paused: false,
+  // The explicit scheme stays the default: it animates (the fold, pulls and XR grabs move as a sheet would), and
+  // with ζ 0.1 it settles the 10×10 Miura in ~7.5k steps (~40 frames at 200 steps a frame). FIRE settles in
+  // ~0.9k (docs/BENCHMARKS.md) but its path is not physical; it and heavy ball are one menu pick away.
   solver: 'gpu',
   strain: false,
   stepsPerFrame: DEFAULT_STEPS_PER_FRAME.gpu,

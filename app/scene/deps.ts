@@ -5,6 +5,7 @@ import type { WebGLRenderer } from 'three';
 import { importPattern as importAny } from '../fold/import';
 import type { CreasePattern, ImportResult, PatternFormat } from '../fold/types';
 import { GpuFireSolver } from '../gpgpu/GpuFireSolver';
+import { GpuHeavyBallSolver } from '../gpgpu/GpuHeavyBallSolver';
 import { GpuSolver } from '../gpgpu/GpuSolver';
 import { compileModel as compile } from '../model/compile';
 import { CpuSolver } from '../model/cpuSolver';
@@ -50,6 +51,7 @@ export interface SolverEntry {
 export const SOLVERS: readonly SolverEntry[] = [
   { id: 'gpu', label: 'GPU explicit (paper)', create: (r) => new GpuSolver(r) },
   { id: 'gpu-fire', label: 'GPU FIRE (static, fast)', create: (r) => new GpuFireSolver(r) },
+  { id: 'gpu-heavy-ball', label: 'GPU heavy ball (static)', create: (r) => new GpuHeavyBallSolver(r) },
   { id: 'cpu', label: 'CPU explicit (float64)', create: null },
 ];
 

@@ -1,6 +1,5 @@
 // Loading an example of the library by id: at start (?pattern=<id> or the default) and from the panel.
-import { DEFAULT_PARAMS } from '../model/types';
-import { useOrigami } from '../store';
+import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
 import { DEFAULT_EXAMPLE_ID, EXAMPLES, loadExampleText } from './deps';
 import { simulation } from './simulation';
 
@@ -20,7 +19,7 @@ export async function loadExampleById(id: string | undefined): Promise<void> {
   const entry = EXAMPLES.find((e) => e.id === ex.id);
   const store = useOrigami.getState();
   // Each example brings its material: the defaults, plus what it needs (the Kresling tower snaps only with soft creases).
-  store.setParams({ ...DEFAULT_PARAMS, ...entry?.params });
+  store.setParams({ ...APP_DEFAULT_PARAMS, ...entry?.params });
   store.setFoldPercent(entry?.defaultFoldPercent ?? OPENING_FOLD_PERCENT);
 }
 

@@ -5,10 +5,10 @@
 import { button, folder, useControls } from 'leva';
 import { useEffect } from 'react';
 import type { Assignment } from '../fold/types';
-import { DEFAULT_PARAMS, type SolverParams } from '../model/types';
+import type { SolverParams } from '../model/types';
 import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
-import { useOrigami } from '../store';
+import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
 import { exportCurrent, exportScreenshot, recordFoldAnimation } from './exportActions';
 import { openPatternFile } from './openFile';
 import { solverOptions } from './solverOptions';
@@ -25,7 +25,7 @@ export const LINE_LABELS: readonly [Assignment, string][] = [
   ['J', 'triangulation'],
 ];
 
-/** Slider ranges for the material parameters (defaults from DEFAULT_PARAMS sit well inside). */
+/** Slider ranges for the material parameters (defaults from APP_DEFAULT_PARAMS sit well inside). */
 const PARAM_RANGES: Record<keyof SolverParams, [number, number, number]> = {
   EA: [1, 200, 1],
   kFold: [0, 10, 0.05],
@@ -129,7 +129,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
             min: PARAM_RANGES[k][0],
             max: PARAM_RANGES[k][1],
             step: PARAM_RANGES[k][2],
-            hint: `default ${DEFAULT_PARAMS[k]}`,
+            hint: `default ${APP_DEFAULT_PARAMS[k]}`,
             onChange: (x: number) => {
               if (x !== useOrigami.getState().params[k]) useOrigami.getState().setParams({ [k]: x });
             },
@@ -138,7 +138,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
       ),
       { collapsed: true },
     ),
-    'default material': button(() => useOrigami.getState().setParams({ ...DEFAULT_PARAMS })),
+    'default material': button(() => useOrigami.getState().setParams({ ...APP_DEFAULT_PARAMS })),
     lines: folder(
       Object.fromEntries(
         LINE_LABELS.map(([a, label]) => [

@@ -11,7 +11,7 @@ import { solveStatic } from '../app/model/staticSolver.ts';
 import { alignedError } from '../app/model/kabsch.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../app/model/types.ts';
 import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
-import { GpuFireSolver } from '../app/gpgpu/GpuFireSolver.ts';
+import { GpuFireSolver, type GpuFireState } from '../app/gpgpu/GpuFireSolver.ts';
 import { DEFAULT_HEAVY_BALL_BETA, GpuHeavyBallSolver } from '../app/gpgpu/GpuHeavyBallSolver.ts';
 import type { SolverHealth } from '../app/gpgpu/HealthMonitor.ts';
 import { miuraOri, type MiuraOptions } from '../patterns/generators/miura.ts';
@@ -184,6 +184,20 @@ export interface ConvergenceOptions {
    * that a smaller tol would wait on forever).
    */
   stallSteps?: number;
+  /** Also return a per-sample trace of the health monitor (and, gpu-fire, FIRE's GPU state): for diagnosis. */
+  trace?: boolean;
+}
+
+/** One sample of ConvergenceOptions.trace: what the health monitor and FIRE had done by then. */
+export interface TracePoint {
+  steps: number;
+  error: number;
+  recoveries: number;
+  checks: number;
+  lastBadStep: number;
+  dtScale: number;
+  /** gpu-fire: dt, α, P > 0 run length, restarts (P ≤ 0) from its 1×1 state texel. */
+  fire?: { dt: number; alpha: number; positiveSteps: number; restarts: number };
 }
 
 /**
@@ -206,6 +220,8 @@ async function convergence(opts: ConvergenceOptions) {
   solver.setFoldPercent(opts.foldPercent);
   const stop = Math.min(...opts.tols);
   const samples: { steps: number; ms: number; error: number }[] = [];
+  const trace: TracePoint[] = [];
+  const gpuSolver = solver instanceof GpuSolver ? solver : null;
   let steps = 0, ms = 0, diverged = false;
   let best = Infinity, bestAt = 0;
   let positions: Float64Array | null = null;
@@ -218,6 +234,7 @@ async function convergence(opts: ConvergenceOptions) {
     const error = alignedError(positions, ref).max * model.scale;
     if (!Number.isFinite(error)) { diverged = true; stopped = 'diverged'; break; }
     samples.push({ steps, ms, error });
+    if (opts.trace && gpuSolver) trace.push(await tracePoint(gpuSolver, steps, error));
     if (error < 0.9 * best) { best = error; bestAt = steps; }
     if (opts.stopAtLast !== false && error <= stop) { stopped = 'tol'; break; }
     if (opts.maxMs !== undefined && ms >= opts.maxMs) { stopped = 'time'; break; }
@@ -234,6 +251,7 @@ async function convergence(opts: ConvergenceOptions) {
     angleErrorDeg: null, maxStrain: null, residual: null,
   });
   const last = samples[samples.length - 1];
+  if (gpuSolver) await gpuSolver.settleHealth();
   return {
     solver: opts.solver === 'gpu' ? `gpu-paper-zeta${params.damping}` : opts.solver,
     label: opts.solver === 'gpu' || opts.solver === 'cpu' ? `paper explicit, ζ ${params.damping}`
@@ -256,7 +274,25 @@ async function convergence(opts: ConvergenceOptions) {
       Math.floor(Math.log(p.steps) / Math.log(1.05)) !== Math.floor(Math.log(samples[i - 1].steps) / Math.log(1.05))).map(point),
     /** xyz per node of the last sample (internal frame), so the caller can measure strain, angles, residual. */
     finalPositions: positions && !diverged ? Array.from(positions) : null,
+    /** GPU: the health monitor at the end (checks read, recoveries, dt scale); FIRE: its state at the end. */
+    health: gpuSolver ? { ...gpuSolver.health } : null,
+    fireState: solver === gpuFire ? fireSummary(await gpuFire.readFireState()) : null,
+    trace: opts.trace ? trace : null,
   };
+}
+
+function fireSummary(s: GpuFireState): NonNullable<TracePoint['fire']> {
+  return { dt: s.dt, alpha: s.alpha, positiveSteps: s.positiveSteps, restarts: s.restarts };
+}
+
+async function tracePoint(solver: GpuSolver, steps: number, error: number): Promise<TracePoint> {
+  const h = solver.health;
+  const p: TracePoint = {
+    steps, error, recoveries: h.recoveries, checks: h.checks, lastBadStep: h.lastBadStep, dtScale: h.dtScale,
+  };
+  // Heavy ball extends GpuFireSolver but keeps no FIRE state of its own.
+  if (solver === gpuFire) p.fire = fireSummary(await gpuFire.readFireState());
+  return p;
 }
 
 export interface LegacyOptions {

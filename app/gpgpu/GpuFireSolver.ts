@@ -128,6 +128,12 @@ export class GpuFireSolver extends GpuSolver {
     this.pinList = [];
     super.load(model); // calls setParams and reset: both only mark a restart while `fire` is null
     const l = this.need();
+    // fireUpdate.frag.glsl writes exactly two state outputs (pos, vel). Under ANGLE/SwiftShader a draw that leaves
+    // an attachment unwritten is dropped whole: the sheet then never moves (a bench row once froze at the flat
+    // state, error 3.4358 to 16 digits, from a build where the state had a third attachment). Fail loudly instead.
+    if (l.state.read.textures.length !== 2) {
+      throw new Error(`GpuFireSolver: the state has ${l.state.read.textures.length} attachments; fireUpdate writes 2`);
+    }
     const lay = l.packed.restPositions.layout;
     const massData = new Float32Array(lay.width * lay.height * 4);
     this.fire = {

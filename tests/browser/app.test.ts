@@ -167,16 +167,33 @@ describe('solvers and strain', () => {
   });
 });
 
+/** Polls until the solver is asleep (at rest, no stepping); 60 s is far above the ~1 s the flat sheet needs. */
+async function waitAsleep(page: TestPage['page']): Promise<void> {
+  const t0 = Date.now();
+  while (!(await page.evaluate(() => window.origami!.stats())).asleep) {
+    if (Date.now() - t0 > 60_000) throw new Error('the sheet did not come to rest in 60 s');
+    await page.waitForTimeout(100);
+  }
+}
+
 describe('desktop drag', () => {
   test('pressing on a vertex and dragging up pins it under the pointer and drags the sheet (a free sheet follows it); release unpins', async () => {
     const page = t.page;
+    // A user nearly always grabs a model at rest (asleep, demand frame loop, no stepping): the press must pin then.
     await page.evaluate(async () => {
       const o = window.origami!;
       await o.setSolver('gpu');
-      await o.pause();
+      await o.resume();
       await o.setFoldPercent(0);
       await o.reset();
     });
+    await waitAsleep(page);
+    // The load framing re-frames once on the first rest; whether that already happened (on the folded default
+    // pattern, smaller than this flat sheet, which would put corners off screen) depends on how fast it settled.
+    // Re-centre frames the flat sheet now and ends that automatic re-frame, so the view no longer depends on timing.
+    await page.locator('#leva__root').getByRole('button', { name: 're-centre view', exact: true }).click();
+    await page.waitForTimeout(500);
+    await waitAsleep(page);
     const rest = await page.evaluate(() => window.origami!.positions());
     // Hovering makes the view read positions back for picking (throttled, async).
     await page.mouse.move(300, 300);
@@ -188,9 +205,9 @@ describe('desktop drag', () => {
     const far = rest.length - 1;
     const farStart = await page.evaluate((i) => window.origami!.screenPoint(i), far);
     await page.mouse.move(x, y);
+    const asleepAtPress = (await page.evaluate(() => window.origami!.stats())).asleep;
     await page.mouse.down();
     const pinsHeld = (await page.evaluate(() => window.origami!.stats())).pins;
-    await page.evaluate(() => window.origami!.resume());
     for (let k = 1; k <= 8; k++) await page.mouse.move(x, y - 10 * k);
     await page.waitForTimeout(600);
     const held = await page.evaluate(() => window.origami!.positions());
@@ -201,6 +218,7 @@ describe('desktop drag', () => {
     await page.mouse.up();
     const after = await page.evaluate(() => window.origami!.stats());
     await page.evaluate(() => window.origami!.pause());
+    expect(asleepAtPress).toBe(true);
     expect(pinsHeld).toBe(1);
     expect(Math.hypot(farDuring[0] - farStart[0], farDuring[1] - farStart[1])).toBeLessThan(0.5);
     expect(after.pins).toBe(0);

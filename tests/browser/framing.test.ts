@@ -97,14 +97,23 @@ describe('framing', () => {
 
   test('on load, the model is framed again when it first comes to rest: the default view shows the folded shape large', async () => {
     const page = t.page;
+    // The reference is the folded shape seen through the load framing (the flat sheet's bounds), made without
+    // depending on how fast the model settles (at ζ 0.1 and 1000 steps a frame the Miura rests in ~8 frames, before
+    // a screenshot could be taken): load paused, fold it with step() (a step wakes the model, so it never counts as
+    // the first rest), and only then let it run and come to rest. Pausing and stepping leave the re-frame armed.
     await page.evaluate(async () => {
       const o = window.origami!;
+      await o.pause();
       await o.setStepsPerFrame(1000);
       await o.loadExample('miura-ori');
+      await o.pause();
       await o.setFoldPercent(80);
-      await o.resume();
+      await o.step(4000);
     });
-    const flat = await modelBox(page, 'framing-on-load');
+    await page.waitForTimeout(300);
+    const loadFramed = await modelBox(page, 'framing-on-load');
+    expect((await page.evaluate(() => window.origami!.stats())).asleep).toBe(false);
+    await page.evaluate(() => window.origami!.resume());
     const t0 = Date.now();
     while (!(await page.evaluate(() => window.origami!.stats())).asleep) {
       if (Date.now() - t0 > 90_000) throw new Error('the Miura-ori did not come to rest in 90 s');
@@ -112,7 +121,7 @@ describe('framing', () => {
     }
     await page.waitForTimeout(500);
     const settled = await modelBox(page, 'framing-settled');
-    expect(settled.fraction).toBeGreaterThan(1.5 * flat.fraction);
+    expect(settled.fraction).toBeGreaterThan(1.5 * loadFramed.fraction);
     // "A good part of the viewport": the model's box covers over 20 % of the 800×600 view.
     expect(settled.fraction).toBeGreaterThan(0.2);
     await expectOnScreen(page, settled);
@@ -134,16 +143,30 @@ describe('auto steps per frame', () => {
       await page.clock.pauseAt(now + 1000);
       // Warm-up, auto off: the frames of the real-time page load (hundreds of ms in SwiftShader) leave the average;
       // one step per frame keeps the fold moving. 300 frames of 16 ms: 0.95^300 of a 500 ms start is < 0.01 ms.
+      const asleep = () => page.evaluate(() => window.origami!.stats().then((s) => s.asleep));
+      // The valley fold may come to rest within a few frames (how soon depends on the damping): to keep frames
+      // coming, every 10 frames a sleeping model is woken by a fold change (20 % ↔ 90 %, never the 70 % used for
+      // the wake under test). Each such wake's first frame is skipped by the rule, so only 16 ms frames are measured.
+      let flip = false;
+      const tenAwakeFrames = async () => {
+        if (await asleep()) await page.evaluate((f) => window.origami!.setFoldPercent(f), (flip = !flip) ? 20 : 90);
+        await page.clock.runFor(160);
+      };
       await page.evaluate(() => window.origami!.setStepsPerFrame(1));
       await page.evaluate(() => window.origami!.resume());
-      await page.clock.runFor(16 * 300);
+      for (let i = 0; i < 30; i++) await tenAwakeFrames();
       await page.evaluate(() => window.origami!.setStepsPerFrame(100));
       const auto = page.locator('#leva__root input[id="solver.autoSteps"]');
       await auto.evaluate((el) => (el as HTMLInputElement).click());
       expect(await auto.isChecked()).toBe(true);
       const steps = () => page.locator('#leva__root input[id="solver.stepsPerFrame"]').evaluate((el) => Number((el as HTMLInputElement).value));
-      // Awake, frames of 16 ms (< 18 ms): the controller raises the steps every 10 frames; run until the model sleeps.
-      for (let i = 0; !(await page.evaluate(() => window.origami!.stats())).asleep; i++) {
+      // Awake, frames of 16 ms (< 18 ms): the controller raises the steps every 10 measured frames.
+      for (let i = 0; (await steps()) <= 100; i++) {
+        if (i > 20) throw new Error(`auto steps not raised above 100 in 200 fake frames of 16 ms (now ${await steps()})`);
+        await tenAwakeFrames();
+      }
+      // Then let it come to rest.
+      for (let i = 0; !(await asleep()); i++) {
         if (i > 400) throw new Error('valley fold did not come to rest in 4,000 fake frames');
         await page.clock.runFor(160);
       }
@@ -152,10 +175,11 @@ describe('auto steps per frame', () => {
       // Asleep for 5 s of page time (no frames), then a fold change wakes it.
       await page.clock.runFor(5000);
       await page.evaluate(() => window.origami!.setFoldPercent(70));
-      await page.clock.runFor(16 * 31);
+      // Up to 60 frames of 16 ms, kept awake as above: with the rule the first 10 measured frames already raise the
+      // steps. Without it the 5 s delta lifts the average to ~260 ms, it takes ~100 frames to fall under 18 ms, and
+      // every decision until then cuts by 15 %: the steps stay below beforeSleep for far longer than 60 frames.
+      for (let i = 0; i < 6 && (await steps()) <= beforeSleep; i++) await tenAwakeFrames();
       const afterWake = await steps();
-      // 30 measured frames of 16 ms: three more raises. Without the rule the 5 s delta lifts the average to ~260 ms
-      // and the same three decisions each cut by 15 %.
       expect(afterWake).toBeGreaterThan(beforeSleep);
       expect(errors).toEqual([]);
     } finally {

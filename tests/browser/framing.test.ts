@@ -86,8 +86,13 @@ describe('framing', () => {
     await page.waitForTimeout(300);
     const before = await modelBox(page, 'framing-before-recentre');
     await page.locator('#leva__root').getByRole('button', { name: 're-centre view', exact: true }).click();
-    await page.waitForTimeout(500);
-    const after = await modelBox(page, 'framing-after-recentre');
+    // Re-centre reads the positions asynchronously, then frames them: on a loaded machine that takes a few frames,
+    // so wait (up to 10 s) for the new framing rather than a fixed delay.
+    let after = await modelBox(page, 'framing-after-recentre');
+    for (const t0 = Date.now(); after.fraction <= 1.5 * before.fraction && Date.now() - t0 < 10_000; ) {
+      await page.waitForTimeout(250);
+      after = await modelBox(page, 'framing-after-recentre');
+    }
     // The folded Miura is several times narrower than the flat sheet; framing its bounds must enlarge it clearly.
     // 1.5× the screen area is far above pixel noise and well below what framing the fold gives (~3–4×).
     expect(after.fraction).toBeGreaterThan(1.5 * before.fraction);

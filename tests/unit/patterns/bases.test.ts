@@ -52,6 +52,48 @@ describe('bases against the Origami Simulator patterns (best of the 8 square sym
   });
 });
 
+describe('frog base', () => {
+  const frog = () => lines(load(LIB, 'frog-base.fold'));
+  const ref = () => lines(load(REF, 'frogBase.svg'), true);
+
+  it('agrees with the Origami Simulator frog base on every shared line (31 of 31); only its diagonal BD is not ours', () => {
+    const c = compareLines(frog(), ref(), TOL);
+    // Ours: 8 kites, 4 squash lines through O, 8 K-to-edge-midpoint, 8 K-to-edge, 2 midlines, diagonal AC. The
+    // reference also folds BD, which makes its 16-crease centre break Maekawa (8 M / 8 V); ours leaves BD flat.
+    expect([c.ours, c.theirs, c.matched, c.agree, c.disagree.length, c.oursOnly.length]).toEqual([31, 32, 31, 31, 0, 0]);
+    const bd = c.theirsOnly.map((s) => [s.a, s.b].map((p) => p.map((v) => Math.round(v * 100) / 100)));
+    expect(bd).toHaveLength(1);
+    expect(bd[0].flat().sort()).toEqual([0, 0, 1, 1]); // a corner-to-corner line
+  });
+
+  it('teeth: valley kite creases (as the earlier search gave 7 of 8) cannot agree everywhere, whichever side is up', () => {
+    const isFrogKite = (s: Seg) => {
+      const corner = (p: readonly number[]) => (p[0] === 0 || p[0] === 1) && (p[1] === 0 || p[1] === 1);
+      const len = Math.hypot(s.a[0] - s.b[0], s.a[1] - s.b[1]);
+      // Kite: corner to K, length √((1 − √½)/2) = sin 22.5° = 0.3827; the merged diagonal from a corner is √2.
+      return (corner(s.a) || corner(s.b)) && Math.abs(len - Math.sin(Math.PI / 8)) < 1e-9;
+    };
+    const ours = frog();
+    expect(ours.filter(isFrogKite).map((s) => s.asg)).toEqual(Array(8).fill('M'));
+    const w = compareLines(ours.map((s) => (isFrogKite(s) ? { ...s, asg: 'V' as const } : s)), ref(), TOL);
+    expect(w.matched).toBe(31);
+    expect(w.disagree.length).toBe(8);
+  });
+
+  it('is symmetric under the half turn (every crease maps onto a crease with the same M/V)', () => {
+    const segs = normalisedCreases(load(LIB, 'frog-base.fold'), false);
+    // 12-decimal coordinates in the file: 1e-9 is far above their rounding.
+    const same = (p: readonly number[], q: readonly number[]) => Math.hypot(p[0] - q[0], p[1] - q[1]) < 1e-9;
+    for (const s of segs) {
+      const a = [1 - s.a[0], 1 - s.a[1]], b = [1 - s.b[0], 1 - s.b[1]];
+      const img = segs.find((t) => (same(a, t.a) && same(b, t.b)) || (same(a, t.b) && same(b, t.a)));
+      expect(img, `half-turn image of (${s.a})–(${s.b})`).toBeDefined();
+      expect(img!.asg).toBe(s.asg);
+    }
+    expect(segs.length).toBeGreaterThanOrEqual(31);
+  });
+});
+
 describe('bird base inside the crane', () => {
   it('every bird-base crease lies on a crane crease with the same M/V (the spine AC excepted: reverse folds flip it)', () => {
     const bird = normalisedCreases(load(LIB, 'bird-base.fold'), false);

@@ -24,5 +24,5 @@ for (const f of files) {
 }
 if (retried.length) console.log(`browser: RETRIED files: ${retried.join(', ')}`);
 if (failed.length) console.log(`browser: FAILED files: ${failed.join(', ')}`);
-console.log(`browser test files: ${passed} passed, ${failed.length} failed`);
+console.log(`browser: ${passed} passed, ${failed.length} failed`);
 process.exit(failed.length ? 1 : 0);

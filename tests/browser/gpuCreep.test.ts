@@ -2,20 +2,15 @@
 // app/shaders/node.frag.glsl): on a 4×4 Miura the plain float32 update freezes at ~4e-4 panel lengths from the
 // Newton reference (every |dt·v| below half an ulp of |x|: bench/f32Creep.ts reproduces it in node, 3.996e-4 from
 // step ~13,000 on, 100 % of updates lost), while the compensated one keeps converging as float64 does.
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
+import { useLabPage } from './labPage';
 
-let h: Harness;
 let page: Page;
 let errors: string[];
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/bench.html'));
-  await page.waitForFunction(() => !!window.lab);
-});
-afterAll(async () => {
-  await h?.close();
+useLabPage((p, e) => {
+  page = p;
+  errors = e;
 });
 
 /** Error (panel lengths) of the GPU explicit solver vs the Newton reference after `steps`, from flat. */

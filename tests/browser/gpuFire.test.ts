@@ -1,19 +1,14 @@
 // GPU FIRE (app/gpgpu/GpuFireSolver.ts, float32, WebGL2 under SwiftShader) against H's CPU FIRE (float64,
 // app/model/fireSolver.ts) and D's Newton reference (app/model/staticSolver.ts), in the solver lab page.
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
+import { useLabPage } from './labPage';
 
-let h: Harness;
 let page: Page;
 let errors: string[];
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/bench.html'));
-  await page.waitForFunction(() => !!window.lab);
-});
-afterAll(async () => {
-  await h?.close();
+useLabPage((p, e) => {
+  page = p;
+  errors = e;
 });
 
 /** float32 unit roundoff. */

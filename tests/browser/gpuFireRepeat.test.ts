@@ -2,20 +2,15 @@
 // a run at other material in between (the benchmark's order), gives the same trajectory bit for bit — FIRE's
 // decisions, the health monitor's and the positions. (A bench row once froze at the flat state; this pins down
 // that nothing carried between runs or timing of the async health reads changes the result.)
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
+import { useLabPage } from './labPage';
 
-let h: Harness;
 let page: Page;
 let errors: string[];
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/bench.html'));
-  await page.waitForFunction(() => !!window.lab);
-});
-afterAll(async () => {
-  await h?.close();
+useLabPage((p, e) => {
+  page = p;
+  errors = e;
 });
 
 const STIFF = { EA: 1e5, kFold: 0.1, kFacet: 1e4 };

@@ -1,19 +1,14 @@
 // GPU heavy ball (app/gpgpu/GpuHeavyBallSolver.ts, float32 under WebGL2) against H's CPU heavy ball (float64,
 // app/model/heavyBall.ts) step for step, and against the Newton reference (app/model/staticSolver.ts).
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
+import { useLabPage } from './labPage';
 
-let h: Harness;
 let page: Page;
 let errors: string[];
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/bench.html'));
-  await page.waitForFunction(() => !!window.lab);
-});
-afterAll(async () => {
-  await h?.close();
+useLabPage((p, e) => {
+  page = p;
+  errors = e;
 });
 
 /** float32 unit roundoff. */

@@ -3,20 +3,15 @@
 import { readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
+import { useLabPage } from './labPage';
 
-let h: Harness;
 let page: Page;
 let errors: string[];
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/bench.html'));
-  await page.waitForFunction(() => !!window.lab);
-});
-afterAll(async () => {
-  await h?.close();
+useLabPage((p, e) => {
+  page = p;
+  errors = e;
 });
 
 /** float32 unit roundoff: |fl(x) − x| ≤ ε|x|. */

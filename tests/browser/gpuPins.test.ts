@@ -1,19 +1,14 @@
 // Pins and pulls on the GPU solver: a fixed pin sits exactly at its target; moving the target each frame drags
 // the sheet, the same way the float64 CPU solver does.
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
+import { useLabPage } from './labPage';
 
-let h: Harness;
 let page: Page;
 let errors: string[];
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/bench.html'));
-  await page.waitForFunction(() => !!window.lab);
-});
-afterAll(async () => {
-  await h?.close();
+useLabPage((p, e) => {
+  page = p;
+  errors = e;
 });
 
 const EPS32 = 2 ** -24;

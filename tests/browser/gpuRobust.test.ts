@@ -1,19 +1,14 @@
 // Robustness of the GPU solver: stiff material with the default dt rule, no damping, fold percent jumping to
 // ±100 % — never a NaN in the positions texture that is rendered; an unstable dt is caught on the GPU and recovered.
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
+import { useLabPage } from './labPage';
 
-let h: Harness;
 let page: Page;
 let errors: string[];
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/bench.html'));
-  await page.waitForFunction(() => !!window.lab);
-});
-afterAll(async () => {
-  await h?.close();
+useLabPage((p, e) => {
+  page = p;
+  errors = e;
 });
 
 /** Steps in chunks, reading the rendered position texture back after each: returns the count of non-finite reads. */

@@ -1,34 +1,21 @@
 // The paper's explicit dynamics in float64: semi-implicit Euler (velocity, then position), dt from eqs. 7–8,
 // beam damping c = 2ζ√(k m) on the relative velocity of the beam's two nodes. The reference the GPU solver
 // is held to.
-import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from './types.ts';
-import { createEvalState, evaluate, type EvalState } from './forces.ts';
+import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
+import { evaluate } from './forces.ts';
 import { timeStep } from './dt.ts';
+import { CpuSolverBase } from './cpuSolverBase.ts';
 
-export class CpuSolver implements Solver {
+export class CpuSolver extends CpuSolverBase implements Solver {
   readonly name = 'cpu-explicit-f64';
-  private model: OrigamiModel | null = null;
-  private params: SolverParams = { ...DEFAULT_PARAMS };
-  private foldFraction = 0;
-  private x = new Float64Array(0);
-  private v = new Float64Array(0);
-  private f = new Float64Array(0);
-  private state: EvalState = { creaseAngle: new Float64Array(0) };
   private damping = new Float64Array(0);
-  private dt = 0;
   private lastEnergy = 0;
-  private pinNode = new Int32Array(0);
-  private pinTarget = new Float64Array(0);
-  private pinStiffness = new Float64Array(0); // Infinity = fixed
-  /** Steps taken since load/reset. */
-  steps = 0;
+  // Fixed pins as given: no validation here (FireSolver has it).
+  private fixedNode = new Int32Array(0);
+  private fixedTarget = new Float64Array(0);
 
   load(model: OrigamiModel): void {
-    this.model = model;
-    this.x = Float64Array.from(model.restPositions);
-    this.v = new Float64Array(3 * model.nodeCount);
-    this.f = new Float64Array(3 * model.nodeCount);
-    this.state = createEvalState(model);
+    this.loadState(model);
     this.damping = new Float64Array(model.beamCount);
     this.setPins([]);
     this.setParams({});
@@ -52,9 +39,10 @@ export class CpuSolver implements Solver {
   }
 
   setPins(pins: readonly Pin[]): void {
-    this.pinNode = Int32Array.from(pins, (p) => p.node);
-    this.pinTarget = Float64Array.from(pins.flatMap((p) => [p.x, p.y, p.z]));
-    this.pinStiffness = Float64Array.from(pins, (p) => p.stiffness ?? Infinity);
+    this.setPulls(pins);
+    const fixed = pins.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
+    this.fixedNode = Int32Array.from(fixed, (p) => p.node);
+    this.fixedTarget = Float64Array.from(fixed.flatMap((p) => [p.x, p.y, p.z]));
     this.applyFixedPins();
   }
 
@@ -75,12 +63,7 @@ export class CpuSolver implements Solver {
           f[q + d] -= df;
         }
       }
-      for (let t = 0; t < this.pinNode.length; t++) {
-        const k = this.pinStiffness[t];
-        if (!Number.isFinite(k)) continue;
-        const o = 3 * this.pinNode[t];
-        for (let d = 0; d < 3; d++) f[o + d] += k * (this.pinTarget[3 * t + d] - x[o + d]);
-      }
+      this.addPullForces();
       for (let node = 0; node < m.nodeCount; node++) {
         const w = dt / mass[node];
         const o = 3 * node;
@@ -90,10 +73,6 @@ export class CpuSolver implements Solver {
       this.applyFixedPins();
       this.steps++;
     }
-  }
-
-  async readPositions(): Promise<Float64Array> {
-    return Float64Array.from(this.x);
   }
 
   reset(): void {
@@ -106,37 +85,13 @@ export class CpuSolver implements Solver {
     this.steps = 0;
   }
 
-  dispose(): void {
-    this.model = null;
-  }
-
-  // Synchronous access for node code (metrics, CLI, tests).
-  get positions(): Float64Array {
-    return this.x;
-  }
-  get velocities(): Float64Array {
-    return this.v;
-  }
   /** Forces of the last step: elastic + damping + pulls (pinned nodes included, as computed). */
   get forces(): Float64Array {
     return this.f;
   }
-  get timeStep(): number {
-    return this.dt;
-  }
-  get foldPercent(): number {
-    return this.foldFraction * 100;
-  }
-  get currentParams(): Readonly<SolverParams> {
-    return this.params;
-  }
   /** Elastic energy at the start of the last step. */
   get potentialEnergy(): number {
     return this.lastEnergy;
-  }
-  /** Unwrapped fold angle per crease as of the last step. */
-  get creaseAngles(): Float64Array {
-    return this.state.creaseAngle;
   }
   /** Starts from the given positions (xyz per node, internal frame) with the given velocities or zero. */
   setState(positions: Float64Array, velocities?: Float64Array): void {
@@ -147,11 +102,10 @@ export class CpuSolver implements Solver {
   }
 
   private applyFixedPins(): void {
-    for (let t = 0; t < this.pinNode.length; t++) {
-      if (Number.isFinite(this.pinStiffness[t])) continue;
-      const o = 3 * this.pinNode[t];
+    for (let t = 0; t < this.fixedNode.length; t++) {
+      const o = 3 * this.fixedNode[t];
       for (let d = 0; d < 3; d++) {
-        this.x[o + d] = this.pinTarget[3 * t + d];
+        this.x[o + d] = this.fixedTarget[3 * t + d];
         this.v[o + d] = 0;
       }
     }

@@ -14,10 +14,12 @@
 // Restart rule: any change of fold percent, pins or params (a changed value, not a repeated one) sets v = 0,
 // α = α_start, dt = dt_start and the P > 0 count to 0; params and pulls also recompute the masses. The old
 // momentum belongs to the old energy landscape; keeping it overshoots the new minimum.
-import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from './types.ts';
-import { createEvalState, evaluate, type EvalState } from './forces.ts';
+import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
+import { evaluate } from './forces.ts';
+import { CpuSolverBase } from './cpuSolverBase.ts';
 import { gershgorinMasses } from './nodeMasses.ts';
 import { residual } from './metrics.ts';
+import { samePins } from './samePins.ts';
 
 export interface FireOptions {
   /** First step, in units of the Gershgorin-stable step (ω_max ≤ 1, so Euler is stable below 2). */
@@ -58,53 +60,36 @@ export interface RelaxResult {
   converged: boolean;
 }
 
-export class FireSolver implements Solver {
+export class FireSolver extends CpuSolverBase implements Solver {
   readonly name: string = 'cpu-fire-f64';
-  protected model: OrigamiModel | null = null;
-  protected params: SolverParams = { ...DEFAULT_PARAMS };
-  protected foldFraction = 0;
-  protected x = new Float64Array(0);
-  protected v = new Float64Array(0);
-  protected f = new Float64Array(0);
   protected mass = new Float64Array(0);
   /** Last positions whose forces were finite: a non-finite evaluation falls back to them. */
   protected xSafe = new Float64Array(0);
-  protected state: EvalState = { creaseAngle: new Float64Array(0) };
   protected angleSafe = new Float64Array(0);
   protected fixed = new Uint8Array(0);
   protected pins: Pin[] = [];
   protected fixedPins: Pin[] = [];
-  protected pullNode = new Int32Array(0);
-  protected pullTarget = new Float64Array(0);
-  protected pullK = new Float64Array(0);
   protected readonly opts: FireOptions;
-  protected dt = 1;
   protected alpha = 0.1;
   protected positiveSteps = 0;
   /** ‖F‖₂ over free nodes at the start of the last step (pulls included). */
   lastForceNorm = Infinity;
   /** Elastic energy at the start of the last step. */
   lastEnergy = 0;
-  /** Steps since load/reset. */
-  steps = 0;
   /** Restarts caused by P ≤ 0 since load/reset (a diagnostic). */
   restarts = 0;
 
   constructor(opts: Partial<FireOptions> = {}) {
+    super();
     this.opts = { ...FIRE_DEFAULTS, ...opts };
     this.restart();
   }
 
   load(model: OrigamiModel): void {
-    this.model = model;
-    const n3 = 3 * model.nodeCount;
-    this.x = Float64Array.from(model.restPositions);
+    this.loadState(model);
     this.xSafe = Float64Array.from(model.restPositions);
-    this.v = new Float64Array(n3);
-    this.f = new Float64Array(n3);
     this.mass = new Float64Array(model.nodeCount);
     this.fixed = new Uint8Array(model.nodeCount);
-    this.state = createEvalState(model);
     this.angleSafe = Float64Array.from(model.creaseRestAngle);
     this.steps = 0;
     this.restarts = 0;
@@ -167,10 +152,6 @@ export class FireSolver implements Solver {
     return { steps: taken, residual: rel.relative, converged: rel.relative <= tol };
   }
 
-  async readPositions(): Promise<Float64Array> {
-    return Float64Array.from(this.x);
-  }
-
   reset(): void {
     const m = this.model;
     if (!m) return;
@@ -184,34 +165,11 @@ export class FireSolver implements Solver {
     this.restart();
   }
 
-  dispose(): void {
-    this.model = null;
-  }
-
-  // Synchronous access for node code (metrics, bench, tests).
-  get positions(): Float64Array {
-    return this.x;
-  }
-  get velocities(): Float64Array {
-    return this.v;
-  }
   get masses(): Float64Array {
     return this.mass;
   }
-  get timeStep(): number {
-    return this.dt;
-  }
   get mixing(): number {
     return this.alpha;
-  }
-  get creaseAngles(): Float64Array {
-    return this.state.creaseAngle;
-  }
-  get currentParams(): Readonly<SolverParams> {
-    return this.params;
-  }
-  get foldPercent(): number {
-    return this.foldFraction * 100;
   }
 
   /** Starts from the given positions and unwrapped angles (default: unwrapped against the current ones), v = 0. */
@@ -244,12 +202,7 @@ export class FireSolver implements Solver {
   protected computeForces(m: OrigamiModel): boolean {
     const { x, f } = this;
     this.lastEnergy = evaluate(m, this.params, this.foldFraction, x, f, this.state);
-    for (let t = 0; t < this.pullNode.length; t++) {
-      const o = 3 * this.pullNode[t], k = this.pullK[t];
-      f[o] += k * (this.pullTarget[3 * t] - x[o]);
-      f[o + 1] += k * (this.pullTarget[3 * t + 1] - x[o + 1]);
-      f[o + 2] += k * (this.pullTarget[3 * t + 2] - x[o + 2]);
-    }
+    this.addPullForces();
     let f2 = 0;
     for (let v = 0; v < m.nodeCount; v++) {
       const o = 3 * v;
@@ -344,10 +297,7 @@ export class FireSolver implements Solver {
         Number.isFinite(p.x) && Number.isFinite(p.y) && Number.isFinite(p.z) && !((p.stiffness ?? Infinity) < 0),
     );
     this.pins = pins.map((p) => ({ ...p }));
-    const pulls = ok.filter((p) => Number.isFinite(p.stiffness ?? Infinity));
-    this.pullNode = Int32Array.from(pulls, (p) => p.node);
-    this.pullTarget = Float64Array.from(pulls.flatMap((p) => [p.x, p.y, p.z]));
-    this.pullK = Float64Array.from(pulls, (p) => p.stiffness as number);
+    this.setPulls(ok);
     this.fixed.fill(0);
     this.fixedPins = ok.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
     for (const p of this.fixedPins) this.fixed[p.node] = 1;
@@ -362,15 +312,4 @@ export class FireSolver implements Solver {
       this.v[o] = this.v[o + 1] = this.v[o + 2] = 0;
     }
   }
-}
-
-function samePins(a: readonly Pin[], b: readonly Pin[]): boolean {
-  if (a.length !== b.length) return false;
-  for (let t = 0; t < a.length; t++) {
-    const p = a[t], q = b[t];
-    if (p.node !== q.node || p.x !== q.x || p.y !== q.y || p.z !== q.z || (p.stiffness ?? Infinity) !== (q.stiffness ?? Infinity)) {
-      return false;
-    }
-  }
-  return true;
 }

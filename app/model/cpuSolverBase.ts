@@ -1,0 +1,78 @@
+// What the float64 CPU solvers (CpuSolver, FireSolver and its subclasses) share: the state arrays, the pulls
+// (pins with a finite stiffness: a spring toward the target), and synchronous access for node code (metrics, CLI,
+// bench, tests). Fixed pins stay with each solver: the explicit one takes pins as given, FIRE validates them first.
+import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from './types.ts';
+import { createEvalState, type EvalState } from './forces.ts';
+
+export abstract class CpuSolverBase {
+  protected model: OrigamiModel | null = null;
+  protected params: SolverParams = { ...DEFAULT_PARAMS };
+  protected foldFraction = 0;
+  protected x = new Float64Array(0);
+  protected v = new Float64Array(0);
+  protected f = new Float64Array(0);
+  protected state: EvalState = { creaseAngle: new Float64Array(0) };
+  protected dt = 0;
+  protected pullNode = new Int32Array(0);
+  protected pullTarget = new Float64Array(0);
+  protected pullK = new Float64Array(0);
+  /** Steps taken since load/reset. */
+  steps = 0;
+
+  /** Rest positions, zero velocities and forces, crease angles at rest. */
+  protected loadState(model: OrigamiModel): void {
+    this.model = model;
+    this.x = Float64Array.from(model.restPositions);
+    this.v = new Float64Array(3 * model.nodeCount);
+    this.f = new Float64Array(3 * model.nodeCount);
+    this.state = createEvalState(model);
+  }
+
+  /** The pins with a finite stiffness become the pulls, in their given order. */
+  protected setPulls(pins: readonly Pin[]): void {
+    const pulls = pins.filter((p) => Number.isFinite(p.stiffness ?? Infinity));
+    this.pullNode = Int32Array.from(pulls, (p) => p.node);
+    this.pullTarget = Float64Array.from(pulls.flatMap((p) => [p.x, p.y, p.z]));
+    this.pullK = Float64Array.from(pulls, (p) => p.stiffness as number);
+  }
+
+  /** Adds each pull's spring force k (target − x) to f. */
+  protected addPullForces(): void {
+    const { x, f, pullNode, pullTarget, pullK } = this;
+    for (let t = 0; t < pullNode.length; t++) {
+      const o = 3 * pullNode[t], k = pullK[t];
+      f[o] += k * (pullTarget[3 * t] - x[o]);
+      f[o + 1] += k * (pullTarget[3 * t + 1] - x[o + 1]);
+      f[o + 2] += k * (pullTarget[3 * t + 2] - x[o + 2]);
+    }
+  }
+
+  async readPositions(): Promise<Float64Array> {
+    return Float64Array.from(this.x);
+  }
+
+  dispose(): void {
+    this.model = null;
+  }
+
+  // Synchronous access for node code (metrics, CLI, bench, tests).
+  get positions(): Float64Array {
+    return this.x;
+  }
+  get velocities(): Float64Array {
+    return this.v;
+  }
+  get timeStep(): number {
+    return this.dt;
+  }
+  get foldPercent(): number {
+    return this.foldFraction * 100;
+  }
+  get currentParams(): Readonly<SolverParams> {
+    return this.params;
+  }
+  /** Unwrapped fold angle per crease as of the last step. */
+  get creaseAngles(): Float64Array {
+    return this.state.creaseAngle;
+  }
+}

@@ -4,8 +4,8 @@ import { ASSIGNMENTS, FoldError } from '../fold/types.ts';
 import type { PatternFormat } from '../fold/types.ts';
 import { importPattern } from '../fold/import.ts';
 import { creasePatternToFold, stringifyFold } from '../fold/exportFold.ts';
-import { ArgError, parseArgs, processIo } from './args.ts';
-import type { CliIo } from './args.ts';
+import { processIo, type CliIo } from './args.ts';
+import { fail, parseCommandArgs, readInput, runCommand, writeOutput, errorText } from './command.ts';
 
 const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|svg|cp|opx] [--epsilon E]
   Reads IN (.fold, .svg, .cp or .opx; '-' reads standard input), planarizes, builds faces and triangulates,
@@ -20,45 +20,27 @@ Exit status: 0 ok, 2 bad input or arguments (one line on stderr naming the file 
 const SPEC = { out: 'string', format: 'string', epsilon: 'number', help: 'boolean' } as const;
 const FORMATS: readonly PatternFormat[] = ['fold', 'svg', 'cp', 'opx'];
 
-export async function run(args: string[], io: CliIo = processIo): Promise<number> {
-  const fail = (message: string) => {
-    io.stderr(`convert: ${message.replace(/\s*\n\s*/g, ' ')}\n`);
-    return 2;
-  };
-  let parsed;
-  try {
-    parsed = parseArgs(args, SPEC);
-  } catch (e) {
-    if (e instanceof ArgError) return fail(`${e.message} (see convert --help)`);
-    throw e;
-  }
+export function run(args: string[], io: CliIo = processIo): Promise<number> {
+  return runCommand('convert', io, () => convert(args, io));
+}
+
+async function convert(args: string[], io: CliIo): Promise<number> {
+  const parsed = parseCommandArgs('convert', args, SPEC, HELP, io);
+  if (!parsed) return 0;
   const { flags, positional } = parsed;
-  if (flags.help) {
-    io.stdout(HELP + '\n');
-    return 0;
-  }
-  if (positional.length !== 1) return fail(`expected one input file, got ${positional.length} (see convert --help)`);
+  if (positional.length !== 1) fail(`expected one input file, got ${positional.length} (see convert --help)`);
   const format = flags.format as PatternFormat | undefined;
-  if (format !== undefined && !FORMATS.includes(format)) return fail(`--format must be one of ${FORMATS.join(', ')}, got "${format}"`);
-  if (flags.epsilon !== undefined && !(flags.epsilon >= 0)) return fail(`--epsilon must be ≥ 0, got ${flags.epsilon}`);
+  if (format !== undefined && !FORMATS.includes(format)) fail(`--format must be one of ${FORMATS.join(', ')}, got "${format}"`);
+  if (flags.epsilon !== undefined && !(flags.epsilon >= 0)) fail(`--epsilon must be ≥ 0, got ${flags.epsilon}`);
 
-  const input = positional[0];
-  const filename = input === '-' ? 'stdin' : input;
-  let text: string;
-  try {
-    text = await io.readText(input);
-  } catch (e) {
-    return fail(`cannot read ${filename}: ${errorText(e)}`);
-  }
-
+  const { filename, text } = await readInput(io, positional[0]);
   let result;
   try {
     result = importPattern(text, { filename, format, epsilon: flags.epsilon });
   } catch (e) {
-    if (e instanceof FoldError) return fail(e.message);
+    if (e instanceof FoldError) fail(e.message);
     // Anything else is a bug in an importer, but the user still gets one line naming the file.
-    fail(`${filename}: internal error while importing: ${errorText(e)}`);
-    return 1;
+    fail(`${filename}: internal error while importing: ${errorText(e)}`, 1);
   }
   const cp = result.fold;
   const assignments = Object.fromEntries(ASSIGNMENTS.map((a) => [a, 0])) as Record<string, number>;
@@ -78,15 +60,7 @@ export async function run(args: string[], io: CliIo = processIo): Promise<number
     io.stderr(JSON.stringify(summary) + '\n');
     return 0;
   }
-  try {
-    await io.writeText(flags.out, fold);
-  } catch (e) {
-    return fail(`cannot write ${flags.out}: ${errorText(e)}`);
-  }
+  await writeOutput(io, flags.out, fold);
   io.stdout(JSON.stringify(summary) + '\n');
   return 0;
-}
-
-function errorText(e: unknown): string {
-  return e instanceof Error ? e.message : String(e);
 }

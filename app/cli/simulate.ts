@@ -9,7 +9,8 @@ import { CpuSolver } from '../model/cpuSolver.ts';
 import { solveStatic } from '../model/staticSolver.ts';
 import { beamStrain, creaseAngles, foldAngleErrors, maxMean, residual } from '../model/metrics.ts';
 import { DEFAULT_PARAMS, type SolverParams } from '../model/types.ts';
-import { ArgError, parseArgs, processIo, type CliIo } from './args.ts';
+import { processIo, type CliIo } from './args.ts';
+import { fail, parseCommandArgs, readInput, runCommand, writeOutput } from './command.ts';
 
 const HELP = `usage: npm run cli -- simulate IN --fold-percent P --out OUT.fold [options]
   Folds IN (.fold, .svg, .cp or .opx) with the CPU solver (float64) and writes the crease pattern with its
@@ -48,40 +49,31 @@ const SPEC = {
 /** Residual is checked every this many explicit steps (a residual costs about two steps). */
 const CHECK_EVERY = 100;
 
-export async function run(args: string[], io: CliIo = processIo): Promise<number> {
-  const fail = (message: string, code = 2) => {
-    io.stderr(`simulate: ${message.replace(/\s*\n\s*/g, ' ')}\n`);
-    return code;
-  };
-  let parsed;
-  try {
-    parsed = parseArgs(args, SPEC);
-  } catch (e) {
-    if (e instanceof ArgError) return fail(`${e.message} (see simulate --help)`);
-    throw e;
-  }
+export function run(args: string[], io: CliIo = processIo): Promise<number> {
+  return runCommand('simulate', io, () => simulate(args, io));
+}
+
+async function simulate(args: string[], io: CliIo): Promise<number> {
+  const parsed = parseCommandArgs('simulate', args, SPEC, HELP, io);
+  if (!parsed) return 0;
   const { flags, positional } = parsed;
-  if (flags.help) {
-    io.stdout(HELP + '\n');
-    return 0;
-  }
-  if (positional.length !== 1) return fail(`expected one input file, got ${positional.length} (see simulate --help)`);
+  if (positional.length !== 1) fail(`expected one input file, got ${positional.length} (see simulate --help)`);
   const percent = flags['fold-percent'];
-  if (percent === undefined) return fail('--fold-percent is required (-100 … 100)');
-  if (!(percent >= -100 && percent <= 100)) return fail(`--fold-percent must be in -100 … 100, got ${percent}`);
-  if (flags.out === undefined) return fail('--out OUT.fold is required');
+  if (percent === undefined) fail('--fold-percent is required (-100 … 100)');
+  if (!(percent >= -100 && percent <= 100)) fail(`--fold-percent must be in -100 … 100, got ${percent}`);
+  if (flags.out === undefined) fail('--out OUT.fold is required');
   const solverName = flags.solver ?? 'explicit';
   if (solverName !== 'explicit' && solverName !== 'static') {
-    return fail(`--solver must be explicit or static, got "${solverName}"`);
+    fail(`--solver must be explicit or static, got "${solverName}"`);
   }
-  if (flags.steps !== undefined && flags['until-converged']) return fail('give --steps or --until-converged, not both');
+  if (flags.steps !== undefined && flags['until-converged']) fail('give --steps or --until-converged, not both');
   if (flags.steps !== undefined && !(Number.isInteger(flags.steps) && flags.steps >= 0)) {
-    return fail(`--steps must be a whole number ≥ 0, got ${flags.steps}`);
+    fail(`--steps must be a whole number ≥ 0, got ${flags.steps}`);
   }
   const maxSteps = flags['max-steps'] ?? 2_000_000;
-  if (!(Number.isInteger(maxSteps) && maxSteps > 0)) return fail(`--max-steps must be a whole number > 0, got ${maxSteps}`);
+  if (!(Number.isInteger(maxSteps) && maxSteps > 0)) fail(`--max-steps must be a whole number > 0, got ${maxSteps}`);
   const tol = flags.tol ?? (solverName === 'static' ? 1e-9 : 1e-6);
-  if (!(tol > 0)) return fail(`--tol must be > 0, got ${tol}`);
+  if (!(tol > 0)) fail(`--tol must be > 0, got ${tol}`);
   const params: SolverParams = { ...DEFAULT_PARAMS };
   const numeric: [keyof typeof SPEC, keyof SolverParams, boolean][] = [
     ['ea', 'EA', true],
@@ -94,24 +86,17 @@ export async function run(args: string[], io: CliIo = processIo): Promise<number
   for (const [flag, key, positive] of numeric) {
     const v = flags[flag] as number | undefined;
     if (v === undefined) continue;
-    if (positive ? !(v > 0) : !(v >= 0)) return fail(`--${flag} must be ${positive ? '> 0' : '≥ 0'}, got ${v}`);
+    if (positive ? !(v > 0) : !(v >= 0)) fail(`--${flag} must be ${positive ? '> 0' : '≥ 0'}, got ${v}`);
     params[key] = v;
   }
 
-  const input = positional[0];
-  const filename = input === '-' ? 'stdin' : input;
-  let text: string;
-  try {
-    text = await io.readText(input);
-  } catch (e) {
-    return fail(`cannot read ${filename}: ${errorText(e)}`);
-  }
+  const { filename, text } = await readInput(io, positional[0]);
   let cp, model;
   try {
     cp = importPattern(text, { filename }).fold;
     model = compileModel(cp);
   } catch (e) {
-    if (e instanceof FoldError) return fail(e.message.startsWith(filename) ? e.message : `${filename}: ${e.message}`);
+    if (e instanceof FoldError) fail(e.message.startsWith(filename) ? e.message : `${filename}: ${e.message}`);
     throw e;
   }
 
@@ -153,7 +138,7 @@ export async function run(args: string[], io: CliIo = processIo): Promise<number
   }
   const wallTimeMs = performance.now() - t0;
   if (!positions.every(Number.isFinite)) {
-    return fail(`${filename}: the simulation diverged (non-finite positions after ${steps} steps); try a smaller --dt-factor`, 1);
+    fail(`${filename}: the simulation diverged (non-finite positions after ${steps} steps); try a smaller --dt-factor`, 1);
   }
 
   const strain = maxMean(beamStrain(model, positions));
@@ -162,11 +147,7 @@ export async function run(args: string[], io: CliIo = processIo): Promise<number
   for (let v = 0; v < model.nodeCount; v++) {
     for (let d = 0; d < 3; d++) coords[3 * v + d] = positions[3 * v + d] * model.scale + model.center[d];
   }
-  try {
-    await io.writeText(flags.out, stringifyFold(foldedStateToFold(cp, coords)));
-  } catch (e) {
-    return fail(`cannot write ${flags.out}: ${errorText(e)}`);
-  }
+  await writeOutput(io, flags.out, stringifyFold(foldedStateToFold(cp, coords)));
   const report = {
     file: filename,
     out: flags.out,
@@ -186,17 +167,7 @@ export async function run(args: string[], io: CliIo = processIo): Promise<number
     creases: model.creaseCount,
     faces: model.faceCount,
   };
-  if (flags.report !== undefined) {
-    try {
-      await io.writeText(flags.report, JSON.stringify(report, null, 2) + '\n');
-    } catch (e) {
-      return fail(`cannot write ${flags.report}: ${errorText(e)}`);
-    }
-  }
+  if (flags.report !== undefined) await writeOutput(io, flags.report, JSON.stringify(report, null, 2) + '\n');
   io.stdout(JSON.stringify(report) + '\n');
   return 0;
-}
-
-function errorText(e: unknown): string {
-  return e instanceof Error ? e.message : String(e);
 }

@@ -4,30 +4,12 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { ArgError, parseArgs } from '../../../app/cli/args.ts';
-import type { CliIo } from '../../../app/cli/args.ts';
 import { run } from '../../../app/cli/convert.ts';
 import { parseFold } from '../../../app/fold/parseFold.ts';
+import { memoryIo } from './memoryIo.ts';
 
 const ROOT = join(__dirname, '../../..');
 const REFERENCE = join(ROOT, '../shared/patterns/reference');
-
-/** In-memory io: files in a map, output captured. */
-function memoryIo(files: Record<string, string> = {}) {
-  const out = { stdout: '', stderr: '', written: {} as Record<string, string> };
-  const io: CliIo = {
-    stdout: (t) => void (out.stdout += t),
-    stderr: (t) => void (out.stderr += t),
-    readText: async (p) => {
-      if (p in files) return files[p];
-      throw new Error(`ENOENT: no such file or directory, open '${p}'`);
-    },
-    writeText: async (p, t) => {
-      if (p.startsWith('/nonexistent/')) throw new Error(`ENOENT: no such file or directory, open '${p}'`);
-      out.written[p] = t;
-    },
-  };
-  return { io, out };
-}
 
 const square = JSON.stringify({
   vertices_coords: [[0, 0], [1, 0], [1, 1], [0, 1]],

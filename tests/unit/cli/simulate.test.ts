@@ -1,24 +1,10 @@
 // simulate CLI: folds a Miura FOLD to its closed-form state (static and explicit), writes FOLD + report,
 // and rejects bad arguments with exit 2.
 import { describe, expect, it } from 'vitest';
-import type { CliIo } from '../../../app/cli/args.ts';
 import { run } from '../../../app/cli/simulate.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { alignedError } from '../../../app/model/metrics.ts';
-
-function memoryIo(files: Record<string, string> = {}) {
-  const out = { stdout: '', stderr: '', written: {} as Record<string, string> };
-  const io: CliIo = {
-    stdout: (t) => void (out.stdout += t),
-    stderr: (t) => void (out.stderr += t),
-    readText: async (p) => {
-      if (p in files) return files[p];
-      throw new Error(`ENOENT: no such file or directory, open '${p}'`);
-    },
-    writeText: async (p, t) => void (out.written[p] = t),
-  };
-  return { io, out };
-}
+import { memoryIo } from './memoryIo.ts';
 
 // A 2×2 Miura in pattern units with an offset (so a lost center or scale shows), rigid-path angles at θ 35°.
 const a = 1.5, b = 2;
@@ -94,5 +80,24 @@ describe('simulate', () => {
       expect(out.stderr.trim().split('\n')).toHaveLength(1);
       expect(Object.keys(out.written)).toHaveLength(0);
     }
+  });
+  it('a diverged run exits 1 with one line and writes nothing', async () => {
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    expect(await run(['miura.fold', '--fold-percent', '90', '--out', 'o.fold', '--steps', '400', '--dt-factor', '30'], io)).toBe(1);
+    expect(out.stderr).toMatch(/^simulate: miura\.fold: the simulation diverged \(non-finite positions after 400 steps\)/);
+    expect(out.stderr.trim().split('\n')).toHaveLength(1);
+    expect(Object.keys(out.written)).toHaveLength(0);
+  });
+  it('an unwritable --report exits 2 after the FOLD is written', async () => {
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    expect(await run(['miura.fold', '--fold-percent', '50', '--out', 'o.fold', '--steps', '5', '--report', '/nonexistent/r.json'], io)).toBe(2);
+    expect(out.stderr).toMatch(/^simulate: cannot write \/nonexistent\/r\.json/);
+    expect(Object.keys(out.written)).toEqual(['o.fold']);
+    expect(out.stdout).toBe('');
+  });
+  it('--help prints the usage and exits 0', async () => {
+    const { io, out } = memoryIo();
+    expect(await run(['--help'], io)).toBe(0);
+    expect(out.stdout).toMatch(/^usage: npm run cli -- simulate IN/);
   });
 });

@@ -1,0 +1,20 @@
+// In-memory CliIo for the command tests: input files from a map, output captured; a path under /nonexistent/
+// cannot be written.
+import type { CliIo } from '../../../app/cli/args.ts';
+
+export function memoryIo(files: Record<string, string> = {}) {
+  const out = { stdout: '', stderr: '', written: {} as Record<string, string> };
+  const io: CliIo = {
+    stdout: (t) => void (out.stdout += t),
+    stderr: (t) => void (out.stderr += t),
+    readText: async (p) => {
+      if (p in files) return files[p];
+      throw new Error(`ENOENT: no such file or directory, open '${p}'`);
+    },
+    writeText: async (p, t) => {
+      if (p.startsWith('/nonexistent/')) throw new Error(`ENOENT: no such file or directory, open '${p}'`);
+      out.written[p] = t;
+    },
+  };
+  return { io, out };
+}

@@ -119,7 +119,7 @@ export function planarize(
   dedupe(ev, asg, ang, alive, stats);
 
   // 3. Split at T-junctions and crossings until nothing changes.
-  const st = new Float64Array(2);
+  const crossing = new Float64Array(2);
   let round = 0;
   for (;;) {
     if (round++ >= MAX_ROUNDS) {
@@ -174,14 +174,8 @@ export function planarize(
         const es = egrid.cells.get(key);
         if (!es) return;
         for (const f of es) {
-          if (f <= e || stamp[f] === e) continue;
-          stamp[f] = e;
-          const c = ev[2 * f], d = ev[2 * f + 1];
-          if (c === a || c === b || d === a || d === b) continue;
-          const cx = xy[2 * c], cy = xy[2 * c + 1], dx = xy[2 * d], dy = xy[2 * d + 1];
-          if (!segmentCrossing(ax, ay, bx, by, cx, cy, dx, dy, st)) continue;
-          const px = ax + st[0] * (bx - ax);
-          const py = ay + st[0] * (by - ay);
+          if (!edgeCrossing(xy, ev, e, f, stamp, crossing)) continue;
+          const px = crossing[0], py = crossing[1];
           // The crossing snaps to a vertex within eps (maybe an end of one edge: then only the other splits).
           let w = set.near(px, py);
           if (w < 0) {
@@ -191,7 +185,7 @@ export function planarize(
             stats.crossings++;
           }
           if (w !== a && w !== b) addSplit(e, w);
-          if (w !== c && w !== d) addSplit(f, w);
+          if (w !== ev[2 * f] && w !== ev[2 * f + 1]) addSplit(f, w);
         }
       });
     }
@@ -266,6 +260,23 @@ function onEdgeInterior(wx: number, wy: number, ax: number, ay: number, bx: numb
   const len = Math.hypot(bx - ax, by - ay);
   const s = projectParam(wx, wy, ax, ay, bx, by) * len;
   return s >= eps && len - s >= eps;
+}
+
+/**
+ * Where edge f crosses edge e, into p (x, y). False when f ≤ e or f was already tested against e in this sweep
+ * (stamp[f] = e: a pair that shares several grid cells is tested once), when they share an end, or do not cross.
+ */
+function edgeCrossing(xy: number[], ev: number[], e: number, f: number, stamp: Int32Array, p: Float64Array): boolean {
+  if (f <= e || stamp[f] === e) return false;
+  stamp[f] = e;
+  const a = ev[2 * e], b = ev[2 * e + 1], c = ev[2 * f], d = ev[2 * f + 1];
+  if (c === a || c === b || d === a || d === b) return false;
+  const ax = xy[2 * a], ay = xy[2 * a + 1], bx = xy[2 * b], by = xy[2 * b + 1];
+  if (!segmentCrossing(ax, ay, bx, by, xy[2 * c], xy[2 * c + 1], xy[2 * d], xy[2 * d + 1], p)) return false;
+  const s = p[0]; // segmentCrossing leaves (s, t) in p; s runs along e
+  p[0] = ax + s * (bx - ax);
+  p[1] = ay + s * (by - ay);
+  return true;
 }
 
 function near(px: number, py: number, qx: number, qy: number, eps2: number): boolean {
@@ -370,7 +381,7 @@ export function planarityProblem(xy: number[], ev: number[], eps: number, skipNe
   for (let v = 0; v < nv; v++) vgrid.insertPoint(v, xy[2 * v], xy[2 * v + 1]);
   const stamp = new Int32Array(ne).fill(-1);
   const vstamp = new Int32Array(nv).fill(-1);
-  const st = new Float64Array(2);
+  const crossing = new Float64Array(2);
   let problem: string | null = null;
   for (let e = 0; e < ne && !problem; e++) {
     const a = ev[2 * e], b = ev[2 * e + 1];
@@ -394,15 +405,10 @@ export function planarityProblem(xy: number[], ev: number[], eps: number, skipNe
       const es = egrid.cells.get(key);
       if (!es) return;
       for (const f of es) {
-        if (f <= e || stamp[f] === e) continue;
-        stamp[f] = e;
-        const c = ev[2 * f], d = ev[2 * f + 1];
-        if (c === a || c === b || d === a || d === b) continue;
-        const cx = xy[2 * c], cy = xy[2 * c + 1], dx = xy[2 * d], dy = xy[2 * d + 1];
-        if (!segmentCrossing(ax, ay, bx, by, cx, cy, dx, dy, st)) continue;
-        const px = ax + st[0] * (bx - ax);
-        const py = ay + st[0] * (by - ay);
-        if (near(px, py, ax, ay, eps2) || near(px, py, bx, by, eps2) || near(px, py, cx, cy, eps2) || near(px, py, dx, dy, eps2)) continue;
+        if (!edgeCrossing(xy, ev, e, f, stamp, crossing)) continue;
+        const px = crossing[0], py = crossing[1];
+        const c = 2 * ev[2 * f], d = 2 * ev[2 * f + 1];
+        if (near(px, py, ax, ay, eps2) || near(px, py, bx, by, eps2) || near(px, py, xy[c], xy[c + 1], eps2) || near(px, py, xy[d], xy[d + 1], eps2)) continue;
         problem = `edges_vertices[${e}] crosses edges_vertices[${f}]`;
         return;
       }

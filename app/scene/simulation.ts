@@ -281,8 +281,15 @@ export class Simulation {
   /** Node positions in the pattern frame and units (internal · scale + center), FOLD vertex order. */
   async positions(): Promise<number[][]> {
     if (!this.ensureSolver() || !this.model) throw new Error('positions: no model loaded yet');
-    const model = this.model;
-    const p = await this.solver!.readPositions();
+    let model = this.model;
+    let p: Float64Array;
+    for (;;) {
+      const solver = this.solver!;
+      p = await solver.readPositions();
+      // A load or solver switch while the read was in flight: read the pattern now shown, not a mix of two.
+      if (model === this.model && solver === this.solver) break;
+      model = this.model;
+    }
     const { scale, center } = model;
     const out: number[][] = new Array(model.nodeCount);
     for (let i = 0; i < model.nodeCount; i++) {
@@ -377,6 +384,7 @@ export class Simulation {
     if (!entry || (entry.create && !hasGpuSolver)) want = 'cpu';
     if (this.solver && this.solverKind === want) return true;
     entry = SOLVERS.find((e) => e.id === want);
+    this.releaseGpuReads();
     this.solver?.dispose();
     this.gpu = null;
     if (this.solver) this.wake('solver');
@@ -400,6 +408,7 @@ export class Simulation {
 
   private loadIntoSolver(): void {
     const solver = this.solver!;
+    this.releaseGpuReads();
     solver.load(this.model!);
     this.recoveriesSeen = this.gpu ? this.gpu.health.recoveries : 0;
     this.appliedFold = NaN;
@@ -484,6 +493,16 @@ export class Simulation {
     );
   }
   private healthWatch = false;
+
+  /**
+   * Before the GPU solver drops its model (load, dispose): reset() makes its health monitor forget the flag read in
+   * flight ("forgets checks in flight"). Disposing alone left that read marked pending forever, and the
+   * settleHealth() of watchHealth then awaited the same settled promise in a loop: microtasks only, so the page
+   * never ran a task again (the browser-suite wedge; tests/browser/loadWhileBusy.test.ts).
+   */
+  private releaseGpuReads(): void {
+    this.gpu?.reset();
+  }
 
   /** GPU path: its health monitor caught a NaN/blow-up and restored a good state; tell the user once per event. */
   private reportRecoveries(): void {

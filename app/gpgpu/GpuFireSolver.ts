@@ -6,6 +6,19 @@
 // Passes per step: crease → forces (node.frag.glsl, FIRE_FORCES: F and per-node F·v, m|v|², |F|²/m, |F|²) →
 // sum pyramid to 1×1 (Reduction) → fireState (1×1: P > 0 or not, dt, α, restart; ping-pong) → fireUpdate (per node,
 // reads the 1×1 mixing texel). No CPU readback per step; the CPU only uploads masses when params or pulls change.
+//
+// Precision (compensatedPositions, default true): the state has three attachments, positions hi + lo, and the
+// update is Kahan-compensated; the crease and force passes form edge vectors from hi + lo and compute the two
+// quantities that a stiff constant multiplies — each bar's stretch |d| − L0 (× EA/L0) and each hinge's sin/cos
+// parts (× kFacet·L0) — in two-float arithmetic. Plain float32 there gives force noise far above the folding
+// forces near equilibrium, FIRE's P = F·v turns to noise and it stalls (stiff 10×10: 0.77 in float32, 6.6e-3
+// with two-float bars only; emulated in bench/f32Fire.ts, app/gpgpu/README.md).
+//
+// Adaptive step (the CPU's rule, app/model/fireSolver.ts, decided on the GPU in fireState.frag.glsl): after
+// N_min = 5 steps in a row with P = F·v > 0, dt ← min(1.1·dt, dt_max) and α ← 0.99·α; on P ≤ 0 while moving,
+// v ← 0, dt ← max(0.5·dt, dt_min), α ← α_start = 0.1 (a restart). dt is in units of the Gershgorin-stable step
+// (dt_start = dt_max = 1, dt_min = 0.02). The health monitor (every 64 steps) restores the last good snapshot on
+// NaN or blow-up and halves its dt scale, which multiplies dt_start, dt_max and dt_min.
 import type { DataTexture, Texture, WebGLRenderTarget } from 'three';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
 import { FIRE_DEFAULTS, type FireOptions } from '../model/fireSolver.ts';
@@ -18,6 +31,7 @@ import { GpuSolver, type GpuSolverOptions, type Loaded } from './GpuSolver.ts';
 import { makeFloatTarget, PingPong } from './PingPong.ts';
 import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
+import { twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 
 /** FIRE's scalar state as the GPU holds it (read back asynchronously, for tests and diagnostics). */
 export interface GpuFireState {
@@ -55,9 +69,11 @@ export interface FireResources {
 export class GpuFireSolver extends GpuSolver {
   override readonly name: string = 'gpu-fire-f32';
   private readonly fireOpts: FireOptions;
-  private readonly forcePass: FullScreenPass;
+  /** [plain, precise]: float32 geometry on a two-attachment state, two-float geometry on a compensated one. */
+  private readonly forcePasses: [FullScreenPass, FullScreenPass];
   private readonly statePass: FullScreenPass;
-  private readonly updatePass: FullScreenPass;
+  /** [plain, compensated]: x += dt·v writing two outputs, or Kahan-compensated writing three. */
+  private readonly updatePasses: [FullScreenPass, FullScreenPass];
   protected fire: FireResources | null = null;
   /** 0: none; 1: restart FIRE on the next step; 2: that, and zero the restart count (load/reset). */
   protected restartPending: 0 | 1 | 2 = 2;
@@ -88,13 +104,21 @@ export class GpuFireSolver extends GpuSolver {
     super(renderer, options);
     this.fireOpts = { ...FIRE_DEFAULTS, ...options.fire };
     this.axialZeta = options.axialDamping ?? DEFAULT_AXIAL_DAMPING;
+    this.preciseGeometry = true;
     const u = () => ({ value: null as unknown });
-    this.forcePass = new FullScreenPass(nodeShader, {
+    const forceUniforms = () => ({
       uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
       uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(), uMass: u(),
       uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
       uBound: { value: 0 }, uAxialDamping: { value: 0 },
-    }, { FIRE_FORCES: 1 });
+    });
+    // Materials compile on first use: the variant a solver never runs costs nothing.
+    this.forcePasses = [
+      new FullScreenPass(nodeShader, forceUniforms(), { FIRE_FORCES: 1 }),
+      new FullScreenPass(
+        withTwoFloat(nodeShader), { ...forceUniforms(), uLo: u(), ...twoFloatUniforms() }, { FIRE_FORCES: 1, PRECISE: 1 },
+      ),
+    ];
     const o = this.fireOpts;
     this.statePass = new FullScreenPass(fireStateShader, {
       uSums: u(), uState: u(), uRestart: { value: 1 },
@@ -102,10 +126,14 @@ export class GpuFireSolver extends GpuSolver {
       uFInc: { value: o.fInc }, uFDec: { value: o.fDec }, uAlphaStart: { value: o.alphaStart },
       uFAlpha: { value: o.fAlpha }, uNMin: { value: o.nMin },
     });
-    this.updatePass = new FullScreenPass(fireUpdateShader, {
+    const updateUniforms = () => ({
       uPos: u(), uVel: u(), uForce: u(), uMass: u(), uMix: u(), uInfo: u(), uPins: u(),
       uCount: { value: 0 }, uBound: { value: 0 },
     });
+    this.updatePasses = [
+      new FullScreenPass(fireUpdateShader, updateUniforms()),
+      new FullScreenPass(fireUpdateShader, { ...updateUniforms(), uLo: u(), uOne: { value: 1 } }, { COMPENSATED: 1 }),
+    ];
   }
 
   /** FIRE's largest step (times the health monitor's scale); the current dt lives on the GPU (readFireState). */
@@ -128,11 +156,13 @@ export class GpuFireSolver extends GpuSolver {
     this.pinList = [];
     super.load(model); // calls setParams and reset: both only mark a restart while `fire` is null
     const l = this.need();
-    // fireUpdate.frag.glsl writes exactly two state outputs (pos, vel). Under ANGLE/SwiftShader a draw that leaves
-    // an attachment unwritten is dropped whole: the sheet then never moves (a bench row once froze at the flat
-    // state, error 3.4358 to 16 digits, from a build where the state had a third attachment). Fail loudly instead.
-    if (l.state.read.textures.length !== 2) {
-      throw new Error(`GpuFireSolver: the state has ${l.state.read.textures.length} attachments; fireUpdate writes 2`);
+    // fireUpdate.frag.glsl writes two state outputs (pos, vel) or, COMPENSATED, three (and lo). Under
+    // ANGLE/SwiftShader a draw that leaves an attachment unwritten is dropped whole: the sheet then never moves (a
+    // bench row once froze at the flat state, error 3.4358 to 16 digits, when the state had a third attachment
+    // that the update did not write). Fail loudly on any other layout.
+    const attachments = l.state.read.textures.length;
+    if (attachments !== (this.compensatedPositions ? 3 : 2)) {
+      throw new Error(`GpuFireSolver: the state has ${attachments} attachments; fireUpdate writes 2 or, compensated, 3`);
     }
     const lay = l.packed.restPositions.layout;
     const massData = new Float32Array(lay.width * lay.height * 4);
@@ -183,7 +213,7 @@ export class GpuFireSolver extends GpuSolver {
   override dispose(): void {
     this.disposeFire();
     super.dispose();
-    for (const p of [this.forcePass, this.statePass, this.updatePass]) p.dispose();
+    for (const p of [...this.forcePasses, this.statePass, ...this.updatePasses]) p.dispose();
   }
 
   /** FIRE's scalar state and last sums, read back asynchronously (never needed per step). */
@@ -215,9 +245,13 @@ export class GpuFireSolver extends GpuSolver {
     if (!f || f.loaded !== l) return;
     this.runCreasePass(l);
     const m = l.model;
+    const compensated = l.state.read.textures.length > 2;
+    const forcePass = this.forcePasses[compensated ? 1 : 0];
+    const updatePass = this.updatePasses[compensated ? 1 : 0];
 
-    const fu = this.forcePass.uniforms;
+    const fu = forcePass.uniforms;
     fu.uPos.value = l.state.read.textures[0];
+    if (compensated) fu.uLo.value = l.state.read.textures[2];
     fu.uVel.value = l.state.read.textures[1];
     fu.uAdjacency.value = l.textures.adjacency;
     fu.uInfo.value = l.textures.info;
@@ -233,13 +267,14 @@ export class GpuFireSolver extends GpuSolver {
     fu.uKFace.value = this.params.kFace;
     fu.uBound.value = l.bound;
     fu.uAxialDamping.value = this.axialDamping;
-    this.forcePass.run(this.renderer, f.forces);
+    forcePass.run(this.renderer, f.forces);
 
     const mix = this.mixTexture(l, f);
     this.restartPending = 0;
 
-    const uu = this.updatePass.uniforms;
+    const uu = updatePass.uniforms;
     uu.uPos.value = l.state.read.textures[0];
+    if (compensated) uu.uLo.value = l.state.read.textures[2];
     uu.uVel.value = f.forces.textures[2]; // v after the axial filter
     uu.uForce.value = f.forces.textures[0];
     uu.uMass.value = f.mass;
@@ -248,7 +283,7 @@ export class GpuFireSolver extends GpuSolver {
     uu.uPins.value = l.pins.texture;
     uu.uCount.value = m.nodeCount;
     uu.uBound.value = l.bound;
-    this.updatePass.run(this.renderer, l.state.write);
+    updatePass.run(this.renderer, l.state.write);
     l.state.swap();
     this.strainFresh = false;
   }

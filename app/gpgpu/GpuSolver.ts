@@ -17,6 +17,7 @@ import { packModel, type PackedModel } from './packModel.ts';
 import { PinTable } from './PinTable.ts';
 import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
+import { twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 import type { PositionSource } from './types.ts';
 
 export interface GpuSolverOptions {
@@ -83,6 +84,7 @@ export class GpuSolver implements Solver, PositionSource {
   protected strainFresh = false;
   private pinsToSnap = false;
   private readonly creasePass: FullScreenPass;
+  private readonly creasePassPrecise: FullScreenPass;
   private readonly nodePass: FullScreenPass;
   private readonly nodePassPlain: FullScreenPass;
   private readonly copy1: FullScreenPass;
@@ -95,9 +97,14 @@ export class GpuSolver implements Solver, PositionSource {
    * Kahan-compensated position update (default): float32 x += dt·v drops any update below half an ulp of x, and
    * the paper's over-damped creep toward rest gets that small long before it is converged (app/gpgpu/README.md).
    * false: the plain update with two state attachments, kept for comparisons. Takes effect at the next load().
-   * Ignored by subclasses that replace runStep (GpuFireSolver): their state has two attachments.
+   * GpuFireSolver (and GpuHeavyBallSolver) honour it too: true also gives them their precise force geometry.
    */
   compensatedPositions = true;
+  /**
+   * Crease pass from positions hi + lo with two-float sin/cos parts (crease.frag.glsl, PRECISE), on a compensated
+   * state. Set by GpuFireSolver; the explicit scheme keeps the float32 crease pass (its damping hides the noise).
+   */
+  protected preciseGeometry = false;
   private readonly probe = new Float32Array(4);
   /** Set by the solver host to get rest samples; null: no rest metric passes at all. */
   restListener: RestListener | null = null;
@@ -122,10 +129,14 @@ export class GpuSolver implements Solver, PositionSource {
     this.healthInterval = Math.max(1, Math.floor(options.healthInterval ?? 64));
     this.restInterval = Math.max(1, Math.floor(options.restInterval ?? 32));
     const u = () => ({ value: null as unknown });
-    this.creasePass = new FullScreenPass(creaseShader, {
+    const creaseUniforms = () => ({
       uPos: u(), uCreaseNodes: u(), uCreaseInfo: u(), uAnglePrev: u(),
       uCount: { value: 0 }, uKFold: { value: 0 }, uKFacet: { value: 0 }, uFoldFraction: { value: 0 },
     });
+    this.creasePass = new FullScreenPass(creaseShader, creaseUniforms());
+    this.creasePassPrecise = new FullScreenPass(
+      withTwoFloat(creaseShader), { ...creaseUniforms(), uLo: u(), ...twoFloatUniforms() }, { PRECISE: 1 },
+    );
     const nodeUniforms = () => ({
       uPos: u(), uVel: u(), uLo: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
       uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(),
@@ -201,9 +212,9 @@ export class GpuSolver implements Solver, PositionSource {
       creaseEntries: tex(packed.creaseEntries),
       faceEntries: tex(packed.faceEntries),
     };
-    // A subclass with its own integration (GpuFireSolver replaces runStep) writes two state outputs, and a draw that
-    // leaves an attachment unwritten is lost under ANGLE/SwiftShader: only this class's node pass gets the third.
-    const compensated = this.compensatedPositions && this.runStep === GpuSolver.prototype.runStep;
+    // Every integrating pass (node.frag.glsl here, fireUpdate.frag.glsl in GpuFireSolver) has a COMPENSATED variant
+    // that writes all three outputs: a draw that leaves an attachment unwritten is lost under ANGLE/SwiftShader.
+    const compensated = this.compensatedPositions;
     const state = new PingPong(nodeLayout.width, nodeLayout.height, compensated ? 3 : 2);
     const crease = new PingPong(creaseLayout.width, creaseLayout.height, 3);
     // Blow-up bound: far outside anything a sheet of this size reaches by folding or pulling.
@@ -353,7 +364,7 @@ export class GpuSolver implements Solver, PositionSource {
   dispose(): void {
     this.disposeModel();
     for (const p of [
-      this.creasePass, this.nodePass, this.nodePassPlain, this.copy1, this.copy2, this.copy3, this.strainPass,
+      this.creasePass, this.creasePassPrecise, this.nodePass, this.nodePassPlain, this.copy1, this.copy2, this.copy3, this.strainPass,
       this.pinSnapPass, this.pinSnapPassPlain,
     ]) {
       p.dispose();
@@ -430,8 +441,11 @@ export class GpuSolver implements Solver, PositionSource {
   protected runCreasePass(l: Loaded): void {
     const m = l.model;
     if (m.creaseCount > 0) {
-      const cu = this.creasePass.uniforms;
+      const precise = this.preciseGeometry && l.state.read.textures.length > 2;
+      const pass = precise ? this.creasePassPrecise : this.creasePass;
+      const cu = pass.uniforms;
       cu.uPos.value = l.state.read.textures[0];
+      if (precise) cu.uLo.value = l.state.read.textures[2];
       cu.uCreaseNodes.value = l.textures.creaseNodes;
       cu.uCreaseInfo.value = l.textures.creaseInfo;
       cu.uAnglePrev.value = l.crease.read.textures[0];
@@ -439,7 +453,7 @@ export class GpuSolver implements Solver, PositionSource {
       cu.uKFold.value = this.params.kFold;
       cu.uKFacet.value = this.params.kFacet;
       cu.uFoldFraction.value = this.foldFraction;
-      this.creasePass.run(this.renderer, l.crease.write);
+      pass.run(this.renderer, l.crease.write);
       l.crease.swap();
     }
   }

@@ -2,6 +2,10 @@
 // step (state per crease, written once) and because its gradient involves four nodes: computing θ, the torque and
 // the flap gradients once per crease lets the node pass gather them instead of recomputing per node.
 // Formulas: NUMERICS.md / app/model/creaseForces.ts (atan2 form; the flap height floored, never switched off).
+// With PRECISE (GpuFireSolver on a compensated state) the edge vectors come from positions hi + lo and the sin and
+// cos parts of the angle are formed in two-float arithmetic (twoFloat.glsl), so θ has float32 RELATIVE precision:
+// a flat facet's θ ≈ 0 no longer carries ~1e-7 rad of rounding, which × kFacet 1e4 was ~10× the folding forces
+// at 1e-3 of equilibrium (bench/f32Fire.ts). The gradient needs only relative precision: float32 as before.
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -14,6 +18,10 @@ uniform int uCount;
 uniform float uKFold;
 uniform float uKFacet;
 uniform float uFoldFraction;    // fold percent / 100
+#ifdef PRECISE
+uniform sampler2D uLo;          // position compensation: the node is at uPos + uLo
+// @two-float
+#endif
 
 layout(location = 0) out vec4 outAngle; // θ (unwrapped), target, 0, 0
 layout(location = 1) out vec4 outFlapI; // τ ∇_i θ, a
@@ -27,6 +35,12 @@ vec3 nodePos(float packedTexel) {
   int p = int(packedTexel);
   return texelFetch(uPos, ivec2(p & 4095, p >> 12), 0).xyz;
 }
+#ifdef PRECISE
+vec3 nodeLo(float packedTexel) {
+  int p = int(packedTexel);
+  return texelFetch(uLo, ivec2(p & 4095, p >> 12), 0).xyz;
+}
+#endif
 
 // atan2 built from the one-argument atan. SwiftShader's atan(y, x) gave −π where float64 atan2 gave ~−1e-18
 // (a nearly flat crease read as fully folded): this form keeps |ratio| ≤ 1 and takes quadrants from explicit signs.
@@ -54,15 +68,33 @@ void main() {
   vec3 xj = nodePos(idx.y);
   vec3 xk = nodePos(idx.z);
   vec3 xl = nodePos(idx.w);
+#ifdef PRECISE
+  vec3 li = nodeLo(idx.x), lj = nodeLo(idx.y), lk = nodeLo(idx.z), ll = nodeLo(idx.w);
+  vec3 rij, rijLo, e, eLo, rkl, rklLo; // hi parts: the float32 vectors (rounded sums) used by the gradient
+  tfEdge(xi, li, xj, lj, rij, rijLo);
+  tfEdge(xk, lk, xj, lj, e, eLo);
+  tfEdge(xk, lk, xl, ll, rkl, rklLo);
+#else
   vec3 rij = xi - xj;
   vec3 e = xk - xj;
   vec3 rkl = xk - xl;
+#endif
   vec3 m = cross(rij, e);
   vec3 n = cross(rkl, e); // same direction as m when the hinge is flat
   float e2 = dot(e, e);
   float el = sqrt(e2);
+#ifdef PRECISE
+  vec3 mh, ml, nh, nl, ch, cl;
+  tfCross(rij, rijLo, e, eLo, mh, ml);
+  tfCross(rkl, rklLo, e, eLo, nh, nl);
+  tfCross(mh, ml, nh, nl, ch, cl);
+  float sinPart = el > 0.0 ? tfDot(ch, cl, e, eLo) / el : 0.0;
+  float cosPart = tfDot(mh, ml, nh, nl);
+#else
   float sinPart = el > 0.0 ? dot(cross(m, n), e) / el : 0.0;
-  float rho = atan2Safe(sinPart, dot(m, n));
+  float cosPart = dot(m, n);
+#endif
+  float rho = atan2Safe(sinPart, cosPart);
 
   float prev = texelFetch(uAnglePrev, t, 0).x;
   float d = rho - prev;

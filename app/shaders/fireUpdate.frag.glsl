@@ -1,6 +1,9 @@
 // FIRE's node update, one texel per node (GpuFireSolver): with the force of this step (node.frag.glsl under
 // FIRE_FORCES) and the mixing decided by fireState.frag.glsl, exactly the CPU's semi-implicit step:
 //   v ← 0 if restarting;  v ← v + dt F/m;  v ← keep·v + (s/m) F;  x ← x + dt v.
+// With COMPENSATED (the default state, three attachments) x ← x + dt v is Kahan-compensated as in the explicit
+// node pass: float32 x drops updates below half an ulp, and FIRE's slow approach along the folding mechanism
+// is made of such updates; the part x could not take is kept in the third output and carried to the next step.
 // Hard pins sit on their targets; a node whose force or result is not finite, or that would leave the blow-up
 // bound, is held and marked (pos.w = 1) for the health check, as in the explicit node pass.
 precision highp float;
@@ -16,9 +19,19 @@ uniform sampler2D uInfo;  // .w: pin slot
 uniform sampler2D uPins;  // target xyz, stiffness (< 0: hard pin)
 uniform int uCount;
 uniform float uBound;
+#ifdef COMPENSATED
+uniform sampler2D uLo;    // xyz: the low part of the position that x could not hold
+uniform float uOne;       // 1.0, opaque to the compiler: keeps (x1 − x) from being simplified to the update
+#endif
 
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outVel;
+#ifdef COMPENSATED
+layout(location = 2) out vec4 outLo;
+#define WRITE_LO(value) outLo = value
+#else
+#define WRITE_LO(value)
+#endif
 
 bool finite3(vec3 a) {
   return all(lessThan(abs(a), vec3(1e30)));
@@ -28,7 +41,7 @@ void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
   int w = textureSize(uPos, 0).x;
   if (t.y * w + t.x >= uCount) {
-    outPos = vec4(0.0); outVel = vec4(0.0);
+    outPos = vec4(0.0); outVel = vec4(0.0); WRITE_LO(vec4(0.0));
     return;
   }
   vec4 p4 = texelFetch(uPos, t, 0);
@@ -39,6 +52,7 @@ void main() {
     if (pin.w < 0.0) {
       outPos = vec4(pin.xyz, p4.w);
       outVel = vec4(0.0);
+      WRITE_LO(vec4(0.0));
       return;
     }
   }
@@ -49,12 +63,21 @@ void main() {
   float dt = mixing.w;
   v += (dt / m) * f4.xyz;
   v = mixing.y * v + (mixing.z / m) * f4.xyz;
+#ifdef COMPENSATED
+  vec3 y = dt * v + texelFetch(uLo, t, 0).xyz;
+  vec3 x1 = (p4.xyz + y) * uOne;
+  vec3 lo1 = y - (x1 - p4.xyz);
+#else
   vec3 x1 = p4.xyz + dt * v;
-  if (f4.w == 0.0 && finite3(v) && all(lessThanEqual(abs(x1), vec3(uBound)))) {
+  vec3 lo1 = vec3(0.0);
+#endif
+  if (f4.w == 0.0 && finite3(v) && finite3(lo1) && all(lessThanEqual(abs(x1), vec3(uBound)))) {
     outPos = vec4(x1, p4.w);
     outVel = vec4(v, 0.0);
+    WRITE_LO(vec4(lo1, 0.0));
   } else {
     outPos = vec4(p4.xyz, 1.0);
     outVel = vec4(0.0);
+    WRITE_LO(vec4(0.0));
   }
 }

@@ -6,6 +6,10 @@
 // comparisons) the update is the plain one and there are two outputs.
 // With FIRE_FORCES defined (GpuFireSolver) the same gather runs without damping and writes the force and this
 // node's share of FIRE's global sums instead of integrating: FIRE's update needs those sums first.
+// FIRE_FORCES with PRECISE (GpuFireSolver on its compensated state): edge vectors from positions hi + lo (the
+// third state attachment) and each bar's stretch |d| − L0 in two-float arithmetic (twoFloat.glsl). In plain
+// float32 the stretch carries ~ulp(|d|) of rounding, × EA/L0 ~1e-2 of force noise per bar at EA 1e5: far above
+// the folding forces near equilibrium, so P = F·v turned to noise and FIRE stalled (bench/f32Fire.ts).
 // Velocity and position come out of one pass because both need only this node's force: a separate position pass
 // would only re-read what this one already has.
 precision highp float;
@@ -34,6 +38,10 @@ layout(location = 0) out vec4 outForce; // F (pins, pulls included), w: 1 when F
 layout(location = 1) out vec4 outTerms; // F·v, m|v|², |F|²/m, |F|² (v filtered): summed by app/gpgpu/Reduction.ts
 layout(location = 2) out vec4 outVelF;  // v after the axial filter (= v when uAxialDamping is 0)
 uniform float uAxialDamping;      // ζ of a dashpot along each bar, on FIRE's velocity (see below)
+#ifdef PRECISE
+uniform sampler2D uLo;            // position compensation: the node is at uPos + uLo
+// @two-float
+#endif
 #elif defined(COMPENSATED)
 uniform sampler2D uLo;            // xyz: the low part of the position that x could not hold (Kahan compensation)
 uniform float uOne;               // 1.0, opaque to the compiler: keeps (x1 − x) from being simplified to the update
@@ -110,6 +118,9 @@ void main() {
   }
   vec4 p4 = texelFetch(uPos, t, 0);
   vec3 x = p4.xyz;
+#ifdef PRECISE
+  vec3 xLo = texelFetch(uLo, t, 0).xyz;
+#endif
   vec3 v = texelFetch(uVel, t, 0).xyz;
   vec4 adj = texelFetch(uAdjacency, t, 0);
   vec4 info = texelFetch(uInfo, t, 0);
@@ -142,10 +153,18 @@ void main() {
     vec4 b = texelFetch(uBeamEntries, cur, 0);
     advance(cur, bw);
     ivec2 ot = ivec2(b.xy);
+#ifdef PRECISE
+    vec3 d, dLo;
+    tfEdge(texelFetch(uPos, ot, 0).xyz, texelFetch(uLo, ot, 0).xyz, x, xLo, d, dLo);
+    float l = length(d);
+    float stretch = tfStretch(d, dLo, b.z, l);
+#else
     vec3 d = texelFetch(uPos, ot, 0).xyz - x;
     float l = length(d);
+    float stretch = l - b.z;
+#endif
     float k = uEA / b.z;
-    if (l > 0.0) f += (k * (l - b.z) / l) * d;
+    if (l > 0.0) f += (k * stretch / l) * d;
 #ifdef FIRE_FORCES
     // Axial dashpot, c = 2ζ√(k·min m), on the bar's stretching rate only: a folding mechanism does not stretch
     // bars, so it is left undamped, while the axial ringing that float32 rounding feeds (and an undamped
@@ -186,13 +205,22 @@ void main() {
       advance(cur, fw);
       vec3 p1 = texelFetch(uPos, unpackTexel(fe.x), 0).xyz;
       vec3 p2 = texelFetch(uPos, unpackTexel(fe.y), 0).xyz;
+#ifdef PRECISE
+      vec3 u = (p1 - x) + (texelFetch(uLo, unpackTexel(fe.x), 0).xyz - xLo);
+      vec3 vv = (p2 - x) + (texelFetch(uLo, unpackTexel(fe.y), 0).xyz - xLo);
+#else
       vec3 u = p1 - x;
       vec3 vv = p2 - x;
+#endif
       vec3 nrm = cross(u, vv);
       float nl = length(nrm);
       float lu = dot(u, u);
       float lv = dot(vv, vv);
+#ifdef PRECISE
+      vec3 s = vv - u;
+#else
       vec3 s = p2 - p1;
+#endif
       // Degenerate corner: no direction to move in (the CPU guard, |u × v| > ε·l²).
       if (!(nl > 1e-14 * sqrt(lu * lv)) || lu == 0.0 || lv == 0.0) continue;
       float al0 = atan2Safe(nl, dot(u, vv));

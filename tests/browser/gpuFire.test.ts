@@ -175,10 +175,31 @@ test('converged state matches the Newton reference within float32 conditioning (
   expect(s.final!.error).toBeLessThan(tol);
 });
 
-test('without the axial dashpot (ζ 0) the same stiff 4×4 run stalls: the damping is what float32 needs', async () => {
-  const s = await converge({ cells: 4, solver: 'gpu-fire', params: STIFF, axialDamping: 0, maxSteps: 6000, sampleEvery: 6000, tols: [1e-3] });
-  expect(s.final!.error).toBeGreaterThan(1e-3);
-  await page.evaluate(() => { window.lab.gpuFire.axialDamping = 0.3; });
+test('stiff 4×4, ζ 0: the precise state (compensated x, two-float stretch and hinge) reaches 1e-3 as the float64 CPU FIRE does; float32 state and geometry stall', async () => {
+  const run = (solver: 'gpu-fire' | 'cpu-fire', compensated: boolean, maxSteps: number) => page.evaluate(async (o) => {
+    const lab = window.lab;
+    lab.gpuFire.compensatedPositions = o.compensated; // takes effect at the load below
+    lab.loadMiura({ cellsX: 4, cellsY: 4 });
+    const s = await lab.convergence({
+      solver: o.solver, params: o.params, foldPercent: 50, maxSteps: o.maxSteps, sampleEvery: 250, tols: [1e-3],
+      axialDamping: 0, // exactly the CPU rule: nothing but precision differs
+    });
+    lab.gpuFire.compensatedPositions = true;
+    lab.gpuFire.axialDamping = 0.3;
+    return { steps: s.thresholds[0].steps, error: s.final!.error, restarts: s.fireState?.restarts ?? null };
+  }, { solver, compensated, maxSteps, params: STIFF });
+  const cpu = await run('cpu-fire', true, 12000);
+  expect(cpu.steps).not.toBeNull(); // float64: 4,500 steps
+  const precise = await run('gpu-fire', true, 12000);
+  const plain = await run('gpu-fire', false, 2 * cpu.steps!);
+  // Same rule, same masses: with forces accurate to ~1e-7 of themselves (not of EA·ulp) the float32 run takes the
+  // float64 run's path up to where one restart decision differs; 1.5× its steps leaves room for one such parting.
+  expect(precise.steps).not.toBeNull();
+  expect(precise.steps!).toBeLessThanOrEqual(1.5 * cpu.steps!);
+  // The float32 path (measured: 1.6e-2, 179 restarts by 8,000 steps) is nowhere near in twice the steps: its bar
+  // stretch carries ulp(|d|)·EA/L0 of force noise, which turns P's sign to noise (restarts) near equilibrium.
+  expect(plain.error).toBeGreaterThan(5e-3);
+  expect(plain.restarts!).toBeGreaterThan(5 * precise.restarts!);
 });
 
 test('10×10 Miura, default material: FIRE reaches 1e-3 of the reference in far fewer steps than the explicit scheme', async () => {

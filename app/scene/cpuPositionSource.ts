@@ -63,6 +63,7 @@ export class CpuPositionSource implements PositionSource {
     this.strainTexture.needsUpdate = true;
   }
 
+  /** Frees the GPU copies; the objects stay usable (three uploads a disposed texture again when it is next drawn). */
   dispose(): void {
     this.positionTexture.dispose();
     this.strainTexture?.dispose();

@@ -55,6 +55,11 @@ export interface SimStats {
   framesLastSecond: number;
   /** WebGL render() calls in the last second less the frames' scene draws: the solver's GPU passes. */
   solverPassesLastSecond: number;
+  /**
+   * three's renderer.info.memory: textures (render-target attachments included) and geometries alive on the GPU. A
+   * pattern or solver that is no longer shown holds none of them (tests/browser/gpuMemory.test.ts).
+   */
+  gpuMemory: { textures: number; geometries: number };
   rest: {
     checks: number;
     last: RestSample;
@@ -355,6 +360,10 @@ export class Simulation {
       stepsLastSecond: this.stepCounter.total(now),
       framesLastSecond: this.frameCounter.total(now),
       solverPassesLastSecond: this.passCounter.total(now),
+      gpuMemory: {
+        textures: this.renderer?.info.memory.textures ?? 0,
+        geometries: this.renderer?.info.memory.geometries ?? 0,
+      },
       rest: {
         checks: this.sleep.checks,
         last: { ...this.sleep.lastSample },
@@ -399,6 +408,8 @@ export class Simulation {
         want = 'cpu';
       }
     }
+    // A GPU solver draws from its own textures: the CPU path's upload textures would sit unused on the GPU.
+    if (this.gpu) this.cpuSource.dispose();
     this.solver = this.gpu ?? createCpuSolver();
     if (this.gpu) this.gpu.restListener = this.restListener;
     this.solverKind = want;

@@ -49,8 +49,9 @@ export interface GpuFireState {
 }
 
 /**
- * Default ζ of the axial dashpot. Measured on SwiftShader (steps to 1e-3 of the Newton reference, 10×10 Miura
- * default material / 4×4 stiff): ζ 0 → 1,200 / never (820 restarts, stalls at 1.6e-2); ζ 0.3 → 900 / 5,550.
+ * Default ζ of the axial dashpot. Measured on SwiftShader (steps to 1e-3 of the Newton reference): with the float32
+ * state, 10×10 default material / 4×4 stiff: ζ 0 → 1,200 / never (820 restarts, stalls at 1.6e-2); ζ 0.3 → 900 /
+ * 5,550. With the precise state, 10×10 stiff: ζ 0 → 19,750 (the float64 CPU FIRE's count), ζ 0.3 → 14,250.
  */
 export const DEFAULT_AXIAL_DAMPING = 0.3;
 
@@ -82,9 +83,10 @@ export class GpuFireSolver extends GpuSolver {
   private pinList: Pin[] = [];
 
   /**
-   * ζ of FIRE's axial dashpot (node.frag.glsl, FIRE_FORCES). 0 is exactly app/model/fireSolver.ts. Without it
-   * float32 rounding keeps feeding axial ringing that FIRE (undamped between restarts) never loses: at stiff
-   * material ‖F‖ stays ~50× the float64 run's and P's sign turns to noise. Changing it restarts FIRE.
+   * ζ of FIRE's axial dashpot (node.frag.glsl, FIRE_FORCES). 0 is exactly app/model/fireSolver.ts. It damps only
+   * bar stretching, which the folding mechanism does not do: with the float32 state it was what kept rounding-fed
+   * axial ringing from turning P's sign to noise; with the precise state it still shortens the stiff run.
+   * Changing it restarts FIRE.
    */
   get axialDamping(): number {
     return this.axialZeta;

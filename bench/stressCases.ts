@@ -11,6 +11,7 @@ import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { FireSolver } from '../app/model/fireSolver.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../app/model/types.ts';
 import { miuraOri } from '../patterns/generators/miura.ts';
+import { rng } from '../tests/unit/model/rng.ts'; // the tests' seeded PRNG (mulberry32): reproducible noise
 
 const repoRoot = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -149,18 +150,6 @@ export type InitialState =
    * triangle starts inverted (`depth` 1) or, with `depth` 0, with the node on the opposite side (zero area).
    */
   | { kind: 'flip'; face: number; corner: number; depth: number };
-
-/** mulberry32: reproducible noise. */
-export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 export function initialPositions(model: OrigamiModel, init: InitialState): Float64Array {
   const x = Float64Array.from(model.restPositions);

@@ -10,6 +10,22 @@ const soup = (coords: number[][], edges: [number, number][], asg: Assignment[]):
   edges_vertices: edges,
   edges_assignment: asg,
 });
+/** An N × N sheet (B square) with one copy of a floating piece in each unit cell: its points relative to the cell,
+ * its edges between them, its assignments per cell. */
+function tiledSheet(N: number, points: number[][], edges: [number, number][], assign: (i: number, j: number) => Assignment[]) {
+  const coords: number[][] = [[0, 0], [N, 0], [N, N], [0, N]];
+  const e: [number, number][] = [[0, 1], [1, 2], [2, 3], [3, 0]];
+  const a: Assignment[] = ['B', 'B', 'B', 'B'];
+  for (let i = 0; i < N; i++) {
+    for (let j = 0; j < N; j++) {
+      const k = coords.length;
+      for (const [x, y] of points) coords.push([i + x, j + y]);
+      for (const [u, v] of edges) e.push([k + u, k + v]);
+      a.push(...assign(i, j));
+    }
+  }
+  return { coords, e, a };
+}
 const area = (cp: { vertices_coords: number[][]; faces_vertices: number[][] }) =>
   cp.faces_vertices.reduce((s, [a, b, c]) => {
     const [p, q, r] = [a, b, c].map((i) => cp.vertices_coords[i]);
@@ -179,19 +195,10 @@ describe('bad input is a FoldError naming the element', () => {
 describe('many floating pieces', () => {
   it('a 32 × 32 grid of disconnected crease squares inside a sheet: each nested, joined and triangulated', () => {
     // Exercises the grid-based nesting rays (1,024 components) and one face with 1,024 hole rings.
-    const N = 32;
-    const coords: number[][] = [[0, 0], [N, 0], [N, N], [0, N]];
-    const e: [number, number][] = [[0, 1], [1, 2], [2, 3], [3, 0]];
-    const a: Assignment[] = ['B', 'B', 'B', 'B'];
-    for (let i = 0; i < N; i++) {
-      for (let j = 0; j < N; j++) {
-        const k = coords.length;
-        coords.push([i + 0.3, j + 0.3], [i + 0.7, j + 0.3], [i + 0.7, j + 0.7], [i + 0.3, j + 0.7]);
-        e.push([k, k + 1], [k + 1, k + 2], [k + 2, k + 3], [k + 3, k]);
-        const s: Assignment = (i + j) % 2 ? 'M' : 'V';
-        a.push(s, s, s, s);
-      }
-    }
+    const { coords, e, a } = tiledSheet(
+      32, [[0.3, 0.3], [0.7, 0.3], [0.7, 0.7], [0.3, 0.7]], [[0, 1], [1, 2], [2, 3], [3, 0]],
+      (i, j) => Array<Assignment>(4).fill((i + j) % 2 ? 'M' : 'V'),
+    );
     const r = cleanPattern(soup(coords, e, a));
     // Nothing merged, split or dropped: the input indices survive.
     expect(r.fold.vertices_coords.slice(0, coords.length)).toEqual(coords);
@@ -204,18 +211,7 @@ describe('many floating pieces', () => {
 
   it('a 30 × 30 grid of floating V-shaped creases: every one of the 1,800 tips gets a join, none crossing', () => {
     // Exercises the grid-based visibility search for crease-end joins: 900 components, 1,800 tips, one face.
-    const N = 30;
-    const coords: number[][] = [[0, 0], [N, 0], [N, N], [0, N]];
-    const e: [number, number][] = [[0, 1], [1, 2], [2, 3], [3, 0]];
-    const a: Assignment[] = ['B', 'B', 'B', 'B'];
-    for (let i = 0; i < N; i++) {
-      for (let j = 0; j < N; j++) {
-        const k = coords.length;
-        coords.push([i + 0.2, j + 0.3], [i + 0.5, j + 0.8], [i + 0.8, j + 0.3]);
-        e.push([k, k + 1], [k + 1, k + 2]);
-        a.push('M', 'V');
-      }
-    }
+    const { coords, e, a } = tiledSheet(30, [[0.2, 0.3], [0.5, 0.8], [0.8, 0.3]], [[0, 1], [1, 2]], () => ['M', 'V']);
     const r = cleanPattern(soup(coords, e, a));
     // No vertex of degree 1 is left (every tip joined), and the result passes the independent checks.
     const deg = new Int32Array(r.fold.vertices_coords.length);

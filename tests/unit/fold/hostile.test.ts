@@ -6,16 +6,7 @@ import { stringifyFold } from '../../../app/fold/exportFold.ts';
 import { parseFold } from '../../../app/fold/parseFold.ts';
 import { FoldError } from '../../../app/fold/types.ts';
 import { validateFold } from '../../../app/fold/validate.ts';
-
-function errorOf(fn: () => unknown): FoldError {
-  try {
-    fn();
-  } catch (e) {
-    if (e instanceof FoldError) return e;
-    throw e;
-  }
-  throw new Error('expected a FoldError, nothing was thrown');
-}
+import { errorOf } from './errorOf.ts';
 
 const N = 1_000_000;
 

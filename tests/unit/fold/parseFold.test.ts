@@ -2,7 +2,7 @@ import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { locateJsonError, MAX_JSON_DEPTH, parseFold } from '../../../app/fold/parseFold.ts';
-import { FoldError } from '../../../app/fold/types.ts';
+import { errorOf } from './errorOf.ts';
 
 const REFERENCE = join(__dirname, '../../../../shared/patterns/reference');
 
@@ -11,16 +11,6 @@ function foldFiles(dir: string): string[] {
     const p = join(dir, name);
     return statSync(p).isDirectory() ? foldFiles(p) : name.endsWith('.fold') ? [p] : [];
   });
-}
-
-function errorOf(fn: () => unknown): FoldError {
-  try {
-    fn();
-  } catch (e) {
-    if (e instanceof FoldError) return e;
-    throw e;
-  }
-  throw new Error('expected a FoldError, nothing was thrown');
 }
 
 const square = {

@@ -1,16 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { FoldError } from '../../../app/fold/types.ts';
 import { validateFold } from '../../../app/fold/validate.ts';
-
-function errorOf(fn: () => unknown): FoldError {
-  try {
-    fn();
-  } catch (e) {
-    if (e instanceof FoldError) return e;
-    throw e;
-  }
-  throw new Error('expected a FoldError, nothing was thrown');
-}
+import { errorOf } from './errorOf.ts';
 
 /** A unit square with one diagonal valley, as a fresh object each time (tests mutate it). */
 const square = (): Record<string, unknown> => ({

@@ -3,22 +3,12 @@ import { describe, expect, it } from 'vitest';
 import { FoldError } from '../../../app/fold/types.ts';
 import { localName, parseXml, textOf } from '../../../app/fold/xml.ts';
 import type { XmlElement } from '../../../app/fold/xml.ts';
+import { errorOf } from './errorOf.ts';
 
 const el = (n: XmlElement['children'][number]): XmlElement => {
   if (typeof n === 'string') throw new Error('expected an element');
   return n;
 };
-
-/** The FoldError thrown by f, or a test failure when it does not throw one. */
-function foldError(f: () => unknown): FoldError {
-  try {
-    f();
-  } catch (e) {
-    if (e instanceof FoldError) return e;
-    throw e;
-  }
-  throw new Error('expected a FoldError');
-}
 
 describe('parseXml', () => {
   it('builds the element tree with attributes, text and self-closing tags', () => {
@@ -89,7 +79,7 @@ describe('parseXml', () => {
     ['<a x=1/>', /quoted value/],
     ['<a\n  b', /line 1 column 1.*unclosed tag/],
   ])('rejects %j with a located FoldError', (src, re) => {
-    const e = foldError(() => parseXml(src, { source: 'f.xml' }));
+    const e = errorOf(() => parseXml(src, { source: 'f.xml' }));
     expect(e.message).toMatch(/^f\.xml/);
     expect(e.message).toMatch(re);
   });

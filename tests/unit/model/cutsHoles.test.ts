@@ -4,7 +4,7 @@ import { compileModel } from '../../../app/model/compile.ts';
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';
 import { evaluate } from '../../../app/model/forces.ts';
-import { DEFAULT_PARAMS } from '../../../app/model/types.ts';
+import { DEFAULT_PARAMS, type OrigamiModel } from '../../../app/model/types.ts';
 import type { Assignment } from '../../../app/fold/types.ts';
 import { fromTriangles, singleCrease } from './patterns.ts';
 
@@ -38,8 +38,16 @@ function creases(faces: number[][], coords: number[][], angle: number) {
   return out;
 }
 
-function allFinite(x: Float64Array): boolean {
-  return x.every(Number.isFinite);
+/** Folded to 80 %, explicitly (3000 steps) and by Newton: all positions finite, and Newton converged. */
+function expectFoldsFinite(model: OrigamiModel): void {
+  const s = new CpuSolver();
+  s.load(model);
+  s.setFoldPercent(80);
+  s.step(3000);
+  expect(s.positions.every(Number.isFinite)).toBe(true);
+  const r = solveStatic(model, DEFAULT_PARAMS, 80);
+  expect(r.positions.every(Number.isFinite)).toBe(true);
+  expect(r.converged).toBe(true);
 }
 
 describe('cuts and holes', () => {
@@ -57,27 +65,13 @@ describe('cuts and holes', () => {
     const cp = fromTriangles(coords, faces, creases(faces, coords, 90));
     // The slit edges are boundaries now: they sit in one face each.
     const model = compileModel(cp);
-    const s = new CpuSolver();
-    s.load(model);
-    s.setFoldPercent(80);
-    s.step(3000);
-    expect(allFinite(s.positions)).toBe(true);
-    const r = solveStatic(model, DEFAULT_PARAMS, 80);
-    expect(allFinite(r.positions)).toBe(true);
-    expect(r.converged).toBe(true);
+    expectFoldsFinite(model);
   });
 
   it('a sheet with a hole folds without NaN (explicit and static)', () => {
     const { coords, faces } = grid(3, (i, j) => i === 1 && j === 1);
     const model = compileModel(fromTriangles(coords, faces, creases(faces, coords, 90)));
-    const s = new CpuSolver();
-    s.load(model);
-    s.setFoldPercent(80);
-    s.step(3000);
-    expect(allFinite(s.positions)).toBe(true);
-    const r = solveStatic(model, DEFAULT_PARAMS, 80);
-    expect(allFinite(r.positions)).toBe(true);
-    expect(r.converged).toBe(true);
+    expectFoldsFinite(model);
   });
 
   it('an undriven (U) hinge swings free: no energy and no force at any angle', () => {

@@ -1,4 +1,4 @@
-// Seeded PRNG for reproducible random configurations in tests (mulberry32).
+// Seeded PRNG (mulberry32) for reproducible random configurations in tests and bench/stressCases.ts.
 export function rng(seed: number): () => number {
   let a = seed >>> 0;
   return () => {

@@ -23,6 +23,7 @@ import type { DataTexture, Texture, WebGLRenderTarget } from 'three';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
 import { FIRE_DEFAULTS, type FireOptions } from '../model/fireSolver.ts';
 import { gershgorinMasses } from '../model/nodeMasses.ts';
+import { samePins } from '../model/samePins.ts';
 import nodeShader from '../shaders/node.frag.glsl?raw';
 import fireStateShader from '../shaders/fireState.frag.glsl?raw';
 import fireUpdateShader from '../shaders/fireUpdate.frag.glsl?raw';
@@ -340,15 +341,4 @@ export class GpuFireSolver extends GpuSolver {
     f.scalar.dispose();
     this.fire = null;
   }
-}
-
-function samePins(a: readonly Pin[], b: readonly Pin[]): boolean {
-  if (a.length !== b.length) return false;
-  for (let t = 0; t < a.length; t++) {
-    const p = a[t], q = b[t];
-    if (p.node !== q.node || p.x !== q.x || p.y !== q.y || p.z !== q.z || (p.stiffness ?? Infinity) !== (q.stiffness ?? Infinity)) {
-      return false;
-    }
-  }
-  return true;
 }

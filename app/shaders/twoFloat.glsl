@@ -67,13 +67,17 @@ void tfCross(vec3 ah, vec3 al, vec3 bh, vec3 bl, out vec3 h, out vec3 l) {
   tfMul(ah.zxy, al.zxy, bh.yzx, bl.yzx, qh, ql);
   tfAdd(ph, pl, -qh, -ql, h, l);
 }
+// x + y + z of the two-float vector (vh, vl), in two-float.
+void tfSum3(vec3 vh, vec3 vl, out float h, out float l) {
+  tfAdd(vh.x, vl.x, vh.y, vl.y, h, l);
+  tfAdd(h, l, vh.z, vl.z, h, l);
+}
 // (ah + al)·(bh + bl) in two-float, rounded once to float32.
 float tfDot(vec3 ah, vec3 al, vec3 bh, vec3 bl) {
   vec3 ph, pl;
   tfMul(ah, al, bh, bl, ph, pl);
   float h, l;
-  tfAdd(ph.x, pl.x, ph.y, pl.y, h, l);
-  tfAdd(h, l, ph.z, pl.z, h, l);
+  tfSum3(ph, pl, h, l);
   return h + l;
 }
 // |d| − L0 of the two-float vector d (length `len` in float32): |d|² − L0² in two-float, over |d| + L0.
@@ -81,8 +85,7 @@ float tfStretch(vec3 dh, vec3 dl, float l0, float len) {
   vec3 sh, sl;
   tfMul(dh, dl, dh, dl, sh, sl);
   float h, l;
-  tfAdd(sh.x, sl.x, sh.y, sl.y, h, l);
-  tfAdd(h, l, sh.z, sl.z, h, l);
+  tfSum3(sh, sl, h, l);
   vec3 rh, rl;
   tfProd(vec3(l0), vec3(l0), rh, rl);
   tfAdd(h, l, -rh.x, -rl.x, h, l);

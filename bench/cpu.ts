@@ -32,6 +32,11 @@ export interface CpuCase {
   maxSteps: number;
   maxCpuMs: number;
   solvers: readonly SolverSpec[];
+  /**
+   * Start Newton from CPU FIRE's state after this many steps from flat instead of from flat: for a multistable
+   * pattern whose Newton solve from flat lands on another equilibrium than the one every solver folds into.
+   */
+  referenceFromFireSteps?: number;
 }
 
 /** A CPU solver as the bench sees it: the shared interface plus synchronous state. */
@@ -89,7 +94,16 @@ export function caseModel(c: Pick<CpuCase, 'cells' | 'file'>): OrigamiModel {
 export function newtonReference(c: CpuCase): Reference {
   const model = caseModel(c);
   const t0 = performance.now();
-  const r = solveStatic(model, c.params, c.percent);
+  let start: { initial: Float64Array; initialAngles: Float64Array } | undefined;
+  if (c.referenceFromFireSteps) {
+    const f = new FireSolver({ dtMax: 1 });
+    f.load(model);
+    f.setParams(c.params);
+    f.setFoldPercent(c.percent);
+    f.step(c.referenceFromFireSteps);
+    start = { initial: Float64Array.from(f.positions), initialAngles: Float64Array.from(f.creaseAngles) };
+  }
+  const r = solveStatic(model, c.params, c.percent, start ?? {});
   const ms = performance.now() - t0;
   if (!r.converged) throw new Error(`${c.name}: Newton reference did not converge (residual ${r.residual})`);
   return { model, positions: r.positions, creaseAngles: r.creaseAngles, iterations: r.iterations, residual: r.residual, ms };

@@ -3,13 +3,15 @@
 // (bench/scaling.ts).
 //   --quick            small sheets and tight caps (a quarter of an hour on 2 shared cores)
 //   --case <name>      run only the named case(s) (repeatable)
-//   --skip <part>      skip a part: cpu, gpu (the GPU convergence rows), scaling (repeatable)
+//   --skip <part>      skip a part: cpu, gpu (the GPU convergence rows), scaling, savings (repeatable)
 //   --build            rebuild dist/ even when it looks fresh
 //   --report           run nothing: rebuild the charts and docs/BENCHMARKS.md from bench/results/*.json
 //   --import <file>    add a result file from another source and rebuild the report
 // Results: bench/results/<source>-<case>.json (source "cpu" or "gpu"), bench/results/<case>.svg (error vs wall
 // time, all sources), bench/results/scaling.json + scaling.svg (scaling-quick.* with --quick),
-// docs/BENCHMARKS.md (tables for everything found in bench/results).
+// bench/results/savings.json (the app itself: what sleeping, hidden strain, kFace 0, no readback and releasing GPU
+// memory save, bench/savings.ts; not run with --case, which names convergence cases), docs/BENCHMARKS.md (tables for
+// everything found in bench/results).
 //
 // The hook for other sources is `addResult` (or --import): it takes a CaseResult whose series came from anywhere,
 // stores it beside the others and rebuilds the report. To build one: `newtonReference(case)` for the reference,
@@ -22,6 +24,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { lineChart } from './chart.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
 import { type ScalingResult, machineLine, scalingChart, scalingMarkdown } from './scaling.ts';
+import { type SavingsResult, savingsMarkdown } from './savingsReport.ts';
 import {
   type CpuCase,
   type Reference,
@@ -146,6 +149,9 @@ export function machineInfo(): Machine {
   };
 }
 
+/** The large box-pleated case's pattern: the original app's own file (shared/patterns/reference, beside the checkout). */
+export const BOX_PLEAT = '../shared/patterns/reference/origamisimulator/Pleating/BoxPleatPyramid.fold';
+
 export function cases(quick: boolean): CpuCase[] {
   const base = 'Miura-ori, a = b = 1, γ 60°, every M/V crease driven to 50 % fold percent, from flat';
   const solvers = (beta: number) => [paper(0.45), paper(0.1), fire(1), fire(1.5), heavyBall(beta)];
@@ -161,6 +167,11 @@ export function cases(quick: boolean): CpuCase[] {
     { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 400_000, maxCpuMs: 200_000, solvers: solvers(0.999) },
     { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 60_000, solvers: solvers(0.99) },
     { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 60_000, solvers: solvers(0.99) },
+    // The original app's 2,704-node box pleat (the #4 comparison's pattern), from the shared reference copies beside
+    // the checkout; 40 s of CPU per solver keeps the case to a few minutes (a step costs ~2.5 ms there). Multistable:
+    // Newton from flat lands 0.58 (of a 1.41-wide sheet, 97° on some crease) from the equilibrium that every solver
+    // folds into (FIRE's two runs agree to 3e-4 at relative residual 2e-7), so Newton starts from FIRE's state.
+    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 40_000, solvers: solvers(0.99), referenceFromFireSteps: 12_000 },
   ];
 }
 
@@ -179,7 +190,7 @@ export function caseHeader(c: CpuCase, ref: Reference): Pick<CaseResult, 'descri
       ? { file: c.file, foldPercent: c.percent, nodes: ref.model.nodeCount }
       : { generator: 'patterns/generators/miura.ts', cells: c.cells, a: 1, b: 1, gammaDeg: 60, foldPercent: c.percent, nodes: ref.model.nodeCount },
     errorUnit: c.file ? 'the file\'s own units (model units × model.scale)' : 'panel lengths (Miura a = b = 1); model units × model.scale',
-    reference: { solver: 'Newton (app/model/staticSolver.ts)', iterations: ref.iterations, residual: ref.residual, ms: Math.round(ref.ms) },
+    reference: { solver: `Newton (app/model/staticSolver.ts)${c.referenceFromFireSteps ? `, started from CPU FIRE's state after ${c.referenceFromFireSteps.toLocaleString('en-US')} steps from flat (from flat itself Newton lands on another equilibrium)` : ''}`, iterations: ref.iterations, residual: ref.residual, ms: Math.round(ref.ms) },
   };
 }
 
@@ -308,7 +319,21 @@ export function writeReport(results: CaseResult[] = loadResults()): void {
   }
   mkdirSync(dirname(DOC), { recursive: true });
   // The full scaling run when there is one; the quick one only in its absence.
-  writeFileSync(DOC, markdown(caseNames.map((n) => [n, byCase.get(n) ?? []] as const), scaling.slice(0, 1)));
+  writeFileSync(DOC, markdown(caseNames.map((n) => [n, byCase.get(n) ?? []] as const), scaling.slice(0, 1), loadSavings()));
+}
+
+export function saveSavings(r: SavingsResult): void {
+  mkdirSync(RESULTS, { recursive: true });
+  writeFileSync(join(RESULTS, 'savings.json'), JSON.stringify(r, null, 1) + '\n');
+}
+
+function loadSavings(): SavingsResult | null {
+  try {
+    const r = JSON.parse(readFileSync(join(RESULTS, 'savings.json'), 'utf8')) as SavingsResult;
+    return r.kind === 'origami-xr-savings' ? r : null;
+  } catch {
+    return null;
+  }
 }
 
 export function saveScaling(r: ScalingResult): void {
@@ -325,15 +350,15 @@ function loadScaling(name: string): ScalingResult | null {
   }
 }
 
-function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling: readonly [ScalingResult, string][]): string {
+function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling: readonly [ScalingResult, string][], savings: SavingsResult | null = null): string {
   const L: string[] = [];
   L.push('# Benchmarks', '');
   L.push('<!-- Generated by `npm run bench` (bench/run.ts) from bench/results/*.json. Edit the generator, not this file. -->', '');
   L.push('## How to run', '');
   L.push('```sh');
-  L.push('npm run bench              # full: CPU and GPU convergence (Miura 10×10 default/stiff, waterbomb, crane), scaling, legacy');
-  L.push('npm run bench -- --quick   # 4×4 default and 3×3 stiff, capped; fewer sizes and shorter timings');
-  L.push('npm run bench -- --skip cpu --skip scaling   # parts: cpu, gpu, scaling; --case <name> for one case');
+  L.push('npm run bench              # full: CPU and GPU convergence (Miura 10×10 default/stiff, waterbomb, crane, box pleat), scaling, legacy, savings');
+  L.push('npm run bench -- --quick   # 4×4 default and 3×3 stiff, capped; fewer sizes and shorter timings; savings on one pattern');
+  L.push('npm run bench -- --skip cpu --skip scaling   # parts: cpu, gpu, scaling, savings; --case <name> for one case (no savings)');
   L.push('npm run bench -- --report  # rebuild this file and the charts from bench/results/*.json');
   L.push('npm run bench -- --import some-result.json   # add another source (same JSON shape), rebuild');
   L.push('```', '');
@@ -393,7 +418,8 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
     L.push(`![${name}](../bench/results/${name}.svg)`, '');
   }
   for (const [r, svg] of scaling) L.push(...scalingMarkdown(r, svg));
-  if (groups.length === 0 && scaling.length === 0) L.push('No results yet: run `npm run bench -- --quick`.', '');
+  if (savings) L.push(...savingsMarkdown(savings, machineLine(savings.machine)));
+  if (groups.length === 0 && scaling.length === 0 && !savings) L.push('No results yet: run `npm run bench -- --quick`.', '');
   return L.join('\n');
 }
 
@@ -410,7 +436,7 @@ function round3(x: number): number {
   return Math.round(x * 1000) / 1000;
 }
 
-const PARTS = ['cpu', 'gpu', 'scaling'] as const;
+const PARTS = ['cpu', 'gpu', 'scaling', 'savings'] as const;
 type Part = (typeof PARTS)[number];
 
 async function main(argv: string[]): Promise<number> {
@@ -437,7 +463,7 @@ async function main(argv: string[]): Promise<number> {
       console.log('report rebuilt from bench/results/*.json');
       return 0;
     } else if (a !== '--quick') {
-      console.error(`unknown argument "${a}" (use --quick, --case <name>, --skip cpu|gpu|scaling, --build, --report, --import <file>)`);
+      console.error(`unknown argument "${a}" (use --quick, --case <name>, --skip cpu|gpu|scaling|savings, --build, --report, --import <file>)`);
       return 2;
     }
   }
@@ -454,12 +480,21 @@ async function main(argv: string[]): Promise<number> {
   };
   if (!skip.has('cpu')) for (const c of list) addResult(runCpuCase(c, quick, console.log, ref(c)));
 
-  if (!skip.has('gpu') || !skip.has('scaling')) {
+  // Savings measure the app, not a case: a run limited to named cases leaves them out.
+  if (only.length > 0) skip.add('savings');
+  let build: { built: boolean; reason: string } | null = null;
+  const needBuild = async () => {
+    if (build) return build;
     // Loaded here so that --report and CPU-only runs need neither vite nor Chromium.
-    const { ensureBuild, labMachine, openLab, runGpuCase } = await import('./gpu.ts');
-    const { runScaling } = await import('./scaling.ts');
-    const build = await ensureBuild(forceBuild, console.log);
+    const { ensureBuild } = await import('./gpu.ts');
+    build = await ensureBuild(forceBuild, console.log);
     console.log(`build: ${build.built ? 'rebuilt' : 'reused'} (${build.reason})`);
+    return build;
+  };
+  if (!skip.has('gpu') || !skip.has('scaling')) {
+    const { labMachine, openLab, runGpuCase } = await import('./gpu.ts');
+    const { runScaling } = await import('./scaling.ts');
+    const build = await needBuild();
     const lab = await openLab();
     try {
       console.log(`${lab.browser}, WebGL renderer "${lab.renderer}"${lab.emulated ? ' (emulated: a CPU running the shaders)' : ''}`);
@@ -486,6 +521,15 @@ async function main(argv: string[]): Promise<number> {
     } finally {
       await lab.harness.close();
     }
+  }
+  if (!skip.has('savings')) {
+    const { runSavings } = await import('./savings.ts');
+    const b = await needBuild();
+    console.log('savings (the app: sleep, strain, kFace 0, readback, GPU memory, texture sizes)');
+    const r = await runSavings({ quick, machine: machineInfo(), build: b.reason, log: console.log });
+    for (const f of r.findings) console.log(`  finding: ${f}`);
+    saveSavings(r);
+    writeReport();
   }
   console.log(`wrote bench/results/ and docs/BENCHMARKS.md in ${((performance.now() - t0) / 1000).toFixed(0)} s`);
   return 0;

@@ -2,14 +2,17 @@
 // harness; needs a fresh `npx vite build`): error vs steps against the Newton reference on an n×n Miura (γ 60°,
 // 50 %, EA 1e5, kFold 0.1, kFacet 1e4) with GpuFireSolver.compensatedPositions false (float32 state and geometry)
 // and true (compensated state, two-float stretch and hinge), for each axial dashpot ζ asked for.
-// bench/f32Fire.ts is the float32 emulation of the same comparison in node.
-//   npx tsx bench/f32FireGpu.ts [cells=10] [maxSteps=30000] [zetas=0,0.3] [variants=plain,precise]
+// bench/f32Fire.ts is the float32 emulation of the same comparison in node. Then the cost per step of each
+// (alternating timed runs of `timing` steps, median; 0 skips it).
+//   npx tsx bench/f32FireGpu.ts [cells=10] [maxSteps=30000] [zetas=0,0.3] [variants=plain,precise] [timing=0] [reps=5]
 import { startHarness } from '../tests/browser/harness.ts';
 
 const cells = Number(process.argv[2] ?? 10);
 const maxSteps = Number(process.argv[3] ?? 30_000);
 const zetas = (process.argv[4] ?? '0,0.3').split(',').map(Number);
 const variants = (process.argv[5] ?? 'plain,precise').split(',');
+const timing = Number(process.argv[6] ?? 0);
+const reps = Number(process.argv[7] ?? 5);
 const STIFF = { EA: 1e5, kFold: 0.1, kFacet: 1e4, kFace: 0.2, damping: 0.45, dtFactor: 1 };
 
 const h = await startHarness();
@@ -35,6 +38,26 @@ try {
         `(${r.final?.ms} ms, stopped: ${r.stopped}, restarts ${r.fireState?.restarts}, recoveries ${r.health?.recoveries})`);
       console.log(r.points.map((p) => `${p.steps}:${p.error.toExponential(2)}`).join(' '));
     }
+  }
+  if (timing > 0) {
+    const cost = await page.evaluate(async ({ cells, timing, reps, params }) => {
+      const lab = window.lab;
+      const out: Record<string, number[]> = { plain: [], precise: [] };
+      for (let rep = 0; rep < reps; rep++) {
+        for (const compensated of [false, true]) {
+          lab.gpuFire.compensatedPositions = compensated;
+          lab.loadMiura({ cellsX: cells, cellsY: cells });
+          await lab.run({ solver: 'gpu-fire', steps: 200, foldPercent: 50, params }); // warm-up: shader compile
+          const r = await lab.run({ solver: 'gpu-fire', steps: timing, foldPercent: 50, params });
+          out[compensated ? 'precise' : 'plain'].push((1e6 * r.seconds) / timing);
+        }
+      }
+      lab.gpuFire.compensatedPositions = true;
+      return out;
+    }, { cells, timing, reps, params: STIFF });
+    const median = (a: number[]) => [...a].sort((x, y) => x - y)[a.length >> 1];
+    const fmt = (a: number[]) => `${median(a).toFixed(1)} [${a.map((c) => c.toFixed(1))}]`;
+    console.log(`\ncost per step (µs, ${timing} steps × ${reps} alternating, median): plain ${fmt(cost.plain)}, precise ${fmt(cost.precise)}`);
   }
   if (errors.length) console.log('page errors:', errors);
 } finally {

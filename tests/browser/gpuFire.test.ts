@@ -214,9 +214,9 @@ test('10×10 Miura, default material: FIRE reaches 1e-3 of the reference in far 
 
 test('stiff material (EA 1e5, kFold 0.1, kFacet 1e4), Miura 4×4: reaches the reference', async () => {
   const s = await converge({ cells: 4, solver: 'gpu-fire', params: STIFF, maxSteps: 12000, sampleEvery: 250, tols: [1e-2, 1e-3] });
-  // 1e-3 panel lengths: float32 FIRE at this stiffness stalls near 1e-4 (P's sign becomes rounding noise once
-  // ‖F‖ is down to ~ε·EA per node), so this is what float32 can promise; the paper scheme is at 0.56 after 3e6
-  // steps on a 3×3 sheet (NUMERICS.md). Measured: 5,550 steps with the default axial damping.
+  // 1e-3 panel lengths, with the default axial damping (0.3). The float32 state stalled near here (P's sign became
+  // rounding noise); the precise state goes on like float64 (the ζ 0 test above). The paper scheme is at 0.56
+  // after 3e6 steps on a 3×3 sheet (NUMERICS.md).
   expect(s.thresholds[1].steps).not.toBeNull();
   expect(s.final!.error).toBeLessThan(1e-3);
 });

@@ -1,9 +1,11 @@
 // Shows the last import or solver error in plain words, over the canvas, until dismissed or a good load.
+import { LEGEND_CLEARANCE } from '../scene/StrainLegend';
 import { useOrigami } from '../store';
 
 export function ErrorBanner() {
   const error = useOrigami((s) => s.lastError);
   const dismiss = useOrigami((s) => s.setError);
+  const legend = useOrigami((s) => s.strain); // the strain legend holds the bottom-left corner: stack above it
   if (!error) return null;
   return (
     <div
@@ -12,7 +14,7 @@ export function ErrorBanner() {
       style={{
         position: 'fixed',
         left: 12,
-        bottom: 12,
+        bottom: legend ? LEGEND_CLEARANCE : 12,
         maxWidth: 'min(640px, calc(100vw - 24px))',
         padding: '10px 36px 10px 14px',
         background: '#fff1f0',

@@ -1,8 +1,8 @@
-// `npx tsx bench/passCost.ts [cells…]`: where a small model's GPU step goes (issue #4). Builds bench/passCost.html
+// `npx tsx bench/passCost.ts [cells | pattern file …]`: where a small model's GPU step goes (issue #4). Builds bench/passCost.html
 // into a temporary folder (not dist/, which other runs share), opens it in Chromium with the browser tests' flags
 // and prints, per Miura size, ms per solver step and per node pass for each way of issuing a pass
 // (bench/passCostPage.ts), interleaved and best of the repeats, and the gl calls each way makes.
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import type { AddressInfo } from 'node:net';
 import { tmpdir, loadavg } from 'node:os';
 import { dirname, join } from 'node:path';
@@ -15,7 +15,7 @@ const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const REPEATS = 3;
 
 async function main(argv: string[]): Promise<void> {
-  const sizes = argv.length ? argv.map(Number) : [10];
+  const specs = (argv.length ? argv : ['5']).map((a) => (/^\d+$/.test(a) ? { cells: Number(a), name: `Miura ${a}×${a}` } : { text: readFileSync(a, 'utf8'), filename: a, name: a }));
   const outDir = mkdtempSync(join(tmpdir(), 'origami-passcost-'));
   const load0 = loadavg()[0].toFixed(2);
   try {
@@ -37,8 +37,9 @@ async function main(argv: string[]): Promise<void> {
       await page.goto(`http://127.0.0.1:${port}/bench/passCost.html`);
       await page.waitForFunction(() => !!window.passCost, undefined, { timeout: 60_000 });
       console.log(`${await page.evaluate(() => window.passCost.renderer)}; load average ${load0} at start`);
-      for (const cells of sizes) {
-        const nodes = await page.evaluate((c) => window.passCost.load(c), cells);
+      for (const spec of specs) {
+        const { name, ...load } = spec;
+        const nodes = await page.evaluate((l) => window.passCost.load(l), load);
         const steps = nodes > 5000 ? 200 : 2000;
         const best: Record<string, { ms: number; issue: number }> = {};
         const keep = (k: string, ms: number, issue: number) => {
@@ -48,6 +49,10 @@ async function main(argv: string[]): Promise<void> {
           for (const run of ['legacy', 'current', 'direct'] as const) {
             const x = await page.evaluate(({ run, steps }) => window.passCost.solverSteps(run, steps), { run, steps });
             keep(`step: ${run}`, x.msPerStep, x.issueMsPerStep);
+          }
+          for (const run of ['legacy', 'current'] as const) {
+            const x = await page.evaluate(({ run, steps }) => window.passCost.legacyFrames(run, steps), { run, steps: Math.max(200, Math.round(steps / 200) * 100) });
+            keep(`original app's pattern (100 steps + sync readback a frame): ${run}`, x.msPerStep, x.msPerStep);
           }
           for (const which of ['node', 'copy'] as const) {
             for (const kind of ['legacy', 'current', 'direct', 'raw', 'raw-draw-only'] as const) {
@@ -63,7 +68,7 @@ async function main(argv: string[]): Promise<void> {
             issue[run] = Math.min(issue[run] ?? Infinity, x);
           }
         }
-        console.log(`\nMiura ${cells}×${cells} (${nodes} nodes), ${steps} steps / passes per timed run, best of ${REPEATS}:`);
+        console.log(`\n${name} (${nodes} nodes), ${steps} steps / passes per timed run, best of ${REPEATS}:`);
         console.log('| what | µs (to the GPU being done) | µs issuing (JS returns) |\n|---|---|---|');
         for (const [k, v] of Object.entries(best)) console.log(`| ${k} | ${(1000 * v.ms).toFixed(1)} | ${(1000 * v.issue).toFixed(1)} |`);
         console.log(`JS µs per step issuing bursts of 25 steps (best of ${5 * REPEATS}): ` +

@@ -4,11 +4,14 @@
 // per-draw path), (d) with raw gl calls on three's compiled program (the floor of ANGLE + SwiftShader per
 // draw with all state changes), (e) drawArrays alone. Times end in a 1×1 readback whose own cost is subtracted.
 import { Mesh, OrthographicCamera, Scene, WebGLRenderer, type Texture, type WebGLRenderTarget } from 'three';
+import { importPattern } from '../app/fold/import.ts';
 import { compileModel } from '../app/model/compile.ts';
+import type { OrigamiModel } from '../app/model/types.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
 import { FullScreenPass } from '../app/gpgpu/FullScreenPass.ts';
 import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
 import { miuraOri } from '../patterns/generators/miura.ts';
+import { LegacyReadbackSolver } from './legacy.ts';
 
 const canvas = document.createElement('canvas');
 canvas.width = 16;
@@ -16,6 +19,7 @@ canvas.height = 16;
 const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
 const gl = renderer.getContext() as WebGL2RenderingContext;
 const solver = new GpuSolver(renderer);
+const legacySolver = new LegacyReadbackSolver(renderer);
 const camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
 
 // What FullScreenPass.run did before this change, kept here so before/after run in one page.
@@ -85,12 +89,17 @@ async function timed(fn: () => void): Promise<{ ms: number; issueMs: number }> {
   return { ms: Math.max(1e-3, t2 - t0 - (t3 - t2)), issueMs: t1 - t0 };
 }
 
-function load(cells: number): number {
-  const model = compileModel(miuraOri({ cellsX: cells, cellsY: cells, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
-  solver.load(model);
-  solver.reset();
-  solver.setParams({ ...DEFAULT_PARAMS });
-  solver.setFoldPercent(50);
+/** A Miura sheet of `cells`² cells, or a file's text through the import pipeline; into both solvers. */
+function load(spec: { cells: number } | { text: string; filename: string }): number {
+  const model: OrigamiModel = 'cells' in spec
+    ? compileModel(miuraOri({ cellsX: spec.cells, cellsY: spec.cells, a: 1, b: 1, gamma: Math.PI / 3 }).pattern)
+    : compileModel(importPattern(spec.text, { filename: spec.filename }).fold);
+  for (const s of [solver, legacySolver]) {
+    s.load(model);
+    s.reset();
+    s.setParams({ ...DEFAULT_PARAMS });
+    s.setFoldPercent(50);
+  }
   return model.nodeCount;
 }
 
@@ -270,6 +279,18 @@ const passCost = {
     nodePasses(kind, 10, which);
     const t = await timed(() => nodePasses(kind, n, which));
     return { msPerPass: t.ms / n, issueMsPerPass: t.issueMs / n };
+  },
+  /** The original app's pattern of use (bench/legacy.ts): frames of 100 steps, each ending in a sync full readback. */
+  legacyFrames(run: RunName, n: number) {
+    FullScreenPass.prototype.run = RUNS[run === 'direct' ? 'current' : run];
+    try {
+      legacySolver.stepFrames(200, 100); // warm
+      const t0 = performance.now();
+      legacySolver.stepFrames(n, 100); // the last readback blocks: wall time is the whole cost
+      return { msPerStep: (performance.now() - t0) / n };
+    } finally {
+      FullScreenPass.prototype.run = currentRun;
+    }
   },
   /** JS time of issuing `n` steps alone (a short burst: the command buffer does not fill, so no waiting), ms/step. */
   async issueSteps(run: RunName, n: number) {

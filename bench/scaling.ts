@@ -11,13 +11,14 @@ import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { DEFAULT_PARAMS, type OrigamiModel } from '../app/model/types.ts';
 import { lineChart } from './chart.ts';
 import { caseModel, miuraModel } from './cpu.ts';
+import { appRow, measureApp } from './appRate.ts';
 import type { Machine } from './run.ts';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
 /** One measured rate: `steps` steps in one go, `ms` of wall time for them (best of the repeats). */
 export interface RateRow {
-  /** "gpu", "gpu-fire", "cpu", "gpu-legacy-readback". */
+  /** "gpu", "gpu-fire", "cpu", "gpu-legacy-readback", "gpu-app". */
   solver: string;
   label: string;
   /** Where it ran: "gpu-f32 (<renderer>)", "cpu-f64 (node)". */
@@ -34,6 +35,9 @@ export interface RateRow {
   recoveries?: number;
   /** Legacy emulation: synchronous full readbacks per timed run. */
   readbacks?: number;
+  /** The app as it runs (gpu-app): frames per second and the canvas size in CSS px. */
+  framesPerSecond?: number;
+  viewport?: string;
   error?: string;
 }
 
@@ -183,9 +187,10 @@ const LABELS = {
   'gpu-fire': 'GPU FIRE, f32',
   cpu: 'CPU explicit (paper scheme), f64',
   'gpu-legacy-readback': 'legacy emulation: GPU explicit + sync full readback every 100 steps',
+  'gpu-app': 'the app as it runs (index.html): GPU explicit, 100 steps a frame, rendering',
 } as const;
 
-type Which = keyof typeof LABELS;
+type Which = Exclude<keyof typeof LABELS, 'gpu-app'>;
 
 async function measureAll(ctx: ScalingContext, pattern: string, model: OrigamiModel, which: readonly Which[], t: Timing): Promise<RateRow[]> {
   const rows: RateRow[] = [];
@@ -214,6 +219,27 @@ async function measureAll(ctx: ScalingContext, pattern: string, model: OrigamiMo
     }
   }
   return rows;
+}
+
+/** The app as it runs (bench/appRate.ts) on one of the original app's patterns; a failure becomes an error row. */
+async function appRateRow(ctx: ScalingContext, p: (typeof LEGACY_PATTERNS)[number], nodes: number, quick: boolean): Promise<RateRow> {
+  const base = { label: LABELS['gpu-app'], source: `${ctx.gpuSource}, Chromium page`, pattern: p.name, nodes };
+  try {
+    const text = readFileSync(join(ROOT, p.file), 'utf8');
+    const o = quick
+      ? { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: 1500, windows: 1, warmMs: 800 }
+      : { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: 3000, windows: 3, warmMs: 1000 };
+    const m = await measureApp(ctx.page, text, p.file, o);
+    if (m.nodes !== nodes) throw new Error(`the app compiled ${m.nodes} nodes, node ${nodes}`);
+    if (m.errors.length) throw new Error(`page errors: ${m.errors.join('; ')}`);
+    const row = appRow(base, m.windows, m.viewport);
+    ctx.log(`  ${p.name} (${nodes} nodes) ${row.label}: ${row.stepsPerSecond} steps/s, ${row.framesPerSecond} frames/s (${m.viewport})`);
+    return row;
+  } catch (e) {
+    const msg = (e as Error).message.split('\n')[0];
+    ctx.log(`  ${p.name} ${LABELS['gpu-app']}: FAILED ${msg}`);
+    return { solver: 'gpu-app', ...base, steps: 0, ms: 0, msPerStep: NaN, stepsPerSecond: 0, repeatsMsPerStep: [], error: msg };
+  }
 }
 
 /** Loads `model`'s pattern into the page (the same compile as here, so the same node count). */
@@ -247,6 +273,7 @@ export async function runScaling(ctx: ScalingContext, quick: boolean, machine: M
     const pageNodes = await loadInPage(ctx.page, { file: p.file });
     if (pageNodes !== model.nodeCount) throw new Error(`${p.name}: page compiled ${pageNodes} nodes, node ${model.nodeCount}`);
     legacyRows.push(...(await measureAll(ctx, p.name, model, ['gpu', 'gpu-legacy-readback', 'gpu-fire', 'cpu'], t)));
+    legacyRows.push(await appRateRow(ctx, p, model.nodeCount, quick));
   }
   return {
     kind: 'origami-xr-scaling',
@@ -261,7 +288,10 @@ export async function runScaling(ctx: ScalingContext, quick: boolean, machine: M
       '(gl.finish does not block in Chromium), minus the cost of one more 1×1 readback. Legacy emulation: the same GPU ' +
       `explicit solver, frames of ${STEPS_PER_FRAME} steps each ending in a synchronous full readback ` +
       '(readRenderTargetPixels) of the position texture, wall time of the whole, nothing subtracted. CPU: ' +
-      'app/model/cpuSolver.ts in node, performance.now around step(n).',
+      'app/model/cpuSolver.ts in node, performance.now around step(n). The app as it runs (bench/appRate.ts): ' +
+      `index.html in the same browser and viewport, window.origami: the pattern loaded, GPU explicit, default material, ` +
+      `${STEPS_PER_FRAME} steps a frame, from rest to ${FOLD_PERCENT} %; steps and frames counted from outside over ` +
+      `${quick ? '1 window of 1.5 s' : '3 windows of 3 s'} (each after a reset and ${quick ? '0.8' : '1'} s of warm-up), fastest reported.`,
     rows,
     legacy: {
       rows: legacyRows,
@@ -316,7 +346,10 @@ export function scalingMarkdown(r: ScalingResult, svgName: string): string[] {
   L.push(r.legacy.note, '');
   L.push('| pattern | nodes | solver | steps/s | ms/step | note |', '|---|---|---|---|---|---|');
   for (const x of r.legacy.rows) {
-    const note = x.error ? `failed: ${x.error}` : x.readbacks !== undefined ? `${x.readbacks} full readbacks in ${fmt(x.steps)} steps` : `${fmt(x.steps)} steps`;
+    const note = x.error ? `failed: ${x.error}`
+      : x.readbacks !== undefined ? `${x.readbacks} full readbacks in ${fmt(x.steps)} steps`
+      : x.framesPerSecond !== undefined ? `${fmt(x.steps)} steps in ${round(x.ms / 1000, 1)} s, ${x.framesPerSecond} frames/s, canvas ${x.viewport ?? '?'}`
+      : `${fmt(x.steps)} steps`;
     L.push(`| ${x.pattern} | ${fmt(x.nodes)} | ${x.label} [${x.solver === 'cpu' ? 'node, f64' : 'Chromium, f32'}] | ${x.error ? '—' : fmt(x.stepsPerSecond)} | ${x.error ? '—' : x.msPerStep} | ${note} |`);
   }
   for (const f of r.legacy.issueFigures) {
@@ -332,7 +365,28 @@ export function scalingMarkdown(r: ScalingResult, svgName: string): string[] {
         `our GPU explicit solver's steps/s (${fmt(g.stepsPerSecond)} → ${fmt(l.stepsPerSecond)}).`);
     }
   }
+  L.push(...issueRatios(r.legacy.rows, r.legacy.issueFigures));
   L.push('');
+  return L;
+}
+
+/**
+ * Our rows over the issue's figures for the original app, like for like (pure): the lab's GPU explicit row against
+ * "render loop paused", the app row against "as the app runs it" (182 nodes) or the box-pleat range (2,704).
+ */
+export function issueRatios(rows: readonly RateRow[], figures: readonly IssueFigure[]): string[] {
+  const L: string[] = [];
+  for (const f of figures) {
+    const app = /as the app runs|box-pleating/.test(f.what);
+    const ours = rows.find((x) => x.nodes === f.nodes && !x.error && x.solver === (app ? 'gpu-app' : 'gpu'));
+    if (!ours) continue;
+    const [lo, hi] = f.stepsPerSecond;
+    const ratio = lo === hi ? `${round(ours.stepsPerSecond / lo, 2)}×` : `${round(ours.stepsPerSecond / hi, 2)}–${round(ours.stepsPerSecond / lo, 2)}×`;
+    L.push(`- ${ours.label} on ${fmt(f.nodes)} nodes: ${fmt(ours.stepsPerSecond)} steps/s against the issue's ${f.what} ` +
+      `(~${lo === hi ? fmt(lo) : `${fmt(lo)}–${fmt(hi)}`}): **${ratio}**.`);
+  }
+  if (L.length) L.unshift('Against the issue\'s figures (different runs, same kind of machine; ratios are indicative):', '');
+  if (L.length) L.push('');
   return L;
 }
 

@@ -7,6 +7,7 @@ import { creasePatternToSvg } from './creasePatternSvg';
 import { meshToGlb } from './glb';
 import { flattenPositions, type MeshData } from './meshData';
 import { meshToObj } from './obj';
+import { strainVertexColors } from './strainColors';
 import { meshToStl } from './stl';
 
 export type ExportKind = 'fold' | 'obj' | 'stl' | 'glb' | 'svg';
@@ -25,6 +26,8 @@ export interface ExportInput {
   positions?: readonly (readonly number[])[];
   /** Base of the file name, e.g. 'miura-ori'. */
   baseName: string;
+  /** Strain shown, full red at `clip` (|Δl|/l0): the GLB carries the strain colours per vertex instead of the paper's. */
+  strain?: { clip: number };
 }
 
 /** Async because the GLB writer (three's GLTFExporter) is. */
@@ -45,5 +48,6 @@ export async function exportFile(kind: ExportKind, input: ExportInput): Promise<
   const mesh: MeshData = { positions: flat, triangles: input.model.faces };
   if (kind === 'obj') return { filename: `${base}.obj`, mime: 'text/plain', data: meshToObj(mesh, base) };
   if (kind === 'stl') return { filename: `${base}.stl`, mime: 'model/stl', data: meshToStl(mesh) };
-  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: await meshToGlb(mesh, base) };
+  const vertexColors = input.strain ? strainVertexColors(input.model, flat, input.strain.clip) : undefined;
+  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: await meshToGlb(mesh, base, { vertexColors }) };
 }

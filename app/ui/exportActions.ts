@@ -5,6 +5,7 @@ import { simulation } from '../scene/simulation';
 import { useOrigami } from '../store';
 import { captureCanvasPng, canvasHandle } from './canvasHandle';
 import { downloadFile } from './download';
+import { useView } from './viewStore';
 
 function baseName(): string {
   const c = useOrigami.getState().current;
@@ -16,7 +17,8 @@ export async function exportCurrent(kind: ExportKind): Promise<void> {
     const c = useOrigami.getState().current;
     if (!c) throw new Error('no pattern is loaded');
     const positions = kind === 'svg' ? undefined : await simulation.positions();
-    const f = await exportFile(kind, { pattern: c.pattern, model: c.model, positions, baseName: baseName() });
+    const strain = useOrigami.getState().strain ? { clip: useView.getState().strainClip } : undefined;
+    const f = await exportFile(kind, { pattern: c.pattern, model: c.model, positions, baseName: baseName(), strain });
     downloadFile(f.filename, f.data, f.mime);
   } catch (e) {
     simulation.reportError(`Export ${kind.toUpperCase()} failed: ${(e as Error).message}`);

@@ -1,10 +1,16 @@
 // Export buttons in the panel download files that parse: FOLD (parseFold), SVG (svgToFold), OBJ, STL (counts
-// against the loaded model), GLB (container, counts, POSITION data), a PNG screenshot and a WebM recording
+// against the loaded model), GLB (container, counts, POSITION data, front/back materials, strain colours), a PNG screenshot and a WebM recording
 // of the fold. One page for the file.
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { parseFold } from '../../app/fold/parseFold';
 import { svgToFold } from '../../app/fold/svg';
+import { importPattern } from '../../app/fold/import';
+import { compileModel } from '../../app/model/compile';
+import { strainVertexColors } from '../../app/export/strainColors';
+import { PAPER_BACK, PAPER_FRONT } from '../../app/scene/paperMaterial';
+import { DEFAULT_STRAIN_CLIP } from '../../app/ui/viewStore';
+import type { Color } from 'three';
 import { startHarness, type Harness, type TestPage } from './harness';
 
 let h: Harness;
@@ -26,6 +32,31 @@ beforeAll(async () => {
 afterAll(async () => {
   await h?.close();
 });
+
+/** glTF 2.0 §4.4: 12-byte header (magic 'glTF', version 2, total length), then a JSON chunk and a BIN chunk. */
+function parseGlb(glb: Buffer) {
+  expect(glb.subarray(0, 4).toString('latin1')).toBe('glTF');
+  expect(glb.readUInt32LE(4)).toBe(2);
+  expect(glb.readUInt32LE(8)).toBe(glb.length);
+  const jsonLen = glb.readUInt32LE(12);
+  expect(glb.subarray(16, 20).toString('latin1')).toBe('JSON');
+  const json = JSON.parse(glb.subarray(20, 20 + jsonLen).toString('utf8'));
+  const binLen = glb.readUInt32LE(20 + jsonLen);
+  expect(glb.subarray(24 + jsonLen, 28 + jsonLen).toString('latin1')).toBe('BIN\0');
+  expect(28 + jsonLen + binLen).toBe(glb.length);
+  return { json, bin: glb.subarray(28 + jsonLen) };
+}
+
+/** An index accessor's values (UNSIGNED_SHORT 5123 or UNSIGNED_INT 5125, tightly packed). */
+function readIndices(json: { accessors: any[]; bufferViews: any[] }, bin: Buffer, index: number): number[] {
+  const acc = json.accessors[index];
+  const view = json.bufferViews[acc.bufferView];
+  const off = (view.byteOffset ?? 0) + (acc.byteOffset ?? 0);
+  const size = acc.componentType === 5125 ? 4 : 2;
+  const out: number[] = [];
+  for (let i = 0; i < acc.count; i++) out.push(size === 4 ? bin.readUInt32LE(off + 4 * i) : bin.readUInt16LE(off + 2 * i));
+  return out;
+}
 
 async function download(label: string): Promise<{ name: string; bytes: Buffer }> {
   const [dl] = await Promise.all([
@@ -76,18 +107,7 @@ describe('export', () => {
   test('GLB (three’s GLTFExporter) is a valid glTF 2.0 container whose POSITION data is the solver state', async () => {
     const stats = await t.page.evaluate(() => window.origami!.stats());
     const pos = await t.page.evaluate(() => window.origami!.positions());
-    const glb = (await download('glTF (GLB)')).bytes;
-    // glTF 2.0 §4.4: 12-byte header (magic 'glTF', version 2, total length), then a JSON chunk and a BIN chunk.
-    expect(glb.subarray(0, 4).toString('latin1')).toBe('glTF');
-    expect(glb.readUInt32LE(4)).toBe(2);
-    expect(glb.readUInt32LE(8)).toBe(glb.length);
-    const jsonLen = glb.readUInt32LE(12);
-    expect(glb.subarray(16, 20).toString('latin1')).toBe('JSON');
-    const json = JSON.parse(glb.subarray(20, 20 + jsonLen).toString('utf8'));
-    const binLen = glb.readUInt32LE(20 + jsonLen);
-    expect(glb.subarray(24 + jsonLen, 28 + jsonLen).toString('latin1')).toBe('BIN\0');
-    expect(28 + jsonLen + binLen).toBe(glb.length);
-    const bin = glb.subarray(28 + jsonLen);
+    const { json, bin } = parseGlb((await download('glTF (GLB)')).bytes);
     const prim = json.meshes[0].primitives[0];
     const posAcc = json.accessors[prim.attributes.POSITION];
     expect(posAcc.count).toBe(stats.nodes);
@@ -110,7 +130,62 @@ describe('export', () => {
     expect(r[0]).toBeCloseTo(0, 12);
     expect(r[1]).toBeCloseTo(1, 12);
     expect(r[2]).toBeCloseTo(0, 12);
-    expect(json.materials[prim.material].doubleSided).toBe(true);
+  });
+
+  test('GLB carries the front and back paper colours: two single-sided primitives, the back wound the other way', async () => {
+    const stats = await t.page.evaluate(() => window.origami!.stats());
+    const { json, bin } = parseGlb((await download('glTF (GLB)')).bytes);
+    const prims = json.meshes[0].primitives;
+    expect(prims.length).toBe(2);
+    const [front, back] = prims;
+    // One vertex list for both sides (same POSITION accessor), no shared normals to contradict either side.
+    expect(back.attributes.POSITION).toBe(front.attributes.POSITION);
+    expect(front.attributes.NORMAL).toBeUndefined();
+    const fi = readIndices(json, bin, front.indices);
+    const bi = readIndices(json, bin, back.indices);
+    expect(fi.length).toBe(3 * stats.faces);
+    expect(bi.length).toBe(fi.length);
+    // Triangle by triangle, the back is the front with two corners swapped: the opposite winding, hence the
+    // opposite flat normal, so a viewer culls exactly one of each coincident pair.
+    for (let k = 0; k < fi.length; k += 3) expect([bi[k], bi[k + 1], bi[k + 2]]).toEqual([fi[k], fi[k + 2], fi[k + 1]]);
+    const mf = json.materials[front.material];
+    const mb = json.materials[back.material];
+    // Single-sided (glTF's default, doubleSided absent or false): otherwise each would paint both sides.
+    expect(mf.doubleSided ?? false).toBe(false);
+    expect(mb.doubleSided ?? false).toBe(false);
+    // glTF colours are linear: the app's paper colours through three's sRGB → linear, as GLTFExporter writes them.
+    // Same double arithmetic on both sides of the exporter; 1e-9 only absorbs printing of the JSON numbers.
+    const expectColor = (got: number[], want: Color) => [want.r, want.g, want.b].forEach((c, i) => expect(got[i]).toBeCloseTo(c, 9));
+    expectColor(mf.pbrMetallicRoughness.baseColorFactor, PAPER_FRONT);
+    expectColor(mb.pbrMetallicRoughness.baseColorFactor, PAPER_BACK);
+  });
+
+  test('GLB with strain shown: COLOR_0 per vertex is the strain ramp of the exported positions, on both sides', async () => {
+    await t.page.evaluate(() => window.origami!.setStrain(true));
+    const pos = await t.page.evaluate(() => window.origami!.positions());
+    const { json, bin } = parseGlb((await download('glTF (GLB)')).bytes);
+    await t.page.evaluate(() => window.origami!.setStrain(false));
+    const prims = json.meshes[0].primitives;
+    expect(prims.length).toBe(1);
+    expect(json.materials[prims[0].material].doubleSided).toBe(true);
+    const acc = json.accessors[prims[0].attributes.COLOR_0];
+    expect(acc.count).toBe(pos.length);
+    expect(acc.type).toBe('VEC3');
+    const view = json.bufferViews[acc.bufferView];
+    const off = (view.byteOffset ?? 0) + (acc.byteOffset ?? 0);
+    const stride = view.byteStride ?? 12;
+    // Oracle: the same ramp computed here in node (float64) from positions() and the library file's model; the
+    // file stores float32 (ulp ≤ 6e-8 below 1) and Math.pow in the sRGB decode may differ by an ulp between V8s.
+    const text = readFileSync(new URL('../../patterns/library/waterbomb-base.fold', import.meta.url), 'utf8');
+    const model = compileModel(importPattern(text, { filename: 'waterbomb-base.fold' }).fold);
+    const want = strainVertexColors(model, pos.flat(), DEFAULT_STRAIN_CLIP);
+    const greens = new Set<number>();
+    for (let v = 0; v < pos.length; v++) {
+      for (let k = 0; k < 3; k++) expect(Math.abs(bin.readFloatLE(off + v * stride + 4 * k) - want[3 * v + k])).toBeLessThan(1e-6);
+      greens.add(Math.round(want[3 * v + 1] * 1000));
+    }
+    // Not one flat colour: a 60 % waterbomb base strains its nodes unevenly.
+    expect(greens.size).toBeGreaterThan(1);
   });
 
   test('PNG screenshot is a PNG of the canvas size with more than one colour', async () => {

@@ -163,16 +163,41 @@ export function cases(quick: boolean): CpuCase[] {
     ];
   }
   return [
-    { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 240_000, solvers: solvers(0.99) },
-    { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 400_000, maxCpuMs: 200_000, solvers: solvers(0.999) },
-    { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 60_000, solvers: solvers(0.99) },
-    { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 60_000, solvers: solvers(0.99) },
+    // CPU caps: the slowest converging row of each default case used a fraction of them (miura10 paper ζ 0.45: 39 s
+    // to 1e-6; waterbomb, crane: ≤ 7 s), so they bound the run without cutting a row short.
+    { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 90_000, solvers: solvers(0.99) },
+    // 90 s of CPU per solver (was 200 s): the paper scheme and heavy ball never reach 1e-2 here anyway, and their
+    // three capped rows were most of the full run's time; the speedup stays a lower bound (≥ 90 s / FIRE's time).
+    { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 400_000, maxCpuMs: 90_000, solvers: solvers(0.999) },
+    { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 30_000, solvers: solvers(0.99) },
+    { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 30_000, solvers: solvers(0.99) },
     // The original app's 2,704-node box pleat (the #4 comparison's pattern), from the shared reference copies beside
     // the checkout; 40 s of CPU per solver keeps the case to a few minutes (a step costs ~2.5 ms there). Multistable:
     // Newton from flat lands 0.58 (of a 1.41-wide sheet, 97° on some crease) from the equilibrium that every solver
     // folds into (FIRE's two runs agree to 3e-4 at relative residual 2e-7), so Newton starts from FIRE's state.
     { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 40_000, solvers: solvers(0.99), referenceFromFireSteps: 12_000 },
   ];
+}
+
+/**
+ * Upper bound of the stepping time of a run's convergence rows, minutes (pure): every CPU row stops at its case's
+ * CPU-time cap (wall time is longer on a loaded machine), every GPU row with a time cap (`gpuMsCaps`, from
+ * bench/gpu.ts gpuSpecs) at it; GPU rows capped by steps only are counted apart (`gpuStepCapped`). Samples,
+ * references and page round trips come on top.
+ */
+export function stepBudgetMinutes(
+  list: readonly CpuCase[],
+  gpuMsCaps: (c: CpuCase) => readonly (number | undefined)[] | null,
+): { cpu: number; gpu: number; gpuStepCapped: number } {
+  let cpu = 0, gpu = 0, gpuStepCapped = 0;
+  for (const c of list) {
+    cpu += c.solvers.length * c.maxCpuMs;
+    for (const ms of gpuMsCaps(c) ?? []) {
+      if (ms === undefined) gpuStepCapped++;
+      else gpu += ms;
+    }
+  }
+  return { cpu: Math.round(cpu / 6000) / 10, gpu: Math.round(gpu / 6000) / 10, gpuStepCapped };
 }
 
 export function reference(c: CpuCase, log: (s: string) => void = console.log): Reference {
@@ -472,6 +497,13 @@ async function main(argv: string[]): Promise<number> {
   const t0 = performance.now();
   const m = machineInfo();
   console.log(`${m.cpu}, ${m.cores} cores, node ${m.node}, load ${m.loadAverage}`);
+  const gpuCaps = skip.has('gpu') ? null : (await import('./gpu.ts')).gpuSpecs;
+  const budget = stepBudgetMinutes(skip.has('cpu') ? [] : list, (c) => (gpuCaps ? gpuCaps(c, quick).map((g) => g.maxMs) : null));
+  console.log(
+    `stepping caps: CPU rows ≤ ${budget.cpu} min of CPU time; GPU rows with a time cap ≤ ${budget.gpu} min` +
+      `${budget.gpuStepCapped ? `, ${budget.gpuStepCapped} GPU rows capped by steps only` : ''}` +
+      ` (plus references, samples${skip.has('scaling') ? '' : ', scaling'}${skip.has('savings') || only.length ? '' : ', savings'})`,
+  );
   const refs = new Map<string, Reference>();
   const ref = (c: CpuCase) => {
     let r = refs.get(c.name);

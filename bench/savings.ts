@@ -42,12 +42,14 @@ interface SavingsPattern {
   file?: string;
   stepsPerFrame: number;
   foldPercent: number;
+  /** Measure the asleep window (false: the sheet takes minutes of emulated-GPU steps to come to rest). */
+  sleeps: boolean;
 }
 
 /** The app's default example; in the full run also the original app's 2,704-node box pleat, at fewer steps a frame. */
 export function savingsPatterns(quick: boolean): SavingsPattern[] {
-  const miura: SavingsPattern = { name: 'miura-ori', example: 'miura-ori', stepsPerFrame: 200, foldPercent: 55 };
-  const box: SavingsPattern = { name: 'BoxPleatPyramid', file: BOX_PLEAT, stepsPerFrame: 20, foldPercent: 50 };
+  const miura: SavingsPattern = { name: 'miura-ori', example: 'miura-ori', stepsPerFrame: 200, foldPercent: 55, sleeps: true };
+  const box: SavingsPattern = { name: 'BoxPleatPyramid', file: BOX_PLEAT, stepsPerFrame: 20, foldPercent: 50, sleeps: false };
   return quick ? [miura] : [miura, box];
 }
 
@@ -69,17 +71,28 @@ interface Ctx {
   log: (s: string) => void;
 }
 
-async function sample(c: Ctx): Promise<WindowSample> {
+/**
+ * One end of a window, read in one page task so no frame falls between the counters, the stats and the switch of
+ * frame recording: `start` empties the frame and read logs and starts recording, the end stops it and returns them.
+ */
+async function sample(c: Ctx, start: boolean): Promise<WindowSample & { frames: ProbeFrame[]; reads: Record<string, number> }> {
   const { metrics } = (await c.cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
   const task = metrics.find((m) => m.name === 'TaskDuration')?.value;
-  const s = await c.page.evaluate(async () => {
+  const s = await c.page.evaluate(async (start) => {
     const st = await window.origami!.stats();
-    return {
-      counts: { ...window.__probe!.counts },
+    const p = window.__probe!;
+    const out = {
+      counts: { ...p.counts },
       now: performance.now(),
       stats: { stepsTotal: st.stepsTotal, frames: st.frames, asleep: st.asleep, stepsPerSecond: st.stepsPerSecond },
+      frames: p.frames,
+      reads: p.reads,
     };
-  });
+    p.frames = [];
+    p.reads = {};
+    p.recording = start;
+    return out;
+  }, start);
   return { ...s, taskSeconds: task ?? null };
 }
 
@@ -90,28 +103,24 @@ async function counts(c: Ctx): Promise<ProbeCounts> {
 /** One measured window of `ms` after `warmMs` of settling into the configuration. */
 async function measureWindow(c: Ctx, ms: number, warmMs: number) {
   await sleep(warmMs);
-  await c.page.evaluate(() => { window.__probe!.frames = []; window.__probe!.recording = true; });
-  const a = await sample(c);
+  const a = await sample(c, true);
   await sleep(ms);
-  const b = await sample(c);
-  const frames = await c.page.evaluate(() => {
-    const p = window.__probe!;
-    p.recording = false;
-    const f = p.frames;
-    p.frames = [];
-    return f;
-  }) as ProbeFrame[];
-  return summarizeWindow(a, b, frames);
+  const b = await sample(c, false);
+  return { ...summarizeWindow(a, b, b.frames), readSizes: b.reads };
 }
 
-/** Slides the fold percent around `base` every animation frame (and, with `readback`, asks for positions every frame). */
+/**
+ * Slides the fold percent at a constant 10 %/s between base ± 5 (a triangle wave: never stationary, so the model never
+ * comes to rest) every animation frame, and with `readback` asks for positions every frame.
+ */
 async function startDriver(c: Ctx, base: number, readback: boolean): Promise<void> {
   await c.page.evaluate(({ base, readback }) => {
     window.__driver?.stop();
     let on = true, pending = false;
     const tick = (t: number) => {
       if (!on) return;
-      void window.origami!.setFoldPercent(base + 5 * Math.sin((2 * Math.PI * t) / 2000));
+      const phase = (t / 2000) % 1;
+      void window.origami!.setFoldPercent(base - 5 + 10 * (phase < 0.5 ? 2 * phase : 2 - 2 * phase));
       if (readback && !pending) {
         pending = true;
         window.origami!.positions().then(() => { pending = false; }, () => { pending = false; });
@@ -175,6 +184,7 @@ async function patternRows(c: Ctx, p: SavingsPattern, windowMs: number, rounds: 
     await run('readback', 'positions() read back every frame', none, none, true);
   }
   round = undefined;
+  if (!p.sleeps) return rows;
   // Asleep: the driver stopped, the fold percent held; the model settles and the solver should stop.
   await c.page.evaluate((f) => window.origami!.setFoldPercent(f), p.foldPercent);
   const slept = await untilAsleep(c, 90_000);
@@ -195,7 +205,16 @@ async function memoryRows(c: Ctx, box: { name: string; file: string }): Promise<
   const settle = async (step: string, pattern: string, nodes: number) => {
     await c.page.evaluate(() => window.origami!.step(130));
     await sleep(800);
-    rows.push(memoryRow(step, pattern, nodes, await counts(c)));
+    // Async reads hold a pixel-pack buffer while in flight (the live figures poll positions twice a second): the
+    // least of three looks 150 ms apart is what stays.
+    const looks: ProbeCounts[] = [];
+    for (let k = 0; k < 3; k++) {
+      looks.push(await counts(c));
+      await sleep(150);
+    }
+    const least = { ...looks[0] };
+    for (const l of looks) for (const k of Object.keys(least) as (keyof ProbeCounts)[]) least[k] = Math.min(least[k], l[k]);
+    rows.push(memoryRow(step, pattern, nodes, least));
     const r = rows[rows.length - 1];
     c.log(`  memory, ${r.step}: ${r.liveTextures} textures, ${r.textureBytes} B; ${r.liveBuffers} buffers, ${r.bufferBytes} B; ${r.liveFramebuffers} framebuffers`);
   };
@@ -228,8 +247,10 @@ export const SAVINGS_METHOD =
   'WebGL2RenderingContext.prototype (bench/savingsProbe.ts): draws into an offscreen framebuffer count as solver passes, ' +
   'draws to the canvas as scene draws; readPixels, buffer uploads, and texture/buffer/renderbuffer creation, storage and ' +
   'deletion are counted; every requestAnimationFrame callback is timed, and a tick that drew to the canvas is an app frame. ' +
-  'Awake windows: the fold percent slides ±5 % around its value every animation frame (what a user dragging the fold slider ' +
-  'does), GPU explicit solver at the pattern\'s steps per frame. Each configuration: 0.7 s to settle, then one window. ' +
+  'Awake windows: the fold percent slides at a constant 10 %/s between its value ± 5 % (a triangle wave, set every animation ' +
+  'frame: a user dragging the fold slider; the model never comes to rest), GPU explicit solver at the pattern\'s steps per ' +
+  'frame. Each configuration: 0.7 s to settle, then one window; the awake configurations run in rounds (full run: 2). ' +
+  'Timings on a shared, loaded machine are noisy: the pass and readback counts are exact, the ms and steps/s are not. ' +
   '"rAF ms / frame" is main-thread time inside the app\'s frame callbacks (issuing the work); "frame interval" is the ' +
   'median time between app frames (includes the emulated GPU\'s work); main thread ms/s is CDP TaskDuration per wall second. ' +
   'steps/s: stats().stepsTotal over the window. Under SwiftShader the GPU is the CPU: read ratios within one run.';

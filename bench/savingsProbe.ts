@@ -42,6 +42,8 @@ export interface Probe {
   /** Filled while `recording`; the bench empties it at the start of each window. */
   frames: ProbeFrame[];
   recording: boolean;
+  /** readPixels calls by size, e.g. { "1×1": 40, "11×11": 2 }: which readbacks happen. */
+  reads: Record<string, number>;
   /** The page's own requestAnimationFrame, for drivers that must not count as app frames. */
   rawRaf: (cb: FrameRequestCallback) => number;
 }
@@ -83,7 +85,7 @@ export function installProbe(proto: Record<string, unknown>, win: Record<string,
     liveFramebuffers: 0, unknownFormats: 0,
   };
   const rawRaf = (win.requestAnimationFrame as (cb: FrameRequestCallback) => number).bind(win);
-  const probe: Probe = { counts, frames: [], recording: false, rawRaf };
+  const probe: Probe = { counts, frames: [], recording: false, reads: {}, rawRaf };
   // Per context: bound draw framebuffer, active unit, bound textures/buffers/renderbuffer.
   type State = { drawFb: unknown; unit: number; tex: Map<string, object>; buf: Map<number, object>; rb: object | null };
   const states = new WeakMap<object, State>();
@@ -127,6 +129,8 @@ export function installProbe(proto: Record<string, unknown>, win: Record<string,
   wrap('readPixels', (_gl, a) => {
     counts.readPixels++;
     counts.readPixelsTexels += (a[2] as number) * (a[3] as number);
+    const key = `${a[2] as number}×${a[3] as number}`;
+    probe.reads[key] = (probe.reads[key] ?? 0) + 1;
   });
   wrap('bindFramebuffer', (gl, a) => {
     if (a[0] === 0x8d40 || a[0] === 0x8ca9) st(gl).drawFb = a[1] ?? null; // FRAMEBUFFER, DRAW_FRAMEBUFFER

@@ -49,6 +49,8 @@ export interface SavingsRow extends WindowFigures {
   /** Stable id: awake, strain, kface0, readback, asleep, awake-again. */
   config: string;
   label: string;
+  /** readPixels calls in the window by size (width×height). */
+  readSizes?: Record<string, number>;
   /** 1, 2, …: the awake configurations run in rounds (baseline, strain, kFace 0, readback, again) against drift. */
   round?: number;
 }
@@ -140,15 +142,19 @@ export function savingsFindings(rows: readonly SavingsRow[], memory: readonly Me
   for (const pattern of new Set(rows.map((r) => r.pattern))) {
     const sleep = by(pattern, 'asleep');
     if (sleep && (!sleep.asleepAtStart || !sleep.asleepAtEnd)) out.push(`${pattern}: the model was not asleep for the whole sleeping window (start ${sleep.asleepAtStart}, end ${sleep.asleepAtEnd}).`);
-    if (sleep && (sleep.solverPassesPerSecond > 0 || sleep.appFrames > 0)) {
+    if (sleep && sleep.asleepAtStart && sleep.asleepAtEnd && (sleep.solverPassesPerSecond > 0 || sleep.appFrames > 0)) {
       out.push(`${pattern}: asleep, the scene still issued ${sleep.solverPassesPerSecond} solver passes/s and drew ${sleep.appFrames} frames in ${sleep.seconds} s.`);
     }
     const base = by(pattern, 'awake'), strain = by(pattern, 'strain');
     if (base && strain && base.solverPassesPerFrame !== null && strain.solverPassesPerFrame !== null && !(strain.solverPassesPerFrame > base.solverPassesPerFrame)) {
       out.push(`${pattern}: strain shown costs no more passes per frame than strain hidden (${strain.solverPassesPerFrame} vs ${base.solverPassesPerFrame}): is the strain pass running while hidden?`);
     }
-    if (base && base.readPixelsPerSecond > 0 && base.readTexelsPerSecond > 1.01 * base.readPixelsPerSecond) {
-      out.push(`${pattern}: with nothing asking for CPU positions the scene still read back ${base.readTexelsPerSecond} texels/s in ${base.readPixelsPerSecond} reads/s (more than the 1×1 checks).`);
+    for (const r of [base, sleep]) {
+      if (!r) continue;
+      const big = Object.entries(r.readSizes ?? {}).filter(([k]) => k !== '1×1');
+      const n = big.reduce((s, [, v]) => s + v, 0);
+      // Only the health and rest checks (1×1) may read back while nothing asks for CPU positions.
+      if (n > 0) out.push(`${pattern}, ${r.config}: with nothing asking for CPU positions the page still read back ${big.map(([k, v]) => `${v}× ${k}`).join(', ')} in ${r.seconds} s (besides the 1×1 checks).`);
     }
     for (const r of rows.filter((x) => x.pattern === pattern && x.config !== 'asleep')) {
       if (r.asleepAtEnd) out.push(`${pattern}, ${r.config}: the model fell asleep during an awake window; its figures understate the awake cost.`);
@@ -184,7 +190,7 @@ export function savingsMarkdown(r: SavingsResult, machineText: string): string[]
   L.push(`${r.date.slice(0, 10)}${r.quick ? ' (quick)' : ''}: ${machineText}${r.build ? ` Build: ${r.build}.` : ''}`, '');
   L.push(r.method, '');
   table(L, ['pattern', 'configuration', 'frames/s', 'solver passes / frame', 'passes/s', 'scene draws / frame', 'steps/s', 'steps / frame', 'rAF ms / frame', 'frame interval ms (median)', 'main thread ms/s', 'readbacks/s (texels/s)', 'asleep (start, end)'],
-    r.rows.map((x) => [`${x.pattern} (${x.nodes} nodes)`, `${x.label}${x.round ? ` (round ${x.round})` : ''}`, fmt(x.framesPerSecond), fmt(x.solverPassesPerFrame), fmt(x.solverPassesPerSecond, 0), fmt(x.sceneDrawsPerFrame), fmt(x.stepsPerSecond, 0), fmt(x.stepsPerFrame), fmt(x.rafMsPerFrame, 2), fmt(x.frameIntervalMs), fmt(x.mainThreadMsPerSecond), `${fmt(x.readPixelsPerSecond)} (${fmt(x.readTexelsPerSecond, 0)})`, `${x.asleepAtStart ? 'yes' : 'no'}, ${x.asleepAtEnd ? 'yes' : 'no'}`]));
+    r.rows.map((x) => [`${x.pattern} (${x.nodes} nodes)`, `${x.label}${x.round ? ` (round ${x.round})` : ''}`, fmt(x.framesPerSecond), fmt(x.solverPassesPerFrame), fmt(x.solverPassesPerSecond, 0), fmt(x.sceneDrawsPerFrame), fmt(x.stepsPerSecond, 0), fmt(x.stepsPerFrame), fmt(x.rafMsPerFrame, 2), fmt(x.frameIntervalMs), fmt(x.mainThreadMsPerSecond), `${fmt(x.readPixelsPerSecond)} (${fmt(x.readTexelsPerSecond, 0)})${x.readSizes && Object.keys(x.readSizes).length ? `: ${Object.entries(x.readSizes).map(([k, n]) => `${n}× ${k}`).join(', ')}` : ''}`, `${x.asleepAtStart ? 'yes' : 'no'}, ${x.asleepAtEnd ? 'yes' : 'no'}`]));
   const ratios = savingsRatios(r.rows);
   if (ratios.length) {
     L.push('Each saving against the awake baseline of the same pattern in the same run (the mean of the two baseline windows):', '');

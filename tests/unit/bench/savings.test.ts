@@ -194,7 +194,7 @@ const row = (config: string, o: Partial<SavingsRow> = {}): SavingsRow => ({
 
 describe('savingsFindings', () => {
   const clean = [
-    row('awake'), row('strain', { solverPassesPerFrame: 401 }), row('kface0'), row('readback', { readTexelsPerSecond: 1000 }),
+    row('awake', { readSizes: { '1×1': 6 } }), row('strain', { solverPassesPerFrame: 401 }), row('kface0'), row('readback', { readSizes: { '11×11': 10 } }),
     row('asleep', { appFrames: 0, solverPassesPerSecond: 0, asleepAtStart: true, asleepAtEnd: true }),
   ];
   const mem = (step: string, liveTextures: number, textureBytes: number) => ({ ...memoryRow(step, 'p', 10, { ...zero(), liveTextures, textureBytes }) });
@@ -207,12 +207,12 @@ describe('savingsFindings', () => {
     const bad = clean.map((r) =>
       r.config === 'asleep' ? { ...r, solverPassesPerSecond: 12, appFrames: 3 }
         : r.config === 'strain' ? { ...r, solverPassesPerFrame: 400 }
-          : r.config === 'awake' ? { ...r, readTexelsPerSecond: 4000 } : r);
+          : r.config === 'awake' ? { ...r, readSizes: { '1×1': 5, '11×11': 3 } } : r);
     const f = savingsFindings(bad, [mem('a', 10, 1000), mem('b', 20, 5000), mem('a again', 12, 1500)]);
     expect(f).toHaveLength(4);
     expect(f[0]).toMatch(/asleep, the scene still issued 12 solver passes/);
     expect(f[1]).toMatch(/strain shown costs no more passes/);
-    expect(f[2]).toMatch(/read back 4000 texels/);
+    expect(f[2]).toMatch(/awake: .*read back 3× 11×11 in 1 s/);
     expect(f[3]).toMatch(/"a again" holds more than "a".*textures 10 → 12/);
   });
 

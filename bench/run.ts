@@ -498,9 +498,9 @@ async function main(argv: string[]): Promise<number> {
   const m = machineInfo();
   console.log(`${m.cpu}, ${m.cores} cores, node ${m.node}, load ${m.loadAverage}`);
   const gpuCaps = skip.has('gpu') ? null : (await import('./gpu.ts')).gpuSpecs;
-  const budget = stepBudgetMinutes(skip.has('cpu') ? [] : list, (c) => (gpuCaps ? gpuCaps(c, quick).map((g) => g.maxMs) : null));
+  const budget = stepBudgetMinutes(list, (c) => (gpuCaps ? gpuCaps(c, quick).map((g) => g.maxMs) : null));
   console.log(
-    `stepping caps: CPU rows ≤ ${budget.cpu} min of CPU time; GPU rows with a time cap ≤ ${budget.gpu} min` +
+    `stepping caps: CPU rows ≤ ${skip.has('cpu') ? 0 : budget.cpu} min of CPU time; GPU rows with a time cap ≤ ${budget.gpu} min` +
       `${budget.gpuStepCapped ? `, ${budget.gpuStepCapped} GPU rows capped by steps only` : ''}` +
       ` (plus references, samples${skip.has('scaling') ? '' : ', scaling'}${skip.has('savings') || only.length ? '' : ', savings'})`,
   );

@@ -10,6 +10,7 @@
 //   kahan-f32-lo    compensated x / float32, edge vectors (x_j.hi − x_i.hi) + (x_j.lo − x_i.lo)
 //   kahan-two-float compensated x / as kahan-f32-lo, beam stretch |d| − L0 in two-float arithmetic
 //   kahan-two-float-all  as kahan-two-float, and the crease's sin/cos parts in two-float (f32Forces.ts)
+//   kahan-two-float-facets  as kahan-two-float-all for facet creases only (what the GPU does at stiff material)
 // Velocities are float32 in every mode but f64. FIRE's decisions use float64 sums of the float32 terms (the GPU
 // sums them in float32; the sign of P is what matters). Prints steps to 1e-2 / 1e-3 of the Newton reference
 // (max node distance after rigid alignment, panel lengths), the error at 25,000 steps and at the end.
@@ -26,7 +27,7 @@ import { F32Forces, type Geometry } from './f32Forces.ts';
 
 export const FIRE_F32_MODES = [
   'f64', 'store32', 'kahan-hi64', 'kahan-full64', 'gpu-hi', 'kahan-f32-hi', 'kahan-f32-lo', 'kahan-two-float',
-  'kahan-two-float-all',
+  'kahan-two-float-all', 'kahan-two-float-facets',
 ] as const;
 export type FireF32Mode = (typeof FIRE_F32_MODES)[number];
 
@@ -46,7 +47,7 @@ export class EmulatedFire extends FireSolver {
     this.compensated = mode.startsWith('kahan');
     this.geometry = mode === 'gpu-hi' || mode === 'kahan-f32-hi' ? 'hi'
       : mode === 'kahan-f32-lo' ? 'lo' : mode === 'kahan-two-float' ? 'two-float'
-      : mode === 'kahan-two-float-all' ? 'two-float-all' : null;
+      : mode === 'kahan-two-float-all' ? 'two-float-all' : mode === 'kahan-two-float-facets' ? 'two-float-facets' : null;
     this.forcesFrom = mode === 'kahan-full64' ? 'full' : 'hi';
   }
 

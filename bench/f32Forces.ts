@@ -10,11 +10,13 @@
 //   two-float: as lo, and the beam stretch |d| − L0 in two-float arithmetic (bench/twoFloat.ts)
 //   two-float-all: as two-float, and the crease's sin and cos parts ((m × n)·ê, m·n) in two-float, so that the
 //              fold angle has float32 RELATIVE precision (a flat facet's θ ≈ 0 no longer carries ~1e-7 rad noise)
+//   two-float-facets: as two-float-all for the facet (F/J) creases only (GpuSolver's needsTwoFloatHinge choice
+//              at stiff material)
 import { CREASE_FACET, CREASE_FOLD, type OrigamiModel, type SolverParams } from '../app/model/types.ts';
 import { cornerAngle } from '../app/model/faceForces.ts';
 import { add, mul, quickTwoSum, square, sub, twoProd, twoSum, type TwoFloat } from './twoFloat.ts';
 
-export type Geometry = 'hi' | 'lo' | 'two-float' | 'two-float-all';
+export type Geometry = 'hi' | 'lo' | 'two-float' | 'two-float-all' | 'two-float-facets';
 
 const f = Math.fround;
 
@@ -62,7 +64,7 @@ export class F32Forces {
       const dx = dc(q, p, 0), dy = dc(q, p, 1), dz = dc(q, p, 2);
       const l = f(Math.sqrt(f(f(f(dx * dx) + f(dy * dy)) + f(dz * dz))));
       if (!(l > 0)) continue;
-      const stretch = geometry === 'two-float' || geometry === 'two-float-all'
+      const stretch = geometry !== 'hi' && geometry !== 'lo'
         ? stretchTwoFloat([dTwo(q, p, 0), dTwo(q, p, 1), dTwo(q, p, 2)], l0, l)
         : f(l - l0);
       const s = f(f(k * stretch) / l);
@@ -70,13 +72,13 @@ export class F32Forces {
       F[3 * p] += fx; F[3 * p + 1] += fy; F[3 * p + 2] += fz;
       F[3 * q] -= fx; F[3 * q + 1] -= fy; F[3 * q + 2] -= fz;
     }
-    this.creases(params, foldFraction, dc, geometry === 'two-float-all' ? dTwo : null);
+    this.creases(params, foldFraction, dc, geometry === 'two-float-all' || geometry === 'two-float-facets' ? dTwo : null, geometry === 'two-float-facets');
     if (params.kFace !== 0) this.faces(params, hi, lo);
   }
 
   private creases(
     params: SolverParams, ff: number, dc: (a: number, b: number, c: number) => number,
-    dTwo: ((a: number, b: number, c: number) => TwoFloat) | null,
+    dTwo: ((a: number, b: number, c: number) => TwoFloat) | null, facetsOnly = false,
   ): void {
     const m = this.model, F = this.force;
     const cross = (ax: number, ay: number, az: number, bx: number, by: number, bz: number): [number, number, number] => [
@@ -94,7 +96,7 @@ export class F32Forces {
       const cmn = cross(mv[0], mv[1], mv[2], nv[0], nv[1], nv[2]);
       let sinPart = el > 0 ? f(dot(cmn, e) / el) : 0;
       let cosPart = dot(mv, nv);
-      if (dTwo) [sinPart, cosPart] = sinCosTwoFloat(dTwo, i, j, kk, l, el);
+      if (dTwo && (!facetsOnly || m.creaseKind[c] === CREASE_FACET)) [sinPart, cosPart] = sinCosTwoFloat(dTwo, i, j, kk, l, el);
       const rho = f(Math.atan2(sinPart, cosPart));
       const prev = this.angle[c];
       let d = f(rho - prev);

@@ -135,7 +135,9 @@ export class GpuSolver implements Solver, PositionSource {
     });
     this.creasePass = new FullScreenPass(creaseShader, creaseUniforms());
     this.creasePassPrecise = new FullScreenPass(
-      withTwoFloat(creaseShader), { ...creaseUniforms(), uLo: u(), ...twoFloatUniforms() }, { PRECISE: 1 },
+      withTwoFloat(creaseShader),
+      { ...creaseUniforms(), uLo: u(), uTwoFloatFold: { value: true }, uTwoFloatFacet: { value: true }, ...twoFloatUniforms() },
+      { PRECISE: 1 },
     );
     const nodeUniforms = () => ({
       uPos: u(), uVel: u(), uLo: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
@@ -445,7 +447,11 @@ export class GpuSolver implements Solver, PositionSource {
       const pass = precise ? this.creasePassPrecise : this.creasePass;
       const cu = pass.uniforms;
       cu.uPos.value = l.state.read.textures[0];
-      if (precise) cu.uLo.value = l.state.read.textures[2];
+      if (precise) {
+        cu.uLo.value = l.state.read.textures[2];
+        cu.uTwoFloatFold.value = needsTwoFloatHinge(this.params.kFold, this.params.kFacet);
+        cu.uTwoFloatFacet.value = needsTwoFloatHinge(this.params.kFacet, this.params.kFold);
+      }
       cu.uCreaseNodes.value = l.textures.creaseNodes;
       cu.uCreaseInfo.value = l.textures.creaseInfo;
       cu.uAnglePrev.value = l.crease.read.textures[0];
@@ -572,4 +578,16 @@ export class GpuSolver implements Solver, PositionSource {
     }
     this.loaded = null;
   }
+}
+
+/**
+ * Whether creases of stiffness k need the two-float hinge (crease.frag.glsl, PRECISE), next to the other kind's.
+ * float32 puts ~1e-7 rad of rounding on a fold angle: ×k it must stay well below the softest crease's forces at
+ * the precision FIRE is asked for (1e-4 of equilibrium: ratio ~1e-4 / 1e-7 = 1e3), so above 100× the softer
+ * stiffness. Stiff paper (kFold 0.1, kFacet 1e4): facets yes, folds no; default (0.7, 0.7): neither.
+ */
+export function needsTwoFloatHinge(k: number, other: number): boolean {
+  const a = Math.abs(k), b = Math.abs(other);
+  const soft = b > 0 ? Math.min(a, b) : a;
+  return a > 100 * soft;
 }

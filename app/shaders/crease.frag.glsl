@@ -6,6 +6,9 @@
 // cos parts of the angle are formed in two-float arithmetic (twoFloat.glsl), so θ has float32 RELATIVE precision:
 // a flat facet's θ ≈ 0 no longer carries ~1e-7 rad of rounding, which × kFacet 1e4 was ~10× the folding forces
 // at 1e-3 of equilibrium (bench/f32Fire.ts). The gradient needs only relative precision: float32 as before.
+// Only the kinds whose stiffness is far above the softest crease stiffness need it (uTwoFloatFold/Facet, set by
+// GpuSolver): their float32 angle noise × k would swamp the soft forces; on the stiff Miura that is the facets
+// only, a third of the creases (the two-float hinge was most of the precise step's extra cost).
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -20,6 +23,8 @@ uniform float uKFacet;
 uniform float uFoldFraction;    // fold percent / 100
 #ifdef PRECISE
 uniform sampler2D uLo;          // position compensation: the node is at uPos + uLo
+uniform bool uTwoFloatFold;     // two-float sin/cos for M/V creases
+uniform bool uTwoFloatFacet;    // … for F/J creases
 // @two-float
 #endif
 
@@ -83,16 +88,18 @@ void main() {
   vec3 n = cross(rkl, e); // same direction as m when the hinge is flat
   float e2 = dot(e, e);
   float el = sqrt(e2);
-#ifdef PRECISE
-  vec3 mh, ml, nh, nl, ch, cl;
-  tfCross(rij, rijLo, e, eLo, mh, ml);
-  tfCross(rkl, rklLo, e, eLo, nh, nl);
-  tfCross(mh, ml, nh, nl, ch, cl);
-  float sinPart = el > 0.0 ? tfDot(ch, cl, e, eLo) / el : 0.0;
-  float cosPart = tfDot(mh, ml, nh, nl);
-#else
+  int kind = int(info.x);
   float sinPart = el > 0.0 ? dot(cross(m, n), e) / el : 0.0;
   float cosPart = dot(m, n);
+#ifdef PRECISE
+  if (kind == 0 ? uTwoFloatFold : (kind == 1 && uTwoFloatFacet)) {
+    vec3 mh, ml, nh, nl, ch, cl;
+    tfCross(rij, rijLo, e, eLo, mh, ml);
+    tfCross(rkl, rklLo, e, eLo, nh, nl);
+    tfCross(mh, ml, nh, nl, ch, cl);
+    sinPart = el > 0.0 ? tfDot(ch, cl, e, eLo) / el : 0.0;
+    cosPart = tfDot(mh, ml, nh, nl);
+  }
 #endif
   float rho = atan2Safe(sinPart, cosPart);
 
@@ -101,7 +108,6 @@ void main() {
   d -= TWO_PI * floor((d + PI) / TWO_PI); // nearest branch to the previous angle
   float theta = prev + d;
 
-  int kind = int(info.x);
   float k = kind == 0 ? info.y * uKFold : (kind == 1 ? info.y * uKFacet : 0.0);
   float target = kind == 0 ? uFoldFraction * info.z : info.z;
   float tau = -k * (theta - target);

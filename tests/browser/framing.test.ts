@@ -42,8 +42,11 @@ async function overlays(page: Page): Promise<{ panel: Box | null; all: Box[] }> 
  * Background #1f242c; 24/255 in any channel is far above 8-bit noise and far below the paper's and the creases'.
  */
 async function modelBox(page: Page, name: string): Promise<Box & { fraction: number; width: number; height: number }> {
-  const { all } = await overlays(page);
+  // Boxes from before AND after the shot: the live figures appear after their first poll, which on a loaded machine
+  // can land between the two (their text then counted as model pixels and made a flat-sheet view look 9× larger).
+  const before = (await overlays(page)).all;
   const img = decodePng(await h.screenshot(page, name));
+  const all = [...before, ...(await overlays(page)).all];
   const bg = [0x1f, 0x24, 0x2c];
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   for (let y = 0; y < img.height; y++) {

@@ -17,7 +17,7 @@ import { packModel, type PackedModel } from './packModel.ts';
 import { PinTable } from './PinTable.ts';
 import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
-import { twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
+import { needsTwoFloatHinge, twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 import type { PositionSource } from './types.ts';
 
 export interface GpuSolverOptions {
@@ -578,16 +578,4 @@ export class GpuSolver implements Solver, PositionSource {
     }
     this.loaded = null;
   }
-}
-
-/**
- * Whether creases of stiffness k need the two-float hinge (crease.frag.glsl, PRECISE), next to the other kind's.
- * float32 puts ~1e-7 rad of rounding on a fold angle: ×k it must stay well below the softest crease's forces at
- * the precision FIRE is asked for (1e-4 of equilibrium: ratio ~1e-4 / 1e-7 = 1e3), so above 100× the softer
- * stiffness. Stiff paper (kFold 0.1, kFacet 1e4): facets yes, folds no; default (0.7, 0.7): neither.
- */
-export function needsTwoFloatHinge(k: number, other: number): boolean {
-  const a = Math.abs(k), b = Math.abs(other);
-  const soft = b > 0 ? Math.min(a, b) : a;
-  return a > 100 * soft;
 }

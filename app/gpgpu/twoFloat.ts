@@ -14,3 +14,15 @@ export function withTwoFloat(source: string): string {
 export function twoFloatUniforms(): { uOne: { value: number }; uSplit: { value: number } } {
   return { uOne: { value: 1 }, uSplit: { value: 4097 } };
 }
+
+/**
+ * Whether creases of stiffness k need the two-float hinge (crease.frag.glsl, PRECISE), next to the other kind's.
+ * float32 puts ~1e-7 rad of rounding on a fold angle: ×k it must stay well below the softest crease's forces at
+ * the precision FIRE is asked for (1e-4 of equilibrium: ratio ~1e-4 / 1e-7 = 1e3), so above 100× the softer
+ * stiffness. Stiff paper (kFold 0.1, kFacet 1e4): facets yes, folds no; default (0.7, 0.7): neither.
+ */
+export function needsTwoFloatHinge(k: number, other: number): boolean {
+  const a = Math.abs(k), b = Math.abs(other);
+  const soft = b > 0 ? Math.min(a, b) : a;
+  return a > 100 * soft;
+}

@@ -9,7 +9,7 @@
 //   --import <file>    add a result file from another source and rebuild the report
 // Results: bench/results/<source>-<case>.json (source "cpu" or "gpu"), bench/results/<case>.svg (error vs wall
 // time, all sources), bench/results/scaling.json + scaling.svg (scaling-quick.* with --quick),
-// bench/results/savings.json (the app itself: what sleeping, hidden strain, kFace 0, no readback and releasing GPU
+// bench/results/savings.json (savings-quick.json with --quick; the app itself: what sleeping, hidden strain, kFace 0, no readback and releasing GPU
 // memory save, bench/savings.ts; not run with --case, which names convergence cases), docs/BENCHMARKS.md (tables for
 // everything found in bench/results).
 //
@@ -347,18 +347,23 @@ export function writeReport(results: CaseResult[] = loadResults()): void {
   writeFileSync(DOC, markdown(caseNames.map((n) => [n, byCase.get(n) ?? []] as const), scaling.slice(0, 1), loadSavings()));
 }
 
+/** bench/results/savings.json (savings-quick.json with --quick, so a quick run does not replace the full one). */
 export function saveSavings(r: SavingsResult): void {
   mkdirSync(RESULTS, { recursive: true });
-  writeFileSync(join(RESULTS, 'savings.json'), JSON.stringify(r, null, 1) + '\n');
+  writeFileSync(join(RESULTS, r.quick ? 'savings-quick.json' : 'savings.json'), JSON.stringify(r, null, 1) + '\n');
 }
 
+/** The full savings run when there is one; the quick one only in its absence. */
 function loadSavings(): SavingsResult | null {
-  try {
-    const r = JSON.parse(readFileSync(join(RESULTS, 'savings.json'), 'utf8')) as SavingsResult;
-    return r.kind === 'origami-xr-savings' ? r : null;
-  } catch {
-    return null;
+  for (const name of ['savings.json', 'savings-quick.json']) {
+    try {
+      const r = JSON.parse(readFileSync(join(RESULTS, name), 'utf8')) as SavingsResult;
+      if (r.kind === 'origami-xr-savings') return r;
+    } catch {
+      // absent or unreadable: try the next
+    }
   }
+  return null;
 }
 
 export function saveScaling(r: ScalingResult): void {

@@ -191,12 +191,12 @@ test('stiff 4×4, ζ 0: the precise state (compensated x, two-float stretch and 
   const cpu = await run('cpu-fire', true, 12000);
   expect(cpu.steps).not.toBeNull(); // float64: 4,500 steps
   const precise = await run('gpu-fire', true, 12000);
-  const plain = await run('gpu-fire', false, 2 * cpu.steps!);
+  const plain = await run('gpu-fire', false, 1.5 * cpu.steps!);
   // Same rule, same masses: with forces accurate to ~1e-7 of themselves (not of EA·ulp) the float32 run takes the
   // float64 run's path up to where one restart decision differs; 1.5× its steps leaves room for one such parting.
   expect(precise.steps).not.toBeNull();
   expect(precise.steps!).toBeLessThanOrEqual(1.5 * cpu.steps!);
-  // The float32 path (measured: 1.6e-2, 179 restarts by 8,000 steps) is nowhere near in twice the steps: its bar
+  // The float32 path (measured: 1.6e-2, 179 restarts by 8,000 steps) is nowhere near in 1.5× the steps: its bar
   // stretch carries ulp(|d|)·EA/L0 of force noise, which turns P's sign to noise (restarts) near equilibrium.
   expect(plain.error).toBeGreaterThan(5e-3);
   expect(plain.restarts!).toBeGreaterThan(5 * precise.restarts!);

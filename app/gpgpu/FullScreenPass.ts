@@ -25,9 +25,9 @@ function triangle(): BufferGeometry {
 const camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
 /** No lights, fog or environment: what three's program cache sees for every pass. */
 const emptyScene = new Scene();
+emptyScene.matrixWorldAutoUpdate = false;
 /** renderBufferDirect's "no group": draw the whole geometry (its typings want a group). */
 const NO_GROUP = null as unknown as GeometryGroup;
-emptyScene.matrixWorldAutoUpdate = false;
 
 /**
  * Per renderer: the value of `info.render.frame` after our last direct pass; absent until the first pass has gone
@@ -68,8 +68,10 @@ export class FullScreenPass {
    * texture units, state cache), without `render()`'s per-call scene work — matrix updates, projection of the
    * scene, render lists, sorting, lights, background, the state resets at its end — none of which a full-screen
    * triangle needs. renderBufferDirect reads three's current render state (lights: none for a RawShaderMaterial),
-   * which only exists during render() and after compile(); so after any render() (the app's scene, another pass
-   * of code) the first pass re-creates it with compile() on an empty scene, a few µs.
+   * which only exists during render() and after compile() (three r187 leaves compile()'s state current); so after
+   * any render() (the app's scene) the first pass re-creates it with compile() on an empty scene, a few µs. Hence
+   * passes must not run from inside a render() (an onBeforeRender): that compile() would replace the outer one's
+   * state. Measured in bench/passCost.ts: JS per pass 4× less, the same gl calls less the depth toggles.
    */
   run(renderer: WebGLRenderer, target: WebGLRenderTarget): void {
     if (target.depthBuffer) throw new Error('FullScreenPass: targets must have no depth buffer (makeFloatTarget)');

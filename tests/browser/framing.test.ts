@@ -127,8 +127,13 @@ describe('framing', () => {
       if (Date.now() - t0 > 90_000) throw new Error('the Miura-ori did not come to rest in 90 s');
       await page.waitForTimeout(200);
     }
-    await page.waitForTimeout(500);
-    const settled = await modelBox(page, 'framing-settled');
+    // The re-frame reads the positions asynchronously once the model sleeps; on a loaded machine that can take more
+    // than a fixed wait (a full-suite run saw the load framing unchanged after 500 ms): wait up to 10 s for it.
+    let settled = await modelBox(page, 'framing-settled');
+    for (const t1 = Date.now(); settled.fraction <= 1.5 * loadFramed.fraction && Date.now() - t1 < 10_000; ) {
+      await page.waitForTimeout(250);
+      settled = await modelBox(page, 'framing-settled');
+    }
     expect(settled.fraction).toBeGreaterThan(1.5 * loadFramed.fraction);
     // "A good part of the viewport": the model's box covers over 20 % of the 800×600 view.
     expect(settled.fraction).toBeGreaterThan(0.2);

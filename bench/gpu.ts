@@ -139,14 +139,18 @@ export function gpuSpecs(c: CpuCase, quick: boolean): GpuSpec[] {
   const paperSteps = stiff && !quick ? 1e9 : c.maxSteps;
   const fireMs = quick ? 10_000 : 40_000;
   const fireSteps = quick ? 5_000 : stiff ? 30_000 : 10_000;
+  // Each sample drains the pipeline (fence, readback): at 25 steps a sample that doubled SwiftShader's measured
+  // FIRE step (2.8–3.8 ms against 1.3–1.5 ms in 1,000-step runs, load ~9–13) while the paper row samples every
+  // 1,000. Stiff FIRE needs ~14,000 steps, so 250 keeps the thresholds within 2 % and the timing comparable.
+  const fireEvery = stiff ? 250 : 25;
   // FIRE's error can sit on a plateau for thousands of steps between restarts (CPU stiff: 10,800 → 19,600 steps
   // from 1e-2 to 1e-3), so its stall window is wide; the float32 floor is what it is meant to catch.
   const fireStall = stiff ? 20_000 : 10_000;
   const beta = c.solvers.find((s) => s.settings.beta !== undefined)?.settings.beta ?? (stiff ? 0.999 : 0.99);
   return [
     { id: 'gpu-paper-zeta0.45', solver: 'gpu', params: { damping: 0.45 }, sampleEvery: stiff ? 1000 : 250, maxSteps: paperSteps, maxMs: paperMs, stallSteps: stiff ? 1e9 : 30_000 },
-    { id: 'gpu-fire', solver: 'gpu-fire', params: {}, axialDamping: 0.3, sampleEvery: 25, maxSteps: fireSteps, stallSteps: fireStall },
-    { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: 25, maxSteps: fireSteps, stallSteps: fireStall },
+    { id: 'gpu-fire', solver: 'gpu-fire', params: {}, axialDamping: 0.3, sampleEvery: fireEvery, maxSteps: fireSteps, stallSteps: fireStall },
+    { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: fireEvery, maxSteps: fireSteps, stallSteps: fireStall },
     { id: `gpu-heavy-ball-beta${beta}`, solver: 'gpu-heavy-ball', params: {}, beta, sampleEvery: stiff ? 250 : 25, maxSteps: c.maxSteps, maxMs: fireMs, stallSteps: fireStall },
   ];
 }

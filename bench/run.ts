@@ -175,7 +175,7 @@ export function cases(quick: boolean): CpuCase[] {
     // the checkout; 40 s of CPU per solver keeps the case to a few minutes (a step costs ~2.5 ms there). Multistable:
     // Newton from flat lands 0.58 (of a 1.41-wide sheet, 97° on some crease) from the equilibrium that every solver
     // folds into (FIRE's two runs agree to 3e-4 at relative residual 2e-7), so Newton starts from FIRE's state.
-    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 40_000, solvers: solvers(0.99), referenceFromFireSteps: 12_000 },
+    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}. Multistable at 50 %: the reference is the equilibrium the CPU float64 solvers fold into; Newton from flat lands on another one 0.58 away (of a 1.41-wide sheet), and GPU float32 FIRE ends 0.58 away too (its rows here: apparently that other branch, not checked), so an error near 0.58 means another branch, not slow convergence`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 40_000, solvers: solvers(0.99), referenceFromFireSteps: 12_000 },
   ];
 }
 

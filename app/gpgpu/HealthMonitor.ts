@@ -125,7 +125,12 @@ export class HealthMonitor {
 
   /** Resolves when the read in flight (if any) has been handled. */
   async settle(): Promise<void> {
-    while (this.pending) await this.pending;
+    // A read whose epoch ended (reset/dispose while it was in flight) settles without clearing `pending`: stop on a
+    // promise already awaited instead of awaiting it again forever in microtasks (the page then never ran a task).
+    for (let p = this.pending; p; p = this.pending) {
+      await p;
+      if (this.pending === p) break;
+    }
   }
 
   /**
@@ -148,6 +153,7 @@ export class HealthMonitor {
     this.snapState.dispose();
     this.snapAngle.dispose();
     this.epoch++;
+    this.pending = null;
   }
 
   private copy(pass: FullScreenPass, a: Texture, b: Texture, target: WebGLRenderTarget): void {

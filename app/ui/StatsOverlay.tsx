@@ -1,5 +1,7 @@
 // Live figures, top left: nodes, steps/s, frame time, max strain, convergence. Polled twice a second; the
-// positions for strain and convergence come from one async readback per poll (never a per-frame readback).
+// positions for strain and convergence come from one async readback per poll (never a per-frame readback), and only
+// when they can have changed: a poll that finds the same model, solver step count and wake count as the last read
+// (the scene asleep or paused, nothing changed) keeps the last strain and reads nothing back.
 import { useEffect, useRef, useState } from 'react';
 import { simulation } from '../scene/simulation';
 import { useOrigami } from '../store';
@@ -23,6 +25,9 @@ export function StatsOverlay() {
   useEffect(() => {
     let alive = true;
     let busy = false;
+    // What the last readback saw. Positions change only through solver steps (stepsTotal) or something that wakes
+    // the solver (reset, load, solver switch, pins: rest.wakes), so an unchanged key means unchanged positions.
+    let last: { model: unknown; solver: string; steps: number; wakes: number; maxStrain: number } | null = null;
     const poll = async () => {
       if (busy) return;
       busy = true;
@@ -31,12 +36,19 @@ export function StatsOverlay() {
         const model = simulation.currentModel;
         let maxStrain: number | null = null;
         let convergence: Convergence = 'unknown';
-        if (model) {
+        const paused = useOrigami.getState().paused;
+        if (model && last && last.model === model && last.solver === s.solver && last.steps === s.stepsTotal && last.wakes === s.rest.wakes) {
+          // Nothing moved since the last read: the figures a read would give (same strain, moved 0), without one.
+          maxStrain = last.maxStrain;
+          convergence = paused ? 'paused' : 'settled';
+        } else if (model) {
           const p = await simulation.positions();
           if (model === simulation.currentModel) {
             const m = probe.current.measure(model, p);
             maxStrain = m.maxStrain;
             convergence = useOrigami.getState().paused ? 'paused' : m.moved < SETTLED_FRACTION ? 'settled' : 'moving';
+            // The key as it was when the read was issued: steps taken while it was in flight make the next poll read.
+            last = { model, solver: s.solver, steps: s.stepsTotal, wakes: s.rest.wakes, maxStrain };
           }
         }
         if (alive) {

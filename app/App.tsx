@@ -3,6 +3,7 @@
 import { OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
 import { useMemo, useRef } from 'react';
+import { probeRendererName, wantAntialias } from './scene/antialias';
 import { CameraFraming } from './scene/CameraFraming';
 import { CreaseLayers } from './scene/CreaseLayers';
 import { DesktopDrag } from './scene/DesktopDrag';
@@ -56,12 +57,14 @@ function Sheet() {
 }
 
 export function App() {
+  // Read once: the canvas's context attributes are fixed at creation.
+  const antialias = useMemo(() => wantAntialias(window.location.search, probeRendererName()), []);
   return (
     <>
       {/* 'demand': frames only while the solver steps or something changes (app/scene/sleep.ts); XR always draws. */}
       <Canvas
         frameloop="demand"
-        gl={{ antialias: true }}
+        gl={{ antialias }}
         dpr={[1, 2]}
         camera={{ fov: 45, position: [0, 0.4, 0.55], near: 0.01, far: 100 }}
         onCreated={({ gl }) => simulation.attach(gl)}

@@ -1,7 +1,8 @@
 // window.origami against the production build: frames and vertex order, bad files, pins, and the
 // postMessage bridge from a parent page. One app page plus one parent page holding the app in an iframe.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { describe, expect, test } from 'vitest';
+import { useAppPage } from './appPage';
+import type { Harness, TestPage } from './harness';
 
 /** A clean, already-triangulated FOLD: its vertex order must survive import, simulation and positions(). */
 const SQUARE = {
@@ -16,14 +17,9 @@ const SQUARE = {
 let h: Harness;
 let t: TestPage;
 
-beforeAll(async () => {
-  h = await startHarness();
-  t = await h.openPage('/index.html');
-  await t.page.evaluate(() => window.origami!.ready());
-  await t.page.evaluate(() => window.origami!.pause());
-});
-afterAll(async () => {
-  await h?.close();
+useAppPage((page, harness) => {
+  t = page;
+  h = harness;
 });
 
 describe('window.origami', () => {

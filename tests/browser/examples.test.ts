@@ -1,21 +1,15 @@
 // Every example of the library loads through window.origami.loadExample and runs steps without NaN; one
 // is also picked from the panel's grouped menu. One page for the file.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { describe, expect, test } from 'vitest';
 import { DEFAULT_PARAMS } from '../../app/model/types';
 import { EXAMPLES } from '../../patterns/index';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { useAppPage } from './appPage';
+import type { TestPage } from './harness';
 
-let h: Harness;
 let t: TestPage;
 
-beforeAll(async () => {
-  h = await startHarness();
-  t = await h.openPage('/index.html');
-  await t.page.evaluate(() => window.origami!.ready());
-  await t.page.evaluate(() => window.origami!.pause());
-});
-afterAll(async () => {
-  await h?.close();
+useAppPage((page) => {
+  t = page;
 });
 
 describe('examples', () => {

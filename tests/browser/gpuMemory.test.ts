@@ -1,11 +1,11 @@
 // Inactive patterns and solvers release GPU memory (issue #7): three's renderer.info.memory, through
 // window.origami.stats().gpuMemory, counts every live texture (render-target attachments included) and geometry.
 // Counts are integers, so the oracle is exact equality with the state after the first load — no tolerance.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { describe, expect, test } from 'vitest';
 import { EXAMPLES } from '../../patterns/index';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { useAppPage } from './appPage';
+import type { TestPage } from './harness';
 
-let h: Harness;
 let t: TestPage;
 
 type Memory = { textures: number; geometries: number };
@@ -30,14 +30,8 @@ async function settle(action: { example?: string; solver?: string }): Promise<Me
   }, action);
 }
 
-beforeAll(async () => {
-  h = await startHarness();
-  t = await h.openPage('/index.html');
-  await t.page.evaluate(() => window.origami!.ready());
-  await t.page.evaluate(() => window.origami!.pause());
-});
-afterAll(async () => {
-  await h?.close();
+useAppPage((page) => {
+  t = page;
 });
 
 describe('GPU memory', () => {

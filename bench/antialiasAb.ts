@@ -26,7 +26,7 @@ for (const file of files) {
           await new Promise((res) => setTimeout(res, 4000));
           const b = await api.stats(); const ms = performance.now() - t0;
           return { fps: (1000 * (b.frames - a.frames)) / ms, sps: (1000 * (b.stepsTotal - a.stepsTotal)) / ms, slept: b.asleep };
-        }, { text, fmt: file.endsWith('.svg') ? 'svg' : 'fold', perFrame });
+        }, { text, fmt: (file.endsWith('.svg') ? 'svg' : 'fold') as 'svg' | 'fold', perFrame });
         console.log(file.split('/').pop(), `perFrame ${perFrame}`, `aa=${aa}`, `round ${round}`, `fps ${r.fps.toFixed(1)}`, `steps/s ${r.sps.toFixed(0)}`, r.slept ? 'SLEPT' : '');
         await t.page.close();
       }

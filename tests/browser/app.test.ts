@@ -1,6 +1,7 @@
 // The app as users get it (production build, default pattern): it loads without console errors, draws the
 // paper, and folds it out of the plane. One page load for the whole file (Chromium + SwiftShader is CPU-heavy).
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { describe, expect, test } from 'vitest';
+import { useAppPage } from './appPage';
 import { decodePng, startHarness, type Harness, type TestPage } from './harness';
 
 // The paper colours of app/scene/paperMaterial.ts, restated as the test's own expectation.
@@ -58,14 +59,13 @@ function eachPixel(img: ReturnType<typeof decodePng>, skip: Box[], f: (r: number
 let h: Harness;
 let t: TestPage;
 
-beforeAll(async () => {
-  h = await startHarness();
-  t = await h.openPage('/index.html');
-  await t.page.evaluate(() => window.origami!.ready());
-});
-afterAll(async () => {
-  await h?.close();
-});
+useAppPage(
+  (page, harness) => {
+    t = page;
+    h = harness;
+  },
+  { pause: false },
+);
 
 describe('app shell', () => {
   test('loads the default pattern with no console or page errors', async () => {

@@ -1,8 +1,9 @@
 // The desktop UI around the canvas: broken input shows a readable error and keeps the model (paste dialog and
 // file picker), good input from both loads, the strain view with its legend and clip, crease-type toggles,
 // shift-drag moving the camera instead of the paper, re-centre, and the live figures. One page for the file.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { decodePng, startHarness, type Harness, type TestPage } from './harness';
+import { describe, expect, test } from 'vitest';
+import { useAppPage } from './appPage';
+import { decodePng, type Harness, type TestPage } from './harness';
 
 let h: Harness;
 let t: TestPage;
@@ -12,14 +13,13 @@ const GOOD_SVG = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">
   <line x1="50" y1="0" x2="50" y2="100" stroke="#00f"/>
 </svg>`;
 
-beforeAll(async () => {
-  h = await startHarness();
-  t = await h.openPage('/index.html');
-  await t.page.evaluate(() => window.origami!.ready());
-});
-afterAll(async () => {
-  await h?.close();
-});
+useAppPage(
+  (page, harness) => {
+    t = page;
+    h = harness;
+  },
+  { pause: false },
+);
 
 const stats = () => t.page.evaluate(() => window.origami!.stats());
 

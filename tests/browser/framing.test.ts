@@ -6,21 +6,21 @@
 //  - auto steps per frame is not cut by a sleep/wake cycle (the wake frame's clock delta spans the whole sleep).
 //    Under Playwright's fake clock every frame is 16 ms of page time whatever SwiftShader costs, so the controller's
 //    input is known exactly: it must keep raising the steps across the wake.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { decodePng, startHarness, type Harness, type TestPage } from './harness';
+import { useAppPage } from './appPage';
+import { decodePng, type Harness, type TestPage } from './harness';
 
 let h: Harness;
 let t: TestPage;
 
-beforeAll(async () => {
-  h = await startHarness();
-  t = await h.openPage('/index.html');
-  await t.page.evaluate(() => window.origami!.ready());
-});
-afterAll(async () => {
-  await h?.close();
-});
+useAppPage(
+  (page, harness) => {
+    t = page;
+    h = harness;
+  },
+  { pause: false },
+);
 
 type Box = { x0: number; y0: number; x1: number; y1: number };
 

@@ -79,7 +79,7 @@ export class EmulatedFire extends FireSolver {
 
   // fireUpdate.frag.glsl's order: decisions from this step's sums, v ← 0 on restart, kick, mix, x += dt·v.
   protected override integrate(m: OrigamiModel): void {
-    const { x, v, mass, opts, lo } = this;
+    const { x, v, mass, lo } = this;
     const F = this.f;
     if (this.dashpot > 0) this.axialDashpot(m);
     const r = this.mode === 'f64' ? (a: number) => a : f;
@@ -90,19 +90,8 @@ export class EmulatedFire extends FireSolver {
         P += F[d] * v[d]; vm2 += mi * v[d] * v[d]; fm2 += (F[d] * F[d]) / mi;
       }
     }
-    let reset = false;
-    if (P > 0) {
-      if (++this.positiveSteps > opts.nMin) {
-        this.dt = Math.min(this.dt * opts.fInc, opts.dtMax);
-        this.alpha *= opts.fAlpha;
-      }
-    } else if (vm2 > 0) {
-      this.positiveSteps = 0;
-      this.dt = Math.max(this.dt * opts.fDec, opts.dtMin);
-      this.alpha = opts.alphaStart;
-      reset = true; P = 0; vm2 = 0;
-      this.restarts++;
-    }
+    const reset = this.steer(P, vm2);
+    if (reset) P = vm2 = 0;
     const dt = r(this.dt), a = this.alpha;
     const kicked = Math.max(vm2 + 2 * dt * P + dt * dt * fm2, 0);
     const keep = r(fm2 > 0 ? 1 - a : 1);

@@ -240,8 +240,30 @@ export class FireSolver extends CpuSolverBase implements Solver {
    * F·v, |v|²_M and |F|²_M⁻¹, are all taken before the kick (|v + dt M⁻¹F|²_M = |v|²_M + 2dt F·v + dt²|F|²_M⁻¹), so
    * one reduction of three numbers per step suffices; a GPU does the same with one RGBA reduction pyramid.
    */
+  /**
+   * FIRE's step control from this step's power P = F·v and |v|²_M: grow dt and shrink α after N_min downhill steps;
+   * uphill while moving, shrink dt and restart (returns true: the caller zeroes v). At rest, P = 0 is no sign of
+   * overshoot: nothing to undo.
+   */
+  protected steer(P: number, vm2: number): boolean {
+    const opts = this.opts;
+    if (P > 0) {
+      if (++this.positiveSteps > opts.nMin) {
+        this.dt = Math.min(this.dt * opts.fInc, opts.dtMax);
+        this.alpha *= opts.fAlpha;
+      }
+      return false;
+    }
+    if (!(vm2 > 0)) return false;
+    this.positiveSteps = 0;
+    this.dt = Math.max(this.dt * opts.fDec, opts.dtMin);
+    this.alpha = opts.alphaStart;
+    this.restarts++;
+    return true;
+  }
+
   protected integrate(m: OrigamiModel): void {
-    const { x, v, f, mass, opts } = this;
+    const { x, v, f, mass } = this;
     const n = m.nodeCount;
     let P = 0, vm2 = 0, fm2 = 0;
     for (let node = 0; node < n; node++) {
@@ -252,22 +274,8 @@ export class FireSolver extends CpuSolverBase implements Solver {
         fm2 += (f[d] * f[d]) / mi;
       }
     }
-    let reset = false;
-    if (P > 0) {
-      if (++this.positiveSteps > opts.nMin) {
-        this.dt = Math.min(this.dt * opts.fInc, opts.dtMax);
-        this.alpha *= opts.fAlpha;
-      }
-    } else if (vm2 > 0) {
-      // Uphill: stop, and restart cautiously. (At rest, P = 0 is no sign of overshoot: nothing to undo.)
-      this.positiveSteps = 0;
-      this.dt = Math.max(this.dt * opts.fDec, opts.dtMin);
-      this.alpha = opts.alphaStart;
-      reset = true;
-      P = 0;
-      vm2 = 0;
-      this.restarts++;
-    }
+    const reset = this.steer(P, vm2);
+    if (reset) P = vm2 = 0;
     const dt = this.dt, a = this.alpha;
     const kicked = Math.max(vm2 + 2 * dt * P + dt * dt * fm2, 0); // |v + dt M⁻¹F|²_M
     const keep = fm2 > 0 ? 1 - a : 1;

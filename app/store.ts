@@ -6,7 +6,7 @@ import type { CreasePattern } from './fold/types';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 
 /** Ids of app/scene/deps.ts SOLVERS (the menu, the API and the driver all read that list). */
-export type SolverChoice = 'gpu' | 'gpu-fire' | 'gpu-heavy-ball' | 'cpu';
+export type SolverChoice = 'gpu' | 'gpu-fire' | 'gpu-heavy-ball' | 'cpu' | 'cpu-worker';
 
 export interface LoadedPattern {
   /** Example id, or null for a pattern given as text (API load, file drop). */
@@ -42,8 +42,18 @@ export interface OrigamiState {
   setPlacement(p: readonly [number, number, number]): void;
 }
 
-/** Explicit steps are cheap on the GPU and costly on the CPU; these defaults keep ~60 fps on a laptop. */
-export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = { cpu: 50, gpu: 200, 'gpu-fire': 200, 'gpu-heavy-ball': 200 };
+/**
+ * Explicit steps are cheap on the GPU and costly on the CPU; these defaults keep ~60 fps on a laptop. The worker's is
+ * a cap per 60 Hz period, not a cost per frame: its chunks are cut to a ~12 ms time slice (app/worker/README.md), so a
+ * high cap means "as fast as the worker's core allows" without delaying a drag.
+ */
+export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = {
+  cpu: 50,
+  gpu: 200,
+  'gpu-fire': 200,
+  'gpu-heavy-ball': 200,
+  'cpu-worker': 1000,
+};
 
 /**
  * The material the app starts with: the model's DEFAULT_PARAMS (the paper's, ζ 0.45) with the explicit mode's

@@ -95,7 +95,7 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
       sim.reset();
     },
     async step(n) {
-      sim.step(n);
+      await sim.step(n);
     },
     positions: () => sim.positions(),
     async pin(vertex, xyz) {

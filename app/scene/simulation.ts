@@ -9,7 +9,18 @@ import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import { useOrigami, type SolverChoice } from '../store';
 import { beamStrain } from '../model/metrics';
 import { CpuPositionSource } from './cpuPositionSource';
-import { compileModel, createCpuSolver, hasGpuSolver, importPattern, SOLVERS, type GpuSolverLike } from './deps';
+import type { WorkerFrame } from '../worker/protocol';
+import type { WorkerSolver } from '../worker/workerSolver';
+import {
+  compileModel,
+  createCpuSolver,
+  createCpuWorkerSolver,
+  hasGpuSolver,
+  hasWorker,
+  importPattern,
+  SOLVERS,
+  type GpuSolverLike,
+} from './deps';
 import {
   cpuRestSample,
   PerSecondCounter,
@@ -83,6 +94,12 @@ export class Simulation {
   private solver: Solver | null = null;
   private solverKind: SolverChoice | null = null;
   private gpu: GpuSolverLike | null = null;
+  /** The CPU solver in a Web Worker (app/worker): it steps on its own; frame() uploads its newest positions. */
+  private worker: WorkerSolver | null = null;
+  /** Worker path: the positions last drawn (a copy, so strain and re-uploads need no worker round trip). */
+  private workerPositions = new Float64Array(0);
+  /** frame() asked for the next frame (the loop runs): a worker frame arriving then needs no extra request. */
+  private looping = false;
   private readonly cpuSource = new CpuPositionSource();
   private model: OrigamiModel | null = null;
   /** Pins keyed by node, internal frame. */
@@ -193,6 +210,7 @@ export class Simulation {
       this.beamStrainScratch = new Float64Array(model.beamCount);
       this.nodeStrainScratch = new Float64Array(model.nodeCount);
       this.cpuSource.upload(model.restPositions);
+      this.workerPositions = Float64Array.from(model.restPositions);
       this.fixed = new Uint8Array(model.nodeCount);
       if (this.solver) this.loadIntoSolver();
       this.wake('load');
@@ -225,6 +243,8 @@ export class Simulation {
   /** Back to the rest state (pins kept). */
   reset(): void {
     this.solver?.reset();
+    // The worker posts its reset state; until it lands, draw the rest shape rather than the state before the reset.
+    if (this.worker && this.model) this.workerPositions.set(this.model.restPositions);
     this.requestUpload();
     this.wake('reset');
   }
@@ -236,7 +256,11 @@ export class Simulation {
     this.sync();
     const now = performance.now();
     const stepping = !s.paused && s.stepsPerFrame > 0 && !this.sleep.asleep;
-    if (stepping) {
+    if (this.worker) {
+      // The worker steps on its own core; here only its run state (sent on change) and its newest positions.
+      this.worker.setRunning(stepping, s.stepsPerFrame, this.sleep.epoch);
+      this.uploadWorkerFrame();
+    } else if (stepping) {
       this.advance(s.stepsPerFrame);
       this.windowSteps += s.stepsPerFrame; // only the frame loop's steps make stepsPerSecond
       this.checkRestCpu();
@@ -252,7 +276,8 @@ export class Simulation {
     this.bindTextures();
     this.reportRecoveries();
     this.countPasses(now, 1);
-    if (stepping && !this.sleep.asleep) this.requestRender();
+    this.looping = stepping && !this.sleep.asleep;
+    if (this.looping) this.requestRender();
     else {
       // The loop stops after this frame: no rate to report until it runs again.
       this.rate = 0;
@@ -266,11 +291,19 @@ export class Simulation {
     }
   }
 
-  /** Runs n steps now (paused or not) and refreshes what the mesh draws. */
-  step(n: number): void {
+  /**
+   * Runs n steps now (paused or not) and refreshes what the mesh draws. Resolves once they are taken: at once on the
+   * main thread, on the worker's reply for 'cpu-worker' (the main thread never waits on it). Bad arguments throw.
+   */
+  step(n: number): Promise<void> {
     if (!Number.isInteger(n) || n < 0) throw new Error(`step: n must be a non-negative integer, got ${String(n)}`);
     if (!this.ensureSolver() || !this.model) throw new Error('step: no model loaded yet');
     this.sync();
+    if (this.worker) {
+      const done = this.worker.stepAndWait(n);
+      this.wake('step');
+      return done;
+    }
     // Chunks keep each solver call bounded; the caller awaits the whole.
     for (let done = 0; done < n; ) {
       const k = Math.min(1000, n - done);
@@ -281,6 +314,7 @@ export class Simulation {
     this.countPasses(performance.now(), 0);
     this.wake('step');
     this.watchHealth();
+    return Promise.resolve();
   }
 
   /** Node positions in the pattern frame and units (internal · scale + center), FOLD vertex order. */
@@ -290,7 +324,13 @@ export class Simulation {
     let p: Float64Array;
     for (;;) {
       const solver = this.solver!;
-      p = await solver.readPositions();
+      try {
+        p = await solver.readPositions();
+      } catch (e) {
+        // A worker replaced (solver switch) or failed mid-read: read whichever solver runs now.
+        if (solver !== this.solver && this.solver) continue;
+        throw e;
+      }
       // A load or solver switch while the read was in flight: read the pattern now shown, not a mix of two.
       if (model === this.model && solver === this.solver) break;
       model = this.model;
@@ -390,12 +430,13 @@ export class Simulation {
     if (!this.renderer) return false;
     let want = useOrigami.getState().solver;
     let entry = SOLVERS.find((e) => e.id === want);
-    if (!entry || (entry.create && !hasGpuSolver)) want = 'cpu';
+    if (!entry || (entry.create && !hasGpuSolver) || (entry.worker && !hasWorker)) want = 'cpu';
     if (this.solver && this.solverKind === want) return true;
     entry = SOLVERS.find((e) => e.id === want);
     this.releaseGpuReads();
     this.solver?.dispose();
     this.gpu = null;
+    this.worker = null;
     if (this.solver) this.wake('solver');
     if (entry?.create) {
       try {
@@ -408,13 +449,73 @@ export class Simulation {
         want = 'cpu';
       }
     }
+    if (entry?.worker && want === 'cpu-worker') {
+      try {
+        this.worker = this.startWorker();
+      } catch (e) {
+        const st = useOrigami.getState();
+        st.setError(`The worker solver could not start (${(e as Error).message}); using the main-thread CPU solver.`);
+        st.setSolver('cpu');
+        want = 'cpu';
+      }
+    }
     // A GPU solver draws from its own textures: the CPU path's upload textures would sit unused on the GPU.
     if (this.gpu) this.cpuSource.dispose();
-    this.solver = this.gpu ?? createCpuSolver();
+    this.solver = this.gpu ?? this.worker ?? createCpuSolver();
     if (this.gpu) this.gpu.restListener = this.restListener;
     this.solverKind = want;
     if (this.model) this.loadIntoSolver();
     return true;
+  }
+
+  private startWorker(): WorkerSolver {
+    const w: WorkerSolver = createCpuWorkerSolver({
+      onFrame: (f, current) => {
+        if (w === this.worker) this.onWorkerFrame(f, current);
+      },
+      onFailure: (message) => {
+        if (w !== this.worker) return;
+        // Plain words on the banner, and the app goes on with the same solver on the main thread.
+        const st = useOrigami.getState();
+        st.setError(`The worker solver failed (${message}); using the main-thread CPU solver.`);
+        st.setSolver('cpu');
+        this.ensureSolver();
+      },
+    });
+    return w;
+  }
+
+  /** A worker frame arrived: count its steps, judge its rest sample, and have the loop draw it. No allocation. */
+  private onWorkerFrame(f: WorkerFrame, current: boolean): void {
+    const now = performance.now();
+    if (f.steps > 0) {
+      this.stepsTotal += f.steps;
+      this.stepCounter.add(now, f.steps);
+      if (!f.explicit) this.windowSteps += f.steps; // stepsPerSecond: free-running only, as on the frame loop
+    }
+    if (!current) return;
+    if (f.steps > 0) {
+      this.restScratch.kinetic = f.kinetic;
+      this.restScratch.residual = f.residual;
+      if (this.sleep.observe(this.restScratch, f.epoch)) {
+        // At rest: stop the worker now rather than at the next frame.
+        const s = useOrigami.getState();
+        this.worker!.setRunning(false, s.stepsPerFrame, this.sleep.epoch);
+      }
+    }
+    // The loop stopped (asleep, paused, or a step() while paused): one frame to draw what just landed.
+    if (f.buf && !this.looping) this.requestRender();
+  }
+
+  /** Worker path, per frame: the newest positions (if any arrived) into the texture; the buffer goes back at once. */
+  private uploadWorkerFrame(): void {
+    const w = this.worker!;
+    const f = w.take();
+    if (!f) return;
+    const p = f.buf;
+    if (p && p.length === this.workerPositions.length) this.workerPositions.set(p);
+    w.recycle(f);
+    this.uploadChecked(this.workerPositions);
   }
 
   private loadIntoSolver(): void {
@@ -532,6 +633,11 @@ export class Simulation {
   /** CPU path: copy the solver's positions into the texture (synchronously when it exposes them). */
   private requestUpload(): void {
     if (this.gpu || !this.solver) return;
+    if (this.worker) {
+      // Its newest positions come with its next frame; meanwhile redraw the last ones (strain toggled, reset).
+      if (this.model && this.workerPositions.length === 3 * this.model.nodeCount) this.uploadChecked(this.workerPositions);
+      return;
+    }
     const direct = (this.solver as SyncPositions).positions;
     if (direct instanceof Float64Array) {
       this.uploadChecked(direct);
@@ -562,6 +668,11 @@ export class Simulation {
           'The simulation became unstable (non-finite positions) and was reset to rest. ' +
             'Try a lower time step factor (dtFactor) or softer stiffness.',
         );
+        if (this.worker) {
+          // Stop it before the reset, not at the next frame: free-running on, it would diverge again at once.
+          this.worker.setRunning(false, st.stepsPerFrame, this.sleep.epoch);
+          this.workerPositions.set(this.model!.restPositions);
+        }
         this.solver!.reset();
         this.cpuSource.upload(this.model!.restPositions);
         return;

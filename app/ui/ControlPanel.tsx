@@ -78,7 +78,8 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
     step: button(() => {
       // One frame's worth of steps, so a step is visible at any steps/frame setting.
       useOrigami.getState().setPaused(true);
-      simulation.step(Math.max(1, useOrigami.getState().stepsPerFrame));
+      // The worker's steps settle later; a failure is already on the error banner (Simulation's worker hooks).
+      simulation.step(Math.max(1, useOrigami.getState().stepsPerFrame)).catch(() => undefined);
     }),
     reset: button(() => simulation.reset()),
     strain: { value: s.strain, onChange: (x: boolean) => useOrigami.getState().setStrain(x) },

@@ -1,0 +1,220 @@
+// The solver worker: owns a CpuSolver (float64, the same code as the main-thread 'cpu' choice) and steps it off the
+// main thread. Commands are handled strictly in the order sent; between chunks of steps the worker yields, so new
+// commands (pins from a drag, fold %, params) get in within about one time slice. See app/worker/README.md.
+/// <reference lib="webworker" />
+import { CpuSolver } from '../model/cpuSolver';
+import type { Pin } from '../model/types';
+import { cpuRestSample, type RestSample } from '../scene/sleep';
+import { ChunkSizer, pauseBeforeNext } from './chunkSizer';
+import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame } from './protocol';
+
+/** Position buffers in circulation: one the main thread holds, one in flight, one free to fill. */
+const POOL_SIZE = 3;
+
+const scope = self as unknown as DedicatedWorkerGlobalScope;
+const solver = new CpuSolver();
+const sizer = new ChunkSizer();
+const queue: ToWorker[] = [];
+const pool: Float64Array[] = [];
+const rest: RestSample = { kinetic: 0, residual: 0 };
+const transfer: Transferable[] = [];
+const frame: WorkerFrame = { type: 'frame', gen: 0, epoch: 0, buf: null, steps: 0, explicit: false, kinetic: NaN, residual: NaN, ms: 0 };
+
+let loaded = false;
+let nodeCount = 0;
+let gen = 0;
+let epoch = 0;
+let running = false;
+let maxSteps = 0;
+let fixed = new Uint8Array(0);
+/** Nodes moved since the last frame was posted (a command, or a post skipped for want of a free buffer). */
+let unsent = false;
+let scheduled = false;
+let timer: ReturnType<typeof setTimeout> | null = null;
+/** The step command at the head of the queue: steps still to take. */
+let stepLeft = -1;
+/** Free-running: no chunk before this time (performance.now()), the pacing of a chunk that took its full cap. */
+let nextChunkAt = 0;
+let mass: Float64Array = new Float64Array(0);
+
+// A zero-delay yield: a MessageChannel task, not setTimeout(0) (clamped to 4 ms once nested).
+const tick = new MessageChannel();
+tick.port1.onmessage = () => {
+  scheduled = false;
+  pump();
+};
+
+scope.onmessage = (ev: MessageEvent) => {
+  if (!isToWorker(ev.data)) return;
+  if (ev.data.type === 'buffer') {
+    takeBuffer(ev.data.buf);
+    return;
+  }
+  enqueue(queue, ev.data);
+  schedule(0);
+};
+
+/** Runs pump() after `delayMs` (0: as the next task); a sooner request replaces a later one. */
+function schedule(delayMs: number): void {
+  if (delayMs > 0) {
+    if (timer !== null || scheduled) return;
+    timer = setTimeout(() => {
+      timer = null;
+      pump();
+    }, delayMs);
+    return;
+  }
+  if (timer !== null) {
+    clearTimeout(timer);
+    timer = null;
+  }
+  if (scheduled) return;
+  scheduled = true;
+  tick.port2.postMessage(0);
+}
+
+function post(m: FromWorker, t: Transferable[] = []): void {
+  scope.postMessage(m, t);
+}
+
+/** Handles queued commands in order; runs at most one chunk of steps, then yields. */
+function pump(): void {
+  try {
+    while (queue.length > 0) {
+      const m = queue[0];
+      if (m.type === 'step') {
+        if (stepLeft < 0) stepLeft = loaded ? m.n : 0;
+        if (stepLeft > 0) {
+          stepLeft -= chunk(stepLeft, true);
+          if (stepLeft > 0) {
+            schedule(0);
+            return;
+          }
+        }
+        stepLeft = -1;
+        queue.shift();
+        post({ type: 'done', id: m.id });
+        continue;
+      }
+      queue.shift();
+      apply(m);
+    }
+    if (running && loaded && maxSteps > 0) {
+      // A command that arrived during the pacing wait is handled at once, but the next chunk keeps its time.
+      const now = performance.now();
+      if (now < nextChunkAt) {
+        schedule(nextChunkAt - now);
+        return;
+      }
+      const n = chunk(maxSteps, false);
+      const wait = pauseBeforeNext(n, maxSteps, now, performance.now());
+      nextChunkAt = performance.now() + wait;
+      schedule(wait);
+      return;
+    }
+    if (unsent) postFrame(0, false, 0);
+  } catch (e) {
+    post({ type: 'error', message: e instanceof Error ? e.message : String(e) });
+  }
+}
+
+function apply(m: Exclude<ToWorker, { type: 'step' }>): void {
+  switch (m.type) {
+    case 'buffer':
+      takeBuffer(m.buf);
+      break;
+    case 'load':
+      solver.load(m.model);
+      loaded = true;
+      gen = m.gen;
+      nodeCount = m.model.nodeCount;
+      mass = m.model.nodeMass;
+      fixed = new Uint8Array(nodeCount);
+      sizer.forget();
+      pool.length = 0;
+      for (let i = 0; i < POOL_SIZE; i++) pool.push(new Float64Array(3 * nodeCount));
+      unsent = true;
+      break;
+    case 'params':
+      solver.setParams(m.params);
+      break;
+    case 'fold':
+      solver.setFoldPercent(m.percent);
+      break;
+    case 'pins':
+      setPins(m.pins);
+      break;
+    case 'reset':
+      solver.reset();
+      gen = m.gen;
+      unsent = true;
+      break;
+    case 'run':
+      running = m.on;
+      maxSteps = m.maxSteps;
+      epoch = m.epoch;
+      break;
+    case 'read': {
+      const p = loaded ? Float64Array.from(solver.positions) : new Float64Array(0);
+      post({ type: 'positions', id: m.id, gen, positions: p }, [p.buffer]);
+      break;
+    }
+  }
+}
+
+function setPins(pins: Pin[]): void {
+  solver.setPins(pins);
+  fixed.fill(0);
+  for (const p of pins) {
+    if (!Number.isFinite(p.stiffness ?? Infinity) && p.node >= 0 && p.node < nodeCount) fixed[p.node] = 1;
+  }
+  unsent = true; // fixed pins move their nodes at once
+}
+
+/** Up to `cap` steps, as many as fit the time slice; posts the frame; returns the steps taken. */
+function chunk(cap: number, explicit: boolean): number {
+  const n = sizer.next(cap);
+  const t0 = performance.now();
+  solver.step(n);
+  const ms = performance.now() - t0;
+  sizer.record(n, ms);
+  postFrame(n, explicit, ms);
+  return n;
+}
+
+function postFrame(steps: number, explicit: boolean, ms: number): void {
+  if (!loaded) return;
+  const f = frame;
+  f.gen = gen;
+  f.epoch = epoch;
+  f.steps = steps;
+  f.explicit = explicit;
+  f.ms = ms;
+  if (steps > 0) {
+    cpuRestSample(mass, solver.velocities, solver.forces, fixed, rest);
+    f.kinetic = rest.kinetic;
+    f.residual = rest.residual;
+  } else {
+    f.kinetic = NaN;
+    f.residual = NaN;
+  }
+  const buf = pool.pop() ?? null;
+  f.buf = buf;
+  transfer.length = 0;
+  if (buf) {
+    buf.set(solver.positions);
+    transfer.push(buf.buffer);
+    unsent = false;
+  } else {
+    unsent = true; // posted when a buffer comes back
+  }
+  // Steps are reported even without a buffer: the main thread counts them.
+  if (buf || steps > 0) post(f, transfer);
+}
+
+function takeBuffer(buf: Float64Array): void {
+  // A buffer of an earlier model (another size) is dropped; this model's pool was made at load.
+  if (buf.length !== 3 * nodeCount || pool.length >= POOL_SIZE) return;
+  pool.push(buf);
+  if (unsent && !running && queue.length === 0) postFrame(0, false, 0);
+}

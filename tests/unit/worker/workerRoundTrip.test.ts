@@ -1,0 +1,148 @@
+// The solver worker's script (app/worker/cpuSolver.worker.ts) and its main-thread side (WorkerSolver) wired together
+// in node: a fake Worker whose messages go through structuredClone with the same transfer lists a browser uses (a
+// transferred buffer is detached on the sender, so a reuse bug shows). The oracle for positions is CpuSolver itself,
+// stepped directly: same code, same order, so equal to the bit.
+import { readFileSync } from 'node:fs';
+import { beforeAll, describe, expect, test } from 'vitest';
+import { importPattern } from '../../../app/fold/import.ts';
+import { compileModel } from '../../../app/model/compile.ts';
+import { CpuSolver } from '../../../app/model/cpuSolver.ts';
+import type { OrigamiModel } from '../../../app/model/types.ts';
+import type { WorkerFrame } from '../../../app/worker/protocol.ts';
+import { WorkerSolver, type WorkerSolverHooks } from '../../../app/worker/workerSolver.ts';
+
+type Handler = ((ev: { data: unknown }) => void) | null;
+
+/** The worker global the script sees (self), and the Worker object the main side holds; both deliver as a task. */
+const scope: { onmessage: Handler; postMessage(m: unknown, t?: Transferable[]): void } = {
+  onmessage: null,
+  postMessage(m, t = []) {
+    const data = structuredClone(m, { transfer: t });
+    setTimeout(() => fake.onmessage?.({ data }), 0);
+  },
+};
+let terminated = false;
+const fake = {
+  onmessage: null as Handler,
+  onerror: null as ((ev: { message: string; preventDefault(): void }) => void) | null,
+  onmessageerror: null as (() => void) | null,
+  postMessage(m: unknown, t: Transferable[] = []) {
+    if (terminated) return;
+    const data = structuredClone(m, { transfer: t });
+    setTimeout(() => scope.onmessage?.({ data }), 0);
+  },
+  terminate() {
+    terminated = true;
+  },
+};
+
+let model: OrigamiModel;
+const frames: { f: WorkerFrame; current: boolean }[] = [];
+const failures: string[] = [];
+const hooks: WorkerSolverHooks = {
+  onFrame: (f, current) => frames.push({ f: { ...f }, current }),
+  onFailure: (m) => failures.push(m),
+};
+let ws: WorkerSolver;
+
+beforeAll(async () => {
+  (globalThis as { self?: unknown }).self = scope;
+  await import('../../../app/worker/cpuSolver.worker.ts');
+  const text = readFileSync(new URL('../../../patterns/library/miura-ori.fold', import.meta.url), 'utf8');
+  model = compileModel(importPattern(text, { filename: 'miura-ori.fold' }).fold);
+  ws = new WorkerSolver(hooks, fake as unknown as Worker);
+});
+
+const wait = (ms: number) => new Promise((r) => setTimeout(r, ms));
+
+describe('worker round trip', () => {
+  test('step(n) then readPositions equals CpuSolver stepped directly, bit for bit', async () => {
+    const ref = new CpuSolver();
+    ref.load(model);
+    ref.setParams({ damping: 0.1 });
+    ref.setFoldPercent(60);
+    ref.step(250);
+    ws.load(model);
+    ws.setParams({ damping: 0.1 });
+    ws.setFoldPercent(60);
+    frames.length = 0;
+    await ws.stepAndWait(250);
+    const p = await ws.readPositions();
+    expect(Array.from(p)).toEqual(Array.from(ref.positions));
+    // Every step was reported in frames before 'done' arrived, with a finite rest sample.
+    const stepped = frames.filter((x) => x.f.steps > 0);
+    expect(stepped.reduce((s, x) => s + x.f.steps, 0)).toBe(250);
+    expect(stepped.every((x) => x.current && x.f.explicit && Number.isFinite(x.f.kinetic) && x.f.kinetic > 0)).toBe(true);
+    // The newest frame holds the same state.
+    const f = ws.take();
+    expect(f?.buf && Array.from(f.buf)).toEqual(Array.from(ref.positions));
+    ws.recycle(f!);
+  });
+
+  test('a fixed pin is applied before a read sent after it; reset restores rest with the pin', async () => {
+    const target = { node: 3, x: 0.1, y: 0.2, z: 0.3 };
+    ws.setPins([target]);
+    const p = await ws.readPositions();
+    expect([p[9], p[10], p[11]]).toEqual([0.1, 0.2, 0.3]);
+    ws.reset();
+    const q = await ws.readPositions();
+    for (let i = 0; i < model.nodeCount; i++) {
+      if (i === 3) continue;
+      for (let d = 0; d < 3; d++) expect(q[3 * i + d]).toBe(model.restPositions[3 * i + d]);
+    }
+    expect(q[11]).toBe(0.3);
+    ws.setPins([]);
+  });
+
+  test('frames of a load or reset no longer shown are not current and never become the newest', async () => {
+    frames.length = 0;
+    void ws.stepAndWait(50);
+    ws.reset(); // the 50 steps' frames come back with the old gen
+    await ws.readPositions();
+    const stale = frames.filter((x) => x.f.steps > 0);
+    expect(stale.length).toBeGreaterThan(0);
+    expect(stale.every((x) => !x.current)).toBe(true);
+    const f = ws.take();
+    // The newest is the reset's own frame (0 steps) or nothing yet.
+    if (f) {
+      expect(f.steps).toBe(0);
+      ws.recycle(f);
+    }
+  });
+
+  test('free-running: chunks of at most the cap, tagged with the epoch; stopping stops the frames', async () => {
+    frames.length = 0;
+    ws.setRunning(true, 7, 42);
+    await wait(300);
+    ws.setRunning(false, 7, 42);
+    await ws.readPositions(); // every chunk before the stop has been posted by now
+    const n = frames.length;
+    const free = frames.filter((x) => x.f.steps > 0);
+    expect(free.length).toBeGreaterThan(2);
+    expect(free.every((x) => !x.f.explicit && x.f.steps <= 7 && x.f.epoch === 42)).toBe(true);
+    // Paced: at most 7 steps a 60 Hz period (+1 period of slack for the first chunk).
+    const steps = free.reduce((s, x) => s + x.f.steps, 0);
+    expect(steps).toBeLessThanOrEqual(7 * Math.ceil(300 / (1000 / 60) + 2));
+    await wait(100);
+    expect(frames.length).toBe(n);
+    // Buffers went back and forth (the main side recycles): still one to post.
+    const f = ws.take();
+    if (f) ws.recycle(f);
+  });
+
+  test('a failure rejects what waits, says so once, and dispose settles steps', async () => {
+    const w2 = new WorkerSolver(hooks, { ...fake, postMessage() {}, terminate() {} } as unknown as Worker);
+    const step = w2.stepAndWait(10);
+    const read = w2.readPositions();
+    (w2 as unknown as { receive(m: unknown): void }).receive({ type: 'error', message: 'boom' });
+    await expect(step).rejects.toThrow(/boom/);
+    await expect(read).rejects.toThrow(/boom/);
+    expect(failures).toEqual(['boom']);
+    const w3 = new WorkerSolver(hooks, { ...fake, postMessage() {}, terminate() {} } as unknown as Worker);
+    const s3 = w3.stepAndWait(10);
+    const r3 = w3.readPositions();
+    w3.dispose();
+    await expect(s3).resolves.toBeUndefined();
+    await expect(r3).rejects.toThrow(/replaced/);
+  });
+});

@@ -1,10 +1,11 @@
 // Steps per second of the app as a user runs it (index.html through window.origami): the frame loop stepping
-// the GPU explicit solver a fixed number of steps each frame and rendering the scene, as the original Origami
+// a solver (the GPU explicit one unless told otherwise) a fixed number of steps each frame and rendering the scene, as the original Origami
 // Simulator's "100 steps a frame" figure is taken. Counted from outside the page over wall-clock windows
 // (stats().stepsTotal and frames), so it includes everything a frame costs: React/R3F, the scene draw, the
 // compositor. The sheet is kept awake (the app sleeps at rest): each window starts from the rest state.
 import type { Browser, Page } from 'playwright-core';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
+import type { SolverChoice } from '../app/store.ts';
 import type { RateRow } from './scaling.ts';
 
 export interface AppWindow {
@@ -23,17 +24,26 @@ export interface AppRateOptions {
   windows: number;
   /** Wall ms run before each window (first frames, shader compiles). */
   warmMs: number;
+  /**
+   * The app's solver choice; 'gpu' when left out. For 'cpu-worker' stepsPerFrame is the worker's cap per 60 Hz
+   * period (its chunks are also cut to a time slice, app/worker/README.md), not a per-frame cost.
+   */
+  solver?: SolverChoice;
 }
 
-/** The app's row from timed windows (pure): the fastest window that did not sleep. */
-export function appRow(base: Pick<RateRow, 'label' | 'source' | 'pattern' | 'nodes'>, windows: readonly AppWindow[], viewport: string): RateRow {
+/** The app's row from timed windows (pure): the fastest window that did not sleep. `solver` defaults to 'gpu-app'. */
+export function appRow(
+  base: Pick<RateRow, 'label' | 'source' | 'pattern' | 'nodes'> & { solver?: string },
+  windows: readonly AppWindow[],
+  viewport: string,
+): RateRow {
   const ok = windows.filter((w) => !w.slept && w.steps > 0 && w.ms > 0);
   if (ok.length === 0) throw new Error(`appRow: ${base.pattern}: no window with steps (${windows.length} windows, ${windows.filter((w) => w.slept).length} slept)`);
   const best = ok.reduce((a, b) => (b.steps / b.ms > a.steps / a.ms ? b : a));
   const r3 = (x: number, d: number) => Math.round(x * 10 ** d) / 10 ** d;
   return {
-    solver: 'gpu-app',
     ...base,
+    solver: base.solver ?? 'gpu-app',
     steps: best.steps,
     ms: r3(best.ms, 1),
     msPerStep: r3(best.ms / best.steps, 4),
@@ -57,16 +67,16 @@ export async function measureApp(lab: Page, text: string, filename: string, o: A
     // A second page of the browser can start hidden, and a hidden page's animation frames are throttled.
     await page.bringToFront();
     await page.waitForFunction(() => !!window.origami, undefined, { timeout: 60_000 });
-    const nodes = await page.evaluate(async ({ text, filename, params, perFrame }) => {
+    const nodes = await page.evaluate(async ({ text, filename, params, perFrame, solver }) => {
       const api = window.origami!;
       await api.ready();
       const format = filename.endsWith('.svg') ? 'svg' : filename.endsWith('.fold') ? 'fold' : undefined;
       const s = await api.load(text, format);
-      await api.setSolver('gpu');
+      await api.setSolver(solver);
       await api.setParams(params);
       await api.setStepsPerFrame(perFrame);
       return s.nodes;
-    }, { text, filename, params: { ...DEFAULT_PARAMS }, perFrame: o.stepsPerFrame });
+    }, { text, filename, params: { ...DEFAULT_PARAMS }, perFrame: o.stepsPerFrame, solver: o.solver ?? 'gpu' });
     const windows: AppWindow[] = [];
     for (let w = 0; w < o.windows; w++) {
       windows.push(await page.evaluate(async ({ o }) => {

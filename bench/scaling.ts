@@ -18,7 +18,7 @@ const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
 /** One measured rate: `steps` steps in one go, `ms` of wall time for them (best of the repeats). */
 export interface RateRow {
-  /** "gpu", "gpu-fire", "cpu", "gpu-legacy-readback", "gpu-app". */
+  /** "gpu", "gpu-fire", "cpu", "gpu-legacy-readback", "gpu-app", "cpu-worker-app". */
   solver: string;
   label: string;
   /** Where it ran: "gpu-f32 (<renderer>)", "cpu-f64 (node)". */
@@ -188,9 +188,11 @@ const LABELS = {
   cpu: 'CPU explicit (paper scheme), f64',
   'gpu-legacy-readback': 'legacy emulation: GPU explicit + sync full readback every 100 steps',
   'gpu-app': 'the app as it runs (index.html): GPU explicit, 100 steps a frame, rendering',
+  'cpu-worker-app': 'the app as it runs (index.html): CPU explicit f64 in a Web Worker, ≤100 steps a frame period, rendering',
 } as const;
 
-type Which = Exclude<keyof typeof LABELS, 'gpu-app'>;
+type AppRowId = 'gpu-app' | 'cpu-worker-app';
+type Which = Exclude<keyof typeof LABELS, AppRowId>;
 
 async function measureAll(ctx: ScalingContext, pattern: string, model: OrigamiModel, which: readonly Which[], t: Timing): Promise<RateRow[]> {
   const rows: RateRow[] = [];
@@ -221,14 +223,19 @@ async function measureAll(ctx: ScalingContext, pattern: string, model: OrigamiMo
   return rows;
 }
 
-/** The app as it runs (bench/appRate.ts) on one of the original app's patterns; a failure becomes an error row. */
-async function appRateRow(ctx: ScalingContext, p: (typeof LEGACY_PATTERNS)[number], nodes: number, quick: boolean): Promise<RateRow> {
-  const base = { label: LABELS['gpu-app'], source: `${ctx.gpuSource}, Chromium page`, pattern: p.name, nodes };
+/**
+ * The app as it runs (bench/appRate.ts) on one of the original app's patterns, GPU explicit ('gpu-app') or the CPU
+ * solver in its Web Worker ('cpu-worker-app'); a failure becomes an error row.
+ */
+async function appRateRow(ctx: ScalingContext, p: (typeof LEGACY_PATTERNS)[number], nodes: number, quick: boolean, id: AppRowId = 'gpu-app'): Promise<RateRow> {
+  const worker = id === 'cpu-worker-app';
+  const base = { solver: id, label: LABELS[id], source: worker ? 'cpu-f64 (Web Worker), Chromium page' : `${ctx.gpuSource}, Chromium page`, pattern: p.name, nodes };
+  const solver = worker ? ('cpu-worker' as const) : ('gpu' as const);
   try {
     const text = readFileSync(join(ROOT, p.file), 'utf8');
     const o = quick
-      ? { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: 1500, windows: 1, warmMs: 800 }
-      : { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: 3000, windows: 3, warmMs: 1000 };
+      ? { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: 1500, windows: 1, warmMs: 800, solver }
+      : { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: 3000, windows: 3, warmMs: 1000, solver };
     const m = await measureApp(ctx.page, text, p.file, o);
     if (m.nodes !== nodes) throw new Error(`the app compiled ${m.nodes} nodes, node ${nodes}`);
     if (m.errors.length) throw new Error(`page errors: ${m.errors.join('; ')}`);
@@ -237,8 +244,8 @@ async function appRateRow(ctx: ScalingContext, p: (typeof LEGACY_PATTERNS)[numbe
     return row;
   } catch (e) {
     const msg = (e as Error).message.split('\n')[0];
-    ctx.log(`  ${p.name} ${LABELS['gpu-app']}: FAILED ${msg}`);
-    return { solver: 'gpu-app', ...base, steps: 0, ms: 0, msPerStep: NaN, stepsPerSecond: 0, repeatsMsPerStep: [], error: msg };
+    ctx.log(`  ${p.name} ${LABELS[id]}: FAILED ${msg}`);
+    return { ...base, steps: 0, ms: 0, msPerStep: NaN, stepsPerSecond: 0, repeatsMsPerStep: [], error: msg };
   }
 }
 
@@ -274,6 +281,7 @@ export async function runScaling(ctx: ScalingContext, quick: boolean, machine: M
     if (pageNodes !== model.nodeCount) throw new Error(`${p.name}: page compiled ${pageNodes} nodes, node ${model.nodeCount}`);
     legacyRows.push(...(await measureAll(ctx, p.name, model, ['gpu', 'gpu-legacy-readback', 'gpu-fire', 'cpu'], t)));
     legacyRows.push(await appRateRow(ctx, p, model.nodeCount, quick));
+    legacyRows.push(await appRateRow(ctx, p, model.nodeCount, quick, 'cpu-worker-app'));
   }
   return {
     kind: 'origami-xr-scaling',
@@ -350,7 +358,7 @@ export function scalingMarkdown(r: ScalingResult, svgName: string): string[] {
       : x.readbacks !== undefined ? `${x.readbacks} full readbacks in ${fmt(x.steps)} steps`
       : x.framesPerSecond !== undefined ? `${fmt(x.steps)} steps in ${round(x.ms / 1000, 1)} s, ${x.framesPerSecond} frames/s, canvas ${x.viewport ?? '?'}`
       : `${fmt(x.steps)} steps`;
-    L.push(`| ${x.pattern} | ${fmt(x.nodes)} | ${x.label} [${x.solver === 'cpu' ? 'node, f64' : 'Chromium, f32'}] | ${x.error ? '—' : fmt(x.stepsPerSecond)} | ${x.error ? '—' : x.msPerStep} | ${note} |`);
+    L.push(`| ${x.pattern} | ${fmt(x.nodes)} | ${x.label} [${x.solver === 'cpu' ? 'node, f64' : x.solver === 'cpu-worker-app' ? 'Chromium worker, f64' : 'Chromium, f32'}] | ${x.error ? '—' : fmt(x.stepsPerSecond)} | ${x.error ? '—' : x.msPerStep} | ${note} |`);
   }
   for (const f of r.legacy.issueFigures) {
     const sps = f.stepsPerSecond[0] === f.stepsPerSecond[1] ? `~${fmt(f.stepsPerSecond[0])}` : `~${fmt(f.stepsPerSecond[0])}–${fmt(f.stepsPerSecond[1])}`;

@@ -1,0 +1,43 @@
+// The app as it runs (index.html, bench/appRate.ts measureApp) with each solver choice on the original Origami
+// Simulator's two reference patterns (182-node Miura SVG, 2,704-node box pleat), in ONE browser run so the ratios
+// compare: GPU explicit and CPU explicit on the main thread at N steps a frame, the CPU solver in its Web Worker at
+// the same N as its cap per 60 Hz period, and the worker at its own default budget (1000 a period: time-slice bound).
+// Needs dist/ (npx vite build). Usage: npx tsx bench/appSolvers.ts [stepsPerFrame=100] [windowMs=2500]
+import { readFileSync } from 'node:fs';
+import { loadavg } from 'node:os';
+import { startHarness } from '../tests/browser/harness.ts';
+import { DEFAULT_STEPS_PER_FRAME, type SolverChoice } from '../app/store.ts';
+import { appRow, measureApp } from './appRate.ts';
+
+const REF = '../shared/patterns/reference/origamisimulator';
+const FILES = ['Tessellations/miura-ori.svg', 'Pleating/BoxPleatPyramid.fold'];
+const perFrame = Number(process.argv[2] ?? 100);
+const windowMs = Number(process.argv[3] ?? 2500);
+const runs: { solver: SolverChoice; steps: number }[] = [
+  { solver: 'gpu', steps: perFrame },
+  { solver: 'cpu', steps: perFrame },
+  { solver: 'cpu-worker', steps: perFrame },
+  { solver: 'cpu-worker', steps: DEFAULT_STEPS_PER_FRAME['cpu-worker'] },
+];
+
+const h = await startHarness();
+console.log(`load average at start: ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
+try {
+  const { page: lab } = await h.openPage('/bench.html');
+  for (const file of FILES) {
+    const text = readFileSync(`${REF}/${file}`, 'utf8');
+    for (const r of runs) {
+      const m = await measureApp(lab, text, file, { stepsPerFrame: r.steps, foldPercent: 50, windowMs, windows: 2, warmMs: 800, solver: r.solver });
+      const name = `${r.solver} @${r.steps}`;
+      try {
+        const row = appRow({ solver: name, label: name, source: 'app', pattern: file, nodes: m.nodes }, m.windows, m.viewport);
+        console.log(`${file} (${m.nodes} nodes) ${name}: ${row.stepsPerSecond} steps/s, ${row.framesPerSecond} frames/s; windows ${m.windows.map((w) => Math.round((1000 * w.steps) / w.ms)).join(', ')} steps/s${m.errors.length ? `; errors: ${m.errors.join('; ')}` : ''}`);
+      } catch (e) {
+        console.log(`${file} ${name}: ${(e as Error).message}`);
+      }
+    }
+  }
+} finally {
+  await h.close();
+}
+console.log(`load average at end: ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);

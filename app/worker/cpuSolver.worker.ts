@@ -37,12 +37,17 @@ let stepLeft = -1;
 let nextChunkAt = 0;
 let mass: Float64Array = new Float64Array(0);
 
-// A zero-delay yield: a MessageChannel task, not setTimeout(0) (clamped to 4 ms once nested).
+// A zero-delay yield: a MessageChannel task, not setTimeout(0) (clamped to 4 ms once nested). Every FAIR_YIELD_MS of
+// back-to-back chunks the yield is a timer instead: a host that runs a busy port ahead of other tasks (node does) still
+// delivers the main thread's commands. A timer set from a port task is not nested, so it is not clamped.
+const FAIR_YIELD_MS = 50;
+let lastTimerYield = 0;
 const tick = new MessageChannel();
-tick.port1.onmessage = () => {
+const onTick = (): void => {
   scheduled = false;
   pump();
 };
+tick.port1.onmessage = onTick;
 
 scope.onmessage = (ev: MessageEvent) => {
   if (!isToWorker(ev.data)) return;
@@ -50,9 +55,17 @@ scope.onmessage = (ev: MessageEvent) => {
     takeBuffer(ev.data.buf);
     return;
   }
+  // A new model makes the old one's pending steps pointless: they end now (answered at once, in order) rather than
+  // holding the load back for as long as they would take (a step(100000) on a big model is minutes).
+  if (ev.data.type === 'load') abandonSteps();
   enqueue(queue, ev.data);
   schedule(0);
 };
+
+function abandonSteps(): void {
+  if (stepLeft > 0) stepLeft = 0;
+  for (const m of queue) if (m.type === 'step') m.n = 0;
+}
 
 /** Runs pump() after `delayMs` (0: as the next task); a sooner request replaces a later one. */
 function schedule(delayMs: number): void {
@@ -70,7 +83,11 @@ function schedule(delayMs: number): void {
   }
   if (scheduled) return;
   scheduled = true;
-  tick.port2.postMessage(0);
+  const now = performance.now();
+  if (now - lastTimerYield >= FAIR_YIELD_MS) {
+    lastTimerYield = now;
+    setTimeout(onTick, 0);
+  } else tick.port2.postMessage(0);
 }
 
 function post(m: FromWorker, t: Transferable[] = []): void {

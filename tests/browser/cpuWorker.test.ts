@@ -6,6 +6,7 @@ import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { useAppPage } from './appPage';
+import { appStats, untilStats, type AppStats } from './appStats';
 import type { TestPage } from './harness';
 
 const reference = resolve(dirname(fileURLToPath(import.meta.url)), '../../../shared/patterns/reference/origamisimulator');
@@ -16,19 +17,9 @@ useAppPage((page) => {
   t = page;
 });
 
-type Stats = Awaited<ReturnType<NonNullable<Window['origami']>['stats']>>;
-const stats = (): Promise<Stats> => t.page.evaluate(() => window.origami!.stats());
+const stats = (): Promise<AppStats> => appStats(t.page);
+const until = (pred: (s: AppStats) => boolean, what: string) => untilStats(t.page, pred, what);
 const sleepMs = (ms: number) => new Promise((r) => setTimeout(r, ms));
-
-async function until(pred: (s: Stats) => boolean, what: string, timeoutMs = 60_000): Promise<Stats> {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await stats();
-    if (pred(s)) return s;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}; stats: ${JSON.stringify({ ...s, warnings: undefined })}`);
-    await sleepMs(50);
-  }
-}
 
 const allFinite = (p: number[][]) => p.every((q) => q.every((v) => Number.isFinite(v)));
 
@@ -86,7 +77,9 @@ describe('cpu-worker', () => {
       await o.pin(0, target);
       await o.step(100);
       const held = (await o.positions())[0];
-      // Drag: free-running, the target rises a little every animation frame for ~1 s.
+      // Drag: free-running with no practical cap (chunks end on the worker's time slice, back to back), the target
+      // rises a little every animation frame for ~1 s; each pin set must get in between chunks.
+      await o.setStepsPerFrame(100_000);
       await o.resume();
       let last: [number, number, number] = target;
       for (let f = 0; f < 60; f++) {
@@ -94,12 +87,18 @@ describe('cpu-worker', () => {
         last = [target[0], target[1], target[2] + (0.5 * extent * (f + 1)) / 60];
         await o.pin(0, last);
       }
+      // How long a command waits behind the running chunks: a read sent now, answered (printed, not asserted).
+      const r0 = performance.now();
+      await o.positions();
+      const readMs = performance.now() - r0;
       await new Promise((res) => setTimeout(res, 300));
       await o.pause();
       const p = await o.positions();
       await o.unpin(0);
-      return { extent, target, held, last, p, rest, steps: (await o.stats()).stepsTotal };
+      await o.setStepsPerFrame(1000);
+      return { extent, target, held, last, p, rest, readMs, steps: (await o.stats()).stepsTotal };
     });
+    console.log(`[cpuWorker] valley-fold drag, slice-bound chunks: a read answered in ${r.readMs.toFixed(1)} ms`);
     // Pattern → internal → pattern frame: a few roundings of numbers of size `extent`.
     for (let d = 0; d < 3; d++) expect(Math.abs(r.held[d] - r.target[d])).toBeLessThanOrEqual(1e-12 * r.extent);
     for (let d = 0; d < 3; d++) expect(Math.abs(r.p[0][d] - r.last[d])).toBeLessThanOrEqual(1e-12 * r.extent);

@@ -1,5 +1,5 @@
 // The solver worker's script (app/worker/cpuSolver.worker.ts) and its main-thread side (WorkerSolver) wired together
-// in node: a fake Worker whose messages go through structuredClone with the same transfer lists a browser uses (a
+// in node: a fake Worker whose messages go through MessagePorts with the same transfer lists a browser uses (a
 // transferred buffer is detached on the sender, so a reuse bug shows). The oracle for positions is CpuSolver itself,
 // stepped directly: same code, same order, so equal to the bit.
 import { readFileSync } from 'node:fs';
@@ -13,12 +13,19 @@ import { WorkerSolver, type WorkerSolverHooks } from '../../../app/worker/worker
 
 type Handler = ((ev: { data: unknown }) => void) | null;
 
-/** The worker global the script sees (self), and the Worker object the main side holds; both deliver as a task. */
+/**
+ * The worker global the script sees (self), and the Worker object the main side holds. Both deliver through a
+ * MessageChannel, as a browser does: one task per message, the same kind of task as the worker's own zero-delay
+ * yield (a MessageChannel too), so commands get in between its chunks as they do in Chromium.
+ */
+const toMain = new MessageChannel();
+const toWorker = new MessageChannel();
+toMain.port1.onmessage = (ev) => fake.onmessage?.({ data: ev.data });
+toWorker.port1.onmessage = (ev) => scope.onmessage?.({ data: ev.data });
 const scope: { onmessage: Handler; postMessage(m: unknown, t?: Transferable[]): void } = {
   onmessage: null,
   postMessage(m, t = []) {
-    const data = structuredClone(m, { transfer: t });
-    setTimeout(() => fake.onmessage?.({ data }), 0);
+    toMain.port2.postMessage(m, t);
   },
 };
 let terminated = false;
@@ -27,9 +34,7 @@ const fake = {
   onerror: null as ((ev: { message: string; preventDefault(): void }) => void) | null,
   onmessageerror: null as (() => void) | null,
   postMessage(m: unknown, t: Transferable[] = []) {
-    if (terminated) return;
-    const data = structuredClone(m, { transfer: t });
-    setTimeout(() => scope.onmessage?.({ data }), 0);
+    if (!terminated) toWorker.port2.postMessage(m, t);
   },
   terminate() {
     terminated = true;
@@ -40,10 +45,16 @@ let model: OrigamiModel;
 const frames: { f: WorkerFrame; current: boolean }[] = [];
 const failures: string[] = [];
 const hooks: WorkerSolverHooks = {
-  onFrame: (f, current) => frames.push({ f: { ...f }, current }),
+  onFrame: (f, current) => {
+    frames.push({ f: { ...f }, current });
+    onNextFrame?.();
+  },
   onFailure: (m) => failures.push(m),
 };
 let ws: WorkerSolver;
+let onNextFrame: (() => void) | null = null;
+/** Resolves on the next frame from the worker (not a timer: in node a busy MessagePort loop starves timers). */
+const nextFrame = () => new Promise<void>((res) => (onNextFrame = () => ((onNextFrame = null), res())));
 
 beforeAll(async () => {
   (globalThis as { self?: unknown }).self = scope;
@@ -128,6 +139,23 @@ describe('worker round trip', () => {
     // Buffers went back and forth (the main side recycles): still one to post.
     const f = ws.take();
     if (f) ws.recycle(f);
+  });
+
+  test('a load ends the old model’s pending steps at once, in order, instead of waiting for them', async () => {
+    frames.length = 0;
+    const big = ws.stepAndWait(1_000_000); // minutes of steps on this model
+    const queued = ws.stepAndWait(1_000_000);
+    for (let i = 0; i < 3; i++) await nextFrame(); // it has started on them
+    ws.load(model);
+    const t0 = performance.now();
+    await big;
+    await queued;
+    const p = await ws.readPositions();
+    const taken = frames.reduce((s, x) => s + x.f.steps, 0);
+    expect(taken).toBeGreaterThan(0); // it had started
+    expect(taken).toBeLessThan(100_000);
+    expect(performance.now() - t0).toBeLessThan(10_000); // not the ~minutes the steps would take (a hang guard)
+    expect(Array.from(p)).toEqual(Array.from(model.restPositions)); // the new load, from rest
   });
 
   test('a failure rejects what waits, says so once, and dispose settles steps', async () => {

@@ -7,14 +7,16 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { useAppPage } from './appPage';
 import { appStats, untilStats, type AppStats } from './appStats';
-import type { TestPage } from './harness';
+import type { Harness, TestPage } from './harness';
 
 const reference = resolve(dirname(fileURLToPath(import.meta.url)), '../../../shared/patterns/reference/origamisimulator');
 const BOX_PLEAT = readFileSync(resolve(reference, 'Pleating/BoxPleatPyramid.fold'), 'utf8');
 
 let t: TestPage;
-useAppPage((page) => {
+let h: Harness;
+useAppPage((page, harness) => {
   t = page;
+  h = harness;
 });
 
 const stats = (): Promise<AppStats> => appStats(t.page);
@@ -202,6 +204,53 @@ describe('cpu-worker', () => {
     expect(r.s.paused).toBe(true);
     expect(allFinite(r.p)).toBe(true);
     await t.page.evaluate(() => window.origami!.setFoldPercent(0));
+  });
+
+  test('a worker that fails: a plain-words banner, and the app goes on with the main-thread CPU solver', async () => {
+    // The app's worker script swapped for one that throws on its first command: the real failure path (an uncaught
+    // exception in the worker reaches Worker.onerror), without a hook in the app.
+    const page = await h.browser.newPage({ viewport: { width: 800, height: 600 } });
+    try {
+      await page.addInitScript(() => {
+        const Real = window.Worker;
+        const src = "self.onmessage = () => { throw new Error('injected failure'); };";
+        window.Worker = class extends Real {
+          constructor(url: string | URL, opts?: WorkerOptions) {
+            const bad = String(url).includes('cpuSolver.worker');
+            super(bad ? URL.createObjectURL(new Blob([src], { type: 'text/javascript' })) : url, opts);
+          }
+        };
+      });
+      await page.goto(`${h.baseUrl}/index.html`, { waitUntil: 'load' });
+      const r = await page.evaluate(async () => {
+        const o = window.origami!;
+        await o.ready();
+        await o.pause();
+        await o.loadExample('valley-fold');
+        await o.setSolver('cpu-worker');
+        let stepError = '';
+        try {
+          await o.step(10);
+        } catch (e) {
+          stepError = (e as Error).message;
+        }
+        const t0 = performance.now();
+        while ((await o.stats()).solverChoice !== 'cpu' && performance.now() - t0 < 20_000) await new Promise((res) => setTimeout(res, 50));
+        const a = (await o.stats()).stepsTotal;
+        await o.step(10);
+        const s = await o.stats();
+        return { stepError, s, steps: s.stepsTotal - a, p: await o.positions() };
+      });
+      expect(r.s.lastError).toMatch(/worker solver failed .*injected failure.*main-thread CPU solver/);
+      expect(r.stepError).toMatch(/injected failure/); // the step that waited on it says why
+      expect(r.s.solverChoice).toBe('cpu');
+      expect(r.s.solver).toBe('cpu-explicit-f64');
+      expect(r.steps).toBe(10);
+      expect(r.p.length).toBe(r.s.nodes);
+      expect(allFinite(r.p)).toBe(true);
+    } finally {
+      await page.close();
+    }
   });
 
   test('the page stays responsive while the worker steps the 2,704-node box pleat', async () => {

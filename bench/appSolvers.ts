@@ -2,7 +2,7 @@
 // Simulator's two reference patterns (182-node Miura SVG, 2,704-node box pleat), in ONE browser run so the ratios
 // compare: GPU explicit and CPU explicit on the main thread at N steps a frame, the CPU solver in its Web Worker at
 // the same N as its cap per 60 Hz period, and the worker at its own default budget (1000 a period: time-slice bound).
-// Needs dist/ (npx vite build). Usage: npx tsx bench/appSolvers.ts [stepsPerFrame=100] [windowMs=2500]
+// Needs dist/ (npx vite build). Usage: npx tsx bench/appSolvers.ts [stepsPerFrame=100] [windows=2]
 import { readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { startHarness } from '../tests/browser/harness.ts';
@@ -10,9 +10,13 @@ import { DEFAULT_STEPS_PER_FRAME, type SolverChoice } from '../app/store.ts';
 import { appRow, measureApp } from './appRate.ts';
 
 const REF = '../shared/patterns/reference/origamisimulator';
-const FILES = ['Tessellations/miura-ori.svg', 'Pleating/BoxPleatPyramid.fold'];
+// The Miura settles (and the app sleeps) within ~2 s on the CPU solvers: short windows there, or none would count.
+const FILES = [
+  { file: 'Tessellations/miura-ori.svg', windowMs: 1000, warmMs: 300 },
+  { file: 'Pleating/BoxPleatPyramid.fold', windowMs: 2500, warmMs: 800 },
+];
 const perFrame = Number(process.argv[2] ?? 100);
-const windowMs = Number(process.argv[3] ?? 2500);
+const windows = Number(process.argv[3] ?? 2);
 const runs: { solver: SolverChoice; steps: number }[] = [
   { solver: 'gpu', steps: perFrame },
   { solver: 'cpu', steps: perFrame },
@@ -24,10 +28,10 @@ const h = await startHarness();
 console.log(`load average at start: ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
 try {
   const { page: lab } = await h.openPage('/bench.html');
-  for (const file of FILES) {
+  for (const { file, windowMs, warmMs } of FILES) {
     const text = readFileSync(`${REF}/${file}`, 'utf8');
     for (const r of runs) {
-      const m = await measureApp(lab, text, file, { stepsPerFrame: r.steps, foldPercent: 50, windowMs, windows: 2, warmMs: 800, solver: r.solver });
+      const m = await measureApp(lab, text, file, { stepsPerFrame: r.steps, foldPercent: 50, windowMs, windows, warmMs, solver: r.solver });
       const name = `${r.solver} @${r.steps}`;
       try {
         const row = appRow({ solver: name, label: name, source: 'app', pattern: file, nodes: m.nodes }, m.windows, m.viewport);

@@ -64,6 +64,11 @@ export interface SimStats {
   stepsLastSecond: number;
   /** Frames drawn in the last second (0 while a desktop scene sleeps and nothing changes). */
   framesLastSecond: number;
+  /**
+   * 'cpu-worker' only: the worker's own ms spent stepping in the last second (its chunks' timings) — near 1000 when it
+   * had a core to itself; stepsLastSecond / this is its ms per step.
+   */
+  workerStepMsLastSecond?: number;
   /** WebGL render() calls in the last second less the frames' scene draws: the solver's GPU passes. */
   solverPassesLastSecond: number;
   /**
@@ -136,6 +141,7 @@ export class Simulation {
   private readonly stepCounter = new PerSecondCounter();
   private readonly frameCounter = new PerSecondCounter();
   private readonly passCounter = new PerSecondCounter();
+  private readonly workerMsCounter = new PerSecondCounter();
   private renderCallsSeen = 0;
   private windowStart = 0;
   private windowSteps = 0;
@@ -399,6 +405,7 @@ export class Simulation {
       asleep: this.sleep.asleep,
       stepsLastSecond: this.stepCounter.total(now),
       framesLastSecond: this.frameCounter.total(now),
+      ...(this.worker ? { workerStepMsLastSecond: Math.round(this.workerMsCounter.total(now)) } : {}),
       solverPassesLastSecond: this.passCounter.total(now),
       gpuMemory: {
         textures: this.renderer?.info.memory.textures ?? 0,
@@ -491,6 +498,7 @@ export class Simulation {
     if (f.steps > 0) {
       this.stepsTotal += f.steps;
       this.stepCounter.add(now, f.steps);
+      this.workerMsCounter.add(now, f.ms);
       if (!f.explicit) this.windowSteps += f.steps; // stepsPerSecond: free-running only, as on the frame loop
     }
     if (!current) return;

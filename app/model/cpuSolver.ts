@@ -2,7 +2,7 @@
 // beam damping c = 2ζ√(k m) on the relative velocity of the beam's two nodes. The reference the GPU solver
 // is held to.
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
-import { evaluate } from './forces.ts';
+import { evaluate, type ForceEvaluator } from './forces.ts';
 import { timeStep } from './dt.ts';
 import { CpuSolverBase } from './cpuSolverBase.ts';
 
@@ -13,6 +13,11 @@ export class CpuSolver extends CpuSolverBase implements Solver {
   // Fixed pins as given: no validation here (FireSolver has it).
   private fixedNode = new Int32Array(0);
   private fixedTarget = new Float64Array(0);
+
+  /** `evaluator`: the energy/force evaluation (the fast kernel; bench/cpuKernel.ts passes the reference for an A/B). */
+  constructor(private readonly evaluator: ForceEvaluator = evaluate) {
+    super();
+  }
 
   load(model: OrigamiModel): void {
     this.loadState(model);
@@ -52,7 +57,7 @@ export class CpuSolver extends CpuSolverBase implements Solver {
     const { x, v, f, dt } = this;
     const mass = m.nodeMass;
     for (let s = 0; s < n; s++) {
-      this.lastEnergy = evaluate(m, this.params, this.foldFraction, x, f, this.state);
+      this.lastEnergy = this.evaluator(m, this.params, this.foldFraction, x, f, this.state);
       for (let b = 0; b < m.beamCount; b++) {
         const c = this.damping[b];
         if (c === 0) continue;

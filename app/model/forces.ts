@@ -1,9 +1,13 @@
 // Total energy and forces of the bar-and-hinge model (paper §2) for a given position array: the one function
-// every solver (explicit, static, later FIRE and the GPU parity tests) evaluates.
+// every solver (explicit, static, FIRE and the GPU parity tests) evaluates. `evaluateReference` states the model
+// element by element through the small helpers; `evaluate` is forceKernel.ts's fast form of it (same answers up
+// to rounding, tested against it in tests/unit/model/forceKernel.test.ts).
 import { CREASE_FACET, CREASE_FOLD, type OrigamiModel, type SolverParams } from './types.ts';
 import { beamLength } from './beamForces.ts';
 import { foldAngle, unwrapAngle } from './creaseForces.ts';
 import { cornerAngle } from './faceForces.ts';
+
+export { evaluateFast as evaluate } from './forceKernel.ts';
 
 /** Per-crease unwrapped fold angle, carried between evaluations so that angles pass ±π continuously. */
 export interface EvalState {
@@ -36,9 +40,10 @@ const g3 = new Float64Array(3);
 /**
  * Energy of `positions` (xyz per node, internal frame); forces (−∇E) are written to `outForces` when given.
  * Fold angles are unwrapped against `state` (and stored back into it); without a state, against the rest angle.
- * Pins and damping are not part of it: solvers add them.
+ * Pins and damping are not part of it: solvers add them. The readable statement of the model and the oracle of
+ * `evaluate` (the fast kernel): kept clear, not fast.
  */
-export function evaluate(
+export function evaluateReference(
   model: OrigamiModel,
   params: SolverParams,
   foldFraction: number,
@@ -104,6 +109,9 @@ export function evaluate(
   }
   return energy;
 }
+
+/** The signature both forms share, for solvers and benches that take either. */
+export type ForceEvaluator = typeof evaluateReference;
 
 function addScaled(f: Float64Array, node: number, s: number, g: Float64Array, off: number): void {
   const o = 3 * node;

@@ -35,11 +35,13 @@ export class ChunkSizer {
 }
 
 /**
- * Free-running pacing: ms to wait before the next chunk. A chunk cut short by the time slice goes on at once (the
- * worker keeps its core busy); one that took its full `cap` waits out the frame period, so `cap` steps a period is
- * the most the worker runs, as steps-per-frame is the most the main-thread solvers run per frame.
+ * Free-running pacing: ms to wait before the next chunk, so that the worker runs at most `cap` steps a period on
+ * average, as steps-per-frame is the most the main-thread solvers run per 60 Hz frame: a chunk of `steps` owns
+ * steps/cap of a period from its start. A chunk cut short by a slow step (the slice ran out first) usually owns more
+ * time than it took, so the worker goes on at once and keeps its core busy; one that took its full cap in less than
+ * a period waits out the rest.
  */
 export function pauseBeforeNext(steps: number, cap: number, chunkStart: number, now: number, periodMs = PERIOD_MS): number {
-  if (steps < cap) return 0;
-  return Math.max(0, chunkStart + periodMs - now);
+  if (!(cap > 0) || !(steps > 0)) return 0;
+  return Math.max(0, chunkStart + (periodMs * steps) / cap - now);
 }

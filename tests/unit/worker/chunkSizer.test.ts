@@ -43,11 +43,28 @@ describe('ChunkSizer', () => {
 });
 
 describe('pauseBeforeNext', () => {
-  test('a chunk cut short by the slice goes on at once', () => {
-    expect(pauseBeforeNext(40, 100, 0, 12)).toBe(0);
+  test('a chunk owns steps/cap of the period from its start: a slow chunk goes on at once', () => {
+    expect(pauseBeforeNext(40, 100, 0, 12, 16)).toBe(0); // owned 6.4 ms, took 12
   });
-  test('a chunk that took its full cap waits out the period from its start', () => {
+  test('a chunk that took its full cap waits out the period', () => {
     expect(pauseBeforeNext(100, 100, 1000, 1004, 16)).toBe(12);
     expect(pauseBeforeNext(100, 100, 1000, 1020, 16)).toBe(0); // already past the period
+  });
+  test('a fast chunk under the cap waits its share: never more than cap steps a period on average', () => {
+    expect(pauseBeforeNext(80, 100, 0, 10, 16)).toBeCloseTo(2.8, 12); // owned 12.8 ms, took 10
+    // A run of such chunks: steps per elapsed period stays at the cap.
+    let t = 0;
+    let steps = 0;
+    for (let i = 0; i < 100; i++) {
+      const start = t;
+      t += 10; // 80 steps in 10 ms
+      steps += 80;
+      t += pauseBeforeNext(80, 100, start, t, 16);
+    }
+    expect((steps / t) * 16).toBeCloseTo(100, 9);
+  });
+  test('no steps or no cap: no wait', () => {
+    expect(pauseBeforeNext(0, 100, 0, 0)).toBe(0);
+    expect(pauseBeforeNext(5, 0, 0, 0)).toBe(0);
   });
 });

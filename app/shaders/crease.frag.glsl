@@ -1,0 +1,136 @@
+// Pass 1 of a step, one texel per crease. It exists because the fold angle must be UNWRAPPED against the previous
+// step (state per crease, written once) and because its gradient involves four nodes: computing θ, the torque and
+// the force on each of the four nodes once per crease lets the node pass gather one texel per crease it touches
+// (from the output of its role) instead of two plus a recombination.
+// Formulas: NUMERICS.md / app/model/creaseForces.ts (atan2 form; the flap height floored, never switched off).
+// With PRECISE (GpuFireSolver on a compensated state) the edge vectors come from positions hi + lo, and for the
+// crease kinds far stiffer than the softest (uTwoFloatFold/Facet, set by GpuSolver) the sin and cos parts of the
+// angle are formed in two-float arithmetic (twoFloat.glsl), so θ has float32 RELATIVE precision: a flat facet's
+// θ ≈ 0 no longer carries ~1e-7 rad of rounding, which × kFacet 1e4 was ~10× the folding forces at 1e-3 of
+// equilibrium (bench/f32Fire.ts). Gradients need only relative precision: float32.
+// Four outputs (WebGL2 guarantees MAX_DRAW_BUFFERS ≥ 4), all written: ANGLE/SwiftShader drops a draw that leaves
+// one out.
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+
+uniform sampler2D uPos;          // node positions, xyz
+uniform sampler2D uCreaseNodes; // i, j, k, l as packed texels (x + 4096·y)
+uniform sampler2D uCreaseInfo;  // kind, hinge rest length, target at 100 %, rest angle
+uniform sampler2D uAnglePrev;   // .w: unwrapped fold angle of the previous step
+uniform int uCount;
+uniform float uKFold;
+uniform float uKFacet;
+uniform float uFoldFraction;     // fold percent / 100
+#ifdef PRECISE
+uniform sampler2D uLo;           // position compensation: the node is at uPos + uLo
+uniform bool uTwoFloatFold;      // two-float sin/cos for M/V creases
+uniform bool uTwoFloatFacet;     // … for F/J creases
+// @two-float
+#endif
+
+layout(location = 0) out vec4 out0; // F_i = τ ∇_i θ, θ (unwrapped)
+layout(location = 1) out vec4 out1; // F_j, target
+layout(location = 2) out vec4 out2; // F_k, 0
+layout(location = 3) out vec4 out3; // F_l, 0
+
+const float PI = 3.141592653589793;
+const float TWO_PI = 6.283185307179586;
+const float MIN_FLAP_HEIGHT = 1e-8; // as app/model/creaseForces.ts
+
+vec3 nodePos(float packedTexel) {
+  int p = int(packedTexel);
+  return texelFetch(uPos, ivec2(p & 4095, p >> 12), 0).xyz;
+}
+#ifdef PRECISE
+vec3 nodeLo(float packedTexel) {
+  int p = int(packedTexel);
+  return texelFetch(uLo, ivec2(p & 4095, p >> 12), 0).xyz;
+}
+#endif
+
+// atan2 built from the one-argument atan. SwiftShader's atan(y, x) gave −π where float64 atan2 gave ~−1e-18
+// (a nearly flat crease read as fully folded): this form keeps |ratio| ≤ 1 and takes quadrants from explicit signs.
+float atan2Safe(float y, float x) {
+  if (abs(x) >= abs(y)) {
+    if (x == 0.0) return 0.0;
+    float a = atan(y / x);
+    if (x > 0.0) return a;
+    return y >= 0.0 ? a + PI : a - PI;
+  }
+  float a = atan(x / y);
+  return (y > 0.0 ? 0.5 * PI : -0.5 * PI) - a;
+}
+
+void writeZero() {
+  out0 = vec4(0.0); out1 = vec4(0.0); out2 = vec4(0.0); out3 = vec4(0.0);
+}
+
+void crease(ivec2 t, vec4 idx) {
+  vec4 info = texelFetch(uCreaseInfo, t, 0);
+  vec3 xi = nodePos(idx.x);
+  vec3 xj = nodePos(idx.y);
+  vec3 xk = nodePos(idx.z);
+  vec3 xl = nodePos(idx.w);
+#ifdef PRECISE
+  vec3 li = nodeLo(idx.x), lj = nodeLo(idx.y), lk = nodeLo(idx.z), ll = nodeLo(idx.w);
+  vec3 rij, rijLo, e, eLo, rkl, rklLo; // hi parts: the float32 vectors (rounded sums) used by the gradient
+  tfEdge(xi, li, xj, lj, rij, rijLo);
+  tfEdge(xk, lk, xj, lj, e, eLo);
+  tfEdge(xk, lk, xl, ll, rkl, rklLo);
+#else
+  vec3 rij = xi - xj;
+  vec3 e = xk - xj;
+  vec3 rkl = xk - xl;
+#endif
+  vec3 m = cross(rij, e);
+  vec3 n = cross(rkl, e); // same direction as m when the hinge is flat
+  float e2 = dot(e, e);
+  float el = sqrt(e2);
+  int kind = int(info.x);
+  float sinPart = el > 0.0 ? dot(cross(m, n), e) / el : 0.0;
+  float cosPart = dot(m, n);
+#ifdef PRECISE
+  if (kind == 0 ? uTwoFloatFold : (kind == 1 && uTwoFloatFacet)) {
+    vec3 mh, ml, nh, nl, ch, cl;
+    tfCross(rij, rijLo, e, eLo, mh, ml);
+    tfCross(rkl, rklLo, e, eLo, nh, nl);
+    tfCross(mh, ml, nh, nl, ch, cl);
+    sinPart = el > 0.0 ? tfDot(ch, cl, e, eLo) / el : 0.0;
+    cosPart = tfDot(mh, ml, nh, nl);
+  }
+#endif
+  float rho = atan2Safe(sinPart, cosPart);
+
+  float prev = texelFetch(uAnglePrev, t, 0).w;
+  float d = rho - prev;
+  d -= TWO_PI * floor((d + PI) / TWO_PI); // nearest branch to the previous angle
+  float theta = prev + d;
+
+  float k = kind == 0 ? info.y * uKFold : (kind == 1 ? info.y * uKFacet : 0.0);
+  float target = kind == 0 ? uFoldFraction * info.z : info.z;
+  float tau = -k * (theta - target);
+
+  float floorH = MIN_FLAP_HEIGHT * e2;
+  float m2 = max(dot(m, m), floorH * floorH);
+  float n2 = max(dot(n, n), floorH * floorH);
+  vec3 fi = e2 > 0.0 ? (tau * el / m2) * m : vec3(0.0); // τ ∇_i θ
+  vec3 fl = e2 > 0.0 ? (tau * el / n2) * n : vec3(0.0); // τ ∇_l θ
+  float a = e2 > 0.0 ? dot(rij, e) / e2 : 0.0;
+  float b = e2 > 0.0 ? dot(rkl, e) / e2 : 0.0;
+  // ∇_j = (a−1)∇_i − b∇_l, ∇_k = (b−1)∇_l − a∇_i (the four sum to zero).
+  out0 = vec4(fi, theta);
+  out1 = vec4((a - 1.0) * fi - b * fl, target);
+  out2 = vec4((b - 1.0) * fl - a * fi, 0.0);
+  out3 = vec4(fl, 0.0);
+}
+
+void main() {
+  ivec2 t = ivec2(gl_FragCoord.xy);
+  int c = t.y * textureSize(uCreaseNodes, 0).x + t.x;
+  if (c >= uCount) {
+    writeZero();
+    return;
+  }
+  crease(t, texelFetch(uCreaseNodes, t, 0));
+}

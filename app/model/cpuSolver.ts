@@ -54,22 +54,21 @@ export class CpuSolver extends CpuSolverBase implements Solver {
   step(n: number): void {
     const m = this.model;
     if (!m) return;
-    const { x, v, f, dt } = this;
-    const mass = m.nodeMass;
+    const { x, v, f, dt, damping } = this;
+    const { nodeMass: mass, beams, beamCount, nodeCount } = m;
     for (let s = 0; s < n; s++) {
       this.lastEnergy = this.evaluator(m, this.params, this.foldFraction, x, f, this.state);
-      for (let b = 0; b < m.beamCount; b++) {
-        const c = this.damping[b];
+      // Beam damping c (v_q − v_p), written out per axis (same arithmetic as a loop over the axes).
+      for (let b = 0; b < beamCount; b++) {
+        const c = damping[b];
         if (c === 0) continue;
-        const p = 3 * m.beams[2 * b], q = 3 * m.beams[2 * b + 1];
-        for (let d = 0; d < 3; d++) {
-          const df = c * (v[q + d] - v[p + d]);
-          f[p + d] += df;
-          f[q + d] -= df;
-        }
+        const p = 3 * beams[2 * b], q = 3 * beams[2 * b + 1];
+        const dx = c * (v[q] - v[p]), dy = c * (v[q + 1] - v[p + 1]), dz = c * (v[q + 2] - v[p + 2]);
+        f[p] += dx; f[p + 1] += dy; f[p + 2] += dz;
+        f[q] -= dx; f[q + 1] -= dy; f[q + 2] -= dz;
       }
       this.addPullForces();
-      for (let node = 0; node < m.nodeCount; node++) {
+      for (let node = 0; node < nodeCount; node++) {
         const w = dt / mass[node];
         const o = 3 * node;
         v[o] += w * f[o]; v[o + 1] += w * f[o + 1]; v[o + 2] += w * f[o + 2];

@@ -21,6 +21,11 @@ const FLAP = MIN_FLAP_HEIGHT;
 const g9 = new Float64Array(9);
 const delta = new Float64Array(3);
 const SMALL_ATAN = 0.1;
+/**
+ * Below this (radians), the kernel's rest angle of a corner and faceRestAngles differ by rounding only: the normal
+ * from another pair of sides moves a sliver's angle by ~ε·(long side)²/(|u||v|), far under 1e-12 for any sane mesh.
+ */
+const REST_ROUNDING = 1e-12;
 
 /** Same contract as evaluateReference (forces.ts): energy; forces (−∇E) into `outForces` when given. */
 export function evaluateFast(
@@ -204,8 +209,8 @@ function faceTerms(
 
 /**
  * The rest frames of the faces (ForceTables.restNormal …), by faceTerms' own arithmetic at the rest positions.
- * The offset is the frame's angle minus faceRestAngles, kept only past rounding (16 ulp): a model whose rest angles
- * are not those of its rest positions still gets its own rest angles.
+ * The offset is the frame's angle minus faceRestAngles, kept only past REST_ROUNDING: a model whose rest angles are
+ * not those of its rest positions still gets its own rest angles, and the rest state gives exactly zero forces.
  */
 function frameFaces(model: OrigamiModel, tables: ForceTables): void {
   const { restNormal, restDot, restOffset } = tables;
@@ -213,7 +218,7 @@ function frameFaces(model: OrigamiModel, tables: ForceTables): void {
   for (let o = 0; o < 3 * model.faceCount; o++) {
     const rest = model.faceRestAngles[o];
     const off = Math.atan2(restNormal[Math.floor(o / 3)], restDot[o]) - rest;
-    restOffset[o] = Math.abs(off) <= 16 * Number.EPSILON * Math.max(1, Math.abs(rest)) ? 0 : off;
+    restOffset[o] = Math.abs(off) <= REST_ROUNDING ? 0 : off;
   }
   tables.framed = true;
 }

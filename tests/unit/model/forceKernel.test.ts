@@ -179,6 +179,18 @@ describe('fast force kernel = reference', () => {
     });
   }
 
+  it('face rest angles that are not those of the rest positions (prestressed faces) are kept', () => {
+    // The kernel measures corner angles against its own rest frame plus an offset where faceRestAngles differ by
+    // more than rounding: a model edited to 0.02 rad off on every fifth corner must still match the reference.
+    const [, base] = PATTERNS[1];
+    const model = { ...base, faceRestAngles: base.faceRestAngles.map((a, o) => (o % 5 === 0 ? a + 0.02 : a)) };
+    const rest = run(evaluateReference, model, DEFAULT_PARAMS, 0, model.restPositions);
+    expect(rest.forces.some((v) => Math.abs(v) > 1e-4)).toBe(true); // the prestress is felt
+    expectAgree(model, DEFAULT_PARAMS, 0, model.restPositions);
+    const { x, angles } = folded(base);
+    expectAgree(model, DEFAULT_PARAMS, 0.6, perturbed(x, 1e-2, 4), angles);
+  });
+
   it('a single hinge folded through ±π: the same unwrapped angle past π', () => {
     const model = compileModel(singleCrease('V', 180), { scale: 1 });
     const x = Float64Array.from(model.restPositions);

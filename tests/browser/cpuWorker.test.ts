@@ -206,52 +206,61 @@ describe('cpu-worker', () => {
     await t.page.evaluate(() => window.origami!.setFoldPercent(0));
   });
 
-  test('a worker that fails: a plain-words banner, and the app goes on with the main-thread CPU solver', async () => {
-    // The app's worker script swapped for one that throws on its first command: the real failure path (an uncaught
-    // exception in the worker reaches Worker.onerror), without a hook in the app.
-    const page = await h.browser.newPage({ viewport: { width: 800, height: 600 } });
-    try {
-      await page.addInitScript(() => {
-        const Real = window.Worker;
-        const src = "self.onmessage = () => { throw new Error('injected failure'); };";
-        window.Worker = class extends Real {
-          constructor(url: string | URL, opts?: WorkerOptions) {
-            const bad = String(url).includes('cpuSolver.worker');
-            super(bad ? URL.createObjectURL(new Blob([src], { type: 'text/javascript' })) : url, opts);
+  for (const mode of ['throws', 'cannot start'] as const) {
+    test(`a worker that ${mode === 'throws' ? 'throws' : 'cannot start'}: a plain-words banner, and the app goes on with the main-thread CPU solver`, async () => {
+      // The app's worker swapped in the page, without a hook in the app: 'throws' loads a script that throws on its
+      // first command (the real path: an uncaught exception in the worker reaches Worker.onerror); 'cannot start'
+      // makes the Worker constructor throw (as a CSP or a missing feature would).
+      const page = await h.browser.newPage({ viewport: { width: 800, height: 600 } });
+      try {
+        await page.addInitScript((m) => {
+          const Real = window.Worker;
+          const src = "self.onmessage = () => { throw new Error('injected failure'); };";
+          window.Worker = class extends Real {
+            constructor(url: string | URL, opts?: WorkerOptions) {
+              const ours = String(url).includes('cpuSolver.worker');
+              if (ours && m === 'cannot start') throw new Error('injected: no workers here');
+              super(ours ? URL.createObjectURL(new Blob([src], { type: 'text/javascript' })) : url, opts);
+            }
+          };
+        }, mode);
+        await page.goto(`${h.baseUrl}/index.html`, { waitUntil: 'load' });
+        const r = await page.evaluate(async () => {
+          const o = window.origami!;
+          await o.ready();
+          await o.pause();
+          await o.loadExample('valley-fold');
+          await o.setSolver('cpu-worker');
+          let stepError = '';
+          try {
+            await o.step(10);
+          } catch (e) {
+            stepError = (e as Error).message;
           }
-        };
-      });
-      await page.goto(`${h.baseUrl}/index.html`, { waitUntil: 'load' });
-      const r = await page.evaluate(async () => {
-        const o = window.origami!;
-        await o.ready();
-        await o.pause();
-        await o.loadExample('valley-fold');
-        await o.setSolver('cpu-worker');
-        let stepError = '';
-        try {
+          const t0 = performance.now();
+          while ((await o.stats()).solverChoice !== 'cpu' && performance.now() - t0 < 20_000) await new Promise((res) => setTimeout(res, 50));
+          const a = (await o.stats()).stepsTotal;
           await o.step(10);
-        } catch (e) {
-          stepError = (e as Error).message;
+          const s = await o.stats();
+          return { stepError, s, steps: s.stepsTotal - a, p: await o.positions() };
+        });
+        if (mode === 'throws') {
+          expect(r.s.lastError).toMatch(/worker solver failed .*injected failure.*main-thread CPU solver/);
+          expect(r.stepError).toMatch(/injected failure/); // the step that waited on it says why
+        } else {
+          expect(r.s.lastError).toMatch(/worker solver could not start .*no workers here.*main-thread CPU solver/);
+          expect(r.stepError).toBe(''); // it never ran on the worker: the step went to the CPU solver
         }
-        const t0 = performance.now();
-        while ((await o.stats()).solverChoice !== 'cpu' && performance.now() - t0 < 20_000) await new Promise((res) => setTimeout(res, 50));
-        const a = (await o.stats()).stepsTotal;
-        await o.step(10);
-        const s = await o.stats();
-        return { stepError, s, steps: s.stepsTotal - a, p: await o.positions() };
-      });
-      expect(r.s.lastError).toMatch(/worker solver failed .*injected failure.*main-thread CPU solver/);
-      expect(r.stepError).toMatch(/injected failure/); // the step that waited on it says why
-      expect(r.s.solverChoice).toBe('cpu');
-      expect(r.s.solver).toBe('cpu-explicit-f64');
-      expect(r.steps).toBe(10);
-      expect(r.p.length).toBe(r.s.nodes);
-      expect(allFinite(r.p)).toBe(true);
-    } finally {
-      await page.close();
-    }
-  });
+        expect(r.s.solverChoice).toBe('cpu');
+        expect(r.s.solver).toBe('cpu-explicit-f64');
+        expect(r.steps).toBe(10);
+        expect(r.p.length).toBe(r.s.nodes);
+        expect(allFinite(r.p)).toBe(true);
+      } finally {
+        await page.close();
+      }
+    });
+  }
 
   test('the page stays responsive while the worker steps the 2,704-node box pleat', async () => {
     const run = (solver: 'cpu-worker' | 'cpu') =>

@@ -3,12 +3,12 @@
 // - per-parameter constants (EA/L0 per beam, k·L0 and the target split per crease) in typed arrays, computed
 //   once per model and refreshed only when EA, kFold or kFacet change (forceTables.ts);
 // - beam, hinge and face maths inlined in one loop per element kind, no helpers with optional gradient arrays;
-// - one cross product and norm per face: the three corner angles share the face normal N and the edges, and the
-//   three corner springs reduce to one vector per edge, (N × e)/(|N| |e|²), weighted by the difference of the two
-//   adjacent corners' spring forces (derivation at fuseFaces' comment);
+// - one cross product and norm per face: the three corner springs reduce to one vector per edge (faceTerms);
+// - no Math.atan2 for face corners near rest: the atan2 form rotated into the face's rest frame is a small angle,
+//   summed by its series (Math.atan2 was a third of the kernel);
 // - the unwrap's fmod only when the angle moved by more than π (rare), which gives the same result.
-// Beams and hinges do the reference's floating-point operations in its order (bit-identical); faces differ from it
-// by rounding only (N is computed once, not once per corner, and the corner sums are regrouped).
+// Beam and hinge forces and the unwrapped angles are bit-identical to the reference (same operations, same order);
+// faces differ from it by rounding only, and the energy by summation order (each kind is summed on its own).
 import type { OrigamiModel, SolverParams } from './types.ts';
 import type { EvalState } from './forces.ts';
 import { MIN_FLAP_HEIGHT } from './creaseForces.ts';
@@ -20,6 +20,10 @@ const TWO_PI = 2 * Math.PI;
 const FLAP = MIN_FLAP_HEIGHT;
 const g9 = new Float64Array(9);
 const delta = new Float64Array(3);
+/**
+ * The face series' range, |u| ≤ 0.1 (5.7° from rest). Its last term is u¹⁵/15; the first one left out, u¹⁷/17,
+ * is below 0.1¹⁶/17 ≈ 6e-18 of the result: under a twentieth of an ulp.
+ */
 const SMALL_ATAN = 0.1;
 /**
  * Below this (radians), the kernel's rest angle of a corner and faceRestAngles differ by rounding only: the normal

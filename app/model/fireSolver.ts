@@ -265,14 +265,14 @@ export class FireSolver extends CpuSolverBase implements Solver {
   protected integrate(m: OrigamiModel): void {
     const { x, v, f, mass } = this;
     const n = m.nodeCount;
+    // Written out per axis: the same operations in the same order as a loop over the three (trajectories unchanged).
     let P = 0, vm2 = 0, fm2 = 0;
     for (let node = 0; node < n; node++) {
       const o = 3 * node, mi = mass[node];
-      for (let d = o; d < o + 3; d++) {
-        P += f[d] * v[d];
-        vm2 += mi * v[d] * v[d];
-        fm2 += (f[d] * f[d]) / mi;
-      }
+      const fx = f[o], fy = f[o + 1], fz = f[o + 2], vx = v[o], vy = v[o + 1], vz = v[o + 2];
+      P += fx * vx; vm2 += mi * vx * vx; fm2 += (fx * fx) / mi;
+      P += fy * vy; vm2 += mi * vy * vy; fm2 += (fy * fy) / mi;
+      P += fz * vz; vm2 += mi * vz * vz; fm2 += (fz * fz) / mi;
     }
     const reset = this.steer(P, vm2);
     if (reset) P = vm2 = 0;
@@ -280,14 +280,13 @@ export class FireSolver extends CpuSolverBase implements Solver {
     const kicked = Math.max(vm2 + 2 * dt * P + dt * dt * fm2, 0); // |v + dt M⁻¹F|²_M
     const keep = fm2 > 0 ? 1 - a : 1;
     const s = fm2 > 0 ? (a * Math.sqrt(kicked)) / Math.sqrt(fm2) : 0;
+    if (reset) v.fill(0);
     for (let node = 0; node < n; node++) {
       const o = 3 * node, inv = 1 / mass[node];
       const w = (keep * dt + s) * inv;
-      for (let d = o; d < o + 3; d++) {
-        const vd = reset ? 0 : v[d];
-        v[d] = keep * vd + w * f[d];
-        x[d] += dt * v[d];
-      }
+      v[o] = keep * v[o] + w * f[o]; x[o] += dt * v[o];
+      v[o + 1] = keep * v[o + 1] + w * f[o + 1]; x[o + 1] += dt * v[o + 1];
+      v[o + 2] = keep * v[o + 2] + w * f[o + 2]; x[o + 2] += dt * v[o + 2];
     }
   }
 

@@ -52,14 +52,15 @@ vec3 nodeLo(float packedTexel) {
 // atan2 built from the one-argument atan. SwiftShader's atan(y, x) gave −π where float64 atan2 gave ~−1e-18
 // (a nearly flat crease read as fully folded): this form keeps |ratio| ≤ 1 and takes quadrants from explicit signs.
 float atan2Safe(float y, float x) {
-  if (abs(x) >= abs(y)) {
-    if (x == 0.0) return 0.0;
-    float a = atan(y / x);
-    if (x > 0.0) return a;
-    return y >= 0.0 ? a + PI : a - PI;
-  }
-  float a = atan(x / y);
-  return (y > 0.0 ? 0.5 * PI : -0.5 * PI) - a;
+  // Branch-free: a SIMD rasterizer (SwiftShader runs 2×2 quads in lockstep) executes both sides of a divergent
+  // if under a mask, so the branchy form paid for two atan calls. One atan of min/max ∈ [0, 1], then the octant
+  // by selects.
+  float ax = abs(x), ay = abs(y);
+  float mx = max(ax, ay);
+  float a = atan(mx > 0.0 ? min(ax, ay) / mx : 0.0);
+  a = ay > ax ? 0.5 * PI - a : a;
+  a = x < 0.0 ? PI - a : a;
+  return y < 0.0 ? -a : a;
 }
 
 void writeZero() {

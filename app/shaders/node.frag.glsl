@@ -98,21 +98,15 @@ bool finite3(vec3 a) {
 
 // atan2 from the one-argument atan, as in crease.frag.glsl (SwiftShader's two-argument atan misbehaved near y = 0).
 float atan2Safe(float y, float x) {
-  if (abs(x) >= abs(y)) {
-    if (x == 0.0) return 0.0;
-    float a = atan(y / x);
-    if (x > 0.0) return a;
-    return y >= 0.0 ? a + PI : a - PI;
-  }
-  float a = atan(x / y);
-  return (y > 0.0 ? 0.5 * PI : -0.5 * PI) - a;
-}
-
-// ∂α/∂p0 of the corner angle at p0 of triangle (p0, p1, p2), as cornerAngle() in app/model/faceForces.ts.
-vec3 cornerGradient(vec3 u, vec3 v, vec3 nrm, float nl) {
-  vec3 g1 = -cross(nrm, u) / (nl * dot(u, u));
-  vec3 g2 = cross(nrm, v) / (nl * dot(v, v));
-  return -(g1 + g2);
+  // Branch-free: a SIMD rasterizer (SwiftShader runs 2×2 quads in lockstep) executes both sides of a divergent
+  // if under a mask, so the branchy form paid for two atan calls. One atan of min/max ∈ [0, 1], then the octant
+  // by selects.
+  float ax = abs(x), ay = abs(y);
+  float mx = max(ax, ay);
+  float a = atan(mx > 0.0 ? min(ax, ay) / mx : 0.0);
+  a = ay > ax ? 0.5 * PI - a : a;
+  a = x < 0.0 ? PI - a : a;
+  return y < 0.0 ? -a : a;
 }
 
 void main() {
@@ -231,13 +225,12 @@ void main() {
       float al0 = atan2Safe(nl, dot(u, vv));
       float al1 = atan2Safe(nl, dot(s, -u));
       float al2 = atan2Safe(nl, dot(-vv, -s));
-      // Corner at me: full gradient. Corner at p1 = (p1, p2, me): me is its "p2". Corner at p2 = (p2, me, p1): me is its "p1".
-      vec3 g0 = cornerGradient(u, vv, nrm, nl);
-      vec3 w1 = -u;  // me − p1
-      vec3 g1 = cross(nrm, w1) / (nl * dot(w1, w1));
-      vec3 w2 = -vv; // me − p2
-      vec3 g2 = -cross(nrm, w2) / (nl * dot(w2, w2));
-      f -= uKFace * ((al0 - a0.x) * g0 + (al1 - a0.y) * g1 + (al2 - a0.z) * g2);
+      // With q1 = n × u / (|n| |u|²), q2 = n × v / (|n| |v|²) (app/model/faceForces.ts): ∂α_me/∂me = q1 − q2,
+      // ∂α_p1/∂me = −q1 (me is the "p2" of corner (p1, p2, me)), ∂α_p2/∂me = q2 (me is the "p1" of (p2, me, p1)).
+      vec3 q1 = cross(nrm, u) / (nl * lu);
+      vec3 q2 = cross(nrm, vv) / (nl * lv);
+      vec3 d = vec3(al0, al1, al2) - a0;
+      f -= uKFace * ((d.x - d.y) * q1 - (d.x - d.z) * q2);
     }
   }
   if (slot >= 0) f += pin.w * (pin.xyz - x); // a pull: spring toward the target

@@ -308,7 +308,7 @@ export class Simulation {
     if (this.worker) {
       const done = this.worker.stepAndWait(n);
       this.wake('step');
-      return done;
+      return done.then(() => this.requestRender());
     }
     // Chunks keep each solver call bounded; the caller awaits the whole.
     for (let done = 0; done < n; ) {
@@ -511,8 +511,9 @@ export class Simulation {
         this.worker!.setRunning(false, s.stepsPerFrame, this.sleep.epoch);
       }
     }
-    // The loop stopped (asleep, paused, or a step() while paused): one frame to draw what just landed.
-    if (f.buf && !this.looping) this.requestRender();
+    // The loop stopped (asleep, paused): one frame to draw what just landed. Not for each chunk of a step(n) while
+    // paused: under a software rasterizer every frame drawn is CPU taken from the worker (that step draws on 'done').
+    if (f.buf && !this.looping && !f.explicit) this.requestRender();
   }
 
   /** Worker path, per frame: the newest positions (if any arrived) into the texture; the buffer goes back at once. */

@@ -28,7 +28,7 @@ import nodeShader from '../shaders/node.frag.glsl?raw';
 import fireStateShader from '../shaders/fireState.frag.glsl?raw';
 import fireUpdateShader from '../shaders/fireUpdate.frag.glsl?raw';
 import { FullScreenPass } from './FullScreenPass.ts';
-import { gatherUniforms, GpuSolver, type GpuSolverOptions, type Loaded } from './GpuSolver.ts';
+import { GpuSolver, type GpuSolverOptions, type Loaded } from './GpuSolver.ts';
 import { makeFloatTarget, PingPong } from './PingPong.ts';
 import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
@@ -110,7 +110,8 @@ export class GpuFireSolver extends GpuSolver {
     this.preciseGeometry = true;
     const u = () => ({ value: null as unknown });
     const forceUniforms = () => ({
-      uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), ...gatherUniforms(), uPins: u(), uMass: u(),
+      uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
+      uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(), uMass: u(),
       uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
       uBound: { value: 0 }, uAxialDamping: { value: 0 },
     });
@@ -258,7 +259,10 @@ export class GpuFireSolver extends GpuSolver {
     fu.uAdjacency.value = l.textures.adjacency;
     fu.uInfo.value = l.textures.info;
     fu.uBeamEntries.value = l.textures.beamEntries;
-    this.bindGather(l, fu);
+    fu.uCreaseEntries.value = l.textures.creaseEntries;
+    fu.uCreaseFlapI.value = l.crease.read.textures[1];
+    fu.uCreaseFlapL.value = l.crease.read.textures[2];
+    fu.uFaceEntries.value = l.textures.faceEntries;
     fu.uPins.value = l.pins.texture;
     fu.uMass.value = f.mass;
     fu.uCount.value = m.nodeCount;

@@ -1,11 +1,10 @@
 // The bar-and-hinge solver on the GPU: WebGL2 float textures through three's renderer, two passes per step
-// (crease, node), no CPU readback per step. Same physics as app/model/cpuSolver.ts (float32
-// instead of float64), the position update compensated (Kahan) so that the slow creep near rest is not lost to rounding.
+// (crease, node), no CPU readback per step. Same physics as app/model/cpuSolver.ts (float32 instead of float64),
+// the position update compensated (Kahan) so that the slow creep near rest is not lost to rounding.
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
 import { timeStep } from '../model/dt.ts';
 import creaseShader from '../shaders/crease.frag.glsl?raw';
-import angleResetShader from '../shaders/angleReset.frag.glsl?raw';
 import nodeShader from '../shaders/node.frag.glsl?raw';
 import copyShader from '../shaders/copy.frag.glsl?raw';
 import strainShader from '../shaders/strain.frag.glsl?raw';
@@ -53,7 +52,6 @@ export interface Loaded {
     | 'zero'
     | 'adjacency'
     | 'info'
-    | 'ranges'
     | 'beamEntries'
     | 'creaseNodes'
     | 'creaseInfo'
@@ -65,19 +63,13 @@ export interface Loaded {
   >;
   /** pos (0), vel (1), and with compensated positions the low part x could not hold (2) */
   state: PingPong;
-  /** Per crease: the force on node i, j, k, l (attachments 0–3); the unwrapped fold angle in attachment 0's w. */
+  /** angle (0), flap-i force (1), flap-l force (2) */
   crease: PingPong;
   strain: WebGLRenderTarget | null;
   health: HealthMonitor;
   pins: PinTable;
   /** Blow-up bound on |coordinate|, internal frame. */
   bound: number;
-}
-
-/** Uniforms of the node pass's gather (node.frag.glsl), bound by GpuSolver.bindGather. */
-export function gatherUniforms(): Record<string, { value: unknown }> {
-  const names = ['uRanges', 'uCreaseEntries', 'uCrease0', 'uCrease1', 'uCrease2', 'uCrease3', 'uFaceEntries'];
-  return Object.fromEntries(names.map((n) => [n, { value: null }]));
 }
 
 export class GpuSolver implements Solver, PositionSource {
@@ -93,8 +85,6 @@ export class GpuSolver implements Solver, PositionSource {
   private pinsToSnap = false;
   private readonly creasePass: FullScreenPass;
   private readonly creasePassPrecise: FullScreenPass;
-  /** Fold angles into attachment 0's w, every other output zero (reset, health restore). */
-  private readonly angleReset: FullScreenPass;
   private readonly nodePass: FullScreenPass;
   private readonly nodePassPlain: FullScreenPass;
   private readonly copy1: FullScreenPass;
@@ -149,9 +139,9 @@ export class GpuSolver implements Solver, PositionSource {
       { ...creaseUniforms(), uLo: u(), uTwoFloatFold: { value: true }, uTwoFloatFacet: { value: true }, ...twoFloatUniforms() },
       { PRECISE: 1 },
     );
-    this.angleReset = new FullScreenPass(angleResetShader, { uSrc0: u(), uSrc1: u() });
     const nodeUniforms = () => ({
-      uPos: u(), uVel: u(), uLo: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), ...gatherUniforms(), uPins: u(),
+      uPos: u(), uVel: u(), uLo: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
+      uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(),
       uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
       uBound: { value: 0 }, uOne: { value: 1 },
     });
@@ -214,7 +204,6 @@ export class GpuSolver implements Solver, PositionSource {
       zero: dataTexture(new Float32Array(nodeLayout.width * nodeLayout.height * 4), nodeLayout.width, nodeLayout.height),
       adjacency: tex(packed.nodeAdjacency),
       info: tex(packed.nodeInfo),
-      ranges: tex(packed.nodeRanges),
       beamEntries: tex(packed.beamEntries),
       creaseNodes: tex(packed.creaseNodes),
       creaseInfo: tex(packed.creaseInfo),
@@ -229,8 +218,7 @@ export class GpuSolver implements Solver, PositionSource {
     // that writes all three outputs: a draw that leaves an attachment unwritten is lost under ANGLE/SwiftShader.
     const compensated = this.compensatedPositions;
     const state = new PingPong(nodeLayout.width, nodeLayout.height, compensated ? 3 : 2);
-    // Four attachments: a crease has four nodes, and WebGL2 guarantees MAX_DRAW_BUFFERS ≥ 4.
-    const crease = new PingPong(creaseLayout.width, creaseLayout.height, 4);
+    const crease = new PingPong(creaseLayout.width, creaseLayout.height, 3);
     // Blow-up bound: far outside anything a sheet of this size reaches by folding or pulling.
     const bound = 1e3 * Math.max(1, packed.extent);
     const health = new HealthMonitor(
@@ -331,7 +319,7 @@ export class GpuSolver implements Solver, PositionSource {
     const buf = new Float32Array(lay.width * lay.height * 4);
     await this.renderer.readRenderTargetPixelsAsync(l.crease.read, 0, 0, lay.width, lay.height, buf, undefined, 0);
     const out = new Float64Array(l.model.creaseCount);
-    for (let c = 0; c < out.length; c++) out[c] = buf[4 * c + 3];
+    for (let c = 0; c < out.length; c++) out[c] = buf[4 * c];
     return out;
   }
 
@@ -365,7 +353,7 @@ export class GpuSolver implements Solver, PositionSource {
       // Three attachments: copy3 also zeroes the compensation.
       this.copyInto(this.stateCopy(l), l.textures.rest, l.textures.zero, l.state.write);
       l.state.swap();
-      this.copyInto(this.angleReset, l.textures.creaseInitial, l.textures.creaseZero, l.crease.write);
+      this.copyInto(this.copy3, l.textures.creaseInitial, l.textures.creaseZero, l.crease.write);
       l.crease.swap();
       l.health.reset(l.state, l.crease);
       if (l.pins.hasFixed) this.runPinSnap(l);
@@ -378,7 +366,7 @@ export class GpuSolver implements Solver, PositionSource {
   dispose(): void {
     this.disposeModel();
     for (const p of [
-      this.creasePass, this.creasePassPrecise, this.angleReset, this.nodePass, this.nodePassPlain, this.copy1, this.copy2, this.copy3, this.strainPass,
+      this.creasePass, this.creasePassPrecise, this.nodePass, this.nodePassPlain, this.copy1, this.copy2, this.copy3, this.strainPass,
       this.pinSnapPass, this.pinSnapPassPlain,
     ]) {
       p.dispose();
@@ -451,7 +439,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.runNodePass(l);
   }
 
-  /** Pass 1: fold angles (unwrapped), torques and the force on each node of each crease; shared with FIRE. */
+  /** Pass 1: fold angles (unwrapped), torques and flap gradients per crease; shared with GpuFireSolver. */
   protected runCreasePass(l: Loaded): void {
     const m = l.model;
     if (m.creaseCount > 0) {
@@ -476,18 +464,6 @@ export class GpuSolver implements Solver, PositionSource {
     }
   }
 
-  /** The node pass's gather inputs (node.frag.glsl): entry lists, the crease pass's four outputs, faces. */
-  protected bindGather(l: Loaded, uniforms: FullScreenPass['uniforms']): void {
-    uniforms.uRanges.value = l.textures.ranges;
-    uniforms.uCreaseEntries.value = l.textures.creaseEntries;
-    const out = l.crease.read.textures;
-    uniforms.uCrease0.value = out[0];
-    uniforms.uCrease1.value = out[1];
-    uniforms.uCrease2.value = out[2];
-    uniforms.uCrease3.value = out[3];
-    uniforms.uFaceEntries.value = l.textures.faceEntries;
-  }
-
   private runNodePass(l: Loaded): void {
     const h = l.health.state;
     const m = l.model;
@@ -500,7 +476,10 @@ export class GpuSolver implements Solver, PositionSource {
     nu.uAdjacency.value = l.textures.adjacency;
     nu.uInfo.value = l.textures.info;
     nu.uBeamEntries.value = l.textures.beamEntries;
-    this.bindGather(l, nu);
+    nu.uCreaseEntries.value = l.textures.creaseEntries;
+    nu.uCreaseFlapI.value = l.crease.read.textures[1];
+    nu.uCreaseFlapL.value = l.crease.read.textures[2];
+    nu.uFaceEntries.value = l.textures.faceEntries;
     nu.uPins.value = l.pins.texture;
     nu.uCount.value = m.nodeCount;
     nu.uDt.value = this.dt * h.dtScale;
@@ -542,7 +521,7 @@ export class GpuSolver implements Solver, PositionSource {
   protected restore(l: Loaded): void {
     if (this.loaded !== l) return;
     this.compute(() => {
-      l.health.restoreInto(l.state, l.crease, this.stateCopy(l), this.angleReset);
+      l.health.restoreInto(l.state, l.crease, this.stateCopy(l), this.copy3);
       if (l.pins.hasFixed) this.runPinSnap(l);
     });
   }

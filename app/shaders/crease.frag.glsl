@@ -1,38 +1,36 @@
 // Pass 1 of a step, one texel per crease. It exists because the fold angle must be UNWRAPPED against the previous
 // step (state per crease, written once) and because its gradient involves four nodes: computing θ, the torque and
-// the force on each of the four nodes once per crease lets the node pass gather one texel per crease it touches
-// (from the output of its role) instead of two plus a recombination.
+// the flap gradients once per crease lets the node pass gather them instead of recomputing per node.
 // Formulas: NUMERICS.md / app/model/creaseForces.ts (atan2 form; the flap height floored, never switched off).
-// With PRECISE (GpuFireSolver on a compensated state) the edge vectors come from positions hi + lo, and for the
-// crease kinds far stiffer than the softest (uTwoFloatFold/Facet, set by GpuSolver) the sin and cos parts of the
-// angle are formed in two-float arithmetic (twoFloat.glsl), so θ has float32 RELATIVE precision: a flat facet's
-// θ ≈ 0 no longer carries ~1e-7 rad of rounding, which × kFacet 1e4 was ~10× the folding forces at 1e-3 of
-// equilibrium (bench/f32Fire.ts). Gradients need only relative precision: float32.
-// Four outputs (WebGL2 guarantees MAX_DRAW_BUFFERS ≥ 4), all written: ANGLE/SwiftShader drops a draw that leaves
-// one out.
+// With PRECISE (GpuFireSolver on a compensated state) the edge vectors come from positions hi + lo and the sin and
+// cos parts of the angle are formed in two-float arithmetic (twoFloat.glsl), so θ has float32 RELATIVE precision:
+// a flat facet's θ ≈ 0 no longer carries ~1e-7 rad of rounding, which × kFacet 1e4 was ~10× the folding forces
+// at 1e-3 of equilibrium (bench/f32Fire.ts). The gradient needs only relative precision: float32 as before.
+// Only the kinds whose stiffness is far above the softest crease stiffness need it (uTwoFloatFold/Facet, set by
+// GpuSolver): their float32 angle noise × k would swamp the soft forces; on the stiff Miura that is the facets
+// only, a third of the creases (the two-float hinge was most of the precise step's extra cost).
 precision highp float;
 precision highp int;
 precision highp sampler2D;
 
-uniform sampler2D uPos;          // node positions, xyz
+uniform sampler2D uPos;         // node positions, xyz
 uniform sampler2D uCreaseNodes; // i, j, k, l as packed texels (x + 4096·y)
 uniform sampler2D uCreaseInfo;  // kind, hinge rest length, target at 100 %, rest angle
-uniform sampler2D uAnglePrev;   // .w: unwrapped fold angle of the previous step
+uniform sampler2D uAnglePrev;   // .x: unwrapped fold angle of the previous step
 uniform int uCount;
 uniform float uKFold;
 uniform float uKFacet;
-uniform float uFoldFraction;     // fold percent / 100
+uniform float uFoldFraction;    // fold percent / 100
 #ifdef PRECISE
-uniform sampler2D uLo;           // position compensation: the node is at uPos + uLo
-uniform bool uTwoFloatFold;      // two-float sin/cos for M/V creases
-uniform bool uTwoFloatFacet;     // … for F/J creases
+uniform sampler2D uLo;          // position compensation: the node is at uPos + uLo
+uniform bool uTwoFloatFold;     // two-float sin/cos for M/V creases
+uniform bool uTwoFloatFacet;    // … for F/J creases
 // @two-float
 #endif
 
-layout(location = 0) out vec4 out0; // F_i = τ ∇_i θ, θ (unwrapped)
-layout(location = 1) out vec4 out1; // F_j, target
-layout(location = 2) out vec4 out2; // F_k, 0
-layout(location = 3) out vec4 out3; // F_l, 0
+layout(location = 0) out vec4 outAngle; // θ (unwrapped), target, 0, 0
+layout(location = 1) out vec4 outFlapI; // τ ∇_i θ, a
+layout(location = 2) out vec4 outFlapL; // τ ∇_l θ, b
 
 const float PI = 3.141592653589793;
 const float TWO_PI = 6.283185307179586;
@@ -52,22 +50,24 @@ vec3 nodeLo(float packedTexel) {
 // atan2 built from the one-argument atan. SwiftShader's atan(y, x) gave −π where float64 atan2 gave ~−1e-18
 // (a nearly flat crease read as fully folded): this form keeps |ratio| ≤ 1 and takes quadrants from explicit signs.
 float atan2Safe(float y, float x) {
-  // Branch-free: a SIMD rasterizer (SwiftShader runs 2×2 quads in lockstep) executes both sides of a divergent
-  // if under a mask, so the branchy form paid for two atan calls. One atan of min/max ∈ [0, 1], then the octant
-  // by selects.
-  float ax = abs(x), ay = abs(y);
-  float mx = max(ax, ay);
-  float a = atan(mx > 0.0 ? min(ax, ay) / mx : 0.0);
-  a = ay > ax ? 0.5 * PI - a : a;
-  a = x < 0.0 ? PI - a : a;
-  return y < 0.0 ? -a : a;
+  if (abs(x) >= abs(y)) {
+    if (x == 0.0) return 0.0;
+    float a = atan(y / x);
+    if (x > 0.0) return a;
+    return y >= 0.0 ? a + PI : a - PI;
+  }
+  float a = atan(x / y);
+  return (y > 0.0 ? 0.5 * PI : -0.5 * PI) - a;
 }
 
-void writeZero() {
-  out0 = vec4(0.0); out1 = vec4(0.0); out2 = vec4(0.0); out3 = vec4(0.0);
-}
-
-void crease(ivec2 t, vec4 idx) {
+void main() {
+  ivec2 t = ivec2(gl_FragCoord.xy);
+  int c = t.y * textureSize(uCreaseNodes, 0).x + t.x;
+  if (c >= uCount) {
+    outAngle = vec4(0.0); outFlapI = vec4(0.0); outFlapL = vec4(0.0);
+    return;
+  }
+  vec4 idx = texelFetch(uCreaseNodes, t, 0);
   vec4 info = texelFetch(uCreaseInfo, t, 0);
   vec3 xi = nodePos(idx.x);
   vec3 xj = nodePos(idx.y);
@@ -103,7 +103,7 @@ void crease(ivec2 t, vec4 idx) {
 #endif
   float rho = atan2Safe(sinPart, cosPart);
 
-  float prev = texelFetch(uAnglePrev, t, 0).w;
+  float prev = texelFetch(uAnglePrev, t, 0).x;
   float d = rho - prev;
   d -= TWO_PI * floor((d + PI) / TWO_PI); // nearest branch to the previous angle
   float theta = prev + d;
@@ -115,23 +115,12 @@ void crease(ivec2 t, vec4 idx) {
   float floorH = MIN_FLAP_HEIGHT * e2;
   float m2 = max(dot(m, m), floorH * floorH);
   float n2 = max(dot(n, n), floorH * floorH);
-  vec3 fi = e2 > 0.0 ? (tau * el / m2) * m : vec3(0.0); // τ ∇_i θ
-  vec3 fl = e2 > 0.0 ? (tau * el / n2) * n : vec3(0.0); // τ ∇_l θ
+  vec3 gi = e2 > 0.0 ? (el / m2) * m : vec3(0.0);
+  vec3 gl = e2 > 0.0 ? (el / n2) * n : vec3(0.0);
   float a = e2 > 0.0 ? dot(rij, e) / e2 : 0.0;
   float b = e2 > 0.0 ? dot(rkl, e) / e2 : 0.0;
-  // ∇_j = (a−1)∇_i − b∇_l, ∇_k = (b−1)∇_l − a∇_i (the four sum to zero).
-  out0 = vec4(fi, theta);
-  out1 = vec4((a - 1.0) * fi - b * fl, target);
-  out2 = vec4((b - 1.0) * fl - a * fi, 0.0);
-  out3 = vec4(fl, 0.0);
-}
 
-void main() {
-  ivec2 t = ivec2(gl_FragCoord.xy);
-  int c = t.y * textureSize(uCreaseNodes, 0).x + t.x;
-  if (c >= uCount) {
-    writeZero();
-    return;
-  }
-  crease(t, texelFetch(uCreaseNodes, t, 0));
+  outAngle = vec4(theta, target, 0.0, 0.0);
+  outFlapI = vec4(tau * gi, a);
+  outFlapL = vec4(tau * gl, b);
 }

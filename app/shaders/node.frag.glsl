@@ -1,6 +1,5 @@
 // Pass 2 of a step, one texel per node, three outputs (MRT): gathers every force on the node through its CSR lists
-// (beams and faces computed here, creases by pass 1: one fetch each), then integrates (semi-implicit Euler:
-// v += F/m dt, x += v dt), the position
+// (beams, creases from pass 1, faces), then integrates (semi-implicit Euler: v += F/m dt, x += v dt), the position
 // update compensated (Kahan): near rest the over-damped creep dt·v falls below half an ulp of x and a plain
 // float32 x += dt·v drops it, so the solver stalls (bench/f32Creep.ts); the part x could not take is kept in a
 // third output and added to the next update. Without COMPENSATED (GpuSolver.compensatedPositions = false, for
@@ -19,15 +18,12 @@ precision highp sampler2D;
 
 uniform sampler2D uPos;           // xyz, w: sticky "went non-finite" marker
 uniform sampler2D uVel;
-uniform sampler2D uAdjacency;     // beam CSR start, end, crease list start, end of list 0
-uniform sampler2D uInfo;          // ends of crease lists 1 and 2, mass, pin slot (−1 none)
+uniform sampler2D uAdjacency;     // beam CSR start, end, crease CSR start, end
+uniform sampler2D uInfo;          // face CSR start, end, mass, pin slot (−1 none)
 uniform sampler2D uBeamEntries;   // other node's texel xy, rest length, damping mass
-uniform sampler2D uRanges;        // end of crease list 3 (lists 0–2 end at adjacency.w, info.x, info.y), face CSR
-uniform sampler2D uCreaseEntries; // crease texel xy, by role (see uRanges)
-uniform sampler2D uCrease0;       // from pass 1, per crease: force on node i
-uniform sampler2D uCrease1;       // … on j
-uniform sampler2D uCrease2;       // … on k
-uniform sampler2D uCrease3;       // … on l
+uniform sampler2D uCreaseEntries; // crease texel xy, role
+uniform sampler2D uCreaseFlapI;   // from pass 1: τ ∇_i θ, a
+uniform sampler2D uCreaseFlapL;   // from pass 1: τ ∇_l θ, b
 uniform sampler2D uFaceEntries;   // packed texel of the next corner, of the previous corner; rest angle here, at next
 uniform sampler2D uPins;          // target xyz, stiffness (< 0: hard pin)
 uniform int uCount;
@@ -62,6 +58,8 @@ layout(location = 1) out vec4 outVel;
 #define WRITE_LO(value)
 #endif
 
+const float PI = 3.141592653589793;
+
 vec4 fetch(sampler2D s, int i) {
   int w = textureSize(s, 0).x;
   return texelFetch(s, ivec2(i % w, i / w), 0);
@@ -82,31 +80,28 @@ void advance(inout ivec2 c, int w) {
   if (c.x == w) { c.x = 0; c.y++; }
 }
 
-const float PI = 3.141592653589793;
-
 bool finite3(vec3 a) {
   // NaN fails every comparison, so this is false for NaN and ±Inf alike (as is the bound test on x below).
   return all(lessThan(abs(a), vec3(1e30)));
 }
 
-// One crease list: sums the crease output `tex` over the entries up to `end` (the cursor runs on across lists).
-#define GATHER(tex, end) \
-  for (int stop = end; e < stop; e++) { \
-    f += texelFetch(tex, ivec2(texelFetch(uCreaseEntries, cur, 0).xy), 0).xyz; \
-    advance(cur, cw); \
-  }
-
 // atan2 from the one-argument atan, as in crease.frag.glsl (SwiftShader's two-argument atan misbehaved near y = 0).
 float atan2Safe(float y, float x) {
-  // Branch-free: a SIMD rasterizer (SwiftShader runs 2×2 quads in lockstep) executes both sides of a divergent
-  // if under a mask, so the branchy form paid for two atan calls. One atan of min/max ∈ [0, 1], then the octant
-  // by selects.
-  float ax = abs(x), ay = abs(y);
-  float mx = max(ax, ay);
-  float a = atan(mx > 0.0 ? min(ax, ay) / mx : 0.0);
-  a = ay > ax ? 0.5 * PI - a : a;
-  a = x < 0.0 ? PI - a : a;
-  return y < 0.0 ? -a : a;
+  if (abs(x) >= abs(y)) {
+    if (x == 0.0) return 0.0;
+    float a = atan(y / x);
+    if (x > 0.0) return a;
+    return y >= 0.0 ? a + PI : a - PI;
+  }
+  float a = atan(x / y);
+  return (y > 0.0 ? 0.5 * PI : -0.5 * PI) - a;
+}
+
+// ∂α/∂p0 of the corner angle at p0 of triangle (p0, p1, p2), as cornerAngle() in app/model/faceForces.ts.
+vec3 cornerGradient(vec3 u, vec3 v, vec3 nrm, float nl) {
+  vec3 g1 = -cross(nrm, u) / (nl * dot(u, u));
+  vec3 g2 = cross(nrm, v) / (nl * dot(v, v));
+  return -(g1 + g2);
 }
 
 void main() {
@@ -183,22 +178,28 @@ void main() {
     f += (2.0 * uZeta * sqrt(k * b.w)) * (texelFetch(uVel, ot, 0).xyz - v);
 #endif
   }
-  // Creases: one fetch per crease touching this node, from the crease output of its role (pass 1 computed every
-  // node's share). Four lists in a row: creases where it is i, j, k, l.
-  vec4 ranges = texelFetch(uRanges, t, 0);
+  // Creases: τ ∇θ with ∇_j = (a−1)∇_i − b∇_l, ∇_k = (b−1)∇_l − a∇_i.
   int cw = textureSize(uCreaseEntries, 0).x;
-  int e = int(adj.z);
-  cur = cursorAt(e, cw);
-  GATHER(uCrease0, int(adj.w))
-  GATHER(uCrease1, int(info.x))
-  GATHER(uCrease2, int(info.y))
-  GATHER(uCrease3, int(ranges.x))
+  int cEnd = int(adj.w);
+  cur = cursorAt(int(adj.z), cw);
+  for (int e = int(adj.z); e < cEnd; e++) {
+    vec4 ce = texelFetch(uCreaseEntries, cur, 0);
+    advance(cur, cw);
+    ivec2 ct = ivec2(ce.xy);
+    int role = int(ce.z);
+    vec4 fi = texelFetch(uCreaseFlapI, ct, 0);
+    vec4 fl = texelFetch(uCreaseFlapL, ct, 0);
+    if (role == 0) f += fi.xyz;
+    else if (role == 1) f += (fi.w - 1.0) * fi.xyz - fl.w * fl.xyz;
+    else if (role == 2) f += (fl.w - 1.0) * fl.xyz - fi.w * fi.xyz;
+    else f += fl.xyz;
+  }
   // Face-angle springs, E = ½ kFace Σ (α − α0)² over the three corners of each face touching this node.
   if (uKFace != 0.0) {
     int fw = textureSize(uFaceEntries, 0).x;
-    int fEnd = int(ranges.z);
-    cur = cursorAt(int(ranges.y), fw);
-    for (int q = int(ranges.y); q < fEnd; q++) {
+    int fEnd = int(info.y);
+    cur = cursorAt(int(info.x), fw);
+    for (int e = int(info.x); e < fEnd; e++) {
       vec4 fe = texelFetch(uFaceEntries, cur, 0);
       vec3 a0 = vec3(fe.z, fe.w, PI - fe.z - fe.w);
       advance(cur, fw);
@@ -225,12 +226,13 @@ void main() {
       float al0 = atan2Safe(nl, dot(u, vv));
       float al1 = atan2Safe(nl, dot(s, -u));
       float al2 = atan2Safe(nl, dot(-vv, -s));
-      // With q1 = n × u / (|n| |u|²), q2 = n × v / (|n| |v|²) (app/model/faceForces.ts): ∂α_me/∂me = q1 − q2,
-      // ∂α_p1/∂me = −q1 (me is the "p2" of corner (p1, p2, me)), ∂α_p2/∂me = q2 (me is the "p1" of (p2, me, p1)).
-      vec3 q1 = cross(nrm, u) / (nl * lu);
-      vec3 q2 = cross(nrm, vv) / (nl * lv);
-      vec3 d = vec3(al0, al1, al2) - a0;
-      f -= uKFace * ((d.x - d.y) * q1 - (d.x - d.z) * q2);
+      // Corner at me: full gradient. Corner at p1 = (p1, p2, me): me is its "p2". Corner at p2 = (p2, me, p1): me is its "p1".
+      vec3 g0 = cornerGradient(u, vv, nrm, nl);
+      vec3 w1 = -u;  // me − p1
+      vec3 g1 = cross(nrm, w1) / (nl * dot(w1, w1));
+      vec3 w2 = -vv; // me − p2
+      vec3 g2 = -cross(nrm, w2) / (nl * dot(w2, w2));
+      f -= uKFace * ((al0 - a0.x) * g0 + (al1 - a0.y) * g1 + (al2 - a0.z) * g2);
     }
   }
   if (slot >= 0) f += pin.w * (pin.xyz - x); // a pull: spring toward the target

@@ -6,6 +6,8 @@ import { useMemo, useRef } from 'react';
 import { probeRendererName, wantAntialias } from './scene/antialias';
 import { CameraFraming } from './scene/CameraFraming';
 import { CreaseLayers } from './scene/CreaseLayers';
+import { decideSolver } from './scene/defaultSolver';
+import { SOLVERS } from './scene/deps';
 import { DesktopDrag } from './scene/DesktopDrag';
 import { loadExampleById } from './scene/loadExample';
 import { OrigamiMesh } from './scene/OrigamiMesh';
@@ -56,9 +58,28 @@ function Sheet() {
   );
 }
 
+let started: { antialias: boolean } | null = null;
+
+/**
+ * Once per page, before the canvas exists (so before Simulation.attach builds the first solver: none is built and
+ * thrown away): one renderer probe decides MSAA (antialias.ts) and the starting solver (defaultSolver.ts), which is
+ * set through setSolver, so its steps per frame are that solver's default too.
+ */
+function startup(): { antialias: boolean } {
+  if (started) return started;
+  const search = window.location.search;
+  const renderer = probeRendererName();
+  const d = decideSolver(search, renderer, SOLVERS.map((e) => e.id));
+  if (d.warning) console.warn(d.warning);
+  useOrigami.getState().setSolver(d.solver);
+  if (d.hint) useView.getState().setSolverHint({ solver: d.solver, text: d.hint });
+  started = { antialias: wantAntialias(search, renderer) };
+  return started;
+}
+
 export function App() {
   // Read once: the canvas's context attributes are fixed at creation.
-  const antialias = useMemo(() => wantAntialias(window.location.search, probeRendererName()), []);
+  const { antialias } = useMemo(startup, []);
   return (
     <>
       {/* 'demand': frames only while the solver steps or something changes (app/scene/sleep.ts); XR always draws. */}

@@ -11,7 +11,7 @@ for (const file of files) {
   for (const perFrame of [1, 100]) {
     for (let round = 0; round < 3; round++) {
       for (const aa of ['0', '1']) {
-        const t = await h.openPage(`/index.html?aa=${aa}`);
+        const t = await h.openPage(`/index.html?aa=${aa}&solver=gpu`);
         await t.page.bringToFront();
         const r = await t.page.evaluate(async ({ text, fmt, perFrame }) => {
           const api = window.origami!;

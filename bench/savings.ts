@@ -267,7 +267,8 @@ export async function runSavings(opts: SavingsOptions): Promise<SavingsResult> {
   const layouts: LayoutRow[] = layoutPatterns().map((p) => layoutRow(p.name, caseModel({ cells: 0, file: p.file })));
   const h = await startHarness();
   try {
-    const { page, errors } = await h.openPage('/index.html');
+    // The GPU solver from the start (under SwiftShader the app would start on the CPU worker): the probe counts its passes.
+    const { page, errors } = await h.openPage('/index.html?solver=gpu');
     // The probe must see the context being created: install it, then load the app again under it.
     await page.addInitScript({ content: probeScript() });
     await page.reload({ waitUntil: 'load' });

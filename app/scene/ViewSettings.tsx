@@ -8,7 +8,7 @@ import { useOrigami } from '../store';
 import { setCanvasHandle } from '../ui/canvasHandle';
 import { liveFigures } from '../ui/liveFigures';
 import { useView } from '../ui/viewStore';
-import { FrameClock, nextAutoSteps } from './autoSteps';
+import { FrameClock, nextAutoSteps, stepsFollowFrameTime } from './autoSteps';
 import { panelCover } from './panelCover';
 import { simulation } from './simulation';
 
@@ -51,7 +51,9 @@ export function ViewSettings() {
     if (!paper || !paper.parent) paper = scene.getObjectByName('origami-paper');
     const mat = (paper as { material?: ShaderMaterial } | undefined)?.material;
     if (mat?.uniforms?.uStrainMax) mat.uniforms.uStrainMax.value = useView.getState().strainClip;
-    if (act && useView.getState().autoSteps) st.setStepsPerFrame(nextAutoSteps(st.stepsPerFrame, clock.frameMs));
+    if (act && useView.getState().autoSteps && stepsFollowFrameTime(st.solver)) {
+      st.setStepsPerFrame(nextAutoSteps(st.stepsPerFrame, clock.frameMs));
+    }
   });
   return null;
 }

@@ -1,5 +1,6 @@
 // Frame-time measurement and the automatic steps-per-frame controller, as pure functions (ViewSettings calls them
 // per frame; unit tests drive them with made-up frame times). No three.js, React or DOM.
+import type { SolverChoice } from '../store';
 
 /** Back off above this frame interval (ms), grow below the lower one; 60 Hz frames are ~16.7 ms. */
 export const AUTO_SLOW_MS = 21;
@@ -10,6 +11,16 @@ export const AUTO_MAX = 5000;
 export const AUTO_EVERY = 10;
 /** Weight of the newest frame in the frame-time average: ~20 frames, steady enough to read, quick to follow. */
 export const FRAME_EMA_WEIGHT = 0.05;
+
+/**
+ * Whether a frame-time controller (auto steps here, the XR frame budget in app/xr/stepBudget.ts) may size this
+ * solver's steps per frame. Not 'cpu-worker's: the worker steps on its own core and its steps-per-frame is a cap per
+ * 60 Hz period (app/worker/README.md), so the frame time does not depend on it; on a slow-drawing machine the
+ * controllers would only lower the cap, slowing the fold for nothing.
+ */
+export function stepsFollowFrameTime(solver: SolverChoice): boolean {
+  return solver !== 'cpu-worker';
+}
 
 /**
  * One controller decision from the averaged frame time: ×0.85 (at least AUTO_MIN) when frames are slower than

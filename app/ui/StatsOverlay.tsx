@@ -6,6 +6,7 @@ import { useEffect, useRef, useState } from 'react';
 import { simulation } from '../scene/simulation';
 import { useOrigami } from '../store';
 import { liveFigures, SETTLED_FRACTION, StrainProbe, type Convergence } from './liveFigures';
+import { useView } from './viewStore';
 
 interface Figures {
   nodes: number;
@@ -22,6 +23,9 @@ const POLL_MS = 500;
 export function StatsOverlay() {
   const [f, setF] = useState<Figures | null>(null);
   const probe = useRef(new StrainProbe());
+  // Why the app started on this solver (App.tsx startup), shown only while that solver still runs.
+  const hint = useView((v) => v.solverHint);
+  const choice = useOrigami((s) => s.solver);
   useEffect(() => {
     let alive = true;
     let busy = false;
@@ -91,6 +95,12 @@ frame        ${f.frameMs.toFixed(1)} ms
 max strain   ${f.maxStrain === null ? '–' : `${(100 * f.maxStrain).toFixed(3)} %`}
 state        `}
       <span data-testid="convergence">{f.convergence}</span>
+      {hint && hint.solver === choice ? (
+        <>
+          {'\n'}
+          <span data-testid="solver-hint">{hint.text}</span>
+        </>
+      ) : null}
     </div>
   );
 }

@@ -31,6 +31,8 @@ export class StepBudget {
   steps: number;
   private sum = 0;
   private count = 0;
+  /** The last follow() was for a solver the budget leaves alone. */
+  private held = false;
   /** Mean frame interval (ms) of the last full window; NaN before one. */
   lastMeanMs = NaN;
 
@@ -56,7 +58,23 @@ export class StepBudget {
     return this.steps;
   }
 
+  /**
+   * One XR frame, with the running solver's say: `active` false (a solver whose steps cost no frame time, the
+   * worker's: app/scene/autoSteps.ts stepsFollowFrameTime) leaves its `current` steps alone and measures nothing;
+   * once active again the controller restarts from `current` (what the newly chosen solver has), not from its old
+   * value. Returns the steps to run from now on.
+   */
+  follow(frameMs: number, budgetMs: number, current: number, active: boolean): number {
+    if (!active) {
+      this.held = true;
+      return current;
+    }
+    if (this.held) this.reset(current);
+    return this.update(frameMs, budgetMs);
+  }
+
   reset(initial = this.options.initial): void {
+    this.held = false;
     this.steps = this.clamp(initial);
     this.sum = 0;
     this.count = 0;

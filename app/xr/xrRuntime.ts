@@ -4,6 +4,7 @@
 // table height and back, and restore the desktop settings, so leaving XR returns to the view as it was.
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import type { OrigamiModel } from '../model/types';
+import { stepsFollowFrameTime } from '../scene/autoSteps';
 import { simulation } from '../scene/simulation';
 import { patternToWorld } from '../scene/worldFrame';
 import { useOrigami } from '../store';
@@ -132,8 +133,9 @@ class XrRuntime {
     for (const c of eyeCameras ?? []) if (c.viewport) this.viewports.push([c.viewport.x, c.viewport.y, c.viewport.z, c.viewport.w]);
     const now = performance.now();
     if (this.lastFrame > 0) {
-      const steps = this.budget.update(now - this.lastFrame, this.budgetMs);
-      useOrigami.getState().setStepsPerFrame(steps);
+      // The worker's steps cost no frame time: the budget leaves its cap alone (stepsFollowFrameTime says why).
+      const s = useOrigami.getState();
+      s.setStepsPerFrame(this.budget.follow(now - this.lastFrame, this.budgetMs, s.stepsPerFrame, stepsFollowFrameTime(s.solver)));
     }
     this.lastFrame = now;
     this.frames++;

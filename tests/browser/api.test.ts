@@ -158,7 +158,7 @@ describe('window.origami', () => {
   test('postMessage from a parent page reaches the API in an iframe (opened with ?pattern=) and gets replies', async () => {
     const parent = await h.browser.newPage();
     try {
-      await parent.setContent(`<iframe id="app" src="${h.baseUrl}/index.html?pattern=square-base" width="400" height="300"></iframe>`);
+      await parent.setContent(`<iframe id="app" src="${h.baseUrl}/index.html?pattern=square-base&solver=gpu" width="400" height="300"></iframe>`);
       const r = await parent.evaluate(async () => {
         const frame = document.getElementById('app') as HTMLIFrameElement;
         let next = 1;

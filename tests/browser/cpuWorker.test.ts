@@ -224,7 +224,7 @@ describe('cpu-worker', () => {
             }
           };
         }, mode);
-        await page.goto(`${h.baseUrl}/index.html`, { waitUntil: 'load' });
+        await page.goto(`${h.baseUrl}/index.html?solver=gpu`, { waitUntil: 'load' }); // starts on the GPU, then switches
         const r = await page.evaluate(async () => {
           const o = window.origami!;
           await o.ready();

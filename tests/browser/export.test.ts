@@ -18,7 +18,7 @@ let t: TestPage;
 
 beforeAll(async () => {
   h = await startHarness();
-  t = await h.openPage('/index.html?pattern=waterbomb-base');
+  t = await h.openPage('/index.html?pattern=waterbomb-base&solver=gpu');
   await t.page.evaluate(() => window.origami!.ready());
   await t.page.evaluate(async () => {
     const o = window.origami!;

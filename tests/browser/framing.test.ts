@@ -149,7 +149,7 @@ describe('auto steps per frame', () => {
     page.on('pageerror', (e) => errors.push(e.message));
     try {
       await page.clock.install();
-      await page.goto(`${h.baseUrl}/index.html?pattern=valley-fold`, { waitUntil: 'load' });
+      await page.goto(`${h.baseUrl}/index.html?pattern=valley-fold&solver=gpu`, { waitUntil: 'load' });
       await page.evaluate(() => window.origami!.ready());
       await page.evaluate(() => window.origami!.pause());
       const now = await page.evaluate(() => Date.now());

@@ -29,7 +29,7 @@ beforeAll(async () => {
 });
 // A page per test: a wedged page must fail its own test only.
 beforeEach(async () => {
-  t = await h.openPage('/index.html');
+  t = await h.openPage('/index.html?solver=gpu');
   await t.page.evaluate(() => window.origami!.ready());
   await t.page.evaluate(() => window.origami!.pause());
 });

@@ -23,7 +23,7 @@ async function box(selector: string): Promise<Box> {
 
 beforeAll(async () => {
   h = await startHarness();
-  t = await h.openPage('/index.html');
+  t = await h.openPage('/index.html?solver=gpu');
   await t.page.evaluate(() => window.origami!.ready());
   await t.page.evaluate(() => window.origami!.setStrain(true));
   for (const name of FOLDERS) await t.page.locator('#leva__root').getByText(name, { exact: true }).first().click();

@@ -52,7 +52,7 @@ async function measure(ms: number) {
 
 beforeAll(async () => {
   h = await startHarness();
-  t = await h.openPage('/index.html');
+  t = await h.openPage('/index.html?solver=gpu');
   cdp = await t.page.context().newCDPSession(t.page);
   await cdp.send('Performance.enable');
   await t.page.evaluate(() => window.origami!.ready());

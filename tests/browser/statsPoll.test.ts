@@ -36,7 +36,7 @@ beforeAll(async () => {
   page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   await page.addInitScript({ content: probeScript() });
-  await page.goto(`${h.baseUrl}/index.html`, { waitUntil: 'load' });
+  await page.goto(`${h.baseUrl}/index.html?solver=gpu`, { waitUntil: 'load' });
   await page.evaluate(() => window.origami!.ready());
   await page.evaluate(() => window.origami!.loadExample('valley-fold'));
 });

@@ -18,7 +18,7 @@ type V3 = [number, number, number];
 
 beforeAll(async () => {
   h = await startHarness();
-  ({ page, errors } = await h.openPage('/index.html?xr=emulate'));
+  ({ page, errors } = await h.openPage('/index.html?xr=emulate&solver=gpu'));
   await page.waitForFunction(() => !!window.origami && !!window.__xrDevice);
   await page.evaluate(() => window.origami!.ready());
 });

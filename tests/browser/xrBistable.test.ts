@@ -21,7 +21,7 @@ const TOP = n; // vertex 0 of the top ring (ring r, vertex j → index r·n + j)
 
 beforeAll(async () => {
   h = await startHarness();
-  ({ page, errors } = await h.openPage('/index.html?xr=emulate'));
+  ({ page, errors } = await h.openPage('/index.html?xr=emulate&solver=gpu'));
   await page.waitForFunction(() => !!window.origami && !!window.__xrDevice);
   await page.evaluate(() => window.origami!.ready());
   await page.waitForSelector('[data-testid=enter-vr]', { timeout: 30_000 });

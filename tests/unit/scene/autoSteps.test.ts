@@ -10,7 +10,9 @@ import {
   AUTO_SLOW_MS,
   FrameClock,
   nextAutoSteps,
+  stepsFollowFrameTime,
 } from '../../../app/scene/autoSteps.ts';
+import type { SolverChoice } from '../../../app/store.ts';
 
 /** Runs `frames` frames of `ms` each through the clock and the controller, as ViewSettings does. */
 function run(clock: FrameClock, steps: number, frames: number, ms: number, looping = true): number {
@@ -93,5 +95,12 @@ describe('FrameClock + controller', () => {
     c.frame(0, true);
     c.frame(-1, true);
     expect(c.frameMs).toBe(ema);
+  });
+});
+
+describe('stepsFollowFrameTime', () => {
+  test('every solver that steps in the frame follows the frame time; the worker, capped per 60 Hz period, does not', () => {
+    const all: SolverChoice[] = ['gpu', 'gpu-fire', 'gpu-heavy-ball', 'cpu', 'cpu-worker'];
+    expect(all.filter((s) => !stepsFollowFrameTime(s))).toEqual(['cpu-worker']);
   });
 });

@@ -40,4 +40,27 @@ describe('StepBudget', () => {
     expect(b.steps).toBe(50);
     expect(Number.isNaN(b.lastMeanMs)).toBe(true);
   });
+
+  it('follow: leaves a solver it may not size alone, then restarts from that solver\'s steps', () => {
+    const budget = 1000 / 72;
+    const b = new StepBudget({ initial: 200 });
+    // The worker: frames far over budget (a slow rasterizer) never lower its cap.
+    for (let i = 0; i < 200; i++) expect(b.follow(4 * budget, budget, 1000, false)).toBe(1000);
+    // Back on a solver it sizes, with the steps that solver switched to (setSolver's default), frames still slow:
+    // it starts from those 200, not from its own value before, and shrinks them as update() does.
+    const reference = new StepBudget({ initial: 200 });
+    let n = 200;
+    for (let i = 0; i < 40; i++) {
+      n = b.follow(4 * budget, budget, n, true);
+      reference.update(4 * budget, budget);
+    }
+    expect(n).toBe(reference.steps);
+    expect(n).toBeLessThan(200);
+  });
+
+  it('follow with active true is update()', () => {
+    const a = new StepBudget({ initial: 100 });
+    const b = new StepBudget({ initial: 100 });
+    for (let i = 0; i < 100; i++) expect(a.follow(5 + (i % 7), 11, a.steps, true)).toBe(b.update(5 + (i % 7), 11));
+  });
 });

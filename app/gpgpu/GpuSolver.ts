@@ -85,6 +85,8 @@ export class GpuSolver implements Solver, PositionSource {
   private pinsToSnap = false;
   private readonly creasePass: FullScreenPass;
   private readonly creasePassPrecise: FullScreenPass;
+  /** PRECISE without the two-float hinge block, for when no crease kind needs it (crease.frag.glsl). */
+  private readonly creasePassPreciseF32Hinge: FullScreenPass;
   private readonly nodePass: FullScreenPass;
   private readonly nodePassPlain: FullScreenPass;
   private readonly copy1: FullScreenPass;
@@ -134,10 +136,12 @@ export class GpuSolver implements Solver, PositionSource {
       uCount: { value: 0 }, uKFold: { value: 0 }, uKFacet: { value: 0 }, uFoldFraction: { value: 0 },
     });
     this.creasePass = new FullScreenPass(creaseShader, creaseUniforms());
-    this.creasePassPrecise = new FullScreenPass(
-      withTwoFloat(creaseShader),
-      { ...creaseUniforms(), uLo: u(), uTwoFloatFold: { value: true }, uTwoFloatFacet: { value: true }, ...twoFloatUniforms() },
-      { PRECISE: 1 },
+    const preciseUniforms = () => ({
+      ...creaseUniforms(), uLo: u(), uTwoFloatFold: { value: true }, uTwoFloatFacet: { value: true }, ...twoFloatUniforms(),
+    });
+    this.creasePassPrecise = new FullScreenPass(withTwoFloat(creaseShader), preciseUniforms(), { PRECISE: 1 });
+    this.creasePassPreciseF32Hinge = new FullScreenPass(
+      withTwoFloat(creaseShader), preciseUniforms(), { PRECISE: 1, FLOAT32_HINGE: 1 },
     );
     const nodeUniforms = () => ({
       uPos: u(), uVel: u(), uLo: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
@@ -366,8 +370,8 @@ export class GpuSolver implements Solver, PositionSource {
   dispose(): void {
     this.disposeModel();
     for (const p of [
-      this.creasePass, this.creasePassPrecise, this.nodePass, this.nodePassPlain, this.copy1, this.copy2, this.copy3, this.strainPass,
-      this.pinSnapPass, this.pinSnapPassPlain,
+      this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge, this.nodePass, this.nodePassPlain,
+      this.copy1, this.copy2, this.copy3, this.strainPass, this.pinSnapPass, this.pinSnapPassPlain,
     ]) {
       p.dispose();
     }
@@ -444,13 +448,16 @@ export class GpuSolver implements Solver, PositionSource {
     const m = l.model;
     if (m.creaseCount > 0) {
       const precise = this.preciseGeometry && l.state.read.textures.length > 2;
-      const pass = precise ? this.creasePassPrecise : this.creasePass;
+      const fold = needsTwoFloatHinge(this.params.kFold, this.params.kFacet);
+      const facet = needsTwoFloatHinge(this.params.kFacet, this.params.kFold);
+      // A shader variant, not the uniforms alone: a per-lane branch does not skip the block (crease.frag.glsl).
+      const pass = !precise ? this.creasePass : fold || facet ? this.creasePassPrecise : this.creasePassPreciseF32Hinge;
       const cu = pass.uniforms;
       cu.uPos.value = l.state.read.textures[0];
       if (precise) {
         cu.uLo.value = l.state.read.textures[2];
-        cu.uTwoFloatFold.value = needsTwoFloatHinge(this.params.kFold, this.params.kFacet);
-        cu.uTwoFloatFacet.value = needsTwoFloatHinge(this.params.kFacet, this.params.kFold);
+        cu.uTwoFloatFold.value = fold;
+        cu.uTwoFloatFacet.value = facet;
       }
       cu.uCreaseNodes.value = l.textures.creaseNodes;
       cu.uCreaseInfo.value = l.textures.creaseInfo;

@@ -8,7 +8,9 @@
 // at 1e-3 of equilibrium (bench/f32Fire.ts). The gradient needs only relative precision: float32 as before.
 // Only the kinds whose stiffness is far above the softest crease stiffness need it (uTwoFloatFold/Facet, set by
 // GpuSolver): their float32 angle noise × k would swamp the soft forces; on the stiff Miura that is the facets
-// only, a third of the creases (the two-float hinge was most of the precise step's extra cost).
+// only, a third of the creases. The per-kind `if` does not skip the block for the others (SwiftShader runs both
+// sides of a per-lane branch under a mask), so when no kind needs it GpuSolver runs the FLOAT32_HINGE variant,
+// compiled without it (box pleat, precise pass 1.70 → 0.92 ms; the float32 pass 0.81).
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -91,7 +93,7 @@ void main() {
   int kind = int(info.x);
   float sinPart = el > 0.0 ? dot(cross(m, n), e) / el : 0.0;
   float cosPart = dot(m, n);
-#ifdef PRECISE
+#if defined(PRECISE) && !defined(FLOAT32_HINGE)
   if (kind == 0 ? uTwoFloatFold : (kind == 1 && uTwoFloatFacet)) {
     vec3 mh, ml, nh, nl, ch, cl;
     tfCross(rij, rijLo, e, eLo, mh, ml);

@@ -233,9 +233,12 @@ async function appRateRow(ctx: ScalingContext, p: (typeof LEGACY_PATTERNS)[numbe
   const solver = worker ? ('cpu-worker' as const) : ('gpu' as const);
   try {
     const text = readFileSync(join(ROOT, p.file), 'utf8');
+    // The 182-node Miura settles within ~1 s at the CPU worker's rate (the app then sleeps and the window is refused):
+    // short windows there, as bench/appSolvers.ts has them.
+    const small = nodes < 1000;
     const o = quick
-      ? { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: 1500, windows: 1, warmMs: 800, solver }
-      : { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: 3000, windows: 3, warmMs: 1000, solver };
+      ? { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: small ? 1000 : 1500, windows: 1, warmMs: small ? 300 : 800, solver }
+      : { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: small ? 1000 : 3000, windows: 3, warmMs: small ? 300 : 1000, solver };
     const m = await measureApp(ctx.page, text, p.file, o);
     if (m.nodes !== nodes) throw new Error(`the app compiled ${m.nodes} nodes, node ${nodes}`);
     if (m.errors.length) throw new Error(`page errors: ${m.errors.join('; ')}`);

@@ -300,9 +300,12 @@ export async function runScaling(ctx: ScalingContext, quick: boolean, machine: M
       `explicit solver, frames of ${STEPS_PER_FRAME} steps each ending in a synchronous full readback ` +
       '(readRenderTargetPixels) of the position texture, wall time of the whole, nothing subtracted. CPU: ' +
       'app/model/cpuSolver.ts in node, performance.now around step(n). The app as it runs (bench/appRate.ts): ' +
-      `index.html in the same browser and viewport, window.origami: the pattern loaded, GPU explicit, default material, ` +
-      `${STEPS_PER_FRAME} steps a frame, from rest to ${FOLD_PERCENT} %; steps and frames counted from outside over ` +
-      `${quick ? '1 window of 1.5 s' : '3 windows of 3 s'} (each after a reset and ${quick ? '0.8' : '1'} s of warm-up), fastest reported.`,
+      `index.html in the same browser and viewport, window.origami: the pattern loaded, GPU explicit at ${STEPS_PER_FRAME} ` +
+      `steps a frame, or the CPU solver in its Web Worker (the app's start solver under software WebGL) capped at ` +
+      `${STEPS_PER_FRAME} steps a 60 Hz period, default material, from rest to ${FOLD_PERCENT} %; steps and frames ` +
+      `counted from outside over ${quick ? '1 window of 1.5 s' : '3 windows of 3 s'} (each after a reset and ` +
+      `${quick ? '0.8' : '1'} s of warm-up; on the 182-node Miura windows of 1 s after 0.3 s, since the worker settles ` +
+      'it in about a second), fastest reported.',
     rows,
     legacy: {
       rows: legacyRows,
@@ -389,12 +392,16 @@ export function issueRatios(rows: readonly RateRow[], figures: readonly IssueFig
   const L: string[] = [];
   for (const f of figures) {
     const app = /as the app runs|box-pleating/.test(f.what);
-    const ours = rows.find((x) => x.nodes === f.nodes && !x.error && x.solver === (app ? 'gpu-app' : 'gpu'));
-    if (!ours) continue;
-    const [lo, hi] = f.stepsPerSecond;
-    const ratio = lo === hi ? `${round(ours.stepsPerSecond / lo, 2)}×` : `${round(ours.stepsPerSecond / hi, 2)}–${round(ours.stepsPerSecond / lo, 2)}×`;
-    L.push(`- ${ours.label} on ${fmt(f.nodes)} nodes: ${fmt(ours.stepsPerSecond)} steps/s against the issue's ${f.what} ` +
-      `(~${lo === hi ? fmt(lo) : `${fmt(lo)}–${fmt(hi)}`}): **${ratio}**.`);
+    // The app figures against each of the app's rows: GPU explicit, and the CPU worker it starts on under software WebGL.
+    const solvers = app ? ['gpu-app', 'cpu-worker-app'] : ['gpu'];
+    for (const solver of solvers) {
+      const ours = rows.find((x) => x.nodes === f.nodes && !x.error && x.solver === solver);
+      if (!ours) continue;
+      const [lo, hi] = f.stepsPerSecond;
+      const ratio = lo === hi ? `${round(ours.stepsPerSecond / lo, 2)}×` : `${round(ours.stepsPerSecond / hi, 2)}–${round(ours.stepsPerSecond / lo, 2)}×`;
+      L.push(`- ${ours.label} on ${fmt(f.nodes)} nodes: ${fmt(ours.stepsPerSecond)} steps/s against the issue's ${f.what} ` +
+        `(~${lo === hi ? fmt(lo) : `${fmt(lo)}–${fmt(hi)}`}): **${ratio}**.`);
+    }
   }
   if (L.length) L.unshift('Against the issue\'s figures (different runs, same kind of machine; ratios are indicative):', '');
   if (L.length) L.push('');

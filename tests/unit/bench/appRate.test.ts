@@ -40,6 +40,13 @@ describe('issueRatios', () => {
     expect(md).toContain('(~170–320): **2–3.76×**');
   });
 
+  it('puts the CPU-worker app row against the app figures too, never against the paused one', () => {
+    const md = issueRatios([row('cpu-worker-app', 182, 4000), row('cpu-worker-app', 2704, 680)], ISSUE_FIGURES).join('\n');
+    expect(md).toContain('4,000 steps/s against the issue\'s original app, its 182-node Miura-ori, as the app runs it (100 steps a frame, rendering) (~800): **5×**');
+    expect(md).toContain('680 steps/s against the issue\'s original app, a 2,704-node box-pleating pattern (~170–320): **2.13–4×**');
+    expect(md).not.toContain('render loop paused');
+  });
+
   it('says nothing without matching rows', () => {
     expect(issueRatios([row('cpu', 182, 5000)], ISSUE_FIGURES)).toEqual([]);
   });

@@ -6,7 +6,7 @@ import type { CreasePattern } from './fold/types';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 
 /** Ids of app/scene/deps.ts SOLVERS (the menu, the API and the driver all read that list). */
-export type SolverChoice = 'gpu' | 'gpu-fire' | 'gpu-heavy-ball' | 'cpu' | 'cpu-worker';
+export type SolverChoice = 'gpu' | 'gpu-fire' | 'gpu-heavy-ball' | 'cpu' | 'cpu-worker' | 'cpu-fire-worker';
 
 export interface LoadedPattern {
   /** Example id, or null for a pattern given as text (API load, file drop). */
@@ -53,6 +53,7 @@ export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = {
   'gpu-fire': 200,
   'gpu-heavy-ball': 200,
   'cpu-worker': 1000,
+  'cpu-fire-worker': 1000,
 };
 
 /**

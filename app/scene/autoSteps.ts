@@ -12,14 +12,17 @@ export const AUTO_EVERY = 10;
 /** Weight of the newest frame in the frame-time average: ~20 frames, steady enough to read, quick to follow. */
 export const FRAME_EMA_WEIGHT = 0.05;
 
+/** The choices whose solver runs in the Web Worker (app/scene/deps.ts SOLVERS entries with `worker`). */
+const WORKER_CHOICES: ReadonlySet<SolverChoice> = new Set<SolverChoice>(['cpu-worker', 'cpu-fire-worker']);
+
 /**
  * Whether a frame-time controller (auto steps here, the XR frame budget in app/xr/stepBudget.ts) may size this
- * solver's steps per frame. Not 'cpu-worker's: the worker steps on its own core and its steps-per-frame is a cap per
- * 60 Hz period (app/worker/README.md), so the frame time does not depend on it; on a slow-drawing machine the
- * controllers would only lower the cap, slowing the fold for nothing.
+ * solver's steps per frame. Not a worker solver's ('cpu-worker', 'cpu-fire-worker'): the worker steps on its own core
+ * and its steps-per-frame is a cap per 60 Hz period (app/worker/README.md), so the frame time does not depend on it;
+ * on a slow-drawing machine the controllers would only lower the cap, slowing the fold for nothing.
  */
 export function stepsFollowFrameTime(solver: SolverChoice): boolean {
-  return solver !== 'cpu-worker';
+  return !WORKER_CHOICES.has(solver);
 }
 
 /**

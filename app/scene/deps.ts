@@ -9,6 +9,7 @@ import { GpuHeavyBallSolver } from '../gpgpu/GpuHeavyBallSolver';
 import { GpuSolver } from '../gpgpu/GpuSolver';
 import { compileModel as compile } from '../model/compile';
 import { CpuSolver } from '../model/cpuSolver';
+import type { WorkerKind } from '../worker/protocol';
 import { WorkerSolver, type WorkerSolverHooks } from '../worker/workerSolver';
 import type { OrigamiModel, Solver } from '../model/types';
 import type { SolverChoice } from '../store';
@@ -39,9 +40,9 @@ export function createCpuSolver(): Solver {
 /** Where module workers exist (every WebGL2 browser); false in node. */
 export const hasWorker = typeof Worker !== 'undefined';
 
-/** The CPU solver in a Web Worker (app/worker); throws where a worker cannot be made. */
-export function createCpuWorkerSolver(hooks: WorkerSolverHooks): WorkerSolver {
-  return new WorkerSolver(hooks);
+/** A float64 CPU solver (explicit or FIRE) in a Web Worker (app/worker); throws where a worker cannot be made. */
+export function createCpuWorkerSolver(hooks: WorkerSolverHooks, kind: WorkerKind): WorkerSolver {
+  return new WorkerSolver(hooks, undefined, kind);
 }
 
 export function createGpuSolver(renderer: WebGLRenderer): GpuSolverLike {
@@ -54,8 +55,8 @@ export interface SolverEntry {
   label: string;
   /** GPU solvers draw from their own position texture and need float render targets; the CPU one is the fallback. */
   create: ((renderer: WebGLRenderer) => GpuSolverLike) | null;
-  /** The CPU solver run in a Web Worker (create is null): the main thread only uploads its positions. */
-  worker?: true;
+  /** A CPU solver run in a Web Worker (create is null), of this kind: the main thread only uploads its positions. */
+  worker?: WorkerKind;
 }
 
 /** Every solver the app can run, in menu order; the first is the default. Adding one is one line here. */
@@ -64,7 +65,8 @@ export const SOLVERS: readonly SolverEntry[] = [
   { id: 'gpu-fire', label: 'GPU FIRE (static, fast)', create: (r) => new GpuFireSolver(r) },
   { id: 'gpu-heavy-ball', label: 'GPU heavy ball (static)', create: (r) => new GpuHeavyBallSolver(r) },
   { id: 'cpu', label: 'CPU explicit (float64)', create: null },
-  { id: 'cpu-worker', label: 'CPU explicit, worker (float64)', create: null, worker: true },
+  { id: 'cpu-worker', label: 'CPU explicit, worker (float64)', create: null, worker: 'explicit' },
+  { id: 'cpu-fire-worker', label: 'CPU FIRE, worker (static, fast)', create: null, worker: 'fire' },
 ];
 
 export const EXAMPLES: readonly ExampleEntry[] = CATALOGUE;

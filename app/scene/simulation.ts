@@ -10,6 +10,7 @@ import { useOrigami, type SolverChoice } from '../store';
 import { beamStrain } from '../model/metrics';
 import { CpuPositionSource } from './cpuPositionSource';
 import type { WorkerFrame } from '../worker/protocol';
+import type { WorkerKind } from '../worker/protocol';
 import type { WorkerSolver } from '../worker/workerSolver';
 import {
   compileModel,
@@ -456,9 +457,9 @@ export class Simulation {
         want = 'cpu';
       }
     }
-    if (entry?.worker && want === 'cpu-worker') {
+    if (entry?.worker && want === entry.id) {
       try {
-        this.worker = this.startWorker();
+        this.worker = this.startWorker(entry.worker);
       } catch (e) {
         const st = useOrigami.getState();
         st.setError(`The worker solver could not start (${(e as Error).message}); using the main-thread CPU solver.`);
@@ -475,7 +476,7 @@ export class Simulation {
     return true;
   }
 
-  private startWorker(): WorkerSolver {
+  private startWorker(kind: WorkerKind): WorkerSolver {
     const w: WorkerSolver = createCpuWorkerSolver({
       onFrame: (f, current) => {
         if (w === this.worker) this.onWorkerFrame(f, current);
@@ -488,7 +489,7 @@ export class Simulation {
         st.setSolver('cpu');
         this.ensureSolver();
       },
-    });
+    }, kind);
     return w;
   }
 

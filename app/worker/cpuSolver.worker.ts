@@ -1,8 +1,9 @@
-// The solver worker: owns a CpuSolver (float64, the same code as the main-thread 'cpu' choice) and steps it off the
-// main thread. Commands are handled strictly in the order sent; between chunks of steps the worker yields, so new
+// The solver worker: owns a CpuSolver (float64, the same code as the main-thread 'cpu' choice) or, when its first
+// message says so, a FireSolver ('cpu-fire-worker'), and steps it off the main thread. Commands are handled strictly in the order sent; between chunks of steps the worker yields, so new
 // commands (pins from a drag, fold %, params) get in within about one time slice. See app/worker/README.md.
 /// <reference lib="webworker" />
 import { CpuSolver } from '../model/cpuSolver';
+import { FireSolver } from '../model/fireSolver';
 import type { Pin } from '../model/types';
 import { cpuRestSample, type RestSample } from '../scene/sleep';
 import { ChunkSizer, pauseBeforeNext } from './chunkSizer';
@@ -12,7 +13,17 @@ import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame }
 const POOL_SIZE = 3;
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
-const solver = new CpuSolver();
+/**
+ * FireSolver with its force array readable, for the rest sample: the forces at the start of its last step (elastic +
+ * pulls, fixed nodes zeroed), the same residual CpuSolver's `forces` holds (that one with damping, which FIRE has not).
+ */
+class WorkerFireSolver extends FireSolver {
+  get forces(): Float64Array {
+    return this.f;
+  }
+}
+
+let solver: CpuSolver | WorkerFireSolver = new CpuSolver();
 const sizer = new ChunkSizer();
 const queue: ToWorker[] = [];
 const pool: Float64Array[] = [];
@@ -139,6 +150,11 @@ function apply(m: Exclude<ToWorker, { type: 'step' }>): void {
   switch (m.type) {
     case 'buffer':
       takeBuffer(m.buf);
+      break;
+    case 'solver':
+      // Sent first, before any load; a later one would drop the model (the main side never sends one).
+      solver = m.kind === 'fire' ? new WorkerFireSolver() : new CpuSolver();
+      loaded = false;
       break;
     case 'load':
       solver.load(m.model);

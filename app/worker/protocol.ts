@@ -3,8 +3,13 @@
 // which is what makes positions() "the state after every command sent before it".
 import type { OrigamiModel, Pin, SolverParams } from '../model/types';
 
+/** Which float64 solver the worker hosts: CpuSolver (the paper's explicit scheme) or FireSolver (static, fast). */
+export type WorkerKind = 'explicit' | 'fire';
+
 /** Main thread → worker. `gen` numbers a load or reset: frames of an older gen are stale and dropped. */
 export type ToWorker =
+  /** The solver to host: the first message WorkerSolver sends (before it, the worker hosts CpuSolver). */
+  | { type: 'solver'; kind: WorkerKind }
   | { type: 'load'; gen: number; model: OrigamiModel }
   | { type: 'params'; params: Partial<SolverParams> }
   | { type: 'fold'; percent: number }
@@ -48,7 +53,7 @@ export interface WorkerFrame {
   ms: number;
 }
 
-const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['load', 'params', 'fold', 'pins', 'reset', 'run', 'step', 'read', 'buffer']);
+const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'pins', 'reset', 'run', 'step', 'read', 'buffer']);
 
 /** Whether `d` looks like a ToWorker message (its type is one of ours); the fields are trusted: we send them. */
 export function isToWorker(d: unknown): d is ToWorker {

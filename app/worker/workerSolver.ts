@@ -3,7 +3,7 @@
 // worker answers with frames (newest positions, steps taken, a rest sample), which this class filters (a stale load
 // or reset is dropped) and keeps only the newest of, handing older buffers straight back for reuse.
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
-import type { FromWorker, ToWorker, WorkerFrame } from './protocol';
+import type { FromWorker, ToWorker, WorkerFrame, WorkerKind } from './protocol';
 
 export interface WorkerSolverHooks {
   /**
@@ -18,7 +18,8 @@ export interface WorkerSolverHooks {
 type Pending = { resolve: (v: Float64Array | undefined) => void; reject: (e: Error) => void };
 
 export class WorkerSolver implements Solver {
-  readonly name = 'cpu-explicit-f64-worker';
+  /** stats().solver: the hosted solver's name (CpuSolver 'cpu-explicit-f64', FireSolver 'cpu-fire-f64') + '-worker'. */
+  readonly name: string;
   private readonly worker: Worker;
   private gen = 0;
   private nextId = 1;
@@ -32,7 +33,9 @@ export class WorkerSolver implements Solver {
   private readonly bufferMsg: { type: 'buffer'; buf: Float64Array | null } = { type: 'buffer', buf: null };
   private readonly bufferTransfer: Transferable[] = [];
 
-  constructor(private readonly hooks: WorkerSolverHooks, worker?: Worker) {
+  /** `kind`: which solver the worker hosts, told in the first message (one worker script for both). */
+  constructor(private readonly hooks: WorkerSolverHooks, worker?: Worker, readonly kind: WorkerKind = 'explicit') {
+    this.name = kind === 'fire' ? 'cpu-fire-f64-worker' : 'cpu-explicit-f64-worker';
     this.worker = worker ?? new Worker(new URL('./cpuSolver.worker.ts', import.meta.url), { type: 'module' });
     this.worker.onmessage = (ev: MessageEvent<FromWorker>) => this.receive(ev.data);
     this.worker.onerror = (ev: ErrorEvent) => {
@@ -40,6 +43,7 @@ export class WorkerSolver implements Solver {
       this.fail(ev.message || 'the worker script failed to load or threw');
     };
     this.worker.onmessageerror = () => this.fail('a message from the worker could not be read');
+    this.send({ type: 'solver', kind });
   }
 
   load(model: OrigamiModel): void {

@@ -100,7 +100,7 @@ describe('FrameClock + controller', () => {
 
 describe('stepsFollowFrameTime', () => {
   test('every solver that steps in the frame follows the frame time; the worker, capped per 60 Hz period, does not', () => {
-    const all: SolverChoice[] = ['gpu', 'gpu-fire', 'gpu-heavy-ball', 'cpu', 'cpu-worker'];
-    expect(all.filter((s) => !stepsFollowFrameTime(s))).toEqual(['cpu-worker']);
+    const all: SolverChoice[] = ['gpu', 'gpu-fire', 'gpu-heavy-ball', 'cpu', 'cpu-worker', 'cpu-fire-worker'];
+    expect(all.filter((s) => !stepsFollowFrameTime(s))).toEqual(['cpu-worker', 'cpu-fire-worker']);
   });
 });

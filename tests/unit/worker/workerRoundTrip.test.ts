@@ -1,64 +1,27 @@
 // The solver worker's script (app/worker/cpuSolver.worker.ts) and its main-thread side (WorkerSolver) wired together
-// in node: a fake Worker whose messages go through MessagePorts with the same transfer lists a browser uses (a
-// transferred buffer is detached on the sender, so a reuse bug shows). The oracle for positions is CpuSolver itself,
-// stepped directly: same code, same order, so equal to the bit.
+// in node through a fake Worker (fakeWorker.ts: MessagePorts, the browser's transfer lists). The oracle for positions
+// is CpuSolver itself, stepped directly: same code, same order, so equal to the bit.
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';
 import type { OrigamiModel } from '../../../app/model/types.ts';
-import type { WorkerFrame } from '../../../app/worker/protocol.ts';
 import { WorkerSolver, type WorkerSolverHooks } from '../../../app/worker/workerSolver.ts';
-
-type Handler = ((ev: { data: unknown }) => void) | null;
-
-/**
- * The worker global the script sees (self), and the Worker object the main side holds. Both deliver through a
- * MessageChannel, as a browser does: one task per message, the same kind of task as the worker's own zero-delay
- * yield (a MessageChannel too), so commands get in between its chunks as they do in Chromium.
- */
-const toMain = new MessageChannel();
-const toWorker = new MessageChannel();
-toMain.port1.onmessage = (ev) => fake.onmessage?.({ data: ev.data });
-toWorker.port1.onmessage = (ev) => scope.onmessage?.({ data: ev.data });
-const scope: { onmessage: Handler; postMessage(m: unknown, t?: Transferable[]): void } = {
-  onmessage: null,
-  postMessage(m, t = []) {
-    toMain.port2.postMessage(m, t);
-  },
-};
-let terminated = false;
-const fake = {
-  onmessage: null as Handler,
-  onerror: null as ((ev: { message: string; preventDefault(): void }) => void) | null,
-  onmessageerror: null as (() => void) | null,
-  postMessage(m: unknown, t: Transferable[] = []) {
-    if (!terminated) toWorker.port2.postMessage(m, t);
-  },
-  terminate() {
-    terminated = true;
-  },
-};
+import { startFakeWorker, type FakeWorkerRig } from './fakeWorker.ts';
 
 let model: OrigamiModel;
-const frames: { f: WorkerFrame; current: boolean }[] = [];
-const failures: string[] = [];
-const hooks: WorkerSolverHooks = {
-  onFrame: (f, current) => {
-    frames.push({ f: { ...f }, current });
-    onNextFrame?.();
-  },
-  onFailure: (m) => failures.push(m),
-};
+let rig: FakeWorkerRig;
+let fake: FakeWorkerRig['fake'];
+let frames: FakeWorkerRig['frames'];
+let failures: string[];
+let hooks: WorkerSolverHooks;
 let ws: WorkerSolver;
-let onNextFrame: (() => void) | null = null;
-/** Resolves on the next frame from the worker (not a timer: in node a busy MessagePort loop starves timers). */
-const nextFrame = () => new Promise<void>((res) => (onNextFrame = () => ((onNextFrame = null), res())));
+const nextFrame = () => rig.nextFrame();
 
 beforeAll(async () => {
-  (globalThis as { self?: unknown }).self = scope;
-  await import('../../../app/worker/cpuSolver.worker.ts');
+  rig = await startFakeWorker();
+  ({ fake, frames, failures, hooks } = rig);
   const text = readFileSync(new URL('../../../patterns/library/miura-ori.fold', import.meta.url), 'utf8');
   model = compileModel(importPattern(text, { filename: 'miura-ori.fold' }).fold);
   ws = new WorkerSolver(hooks, fake as unknown as Worker);

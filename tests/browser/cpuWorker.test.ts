@@ -176,8 +176,10 @@ describe('cpu-worker', () => {
     expect(b.frames).toBe(a.frames);
     expect(b.stepsLastSecond).toBe(0);
     await t.page.evaluate(() => window.origami!.setFoldPercent(20));
+    // Woken (counted, by the fold). Not "still awake when read": the worker may settle the few-node sheet again
+    // before this read's round trip returns on a loaded machine (seen with three browser files in parallel).
     const woke = await stats();
-    expect(woke.asleep).toBe(false);
+    expect(woke.rest.wakes).toBeGreaterThan(b.rest.wakes);
     expect(woke.rest.lastWake).toBe('fold');
     await until((x) => x.stepsTotal > b.stepsTotal, 'steps after the fold change');
     await until((x) => x.asleep, 'asleep again');

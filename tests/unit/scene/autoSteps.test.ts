@@ -103,4 +103,10 @@ describe('stepsFollowFrameTime', () => {
     const all: SolverChoice[] = ['gpu', 'gpu-fire', 'gpu-heavy-ball', 'cpu', 'cpu-worker', 'cpu-fire-worker'];
     expect(all.filter((s) => !stepsFollowFrameTime(s))).toEqual(['cpu-worker', 'cpu-fire-worker']);
   });
+
+  test('the choices left alone are exactly the menu’s worker solvers (a new worker entry gets the same treatment)', async () => {
+    const { SOLVERS } = await import('../../../app/scene/deps.ts');
+    expect(SOLVERS.filter((e) => !stepsFollowFrameTime(e.id)).map((e) => e.id)).toEqual(SOLVERS.filter((e) => e.worker).map((e) => e.id));
+    expect(SOLVERS.find((e) => e.id === 'cpu-fire-worker')?.worker).toBe('fire');
+  });
 });

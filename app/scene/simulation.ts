@@ -66,7 +66,7 @@ export interface SimStats {
   /** Frames drawn in the last second (0 while a desktop scene sleeps and nothing changes). */
   framesLastSecond: number;
   /**
-   * 'cpu-worker' only: the worker's own ms spent stepping in the last second (its chunks' timings) — near 1000 when it
+   * Worker solvers only ('cpu-worker', 'cpu-fire-worker'): the worker's own ms spent stepping in the last second (its chunks' timings) — near 1000 when it
    * had a core to itself; stepsLastSecond / this is its ms per step.
    */
   workerStepMsLastSecond?: number;
@@ -300,7 +300,7 @@ export class Simulation {
 
   /**
    * Runs n steps now (paused or not) and refreshes what the mesh draws. Resolves once they are taken: at once on the
-   * main thread, on the worker's reply for 'cpu-worker' (the main thread never waits on it). Bad arguments throw.
+   * main thread, on the worker's reply for a worker solver (the main thread never waits on it). Bad arguments throw.
    */
   step(n: number): Promise<void> {
     if (!Number.isInteger(n) || n < 0) throw new Error(`step: n must be a non-negative integer, got ${String(n)}`);

@@ -1,7 +1,8 @@
 // Per-element constants of the force kernel (forceKernel.ts), computed once per model and refreshed only when the
 // parameters they depend on change, so that the kernel reads one typed array instead of branching on crease kinds.
 // Keyed on the model object: an OrigamiModel's arrays are never written after compile (its fields are readonly).
-import { CREASE_FACET, CREASE_FOLD, type OrigamiModel, type SolverParams } from './types.ts';
+import type { OrigamiModel, SolverParams } from './types.ts';
+import { creaseStiffness, creaseTarget } from './creaseConstants.ts';
 
 export interface ForceTables {
   /** EA / L0 per beam, for `EA`. */
@@ -26,29 +27,21 @@ export interface ForceTables {
 }
 
 const cache = new WeakMap<OrigamiModel, ForceTables>();
-let lastModel: OrigamiModel | null = null;
-let lastTables: ForceTables | null = null;
 
 /** The tables of `model` up to date for `params` (no allocation unless the model is new). */
 export function forceTables(model: OrigamiModel, params: SolverParams): ForceTables {
-  let t = model === lastModel ? lastTables : cache.get(model);
+  let t = cache.get(model);
   if (!t) {
     t = createTables(model);
     cache.set(model, t);
   }
-  lastModel = model;
-  lastTables = t;
   // Compared by value, so a params object edited in place is seen too; NaN never matches and recomputes (harmless).
   if (t.EA !== params.EA) {
     for (let b = 0; b < model.beamCount; b++) t.beamK[b] = params.EA / model.beamRestLength[b];
     t.EA = params.EA;
   }
   if (t.kFold !== params.kFold || t.kFacet !== params.kFacet) {
-    for (let c = 0; c < model.creaseCount; c++) {
-      const kind = model.creaseKind[c];
-      const k = kind === CREASE_FOLD ? params.kFold : kind === CREASE_FACET ? params.kFacet : 0;
-      t.creaseK[c] = k * model.creaseRestLength[c];
-    }
+    for (let c = 0; c < model.creaseCount; c++) t.creaseK[c] = creaseStiffness(model, params, c);
     t.kFold = params.kFold;
     t.kFacet = params.kFacet;
   }
@@ -58,10 +51,10 @@ export function forceTables(model: OrigamiModel, params: SolverParams): ForceTab
 function createTables(model: OrigamiModel): ForceTables {
   const n = model.creaseCount;
   const targetDriven = new Float64Array(n), targetFixed = new Float64Array(n);
+  // target(f) = f·driven + fixed, exactly creaseTarget's value for every kind (M/V: driven only; F/J: fixed only).
   for (let c = 0; c < n; c++) {
-    const kind = model.creaseKind[c];
-    if (kind === CREASE_FOLD) targetDriven[c] = model.creaseTargetAngle[c];
-    else if (kind === CREASE_FACET) targetFixed[c] = model.creaseTargetAngle[c];
+    targetFixed[c] = creaseTarget(model, 0, c);
+    targetDriven[c] = creaseTarget(model, 1, c) - targetFixed[c];
   }
   return {
     beamK: new Float64Array(model.beamCount),

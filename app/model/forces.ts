@@ -2,12 +2,14 @@
 // every solver (explicit, static, FIRE and the GPU parity tests) evaluates. `evaluateReference` states the model
 // element by element through the small helpers; `evaluate` is forceKernel.ts's fast form of it (same answers up
 // to rounding, tested against it in tests/unit/model/forceKernel.test.ts).
-import { CREASE_FACET, CREASE_FOLD, type OrigamiModel, type SolverParams } from './types.ts';
+import type { OrigamiModel, SolverParams } from './types.ts';
+import { creaseStiffness, creaseTarget } from './creaseConstants.ts';
 import { beamLength } from './beamForces.ts';
 import { foldAngle, unwrapAngle } from './creaseForces.ts';
 import { cornerAngle } from './faceForces.ts';
 
 export { evaluateFast as evaluate } from './forceKernel.ts';
+export { creaseStiffness, creaseTarget } from './creaseConstants.ts';
 
 /** Per-crease unwrapped fold angle, carried between evaluations so that angles pass ±π continuously. */
 export interface EvalState {
@@ -18,20 +20,6 @@ export function createEvalState(model: OrigamiModel): EvalState {
   return { creaseAngle: Float64Array.from(model.creaseRestAngle) };
 }
 
-/** Crease spring constant: L0·kFold for M/V, L0·kFacet for F/J, 0 for U. */
-export function creaseStiffness(model: OrigamiModel, params: SolverParams, c: number): number {
-  const kind = model.creaseKind[c];
-  const k = kind === CREASE_FOLD ? params.kFold : kind === CREASE_FACET ? params.kFacet : 0;
-  return k * model.creaseRestLength[c];
-}
-
-/** Target angle at fold fraction f = percent/100 (negative swaps M and V); facets keep their rest angle. */
-export function creaseTarget(model: OrigamiModel, foldFraction: number, c: number): number {
-  const kind = model.creaseKind[c];
-  if (kind === CREASE_FOLD) return foldFraction * model.creaseTargetAngle[c];
-  if (kind === CREASE_FACET) return model.creaseTargetAngle[c];
-  return 0;
-}
 
 const g12 = new Float64Array(12);
 const g9 = new Float64Array(9);

@@ -125,7 +125,7 @@ function pump(): void {
         continue;
       }
       queue.shift();
-      apply(m);
+      if (m.type !== 'buffer') apply(m);
     }
     if (running && loaded && maxSteps > 0) {
       // A command that arrived during the pacing wait is handled at once, but the next chunk keeps its time.
@@ -146,11 +146,9 @@ function pump(): void {
   }
 }
 
-function apply(m: Exclude<ToWorker, { type: 'step' }>): void {
+/** A queued command other than a step (buffers never queue: onmessage takes them at once). */
+function apply(m: Exclude<ToWorker, { type: 'step' | 'buffer' }>): void {
   switch (m.type) {
-    case 'buffer':
-      takeBuffer(m.buf);
-      break;
     case 'solver':
       // Sent first, before any load; a later one would drop the model (the main side never sends one).
       solver = m.kind === 'fire' ? new WorkerFireSolver() : new CpuSolver();

@@ -61,7 +61,7 @@ export function isToWorker(d: unknown): d is ToWorker {
 }
 
 /** Commands that only set state: they commute with each other, so a newer pin set may jump over them. */
-const SETTERS: ReadonlySet<string> = new Set(['params', 'fold', 'pins', 'run', 'buffer']);
+const SETTERS: ReadonlySet<string> = new Set(['params', 'fold', 'pins', 'run']);
 
 /**
  * Appends `m` to the worker's queue of unhandled commands, coalescing what only matters as its newest value: a pin set

@@ -71,9 +71,7 @@ export class WorkerSolver implements Solver {
   }
 
   stepAndWait(n: number): Promise<void> {
-    const id = this.nextId;
-    this.steps.add(id);
-    return this.request((i) => ({ type: 'step', id: i, n })).then(() => undefined);
+    return this.request((id) => ({ type: 'step', id, n }), true).then(() => undefined);
   }
 
   async readPositions(): Promise<Float64Array> {
@@ -134,9 +132,11 @@ export class WorkerSolver implements Solver {
     if (this.failed === null) this.worker.postMessage(m);
   }
 
-  private request(make: (id: number) => ToWorker): Promise<Float64Array | undefined> {
+  /** `step`: a step command, which dispose() resolves rather than rejects. */
+  private request(make: (id: number) => ToWorker, step = false): Promise<Float64Array | undefined> {
     if (this.failed !== null) return Promise.reject(new Error(this.failed));
     const id = this.nextId++;
+    if (step) this.steps.add(id);
     return new Promise((resolve, reject) => {
       this.pending.set(id, { resolve, reject });
       this.worker.postMessage(make(id));

@@ -4,7 +4,7 @@
 //   npx tsx bench/antialiasAb.ts
 import { readFileSync } from 'node:fs';
 import { startHarness } from '../tests/browser/harness.ts';
-const files = ['../shared/patterns/reference/origamisimulator/Pleating/BoxPleatPyramid.fold', '../shared/patterns/reference/origamisimulator/Tessellations/miura-ori.svg'];
+const files = ['tests/fixtures/reference/origamisimulator/Pleating/BoxPleatPyramid.fold', 'tests/fixtures/reference/origamisimulator/Tessellations/miura-ori.svg'];
 const h = await startHarness();
 for (const file of files) {
   const text = readFileSync(file, 'utf8');

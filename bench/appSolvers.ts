@@ -10,7 +10,7 @@ import { startHarness } from '../tests/browser/harness.ts';
 import { DEFAULT_STEPS_PER_FRAME, type SolverChoice } from '../app/store.ts';
 import { appRow, measureApp } from './appRate.ts';
 
-const REF = '../shared/patterns/reference/origamisimulator';
+const REF = 'tests/fixtures/reference/origamisimulator';
 // The Miura settles (and the app sleeps) within ~2 s on the CPU solvers: short windows there, or none would count.
 const FILES = [
   { file: 'Tessellations/miura-ori.svg', windowMs: 1000, warmMs: 300, steps: 3000 },

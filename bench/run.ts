@@ -149,8 +149,8 @@ export function machineInfo(): Machine {
   };
 }
 
-/** The large box-pleated case's pattern: the original app's own file (shared/patterns/reference, beside the checkout). */
-export const BOX_PLEAT = '../shared/patterns/reference/origamisimulator/Pleating/BoxPleatPyramid.fold';
+/** The large box-pleated case's pattern: the original app's own file (tests/fixtures/reference). */
+export const BOX_PLEAT = 'tests/fixtures/reference/origamisimulator/Pleating/BoxPleatPyramid.fold';
 
 export function cases(quick: boolean): CpuCase[] {
   const base = 'Miura-ori, a = b = 1, γ 60°, every M/V crease driven to 50 % fold percent, from flat';
@@ -171,8 +171,8 @@ export function cases(quick: boolean): CpuCase[] {
     { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 400_000, maxCpuMs: 90_000, solvers: solvers(0.999) },
     { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 30_000, solvers: solvers(0.99) },
     { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 30_000, solvers: solvers(0.99) },
-    // The original app's 2,704-node box pleat (the #4 comparison's pattern), from the shared reference copies beside
-    // the checkout; 40 s of CPU per solver keeps the case to a few minutes (a step costs ~2.5 ms there). Multistable:
+    // The original app's 2,704-node box pleat (the #4 comparison's pattern), from the reference copies in
+    // tests/fixtures/reference; 40 s of CPU per solver keeps the case to a few minutes (a step costs ~2.5 ms there). Multistable:
     // Newton from flat lands 0.58 (of a 1.41-wide sheet, 97° on some crease) from the equilibrium that every solver
     // folds into (FIRE's two runs agree to 3e-4 at relative residual 2e-7), so Newton starts from FIRE's state.
     { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}. Multistable at 50 %: the reference is the equilibrium the CPU float64 solvers fold into; Newton from flat lands on another one 0.58 away (of a 1.41-wide sheet), and GPU float32 FIRE ends 0.58 away too (its rows here: apparently that other branch, not checked), so an error near 0.58 means another branch, not slow convergence`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 40_000, solvers: solvers(0.99), referenceFromFireSteps: 12_000 },

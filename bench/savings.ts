@@ -59,7 +59,7 @@ export function layoutPatterns(): { name: string; file: string }[] {
     { name: 'waterbomb-tessellation', file: 'patterns/library/waterbomb-tessellation.fold' },
     { name: 'miura-ori (example)', file: 'patterns/library/miura-ori.fold' },
     { name: 'BoxPleatPyramid', file: BOX_PLEAT },
-    { name: 'BoxPleatTessellation', file: '../shared/patterns/reference/origamisimulator/Pleating/BoxPleatTessellation.fold' },
+    { name: 'BoxPleatTessellation', file: 'tests/fixtures/reference/origamisimulator/Pleating/BoxPleatTessellation.fold' },
   ];
 }
 

@@ -54,10 +54,10 @@ export const ISSUE_FIGURES: readonly IssueFigure[] = [
   { what: 'original app, a 2,704-node box-pleating pattern', nodes: 2704, stepsPerSecond: [170, 320] },
 ];
 
-/** The original app's own patterns (shared reference copies) for the legacy comparison. */
+/** The original app's own patterns (tests/fixtures/reference) for the legacy comparison. */
 export const LEGACY_PATTERNS = [
-  { name: 'miura-ori.svg (the original app\'s)', file: '../shared/patterns/reference/origamisimulator/Tessellations/miura-ori.svg' },
-  { name: 'BoxPleatPyramid.fold', file: '../shared/patterns/reference/origamisimulator/Pleating/BoxPleatPyramid.fold' },
+  { name: 'miura-ori.svg (the original app\'s)', file: 'tests/fixtures/reference/origamisimulator/Tessellations/miura-ori.svg' },
+  { name: 'BoxPleatPyramid.fold', file: 'tests/fixtures/reference/origamisimulator/Pleating/BoxPleatPyramid.fold' },
 ] as const;
 
 export const STEPS_PER_FRAME = 100;

@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { startHarness } from '../tests/browser/harness.ts';
 
-const REF = '../shared/patterns/reference/origamisimulator';
+const REF = 'tests/fixtures/reference/origamisimulator';
 const FILES = ['Tessellations/miura-ori.svg', 'Pleating/BoxPleatPyramid.fold'];
 const capS = Number(process.argv[2] ?? 120);
 const solvers = (process.argv[3] ?? 'cpu-worker,cpu-fire-worker,gpu-fire').split(',');

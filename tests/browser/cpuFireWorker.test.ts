@@ -3,8 +3,7 @@
 // float64), free-running to rest puts the app to sleep (and the state then is a paused step(n)'s with the same n:
 // chunking and pacing do not change FIRE's path), and a pin holds exactly.
 import { readFileSync } from 'node:fs';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
 import { importPattern } from '../../app/fold/import';
 import { compileModel } from '../../app/model/compile';
@@ -14,8 +13,9 @@ import { APP_DEFAULT_PARAMS } from '../../app/store';
 import { useAppPage } from './appPage';
 import { appStats, untilStats, type AppStats } from './appStats';
 import type { TestPage } from './harness';
+import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
 
-const reference = resolve(dirname(fileURLToPath(import.meta.url)), '../../../shared/patterns/reference/origamisimulator');
+const reference = ORIGAMI_SIMULATOR_DIR;
 const MIURA_SVG = readFileSync(resolve(reference, 'Tessellations/miura-ori.svg'), 'utf8');
 
 let t: TestPage;

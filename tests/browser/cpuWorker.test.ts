@@ -2,14 +2,14 @@
 // float64 answers as the main-thread 'cpu' solver, pins that hold and drag, step/load/switch while it is busy, sleep
 // at rest, the non-finite reset path, and a main thread that stays free while the worker steps the box pleat.
 import { readFileSync } from 'node:fs';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
 import { useAppPage } from './appPage';
 import { appStats, untilStats, type AppStats } from './appStats';
 import type { Harness, TestPage } from './harness';
+import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
 
-const reference = resolve(dirname(fileURLToPath(import.meta.url)), '../../../shared/patterns/reference/origamisimulator');
+const reference = ORIGAMI_SIMULATOR_DIR;
 const BOX_PLEAT = readFileSync(resolve(reference, 'Pleating/BoxPleatPyramid.fold'), 'utf8');
 
 let t: TestPage;

@@ -1,11 +1,11 @@
 // GPU (float32, WebGL2 under SwiftShader) against the CPU reference (float64, app/model/cpuSolver.ts) on the same
 // compiled model, both run inside the solver lab page (bench.html) of the production build.
 import { readFileSync } from 'node:fs';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { resolve } from 'node:path';
 import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { useLabPage } from './labPage';
+import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
 
 let page: Page;
 let errors: string[];
@@ -68,8 +68,8 @@ const transient: Case[] = [
   { name: 'Miura 2×2, γ 45°, stiff facets, low damping', load: 'lab.loadMiura({ cellsX: 2, cellsY: 2, gamma: Math.PI / 4 })', steps: 300, foldPercent: 80, params: { kFacet: 5, damping: 0.1 } },
 ];
 
-// Real patterns by other people (shared/patterns/reference, beside the checkout), through the import pipeline.
-const reference = resolve(dirname(fileURLToPath(import.meta.url)), '../../../shared/patterns/reference/origamisimulator');
+// Real patterns by other people (tests/fixtures/reference), through the import pipeline.
+const reference = ORIGAMI_SIMULATOR_DIR;
 for (const file of ['Bases/birdBase.svg', 'Bases/waterbombBase.svg', 'SimpleFolds/simpleVertex.svg']) {
   const text = readFileSync(resolve(reference, file), 'utf8');
   transient.push({

@@ -18,7 +18,7 @@ import { preview, type PreviewServer } from 'vite';
 const repoRoot = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 export const artifactsDir = resolve(repoRoot, 'test-artifacts');
 
-/** Flags from shared/TOOLCHAIN.md: software WebGL2, and no background dialling out (the machines are offline). */
+/** Chromium flags: SwiftShader's software WebGL2 (no GPU needed), and no background dialling out (the machines are offline). */
 export const CHROMIUM_FLAGS: readonly string[] = [
   '--no-sandbox',
   '--use-angle=swiftshader',

@@ -7,9 +7,10 @@ import { ArgError, parseArgs } from '../../../app/cli/args.ts';
 import { run } from '../../../app/cli/convert.ts';
 import { parseFold } from '../../../app/fold/parseFold.ts';
 import { memoryIo } from './memoryIo.ts';
+import { REFERENCE_DIR } from '../../fixtures/reference.ts';
 
 const ROOT = join(__dirname, '../../..');
-const REFERENCE = join(ROOT, '../shared/patterns/reference');
+const REFERENCE = REFERENCE_DIR;
 
 const square = JSON.stringify({
   vertices_coords: [[0, 0], [1, 0], [1, 1], [0, 1]],

@@ -3,8 +3,9 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { locateJsonError, MAX_JSON_DEPTH, parseFold } from '../../../app/fold/parseFold.ts';
 import { errorOf } from './errorOf.ts';
+import { REFERENCE_DIR } from '../../fixtures/reference.ts';
 
-const REFERENCE = join(__dirname, '../../../../shared/patterns/reference');
+const REFERENCE = REFERENCE_DIR;
 
 function foldFiles(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {

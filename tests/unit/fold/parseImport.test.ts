@@ -4,8 +4,9 @@ import { describe, expect, it } from 'vitest';
 import { importPattern } from '../../../app/fold/import.ts';
 import { FoldError } from '../../../app/fold/types.ts';
 import type { CreasePattern } from '../../../app/fold/types.ts';
+import { REFERENCE_DIR } from '../../fixtures/reference.ts';
 
-const REFERENCE = join(__dirname, '../../../../shared/patterns/reference');
+const REFERENCE = REFERENCE_DIR;
 
 function foldFiles(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {

@@ -1,4 +1,4 @@
-// Every reference pattern (../shared/patterns/reference, .svg and .fold) through the full import, then the
+// Every reference pattern (tests/fixtures/reference, .svg and .fold) through the full import, then the
 // independent invariants of cleanCheck.ts: CCW triangles, no crossings, edges on 1 (B) or 2 triangles,
 // Euler per component = 1 − holes, triangle area = area inside the boundary loops.
 import { readdirSync, readFileSync, statSync, existsSync } from 'node:fs';
@@ -6,8 +6,9 @@ import { join, relative } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { importPattern } from '../../../app/fold/import.ts';
 import { checkPattern } from './cleanCheck.ts';
+import { REFERENCE_DIR } from '../../fixtures/reference.ts';
 
-const ROOT = join(__dirname, '../../../../shared/patterns/reference');
+const ROOT = REFERENCE_DIR;
 
 /**
  * Files whose geometry the oracles cannot judge, with the reason; their topology is still checked. None now:

@@ -1,12 +1,13 @@
-// Every SVG of the Origami Simulator's example library (../shared/patterns/reference/origamisimulator/) must import;
+// Every SVG of the Origami Simulator's example library (tests/fixtures/reference/origamisimulator/) must import;
 // for the files made only of <line> and <rect> elements, counts and angles are checked against a regex reading of
 // the file that shares no code with the importer.
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { svgToFold } from '../../../app/fold/svg.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../../fixtures/reference.ts';
 
-const ROOT = new URL('../../../../shared/patterns/reference/origamisimulator/', import.meta.url).pathname;
+const ROOT = ORIGAMI_SIMULATOR_DIR;
 
 function svgFiles(dir: string): string[] {
   const out: string[] = [];

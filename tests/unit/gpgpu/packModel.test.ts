@@ -3,17 +3,16 @@
 // face entries name the other two corners of exactly the faces it is a corner of, with their rest angles. An
 // invariant of the model's own arrays, so the oracle is exact equality (the angles: their float32 values).
 import { readFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import type { OrigamiModel } from '../../../app/model/types.ts';
 import { packModel, packTexel } from '../../../app/gpgpu/packModel.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../../fixtures/reference.ts';
 
-const HERE = dirname(fileURLToPath(import.meta.url));
-const REF = join(HERE, '../../../../shared/patterns/reference/origamisimulator');
+const REF = ORIGAMI_SIMULATOR_DIR;
 const fromFile = (path: string) => compileModel(importPattern(readFileSync(join(REF, path), 'utf8'), { filename: path }).fold);
 const MODELS: [string, () => OrigamiModel][] = [
   ['Miura 6×5', () => compileModel(miuraOri({ cellsX: 6, cellsY: 5, a: 1, b: 1, gamma: Math.PI / 3 }).pattern)],

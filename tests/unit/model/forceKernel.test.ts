@@ -11,8 +11,7 @@
 // - Energy: the kernel sums each kind of term on its own before adding (the reference adds every term to one
 //   running total), so the totals differ by up to (number of terms)·ulp(E), plus Σ kFace·|α − α0|·δ from faces.
 import { readFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
@@ -22,9 +21,9 @@ import { foldAngle } from '../../../app/model/creaseForces.ts';
 import { CREASE_FREE, DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../../../app/model/types.ts';
 import { singleCrease } from './patterns.ts';
 import { rng } from './rng.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../../fixtures/reference.ts';
 
-const HERE = dirname(fileURLToPath(import.meta.url));
-const REF = join(HERE, '../../../../shared/patterns/reference/origamisimulator');
+const REF = ORIGAMI_SIMULATOR_DIR;
 const load = (file: string) =>
   compileModel(importPattern(readFileSync(join(REF, file), 'utf8'), { filename: file }).fold);
 

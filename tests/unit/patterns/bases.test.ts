@@ -7,10 +7,11 @@ import { describe, expect, it } from 'vitest';
 import { importPattern } from '../../../app/fold/import.ts';
 import type { CreasePattern } from '../../../app/fold/types.ts';
 import { type Seg, compareLines, mergeCollinear, normalisedCreases } from './compareLines.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../../fixtures/reference.ts';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const LIB = join(HERE, '../../../patterns/library');
-const REF = join(HERE, '../../../../shared/patterns/reference/origamisimulator/Bases');
+const REF = join(ORIGAMI_SIMULATOR_DIR, 'Bases');
 const load = (dir: string, name: string) => importPattern(readFileSync(join(dir, name), 'utf8'), { filename: name }).fold;
 const lines = (f: CreasePattern, flipY = false) => mergeCollinear(normalisedCreases(f, flipY));
 // The SVGs are drawn on a 2016 px square with points rounded to the grid: their bird-base kite points sit at

@@ -10,11 +10,12 @@ import { importPattern } from '../../../app/fold/import.ts';
 import type { CreasePattern, FoldFile } from '../../../app/fold/types.ts';
 import { HEAD_LENGTH, craneSteps, foldCrane } from '../../../patterns/generators/crane.ts';
 import { flatFoldProblems } from '../../../patterns/generators/flatFoldable.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../../fixtures/reference.ts';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const text = readFileSync(join(HERE, '../../../patterns/library/crane.fold'), 'utf8');
 const cp = importPattern(text, { filename: 'crane.fold' }).fold;
-const REF = join(HERE, '../../../../shared/patterns/reference/origamisimulator/Origami');
+const REF = join(ORIGAMI_SIMULATOR_DIR, 'Origami');
 
 type P = [number, number];
 const sub = (a: P, b: P): P => [a[0] - b[0], a[1] - b[1]];

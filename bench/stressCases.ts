@@ -53,7 +53,7 @@ function fromTriangles(
 /**
  * A unit square with a valley along x = ½ whose right flap next to the hinge is a sliver: the hinge (½,0)–(½,1)
  * and an apex at (½ + h, ½), so that triangle has aspect ratio 1 : h. The rest of the right half fans from the
- * apex. The hinge spring acts on the sliver apex as k/h² (NUMERICS.md, slivers).
+ * apex. The hinge spring acts on the sliver apex as k/h² (docs/NUMERICS.md §Slivers).
  */
 export function sliverHinge(h: number): CreasePattern {
   const coords = [[0, 0], [0.5, 0], [1, 0], [1, 1], [0.5, 1], [0, 1], [0.5 + h, 0.5]];

@@ -1,7 +1,7 @@
 // FIRE (Bitzek et al., PRL 97, 170201, 2006) on the GPU with per-node Gershgorin masses: the same energy and force
 // code as GpuSolver (crease pass, node gather), with the paper's damped integration replaced by FIRE's update, so
-// the sheet settles in tens of times fewer steps, stiff material included (NUMERICS.md). The rule and constants are
-// app/model/fireSolver.ts's, so the two can be compared step for step.
+// the sheet settles in tens of times fewer steps, stiff material included (docs/NUMERICS.md §Settling speed). The
+// rule and constants are app/model/fireSolver.ts's, so the two can be compared step for step.
 //
 // Passes per step: crease → forces (node.frag.glsl, FIRE_FORCES: F and per-node F·v, m|v|², |F|²/m, |F|²) →
 // sum pyramid to 1×1 (Reduction) → fireState (1×1: P > 0 or not, dt, α, restart; ping-pong) → fireUpdate (per node,

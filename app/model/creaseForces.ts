@@ -1,4 +1,5 @@
-// Fold angle of a hinge (i, j, k, l) and its gradient: the atan2 form of NUMERICS.md, well conditioned at 0 and ±π.
+// Fold angle of a hinge (i, j, k, l) and its gradient: the atan2 form of docs/NUMERICS.md §Fold angle, well
+// conditioned at 0 and ±π.
 // Hinge j–k, flap nodes i and l. Node order from compile.ts: face (i, k, j) is CCW, so a valley (flaps toward the
 // +z side of a flat CCW sheet) gives a positive angle.
 

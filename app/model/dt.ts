@@ -10,8 +10,8 @@ const g = new Float64Array(12);
 
 /**
  * Largest nodal stiffness the explicit scheme must resolve. The paper takes the axial beams (k = EA/L0);
- * creases are included too, as k·|∇ρ|² = k/h² per flap (NUMERICS.md: slivers), which only matters when a flap is
- * so thin that its hinge spring outruns the bars.
+ * creases are included too, as k·|∇ρ|² = k/h² per flap (docs/NUMERICS.md §Slivers), which only matters when a
+ * flap is so thin that its hinge spring outruns the bars.
  */
 export function maxStiffness(model: OrigamiModel, params: SolverParams): number {
   let kmax = 0;

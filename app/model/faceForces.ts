@@ -21,7 +21,7 @@ export function cornerAngle(
   const alpha = Math.atan2(nl, dot);
   if (grad) {
     const u2 = ux * ux + uy * uy + uz * uz, v2 = vx * vx + vy * vy + vz * vz;
-    // Guard |u × v| > ε·l² (NUMERICS.md failure modes): no direction to move in for a degenerate corner.
+    // Guard |u × v| > ε·l² (docs/NUMERICS.md §Degenerate corners): a degenerate corner has no direction to move in.
     if (nl <= 1e-14 * Math.sqrt(u2 * v2) || u2 === 0 || v2 === 0) {
       for (let t = 0; t < 9; t++) grad[off + t] = 0;
       return alpha;

@@ -1,7 +1,7 @@
 // FIRE (Bitzek, Bitzek, Gumbsch, Moseler & Koskinen, PRL 97, 170201, 2006) in float64 with per-node Gershgorin
 // masses (nodeMasses.ts), so that dt = 1 is stable for every node whatever the stiffness: the settle time grows
-// like √κ instead of the paper scheme's ζ·κ (NUMERICS.md). A minimiser, not dynamics: the path it takes is not
-// physical, only its end state is.
+// like √κ instead of the paper scheme's ζ·κ (docs/NUMERICS.md §Settling speed). A minimiser, not dynamics: the
+// path it takes is not physical, only its end state is.
 //
 // One step (semi-implicit Euler, the ordering of FIRE 2.0, Guénolé et al. 2020, without its extras):
 //   F = −∇E (+ pulls; pinned nodes 0);  P = F·v

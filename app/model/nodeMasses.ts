@@ -1,6 +1,7 @@
-// Per-node masses from a block Gershgorin bound of the stiffness (NUMERICS.md): with m_n = Σ_e Σ_n' ‖H_e,nn'‖,
-// every eigenvalue of M⁻¹H is ≤ 1, so ω_max ≤ 1 and a unit time step is stable for every node at once, however
-// stiff or thin its elements. Used by the momentum solvers (FIRE, heavy ball), not by the paper's scheme.
+// Per-node masses from a block Gershgorin bound of the stiffness (docs/NUMERICS.md §Gershgorin masses): with
+// m_n = Σ_e Σ_n' ‖H_e,nn'‖, every eigenvalue of M⁻¹H is ≤ 1, so ω_max ≤ 1 and a unit time step is stable for every
+// node at once, however stiff or thin its elements. Used by the momentum solvers (FIRE, heavy ball), not by the
+// paper's scheme.
 //
 // H_e is the Gauss–Newton part of each element's Hessian, k ∇φ ∇φᵀ: its (n, n') block has spectral norm
 // k |∇_n φ| |∇_n' φ|. Beams: φ = length, |∇φ| = 1 per end, so 2k per end. Creases: φ = fold angle, k = L0·kFold,

@@ -21,7 +21,7 @@ export type RestThresholds = RestSample;
  *   max ½m|v|² < KINETIC_EPS · EA·L̄   and   max |F| < max(RESIDUAL_EPS · crease force, float32 floor).
  * The float32 floor (GPU only) is the force that rounding alone leaves at an exact equilibrium: a bar of the
  * stiffest k = EA / L0_min whose length is known to ~2⁻²³ of the sheet's extent, times a margin of 64 for the
- * few dozen rounded terms a node gathers (NUMERICS.md: float32 residuals do not go to zero).
+ * few dozen rounded terms a node gathers (docs/NUMERICS.md §Float32 residuals).
  */
 export const KINETIC_EPS = 1e-10;
 export const RESIDUAL_EPS = 1e-4;

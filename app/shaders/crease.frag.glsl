@@ -1,7 +1,8 @@
 // Pass 1 of a step, one texel per crease. It exists because the fold angle must be UNWRAPPED against the previous
 // step (state per crease, written once) and because its gradient involves four nodes: computing θ, the torque and
 // the flap gradients once per crease lets the node pass gather them instead of recomputing per node.
-// Formulas: NUMERICS.md / app/model/creaseForces.ts (atan2 form; the flap height floored, never switched off).
+// Formulas: docs/NUMERICS.md §Fold angle and app/model/creaseForces.ts (atan2 form; the flap height floored, never
+// switched off).
 // With PRECISE (GpuFireSolver on a compensated state) the edge vectors come from positions hi + lo and the sin and
 // cos parts of the angle are formed in two-float arithmetic (twoFloat.glsl), so θ has float32 RELATIVE precision:
 // a flat facet's θ ≈ 0 no longer carries ~1e-7 rad of rounding, which × kFacet 1e4 was ~10× the folding forces

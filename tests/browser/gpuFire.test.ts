@@ -206,8 +206,9 @@ test('10×10 Miura, default material: FIRE reaches 1e-3 of the reference in far 
   const f = await converge({ cells: 10, solver: 'gpu-fire', params: DEFAULT, maxSteps: 3000, sampleEvery: 25, tols: [1e-2, 1e-3] });
   const n = f.thresholds[1].steps;
   expect(n).not.toBeNull();
-  expect(n!).toBeLessThan(2000); // CPU float64 FIRE: 1,600 (NUMERICS.md)
-  // The paper's scheme (ζ 0.45) given 8× those steps is not even at 1e-2 (NUMERICS: 34,000 steps to 1e-2).
+  expect(n!).toBeLessThan(2000); // CPU float64 FIRE: 850 (docs/NUMERICS.md §Settling speed)
+  // The paper's scheme (ζ 0.45) given 8× those steps is not even at 1e-2 (it takes 25,200: docs/NUMERICS.md
+  // §Settling speed).
   const e = await converge({ cells: 10, solver: 'gpu', params: DEFAULT, maxSteps: 8 * n!, sampleEvery: 8 * n!, tols: [1e-2] });
   expect(e.final!.error).toBeGreaterThan(1e-2);
 });
@@ -215,8 +216,8 @@ test('10×10 Miura, default material: FIRE reaches 1e-3 of the reference in far 
 test('stiff material (EA 1e5, kFold 0.1, kFacet 1e4), Miura 4×4: reaches the reference', async () => {
   const s = await converge({ cells: 4, solver: 'gpu-fire', params: STIFF, maxSteps: 12000, sampleEvery: 250, tols: [1e-2, 1e-3] });
   // 1e-3 panel lengths, with the default axial damping (0.3). The float32 state stalled near here (P's sign became
-  // rounding noise); the precise state goes on like float64 (the ζ 0 test above). The paper scheme is at 0.56
-  // after 3e6 steps on a 3×3 sheet (NUMERICS.md).
+  // rounding noise); the precise state goes on like float64 (the ζ 0 test above). The paper scheme is still at 0.51
+  // after 3e6 steps on a 3×3 sheet (docs/NUMERICS.md §Settling speed).
   expect(s.thresholds[1].steps).not.toBeNull();
   expect(s.final!.error).toBeLessThan(1e-3);
 });

@@ -1,6 +1,6 @@
 // A trigger pull on a bistable pattern moves it to its other stable state, which it keeps after release.
 // The closed Kresling tower (patterns/library/kresling-tower.fold, n 6, R 1): state 1 h1 1.6, φ1 80°; state 2
-// h2 0.577337339079, φ2 160° (NUMERICS.md). It is bistable in the model only at soft creases
+// h2 0.577337339079, φ2 160° (docs/NUMERICS.md §Kresling tower). It is bistable in the model only at soft creases
 // (KRESLING_TOWER_PARAMS, kFold 0.001 with EA 20; tests/unit/patterns/kreslingTower.test.ts). GPU FIRE: the
 // paper's explicit scheme over-damps the soft twist mode and would need far more steps.
 // Under IWER (?xr=emulate) in headless Chromium against the production build; the bottom ring is held through

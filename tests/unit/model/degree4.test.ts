@@ -1,5 +1,6 @@
-// Degree-4 flat-foldable vertex (NUMERICS.md): with creases 1 and 3 driven to ρ1 and 2, 4 free hinges, the
-// equilibrium is rigid branch A: ρ3 = ρ1, ρ4 = −ρ2, tan(ρ2/2) = −[cos((α+β)/2)/cos((α−β)/2)] tan(ρ1/2).
+// Degree-4 flat-foldable vertex (docs/NUMERICS.md §Degree-4 vertex): with creases 1 and 3 driven to ρ1 and 2, 4
+// free hinges, the equilibrium is rigid branch A:
+//   ρ3 = ρ1, ρ4 = −ρ2, tan(ρ2/2) = −[cos((α+β)/2)/cos((α−β)/2)] tan(ρ1/2).
 import { describe, expect, it } from 'vitest';
 import { compileModel } from '../../../app/model/compile.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';

@@ -72,7 +72,7 @@ describe('fold angle gradient', () => {
     }
   });
 
-  it('has |∇_i ρ| = 1/h_i (NUMERICS.md)', () => {
+  it('has |∇_i ρ| = 1/h_i (docs/NUMERICS.md §Gradient)', () => {
     // Hinge along x, flap i at height 0.5 from it, flap l at 2.
     const p = Float64Array.from([0.3, 0.5, 0, 1, 0, 0, 0, 0, 0, 0.7, -2, 0]);
     const g = new Float64Array(12);

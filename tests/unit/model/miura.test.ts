@@ -1,5 +1,5 @@
 // Miura-ori: the generator against Schenk & Guest's closed form, and the static equilibrium with rigid-path
-// file angles against the closed-form folded state (NUMERICS.md).
+// file angles against the closed-form folded state (docs/NUMERICS.md §Miura-ori folded state).
 import { describe, expect, it } from 'vitest';
 import { miuraGeometry, miuraOri } from '../../../patterns/generators/miura.ts';
 import { compileModel } from '../../../app/model/compile.ts';

@@ -1,5 +1,5 @@
 // One hinge between two triangles: driven angle, tip-force statics and the small-oscillation frequency
-// (NUMERICS.md "Single crease").
+// (docs/NUMERICS.md §Single crease).
 import { describe, expect, it } from 'vitest';
 import { compileModel } from '../../../app/model/compile.ts';
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';

@@ -47,7 +47,7 @@ describe('linesToFold', () => {
 });
 
 describe('Kresling (Guest & Pellegrino)', () => {
-  it('NUMERICS.md worked example: n 6, R 1, h1 1.6, φ1 80° → φ2 160°, h2 0.577337339079', () => {
+  it('docs/NUMERICS.md §Kresling tower: n 6, R 1, h1 1.6, φ1 80° → φ2 160°, h2 0.577337339079', () => {
     const g = kreslingGeometry({ n: 6, R: 1, h1: 1.6, phi1: (80 * Math.PI) / 180 });
     expect((g.phi2 * 180) / Math.PI).toBeCloseTo(160, 10);
     expect(g.h2).toBeCloseTo(0.577337339079, 11);

@@ -1,7 +1,7 @@
 // Closed Kresling tower (patterns/generators/kreslingTower.ts): a closed, consistently oriented surface whose bar
-// lengths fit both of Guest & Pellegrino's stress-free states (computed here from NUMERICS.md's formulas, not the
-// generator's), state 1 stress-free in the model, and a second equilibrium near state 2 at the soft-crease
-// material — which the default material does not have.
+// lengths fit both of Guest & Pellegrino's stress-free states (computed here from the formulas of docs/NUMERICS.md
+// §Kresling tower, not the generator's), state 1 stress-free in the model, and a second equilibrium near state 2 at
+// the soft-crease material — which the default material does not have.
 import { describe, expect, it } from 'vitest';
 import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel, DEFAULT_PARAMS, evaluate, solveStatic, type OrigamiModel, type Pin, type SolverParams } from '../../../app/model/index.ts';
@@ -10,7 +10,7 @@ import { buildLibrary } from '../../../patterns/generators/library.ts';
 import { KRESLING_TOWER_PARAMS, kreslingTower } from '../../../patterns/generators/kreslingTower.ts';
 
 const n = 6, R = 1, h1 = 1.6, phi1 = (80 * Math.PI) / 180;
-const phi2 = Math.PI + (2 * Math.PI) / n - phi1; // NUMERICS.md: φ1 + φ2 = π + 2π/n
+const phi2 = Math.PI + (2 * Math.PI) / n - phi1; // docs/NUMERICS.md §Kresling tower: φ1 + φ2 = π + 2π/n
 const h2 = Math.sqrt(h1 * h1 + 2 * R * R * (Math.cos(phi2) - Math.cos(phi1))); // 0.577337339079
 const SOFT: SolverParams = { ...DEFAULT_PARAMS, ...KRESLING_TOWER_PARAMS };
 

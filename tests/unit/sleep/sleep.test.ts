@@ -8,6 +8,9 @@ import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';
 import { DEFAULT_PARAMS, type OrigamiModel } from '../../../app/model/types.ts';
+import { evaluate } from '../../../app/model/forces.ts';
+import { solveStatic } from '../../../app/model/staticSolver.ts';
+import { miuraOri } from '../../../patterns/generators/miura.ts';
 import {
   cpuRestSample,
   isAtRest,
@@ -119,6 +122,20 @@ describe('restThresholds', () => {
     const none = restThresholds(m, { EA: 0, kFold: 0, kFacet: 0, kFace: 0 });
     expect(none.kinetic).toBeGreaterThan(0);
     expect(none.residual).toBeGreaterThan(0);
+  });
+
+  test('an exact equilibrium stored in float32 is at rest only under the float32 floor', () => {
+    // Rounding the Newton solution to float32 alone leaves max |F| ≈ 3e-5, 9× the float64 threshold and 50× under
+    // the float32 floor: without the floor a GPU solver could never sleep (docs/NUMERICS.md §Float32 residuals).
+    const model = compileModel(miuraOri({ cellsX: 10, cellsY: 10, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
+    const ref = solveStatic(model, DEFAULT_PARAMS, 50);
+    expect(ref.converged).toBe(true);
+    const f = new Float64Array(3 * model.nodeCount);
+    const stored = Float64Array.from(ref.positions, Math.fround);
+    evaluate(model, DEFAULT_PARAMS, 0.5, stored, f, { creaseAngle: ref.creaseAngles });
+    const sample = cpuRestSample(model.nodeMass, new Float64Array(f.length), f, null);
+    expect(isAtRest(sample, restThresholds(model, DEFAULT_PARAMS))).toBe(false);
+    expect(isAtRest(sample, restThresholds(model, DEFAULT_PARAMS, { float32: true }))).toBe(true);
   });
 });
 

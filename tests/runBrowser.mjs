@@ -1,15 +1,16 @@
 // Runs each browser test file in its own vitest process (a fresh Chromium each), with a time limit per file.
 // Why one process per file: a page left busy by one file must not starve the files after it on a 2-core machine.
-// A file that hits the limit FAILS at once, named, without a retry: the intermittent wedge that once looked like
-// flakiness was a real bug (a health-read wait that spun forever after a load; tests/browser/loadWhileBusy.test.ts),
-// and a hang is never something to run again. A file that fails is still run once more and reported as RETRIED, so
-// flakiness stays visible, until full-suite runs have shown there is none left to absorb (then drop the retry).
-// BROWSER_FILE_LIMIT_S overrides the limit (e.g. a tiny one to see the limit path fail).
+// A failing file fails the run: there is no second try. Hangs fail fast inside a file (harness.ts bounds every
+// page.evaluate); the per-file limit is a backstop that kills the file's whole process tree and names the file.
+// BROWSER_FILE_LIMIT_S overrides the limit (e.g. a tiny one to see the limit path fail); arguments name files to run.
 import { spawn } from 'node:child_process';
 import { readdirSync } from 'node:fs';
 
 const LIMIT_S = Number(process.env.BROWSER_FILE_LIMIT_S ?? 300);
-const files = readdirSync('tests/browser').filter((f) => f.endsWith('.test.ts')).sort();
+const all = readdirSync('tests/browser').filter((f) => f.endsWith('.test.ts')).sort();
+const asked = process.argv.slice(2).map((a) => a.replace(/^tests\/browser\//, ''));
+for (const a of asked) if (!all.includes(a)) throw new Error(`runBrowser: no tests/browser/${a}; files: ${all.join(', ')}`);
+const files = asked.length ? asked : all;
 
 /**
  * One file in its own process group, so that a hit limit kills the whole tree (npx, vitest, Chromium and its
@@ -33,26 +34,25 @@ function run(f) {
     });
   });
 }
-const hitLimit = (r) => r.timedOut;
 let passed = 0;
 const failed = [];
-const retried = [];
+const t0 = Date.now();
 for (const f of files) {
-  let r = await run(f);
-  if (r.status !== 0 && hitLimit(r)) {
-    console.log(`\nbrowser: FAIL ${f} HIT THE ${LIMIT_S} s LIMIT: its process tree was killed; not retried`);
+  const t = Date.now();
+  const r = await run(f);
+  const took = `${((Date.now() - t) / 1000).toFixed(1)} s`;
+  if (r.timedOut) {
+    console.log(`\nbrowser: FAIL ${f} HIT THE ${LIMIT_S} s LIMIT after ${took}: its process tree was killed`);
     failed.push(`${f} (time limit)`);
-    continue;
+  } else if (r.status !== 0) {
+    console.log(`\nbrowser: FAIL ${f} (status ${r.status ?? r.signal}) after ${took}`);
+    failed.push(f);
+  } else {
+    console.log(`browser: ok ${f} in ${took}`);
+    passed++;
   }
-  if (r.status !== 0) {
-    retried.push(f);
-    console.log(`\nbrowser: ${f} failed (status ${r.status}); RETRIED once`);
-    r = await run(f);
-  }
-  if (r.status === 0) passed++;
-  else failed.push(hitLimit(r) ? `${f} (time limit on retry)` : f);
 }
-if (retried.length) console.log(`browser: RETRIED files: ${retried.join(', ')}`);
 if (failed.length) console.log(`browser: FAILED files: ${failed.join(', ')}`);
+console.log(`browser: ${files.length} files in ${((Date.now() - t0) / 1000).toFixed(0)} s`);
 console.log(`browser: ${passed} passed, ${failed.length} failed`);
 process.exit(failed.length ? 1 : 0);

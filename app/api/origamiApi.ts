@@ -87,12 +87,14 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     },
     async pause() {
       useOrigami.getState().setPaused(true);
+      await sim.settled();
     },
     async resume() {
       useOrigami.getState().setPaused(false);
     },
     async reset() {
       sim.reset();
+      await sim.settled();
     },
     async step(n) {
       await sim.step(n);

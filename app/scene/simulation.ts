@@ -159,6 +159,7 @@ export class Simulation {
       const change = settingsChange(prev, next);
       if (change === 'render') this.requestRender();
       else if (change) this.wake(change);
+      if (change && change !== 'solver') this.flush();
     });
   }
 
@@ -249,11 +250,20 @@ export class Simulation {
 
   /** Back to the rest state (pins kept). */
   reset(): void {
+    this.flush();
     this.solver?.reset();
     // The worker posts its reset state; until it lands, draw the rest shape rather than the state before the reset.
     if (this.worker && this.model) this.workerPositions.set(this.model.restPositions);
     this.requestUpload();
     this.wake('reset');
+  }
+
+  /**
+   * Resolves once the solver has handled every call made before this one: at once on the main thread; with a worker,
+   * on its answer to a read (it handles messages in order), so every frame it posted before has arrived and counted.
+   */
+  async settled(): Promise<void> {
+    if (this.worker) await this.worker.readPositions().catch(() => undefined);
   }
 
   /** Per rendered frame: forward changed settings, step unless paused, refresh the texture. No allocation. */
@@ -262,7 +272,7 @@ export class Simulation {
     const s = useOrigami.getState();
     this.sync();
     const now = performance.now();
-    const stepping = !s.paused && s.stepsPerFrame > 0 && !this.sleep.asleep;
+    const stepping = this.loopSteps(s);
     if (this.worker) {
       // The worker steps on its own core; here only its run state (sent on change) and its newest positions.
       this.worker.setRunning(stepping, s.stepsPerFrame, this.sleep.epoch);
@@ -305,7 +315,7 @@ export class Simulation {
   step(n: number): Promise<void> {
     if (!Number.isInteger(n) || n < 0) throw new Error(`step: n must be a non-negative integer, got ${String(n)}`);
     if (!this.ensureSolver() || !this.model) throw new Error('step: no model loaded yet');
-    this.sync();
+    this.flush();
     if (this.worker) {
       const done = this.worker.stepAndWait(n);
       this.wake('step');
@@ -566,6 +576,24 @@ export class Simulation {
       this.fixed.fill(0);
       for (const p of this.pinList) if (!Number.isFinite(p.stiffness ?? Infinity)) this.fixed[p.node] = 1;
     }
+  }
+
+  /**
+   * Forwards the store's settings, and to a worker the loop's run state, now rather than at the next frame: a worker
+   * steps on its own, so a pause, fold or reset must reach it in the order the calls were made.
+   */
+  private flush(): void {
+    if (!this.solver || !this.model || this.solverKind !== useOrigami.getState().solver) return;
+    this.sync();
+    if (this.worker) {
+      const s = useOrigami.getState();
+      this.worker.setRunning(this.loopSteps(s), s.stepsPerFrame, this.sleep.epoch);
+    }
+  }
+
+  /** Whether the frame loop steps the solver: not paused, some steps a frame, not at rest. */
+  private loopSteps(s: { paused: boolean; stepsPerFrame: number }): boolean {
+    return !s.paused && s.stepsPerFrame > 0 && !this.sleep.asleep;
   }
 
   private advance(n: number): void {

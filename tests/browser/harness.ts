@@ -54,6 +54,34 @@ export interface Harness {
   close(): Promise<void>;
 }
 
+/**
+ * A page.evaluate still pending after this long fails its test with a message naming the script it waited on, well
+ * before vitest's per-test limit and the runner's per-file one. BROWSER_EVALUATE_LIMIT_S overrides it.
+ */
+export const EVALUATE_LIMIT_MS = Number(process.env.BROWSER_EVALUATE_LIMIT_S ?? 120) * 1000;
+
+/** Puts the EVALUATE_LIMIT_MS bound on every page.evaluate of `page`; `slowest` keeps the longest one taken. */
+function boundEvaluate(page: Page, slowest: { ms: number; script: string }): void {
+  const evaluate = page.evaluate.bind(page) as (fn: unknown, arg?: unknown) => Promise<unknown>;
+  const bounded = (fn: unknown, arg?: unknown): Promise<unknown> => {
+    const script = String(fn).replace(/\s+/g, ' ').slice(0, 200);
+    const t0 = Date.now();
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const limit = new Promise<never>((_, reject) => {
+      timer = setTimeout(
+        () => reject(new Error(`page.evaluate still pending after ${EVALUATE_LIMIT_MS / 1000} s, waiting on: ${script}`)),
+        EVALUATE_LIMIT_MS,
+      );
+    });
+    return Promise.race([evaluate(fn, arg), limit]).finally(() => {
+      clearTimeout(timer);
+      const ms = Date.now() - t0;
+      if (ms > slowest.ms) Object.assign(slowest, { ms, script });
+    });
+  };
+  page.evaluate = bounded as Page['evaluate'];
+}
+
 export function chromiumPath(): string {
   return process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 }
@@ -99,12 +127,14 @@ export async function startHarness(options: HarnessOptions = {}): Promise<Harnes
   }
   const viewport = options.viewport ?? { width: 800, height: 600 };
   const pages: Page[] = [];
+  const slowest = { ms: 0, script: '' };
 
   return {
     baseUrl,
     browser,
     async openPage(path: string): Promise<TestPage> {
       const page = await browser.newPage({ viewport });
+      boundEvaluate(page, slowest);
       pages.push(page);
       const errors: string[] = [];
       page.on('console', (msg) => {
@@ -124,6 +154,8 @@ export async function startHarness(options: HarnessOptions = {}): Promise<Harnes
       return page.screenshot({ path: resolve(artifactsDir, `${name}.png`) });
     },
     async close(): Promise<void> {
+      // How near the bound the file came: what to look at before raising EVALUATE_LIMIT_MS.
+      if (slowest.ms > 0) console.log(`[harness] slowest page.evaluate ${(slowest.ms / 1000).toFixed(1)} s: ${slowest.script.slice(0, 100)}`);
       for (const p of pages) await p.close().catch(() => undefined);
       await browser.close().catch(() => undefined);
       await closeServer(server);

@@ -30,6 +30,8 @@ export interface OrigamiState {
   lastError: string | null;
   /** World position (metres, y-up) of the sheet's centre: origin on the desktop, table height in XR. */
   placement: readonly [number, number, number];
+  /** An import running off the main thread (Simulation.loadAsync): what, which stage, how far; null when none. */
+  importing: ImportStatus | null;
 
   setFoldPercent(p: number): void;
   setParams(p: Partial<SolverParams>): void;
@@ -40,6 +42,14 @@ export interface OrigamiState {
   setCurrent(c: LoadedPattern): void;
   setError(message: string | null): void;
   setPlacement(p: readonly [number, number, number]): void;
+  setImporting(i: ImportStatus | null): void;
+}
+
+export interface ImportStatus {
+  name: string;
+  stage: string;
+  /** 0 … 100. */
+  percent: number;
 }
 
 /**
@@ -84,6 +94,7 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   current: null,
   lastError: null,
   placement: [0, 0, 0],
+  importing: null,
 
   setFoldPercent: (p) => {
     const v = clampFoldPercent(p);
@@ -109,4 +120,5 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
     if (!p.every((v) => Number.isFinite(v))) throw new Error(`placement must be 3 finite numbers, got ${JSON.stringify(p)}`);
     set({ placement: [p[0], p[1], p[2]] });
   },
+  setImporting: (i) => set({ importing: i }),
 }));

@@ -21,7 +21,8 @@ export interface LoadSummary {
 export interface OrigamiApi {
   /** Resolves when the app has a renderer, a model, and has drawn a frame. */
   ready(): Promise<void>;
-  load(text: string, format?: PatternFormat): Promise<LoadSummary>;
+  /** Imports in a Web Worker; `allowLarge` lifts the size limit (Simulation.MAX_IMPORT_CHARS). */
+  load(text: string, format?: PatternFormat, options?: { allowLarge?: boolean }): Promise<LoadSummary>;
   /** An example of the built-in library by id (patterns/index.ts). */
   loadExample(id: string): Promise<LoadSummary>;
   setFoldPercent(p: number): Promise<void>;
@@ -61,11 +62,11 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
   };
   return {
     ready: () => sim.ready,
-    async load(text, format) {
+    async load(text, format, options) {
       if (format !== undefined && !FORMATS.includes(format)) {
         throw new Error(`load: format must be one of ${FORMATS.join(', ')}, got ${JSON.stringify(format)}`);
       }
-      sim.load(text, { format, filename: format ? `pattern.${format}` : undefined });
+      await sim.loadAsync(text, { format, filename: format ? `pattern.${format}` : undefined, allowLarge: options?.allowLarge === true });
       return summary();
     },
     async loadExample(id) {

@@ -16,7 +16,12 @@ export interface ImportOptions {
   format?: PatternFormat;
   /** Merge distance for the cleaning stage (its default when absent). */
   epsilon?: number;
+  /** Told as each stage starts (progress for a long import). */
+  onStage?: (stage: ImportStage) => void;
 }
+
+/** The stages of an import, in order: the format's reader and the FOLD checks, then cleaning. */
+export type ImportStage = 'parse' | 'clean';
 
 const IMPORTERS: Record<PatternFormat, (text: string, source: string) => ImportResult<FoldFile>> = {
   fold: (text, source) => parseFold(text, source),
@@ -32,11 +37,13 @@ const IMPORTERS: Record<PatternFormat, (text: string, source: string) => ImportR
 export function importPattern(text: string, opts: ImportOptions = {}): ImportResult<CreasePattern> {
   const format = opts.format ?? detectFormat(text, opts.filename);
   const source = opts.filename ?? `input.${format}`;
+  opts.onStage?.('parse');
   const imported = IMPORTERS[format](text, source);
   const checked = format === 'fold' ? imported : validateFold(imported.fold, source);
   // cleanPattern picks its default merge distance by the source's extension: give it the detected format's
   // when the name says otherwise (a sniffed "drawing.txt", or "stdin").
   const cleanSource = source.toLowerCase().endsWith(`.${format}`) ? source : format;
+  opts.onStage?.('clean');
   const cleaned = cleanPattern(checked.fold, { epsilon: opts.epsilon, source: cleanSource });
   const warnings = [...imported.warnings, ...(checked === imported ? [] : checked.warnings), ...cleaned.warnings];
   return { fold: cleaned.fold, warnings: warnings.map((w) => (w.startsWith(source) ? w : `${source}: ${w}`)) };

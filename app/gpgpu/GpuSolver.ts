@@ -195,8 +195,8 @@ export class GpuSolver implements Solver, PositionSource {
 
   // ---- Solver ----
   load(model: OrigamiModel): void {
+    const packed = packModel(model); // may throw: the model loaded before stays whole until this succeeds
     this.disposeModel();
-    const packed = packModel(model);
     const tex = (p: PackedModel[keyof PackedModel]) => {
       if (typeof p === 'number') throw new Error('unreachable');
       return dataTexture(p.data, p.layout.width, p.layout.height);

@@ -12,13 +12,14 @@ import { CpuPositionSource } from './cpuPositionSource';
 import type { WorkerFrame } from '../worker/protocol';
 import type { WorkerKind } from '../worker/protocol';
 import type { WorkerSolver } from '../worker/workerSolver';
+import type { CreasePattern } from '../fold/types';
+import { createImportClient, ImportCancelled, type ImportJob } from '../worker/importClient';
+import { importAndCompile } from '../worker/importProtocol';
 import {
-  compileModel,
   createCpuSolver,
   createCpuWorkerSolver,
   hasGpuSolver,
   hasWorker,
-  importPattern,
   SOLVERS,
   type GpuSolverLike,
 } from './deps';
@@ -107,6 +108,9 @@ export class Simulation {
   /** frame() asked for the next frame (the loop runs): a worker frame arriving then needs no extra request. */
   private looping = false;
   private readonly cpuSource = new CpuPositionSource();
+  private readonly importer = createImportClient();
+  /** Imports asked for by loadAsync and not yet ended (the running one and those queued behind it). */
+  private readonly importJobs = new Set<ImportJob>();
   private model: OrigamiModel | null = null;
   /** Pins keyed by node, internal frame. */
   private readonly pins = new Map<number, Pin>();
@@ -202,32 +206,87 @@ export class Simulation {
    * Imports and compiles a pattern; on success it replaces the current one, on failure the error (plain words,
    * naming the file/field/index) goes to the store and is thrown, and the previous model stays.
    */
-  load(text: string, opts: { filename?: string; format?: PatternFormat; id?: string | null } = {}): OrigamiModel {
-    const store = useOrigami.getState();
-    const filename = opts.filename ?? (opts.format ? `pattern.${opts.format}` : undefined);
+  load(text: string, opts: LoadOptions = {}): OrigamiModel {
+    const filename = loadName(opts);
     try {
-      if (typeof text !== 'string' || text.length === 0) throw new Error('load: expected the file contents as a non-empty string');
-      const { fold, warnings } = importPattern(text, { filename, format: opts.format });
-      const model = compileModel(fold);
-      if (model.nodeCount === 0) throw new Error(`${filename ?? 'pattern'}: it has no vertices`);
-      this.model = model;
-      this.pins.clear();
-      this.pinsDirty = true;
-      store.setCurrent({ id: opts.id ?? null, name: filename ?? 'pattern', pattern: fold, model, warnings });
-      this.cpuSource.resize(model.nodeCount);
-      this.beamStrainScratch = new Float64Array(model.beamCount);
-      this.nodeStrainScratch = new Float64Array(model.nodeCount);
-      this.cpuSource.upload(model.restPositions);
-      this.workerPositions = Float64Array.from(model.restPositions);
-      this.fixed = new Uint8Array(model.nodeCount);
-      if (this.solver) this.loadIntoSolver();
-      this.wake('load');
-      return model;
+      checkText(text, filename, true);
+      const { fold, model, warnings } = importAndCompile(text, { filename, format: opts.format });
+      return this.install(fold, model, warnings, filename, opts.id ?? null);
     } catch (e) {
-      const message = describeError(e, filename);
-      store.setError(message);
-      throw new Error(message);
+      throw this.loadFailed(e, filename);
     }
+  }
+
+  /**
+   * As load(), with the import and compile in a Web Worker, so the page keeps drawing through a huge or hostile file;
+   * the store's `importing` shows its progress and cancelImport() ends it. Loads take effect in the order asked.
+   * Text over MAX_IMPORT_CHARS is refused unless `allowLarge`.
+   */
+  async loadAsync(text: string, opts: LoadOptions & { allowLarge?: boolean } = {}): Promise<OrigamiModel> {
+    const filename = loadName(opts);
+    const name = filename ?? 'pattern';
+    const store = useOrigami.getState();
+    try {
+      checkText(text, filename, opts.allowLarge ?? false);
+      const job = this.importer.run(text, { filename, format: opts.format }, (p) => {
+        if (this.importJobs.has(job)) useOrigami.getState().setImporting({ name, ...p });
+      });
+      this.importJobs.add(job);
+      store.setImporting({ name, stage: 'parse', percent: 0 });
+      try {
+        const { fold, model, warnings } = await job.promise;
+        return this.install(fold, model, warnings, filename, opts.id ?? null);
+      } finally {
+        this.importJobs.delete(job);
+        if (this.importJobs.size === 0) useOrigami.getState().setImporting(null);
+      }
+    } catch (e) {
+      if (e instanceof ImportCancelled) throw e; // the user asked for it: nothing for the banner
+      throw this.loadFailed(e, filename);
+    }
+  }
+
+  /** Ends every import in progress or queued (their loadAsync promises reject); the model shown stays. */
+  cancelImport(): void {
+    for (const job of this.importJobs) job.cancel();
+  }
+
+  /**
+   * Shows a compiled pattern. The solver takes the new model first: if it refuses (a texture too large, a driver
+   * error), it is given the previous one back and the previous model stays.
+   */
+  private install(fold: CreasePattern, model: OrigamiModel, warnings: string[], filename: string | undefined, id: string | null): OrigamiModel {
+    if (model.nodeCount === 0) throw new Error(`${filename ?? 'pattern'}: it has no vertices`);
+    const previous = this.model;
+    if (this.solver) {
+      this.releaseGpuReads();
+      try {
+        this.solver.load(model);
+      } catch (e) {
+        if (previous) this.loadIntoSolver();
+        throw e;
+      }
+    }
+    this.model = model;
+    this.pins.clear();
+    this.pinsDirty = true;
+    useOrigami.getState().setCurrent({ id, name: filename ?? 'pattern', pattern: fold, model, warnings });
+    this.cpuSource.resize(model.nodeCount);
+    this.beamStrainScratch = new Float64Array(model.beamCount);
+    this.nodeStrainScratch = new Float64Array(model.nodeCount);
+    this.cpuSource.upload(model.restPositions);
+    this.workerPositions = Float64Array.from(model.restPositions);
+    this.fixed = new Uint8Array(model.nodeCount);
+    if (this.solver) this.afterSolverLoad();
+    this.wake('load');
+    return model;
+  }
+
+  /** A load failed: the message (plain words, naming the file) goes to the banner and is returned as the error. */
+  private loadFailed(e: unknown, filename: string | undefined): Error {
+    const message = describeError(e, filename);
+    useOrigami.getState().setError(message);
+    return new Error(message);
   }
 
   /** The desktop view registers how to put a vertex on screen (for screenPoint and UI automation). */
@@ -539,9 +598,13 @@ export class Simulation {
   }
 
   private loadIntoSolver(): void {
-    const solver = this.solver!;
     this.releaseGpuReads();
-    solver.load(this.model!);
+    this.solver!.load(this.model!);
+    this.afterSolverLoad();
+  }
+
+  /** The solver has just taken this.model: forward every setting and pin again, and draw its state. */
+  private afterSolverLoad(): void {
     this.recoveriesSeen = this.gpu ? this.gpu.health.recoveries : 0;
     this.appliedFold = NaN;
     this.appliedParams = null;
@@ -743,6 +806,31 @@ export class Simulation {
     u.uTexWidth.value = src.textureWidth;
     u.uStrain.value = src.strainTexture;
     u.uStrainOn.value = useOrigami.getState().strain && src.strainTexture !== null;
+  }
+}
+
+/** Options of Simulation.load: the name in messages, the format (detected when absent), the example id. */
+export interface LoadOptions {
+  filename?: string;
+  format?: PatternFormat;
+  id?: string | null;
+}
+
+/** Text above this many characters is refused by loadAsync unless asked for (about 32 MB of ASCII). */
+export const MAX_IMPORT_CHARS = 32 * 1024 * 1024;
+
+function loadName(opts: LoadOptions): string | undefined {
+  return opts.filename ?? (opts.format ? `pattern.${opts.format}` : undefined);
+}
+
+function checkText(text: unknown, filename: string | undefined, allowLarge: boolean): asserts text is string {
+  if (typeof text !== 'string' || text.length === 0) throw new Error('load: expected the file contents as a non-empty string');
+  if (!allowLarge && text.length > MAX_IMPORT_CHARS) {
+    const mb = (n: number) => `${(n / (1024 * 1024)).toFixed(1)} MB`;
+    throw new Error(
+      `${filename ?? 'pattern'}: ${mb(text.length)} is over the ${mb(MAX_IMPORT_CHARS)} import limit (so large a pattern ` +
+        'may take minutes); choose "Import anyway" to load it (API: load(text, format, { allowLarge: true }))',
+    );
   }
 }
 

@@ -1,5 +1,6 @@
-// The desktop's DOM overlays over the canvas: live figures, the strain legend, import warnings and the paste dialog.
+// The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, and the paste dialog.
 import { StrainLegend } from '../scene/StrainLegend';
+import { ImportStatus } from './ImportStatus';
 import { ImportWarnings } from './ImportWarnings';
 import { PasteDialog } from './PasteDialog';
 import { StatsOverlay } from './StatsOverlay';
@@ -13,6 +14,7 @@ export function DesktopOverlays() {
       <StatsOverlay />
       <StrainLegend />
       <ImportWarnings />
+      <ImportStatus />
       <PasteDialog open={pasteOpen} onClose={() => setPasteOpen(false)} />
     </>
   );

@@ -1,7 +1,8 @@
-// Drop a crease pattern file (.fold .svg .cp .opx) anywhere on the window to load it. Errors go to the
-// banner (Simulation.load puts them in the store); the previous model stays.
+// Drop a crease pattern file (.fold .svg .cp .opx) anywhere on the window to load it (importUserText: off the main
+// thread, with progress). Errors go to the banner; the previous model stays.
 import { useEffect, useState } from 'react';
 import { simulation } from '../scene/simulation';
+import { importUserText } from './importUserText';
 
 export function FileDrop() {
   const [over, setOver] = useState(false);
@@ -18,13 +19,7 @@ export function FileDrop() {
       e.preventDefault();
       setOver(false);
       file.text().then(
-        (text) => {
-          try {
-            simulation.load(text, { filename: file.name });
-          } catch {
-            // Already on the error banner.
-          }
-        },
+        (text) => void importUserText(text, { filename: file.name }),
         (err: Error) => simulation.reportError(`${file.name}: could not be read (${err.message})`),
       );
     };

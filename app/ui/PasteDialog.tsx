@@ -2,19 +2,16 @@
 // A bad paste shows its error on the banner and the dialog stays open with the text, the model stays.
 import { useState } from 'react';
 import type { PatternFormat } from '../fold/types';
-import { simulation } from '../scene/simulation';
+import { importUserText } from './importUserText';
 
 export function PasteDialog({ open, onClose }: { open: boolean; onClose: () => void }) {
   const [text, setText] = useState('');
   const [format, setFormat] = useState<PatternFormat | 'auto'>('auto');
   if (!open) return null;
   const load = () => {
-    try {
-      simulation.load(text, format === 'auto' ? { filename: 'pasted pattern' } : { format, filename: `pasted.${format}` });
-      onClose();
-    } catch {
-      // On the error banner already.
-    }
+    const opts = format === 'auto' ? { filename: 'pasted pattern' } : { format, filename: `pasted.${format}` };
+    // Closes once the pattern shows; on failure the banner says why and the text stays here.
+    void importUserText(text, opts).then((shown) => shown && onClose());
   };
   return (
     <div

@@ -1,5 +1,6 @@
 // The "open file" button: a file picker for every supported format; the file is loaded like a dropped one.
 import { simulation } from '../scene/simulation';
+import { importUserText } from './importUserText';
 
 export const PATTERN_ACCEPT = '.fold,.svg,.cp,.opx,application/json,image/svg+xml';
 
@@ -14,13 +15,7 @@ export function openPatternFile(): void {
     input.remove();
     if (!file) return;
     file.text().then(
-      (text) => {
-        try {
-          simulation.load(text, { filename: file.name });
-        } catch {
-          // On the error banner already; the previous model stays.
-        }
-      },
+      (text) => void importUserText(text, { filename: file.name }),
       (err: Error) => simulation.reportError(`${file.name}: could not be read (${err.message})`),
     );
   });

@@ -1,0 +1,54 @@
+// While a pattern imports off the main thread: its name, stage and progress, and a Cancel. Before a file over the
+// size limit starts: how large it is, "Import anyway" or Cancel.
+import { simulation, MAX_IMPORT_CHARS } from '../scene/simulation';
+import { useOrigami } from '../store';
+import { confirmLargeImport, dismissLargeImport, useLargeImport } from './importUserText';
+
+const STAGE_WORDS: Record<string, string> = { parse: 'reading', clean: 'cleaning and triangulating', compile: 'building the model' };
+
+const boxStyle = {
+  position: 'fixed',
+  left: '50%',
+  top: 16,
+  transform: 'translateX(-50%)',
+  padding: '10px 14px',
+  background: '#2a2f38',
+  color: '#eee',
+  borderRadius: 8,
+  boxShadow: '0 6px 24px rgba(0,0,0,0.5)',
+  font: '13px system-ui, sans-serif',
+  display: 'flex',
+  gap: 10,
+  alignItems: 'center',
+  zIndex: 1200,
+} as const;
+
+const megabytes = (chars: number) => `${(chars / (1024 * 1024)).toFixed(1)} MB`;
+
+export function ImportStatus() {
+  const importing = useOrigami((s) => s.importing);
+  const large = useLargeImport();
+  if (large.name !== null) {
+    return (
+      <div role="dialog" aria-label="Large file" data-testid="import-large" style={boxStyle}>
+        <span>{`${large.name} is ${megabytes(large.chars)}, over the ${megabytes(MAX_IMPORT_CHARS)} limit; importing it may take minutes.`}</span>
+        <button type="button" onClick={() => void confirmLargeImport()}>
+          Import anyway
+        </button>
+        <button type="button" onClick={dismissLargeImport}>
+          Cancel
+        </button>
+      </div>
+    );
+  }
+  if (!importing) return null;
+  return (
+    <div role="status" data-testid="import-progress" style={boxStyle}>
+      <span>{`Importing ${importing.name}: ${STAGE_WORDS[importing.stage] ?? importing.stage} (${Math.round(importing.percent)} %)`}</span>
+      <progress max={100} value={importing.percent} style={{ width: 120 }} />
+      <button type="button" onClick={() => simulation.cancelImport()}>
+        Cancel
+      </button>
+    </div>
+  );
+}

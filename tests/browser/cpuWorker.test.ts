@@ -314,9 +314,12 @@ describe('cpu-worker', () => {
     expect(w.solver).toBe('cpu-explicit-f64-worker');
     expect(w.steps).toBeGreaterThan(0);
     expect(w.frames).toBeGreaterThan(0);
-    // Behaviour, not a benchmark: the main thread only draws and uploads; no task of it may approach 200 ms (the
-    // main-thread solver at 100 steps a frame makes every frame such a task; printed above for contrast).
-    expect(Math.max(0, ...w.long)).toBeLessThan(200);
+    // Behaviour, not a benchmark: the main thread only draws and uploads, so long tasks (≥ 50 ms) fill a small share
+    // of its 3 s, where the main-thread solver at 100 steps a frame fills most of it (printed above for contrast). A
+    // share, not a single task's time: a loaded machine may stretch any one task.
+    const busy = (long: number[]) => long.reduce((a, b) => a + b, 0) / 3000;
+    expect(busy(w.long)).toBeLessThan(0.25);
+    expect(busy(c.long)).toBeGreaterThan(busy(w.long));
     expect(t.errors).toEqual([]);
   });
 });

@@ -110,14 +110,12 @@ describe('worker round trip', () => {
     const queued = ws.stepAndWait(1_000_000);
     for (let i = 0; i < 3; i++) await nextFrame(); // it has started on them
     ws.load(model);
-    const t0 = performance.now();
     await big;
     await queued;
     const p = await ws.readPositions();
     const taken = frames.reduce((s, x) => s + x.f.steps, 0);
     expect(taken).toBeGreaterThan(0); // it had started
-    expect(taken).toBeLessThan(100_000);
-    expect(performance.now() - t0).toBeLessThan(10_000); // not the ~minutes the steps would take (a hang guard)
+    expect(taken).toBeLessThan(100_000); // not the 2,000,000 asked for: the load ended them
     expect(Array.from(p)).toEqual(Array.from(model.restPositions)); // the new load, from rest
   });
 

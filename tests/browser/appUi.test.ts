@@ -60,8 +60,10 @@ describe('pattern input', () => {
   test('non-fatal import problems are shown in plain words (an SVG line in an unknown colour is skipped and named)', async () => {
     await paste(GOOD_SVG.replace('</svg>', '  <line x1="0" y1="30" x2="100" y2="30" stroke="#808080"/>\n</svg>'));
     const box = t.page.getByTestId('import-warnings');
-    await expect.poll(() => box.isVisible()).toBe(true);
-    expect(await box.innerText()).toMatch(/skipped 1 element.*#808080/s);
+    // The import runs in a worker: the box may still show the previous paste's warnings for a moment.
+    await expect
+      .poll(() => box.innerText(), { message: 'waiting for the warnings of this paste' })
+      .toMatch(/skipped 1 element.*#808080/s);
     // The skipped line did not become a crease: still the one-valley square.
     expect((await stats()).nodes).toBe(6);
     await box.getByRole('button', { name: 'Dismiss warnings' }).click();

@@ -3,7 +3,8 @@
 // the position update compensated (Kahan) so that the slow creep near rest is not lost to rounding.
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
-import { timeStep } from '../model/dt.ts';
+import { dtRule, pullTimeStep, type DtRule } from '../model/dt.ts';
+import { blowUpBound } from '../model/blowUp.ts';
 import creaseShader from '../shaders/crease.frag.glsl?raw';
 import nodeShader from '../shaders/node.frag.glsl?raw';
 import copyShader from '../shaders/copy.frag.glsl?raw';
@@ -80,6 +81,14 @@ export class GpuSolver implements Solver, PositionSource {
   protected foldFraction = 0;
   protected loaded: Loaded | null = null;
   private dt = 0;
+  /** The dt rule's model/params part (setParams); the pulls join it on setPins (app/model/dt.ts). */
+  private dtRule: DtRule | null = null;
+  private dtPins: readonly Pin[] = [];
+  /** Pull (node, |k|) pairs of the last setPins, to tell a changed set of pulls from moved targets. */
+  private pullKey = new Float64Array(0);
+  private pullKeyLength = 0;
+  /** A health check came back bad at the floor scale: the state is at rest and step() does nothing until reset(). */
+  private halted = false;
   private strainEnabled = false;
   protected strainFresh = false;
   private pinsToSnap = false;
@@ -224,9 +233,9 @@ export class GpuSolver implements Solver, PositionSource {
     const state = new PingPong(nodeLayout.width, nodeLayout.height, compensated ? 3 : 2);
     const crease = new PingPong(creaseLayout.width, creaseLayout.height, 3);
     // Blow-up bound: far outside anything a sheet of this size reaches by folding or pulling.
-    const bound = 1e3 * Math.max(1, packed.extent);
+    const bound = blowUpBound(packed.extent);
     const health = new HealthMonitor(
-      this.renderer, nodeLayout, creaseLayout, model.nodeCount, bound, this.copy2, this.copy1,
+      this.renderer, nodeLayout, creaseLayout, model.nodeCount, model.creaseCount, bound, this.copy2, this.copy1,
       textures.zero, textures.creaseZero,
     );
     this.loaded = {
@@ -234,6 +243,8 @@ export class GpuSolver implements Solver, PositionSource {
       strain: null,
       pins: new PinTable(packed.nodeInfo.data, textures.info as DataTexture),
     };
+    this.dtPins = [];
+    this.pullKeyLength = 0;
     if (this.strainEnabled) this.loaded.strain = makeFloatTarget(nodeLayout.width, nodeLayout.height);
     this.setParams({});
     this.reset();
@@ -242,7 +253,8 @@ export class GpuSolver implements Solver, PositionSource {
   setParams(params: Partial<SolverParams>): void {
     this.params = { ...this.params, ...params };
     if (!this.loaded) return;
-    this.dt = timeStep(this.loaded.model, this.params);
+    this.dtRule = dtRule(this.loaded.model, this.params);
+    this.dt = pullTimeStep(this.dtRule, this.loaded.model, this.dtPins);
     this.loaded.health.clearAdaptation();
   }
 
@@ -263,6 +275,31 @@ export class GpuSolver implements Solver, PositionSource {
     l.pins.set(pins);
     // As the CPU solver does: a fixed pin moves its node at once, not one step later.
     this.pinsToSnap = l.pins.hasFixed;
+    this.dtPins = pins.slice();
+    if (this.dtRule) this.dt = pullTimeStep(this.dtRule, l.model, this.dtPins);
+    if (this.pullsChanged(pins)) l.health.unlockAdaptation();
+  }
+
+  /** Whether the (node, |k|) pulls differ from the last call's (moving a target is no change); records them. */
+  private pullsChanged(pins: readonly Pin[]): boolean {
+    let n = 0;
+    let changed = false;
+    for (let i = 0; i < pins.length; i++) {
+      const k = Math.abs(pins[i].stiffness ?? Infinity);
+      if (!Number.isFinite(k)) continue;
+      if (2 * n + 2 > this.pullKey.length) {
+        const grown = new Float64Array(Math.max(8, 2 * this.pullKey.length));
+        grown.set(this.pullKey);
+        this.pullKey = grown;
+      }
+      if (n >= this.pullKeyLength || this.pullKey[2 * n] !== pins[i].node || this.pullKey[2 * n + 1] !== k) changed = true;
+      this.pullKey[2 * n] = pins[i].node;
+      this.pullKey[2 * n + 1] = k;
+      n++;
+    }
+    if (n !== this.pullKeyLength) changed = true;
+    this.pullKeyLength = n;
+    return changed;
   }
 
   /** Whether strainTexture is computed (a pass per step() call, not per step). */
@@ -282,7 +319,7 @@ export class GpuSolver implements Solver, PositionSource {
 
   step(n: number): void {
     const l = this.loaded;
-    if (!l || n <= 0) return;
+    if (!l || n <= 0 || this.halted) return;
     this.compute(() => {
       if (this.pinsToSnap) {
         this.runPinSnap(l);
@@ -292,7 +329,7 @@ export class GpuSolver implements Solver, PositionSource {
         this.runStep(l);
         this.steps++;
         if (this.steps % this.healthInterval === 0) {
-          l.health.check(l.state, l.crease, this.steps, () => this.restore(l));
+          l.health.check(l.state, l.crease, this.steps, (verdict) => (verdict === 'halt' ? this.halt(l) : this.restore(l)));
         }
         if (this.restListener && this.steps % this.restInterval === 0) this.runRestCheck(l);
       }
@@ -351,6 +388,7 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   reset(): void {
+    this.halted = false;
     const l = this.loaded;
     if (!l) return;
     this.compute(() => {
@@ -531,6 +569,13 @@ export class GpuSolver implements Solver, PositionSource {
       l.health.restoreInto(l.state, l.crease, this.stateCopy(l), this.copy3);
       if (l.pins.hasFixed) this.runPinSnap(l);
     });
+  }
+
+  /** Unstable even at the floor scale: back to rest, and no steps until reset() (the host pauses and says so). */
+  protected halt(l: Loaded): void {
+    if (this.loaded !== l) return;
+    this.reset();
+    this.halted = true;
   }
 
   /** The copy pass that fills every state attachment (the compensation, when there is one, with zero). */

@@ -1,8 +1,9 @@
-// Numerical health on the GPU: every K steps a reduction pyramid (state → … → 1×1) flags NaN/Inf or blow-up; a
-// snapshot of the state is kept ON THE GPU only when that flag is clean (a conditional copy, no readback), so the
-// snapshot is always the last good state. The 1×1 flag is read back asynchronously; when it comes back bad the
-// solver restores the snapshot with zero velocity, halves dt. (It does not raise the damping: the beams'
-// damping is applied explicitly, so more of it shrinks the stable step instead of helping — docs/STRESS.md.)
+// Numerical health on the GPU: every K steps a reduction pyramid (state → … → 1×1) flags NaN/Inf or blow-up in the
+// node state and NaN/Inf in the crease angles; a snapshot of both is kept ON THE GPU only when that flag is clean (a
+// conditional copy, no readback), so the snapshot is always the last good state. The 1×1 flag is read back
+// asynchronously; when it comes back bad the solver restores the snapshot with zero velocity and halves dt, or, at
+// the floor, halts at rest (dtAdaptation.ts, which also restores dt after clean runs). (It does not raise the
+// damping: the beams' damping is applied explicitly, so more of it shrinks the stable step — docs/STRESS.md.)
 import type { WebGLRenderer, WebGLRenderTarget, Texture } from 'three';
 import blockShader from '../shaders/healthBlock.frag.glsl?raw';
 import reduceShader from '../shaders/reduceMax.frag.glsl?raw';
@@ -10,6 +11,7 @@ import copyShader from '../shaders/copy.frag.glsl?raw';
 import { FullScreenPass } from './FullScreenPass.ts';
 import { makeFloatTarget, PingPong } from './PingPong.ts';
 import type { TextureLayout } from './textureLayout.ts';
+import { DtAdaptation, type BadVerdict } from './dtAdaptation.ts';
 
 export interface SolverHealth {
   /** Health flags read back so far. */
@@ -18,9 +20,10 @@ export interface SolverHealth {
   recoveries: number;
   /** Solver step count at the check that last came back bad (−1: never). */
   lastBadStep: number;
-  /** Multiplies the paper's dt; halved on each recovery (floor 1/1024). */
+  /** Multiplies the paper's dt; halved on each recovery, doubled back after clean runs (dtAdaptation.ts). */
   dtScale: number;
-  /** Damping ratio ζ is at least this; raised on each recovery. */
+  /** Times a check came back bad at the floor scale: the solver went back to rest and halted until reset(). */
+  halts: number;
   /** Largest |coordinate| of any node at the last clean check (internal frame). */
   maxAbsPosition: number;
 }
@@ -29,6 +32,7 @@ const BLOCK = 8;
 
 export class HealthMonitor {
   readonly state: SolverHealth = freshHealth();
+  readonly adaptation = new DtAdaptation();
   private readonly levels: WebGLRenderTarget[] = [];
   private readonly blockPass: FullScreenPass;
   private readonly reducePass: FullScreenPass;
@@ -47,21 +51,27 @@ export class HealthMonitor {
     nodeLayout: TextureLayout,
     creaseLayout: TextureLayout,
     private readonly nodeCount: number,
+    creaseCount: number,
     private readonly bound: number,
     private readonly copy2: FullScreenPass,
     private readonly copy1: FullScreenPass,
     private readonly nodeZero: Texture,
     private readonly creaseZero: Texture,
   ) {
-    let w = nodeLayout.width;
-    let h = nodeLayout.height;
+    // Level 0 covers the node and the crease textures alike (each texel scans a tile of both).
+    let w = Math.max(nodeLayout.width, creaseLayout.width);
+    let h = Math.max(nodeLayout.height, creaseLayout.height);
     do {
       w = Math.ceil(w / BLOCK);
       h = Math.ceil(h / BLOCK);
       this.levels.push(makeFloatTarget(w, h));
     } while (w > 1 || h > 1);
     const u = () => ({ value: null as unknown });
-    this.blockPass = new FullScreenPass(blockShader, { uPos: u(), uVel: u(), uCount: { value: 0 }, uBound: { value: 0 } }, { BLOCK });
+    this.blockPass = new FullScreenPass(
+      blockShader,
+      { uPos: u(), uVel: u(), uAngle: u(), uCount: { value: 0 }, uCreaseCount: { value: creaseCount }, uBound: { value: 0 } },
+      { BLOCK },
+    );
     this.reducePass = new FullScreenPass(reduceShader, { uSrc: u() }, { BLOCK });
     const sel = () => ({ uSrc0: u(), uSrc1: u(), uOld0: u(), uOld1: u(), uFlag: u() });
     this.select2 = new FullScreenPass(copyShader, sel(), { OUTPUTS: 2, SELECT: 1 });
@@ -82,14 +92,21 @@ export class HealthMonitor {
 
   /** Clears the dt adaptation (new parameters get a fresh start). */
   clearAdaptation(): void {
+    this.adaptation.clear();
     this.state.dtScale = 1;
   }
 
+  /** Forgets past failures (the pulls changed), keeping the scale: it climbs back by clean runs. */
+  unlockAdaptation(): void {
+    this.adaptation.unlock();
+  }
+
   /** Runs the reduction and the conditional snapshot; reads the flag back asynchronously. */
-  check(state: PingPong, crease: PingPong, step: number, onBad: () => void): void {
+  check(state: PingPong, crease: PingPong, step: number, onBad: (verdict: BadVerdict) => void): void {
     const bu = this.blockPass.uniforms;
     bu.uPos.value = state.read.textures[0];
     bu.uVel.value = state.read.textures[1];
+    bu.uAngle.value = crease.read.textures[0];
     bu.uCount.value = this.nodeCount;
     bu.uBound.value = this.bound;
     this.blockPass.run(this.renderer, this.levels[0]);
@@ -109,13 +126,18 @@ export class HealthMonitor {
         if (epoch !== this.epoch) return;
         this.pending = null;
         this.state.checks++;
+        const a = this.adaptation;
         if (this.flagBuffer[0] > 0) {
-          this.state.recoveries++;
           this.state.lastBadStep = step;
-          this.state.dtScale = Math.max(this.state.dtScale / 2, 1 / 1024);
-          onBad();
+          const verdict = a.bad();
+          if (verdict === 'halt') this.state.halts++;
+          else this.state.recoveries++;
+          this.state.dtScale = a.scale;
+          onBad(verdict);
         } else {
           this.state.maxAbsPosition = this.flagBuffer[1];
+          a.clean();
+          this.state.dtScale = a.scale;
         }
       })
       .catch(() => {
@@ -175,5 +197,5 @@ export class HealthMonitor {
 }
 
 function freshHealth(): SolverHealth {
-  return { checks: 0, recoveries: 0, lastBadStep: -1, dtScale: 1, maxAbsPosition: 0 };
+  return { checks: 0, recoveries: 0, lastBadStep: -1, dtScale: 1, halts: 0, maxAbsPosition: 0 };
 }

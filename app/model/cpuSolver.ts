@@ -3,7 +3,7 @@
 // is held to.
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import { evaluate, type ForceEvaluator } from './forces.ts';
-import { timeStep } from './dt.ts';
+import { dtRule, pullTimeStep, type DtRule } from './dt.ts';
 import { CpuSolverBase } from './cpuSolverBase.ts';
 
 export class CpuSolver extends CpuSolverBase implements Solver {
@@ -13,6 +13,9 @@ export class CpuSolver extends CpuSolverBase implements Solver {
   // Fixed pins as given: no validation here (FireSolver has it).
   private fixedNode = new Int32Array(0);
   private fixedTarget = new Float64Array(0);
+  /** The dt rule's model/params part (setParams); the pulls join it on setPins. */
+  private rule: DtRule | null = null;
+  private pins: readonly Pin[] = [];
 
   /** `evaluator`: the energy/force evaluation (the fast kernel; bench/cpuKernel.ts passes the reference for an A/B). */
   constructor(private readonly evaluator: ForceEvaluator = evaluate) {
@@ -21,6 +24,7 @@ export class CpuSolver extends CpuSolverBase implements Solver {
 
   load(model: OrigamiModel): void {
     this.loadState(model);
+    this.rule = null;
     this.damping = new Float64Array(model.beamCount);
     this.setPins([]);
     this.setParams({});
@@ -31,7 +35,8 @@ export class CpuSolver extends CpuSolverBase implements Solver {
     this.params = { ...this.params, ...params };
     const m = this.model;
     if (!m) return;
-    this.dt = timeStep(m, this.params);
+    this.rule = dtRule(m, this.params);
+    this.dt = pullTimeStep(this.rule, m, this.pins);
     for (let b = 0; b < m.beamCount; b++) {
       const k = this.params.EA / m.beamRestLength[b];
       const mass = Math.min(m.nodeMass[m.beams[2 * b]], m.nodeMass[m.beams[2 * b + 1]]);
@@ -45,6 +50,8 @@ export class CpuSolver extends CpuSolverBase implements Solver {
 
   setPins(pins: readonly Pin[]): void {
     this.setPulls(pins);
+    this.pins = pins.slice();
+    if (this.rule && this.model) this.dt = pullTimeStep(this.rule, this.model, this.pins);
     const fixed = pins.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
     this.fixedNode = Int32Array.from(fixed, (p) => p.node);
     this.fixedTarget = Float64Array.from(fixed.flatMap((p) => [p.x, p.y, p.z]));

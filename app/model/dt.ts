@@ -1,7 +1,8 @@
 // The paper's time-step rule (eqs. 7–8): dt = dtFactor / (2π ω_max), ω_max = √(k_max / m_min), capped by the
 // stability limit of its explicitly applied damping (which the paper's rule ignores: ζ ≳ 0.7 diverged at dtFactor 1
-// in the stress sweep, docs/STRESS.md).
-import type { OrigamiModel, SolverParams } from './types.ts';
+// in the stress sweep, docs/STRESS.md). Pulls (finite-stiffness pins) are springs too: a pull k on a node of mass m
+// adds ω = √(k/m); a fixed pin adds nothing (its node is held, not integrated).
+import type { OrigamiModel, Pin, SolverParams } from './types.ts';
 import { creaseStiffness } from './forces.ts';
 import { foldAngle } from './creaseForces.ts';
 import { gershgorinMasses } from './nodeMasses.ts';
@@ -28,11 +29,46 @@ export function maxStiffness(model: OrigamiModel, params: SolverParams): number 
   return kmax;
 }
 
-export function timeStep(model: OrigamiModel, params: SolverParams): number {
+export function timeStep(model: OrigamiModel, params: SolverParams, pins: readonly Pin[] = []): number {
+  return pullTimeStep(dtRule(model, params), model, pins);
+}
+
+/** The parts of the rule that depend on the model and params only: computed on setParams, reused per setPins. */
+export interface DtRule {
+  dtFactor: number;
+  /** ω_max of the elements (the paper's √(k_max / m_min)). */
+  omega: number;
+  /** dampedStepLimit without pulls. */
+  damped: number;
+  /** Per node, the Gershgorin stiffness and damping rows of dampedStepLimit (empty without damping). */
+  K: Float64Array;
+  C: Float64Array;
+}
+
+export function dtRule(model: OrigamiModel, params: SolverParams): DtRule {
   let mmin = Infinity;
   for (let v = 0; v < model.nodeCount; v++) mmin = Math.min(mmin, model.nodeMass[v]);
-  const omegaMax = Math.sqrt(maxStiffness(model, params) / mmin);
-  return params.dtFactor * Math.min(1 / (2 * Math.PI * omegaMax), dampedStepLimit(model, params));
+  const omega = Math.sqrt(maxStiffness(model, params) / mmin);
+  const rows = dampingRows(model, params);
+  return { dtFactor: params.dtFactor, omega, damped: limitOf(model, rows.K, rows.C), ...rows };
+}
+
+/**
+ * dt with the pulls in: each pull's ω = √(k/m) joins ω_max, and its k joins its node's row of the damped limit.
+ * Pulls softer than both bounds leave dt bit-identical (max/min return the old value). O(pins), no allocation.
+ */
+export function pullTimeStep(rule: DtRule, model: OrigamiModel, pins: readonly Pin[]): number {
+  let omega = rule.omega;
+  let damped = rule.damped;
+  const m = model.nodeMass;
+  for (let i = 0; i < pins.length; i++) {
+    const p = pins[i];
+    const k = Math.abs(p.stiffness ?? Infinity);
+    if (!Number.isFinite(k) || !(p.node >= 0 && p.node < model.nodeCount)) continue; // fixed: held, not integrated
+    omega = Math.max(omega, Math.sqrt(k / m[p.node]));
+    if (rule.K.length) damped = Math.min(damped, nodeLimit(rule.K[p.node] + k, rule.C[p.node], m[p.node]));
+  }
+  return rule.dtFactor * Math.min(1 / (2 * Math.PI * omega), damped);
 }
 
 /**
@@ -41,7 +77,14 @@ export function timeStep(model: OrigamiModel, params: SolverParams): number {
  * (Gershgorin: 2k and 2c per beam end, plus the crease and face terms in K). Infinite without damping.
  */
 export function dampedStepLimit(model: OrigamiModel, params: SolverParams): number {
-  if (!(params.damping > 0)) return Infinity;
+  const { K, C } = dampingRows(model, params);
+  return limitOf(model, K, C);
+}
+
+const NONE = new Float64Array(0);
+
+function dampingRows(model: OrigamiModel, params: SolverParams): { K: Float64Array; C: Float64Array } {
+  if (!(params.damping > 0)) return { K: NONE, C: NONE };
   const K = gershgorinMasses(model, params);
   const C = new Float64Array(model.nodeCount);
   const { beams, nodeMass } = model;
@@ -51,11 +94,19 @@ export function dampedStepLimit(model: OrigamiModel, params: SolverParams): numb
     C[i] += 2 * c;
     C[j] += 2 * c;
   }
+  return { K, C };
+}
+
+function limitOf(model: OrigamiModel, K: Float64Array, C: Float64Array): number {
   let limit = Infinity;
-  for (let v = 0; v < model.nodeCount; v++) {
-    const w2 = K[v] / nodeMass[v], g = C[v] / nodeMass[v];
-    if (!(w2 > 0)) continue;
-    limit = Math.min(limit, (Math.sqrt(g * g + 4 * w2) - g) / w2);
-  }
+  if (!K.length) return limit;
+  for (let v = 0; v < model.nodeCount; v++) limit = Math.min(limit, nodeLimit(K[v], C[v], model.nodeMass[v]));
   return limit;
+}
+
+/** One node's ω²dt² + 2γ·dt < 4 bound (Infinity without stiffness). */
+function nodeLimit(K: number, C: number, mass: number): number {
+  const w2 = K / mass, g = C / mass;
+  if (!(w2 > 0)) return Infinity;
+  return (Math.sqrt(g * g + 4 * w2) - g) / w2;
 }

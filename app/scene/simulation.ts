@@ -8,6 +8,7 @@ import type { PositionSource } from '../gpgpu/types';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import { useOrigami, type SolverChoice } from '../store';
 import { beamStrain } from '../model/metrics';
+import { blowUpBound, extentOf, firstOutOfBound } from '../model/blowUp';
 import { CpuPositionSource } from './cpuPositionSource';
 import type { WorkerFrame } from '../worker/protocol';
 import type { WorkerKind } from '../worker/protocol';
@@ -120,6 +121,10 @@ export class Simulation {
 
   private uploadPending = false;
   private recoveriesSeen = 0;
+  private haltsSeen = 0;
+  /** CPU paths' blow-up bound (app/model/blowUp.ts), for boundModel. */
+  private bound = Infinity;
+  private boundModel: OrigamiModel | null = null;
   private projector: ((vertex: number) => [number, number]) | null = null;
   /** CPU strain scratch (per beam, per node), sized on load. */
   private beamStrainScratch = new Float64Array(0);
@@ -543,6 +548,7 @@ export class Simulation {
     this.releaseGpuReads();
     solver.load(this.model!);
     this.recoveriesSeen = this.gpu ? this.gpu.health.recoveries : 0;
+    this.haltsSeen = this.gpu ? this.gpu.health.halts : 0;
     this.appliedFold = NaN;
     this.appliedParams = null;
     this.appliedStrain = false;
@@ -635,7 +641,8 @@ export class Simulation {
     gpu.settleHealth().then(
       () => {
         this.healthWatch = false;
-        if (gpu === this.gpu && gpu.health.recoveries > this.recoveriesSeen) this.requestRender();
+        const h = gpu.health;
+        if (gpu === this.gpu && (h.recoveries > this.recoveriesSeen || h.halts > this.haltsSeen)) this.requestRender();
       },
       () => {
         this.healthWatch = false;
@@ -654,16 +661,31 @@ export class Simulation {
     this.gpu?.reset();
   }
 
-  /** GPU path: its health monitor caught a NaN/blow-up and restored a good state; tell the user once per event. */
+  /**
+   * GPU path: its health monitor caught a NaN/blow-up and restored a good state, or (at the smallest time step) gave
+   * up and went back to rest; tell the user once per event, and pause on the latter instead of looping.
+   */
   private reportRecoveries(): void {
     if (!this.gpu) return;
-    const n = this.gpu.health.recoveries;
-    if (n > this.recoveriesSeen) {
+    const h = this.gpu.health;
+    const n = h.recoveries;
+    if (h.halts > this.haltsSeen) {
+      this.haltsSeen = h.halts;
+      this.recoveriesSeen = n;
+      const st = useOrigami.getState();
+      st.setPaused(true);
+      this.gpu.reset(); // the solver halted at rest until reset: resuming starts from rest
+      this.wake('recovery');
+      st.setError(
+        'The simulation stayed unstable even with a 1024× smaller time step, so it was paused and reset to rest. ' +
+          'A softer or nearer pull, softer stiffness or a lower dtFactor avoids it; press play to run again.',
+      );
+    } else if (n > this.recoveriesSeen) {
       this.recoveriesSeen = n;
       this.wake('recovery');
       useOrigami.getState().setError(
         `The simulation became unstable and was rolled back (${n} time${n === 1 ? '' : 's'}); ` +
-          'the solver now runs with a smaller time step. Softer stiffness or a lower dtFactor avoids it.',
+          'the solver runs with a smaller time step until it is stable again. Softer stiffness or a lower dtFactor avoids it.',
       );
     }
   }
@@ -697,24 +719,28 @@ export class Simulation {
   }
 
   private uploadChecked(p: Float64Array): void {
-    for (let i = 0; i < p.length; i++) {
-      if (!Number.isFinite(p[i])) {
-        // Never draw a blown-up state: stop, go back to rest, say so.
-        const st = useOrigami.getState();
-        st.setPaused(true);
-        st.setError(
-          'The simulation became unstable (non-finite positions) and was reset to rest. ' +
-            'Try a lower time step factor (dtFactor) or softer stiffness.',
-        );
-        if (this.worker) {
-          // Stop it before the reset, not at the next frame: free-running on, it would diverge again at once.
-          this.worker.setRunning(false, st.stepsPerFrame, this.sleep.epoch);
-          this.workerPositions.set(this.model!.restPositions);
-        }
-        this.solver!.reset();
-        this.cpuSource.upload(this.model!.restPositions);
-        return;
+    if (this.boundModel !== this.model) {
+      this.boundModel = this.model;
+      this.bound = this.model ? blowUpBound(extentOf(this.model.restPositions)) : Infinity;
+    }
+    const bad = firstOutOfBound(p, this.bound);
+    if (bad >= 0) {
+      // Never draw a blown-up state (non-finite, or far outside the sheet as the GPU's bound): stop, go back to
+      // rest, say so.
+      const st = useOrigami.getState();
+      st.setPaused(true);
+      st.setError(
+        `The simulation became unstable (${Number.isFinite(p[bad]) ? 'positions far outside the sheet' : 'non-finite positions'}) ` +
+          'and was reset to rest. Try a lower time step factor (dtFactor), softer stiffness or a nearer pull.',
+      );
+      if (this.worker) {
+        // Stop it before the reset, not at the next frame: free-running on, it would diverge again at once.
+        this.worker.setRunning(false, st.stepsPerFrame, this.sleep.epoch);
+        this.workerPositions.set(this.model!.restPositions);
       }
+      this.solver!.reset();
+      this.cpuSource.upload(this.model!.restPositions);
+      return;
     }
     this.cpuSource.upload(p);
     if (useOrigami.getState().strain) this.uploadCpuStrain(p);

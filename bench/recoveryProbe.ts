@@ -1,7 +1,8 @@
 // Issue 15's solver-recovery row in the app: `pull(0, [1e6,1e6,1e6], 1e9)` on each solver, then API step(n) in
 // chunks (paused, so no frame loop timing enters), reading stats() after each chunk: recoveries, dtScale, whether the
-// app paused, the banner. Then the pull is removed and the solver runs on: does dtScale come back to 1?
-// Needs dist/ (npx vite build). Usage: npx tsx bench/recoveryProbe.ts [solver=gpu] [chunks=40] [chunkSteps=256]
+// app paused (the probe pauses first, so `paused` is always true: the banner says whether the solver gave up), the
+// banner, the largest |coordinate|. Then the pull is removed and the solver runs on: does dtScale come back to 1?
+// Needs dist/ (npx vite build). Usage: npx tsx bench/recoveryProbe.ts [solver=gpu] [chunks=40] [chunkSteps=256] [waitMs=200]
 import { startHarness } from '../tests/browser/harness.ts';
 
 const solver = process.argv[2] ?? 'gpu';
@@ -17,19 +18,22 @@ try {
     await o.pause();
     await o.pull(0, [1e6, 1e6, 1e6], 1e9);
     // One loop, no inner functions (tsx names them with a helper the page does not have).
-    const rows: { recoveries: number | null; dtScale: number | null; paused: boolean; error: string | null }[] = [];
+    const rows: { recoveries: number | null; halts: number | null; dtScale: number | null; paused: boolean; error: string | null; maxAbs: number }[] = [];
     for (let i = 0; i < 2 * chunks; i++) {
       if (i === chunks) await o.unpin(0);
       await o.step(chunkSteps);
       await new Promise((res) => setTimeout(res, waitMs)); // let the async health reads land
       const s = await o.stats();
-      const hl = s.health as { recoveries: number; dtScale: number } | undefined;
-      rows.push({ recoveries: hl?.recoveries ?? null, dtScale: hl?.dtScale ?? null, paused: s.paused, error: s.lastError });
+      const hl = s.health as { recoveries: number; dtScale: number; halts?: number } | undefined;
+      let maxAbs = 0;
+      for (const q of await o.positions()) for (const x of q) maxAbs = Math.max(maxAbs, Math.abs(x));
+      rows.push({ recoveries: hl?.recoveries ?? null, halts: hl?.halts ?? null, dtScale: hl?.dtScale ?? null, paused: s.paused, error: s.lastError, maxAbs });
     }
     return { pulled: rows.slice(0, chunks), released: rows.slice(chunks) };
   }, { chunks, chunkSteps, waitMs });
-  const fmt = (x: { recoveries: number | null; dtScale: number | null; paused: boolean }) =>
-    `rec ${x.recoveries} dtScale ${x.dtScale === null ? '-' : `1/${Math.round(1 / x.dtScale)}`} ${x.paused ? 'paused' : 'running'}`;
+  const fmt = (x: { recoveries: number | null; halts: number | null; dtScale: number | null; maxAbs: number; error: string | null }) =>
+    `rec ${x.recoveries} halts ${x.halts ?? '-'} dtScale ${x.dtScale === null ? '-' : `1/${Math.round(1 / x.dtScale)}`} max|x| ${x.maxAbs.toPrecision(3)}` +
+    ` banner: ${x.error ? x.error.slice(0, 60) : '-'}`;
   console.log(`solver ${solver}, ${chunks} × ${chunkSteps} steps pulled, then as many released`);
   r.pulled.forEach((x, i) => console.log(`pulled   ${String((i + 1) * chunkSteps).padStart(6)}: ${fmt(x)}`));
   r.released.forEach((x, i) => console.log(`released ${String((i + 1) * chunkSteps).padStart(6)}: ${fmt(x)}`));

@@ -54,7 +54,8 @@ export class DtAdaptation {
     }
     if (this.scale >= this.ceiling) this.strikes++;
     this.ceiling = Math.min(this.ceiling, this.scale);
-    this.scale = Math.max(DT_SCALE_FLOOR, this.scale / 2);
+    // Below the known-bad scale, even when this failure was above it: then scale < ceiling after every failure.
+    this.scale = Math.max(DT_SCALE_FLOOR, this.ceiling / 2);
     return 'recover';
   }
 

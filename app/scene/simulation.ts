@@ -641,8 +641,9 @@ export class Simulation {
     gpu.settleHealth().then(
       () => {
         this.healthWatch = false;
+        if (gpu !== this.gpu) return; // replaced (and disposed): its health is gone
         const h = gpu.health;
-        if (gpu === this.gpu && (h.recoveries > this.recoveriesSeen || h.halts > this.haltsSeen)) this.requestRender();
+        if (h.recoveries > this.recoveriesSeen || h.halts > this.haltsSeen) this.requestRender();
       },
       () => {
         this.healthWatch = false;

@@ -1,6 +1,6 @@
 // The CPU solver in a Web Worker ('cpu-worker', app/worker) through window.origami on the production build: the same
 // float64 answers as the main-thread 'cpu' solver, pins that hold and drag, step/load/switch while it is busy, sleep
-// at rest, the non-finite reset path, and a main thread that stays free while the worker steps the box pleat.
+// at rest, the blow-up reset path (non-finite or past the bound), and a main thread that stays free while the worker steps the box pleat.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
@@ -187,7 +187,7 @@ describe('cpu-worker', () => {
     expect(t.errors).toEqual([]);
   });
 
-  test('a blow-up (non-finite positions) is reset to rest and said in plain words', async () => {
+  test('a blow-up (non-finite or past the bound) is reset to rest and said in plain words', async () => {
     const r = await t.page.evaluate(async () => {
       const o = window.origami!;
       await o.setSolver('cpu-worker');
@@ -202,7 +202,7 @@ describe('cpu-worker', () => {
       await o.pause();
       return { s, p: await o.positions() };
     });
-    expect(r.s.lastError).toMatch(/non-finite positions/);
+    expect(r.s.lastError).toMatch(/unstable \((non-finite positions|positions far outside the sheet)\)/);
     expect(r.s.paused).toBe(true);
     expect(allFinite(r.p)).toBe(true);
     await t.page.evaluate(() => window.origami!.setFoldPercent(0));

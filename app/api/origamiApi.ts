@@ -1,7 +1,7 @@
 // The automation API: `window.origami` for scripts and tests in the page, and the same methods over
-// postMessage for a parent page embedding the app in an iframe. Vertices and coordinates are FOLD vertex
-// indices and pattern coordinates (the file's own units and frame); conversion to the solver's internal
-// frame happens in Simulation. Documented in app/api/README.md.
+// postMessage for the page that frames or opens the app, under the origin policy of embedPolicy.ts.
+// Vertices and coordinates are FOLD vertex indices and pattern coordinates (the file's own units and
+// frame); conversion to the solver's internal frame happens in Simulation. Documented in app/api/README.md.
 import { Matrix4 } from 'three';
 import type { PatternFormat } from '../fold/types';
 import { DEFAULT_PARAMS, type SolverParams } from '../model/types';
@@ -10,6 +10,18 @@ import { sheetWorldMatrix } from '../xr/modelTransform';
 import { xrRuntime, type XrStats } from '../xr/xrRuntime';
 import { SOLVERS } from '../scene/deps';
 import { useOrigami, type SolverChoice } from '../store';
+import {
+  ALLOW_META_NAME,
+  ALLOW_URL_PARAM,
+  MAX_MESSAGE_TEXT,
+  MESSAGE_STEP_CHUNK,
+  MESSAGE_STEP_MAX,
+  OPEN_METHODS,
+  mayCallAll,
+  refusal,
+  resolveOriginPolicy,
+  type OriginPolicy,
+} from './embedPolicy';
 
 export interface LoadSummary {
   nodes: number;
@@ -151,33 +163,109 @@ function isRequest(d: unknown): d is ApiRequest {
 }
 
 /**
- * Installs the API on window.origami and answers postMessage requests `{ id, method, args }` with
- * `{ id, result }` or `{ id, error }` (error: the message string). Any origin may call: the API exposes
- * nothing but the simulation the embedding page is showing. Returns an uninstall function.
+ * The policy of this page: the build's VITE_ORIGAMI_ALLOWED_ORIGINS and the served page's meta tag allow origins to
+ * call every method; `?allowOrigin=` can only narrow that (the framing page chooses the URL). Read once, at install.
  */
-export function installOrigamiApi(api: OrigamiApi): () => void {
+export function pageOriginPolicy(): OriginPolicy {
+  const meta = document.querySelector<HTMLMetaElement>(`meta[name="${ALLOW_META_NAME}"]`)?.content ?? null;
+  const params = new URLSearchParams(window.location.search);
+  const url = params.has(ALLOW_URL_PARAM) ? params.getAll(ALLOW_URL_PARAM).join(',') : null;
+  const build = import.meta.env.VITE_ORIGAMI_ALLOWED_ORIGINS as string | undefined;
+  const policy = resolveOriginPolicy({ self: window.location.origin, build, meta, url });
+  if (policy.ignored.length) console.warn(`origami: ignored allowed-origin entries (not origins): ${policy.ignored.join(', ')}`);
+  return policy;
+}
+
+/** Resolves in a new task: other messages, input and frames get their turn (a MessageChannel, never throttled like timers). */
+function nextTask(): Promise<void> {
+  return new Promise((resolve) => {
+    const ch = new MessageChannel();
+    ch.port1.onmessage = () => {
+      ch.port1.close();
+      resolve();
+    };
+    ch.port2.postMessage(null);
+  });
+}
+
+/**
+ * `step(n)` for a message: at most MESSAGE_STEP_CHUNK steps per task, fewer when a chunk kept the main thread busy
+ * over ~20 ms (a big model on the main-thread CPU solver), so no message freezes the page. The same steps as one call.
+ */
+async function stepInChunks(api: OrigamiApi, n: unknown): Promise<void> {
+  if (typeof n !== 'number' || !Number.isInteger(n) || n < 0) throw new Error(`step: n must be a non-negative integer, got ${String(n)}`);
+  if (n > MESSAGE_STEP_MAX) {
+    throw new Error(`step: a message may ask for at most ${MESSAGE_STEP_MAX} steps, got ${n}; send several (each waits for the one before)`);
+  }
+  if (n === 0) return api.step(0);
+  let chunk = MESSAGE_STEP_CHUNK;
+  for (let done = 0; done < n; ) {
+    const k = Math.min(chunk, n - done);
+    // Main-thread solvers do their work inside the call, a worker solver only posts: time that part alone.
+    const t0 = performance.now();
+    const pending = api.step(k);
+    const busyMs = performance.now() - t0;
+    await pending;
+    done += k;
+    chunk = busyMs > 20 ? Math.max(1, Math.floor((k * 20) / busyMs)) : Math.min(MESSAGE_STEP_CHUNK, chunk * 2);
+    if (done < n) await nextTask();
+  }
+}
+
+/** Message calls that later messages wait for, so calls still take effect in the order they were sent. */
+const SERIAL_METHODS: ReadonlySet<string> = new Set(['step', 'load', 'loadExample']);
+
+/**
+ * Installs the API on window.origami and answers postMessage requests `{ id, method, args }` with `{ id, result }`
+ * or `{ id, error }` (error: the message string). Only messages from this window, its parent and its opener are
+ * read; a method outside OPEN_METHODS answers only the origins `policy` allows. Returns an uninstall function.
+ */
+export function installOrigamiApi(api: OrigamiApi, policy: OriginPolicy = pageOriginPolicy()): () => void {
   window.origami = api;
+  // Message calls run in arrival order; a chunked step (or a load) holds the ones after it until it is done.
+  let queue: Promise<unknown> = Promise.resolve();
   const onMessage = (ev: MessageEvent) => {
     if (!isRequest(ev.data)) return;
+    const source = ev.source;
+    // Any other window (a sibling or child frame, a window that only holds a reference) is ignored.
+    const known = source !== null && (source === window || source === window.parent || source === window.opener);
+    if (!known) return;
     const { id, method } = ev.data;
-    const args = Array.isArray(ev.data.args) ? ev.data.args : [];
+    const target = source as Window;
+    const targetOrigin = ev.origin && ev.origin !== 'null' ? ev.origin : '*';
     const reply = (msg: { id: unknown; result?: unknown; error?: string }) => {
-      const target = ev.source as WindowProxy | MessagePort | null;
-      if (!target) return;
-      if ('window' in target) target.postMessage(msg, ev.origin && ev.origin !== 'null' ? ev.origin : '*');
-      else target.postMessage(msg);
+      try {
+        target.postMessage(msg, targetOrigin);
+      } catch (e) {
+        // A result that cannot be cloned still gets an answer.
+        target.postMessage({ id, error: `${method}: the result could not be sent: ${(e as Error).message}` }, targetOrigin);
+      }
     };
     const fn = (api as unknown as Record<string, unknown>)[method];
     if (typeof fn !== 'function' || !Object.prototype.hasOwnProperty.call(api, method)) {
       reply({ id, error: `unknown method "${method}"; known: ${Object.keys(api).join(', ')}` });
       return;
     }
-    Promise.resolve()
-      .then(() => (fn as (...a: unknown[]) => unknown).apply(api, args))
-      .then(
-        (result) => reply({ id, result }),
-        (e: unknown) => reply({ id, error: e instanceof Error ? e.message : String(e) }),
-      );
+    if (!OPEN_METHODS.has(method) && !mayCallAll(policy, ev.origin)) {
+      reply({ id, error: refusal(method, ev.origin, policy.self) });
+      return;
+    }
+    const args = Array.isArray(ev.data.args) ? ev.data.args : [];
+    if (method === 'load' && typeof args[0] === 'string' && args[0].length > MAX_MESSAGE_TEXT) {
+      const mb = (n: number) => `${(n / 2 ** 20).toFixed(1)} MiB`;
+      reply({
+        id,
+        error: `load: the pattern text is ${mb(args[0].length)} (${args[0].length} characters); a message may carry at most ${mb(MAX_MESSAGE_TEXT)}. Open a bigger file in the app itself`,
+      });
+      return;
+    }
+    const run = method === 'step' ? () => stepInChunks(api, args[0]) : () => (fn as (...a: unknown[]) => unknown).apply(api, args);
+    const result = queue.then(run);
+    if (SERIAL_METHODS.has(method)) queue = result.catch(() => undefined);
+    result.then(
+      (r) => reply({ id, result: r }),
+      (e: unknown) => reply({ id, error: e instanceof Error ? e.message : String(e) }),
+    );
   };
   window.addEventListener('message', onMessage);
   return () => {

@@ -155,7 +155,7 @@ describe('window.origami', () => {
     expect(r.finite).toBe(true);
   });
 
-  test('postMessage from a parent page reaches the API in an iframe (opened with ?pattern=) and gets replies', async () => {
+  test('postMessage from a parent page reaches the API in an iframe (opened with ?pattern=) and gets replies; reads are refused to it', async () => {
     const parent = await h.browser.newPage();
     try {
       await parent.setContent(`<iframe id="app" src="${h.baseUrl}/index.html?pattern=square-base&solver=gpu" width="400" height="300"></iframe>`);
@@ -183,7 +183,7 @@ describe('window.origami', () => {
         // The frame is cross-origin (its load state is not ours to read): ask until its API answers.
         for (let i = 0; ; i++) {
           try {
-            await call('stats', [], 250);
+            await call('ready', [], 250);
             break;
           } catch (e) {
             if (i > 200) throw e;
@@ -193,17 +193,21 @@ describe('window.origami', () => {
         const fold = await call('setFoldPercent', [42]);
         const stats = await call('stats');
         const unknown = await call('explode');
-        const bad = await call('step', [-1]);
+        const bad = await call('setFoldPercent', ['x']);
         return { fold, stats, unknown, bad };
       });
       expect(r.fold.error).toBeUndefined();
-      const stats = r.stats.result as { nodes: number; foldPercent: number; pattern: string };
+      // This parent (about:blank) has an opaque origin: reads answer only allowed origins (embedPolicy.test.ts).
+      expect(r.stats.error).toMatch(/^stats: refused for origin null:/);
+      // Read from the app side instead: Playwright evaluates in the frame.
+      const frame = parent.frames().find((f) => f.url().startsWith(`${h.baseUrl}/index.html`))!;
+      const stats = await frame.evaluate(() => window.origami!.stats());
       expect(stats.nodes).toBeGreaterThan(3);
       // ?pattern=<id> picked the example (the default is the Miura-ori).
       expect(stats.pattern).toBe('square-base.fold');
       expect(stats.foldPercent).toBe(42);
       expect(r.unknown.error).toMatch(/unknown method "explode"/);
-      expect(r.bad.error).toMatch(/non-negative integer/);
+      expect(r.bad.error).toMatch(/setFoldPercent: expected a number/);
     } finally {
       await parent.close();
     }

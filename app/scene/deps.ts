@@ -25,8 +25,14 @@ export type GpuSolverLike = GpuSolver;
 
 export type ExampleEntry = Example;
 
-/** Library files, loaded on demand as text. Keys are like '../../patterns/library/miura-ori.fold'. */
-const libraryFiles = import.meta.glob<string>('../../patterns/library/*.fold', { query: '?raw', import: 'default' });
+/**
+ * Library files, loaded on demand as text: the generated FOLD files and the original Origami Simulator's SVG and
+ * FOLD files below origamisimulator/. Keys are like '../../patterns/library/miura-ori.fold'.
+ */
+const libraryFiles = import.meta.glob<string>(['../../patterns/library/*.fold', '../../patterns/library/origamisimulator/**/*.{svg,fold}'], {
+  query: '?raw',
+  import: 'default',
+});
 
 export const importPattern: ImportPatternFn = (text, opts) => importAny(text, opts);
 export const compileModel: CompileModelFn = (cp) => compile(cp);
@@ -83,5 +89,6 @@ export async function loadExampleText(id: string | undefined): Promise<{ id: str
   }
   const loader = libraryFiles[`../../patterns/library/${entry.file}`];
   if (!loader) throw new Error(`example "${id}" names patterns/library/${entry.file}, which is not in the build`);
-  return { id: entry.id, name: entry.file, text: await loader() };
+  // The file's own name (not its folder) is what the stats and import warnings show.
+  return { id: entry.id, name: entry.file.slice(entry.file.lastIndexOf('/') + 1), text: await loader() };
 }

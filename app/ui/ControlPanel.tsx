@@ -9,6 +9,7 @@ import type { SolverParams } from '../model/types';
 import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
 import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
+import { usePicker } from './ExamplePicker';
 import { exportCurrent, exportScreenshot, recordFoldAnimation } from './exportActions';
 import { openPatternFile } from './openFile';
 import { solverOptions } from './solverOptions';
@@ -60,6 +61,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
           },
         }
       : {}),
+    ...(exampleIds.length > 0 ? { 'browse examples…': button(() => usePicker.getState().setOpen(true)) } : {}),
     'open file…': button(() => openPatternFile()),
     'paste pattern…': button(() => useView.getState().setPasteOpen(true)),
     foldPercent: {

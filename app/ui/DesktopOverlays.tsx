@@ -1,5 +1,8 @@
-// The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, and the paste dialog.
+// The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
+// loaded example's credit, and the paste dialog and example picker.
+import { loadExampleById } from '../scene/loadExample';
 import { StrainLegend } from '../scene/StrainLegend';
+import { ExampleCredit, ExamplePicker } from './ExamplePicker';
 import { ImportStatus } from './ImportStatus';
 import { ImportWarnings } from './ImportWarnings';
 import { PasteDialog } from './PasteDialog';
@@ -15,7 +18,9 @@ export function DesktopOverlays() {
       <StrainLegend />
       <ImportWarnings />
       <ImportStatus />
+      <ExampleCredit />
       <PasteDialog open={pasteOpen} onClose={() => setPasteOpen(false)} />
+      <ExamplePicker onPick={(id) => void loadExampleById(id).catch(() => undefined)} />
     </>
   );
 }

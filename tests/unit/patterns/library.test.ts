@@ -125,7 +125,8 @@ describe('catalogue', () => {
   it('ids are unique, files exist, every file is listed, the default exists', () => {
     const ids = EXAMPLES.map((e) => e.id);
     expect(new Set(ids).size).toBe(ids.length);
-    expect(EXAMPLES.map((e) => e.file).sort()).toEqual(files);
+    // Every generated file is listed (the original app's files, below origamisimulator/, in catalogue.test.ts).
+    expect(EXAMPLES.map((e) => e.file).filter((f) => !f.includes('/')).sort()).toEqual(files);
     expect(ids).toContain(DEFAULT_EXAMPLE_ID);
     for (const e of EXAMPLES) {
       expect(e.credit.length).toBeGreaterThan(3);

@@ -55,8 +55,9 @@ type Row = [file: string, title: string, category: ExampleCategory, by: keyof ty
 
 /**
  * Every file shipped, in the original menu's order within a category. Opening fold percents: the original opens
- * every example at 60 %; lower where the float64 explicit solver at the app's material strains or tangles the sheet
- * there (patterns/tools/survey.ts), 65 % for Konjevod's pleats as the original's note suggests.
+ * every example at 60 %; 40–50 % where 2000 float64 explicit steps at the app's material (patterns/tools/survey.ts)
+ * strained the sheet over ~10 % at 60–70 % (dense curved creases, mazes, the skinny-triangled rattan weave); 65 %
+ * for Konjevod's pleats, as the original's note on them suggests.
  */
 const ROWS: readonly Row[] = [
   ['Origami/flappingBird.svg', 'Flapping bird', 'Origami models', 'traditional', 60],
@@ -88,25 +89,25 @@ const ROWS: readonly Row[] = [
   ['Tessellations/langWedgeDoubleFaced.svg', 'Lang wedged double-faced', 'Tessellations', 'lang', 60],
   ['Tessellations/langOvalTessellation.svg', 'Lang oval tessellation', 'Tessellations', 'lang', 60],
   ['Tessellations/langHyperbolicLimit.svg', 'Lang hyperbolic limit', 'Tessellations', 'lang', 60],
-  ['Tessellations/langRattanWeave.svg', 'Lang rattan weave', 'Tessellations', 'langRattan', 60],
+  ['Tessellations/langRattanWeave.svg', 'Lang rattan weave', 'Tessellations', 'langRattan', 40],
   ['Tessellations/reschTriTessellation.svg', 'Resch triangle tessellation (drawn)', 'Tessellations', 'resch', 60],
   ['Tessellations/reschBarbell.svg', 'Resch barbell tessellation', 'Tessellations', 'resch', 60],
 
   ['Curved/wavy_pleats.svg', 'Wavy pleats', 'Curved creases', 'mitani', 60],
-  ['Curved/Tri-Wing_Boomerang_Tiling.svg', 'Boomerang tessellation', 'Curved creases', 'mitaniCCbook', 60],
-  ['Curved/Origami_Sphere_16Flaps.svg', 'Origami sphere', 'Curved creases', 'mitani3Dbook', 60],
-  ['Curved/comet.svg', 'Comet', 'Curved creases', 'mitani', 60],
-  ['Curved/scale.svg', 'Scale tessellation', 'Curved creases', 'mitani', 60],
-  ['Curved/Carved_Cylinder.svg', 'Carved cylinder', 'Curved creases', 'mitaniCCbook', 60],
+  ['Curved/Tri-Wing_Boomerang_Tiling.svg', 'Boomerang tessellation', 'Curved creases', 'mitaniCCbook', 50],
+  ['Curved/Origami_Sphere_16Flaps.svg', 'Origami sphere', 'Curved creases', 'mitani3Dbook', 50],
+  ['Curved/comet.svg', 'Comet', 'Curved creases', 'mitani', 40],
+  ['Curved/scale.svg', 'Scale tessellation', 'Curved creases', 'mitani', 50],
+  ['Curved/Carved_Cylinder.svg', 'Carved cylinder', 'Curved creases', 'mitaniCCbook', 50],
   ['Curved/Rotating_Star.svg', 'Rotating star', 'Curved creases', 'mitaniCCbook', 60],
   ['Curved/Crossing_curves.svg', 'Crossing curves', 'Curved creases', 'mitaniCCbook', 60],
   ['Curved/Treble_Clef.svg', 'Treble clef', 'Curved creases', 'mitaniCCbook', 60],
   ['Curved/Leafy_Opus_T-69.svg', 'Leafy (Opus T-69)', 'Curved creases', 'lukashevaCCbook', 60],
-  ['Curved/Sweet_Dreams_Opus_T-41.svg', 'Sweet dreams (Opus T-41)', 'Curved creases', 'lukasheva', 60],
-  ['Curved/Improvisation-62.svg', 'Improvisation 62', 'Curved creases', 'lukasheva', 60],
+  ['Curved/Sweet_Dreams_Opus_T-41.svg', 'Sweet dreams (Opus T-41)', 'Curved creases', 'lukasheva', 50],
+  ['Curved/Improvisation-62.svg', 'Improvisation 62', 'Curved creases', 'lukasheva', 40],
   ['Curved/huffmanTower.svg', 'Huffman tower', 'Curved creases', 'huffmanCurved', 60],
-  ['Curved/HexSpiralTess.svg', 'Hex spiral tessellation', 'Curved creases', 'fellerKwan', 60],
-  ['Curved/CircularPleat-antiFacet.svg', 'Circular pleat', 'Curved creases', 'circularPleat', 60],
+  ['Curved/HexSpiralTess.svg', 'Hex spiral tessellation', 'Curved creases', 'fellerKwan', 50],
+  ['Curved/CircularPleat-antiFacet.svg', 'Circular pleat', 'Curved creases', 'circularPleat', 50],
   ['Curved/shell14.svg', '14 panel shell', 'Curved creases', 'sam', 60],
   ['Curved/shell6.svg', '6 panel shell', 'Curved creases', 'sam6', 60],
 
@@ -120,11 +121,11 @@ const ROWS: readonly Row[] = [
   ['Popup/housePopup.svg', 'House', 'Pop-ups', 'popupology', 60],
   ['Popup/popupSimple.svg', 'Simple square pop-up', 'Pop-ups', 'ghassaei', 60],
 
-  ['Squaremaze/helloworld.svg', 'Square maze "hello world"', 'Mazes', 'squareMaze', 60],
-  ['Squaremaze/origamisimulator.svg', 'Square maze "origami simulator"', 'Mazes', 'squareMaze', 60],
+  ['Squaremaze/helloworld.svg', 'Square maze "hello world"', 'Mazes', 'squareMaze', 50],
+  ['Squaremaze/origamisimulator.svg', 'Square maze "origami simulator"', 'Mazes', 'squareMaze', 50],
   ['Squaremaze/cross.svg', 'Square maze "+"', 'Mazes', 'squareMaze', 60],
   ['Polygami/polygamiCross.svg', 'Polygami "+"', 'Mazes', 'polygami', 60],
-  ['Polygami/polygami.svg', 'Polygami voxels', 'Mazes', 'polygami', 60],
+  ['Polygami/polygami.svg', 'Polygami voxels', 'Mazes', 'polygami', 50],
 
   ['Pleating/BoxPleatPyramid.fold', 'Box pleat pyramid', 'Pleating', 'konjevod', 65],
   ['Pleating/BoxPleatSpiralPyramid.fold', 'Box pleat spiral pyramid', 'Pleating', 'konjevod', 65],

@@ -5,6 +5,7 @@ import { useEffect, useMemo, useRef, useState } from 'react';
 import { create } from 'zustand';
 import { CATEGORIES } from '../../patterns/index';
 import { EXAMPLES, type ExampleEntry } from '../scene/deps';
+import { LEGEND_CLEARANCE } from '../scene/StrainLegend';
 import { useOrigami } from '../store';
 
 /** Thumbnail URLs by example id (vite inlines the small ones as data URLs, emits the rest as files). */
@@ -98,13 +99,17 @@ export function ExamplePicker({ onPick }: { onPick: (id: string) => void }) {
   );
 }
 
-/** "Design: …" for the loaded example (nothing for a user's own file), bottom right; hover for the full credit. */
+/**
+ * "Design: …" for the loaded example (nothing for a user's own file); hover for the full credit. Bottom left, as
+ * the leva panel can fill the right side's full height; above the strain legend while it shows.
+ */
 export function ExampleCredit() {
   const id = useOrigami((s) => s.current?.id ?? null);
+  const legend = useOrigami((s) => s.strain);
   const entry = id ? EXAMPLES.find((e) => e.id === id) : undefined;
   if (!entry) return null;
   return (
-    <div data-testid="example-credit" title={creditTooltip(entry)} style={creditStyle}>
+    <div data-testid="example-credit" title={creditTooltip(entry)} style={{ ...creditStyle, bottom: legend ? LEGEND_CLEARANCE : 12 }}>
       <span style={{ color: '#fff' }}>{entry.title}</span> · Design: {entry.designer}
     </div>
   );
@@ -156,9 +161,9 @@ const cardStyle: React.CSSProperties = {
 const thumbStyle: React.CSSProperties = { width: 96, height: 96, objectFit: 'contain', background: '#fff', borderRadius: 3 };
 const creditStyle: React.CSSProperties = {
   position: 'fixed',
-  right: 12,
-  bottom: 12,
-  maxWidth: 'min(420px, calc(100vw - 24px))',
+  left: 12,
+  // Clear of the panel (about 280 px wide, right).
+  maxWidth: 'min(460px, calc(100vw - 330px))',
   padding: '3px 8px',
   borderRadius: 4,
   background: 'rgba(20, 24, 30, 0.7)',

@@ -1,5 +1,9 @@
 // Every example of the library loads through window.origami.loadExample and runs steps without NaN; one
 // is also picked from the panel's grouped menu. One page for the file.
+//
+// BIG_NODES: patterns this large (the box pleats, the dense curved ones, the big mazes: a dozen of ~100) step 150
+// times, not 400. A SwiftShader step costs about its node count, so at 400 they took half the loop's time; 150 steps
+// still run past the GPU health checks (every 64 steps), which is where a float32 blow-up shows first.
 import { describe, expect, test } from 'vitest';
 import { DEFAULT_PARAMS } from '../../app/model/types';
 import { EXAMPLES } from '../../patterns/index';
@@ -12,25 +16,33 @@ useAppPage((page) => {
   t = page;
 });
 
+const BIG_NODES = 1500;
+
 describe('examples', () => {
-  test('each example loads, folds at its opening percent for 400 steps and stays finite', async () => {
-    const results: { id: string; nodes: number; finite: boolean; moved: number; error: string | null }[] = [];
+  test('each example loads, folds at its opening percent for 400 steps (150 if big) and stays finite', async () => {
+    const results: { id: string; nodes: number; finite: boolean; moved: number; error: string | null; ms: number }[] = [];
     for (const ex of EXAMPLES) {
-      const r = await t.page.evaluate(async (id) => {
+      const r = await t.page.evaluate(async ({ id, big }) => {
         const o = window.origami!;
+        const t0 = performance.now();
         const summary = await o.loadExample(id);
         const rest = await o.positions();
         // Step with folding on, whatever the example's own opening percent (the kirigami one opens flat).
         const st = await o.stats();
         if (st.foldPercent === 0) await o.setFoldPercent(50);
-        await o.step(400);
+        await o.step(summary.nodes >= big ? 150 : 400);
         const p = await o.positions();
         let moved = 0;
         for (let i = 0; i < p.length; i++) moved = Math.max(moved, Math.hypot(p[i][0] - rest[i][0], p[i][1] - rest[i][1], p[i][2] - rest[i][2]));
-        return { nodes: summary.nodes, finite: p.every((q) => q.every(Number.isFinite)), moved, error: (await o.stats()).lastError };
-      }, ex.id);
+        const error = (await o.stats()).lastError;
+        return { nodes: summary.nodes, finite: p.every((q) => q.every(Number.isFinite)), moved, error, ms: performance.now() - t0 };
+      }, { id: ex.id, big: BIG_NODES });
       results.push({ id: ex.id, ...r });
     }
+    // Where the time goes (the loop is most of this file's run time).
+    const slow = [...results].sort((a, b) => b.ms - a.ms).slice(0, 5);
+    const total = results.reduce((s, r) => s + r.ms, 0) / 1000;
+    console.log(`examples: ${results.length} in ${total.toFixed(1)} s; slowest ${slow.map((r) => `${r.id} (${r.nodes} nodes) ${(r.ms / 1000).toFixed(1)} s`).join(', ')}`);
     for (const r of results) {
       expect(r.nodes, r.id).toBeGreaterThan(2);
       expect(r.finite, r.id).toBe(true);

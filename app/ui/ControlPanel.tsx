@@ -6,6 +6,7 @@ import { button, folder, useControls } from 'leva';
 import { useEffect } from 'react';
 import type { Assignment } from '../fold/types';
 import type { SolverParams } from '../model/types';
+import { CATEGORIES } from '../../patterns/index';
 import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
 import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
@@ -36,12 +37,10 @@ const PARAM_RANGES: Record<keyof SolverParams, [number, number, number]> = {
   dtFactor: [0.05, 1, 0.05],
 };
 
-/** Examples menu: grouped by category (leva selects are flat, so the category leads the label). */
+/** Examples menu: grouped by category in the catalogue's order (leva selects are flat, so the category leads the label). */
 export function exampleOptions(): Record<string, string> {
-  const order: string[] = [];
-  for (const e of EXAMPLES) if (!order.includes(e.category)) order.push(e.category);
   const out: Record<string, string> = {};
-  for (const cat of order) for (const e of EXAMPLES) if (e.category === cat) out[`${cat}: ${e.title}`] = e.id;
+  for (const cat of CATEGORIES) for (const e of EXAMPLES) if (e.category === cat) out[`${cat}: ${e.title}`] = e.id;
   return out;
 }
 

@@ -42,6 +42,9 @@ describe('example picker', () => {
     expect(sections).toEqual(CATEGORIES.filter((c) => EXAMPLES.some((e) => e.category === c)));
     expect(await picker.locator('button[data-example]').count()).toBe(EXAMPLES.length);
     await h.screenshot(t.page, 'example-picker');
+    // The category chips jump to their section.
+    await picker.getByRole('button', { name: /^Curved creases/ }).click();
+    await expect.poll(() => picker.locator('section[data-category="Curved creases"]').evaluate((el) => Math.abs(el.getBoundingClientRect().top - el.parentElement!.getBoundingClientRect().top) < 1)).toBe(true);
     // Lazy images: scroll each into view, then every one has decoded to a picture.
     const sizes = await picker.locator('img').evaluateAll(async (imgs) => {
       const out: { alt: string; w: number }[] = [];
@@ -54,6 +57,7 @@ describe('example picker', () => {
     });
     expect(sizes).toHaveLength(EXAMPLES.length);
     for (const s of sizes) expect(s.w, s.alt).toBeGreaterThan(0);
+    await h.screenshot(t.page, 'example-picker-curved');
     // Each card's tooltip carries the credit, source and licence.
     const tip = await picker.locator('button[data-example="os-whirlpool"]').getAttribute('title');
     expect(tip).toMatch(/Tomoko Fuse[\s\S]*Sara Adams[\s\S]*Source: Origami Simulator[\s\S]*Licence: MIT/);

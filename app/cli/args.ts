@@ -28,7 +28,7 @@ export function parseArgs<S extends FlagSpec>(argv: readonly string[], spec: S):
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
     if (arg === '--') {
-      positional.push(...argv.slice(i + 1));
+      for (let k = i + 1; k < argv.length; k++) positional.push(argv[k]);
       break;
     }
     if (arg === '-h' && Object.hasOwn(spec, 'help')) {

@@ -63,7 +63,9 @@ export function creasePatternToSvg(cp: CreasePattern, opts: CreasePatternSvgOpti
   for (const asg of ORDER) {
     const lines = byType.get(asg);
     if (!lines) continue;
-    out.push(`  <g stroke="${SVG_STROKE[asg]}" stroke-width="${n(stroke)}" fill="none" stroke-linecap="round">`, ...lines, '  </g>');
+    out.push(`  <g stroke="${SVG_STROKE[asg]}" stroke-width="${n(stroke)}" fill="none" stroke-linecap="round">`);
+    for (const l of lines) out.push(l); // one per edge: never spread into a call (argument-count limit)
+    out.push('  </g>');
   }
   out.push('</svg>');
   return out.join('\n') + '\n';

@@ -21,6 +21,17 @@ import { polygonArea } from './geometry2d.ts';
 
 export const EPSILON_SVG = 3.5e-3;
 export const EPSILON_EXACT = 1e-6;
+/**
+ * Coordinates beyond this size are refused: areas and cross products multiply two coordinates, and above ~1e154
+ * those overflow to Infinity (a ±1e308 square's diagonal already does), so edges would be dropped silently.
+ */
+export const MAX_COORDINATE = 1e150;
+/**
+ * Patterns smaller than this across are refused: squared lengths and the merge distance squared (1e-6 of the
+ * size, squared) would underflow to 0 or to denormals, and every vertex would merge (a 1e-300 scale does).
+ */
+export const MIN_EXTENT = 1e-100;
+
 /** SVG merge distance cap in user units (px): large drawings merge at 3 px, not at 0.35 % of their size. */
 export const SVG_CAP = 3;
 
@@ -53,6 +64,7 @@ export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportRes
     z0 = Math.min(z0, z); z1 = Math.max(z1, z);
   }
   const diag = Math.hypot(x1 - x0, y1 - y0, z1 - z0);
+  checkExtent(x0, x1, y0, y1, z0, z1, diag);
   const ext = (opts.source ?? '').toLowerCase().split('.').pop() ?? '';
   let eps: number;
   if (opts.epsilon !== undefined) {
@@ -134,7 +146,10 @@ export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportRes
   report(warnings, added, `added ${added} edges for face sides that had none`);
 
   // Cuts. Holes are rings of the faces around them, so they are passed as extra faces and split off after.
-  const m = { coords: outCoords, ev: outEv, assignment: outAsg, foldAngle: outAng, faces: faces!.concat(...holes) };
+  // Appended by a loop: holes has one entry per face (10^5 and more), too many to spread into concat's arguments.
+  const withHoles = faces!.slice();
+  for (const hs of holes) for (const h of hs) withHoles.push(h);
+  const m = { coords: outCoords, ev: outEv, assignment: outAsg, foldAngle: outAng, faces: withHoles };
   const cut = applyCuts(m);
   report(warnings, cut.cutEdges, `cut ${cut.cutEdges} edges (${cut.duplicated} vertices duplicated)`);
   report(warnings, cut.closedSlits, `${cut.closedSlits} one-segment cuts with both ends inside the sheet cannot open: kept as free hinges (U); draw them in two pieces to open them`);
@@ -188,6 +203,25 @@ export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportRes
     faces_vertices: tris,
   };
   return { fold: out, warnings };
+}
+
+/** Refuses coordinates whose products overflow or whose extent underflows double precision (see the limits). */
+function checkExtent(x0: number, x1: number, y0: number, y1: number, z0: number, z1: number, diag: number): void {
+  const mag = Math.max(Math.abs(x0), Math.abs(x1), Math.abs(y0), Math.abs(y1), Math.abs(z0), Math.abs(z1));
+  if (!(mag <= MAX_COORDINATE) || !Number.isFinite(diag)) {
+    throw new FoldError(
+      'vertices_coords',
+      `coordinates reach ${mag.toPrecision(3)}, beyond the ${MAX_COORDINATE} that double precision can multiply ` +
+        '(areas and lengths would overflow): scale the pattern down',
+    );
+  }
+  if (diag > 0 && diag < MIN_EXTENT) {
+    throw new FoldError(
+      'vertices_coords',
+      `the pattern is only ${diag.toPrecision(3)} across, below the ${MIN_EXTENT} that double precision can resolve ` +
+        '(squared lengths would underflow): scale the pattern up',
+    );
+  }
 }
 
 function fmt(x: number): string {

@@ -2,6 +2,8 @@
 // declarations, and rules whose selectors are type / .class / #id compounds in comma lists. Anything fancier
 // (combinators, attribute selectors, pseudo-classes, at-rules) is skipped and reported, never guessed.
 
+import { isNumber, scanNumber } from './number.ts';
+
 /** r, g, b in 0..255 (may be fractional), a in 0..1. */
 export interface Rgba {
   r: number;
@@ -47,7 +49,6 @@ export const NAMED_COLORS: ReadonlyMap<string, number> = (() => {
   return m;
 })();
 
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 
 function clamp(x: number, lo: number, hi: number): number {
   return x < lo ? lo : x > hi ? hi : x;
@@ -57,16 +58,17 @@ function clamp(x: number, lo: number, hi: number): number {
 function numOrPct(s: string, pctOf: number): number {
   if (s.endsWith('%')) {
     const v = s.slice(0, -1);
-    return NUMBER.test(v) ? (parseFloat(v) / 100) * pctOf : NaN;
+    return isNumber(v) ? (parseFloat(v) / 100) * pctOf : NaN;
   }
-  return NUMBER.test(s) ? parseFloat(s) : NaN;
+  return isNumber(s) ? parseFloat(s) : NaN;
 }
 
 function hue(s: string): number {
-  const m = /^([+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?)(deg|grad|rad|turn)?$/i.exec(s);
-  if (!m) return NaN;
-  const v = parseFloat(m[1]);
-  switch ((m[2] ?? 'deg').toLowerCase()) {
+  const end = scanNumber(s, 0);
+  const unit = end < 0 ? '' : s.slice(end).toLowerCase();
+  if (end < 0 || !(unit === '' || unit === 'deg' || unit === 'grad' || unit === 'rad' || unit === 'turn')) return NaN;
+  const v = parseFloat(s.slice(0, end));
+  switch (unit || 'deg') {
     case 'grad':
       return v * 0.9;
     case 'rad':

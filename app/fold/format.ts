@@ -2,12 +2,16 @@
 
 import { FoldError } from './types.ts';
 import type { PatternFormat } from './types.ts';
+import { isInteger, isNumber } from './number.ts';
 
 const BY_EXTENSION: Record<string, PatternFormat> = { fold: 'fold', svg: 'svg', cp: 'cp', opx: 'opx' };
 /** Enough text to get past an XML prolog, a DOCTYPE and a licence comment to the root element. */
 const SNIFF_CHARS = 65536;
-/** One ORIPA .cp line: type x1 y1 x2 y2. */
-const CP_LINE = /^\s*[-+]?\d+\s+(?:[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\s+){3}[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\s*$/;
+/** One ORIPA .cp line: type x1 y1 x2 y2 (tokens checked by hand: linear in the line's length). */
+function isCpLine(line: string): boolean {
+  const tok = line.trim().split(/\s+/);
+  return tok.length === 5 && isInteger(tok[0], true) && tok.slice(1).every(isNumber);
+}
 
 /** The format of a pattern file. Throws FoldError naming the file when neither its name nor its content tells. */
 export function detectFormat(text: string, filename?: string): PatternFormat {
@@ -21,7 +25,7 @@ export function detectFormat(text: string, filename?: string): PatternFormat {
     if (/oripa/i.test(head) || /<java[\s>]/.test(head)) return 'opx';
   } else {
     const firstLine = head.split(/\r?\n/, 1)[0];
-    if (CP_LINE.test(firstLine)) return 'cp';
+    if (isCpLine(firstLine)) return 'cp';
   }
   throw new FoldError(
     filename ?? 'input',

@@ -6,6 +6,7 @@ import { detectFormat } from './format.ts';
 import { cpToFold, opxToFold } from './oripa.ts';
 import { parseFold } from './parseFold.ts';
 import { svgToFold } from './svg.ts';
+import { FoldError } from './types.ts';
 import type { CreasePattern, FoldFile, ImportResult, PatternFormat } from './types.ts';
 import { validateFold } from './validate.ts';
 
@@ -37,7 +38,16 @@ export function importPattern(text: string, opts: ImportOptions = {}): ImportRes
   // cleanPattern picks its default merge distance by the source's extension: give it the detected format's
   // when the name says otherwise (a sniffed "drawing.txt", or "stdin").
   const cleanSource = source.toLowerCase().endsWith(`.${format}`) ? source : format;
-  const cleaned = cleanPattern(checked.fold, { epsilon: opts.epsilon, source: cleanSource });
+  let cleaned: ImportResult<CreasePattern>;
+  try {
+    cleaned = cleanPattern(checked.fold, { epsilon: opts.epsilon, source: cleanSource });
+  } catch (e) {
+    // The cleaning stage names the field; the message also names the file.
+    if (e instanceof FoldError && !e.where.startsWith(source)) {
+      throw new FoldError(e.where ? `${source}: ${e.where}` : source, e.where ? e.message.slice(e.where.length + 2) : e.message);
+    }
+    throw e;
+  }
   const warnings = [...imported.warnings, ...(checked === imported ? [] : checked.warnings), ...cleaned.warnings];
   return { fold: cleaned.fold, warnings: warnings.map((w) => (w.startsWith(source) ? w : `${source}: ${w}`)) };
 }

@@ -12,6 +12,7 @@
 import { FoldError } from './types.ts';
 import type { Assignment, FoldFile, ImportResult } from './types.ts';
 import { parseXml, textOf } from './xml.ts';
+import { isInteger, isNumber } from './number.ts';
 import type { XmlElement } from './xml.ts';
 
 export interface OripaImportOptions {
@@ -22,8 +23,9 @@ const ASSIGN: Record<number, Assignment> = { 1: 'B', 2: 'M', 3: 'V' };
 const ANGLE: Record<number, number> = { 1: 0, 2: -180, 3: 180 };
 const AUX_MAX = 11;
 
-// Java's Double.toString and printf forms: "-0.0", "9.094947017729283E-15", "200", ".5". No hex, no "Infinity".
-const JAVA_NUMBER = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+/** Java's Double.toString and printf forms: "-0.0", "9.094947017729283E-15", "200", ".5". No hex, no "Infinity". */
+const isJavaNumber = isNumber;
+
 
 /** Accumulates segments into a line-soup FOLD, sharing exactly equal endpoints. */
 class SoupBuilder {
@@ -101,13 +103,13 @@ export function cpToFold(text: string, opts: OripaImportOptions = {}): ImportRes
     if (tok.length !== 5) {
       throw new FoldError(where, `expected "type x1 y1 x2 y2" (5 numbers), found ${tok.length} field(s): "${clip(line)}"`);
     }
-    if (!/^\d+$/.test(tok[0]) || Number(tok[0]) > AUX_MAX) {
+    if (!isInteger(tok[0]) || Number(tok[0]) > AUX_MAX) {
       throw new FoldError(where, `line type must be 0, 1 (edge), 2 (mountain), 3 (valley) or 4–11 (auxiliary), not "${clip(tok[0])}"`);
     }
     const v = [0, 0, 0, 0];
     for (let k = 0; k < 4; k++) {
       const t = tok[k + 1];
-      const x = JAVA_NUMBER.test(t) ? Number(t) : NaN;
+      const x = isJavaNumber(t) ? Number(t) : NaN;
       if (!Number.isFinite(x)) {
         throw new FoldError(where, `${['x1', 'y1', 'x2', 'y2'][k]} is not a finite number: "${clip(t)}"`);
       }
@@ -151,7 +153,7 @@ export function opxToFold(text: string, opts: OripaImportOptions = {}): ImportRe
           throw new FoldError(`${where} ${prop}`, 'expected an <int> or <double> value');
         }
         const t = textOf(valEl).trim();
-        const x = JAVA_NUMBER.test(t) ? Number(t) : NaN;
+        const x = isJavaNumber(t) ? Number(t) : NaN;
         if (!Number.isFinite(x)) throw new FoldError(`${where} ${prop}`, `not a finite number: "${clip(t)}"`);
         v[prop as (typeof PROPS)[number]] = x;
       }
@@ -168,6 +170,6 @@ export function opxToFold(text: string, opts: OripaImportOptions = {}): ImportRe
   }
   if (!found) throw new FoldError(source, 'no oripa.OriLineProxy objects found: not an ORIPA file?');
   const r = out.finish(source, 'Origami XR .opx import');
-  r.warnings.unshift(...doc.warnings);
+  r.warnings = doc.warnings.concat(r.warnings);
   return r;
 }

@@ -220,7 +220,8 @@ export function planarize(
   }
 
   // 4. Collinear degree-2 vertices between two boundary edges.
-  if (opts.mergeCollinearBoundary) stats.collinear = mergeCollinearBoundary(xy, ev, asg, alive, eps2);
+  const collinear = new Uint8Array(xy.length / 2);
+  if (opts.mergeCollinearBoundary) stats.collinear = mergeCollinearBoundary(xy, ev, asg, alive, eps, collinear);
 
   // 5. Compact: keep live edges in order, drop vertices no edge uses (merged-away and isolated ones).
   const nv = xy.length / 2;
@@ -233,7 +234,7 @@ export function planarize(
     if (used[v]) {
       newIndex[v] = k++;
       outXy.push(xy[2 * v], xy[2 * v + 1]);
-    } else if (v < nv0 && rep[v] === v) stats.isolated++;
+    } else if (v < nv0 && rep[v] === v && !collinear[v]) stats.isolated++;
   }
   const outEv: number[] = [];
   const outAsg: Assignment[] = [];
@@ -316,43 +317,118 @@ function dedupe(ev: number[], asg: Assignment[], ang: (number | null)[], alive: 
   }
 }
 
-/** Removes degree-2 vertices whose two edges are both B and collinear within eps; returns how many. */
-function mergeCollinearBoundary(xy: number[], ev: number[], asg: Assignment[], alive: boolean[], eps2: number): number {
+/**
+ * Removes degree-2 vertices between two B edges where the boundary is straight within eps; returns how many, and
+ * marks them in `removed`. Each maximal chain of such vertices is walked once and replaced greedily by chords
+ * such that every removed vertex lies within eps of the chord that replaces it: the deviation is bounded for the
+ * whole chord, not per step (merging one vertex at a time against its current neighbours let a finely sampled
+ * circle drift into a sliver). The test is a cone of directions from the chord's start, narrowed by each
+ * skipped vertex, so a chain costs O(its length).
+ */
+function mergeCollinearBoundary(xy: number[], ev: number[], asg: Assignment[], alive: boolean[], eps: number, removed: Uint8Array): number {
   const nv = xy.length / 2;
-  const inc: number[][] = Array.from({ length: nv }, () => []);
+  const deg = new Uint32Array(nv);
+  const inc1 = new Int32Array(nv).fill(-1);
+  const inc2 = new Int32Array(nv).fill(-1);
   const keyOf = (u: number, v: number) => Math.min(u, v) * nv + Math.max(u, v);
   const edgeKeys = new Set<number>();
   for (let e = 0; e < alive.length; e++) {
     if (!alive[e]) continue;
-    inc[ev[2 * e]].push(e);
-    inc[ev[2 * e + 1]].push(e);
+    for (const u of [ev[2 * e], ev[2 * e + 1]]) {
+      if (deg[u]++ === 0) inc1[u] = e;
+      else inc2[u] = e;
+    }
     edgeKeys.add(keyOf(ev[2 * e], ev[2 * e + 1]));
   }
+  const inner = (v: number) => deg[v] === 2 && asg[inc1[v]] === 'B' && asg[inc2[v]] === 'B';
+  const other = (e: number, v: number) => (ev[2 * e] === v ? ev[2 * e + 1] : ev[2 * e]);
+  const visited = new Uint8Array(nv);
+  const verts: number[] = [];
+  const edges: number[] = [];
   let count = 0;
+
+  // Walks from anchor a along edge e through inner vertices to the next anchor (or back to a on a cycle).
+  const chain = (a: number, e: number): void => {
+    verts.length = 0;
+    edges.length = 0;
+    verts.push(a);
+    let v = a;
+    for (;;) {
+      edges.push(e);
+      v = other(e, v);
+      verts.push(v);
+      if (v === a || !inner(v) || visited[v]) break;
+      visited[v] = 1;
+      e = inc1[v] === e ? inc2[v] : inc1[v];
+    }
+    const last = verts.length - 1;
+    for (let s = 0; s < last; ) {
+      const t = farthestChord(s, last);
+      if (t > s + 1) {
+        const e0 = edges[s];
+        edgeKeys.delete(keyOf(ev[2 * e0], ev[2 * e0 + 1]));
+        ev[2 * e0] = verts[s];
+        ev[2 * e0 + 1] = verts[t];
+        edgeKeys.add(keyOf(verts[s], verts[t]));
+        for (let j = s + 1; j < t; j++) {
+          const ej = edges[j];
+          edgeKeys.delete(keyOf(ev[2 * ej], ev[2 * ej + 1]));
+          alive[ej] = false;
+          removed[verts[j]] = 1;
+          count++;
+        }
+      }
+      s = t;
+    }
+  };
+
+  // The last index t > s such that the chord verts[s]–verts[t] passes within eps of every vertex between.
+  const farthestChord = (s: number, last: number): number => {
+    const a = verts[s];
+    const ax = xy[2 * a], ay = xy[2 * a + 1];
+    const r0 = verts[s + 1];
+    let rx = xy[2 * r0] - ax, ry = xy[2 * r0 + 1] - ay;
+    const rl = Math.hypot(rx, ry);
+    if (!(rl > 0)) return s + 1;
+    rx /= rl;
+    ry /= rl;
+    // Directions (angles from r) that keep every skipped vertex within eps: an open interval (lo, hi).
+    let lo = -Infinity, hi = Infinity, maxD = 0;
+    let best = s + 1;
+    for (let j = s + 1; j <= last; j++) {
+      const p = verts[j];
+      const dx = xy[2 * p] - ax, dy = xy[2 * p + 1] - ay;
+      const d = Math.hypot(dx, dy);
+      const th = Math.atan2(rx * dy - ry * dx, rx * dx + ry * dy);
+      if (j > s + 1) {
+        // As the chord's end: inside the cone, ahead (so every skipped vertex projects inside the chord), and a
+        // chord that is not an edge already nor a loop back to its start.
+        const ok = th > lo && th < hi && Math.abs(th) < Math.PI / 2 && d > maxD && p !== a && !edgeKeys.has(keyOf(a, p));
+        if (!ok) break;
+        best = j;
+      }
+      if (j === last) break;
+      // Skipping p later needs the chord within eps of it: within asin(eps / d) of its direction.
+      const w = d > eps ? Math.asin(eps / d) : Math.PI;
+      lo = Math.max(lo, th - w);
+      hi = Math.min(hi, th + w);
+      if (d > maxD) maxD = d;
+      if (!(lo < hi)) break;
+    }
+    return best;
+  };
+
+  for (let e = 0; e < alive.length; e++) {
+    if (!alive[e] || asg[e] !== 'B') continue;
+    for (const [a, b] of [[ev[2 * e], ev[2 * e + 1]], [ev[2 * e + 1], ev[2 * e]]]) {
+      if (!inner(a) && inner(b) && !visited[b]) chain(a, e);
+    }
+  }
+  // What is left unvisited are closed loops of inner vertices (a circle drawn as the whole border).
   for (let v = 0; v < nv; v++) {
-    const l = inc[v];
-    if (l.length !== 2) continue;
-    const [e1, e2] = l;
-    if (asg[e1] !== 'B' || asg[e2] !== 'B') continue;
-    const a = ev[2 * e1] === v ? ev[2 * e1 + 1] : ev[2 * e1];
-    const b = ev[2 * e2] === v ? ev[2 * e2 + 1] : ev[2 * e2];
-    if (a === b || edgeKeys.has(keyOf(a, b))) continue;
-    const ax = xy[2 * a], ay = xy[2 * a + 1], bx = xy[2 * b], by = xy[2 * b + 1];
-    const vx = xy[2 * v], vy = xy[2 * v + 1];
-    // Collinear and between: within eps of the chord, and the chord passes on the far side of neither end.
-    if (pointSegmentDist2(vx, vy, ax, ay, bx, by) >= eps2) continue;
-    const t = projectParam(vx, vy, ax, ay, bx, by);
-    if (t <= 0 || t >= 1) continue;
-    edgeKeys.delete(keyOf(a, v));
-    edgeKeys.delete(keyOf(v, b));
-    edgeKeys.add(keyOf(a, b));
-    ev[2 * e1] = a;
-    ev[2 * e1 + 1] = b;
-    alive[e2] = false;
-    inc[v] = [];
-    const lb = inc[b];
-    lb[lb.indexOf(e2)] = e1;
-    count++;
+    if (!inner(v) || visited[v]) continue;
+    visited[v] = 1;
+    chain(v, inc1[v]);
   }
   return count;
 }

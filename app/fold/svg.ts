@@ -9,11 +9,12 @@ import { parseColor, parseDeclarations, parseStyleSheet, selectorMatches } from 
 import type { Declaration, Rgba, Selector, StyleRule } from './css.ts';
 import { flattenPath, parsePathData, pathExtentPoints } from './svgPath.ts';
 import type { FlattenBudget, ParsedPath } from './svgPath.ts';
-import { IDENTITY, maxScale, multiply, parseTransform } from './svgTransform.ts';
+import { IDENTITY, isSingular, maxScale, multiply, parseTransform } from './svgTransform.ts';
 import type { Mat2D } from './svgTransform.ts';
 import { FoldError } from './types.ts';
 import type { Assignment, FoldFile, ImportResult } from './types.ts';
 import { localName, parseXml, textOf } from './xml.ts';
+import { isSpaceCode, scanNumber } from './number.ts';
 import type { XmlElement } from './xml.ts';
 
 export interface SvgImportOptions {
@@ -103,30 +104,31 @@ interface Shape {
 /** Numbers of a `points` list, or of `viewBox`. */
 function numberList(s: string): number[] {
   const out: number[] = [];
-  const re = /[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?/y;
   let i = 0;
   const n = s.length;
   for (;;) {
-    while (i < n && /[\s,]/.test(s[i])) i++;
+    while (i < n && (isSpaceCode(s.charCodeAt(i)) || s[i] === ',')) i++;
     if (i >= n) break;
-    re.lastIndex = i;
-    const m = re.exec(s);
-    if (!m) return [NaN];
-    out.push(parseFloat(m[0]));
-    i = re.lastIndex;
+    const end = scanNumber(s, i);
+    if (end < 0) return [NaN];
+    out.push(parseFloat(s.slice(i, end)));
+    i = end;
   }
   return out;
 }
 
 const UNIT_PX: Record<string, number> = { '': 1, px: 1, in: 96, cm: 96 / 2.54, mm: 96 / 25.4, pt: 4 / 3, pc: 16, q: 96 / 101.6 };
 
-/** A length in user units, or NaN when malformed or relative (%, em, ex). */
+/** A length in user units, or NaN when malformed or relative (%, em, ex). Scanned by hand: linear. */
 function parseLength(v: string | undefined, dflt: number): number {
   if (v === undefined) return dflt;
-  const m = /^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*([a-zA-Z]*)\s*$/.exec(v);
-  if (!m) return NaN;
-  const f = UNIT_PX[m[2].toLowerCase()];
-  return f === undefined ? NaN : parseFloat(m[1]) * f;
+  const s = v.trim();
+  const end = scanNumber(s, 0);
+  if (end < 0) return NaN;
+  // Units are at most two letters; anything longer is not one.
+  const unit = s.slice(end).trimStart();
+  const u = unit.length <= 2 ? unit.toLowerCase() : '?';
+  return Object.hasOwn(UNIT_PX, u) ? parseFloat(s.slice(0, end)) * UNIT_PX[u] : NaN;
 }
 
 function parseOpacity(v: string): number {
@@ -166,17 +168,42 @@ function nestedSvgTransform(el: XmlElement): Mat2D {
   return m;
 }
 
-/** Rules indexed by the most specific simple selector of each compound, for quick lookup. */
+/** A declaration of one of PROPS with the cascade position of the rule it came from. */
+interface SheetDecl extends Declaration {
+  spec: number;
+  order: number;
+}
+
+/**
+ * Style rules for the cascade, built so that matching costs O(distinct selectors that could match), never
+ * O(rules): rules with the same selector (50,000 `*{}`, say) are merged into one entry that keeps only the last
+ * declaration of each property we read (normal and !important apart), entries without any are dropped, and the
+ * entries are indexed by the most specific part of the selector. Results are memoised per (name, id, classes).
+ */
 class RuleIndex {
-  private byKey = new Map<string, { sel: Selector; rule: StyleRule }[]>();
+  private byKey = new Map<string, { sel: Selector; decls: SheetDecl[] }[]>();
+  private memo = new Map<string, Declaration[][]>();
   constructor(rules: StyleRule[]) {
+    const bySelector = new Map<string, { sel: Selector; last: Map<string, SheetDecl> }>();
     for (const rule of rules) {
       for (const sel of rule.selectors) {
-        const key = sel.id !== null ? '#' + sel.id : sel.classes.length ? '.' + sel.classes[0] : (sel.type ?? '*');
-        let list = this.byKey.get(key);
-        if (!list) this.byKey.set(key, (list = []));
-        list.push({ sel, rule });
+        const canon = `${sel.type ?? '*'}#${sel.id ?? ''}.${[...new Set(sel.classes)].sort().join('.')}`;
+        let entry = bySelector.get(canon);
+        for (const d of rule.decls) {
+          if (!PROP_SET.has(d.prop)) continue;
+          if (!entry) bySelector.set(canon, (entry = { sel, last: new Map() }));
+          // Later rules win among equal selectors: a Map keeps the first insertion's position, so re-insert.
+          const k = (d.important ? '!' : '') + d.prop;
+          entry.last.delete(k);
+          entry.last.set(k, { ...d, spec: sel.specificity, order: rule.order });
+        }
       }
+    }
+    for (const { sel, last } of bySelector.values()) {
+      const key = sel.id !== null ? '#' + sel.id : sel.classes.length ? '.' + sel.classes[0] : (sel.type ?? '*');
+      let list = this.byKey.get(key);
+      if (!list) this.byKey.set(key, (list = []));
+      list.push({ sel, decls: [...last.values()] });
     }
   }
   get empty(): boolean {
@@ -184,7 +211,10 @@ class RuleIndex {
   }
   /** Declarations of matching rules, in increasing cascade priority (specificity, then source order). */
   match(name: string, id: string | null, classes: string[]): Declaration[][] {
-    const hits: { spec: number; order: number; decls: Declaration[] }[] = [];
+    const sig = `${name}\0${id ?? ''}\0${classes.join(' ')}`;
+    const known = this.memo.get(sig);
+    if (known) return known;
+    const hits: SheetDecl[] = [];
     const keys = ['*', name.toLowerCase()];
     if (id !== null) keys.push('#' + id);
     for (const c of classes) keys.push('.' + c);
@@ -192,12 +222,15 @@ class RuleIndex {
     for (const key of keys) {
       if (seen.has(key)) continue;
       seen.add(key);
-      for (const { sel, rule } of this.byKey.get(key) ?? []) {
-        if (selectorMatches(sel, name, id, classes)) hits.push({ spec: sel.specificity, order: rule.order, decls: rule.decls });
+      for (const { sel, decls } of this.byKey.get(key) ?? []) {
+        if (!selectorMatches(sel, name, id, classes)) continue;
+        for (const d of decls) hits.push(d);
       }
     }
     hits.sort((a, b) => a.spec - b.spec || a.order - b.order);
-    return hits.map((h) => h.decls);
+    const out = [hits];
+    this.memo.set(sig, out);
+    return out;
   }
 }
 
@@ -328,6 +361,14 @@ export function svgToFold(text: string, opts: SvgImportOptions = {}): ImportResu
         problem(`${e.message}; element skipped`);
         continue;
       }
+    }
+    // A singular transform (scale(0), matrix(0 0 0 0 0 0)) squashes the content onto a line or a point, where it
+    // draws nothing: say so rather than let its creases vanish.
+    if (ctm !== ctx.ctm && isSingular(ctm)) {
+      const shapesHere = isShape ? 1 : countShapesBelow(el);
+      const what = el.attrs.transform !== undefined ? `transform "${clip(el.attrs.transform)}"` : 'its viewport';
+      problem(`${elWhere(el)}: ${what} is singular (collapses to a line or point): ${shapesHere} shape(s) not drawn`);
+      continue;
     }
     const inh = (p: 'stroke' | 'color' | 'visibility', parent: string | null): string | null => {
       const x = v[p]?.trim();
@@ -486,7 +527,7 @@ export function svgToFold(text: string, opts: SvgImportOptions = {}): ImportResu
   if (problems.length) {
     const shown = problems.slice(0, 10);
     if (problems.length > 10) shown.push(`… and ${problems.length - 10} more problem(s)`);
-    warnings.push(...shown);
+    for (const p of shown) warnings.push(p);
   }
   if (!edges.length) {
     const why = unknownColors.total ? ` (${unknownColors.total} element(s) had other stroke colours)` : '';
@@ -505,6 +546,10 @@ export function svgToFold(text: string, opts: SvgImportOptions = {}): ImportResu
     edges_foldAngle: angles,
   };
   return { fold, warnings };
+}
+
+function clip(s: string): string {
+  return s.length > 60 ? s.slice(0, 60) + '…' : s;
 }
 
 function fmt(n: number): string {

@@ -3,6 +3,7 @@
 // Flattening samples each curve uniformly in its parameter with a count chosen from a bound on the second
 // derivative, so every point of the true curve lies within `tolerance` of the polyline (see flattenPath).
 
+import { scanNumber } from './number.ts';
 import { FoldError } from './types.ts';
 
 /** Normalised commands; their arguments (absolute coordinates) follow in `args`. */
@@ -29,28 +30,6 @@ const LETTER_ARITY: Record<string, number> = { m: 2, l: 2, h: 1, v: 1, c: 6, s: 
 
 function isWsp(c: number): boolean {
   return c === 0x20 || c === 0x09 || c === 0x0a || c === 0x0d || c === 0x0c;
-}
-
-/** End index of the number starting at i, or -1. Accepts "1e-3", ".5", "-.5" (so "-.5.5" is two numbers). */
-function scanNumber(s: string, i: number): number {
-  const n = s.length;
-  let j = i;
-  if (s[j] === '+' || s[j] === '-') j++;
-  let digits = 0;
-  while (j < n && s.charCodeAt(j) >= 48 && s.charCodeAt(j) <= 57) (j++, digits++);
-  if (s[j] === '.') {
-    j++;
-    while (j < n && s.charCodeAt(j) >= 48 && s.charCodeAt(j) <= 57) (j++, digits++);
-  }
-  if (!digits) return -1;
-  if (s[j] === 'e' || s[j] === 'E') {
-    let k = j + 1;
-    if (s[k] === '+' || s[k] === '-') k++;
-    const k0 = k;
-    while (k < n && s.charCodeAt(k) >= 48 && s.charCodeAt(k) <= 57) k++;
-    if (k > k0) j = k;
-  }
-  return j;
 }
 
 /** Parses path data into absolute commands: H/V become L, S/T become C/Q with the reflected control point. */

@@ -1,11 +1,26 @@
 // SVG `transform` attribute: matrix, translate, scale, rotate, skewX, skewY, composed left to right
 // (SVG 1.1 §7.6). A matrix [a, b, c, d, e, f] maps (x, y) to (a·x + c·y + e, b·x + d·y + f).
 
+import { scanNumber } from './number.ts';
 import { FoldError } from './types.ts';
 
 export type Mat2D = [number, number, number, number, number, number];
 
 export const IDENTITY: Readonly<Mat2D> = [1, 0, 0, 1, 0, 0];
+
+/**
+ * Whether m collapses the plane onto a line or a point (its linear part has rank < 2), so that what it draws
+ * would vanish. The determinant is taken after scaling the entries to at most 1, so a tiny but regular scale
+ * (1e-300) is not singular; entries that underflowed to 0 (1e-200 · 1e-200) are.
+ */
+export function isSingular(m: Readonly<Mat2D>): boolean {
+  const s = Math.max(Math.abs(m[0]), Math.abs(m[1]), Math.abs(m[2]), Math.abs(m[3]));
+  if (s === Infinity) return false; // overflow, not collapse: those points are dropped as non-finite
+  if (!(s > 0)) return true;
+  const a = m[0] / s, b = m[1] / s, c = m[2] / s, d = m[3] / s;
+  // Round-off on a rank-1 product of rotations leaves a determinant of a few ulps.
+  return Math.abs(a * d - b * c) <= 4 * Number.EPSILON;
+}
 
 /** m1 · m2: apply m2 first, then m1. */
 export function multiply(m1: Readonly<Mat2D>, m2: Readonly<Mat2D>): Mat2D {
@@ -29,8 +44,6 @@ export function maxScale(m: Readonly<Mat2D>): number {
   const disc = Math.sqrt(Math.max(0, s * s - 4 * det * det));
   return Math.sqrt((s + disc) / 2);
 }
-
-const NUM = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?/;
 
 /**
  * Parses a transform list. Throws FoldError (with `where`) on any syntax error or non-finite number,
@@ -64,12 +77,13 @@ export function parseTransform(text: string, where = 'transform'): Mat2D {
         i++;
         while (i < n && /\s/.test(s[i])) i++;
       }
-      const mm = NUM.exec(s.slice(i, i + 64));
-      if (!mm) fail(`bad number in ${name}()`);
-      const v = parseFloat(mm![0]);
+      // Scanned in full (a long number is one argument, never split), in one pass.
+      const end = scanNumber(s, i);
+      if (end < 0) fail(`bad number in ${name}()`);
+      const v = parseFloat(s.slice(i, end));
       if (!Number.isFinite(v)) fail(`number out of range in ${name}()`);
       args.push(v);
-      i += mm![0].length;
+      i = end;
       if (args.length > 6) fail(`too many arguments to ${name}()`);
     }
     const k = args.length;

@@ -45,7 +45,7 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
   repairDropped(tris, global, flat);
 
   // Fixed edges: the sides of the rings, by global key.
-  const nvKey = Math.max(...global) + 1;
+  const nvKey = maxOf(global) + 1;
   const key = (u: number, v: number) => Math.min(u, v) * nvKey + Math.max(u, v);
   const fixed = new Set<number>();
   let off = 0;
@@ -76,6 +76,13 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
   // Area agreement to 1e-9 of the coordinate scale squared: far above round-off, far below any missing triangle.
   const areaOk = Math.abs(got - want) <= 1e-9 * Math.max(scale * scale, 1e-300) + 1e-9 * Math.abs(want);
   return { triangles: tris.map((l) => global[l]), areaOk, flips };
+}
+
+/** Largest entry, by a loop: a face ring may have 10^6 vertices, too many to spread into Math.max. */
+function maxOf(a: readonly number[]): number {
+  let m = -Infinity;
+  for (const x of a) if (x > m) m = x;
+  return m;
 }
 
 /**
@@ -172,7 +179,7 @@ function repairDropped(tris: number[], global: number[], flat: number[]): void {
  */
 function repairGaps(tris: number[], global: number[], flat: number[], rings: number[][]): void {
   const n = global.length;
-  const nvKey = Math.max(...global) + 1;
+  const nvKey = maxOf(global) + 1;
   const gk = (a: number, b: number) => Math.min(global[a], global[b]) * nvKey + Math.max(global[a], global[b]);
   const area2 = (a: number, b: number, c: number) =>
     orient2d(flat[2 * a], flat[2 * a + 1], flat[2 * b], flat[2 * b + 1], flat[2 * c], flat[2 * c + 1]);

@@ -61,7 +61,7 @@ export function validateFold(input: unknown, source = 'input.fold'): ImportResul
       }
     });
     if (fold.vertices_coords === undefined) {
-      const k = fold.file_frames.findIndex((_, i) => resolveFrame(fold, i + 1, source).vertices_coords !== undefined);
+      const k = firstFrameWithCoords(fold, source);
       if (k >= 0) {
         const { frame_inherit: _i, frame_parent: _p, ...frame } = resolveFrame(fold, k + 1, source);
         fold = { ...fold, ...frame };
@@ -134,6 +134,47 @@ export function validateFold(input: unknown, source = 'input.fold'): ImportResul
 }
 
 type MakeError = (where: string, problem: string) => FoldError;
+
+/**
+ * Index in file_frames of the first frame whose resolved form (frame_inherit followed) has vertices_coords, or
+ * -1. Memoised along the frame_parent chains, so each frame is visited once: 20,000 frames each inheriting from
+ * the previous cost 20,000 steps, not 20,000² (resolving each frame from scratch). Errors (bad parent, cycle)
+ * are the ones resolveFrame would report for the first frame that has them.
+ */
+function firstFrameWithCoords(fold: FoldFile, source: string): number {
+  const frames = fold.file_frames ?? [];
+  // 0 unknown, 1 on the current walk, 2 has coords, 3 has none. Frame j (1-based) is file_frames[j - 1].
+  const state = new Uint8Array(frames.length + 1);
+  state[0] = 3; // the top level has no vertices_coords here (else no frame is looked at)
+  const walk: number[] = [];
+  for (let k = 1; k <= frames.length; k++) {
+    let j = k;
+    let verdict = 0;
+    while (verdict === 0) {
+      if (state[j] >= 2) {
+        verdict = state[j];
+        break;
+      }
+      if (state[j] === 1) throw new FoldError(`${source}: file_frames[${k - 1}]`, 'frame_parent chain has a cycle');
+      state[j] = 1;
+      walk.push(j);
+      const f = frames[j - 1];
+      if (Object.hasOwn(f, 'vertices_coords')) verdict = f.vertices_coords !== undefined ? 2 : 3;
+      else if (f.frame_inherit !== true) verdict = 3;
+      else {
+        const p = f.frame_parent;
+        if (!Number.isInteger(p) || (p as number) < 0 || (p as number) > frames.length) {
+          throw new FoldError(`${source}: file_frames[${j - 1}].frame_parent`, `must be a frame index 0…${frames.length}, got ${preview(p)}`);
+        }
+        j = p as number;
+      }
+    }
+    for (const w of walk) state[w] = verdict;
+    walk.length = 0;
+    if (verdict === 2) return k - 1;
+  }
+  return -1;
+}
 
 /** Frame k of the file (0 = top level), with frame_inherit followed through frame_parent. */
 function resolveFrame(fold: FoldFile, k: number, source: string): FoldFrame {

@@ -80,10 +80,16 @@ export function parseXml(text: string, opts: XmlOptions = {}): XmlDocument {
     if (s.indexOf('&') === -1) return s;
     let out = '';
     let last = 0;
+    // The next ';' at or after the current '&', found once and reused until passed: the whole decode is one pass
+    // (searching from every '&' was quadratic for a run of bare '&'s).
+    let semi = -1;
     for (let i = s.indexOf('&'); i !== -1; i = s.indexOf('&', i + 1)) {
-      const semi = s.indexOf(';', i + 1);
+      if (semi !== Infinity && semi <= i) {
+        semi = s.indexOf(';', i + 1);
+        if (semi === -1) semi = Infinity;
+      }
       // Entity names are short; a far-away ';' means a bare '&', kept literally (lenient, like HTML).
-      if (semi === -1 || semi - i > 40) continue;
+      if (semi === Infinity || semi - i > 40) continue;
       const name = s.slice(i + 1, semi);
       let rep: string | undefined;
       if (name.charCodeAt(0) === 0x23 /* # */) {

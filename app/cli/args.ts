@@ -76,21 +76,74 @@ export interface CliIo {
   stderr(text: string): void;
   /** '-' reads standard input. */
   readText(path: string): Promise<string>;
+  /** Throws (a one-line reason) unless `path` can be written: its folder exists and it is not a folder. */
+  checkWritable(path: string): Promise<void>;
+  /** Replaces `path` atomically: the old file stays whole until the new one is complete. */
   writeText(path: string, text: string): Promise<void>;
+}
+
+type Fs = typeof import('node:fs/promises');
+const fs = (): Promise<Fs> => import('node:fs/promises');
+const errno = (e: unknown): string | undefined => (e as { code?: string }).code;
+
+/** The file a path names once symlinks are followed (a rename must replace the target, not the link). */
+async function target(f: Fs, path: string): Promise<string> {
+  try {
+    return await f.realpath(path);
+  } catch (e) {
+    if (errno(e) === 'ENOENT') return path;
+    throw e;
+  }
 }
 
 export const processIo: CliIo = {
   stdout: (t) => void process.stdout.write(t),
   stderr: (t) => void process.stderr.write(t),
   async readText(path) {
-    const { readFile } = await import('node:fs/promises');
+    const { readFile } = await fs();
     if (path !== '-') return readFile(path, 'utf8');
     const chunks: Buffer[] = [];
     for await (const c of process.stdin) chunks.push(c as Buffer);
     return Buffer.concat(chunks).toString('utf8');
   },
+  async checkWritable(path) {
+    const f = await fs();
+    const { dirname } = await import('node:path');
+    const { constants } = await import('node:fs');
+    if (path === '') throw new Error('empty path');
+    const real = await target(f, path);
+    const st = await f.stat(real).catch((e: unknown) => (errno(e) === 'ENOENT' ? null : Promise.reject(e)));
+    if (st?.isDirectory()) throw new Error('it is a directory');
+    if (st && !st.isFile()) return f.access(real, constants.W_OK); // a device or pipe is written in place
+    const dir = dirname(real);
+    const ds = await f.stat(dir).catch((e: unknown) => Promise.reject(errno(e) === 'ENOENT' ? new Error(`folder ${dir} does not exist`) : e));
+    if (!ds.isDirectory()) throw new Error(`${dir} is not a folder`);
+    // The temporary file is created next to the target, so the folder must be writable, not only the file.
+    await f.access(dir, constants.W_OK);
+    if (st) await f.access(real, constants.W_OK);
+  },
   async writeText(path, text) {
-    const { writeFile } = await import('node:fs/promises');
-    await writeFile(path, text, 'utf8');
+    const f = await fs();
+    const { basename, dirname, join } = await import('node:path');
+    const real = await target(f, path);
+    const st = await f.stat(real).catch(() => null);
+    if (st && !st.isFile() && !st.isDirectory()) return f.writeFile(real, text, 'utf8'); // /dev/stdout, a pipe
+    // Write a temporary file in the same folder (same file system), flush it, then rename it over the target:
+    // readers see the old file or the new one, never a partial one, and a failure leaves the old file as it was.
+    const tmp = join(dirname(real), `.${basename(real)}.${process.pid}.${Date.now().toString(36)}${Math.random().toString(36).slice(2, 8)}.tmp`);
+    let handle: Awaited<ReturnType<Fs['open']>> | undefined;
+    try {
+      handle = await f.open(tmp, 'wx', 0o666);
+      if (st) await handle.chmod(st.mode & 0o7777); // keep the replaced file's permissions
+      await handle.writeFile(text, 'utf8');
+      await handle.sync();
+      await handle.close();
+      handle = undefined;
+      await f.rename(tmp, real);
+    } catch (e) {
+      await handle?.close().catch(() => {});
+      await f.rm(tmp, { force: true }).catch(() => {});
+      throw e;
+    }
   },
 };

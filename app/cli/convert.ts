@@ -5,7 +5,7 @@ import type { PatternFormat } from '../fold/types.ts';
 import { importPattern } from '../fold/import.ts';
 import { creasePatternToFold, stringifyFold } from '../fold/exportFold.ts';
 import { processIo, type CliIo } from './args.ts';
-import { fail, parseCommandArgs, readInput, runCommand, writeOutput, errorText } from './command.ts';
+import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
 const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|svg|cp|opx] [--epsilon E]
   Reads IN (.fold, .svg, .cp or .opx; '-' reads standard input), planarizes, builds faces and triangulates,
@@ -15,16 +15,19 @@ const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|s
                    without --out the FOLD goes to stdout and the summary to stderr
   --format F       skip format detection (by extension, else by content)
   --epsilon E      merge distance for the cleaning stage, in the file's units
-Exit status: 0 ok, 2 bad input or arguments (one line on stderr naming the file and the problem).`;
+  --debug          print the stack of an internal error
+OUT is checked before anything is done and replaced atomically (never left partial).
+Exit status: 0 ok, 2 bad input or arguments (one line on stderr naming the file and the problem),
+1 internal error (one line naming the file).`;
 
-const SPEC = { out: 'string', format: 'string', epsilon: 'number', help: 'boolean' } as const;
+const SPEC = { out: 'string', format: 'string', epsilon: 'number', debug: 'boolean', help: 'boolean' } as const;
 const FORMATS: readonly PatternFormat[] = ['fold', 'svg', 'cp', 'opx'];
 
 export function run(args: string[], io: CliIo = processIo): Promise<number> {
-  return runCommand('convert', io, () => convert(args, io));
+  return runCommand('convert', io, args, (ctx) => convert(args, io, ctx));
 }
 
-async function convert(args: string[], io: CliIo): Promise<number> {
+async function convert(args: string[], io: CliIo, ctx: RunContext): Promise<number> {
   const parsed = parseCommandArgs('convert', args, SPEC, HELP, io);
   if (!parsed) return 0;
   const { flags, positional } = parsed;
@@ -33,14 +36,16 @@ async function convert(args: string[], io: CliIo): Promise<number> {
   if (format !== undefined && !FORMATS.includes(format)) fail(`--format must be one of ${FORMATS.join(', ')}, got "${format}"`);
   if (flags.epsilon !== undefined && !(flags.epsilon >= 0)) fail(`--epsilon must be ≥ 0, got ${flags.epsilon}`);
 
-  const { filename, text } = await readInput(io, positional[0]);
+  await checkOutputs(io, [['--out', flags.out]]);
+
+  const { filename, text } = await readInput(io, positional[0], ctx);
   let result;
   try {
     result = importPattern(text, { filename, format, epsilon: flags.epsilon });
   } catch (e) {
-    if (e instanceof FoldError) fail(e.message);
-    // Anything else is a bug in an importer, but the user still gets one line naming the file.
-    fail(`${filename}: internal error while importing: ${errorText(e)}`, 1);
+    // Anything else is a bug in an importer: runCommand reports it on one line naming the file, exit 1.
+    if (e instanceof FoldError) fail(e.message.startsWith(filename) ? e.message : `${filename}: ${e.message}`);
+    throw e;
   }
   const cp = result.fold;
   const assignments = Object.fromEntries(ASSIGNMENTS.map((a) => [a, 0])) as Record<string, number>;

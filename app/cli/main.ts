@@ -29,7 +29,10 @@ async function main(argv: string[]): Promise<number> {
 main(process.argv.slice(2)).then(
   (code) => process.exit(code),
   (err: unknown) => {
-    process.stderr.write(`origami: internal error: ${err instanceof Error ? err.stack ?? err.message : String(err)}\n`);
+    // Commands report their own errors; this is a failure to load one. One line, the stack only with --debug.
+    const debug = process.argv.includes('--debug');
+    const text = err instanceof Error ? (debug ? err.stack ?? err.message : err.message) : String(err);
+    process.stderr.write(`origami: internal error: ${debug ? text : text.replace(/\s*\n\s*/g, ' ')}\n`);
     process.exit(1);
   },
 );

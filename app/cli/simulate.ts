@@ -10,7 +10,7 @@ import { solveStatic } from '../model/staticSolver.ts';
 import { beamStrain, creaseAngles, foldAngleErrors, maxMean, residual } from '../model/metrics.ts';
 import { DEFAULT_PARAMS, type SolverParams } from '../model/types.ts';
 import { processIo, type CliIo } from './args.ts';
-import { fail, parseCommandArgs, readInput, runCommand, writeOutput } from './command.ts';
+import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
 const HELP = `usage: npm run cli -- simulate IN --fold-percent P --out OUT.fold [options]
   Folds IN (.fold, .svg, .cp or .opx) with the CPU solver (float64) and writes the crease pattern with its
@@ -26,7 +26,10 @@ const HELP = `usage: npm run cli -- simulate IN --fold-percent P --out OUT.fold 
   --max-steps N        explicit --until-converged gives up after N steps (default 2000000)
   --ea --k-fold --k-facet --k-face --damping --dt-factor   material and integration (defaults: EA 20,
                        kFold 0.7, kFacet 0.7, kFace 0.2, damping 0.45, dtFactor 1)
-Exit status: 0 ok (also when not converged: see the report), 2 bad input or arguments, 1 diverged.`;
+  --debug              print the stack of an internal error
+OUT and R.json are checked before the run and each replaced atomically (never left partial).
+Exit status: 0 ok (also when not converged: see the report), 2 bad input or arguments,
+1 diverged or internal error (one line naming the file).`;
 
 const SPEC = {
   'fold-percent': 'number',
@@ -43,6 +46,7 @@ const SPEC = {
   'k-face': 'number',
   damping: 'number',
   'dt-factor': 'number',
+  debug: 'boolean',
   help: 'boolean',
 } as const;
 
@@ -50,10 +54,10 @@ const SPEC = {
 const CHECK_EVERY = 100;
 
 export function run(args: string[], io: CliIo = processIo): Promise<number> {
-  return runCommand('simulate', io, () => simulate(args, io));
+  return runCommand('simulate', io, args, (ctx) => simulate(args, io, ctx));
 }
 
-async function simulate(args: string[], io: CliIo): Promise<number> {
+async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<number> {
   const parsed = parseCommandArgs('simulate', args, SPEC, HELP, io);
   if (!parsed) return 0;
   const { flags, positional } = parsed;
@@ -90,7 +94,10 @@ async function simulate(args: string[], io: CliIo): Promise<number> {
     params[key] = v;
   }
 
-  const { filename, text } = await readInput(io, positional[0]);
+  // Both outputs are checked before the (maybe long) run and before either is written.
+  await checkOutputs(io, [['--out', flags.out], ['--report', flags.report]]);
+
+  const { filename, text } = await readInput(io, positional[0], ctx);
   let cp, model;
   try {
     cp = importPattern(text, { filename }).fold;

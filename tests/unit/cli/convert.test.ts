@@ -82,7 +82,7 @@ describe('convert run()', () => {
     ['two inputs', ['a', 'b'], {}, /^convert: expected one input file, got 2/],
     ['bad --format', ['sq.fold', '--format', 'pdf'], { 'sq.fold': square }, /^convert: --format must be one of/],
     ['negative --epsilon', ['sq.fold', '--epsilon', '-1'], { 'sq.fold': square }, /^convert: --epsilon must be ≥ 0/],
-    ['unwritable --out', ['sq.fold', '--out', '/nonexistent/o.fold'], { 'sq.fold': square }, /^convert: cannot write \/nonexistent\/o\.fold/],
+    ['unwritable --out', ['sq.fold', '--out', '/nonexistent/o.fold'], { 'sq.fold': square }, /^convert: cannot write --out \/nonexistent\/o\.fold: folder \/nonexistent does not exist\n$/],
   ])('%s → exit 2, one line on stderr, nothing on stdout', async (_what, args, files, line) => {
     const { io, out } = memoryIo(files);
     expect(await run(args, io)).toBe(2);

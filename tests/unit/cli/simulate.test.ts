@@ -88,12 +88,19 @@ describe('simulate', () => {
     expect(out.stderr.trim().split('\n')).toHaveLength(1);
     expect(Object.keys(out.written)).toHaveLength(0);
   });
-  it('an unwritable --report exits 2 after the FOLD is written', async () => {
+  it('an unwritable --report exits 2 before anything is written or even read', async () => {
     const { io, out } = memoryIo({ 'miura.fold': input });
     expect(await run(['miura.fold', '--fold-percent', '50', '--out', 'o.fold', '--steps', '5', '--report', '/nonexistent/r.json'], io)).toBe(2);
-    expect(out.stderr).toMatch(/^simulate: cannot write \/nonexistent\/r\.json/);
-    expect(Object.keys(out.written)).toEqual(['o.fold']);
+    expect(out.stderr).toBe('simulate: cannot write --report /nonexistent/r.json: folder /nonexistent does not exist\n');
+    expect(out.events).toEqual(['check o.fold', 'check /nonexistent/r.json']);
+    expect(out.written).toEqual({});
     expect(out.stdout).toBe('');
+  });
+  it('--out and --report naming one file is refused', async () => {
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    expect(await run(['miura.fold', '--fold-percent', '50', '--out', 'x', '--steps', '5', '--report', 'x'], io)).toBe(2);
+    expect(out.stderr).toBe('simulate: --report and --out name the same file x\n');
+    expect(out.written).toEqual({});
   });
   it('--help prints the usage and exits 0', async () => {
     const { io, out } = memoryIo();

@@ -1,6 +1,8 @@
 // A tiny argv parser shared by the CLI commands: `--name value`, `--name=value`, boolean `--flag`, repeatable
 // `--name a --name b`, positionals, `--` ending the flags, `-h` as `--help`. Mistakes are ArgError, one line.
 
+import { isNumber } from '../fold/number.ts';
+
 export type FlagType = 'string' | 'number' | 'boolean' | 'strings';
 export type FlagSpec = Record<string, FlagType>;
 
@@ -19,8 +21,6 @@ export class ArgError extends Error {
   }
 }
 
-/** A numeric value may start with '-' (`--z -1`), anything else starting with '--' is the next flag. */
-const NUMBER = /^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?$/;
 
 export function parseArgs<S extends FlagSpec>(argv: readonly string[], spec: S): ParsedArgs<S> {
   const flags: Record<string, unknown> = {};
@@ -53,7 +53,8 @@ export function parseArgs<S extends FlagSpec>(argv: readonly string[], spec: S):
     if (eq >= 0) raw = arg.slice(eq + 1);
     else {
       const next = argv[i + 1];
-      if (next !== undefined && (!next.startsWith('--') || (type === 'number' && NUMBER.test(next)))) {
+      // The value may be a negative number (`--z -1`); anything else starting with '--' is the next flag.
+      if (next !== undefined && (!next.startsWith('--') || (type === 'number' && isNumber(next)))) {
         raw = next;
         i++;
       }
@@ -61,7 +62,7 @@ export function parseArgs<S extends FlagSpec>(argv: readonly string[], spec: S):
     if (raw === undefined) throw new ArgError(`option --${name} needs a value`);
     if (type !== 'strings' && flags[name] !== undefined) throw new ArgError(`option --${name} given twice`);
     if (type === 'number') {
-      if (!NUMBER.test(raw.trim()) || !Number.isFinite(Number(raw))) throw new ArgError(`option --${name} needs a number, got "${raw}"`);
+      if (!isNumber(raw.trim()) || !Number.isFinite(Number(raw))) throw new ArgError(`option --${name} needs a number, got "${raw}"`);
       flags[name] = Number(raw);
     } else if (type === 'strings') {
       ((flags[name] ??= []) as string[]).push(raw);

@@ -334,7 +334,8 @@ function mergeCollinearBoundary(xy: number[], ev: number[], asg: Assignment[], a
   const edgeKeys = new Set<number>();
   for (let e = 0; e < alive.length; e++) {
     if (!alive[e]) continue;
-    for (const u of [ev[2 * e], ev[2 * e + 1]]) {
+    for (let k = 0; k < 2; k++) {
+      const u = ev[2 * e + k];
       if (deg[u]++ === 0) inc1[u] = e;
       else inc2[u] = e;
     }

@@ -187,7 +187,8 @@ class RuleIndex {
     const bySelector = new Map<string, { sel: Selector; last: Map<string, SheetDecl> }>();
     for (const rule of rules) {
       for (const sel of rule.selectors) {
-        const canon = `${sel.type ?? '*'}#${sel.id ?? ''}.${[...new Set(sel.classes)].sort().join('.')}`;
+        // Class order does not matter, repeats do (.a.a outranks .a).
+        const canon = `${sel.type ?? '*'}#${sel.id ?? ''}.${sel.classes.slice().sort().join('.')}`;
         let entry = bySelector.get(canon);
         for (const d of rule.decls) {
           if (!PROP_SET.has(d.prop)) continue;

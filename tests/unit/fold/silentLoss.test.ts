@@ -139,5 +139,8 @@ describe('the linear frame lookup and CSS index answer as before', () => {
     const { fold } = svgToFold(`<svg xmlns="http://www.w3.org/2000/svg"><style>${sheet}</style>${lines}</svg>`);
     // .c (specificity 100) beats line (1) beats * (0); among the two .c rules the later (red) wins.
     expect(fold.edges_assignment).toEqual(['M', 'B']);
+    // Rules are merged only when their selectors are the same: .c.c (specificity 200) still beats a later .c.
+    const twice = svgToFold(`<svg xmlns="http://www.w3.org/2000/svg"><style>.c.c{stroke:blue} .c{stroke:red}</style>${lines}</svg>`);
+    expect(twice.fold.edges_assignment[0]).toBe('V');
   });
 });

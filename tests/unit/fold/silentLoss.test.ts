@@ -141,6 +141,6 @@ describe('the linear frame lookup and CSS index answer as before', () => {
     expect(fold.edges_assignment).toEqual(['M', 'B']);
     // Rules are merged only when their selectors are the same: .c.c (specificity 200) still beats a later .c.
     const twice = svgToFold(`<svg xmlns="http://www.w3.org/2000/svg"><style>.c.c{stroke:blue} .c{stroke:red}</style>${lines}</svg>`);
-    expect(twice.fold.edges_assignment[0]).toBe('V');
+    expect(twice.fold.edges_assignment?.[0]).toBe('V');
   });
 });

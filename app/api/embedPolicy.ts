@@ -83,7 +83,7 @@ export function resolveOriginPolicy(opts: { self: string; build?: string | null;
     build.origins === '*' || meta.origins === '*' ? '*' : new Set([...build.origins, ...meta.origins]);
   if (opts.url != null) {
     const url = parseOriginList(opts.url, false);
-    ignored.push(...url.invalid);
+    for (const o of url.invalid) ignored.push(o);
     const narrow = url.origins as Set<string>;
     allowed = allowed === '*' ? narrow : new Set([...allowed].filter((o) => narrow.has(o)));
   }

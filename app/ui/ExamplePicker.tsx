@@ -7,6 +7,7 @@ import { CATEGORIES } from '../../patterns/index';
 import { EXAMPLES, type ExampleEntry } from '../scene/deps';
 import { LEGEND_CLEARANCE } from '../scene/StrainLegend';
 import { useOrigami } from '../store';
+import { PANEL_CARD } from './panelStyle';
 
 /** Thumbnail URLs by example id (vite inlines the small ones as data URLs, emits the rest as files). */
 const thumbFiles = import.meta.glob<string>('../../patterns/thumbnails/*.svg', { query: '?url', import: 'default', eager: true });
@@ -116,7 +117,7 @@ export function ExampleCredit() {
 }
 
 const dialogStyle: React.CSSProperties = {
-  position: 'fixed',
+  ...PANEL_CARD,
   left: '50%',
   top: '50%',
   transform: 'translate(-50%, -50%)',
@@ -126,13 +127,6 @@ const dialogStyle: React.CSSProperties = {
   display: 'flex',
   flexDirection: 'column',
   padding: 12,
-  background: '#2a2f38',
-  color: '#eee',
-  borderRadius: 8,
-  boxShadow: '0 6px 24px rgba(0,0,0,0.5)',
-  font: '13px system-ui, sans-serif',
-  // Above the leva panel (z-index 1000).
-  zIndex: 1200,
 };
 const closeStyle: React.CSSProperties = { border: 0, background: 'none', color: '#eee', fontSize: 20, cursor: 'pointer', lineHeight: 1 };
 const chipStyle: React.CSSProperties = {

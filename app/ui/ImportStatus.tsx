@@ -1,27 +1,23 @@
 // While a pattern imports off the main thread: its name, stage and progress, and a Cancel. Before a file over the
 // size limit starts: how large it is, "Import anyway" or Cancel.
+import type { CSSProperties } from 'react';
 import { simulation, MAX_IMPORT_CHARS } from '../scene/simulation';
 import { useOrigami } from '../store';
 import { confirmLargeImport, dismissLargeImport, useLargeImport } from './importUserText';
+import { PANEL_CARD } from './panelStyle';
 
 const STAGE_WORDS: Record<string, string> = { parse: 'reading', clean: 'cleaning and triangulating', compile: 'building the model' };
 
-const boxStyle = {
-  position: 'fixed',
+const boxStyle: CSSProperties = {
+  ...PANEL_CARD,
   left: '50%',
   top: 16,
   transform: 'translateX(-50%)',
   padding: '10px 14px',
-  background: '#2a2f38',
-  color: '#eee',
-  borderRadius: 8,
-  boxShadow: '0 6px 24px rgba(0,0,0,0.5)',
-  font: '13px system-ui, sans-serif',
   display: 'flex',
   gap: 10,
   alignItems: 'center',
-  zIndex: 1200,
-} as const;
+};
 
 const megabytes = (chars: number) => `${(chars / (1024 * 1024)).toFixed(1)} MB`;
 

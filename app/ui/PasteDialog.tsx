@@ -3,6 +3,7 @@
 import { useState } from 'react';
 import type { PatternFormat } from '../fold/types';
 import { importUserText } from './importUserText';
+import { PANEL_CARD } from './panelStyle';
 
 export function PasteDialog({ open, onClose }: { open: boolean; onClose: () => void }) {
   const [text, setText] = useState('');
@@ -19,19 +20,12 @@ export function PasteDialog({ open, onClose }: { open: boolean; onClose: () => v
       aria-label="Paste a crease pattern"
       data-testid="paste-dialog"
       style={{
-        position: 'fixed',
+        ...PANEL_CARD,
         left: '50%',
         top: '50%',
         transform: 'translate(-50%, -50%)',
         width: 'min(560px, calc(100vw - 24px))',
         padding: 14,
-        background: '#2a2f38',
-        color: '#eee',
-        borderRadius: 8,
-        boxShadow: '0 6px 24px rgba(0,0,0,0.5)',
-        font: '13px system-ui, sans-serif',
-        // Above the leva panel (z-index 1000), which may overlap the dialog in a narrow window.
-        zIndex: 1200,
       }}
     >
       <div style={{ marginBottom: 8 }}>Paste SVG, FOLD, ORIPA (.opx) or .cp text:</div>

@@ -3,16 +3,7 @@
 import { describe, expect, test } from 'vitest';
 import { useAppPage } from './appPage';
 import type { Harness, TestPage } from './harness';
-
-/** A clean, already-triangulated FOLD: its vertex order must survive import, simulation and positions(). */
-const SQUARE = {
-  file_spec: 1.2,
-  vertices_coords: [[10, 20], [14, 20], [14, 24], [10, 24], [12, 22]],
-  edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [0, 4], [1, 4], [2, 4], [3, 4]],
-  edges_assignment: ['B', 'B', 'B', 'B', 'V', 'F', 'V', 'F'],
-  edges_foldAngle: [0, 0, 0, 0, 90, 0, 90, 0],
-  faces_vertices: [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
-};
+import { SQUARE } from './squareFold';
 
 let h: Harness;
 let t: TestPage;

@@ -8,16 +8,7 @@ import type { AddressInfo } from 'node:net';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness';
-
-/** A clean FOLD: 5 vertices at known coordinates (the same square as api.test.ts). */
-const SQUARE = {
-  file_spec: 1.2,
-  vertices_coords: [[10, 20], [14, 20], [14, 24], [10, 24], [12, 22]],
-  edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [0, 4], [1, 4], [2, 4], [3, 4]],
-  edges_assignment: ['B', 'B', 'B', 'B', 'V', 'F', 'V', 'F'],
-  edges_foldAngle: [0, 0, 0, 0, 90, 0, 90, 0],
-  faces_vertices: [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
-};
+import { SQUARE } from './squareFold';
 
 /**
  * The embedding page: frames or opens the app and calls it with `{ id, method, args }`. Every call gives up after

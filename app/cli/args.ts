@@ -81,6 +81,8 @@ export interface CliIo {
   checkWritable(path: string): Promise<void>;
   /** Replaces `path` atomically: the old file stays whole until the new one is complete. */
   writeText(path: string, text: string): Promise<void>;
+  /** Where a long command reports how far it is (one line, rewritten in place); absent when no one watches. */
+  progress?(line: string): void;
 }
 
 type Fs = typeof import('node:fs/promises');
@@ -100,6 +102,8 @@ async function target(f: Fs, path: string): Promise<string> {
 export const processIo: CliIo = {
   stdout: (t) => void process.stdout.write(t),
   stderr: (t) => void process.stderr.write(t),
+  // Only to a terminal: a log or a pipe gets the final summary alone.
+  ...(process.stderr.isTTY ? { progress: (line: string) => void process.stderr.write(`\r${line}\x1b[K`) } : {}),
   async readText(path) {
     const { readFile } = await fs();
     if (path !== '-') return readFile(path, 'utf8');

@@ -3,19 +3,22 @@
 
 import { FoldError } from '../fold/types.ts';
 import { importPattern } from '../fold/import.ts';
-import { foldedStateToFold, stringifyFold } from '../fold/exportFold.ts';
+import { foldedStatesToFold, stringifyFold, type FoldedState } from '../fold/exportFold.ts';
+import { isNumber } from '../fold/number.ts';
 import { compileModel } from '../model/compile.ts';
 import { CpuSolver } from '../model/cpuSolver.ts';
 import { solveStatic } from '../model/staticSolver.ts';
-import { beamStrain, creaseAngles, foldAngleErrors, maxMean, residual } from '../model/metrics.ts';
-import { DEFAULT_PARAMS, type SolverParams } from '../model/types.ts';
+import { beamStrain, creaseAngles, edgeFoldAnglesDeg, foldAngleErrors, maxMean, residual } from '../model/metrics.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../model/types.ts';
 import { processIo, type CliIo } from './args.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
-const HELP = `usage: npm run cli -- simulate IN --fold-percent P --out OUT.fold [options]
+const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,P2,…) --out OUT.fold [options]
   Folds IN (.fold, .svg, .cp or .opx) with the CPU solver (float64) and writes the crease pattern with its
-  folded state as file_frames[0] (pattern units, input vertex order).
+  folded state as file_frames[0] (foldedForm, 3D, measured edges_foldAngle; pattern units, input vertex order).
   --fold-percent P     -100 … 100 (negative swaps mountains and valleys)
+  --frames P1,P2,…     fold to each percent in turn, each from the state before: one file frame per state
+                       (the report then has a row per frame)
   --out OUT.fold       where the folded FOLD goes
   --report R.json      also write {steps, wallTimeMs, converged, residual, maxStrain, meanStrain,
                        maxFoldAngleErrorDeg, …}
@@ -33,6 +36,7 @@ Exit status: 0 ok (also when not converged: see the report), 2 bad input or argu
 
 const SPEC = {
   'fold-percent': 'number',
+  frames: 'string',
   out: 'string',
   report: 'string',
   solver: 'string',
@@ -62,9 +66,7 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   if (!parsed) return 0;
   const { flags, positional } = parsed;
   if (positional.length !== 1) fail(`expected one input file, got ${positional.length} (see simulate --help)`);
-  const percent = flags['fold-percent'];
-  if (percent === undefined) fail('--fold-percent is required (-100 … 100)');
-  if (!(percent >= -100 && percent <= 100)) fail(`--fold-percent must be in -100 … 100, got ${percent}`);
+  const percents = foldPercents(flags['fold-percent'], flags.frames);
   if (flags.out === undefined) fail('--out OUT.fold is required');
   const solverName = flags.solver ?? 'explicit';
   if (solverName !== 'explicit' && solverName !== 'static') {
@@ -107,74 +109,132 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
     throw e;
   }
 
-  const ff = percent / 100;
-  const t0 = performance.now();
-  let positions: Float64Array;
-  let angles: Float64Array;
-  let steps: number;
-  let converged: boolean;
-  let rel: number;
-  if (solverName === 'static') {
-    const r = solveStatic(model, params, percent, { tol, maxIter: flags.steps ?? 2000 });
-    positions = r.positions;
-    angles = r.creaseAngles;
-    steps = r.iterations;
-    converged = r.converged;
-    rel = r.residual;
-  } else {
-    const s = new CpuSolver();
-    s.load(model);
-    s.setParams(params);
-    s.setFoldPercent(percent);
-    const res = () => residual(model, params, ff, s.positions, { state: { creaseAngle: s.creaseAngles } }).relative;
-    if (flags.steps !== undefined) {
-      s.step(flags.steps);
-      rel = res();
-      converged = rel <= tol;
-    } else {
-      rel = res();
-      while (rel > tol && s.steps < maxSteps && Number.isFinite(rel)) {
-        s.step(Math.min(CHECK_EVERY, maxSteps - s.steps));
-        rel = res();
-      }
-      converged = rel <= tol;
+  const solver = solverName === 'static' ? staticFolder(model, params, tol, flags.steps) : explicitFolder(model, params, tol, flags.steps, maxSteps);
+  const rows: FrameRow[] = [];
+  const states: FoldedState[] = [];
+  for (const [k, percent] of percents.entries()) {
+    const label = percents.length > 1 ? `frame ${k + 1}/${percents.length} (${percent} %)` : `${percent} %`;
+    const t0 = performance.now();
+    const r = solver(percent, (steps, rel) => io.progress?.(`simulate: ${label}: ${steps} steps, residual ${rel.toExponential(1)}`));
+    const wallTimeMs = performance.now() - t0;
+    if (!r.positions.every(Number.isFinite)) {
+      fail(`${filename}: the simulation diverged (non-finite positions after ${r.steps} steps); try a smaller --dt-factor`, 1);
     }
-    positions = s.positions;
-    angles = creaseAngles(model, positions, s.creaseAngles);
-    steps = s.steps;
+    const strain = maxMean(beamStrain(model, r.positions));
+    const angleErr = maxMean(foldAngleErrors(model, percent / 100, r.angles));
+    rows.push({
+      foldPercent: percent,
+      steps: r.steps,
+      wallTimeMs: Math.round(wallTimeMs * 10) / 10,
+      converged: r.converged,
+      residual: r.residual,
+      maxStrain: strain.max,
+      meanStrain: strain.mean,
+      maxFoldAngleErrorDeg: (angleErr.max * 180) / Math.PI,
+    });
+    const coords = new Float64Array(r.positions.length);
+    for (let v = 0; v < model.nodeCount; v++) {
+      for (let d = 0; d < 3; d++) coords[3 * v + d] = r.positions[3 * v + d] * model.scale + model.center[d];
+    }
+    const title = percents.length > 1 ? `folded ${percent} %` : undefined;
+    states.push({ coords, edgesFoldAngle: edgeFoldAnglesDeg(model, cp.edges_vertices.length, r.angles), title });
   }
-  const wallTimeMs = performance.now() - t0;
-  if (!positions.every(Number.isFinite)) {
-    fail(`${filename}: the simulation diverged (non-finite positions after ${steps} steps); try a smaller --dt-factor`, 1);
-  }
-
-  const strain = maxMean(beamStrain(model, positions));
-  const angleErr = maxMean(foldAngleErrors(model, ff, angles));
-  const coords = new Float64Array(positions.length);
-  for (let v = 0; v < model.nodeCount; v++) {
-    for (let d = 0; d < 3; d++) coords[3 * v + d] = positions[3 * v + d] * model.scale + model.center[d];
-  }
-  await writeOutput(io, flags.out, stringifyFold(foldedStateToFold(cp, coords)));
+  if (io.progress) io.stderr('\n');
+  await writeOutput(io, flags.out, stringifyFold(foldedStatesToFold(cp, states)));
+  const last = rows[rows.length - 1];
   const report = {
     file: filename,
     out: flags.out,
     solver: solverName,
-    foldPercent: percent,
+    ...last,
+    steps: rows.reduce((n, r) => n + r.steps, 0),
+    wallTimeMs: Math.round(rows.reduce((t, r) => t + r.wallTimeMs, 0) * 10) / 10,
+    converged: rows.every((r) => r.converged),
     params,
-    steps,
-    wallTimeMs: Math.round(wallTimeMs * 10) / 10,
-    converged,
-    residual: rel,
     tol,
-    maxStrain: strain.max,
-    meanStrain: strain.mean,
-    maxFoldAngleErrorDeg: (angleErr.max * 180) / Math.PI,
     vertices: model.nodeCount,
     beams: model.beamCount,
     creases: model.creaseCount,
     faces: model.faceCount,
+    ...(percents.length > 1 ? { frames: rows } : {}),
   };
   if (flags.report !== undefined) await writeOutput(io, flags.report, JSON.stringify(report, null, 2) + '\n');
   io.stdout(JSON.stringify(report) + '\n');
   return 0;
+}
+
+interface FrameRow {
+  foldPercent: number;
+  steps: number;
+  wallTimeMs: number;
+  converged: boolean;
+  residual: number;
+  maxStrain: number;
+  meanStrain: number;
+  maxFoldAngleErrorDeg: number;
+}
+
+/** One fold to `percent` from where the last one ended; `onProgress` is told now and then (steps, residual). */
+type Folder = (percent: number, onProgress: (steps: number, residual: number) => void) => {
+  positions: Float64Array;
+  angles: Float64Array;
+  steps: number;
+  converged: boolean;
+  residual: number;
+};
+
+/** The fold percents asked for: --fold-percent P, or --frames P1,P2,… (one of the two). */
+function foldPercents(single: number | undefined, frames: string | undefined): number[] {
+  if (single !== undefined && frames !== undefined) fail('give --fold-percent or --frames, not both');
+  if (single === undefined && frames === undefined) fail('--fold-percent is required (-100 … 100), or --frames P1,P2,…');
+  const list = frames === undefined ? [single!] : frames.split(',').map((t) => t.trim());
+  return list.map((p, i) => {
+    const v = typeof p === 'number' ? p : isNumber(p) ? Number(p) : NaN;
+    const what = frames === undefined ? '--fold-percent' : `--frames entry ${i + 1}`;
+    if (!(v >= -100 && v <= 100)) fail(`${what} must be a number in -100 … 100, got ${JSON.stringify(p)}`);
+    return v;
+  });
+}
+
+/** The paper's explicit dynamics, one solver carried from frame to frame. */
+function explicitFolder(model: OrigamiModel, params: SolverParams, tol: number, steps: number | undefined, maxSteps: number): Folder {
+  const s = new CpuSolver();
+  s.load(model);
+  s.setParams(params);
+  let lastReport = 0;
+  return (percent, onProgress) => {
+    s.setFoldPercent(percent);
+    const start = s.steps;
+    const res = () => residual(model, params, percent / 100, s.positions, { state: { creaseAngle: s.creaseAngles } }).relative;
+    let rel: number;
+    if (steps !== undefined) {
+      s.step(steps);
+      rel = res();
+    } else {
+      rel = res();
+      while (rel > tol && s.steps - start < maxSteps && Number.isFinite(rel)) {
+        s.step(Math.min(CHECK_EVERY, maxSteps - (s.steps - start)));
+        rel = res();
+        const now = performance.now();
+        if (now - lastReport > 250) {
+          lastReport = now;
+          onProgress(s.steps - start, rel);
+        }
+      }
+    }
+    return { positions: s.positions, angles: creaseAngles(model, s.positions, s.creaseAngles), steps: s.steps - start, converged: rel <= tol, residual: rel };
+  };
+}
+
+/** Newton on the same energy, each frame started from the state before (so it stays on the branch it follows). */
+function staticFolder(model: OrigamiModel, params: SolverParams, tol: number, maxIter: number | undefined): Folder {
+  let initial: Float64Array | undefined;
+  let initialAngles: Float64Array | undefined;
+  return (percent, onProgress) => {
+    const r = solveStatic(model, params, percent, { tol, maxIter: maxIter ?? 2000, initial, initialAngles });
+    initial = r.positions;
+    initialAngles = r.creaseAngles;
+    onProgress(r.iterations, r.residual);
+    return { positions: r.positions, angles: r.creaseAngles, steps: r.iterations, converged: r.converged, residual: r.residual };
+  };
 }

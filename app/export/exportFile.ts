@@ -9,6 +9,7 @@ import { flattenPositions, type MeshData } from './meshData';
 import { meshToObj } from './obj';
 import { strainVertexColors } from './strainColors';
 import { meshToStl } from './stl';
+import { creaseAngles, edgeFoldAnglesDeg } from '../model/metrics';
 
 export type ExportKind = 'fold' | 'obj' | 'stl' | 'glb' | 'svg';
 export const EXPORT_KINDS: readonly ExportKind[] = ['fold', 'obj', 'stl', 'glb', 'svg'];
@@ -39,7 +40,9 @@ export async function exportFile(kind: ExportKind, input: ExportInput): Promise<
   if (!input.positions) throw new Error(`${kind.toUpperCase()} export: no positions were read from the solver`);
   const flat = flattenPositions(input.positions);
   if (kind === 'fold') {
-    const fold = foldedStateToFold(input.pattern, flat, { title: input.pattern.file_title ?? base });
+    // Fold angles measured on the shape (scale and offset of the pattern frame leave them unchanged).
+    const angles = edgeFoldAnglesDeg(input.model, input.pattern.edges_vertices.length, creaseAngles(input.model, flat));
+    const fold = foldedStateToFold(input.pattern, flat, { title: input.pattern.file_title ?? base }, angles);
     return { filename: `${base}-folded.fold`, mime: 'application/json', data: stringifyFold(fold) };
   }
   if (flat.length !== 3 * input.model.nodeCount) {

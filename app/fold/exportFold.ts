@@ -14,8 +14,18 @@ export interface FoldMeta {
   unit?: string;
 }
 
+/** One folded state for a file frame: xyz per vertex in the pattern's frame, and the measured angles if known. */
+export interface FoldedState {
+  /** x, y, z per vertex (x, y as in the file, z along the normal of CCW faces). */
+  coords: ArrayLike<number>;
+  /** Measured fold angle of every edge, degrees (valley +, mountain −), in edge order. */
+  edgesFoldAngle?: ArrayLike<number>;
+  title?: string;
+}
+
 /**
- * The crease pattern as a FOLD 1.2 file (frame class creasePattern, or foldedForm when the input was one):
+ * The crease pattern as a FOLD 1.2 file (file class singleModel; frame class creasePattern, or foldedForm when the
+ * input was one):
  * geometry, assignments, angles and faces only (derived fields and
  * custom ones are not carried: after cleaning they may no longer match the geometry).
  */
@@ -23,7 +33,7 @@ export function creasePatternToFold(cp: CreasePattern, meta: FoldMeta = {}): Fol
   const fold: FoldFile = {
     file_spec: 1.2,
     file_creator: FILE_CREATOR,
-    file_classes: ['creasePattern'],
+    file_classes: ['singleModel'],
   };
   const title = meta.title ?? cp.file_title ?? cp.frame_title;
   const author = meta.author ?? cp.file_author;
@@ -45,33 +55,50 @@ export function creasePatternToFold(cp: CreasePattern, meta: FoldMeta = {}): Fol
 }
 
 /**
- * The crease pattern as the key frame plus its folded state as `file_frames[0]` (a foldedForm frame that
- * inherits edges and faces from frame 0). `coords3d`: x, y, z per vertex in the pattern's frame (x, y as in
- * the file, z along the normal of CCW faces).
+ * The crease pattern as the key frame plus one folded state as `file_frames[0]` (foldedStatesToFold). `coords3d`:
+ * x, y, z per vertex in the pattern's frame; `edgesFoldAngle`: the measured angles, degrees, when known.
  */
-export function foldedStateToFold(cp: CreasePattern, coords3d: ArrayLike<number>, meta: FoldMeta = {}): FoldFile {
+export function foldedStateToFold(cp: CreasePattern, coords3d: ArrayLike<number>, meta: FoldMeta = {}, edgesFoldAngle?: ArrayLike<number>): FoldFile {
+  return foldedStatesToFold(cp, [{ coords: coords3d, edgesFoldAngle }], meta);
+}
+
+/**
+ * The crease pattern as the key frame plus each folded state as a file frame, in order: frame class foldedForm,
+ * attribute 3D, edges and faces inherited from frame 0, its own vertices_coords and (when given) edges_foldAngle.
+ */
+export function foldedStatesToFold(cp: CreasePattern, states: readonly FoldedState[], meta: FoldMeta = {}): FoldFile {
   const nv = cp.vertices_coords.length;
-  if (coords3d.length !== 3 * nv) {
-    throw new FoldError('coords3d', `has ${coords3d.length} numbers, expected 3 per vertex (${3 * nv})`);
-  }
-  const folded: number[][] = new Array(nv);
-  for (let i = 0; i < nv; i++) {
-    const x = coords3d[3 * i];
-    const y = coords3d[3 * i + 1];
-    const z = coords3d[3 * i + 2];
-    if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) {
-      throw new FoldError(`coords3d[${i}]`, `vertex ${i} has a non-finite position (${x}, ${y}, ${z})`);
-    }
-    folded[i] = [x, y, z];
-  }
+  const ne = cp.edges_vertices.length;
   const fold = creasePatternToFold(cp, meta);
-  const frame: FoldFrame = {
-    frame_classes: ['foldedForm'],
-    frame_inherit: true,
-    frame_parent: 0,
-    vertices_coords: folded,
-  };
-  fold.file_frames = [frame];
+  fold.file_frames = states.map((state, k) => {
+    const where = states.length > 1 ? `states[${k}].` : '';
+    const c = state.coords;
+    if (c.length !== 3 * nv) throw new FoldError(`${where}coords3d`, `has ${c.length} numbers, expected 3 per vertex (${3 * nv})`);
+    const folded: number[][] = new Array(nv);
+    for (let i = 0; i < nv; i++) {
+      const x = c[3 * i];
+      const y = c[3 * i + 1];
+      const z = c[3 * i + 2];
+      if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) {
+        throw new FoldError(`${where}coords3d[${i}]`, `vertex ${i} has a non-finite position (${x}, ${y}, ${z})`);
+      }
+      folded[i] = [x, y, z];
+    }
+    const frame: FoldFrame = {
+      frame_classes: ['foldedForm'],
+      frame_attributes: ['3D'],
+      frame_inherit: true,
+      frame_parent: 0,
+      vertices_coords: folded,
+    };
+    if (state.title !== undefined) frame.frame_title = state.title;
+    const a = state.edgesFoldAngle;
+    if (a !== undefined) {
+      if (a.length !== ne) throw new FoldError(`${where}edgesFoldAngle`, `has ${a.length} angles, expected one per edge (${ne})`);
+      frame.edges_foldAngle = Array.from(a);
+    }
+    return frame;
+  });
   return fold;
 }
 

@@ -48,6 +48,19 @@ export function creaseAngles(model: OrigamiModel, positions: Float64Array, previ
   return out;
 }
 
+/**
+ * Fold angle of every FOLD edge of the pattern, degrees, as FOLD's edges_foldAngle (valley +, mountain −): a crease's
+ * from `angles` (radians, unwrapped), clamped to ±180 (past it the flaps have passed through each other: folded flat
+ * and more); 0 for an edge that is no crease (a border).
+ */
+export function edgeFoldAnglesDeg(model: OrigamiModel, edgeCount: number, angles: Float64Array): Float64Array {
+  const out = new Float64Array(edgeCount);
+  for (let c = 0; c < model.creaseCount; c++) {
+    out[model.creaseEdge[c]] = Math.max(-180, Math.min(180, (angles[c] * 180) / Math.PI));
+  }
+  return out;
+}
+
 /** |θ − target| per crease, radians; 0 for free (U) hinges, which have no target. */
 export function foldAngleErrors(model: OrigamiModel, foldFraction: number, angles: Float64Array) {
   const out = new Float64Array(model.creaseCount);

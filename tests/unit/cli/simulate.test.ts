@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { run } from '../../../app/cli/simulate.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { alignedError } from '../../../app/model/metrics.ts';
+import { importPattern } from '../../../app/fold/import.ts';
 import { memoryIo } from './memoryIo.ts';
 
 // A 2×2 Miura in pattern units with an offset (so a lost center or scale shows), rigid-path angles at θ 35°.
@@ -59,10 +60,59 @@ describe('simulate', () => {
     expect(report.foldPercent).toBe(-40);
   });
 
+  it('the folded frame is a 3D foldedForm whose edges_foldAngle is measured: the closed form’s angles', async () => {
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    expect(await run(['miura.fold', '--fold-percent', '100', '--solver', 'static', '--out', 'o.fold'], io)).toBe(0);
+    const fold = JSON.parse(out.written['o.fold']);
+    expect(fold.file_classes).toEqual(['singleModel']);
+    const frame = fold.file_frames[0];
+    expect(frame.frame_attributes).toEqual(['3D']);
+    // At 100 % the rigid state folds every crease to the file's angle, and leaves borders and facet joins flat:
+    // the measured angle of each input edge (found by its vertices) is the input's, to the solve's 1e-9.
+    const index = new Map<string, number>(fold.edges_vertices.map((e: number[], i: number) => [[...e].sort().join(), i]));
+    shifted.edges_vertices.forEach((e, i) => {
+      const k = index.get([...e].sort().join());
+      expect(k, `edge ${e}`).toBeDefined();
+      expect(Math.abs(frame.edges_foldAngle[k!] - (shifted.edges_foldAngle![i] ?? 0))).toBeLessThan(1e-6);
+    });
+    const joins = fold.edges_assignment.flatMap((a: string, i: number) => (a === 'J' ? [frame.edges_foldAngle[i]] : []));
+    expect(joins.length).toBeGreaterThan(0);
+    for (const a of joins) expect(Math.abs(a)).toBeLessThan(1e-6);
+  });
+
+  it('--frames writes one frame per state, each from the one before, and reads back through the importer', async () => {
+    const lines: string[] = [];
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    io.progress = (line) => lines.push(line);
+    const args = ['miura.fold', '--frames', '0, 50,100', '--solver', 'static', '--out', 'o.fold', '--report', 'r.json'];
+    expect(await run(args, io)).toBe(0);
+    const fold = JSON.parse(out.written['o.fold']);
+    expect(fold.file_frames.map((f: { frame_title: string }) => f.frame_title)).toEqual(['folded 0 %', 'folded 50 %', 'folded 100 %']);
+    // 0 %: the flat sheet, every angle 0; 100 %: the state a single --fold-percent 100 run writes.
+    const first = fold.file_frames[0];
+    for (const c of first.vertices_coords) expect(Math.abs(c[2])).toBeLessThan(1e-9);
+    for (const a of first.edges_foldAngle) expect(Math.abs(a)).toBeLessThan(1e-6);
+    const single = memoryIo({ 'miura.fold': input });
+    await run(['miura.fold', '--fold-percent', '100', '--solver', 'static', '--out', 'o.fold'], single.io);
+    const alone = Float64Array.from(JSON.parse(single.out.written['o.fold']).file_frames[0].vertices_coords.flat());
+    expect(alignedError(Float64Array.from(fold.file_frames[2].vertices_coords.flat()), alone).max / a).toBeLessThan(1e-6);
+    const report = JSON.parse(out.written['r.json']);
+    expect(report.frames.map((r: { foldPercent: number; converged: boolean }) => [r.foldPercent, r.converged])).toEqual([[0, true], [50, true], [100, true]]);
+    expect(report.steps).toBe(report.frames.reduce((n: number, r: { steps: number }) => n + r.steps, 0));
+    // Progress went to the progress line (a terminal's), once per Newton solve here; stderr got only its end.
+    expect(lines.map((l) => l.split(':')[1].trim())).toEqual(['frame 1/3 (0 %)', 'frame 2/3 (50 %)', 'frame 3/3 (100 %)']);
+    expect(out.stderr).toBe('\n');
+    // The importer reads the written file: the crease pattern of the key frame, its vertices unchanged.
+    const back = importPattern(out.written['o.fold'], { filename: 'o.fold' }).fold;
+    expect(back.vertices_coords).toEqual(fold.vertices_coords);
+  });
+
   it('rejects bad arguments and bad input with exit 2 and one line', async () => {
     const cases: [string[], RegExp][] = [
       [['miura.fold', '--out', 'o.fold'], /--fold-percent is required/],
       [['miura.fold', '--fold-percent', '150', '--out', 'o.fold'], /-100 … 100/],
+      [['miura.fold', '--frames', '0,abc', '--out', 'o.fold'], /--frames entry 2 must be a number in -100 … 100, got "abc"/],
+      [['miura.fold', '--frames', '0,50', '--fold-percent', '50', '--out', 'o.fold'], /not both/],
       [['miura.fold', '--fold-percent', '50'], /--out/],
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--solver', 'magic'], /explicit or static/],
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--steps', '10', '--until-converged'], /not both/],

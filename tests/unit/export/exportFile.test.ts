@@ -23,6 +23,20 @@ describe('exportFile', () => {
     expect(frame.vertices_coords).toEqual(positions);
   });
 
+  it('folded FOLD: the folded frame is 3D and its edges_foldAngle is measured on the shape', async () => {
+    // The valley fold (crease x = 0.5) with its right half turned up by 90° about the crease: a 90° valley.
+    const valley = importPattern(readFileSync(new URL('../../../patterns/library/valley-fold.fold', import.meta.url), 'utf8'), { filename: 'v.fold' }).fold;
+    const m = compileModel(valley);
+    const turned = valley.vertices_coords.map(([x, y]) => (x > 0.5 ? [0.5, y, x - 0.5] : [x, y, 0]));
+    const f = await exportFile('fold', { pattern: valley, model: m, positions: turned, baseName: 'v' });
+    const frame = parseFold(f.data as string, f.filename).fold.file_frames![0];
+    expect(frame.frame_attributes).toEqual(['3D']);
+    valley.edges_assignment.forEach((a, i) => {
+      const want = a === 'V' ? 90 : 0; // the crease 90°; borders are no crease, and the facet joins stay flat
+      expect(Math.abs((frame.edges_foldAngle![i] ?? NaN) - want), `edge ${i} (${a})`).toBeLessThan(1e-9);
+    });
+  });
+
   // GLB needs FileReader (three's GLTFExporter), which node 20 lacks: tests/browser/export.test.ts checks it.
   it('OBJ/STL have one vertex per node and one triangle per model face', async () => {
     const obj = (await exportFile('obj', { pattern: cp, model, positions, baseName: 'wb' })).data as string;

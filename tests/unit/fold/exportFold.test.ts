@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { creasePatternToFold, foldedStateToFold, stringifyFold } from '../../../app/fold/exportFold.ts';
+import { creasePatternToFold, foldedStateToFold, foldedStatesToFold, stringifyFold } from '../../../app/fold/exportFold.ts';
 import { parseFold } from '../../../app/fold/parseFold.ts';
 import { ASSIGNMENTS, FoldError } from '../../../app/fold/types.ts';
 import type { Assignment, CreasePattern, FoldFile } from '../../../app/fold/types.ts';
@@ -19,11 +19,11 @@ const cp: CreasePattern = {
 };
 
 describe('creasePatternToFold', () => {
-  it('writes FOLD 1.2 with the project as creator and the crease pattern classes', () => {
+  it('writes FOLD 1.2 with the project as creator, file class singleModel and frame class creasePattern', () => {
     const f = creasePatternToFold(cp, { author: 'someone' });
     expect(f.file_spec).toBe(1.2);
     expect(f.file_creator).toBe('Origami XR');
-    expect(f.file_classes).toEqual(['creasePattern']);
+    expect(f.file_classes).toEqual(['singleModel']);
     expect(f.frame_classes).toEqual(['creasePattern']);
     expect(f.file_title).toBe('diagonal');
     expect(f.file_author).toBe('someone');
@@ -58,6 +58,7 @@ describe('foldedStateToFold', () => {
     expect(f.file_frames).toEqual([
       {
         frame_classes: ['foldedForm'],
+        frame_attributes: ['3D'],
         frame_inherit: true,
         frame_parent: 0,
         vertices_coords: [[0, 0, 0], [10, 0, 0], [0, 0, 0], [0, 10, 0]],
@@ -72,6 +73,21 @@ describe('foldedStateToFold', () => {
     expect(fold.vertices_coords[2]).toEqual([0, 0, 0]);
     expect(fold.edges_vertices).toEqual(cp.edges_vertices);
     expect(fold.frame_classes).toEqual(['foldedForm']);
+  });
+  it('carries measured fold angles and titles, one frame per state, in order', () => {
+    const flat = [0, 0, 0, 10, 0, 0, 10, 10, 0, 0, 10, 0];
+    const f = foldedStatesToFold(cp, [
+      { coords: flat, edgesFoldAngle: [0, 0, 0, 0, 0], title: 'flat' },
+      { coords: folded, edgesFoldAngle: [0, 0, 0, 0, 180], title: 'folded' },
+    ]);
+    expect(f.file_frames!.map((fr) => [fr.frame_title, fr.edges_foldAngle, fr.frame_attributes])).toEqual([
+      ['flat', [0, 0, 0, 0, 0], ['3D']],
+      ['folded', [0, 0, 0, 0, 180], ['3D']],
+    ]);
+    expect(validateFold(JSON.parse(stringifyFold(f))).warnings).toEqual([]);
+    expect(() => foldedStatesToFold(cp, [{ coords: flat }, { coords: folded, edgesFoldAngle: [0, 0] }])).toThrow(
+      'states[1].edgesFoldAngle: has 2 angles, expected one per edge (5)',
+    );
   });
   it('refuses a wrong-sized or non-finite position array', () => {
     expect(() => foldedStateToFold(cp, [0, 0, 0])).toThrow(FoldError);

@@ -27,13 +27,14 @@ function isPaper(r: number, g: number, b: number): boolean {
 
 type Box = { x0: number; y0: number; x1: number; y1: number };
 
-/** The DOM overlays' boxes (leva panel, live figures, strain legend): they are not the canvas, so pixel counts leave them out. */
+/** The DOM overlays' boxes (leva panel, live figures, strain legend, design credit): not the canvas, so pixel counts leave them out. */
 async function panelBox(page: TestPage['page']): Promise<Box[]> {
   return page.evaluate(() => {
     const els = [
       document.getElementById('leva__root')?.firstElementChild,
       document.querySelector('[data-testid="stats"]'),
       document.querySelector('[data-testid="strain-legend"]'),
+      document.querySelector('[data-testid="example-credit"]'),
     ];
     return els.flatMap((el) => {
       const r = el?.getBoundingClientRect();

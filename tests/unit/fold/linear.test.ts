@@ -32,39 +32,62 @@ function attempt(f: () => unknown): void {
   }
 }
 
-/** Least time per call of f over ROUNDS rounds (ms). */
-function minTime(f: () => void): number {
-  f(); // warm-up (JIT)
-  let best = Infinity;
-  for (let r = 0; r < ROUNDS; r++) {
-    let calls = 0;
-    const t0 = performance.now();
-    let t = t0;
-    do {
-      f();
-      calls++;
-      t = performance.now();
-    } while (t - t0 < MIN_ROUND_MS);
-    best = Math.min(best, (t - t0) / calls);
-  }
-  return best;
+/** Time per call of f in one round of at least MIN_ROUND_MS (ms). */
+function round(f: () => void): number {
+  let calls = 0;
+  const t0 = performance.now();
+  let t = t0;
+  do {
+    f();
+    calls++;
+    t = performance.now();
+  } while (t - t0 < MIN_ROUND_MS);
+  return (t - t0) / calls;
 }
 
-/** t(100 KB)/t(10 KB) and t(1 MB)/t(100 KB), each checked against MAX_RATIO as soon as it is known. */
+/**
+ * Least time per call of f, and of a linear baseline on the same text, over ROUNDS rounds taken in turn: the same
+ * moments of the machine for both, so a slowdown that hits everything (load, a 1 MB working set's GC) hits both.
+ */
+function minTimes(f: () => void, baseline: () => void): [number, number] {
+  f(); // warm-up (JIT)
+  baseline();
+  let best = Infinity;
+  let base = Infinity;
+  for (let r = 0; r < ROUNDS; r++) {
+    best = Math.min(best, round(f));
+    base = Math.min(base, round(baseline));
+  }
+  return [best, base];
+}
+
+/** Splits at every '&', '<', digit run boundary and joins again: linear work and allocation, like an importer's. */
+const linearBaseline = (text: string) => text.split(/[&<1]/).join('|').length;
+
+/**
+ * t(100 KB)/t(10 KB) and t(1 MB)/t(100 KB), each checked against MAX_RATIO as soon as it is known. Where the
+ * linear baseline itself grew more than tenfold between the two sizes (a loaded machine, GC of a large working
+ * set: a paired suite run once saw 48× on the 1 MB step), the bound grows by the same factor.
+ */
 function expectLinear(make: (bytes: number) => string, run: (text: string) => void): void {
   const times: number[] = [];
+  const bases: number[] = [];
   for (const size of SIZES) {
     const text = make(size);
     expect(text.length).toBeGreaterThanOrEqual(size * 0.9);
     expect(text.length).toBeLessThanOrEqual(size * 1.1);
-    times.push(minTime(() => attempt(() => run(text))));
+    const [t, b] = minTimes(() => attempt(() => run(text)), () => linearBaseline(text));
+    times.push(t);
+    bases.push(b);
     const k = times.length - 1;
     if (k > 0) {
-      const ms = times.map((t) => t.toPrecision(3)).join(' / ');
-      expect(times[k] / times[k - 1], `t(${SIZES[k]})/t(${SIZES[k - 1]}); ms per call: ${ms}`).toBeLessThan(MAX_RATIO);
+      const ms = times.map((x) => x.toPrecision(3)).join(' / ');
+      const baseRatio = bases[k] / bases[k - 1];
+      const bound = MAX_RATIO * Math.max(1, baseRatio / 10);
+      expect(times[k] / times[k - 1], `t(${SIZES[k]})/t(${SIZES[k - 1]}); ms per call: ${ms}; baseline ×${baseRatio.toFixed(1)}`).toBeLessThan(bound);
     }
   }
-  if (process.env.LINEAR_LOG) console.log(`${make.toString().slice(0, 60)}: ${times.map((t) => t.toPrecision(3)).join(' / ')} ms`);
+  if (process.env.LINEAR_LOG) console.log(`${make.toString().slice(0, 60)}: ${times.map((t) => t.toPrecision(3)).join(' / ')} ms; baseline ${bases.map((t) => t.toPrecision(3)).join(' / ')}`);
 }
 
 const digits = (n: number) => '1'.repeat(n);

@@ -1,26 +1,18 @@
-// The other parts the app is built from, in one place: importer (app/fold), compiler and CPU solver
-// (app/model), GPU solver (app/gpgpu) and the example library (patterns/: the catalogue, and the .fold files
-// bundled as text, loaded on demand). The built-in fixture stands in for an empty library.
+// The other parts the app is built from, in one place: the CPU solver (app/model), the GPU solver (app/gpgpu) and
+// the example library (patterns/: the catalogue, and the files bundled as text, loaded on demand). The built-in
+// fixture stands in for an empty library. (Imports run through app/worker/importProtocol.ts.)
 import type { WebGLRenderer } from 'three';
-import { importPattern as importAny } from '../fold/import';
-import type { CreasePattern, ImportResult, PatternFormat } from '../fold/types';
 import { GpuFireSolver } from '../gpgpu/GpuFireSolver';
 import { GpuHeavyBallSolver } from '../gpgpu/GpuHeavyBallSolver';
 import { GpuSolver } from '../gpgpu/GpuSolver';
-import { compileModel as compile } from '../model/compile';
 import { CpuSolver } from '../model/cpuSolver';
 import type { WorkerKind } from '../worker/protocol';
 import { WorkerSolver, type WorkerSolverHooks } from '../worker/workerSolver';
-import type { OrigamiModel, Solver } from '../model/types';
+import type { Solver } from '../model/types';
 import type { SolverChoice } from '../store';
 import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index';
 import { FIXTURE_FOLD } from './fixture';
 
-export type ImportPatternFn = (
-  text: string,
-  opts?: { filename?: string; format?: PatternFormat },
-) => ImportResult<CreasePattern>;
-export type CompileModelFn = (cp: CreasePattern) => OrigamiModel;
 export type GpuSolverLike = GpuSolver;
 
 export type ExampleEntry = Example;
@@ -33,9 +25,6 @@ const libraryFiles = import.meta.glob<string>(['../../patterns/library/*.fold', 
   query: '?raw',
   import: 'default',
 });
-
-export const importPattern: ImportPatternFn = (text, opts) => importAny(text, opts);
-export const compileModel: CompileModelFn = (cp) => compile(cp);
 
 export const hasGpuSolver = true;
 

@@ -1,7 +1,8 @@
 import { defineConfig } from 'vitest/config';
 
-// Two projects: `unit` runs the pure modules in node; `browser` drives the production build
-// (dist/, served by `vite preview`) from node through playwright-core and Debian's Chromium.
+// Three projects: `unit` runs the pure modules in node; `browser` drives the production build
+// (dist/, served by `vite preview`) from node through playwright-core and Debian's Chromium; `experiments` checks the
+// float32 emulations of bench/experiments/ (not part of `npm test`: it tests lab code, not the app).
 export default defineConfig({
   test: {
     projects: [
@@ -11,6 +12,14 @@ export default defineConfig({
           environment: 'node',
           include: ['tests/unit/**/*.test.ts'],
           testTimeout: 60_000,
+        },
+      },
+      {
+        test: {
+          name: 'experiments',
+          environment: 'node',
+          include: ['bench/experiments/**/*.test.ts'],
+          testTimeout: 120_000,
         },
       },
       {

@@ -1,5 +1,5 @@
 // The GPU half of `npm run bench`: makes sure dist/ holds a build of the current sources, opens the solver lab
-// (bench.html → bench/page.ts) in Chromium through the browser tests' harness (tests/browser/harness.ts), and runs
+// (bench.html → tests/browser/lab/page.ts) in Chromium through the browser tests' harness (tests/browser/harness.ts), and runs
 // the GPU convergence rows of every case against the same Newton reference as the CPU rows.
 import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -13,7 +13,7 @@ import type { BenchSeries, CaseResult, Machine } from './run.ts';
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
 /** What goes into dist/: a source newer than the oldest page of the build makes the build stale. */
-const BUILD_INPUTS = ['app', 'bench', 'patterns', 'public', 'index.html', 'bench.html', 'vite.config.ts', 'package.json', 'package-lock.json'];
+const BUILD_INPUTS = ['app', 'bench', 'tests/browser/lab', 'patterns', 'public', 'index.html', 'bench.html', 'vite.config.ts', 'package.json', 'package-lock.json'];
 const BUILD_OUTPUTS = ['dist/index.html', 'dist/bench.html'];
 
 /** Newest mtime (ms) of the files under `paths` (relative to `root`); bench/results is output, not input. */

@@ -392,7 +392,7 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   L.push('npm run bench -- --report  # rebuild this file and the charts from bench/results/*.json');
   L.push('npm run bench -- --import some-result.json   # add another source (same JSON shape), rebuild');
   L.push('```', '');
-  L.push('One run does the CPU rows (node) and the GPU rows (Chromium driving bench.html → bench/page.ts through');
+  L.push('One run does the CPU rows (node) and the GPU rows (Chromium driving bench.html → tests/browser/lab/page.ts through');
   L.push('tests/browser/harness.ts). It first runs `vite build` unless dist/index.html and dist/bench.html are both');
   L.push('newer than every file under app/, bench/, patterns/, public/ and the root HTML/config files (mtimes; `--build`');
   L.push('forces it). GPU rows under SwiftShader are a CPU emulating a GPU: compare them with each other in one run, never');

@@ -1,7 +1,7 @@
 // Scaling: steps per second against node count (Miura-ori sheets of growing size) for the GPU explicit solver,
-// GPU FIRE (both in Chromium through bench/page.ts) and the CPU explicit solver (float64, here in node); and the
+// GPU FIRE (both in Chromium through tests/browser/lab/page.ts) and the CPU explicit solver (float64, here in node); and the
 // comparison with the original Origami Simulator: our GPU explicit solver with that app's per-frame synchronous
-// readback (bench/legacy.ts) on its own 182-node Miura-ori and on a 2,704-node box pleat, next to the figures
+// readback (tests/browser/lab/legacy.ts) on its own 182-node Miura-ori and on a 2,704-node box pleat, next to the figures
 // the issue quotes (measured elsewhere). Pure parts (rates, chart, tables) are unit-tested; timing is not.
 import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -149,7 +149,7 @@ function cpuRun(model: OrigamiModel): TimedRun {
   };
 }
 
-/** A GPU solver in the page: lab.run times the steps up to a 1×1 readback (bench/page.ts timedSteps). */
+/** A GPU solver in the page: lab.run times the steps up to a 1×1 readback (tests/browser/lab/page.ts timedSteps). */
 function gpuRun(page: Page, solver: 'gpu' | 'gpu-fire'): TimedRun {
   return (steps) =>
     page.evaluate(
@@ -234,7 +234,7 @@ async function appRateRow(ctx: ScalingContext, p: (typeof LEGACY_PATTERNS)[numbe
   try {
     const text = readFileSync(join(ROOT, p.file), 'utf8');
     // The 182-node Miura settles within ~1 s at the CPU worker's rate (the app then sleeps and the window is refused):
-    // short windows there, as bench/appSolvers.ts has them.
+    // short windows there, as bench/experiments/appSolvers.ts has them.
     const small = nodes < 1000;
     const o = quick
       ? { stepsPerFrame: STEPS_PER_FRAME, foldPercent: FOLD_PERCENT, windowMs: small ? 1000 : 1500, windows: 1, warmMs: small ? 300 : 800, solver }

@@ -12,7 +12,7 @@
 // quantities that a stiff constant multiplies — each bar's stretch |d| − L0 (× EA/L0) and each hinge's sin/cos
 // parts (× kFacet·L0) — in two-float arithmetic. Plain float32 there gives force noise far above the folding
 // forces near equilibrium, FIRE's P = F·v turns to noise and it stalls (stiff 10×10: 0.77 in float32, 6.6e-3
-// with two-float bars only; emulated in bench/f32Fire.ts, app/gpgpu/README.md).
+// with two-float bars only; emulated in bench/experiments/f32Fire.ts, app/gpgpu/README.md).
 //
 // Adaptive step (the CPU's rule, app/model/fireSolver.ts, decided on the GPU in fireState.frag.glsl): after
 // N_min = 5 steps in a row with P = F·v > 0, dt ← min(1.1·dt, dt_max) and α ← 0.99·α; on P ≤ 0 while moving,

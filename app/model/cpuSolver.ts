@@ -17,7 +17,7 @@ export class CpuSolver extends CpuSolverBase implements Solver {
   private rule: DtRule | null = null;
   private pins: readonly Pin[] = [];
 
-  /** `evaluator`: the energy/force evaluation (the fast kernel; bench/cpuKernel.ts passes the reference for an A/B). */
+  /** `evaluator`: the energy/force evaluation (the fast kernel; bench/experiments/cpuKernel.ts passes the reference for an A/B). */
   constructor(private readonly evaluator: ForceEvaluator = evaluate) {
     super();
   }

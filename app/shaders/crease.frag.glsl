@@ -6,7 +6,7 @@
 // With PRECISE (GpuFireSolver on a compensated state) the edge vectors come from positions hi + lo and the sin and
 // cos parts of the angle are formed in two-float arithmetic (twoFloat.glsl), so θ has float32 RELATIVE precision:
 // a flat facet's θ ≈ 0 no longer carries ~1e-7 rad of rounding, which × kFacet 1e4 was ~10× the folding forces
-// at 1e-3 of equilibrium (bench/f32Fire.ts). The gradient needs only relative precision: float32 as before.
+// at 1e-3 of equilibrium (bench/experiments/f32Fire.ts). The gradient needs only relative precision: float32 as before.
 // Only the kinds whose stiffness is far above the softest crease stiffness need it (uTwoFloatFold/Facet, set by
 // GpuSolver): their float32 angle noise × k would swamp the soft forces; on the stiff Miura that is the facets
 // only, a third of the creases. The per-kind `if` does not skip the block for the others (SwiftShader runs both

@@ -1,7 +1,7 @@
 // Pass 2 of a step, one texel per node, three outputs (MRT): gathers every force on the node through its CSR lists
 // (beams, creases from pass 1, faces), then integrates (semi-implicit Euler: v += F/m dt, x += v dt), the position
 // update compensated (Kahan): near rest the over-damped creep dt·v falls below half an ulp of x and a plain
-// float32 x += dt·v drops it, so the solver stalls (bench/f32Creep.ts); the part x could not take is kept in a
+// float32 x += dt·v drops it, so the solver stalls (bench/experiments/f32Creep.ts); the part x could not take is kept in a
 // third output and added to the next update. Without COMPENSATED (GpuSolver.compensatedPositions = false, for
 // comparisons) the update is the plain one and there are two outputs.
 // With FIRE_FORCES defined (GpuFireSolver) the same gather runs without damping and writes the force and this
@@ -9,7 +9,7 @@
 // FIRE_FORCES with PRECISE (GpuFireSolver on its compensated state): edge vectors from positions hi + lo (the
 // third state attachment) and each bar's stretch |d| − L0 in two-float arithmetic (twoFloat.glsl). In plain
 // float32 the stretch carries ~ulp(|d|) of rounding, × EA/L0 ~1e-2 of force noise per bar at EA 1e5: far above
-// the folding forces near equilibrium, so P = F·v turned to noise and FIRE stalled (bench/f32Fire.ts).
+// the folding forces near equilibrium, so P = F·v turned to noise and FIRE stalled (bench/experiments/f32Fire.ts).
 // Velocity and position come out of one pass because both need only this node's force: a separate position pass
 // would only re-read what this one already has.
 precision highp float;

@@ -1,8 +1,8 @@
 // Two-float ("double-float") arithmetic, spliced into a pass where `// @two-float` stands (app/gpgpu/twoFloat.ts):
 // a value is an unevaluated sum hi + lo of two float32 numbers, ~44 significant bits. GPU FIRE needs it where
 // float32 rounding times a stiff constant would swamp the soft folding forces it minimises: a bar's stretch
-// |d| − L0 (× EA 1e5) and a hinge's sin/cos parts (× kFacet 1e4). Emulated and measured first in bench/f32Fire.ts
-// (twin: bench/twoFloat.ts). Knuth's TwoSum, Dekker's split and TwoProduct (every partial product exact, so FMA
+// |d| − L0 (× EA 1e5) and a hinge's sin/cos parts (× kFacet 1e4). Emulated and measured first in bench/experiments/f32Fire.ts
+// (twin: bench/experiments/twoFloat.ts). Knuth's TwoSum, Dekker's split and TwoProduct (every partial product exact, so FMA
 // contraction cannot spoil it). Each sum whose rounding error is recovered is multiplied by uOne (1.0, opaque to
 // the compiler) and the split constant is a uniform, so no compiler can simplify (a + b) − a to b.
 uniform float uOne;   // 1.0

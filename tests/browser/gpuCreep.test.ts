@@ -1,6 +1,6 @@
 // The GPU explicit solver's slow creep near rest survives float32 (Kahan-compensated position update, see
 // app/shaders/node.frag.glsl): on a 4×4 Miura the plain float32 update freezes at ~4e-4 panel lengths from the
-// Newton reference (every |dt·v| below half an ulp of |x|: bench/f32Creep.ts reproduces it in node, 3.996e-4 from
+// Newton reference (every |dt·v| below half an ulp of |x|: bench/experiments/f32Creep.ts reproduces it in node, 3.996e-4 from
 // step ~13,000 on, 100 % of updates lost), while the compensated one keeps converging as float64 does.
 import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -28,7 +28,7 @@ async function errorAfter(compensated: boolean, steps: number) {
 }
 
 test('4×4 Miura, 50 %: the compensated update gets within 1e-4 of the static reference, the plain one stalls', async () => {
-  // 16,000 steps: float64 reaches ~1e-5 by then (bench/f32Creep.ts: 6.4e-6 at 15,500, the float32 emulation with
+  // 16,000 steps: float64 reaches ~1e-5 by then (bench/experiments/f32Creep.ts: 6.4e-6 at 15,500, the float32 emulation with
   // compensation the same), the plain float32 update sits at its 4.0e-4 floor from ~13,000 on. 1e-4 leaves the
   // GPU's own float32 force rounding (not emulated) a factor 10 over float64 and is still 4× under the floor.
   const fixed = await errorAfter(true, 16_000);

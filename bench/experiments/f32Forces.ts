@@ -1,19 +1,19 @@
 // The GPU FIRE force pass in emulated float32 (Math.fround after every operation): what crease.frag.glsl and
 // node.frag.glsl (FIRE_FORCES) compute, from positions stored as float32 hi (+ optional float32 lo, the Kahan
-// compensation). For bench/f32Fire.ts, to find which precision the stiff 10×10 Miura needs before porting it.
+// compensation). For bench/experiments/f32Fire.ts, to find which precision the stiff 10×10 Miura needs before porting it.
 // Emulated: beams and creases, float32 storage and arithmetic, force sums per node in float32. Not emulated:
 // the GPU's own atan/sqrt error (Math.atan2/sqrt rounded once), FMA contraction, summation order of the gather;
 // faces are evaluated in float64 from hi + lo (kFace 0.2 against EA 1e5: their rounding noise is ~1e-4 of the
 // beams'). Geometry modes:
 //   hi:        edge vectors from hi only (the GPU FIRE before the compensated state)
 //   lo:        edge vectors (x_j.hi − x_i.hi) + (x_j.lo − x_i.lo), float32 arithmetic after that
-//   two-float: as lo, and the beam stretch |d| − L0 in two-float arithmetic (bench/twoFloat.ts)
+//   two-float: as lo, and the beam stretch |d| − L0 in two-float arithmetic (bench/experiments/twoFloat.ts)
 //   two-float-all: as two-float, and the crease's sin and cos parts ((m × n)·ê, m·n) in two-float, so that the
 //              fold angle has float32 RELATIVE precision (a flat facet's θ ≈ 0 no longer carries ~1e-7 rad noise)
 //   two-float-facets: as two-float-all for the facet (F/J) creases only (GpuSolver's needsTwoFloatHinge choice
 //              at stiff material)
-import { CREASE_FACET, CREASE_FOLD, type OrigamiModel, type SolverParams } from '../app/model/types.ts';
-import { cornerAngle } from '../app/model/faceForces.ts';
+import { CREASE_FACET, CREASE_FOLD, type OrigamiModel, type SolverParams } from '../../app/model/types.ts';
+import { cornerAngle } from '../../app/model/faceForces.ts';
 import { add, mul, quickTwoSum, square, sub, twoProd, twoSum, type TwoFloat } from './twoFloat.ts';
 
 export type Geometry = 'hi' | 'lo' | 'two-float' | 'two-float-all' | 'two-float-facets';

@@ -1,14 +1,14 @@
 // A/B of the CPU float64 force evaluation in one process: forces.ts's evaluateReference (per element through the
 // helpers) against evaluate (forceKernel.ts), as ms per evaluate() with forces and as CpuSolver.step steps/s with
 // either evaluator, on Miura sheets and the original app's two patterns, default params, 50 % fold.
-// Run: npx tsx bench/cpuKernel.ts [--quick]. CPU time (process.cpuUsage), best of interleaved repeats: the least
+// Run: npx tsx bench/experiments/cpuKernel.ts [--quick]. CPU time (process.cpuUsage), best of interleaved repeats: the least
 // disturbed figure on a shared machine.
 import { loadavg } from 'node:os';
-import { CpuSolver } from '../app/model/cpuSolver.ts';
-import { evaluate, evaluateReference, createEvalState, type ForceEvaluator } from '../app/model/forces.ts';
-import { DEFAULT_PARAMS, type OrigamiModel } from '../app/model/types.ts';
-import { caseModel } from './cpu.ts';
-import { LEGACY_PATTERNS } from './scaling.ts';
+import { CpuSolver } from '../../app/model/cpuSolver.ts';
+import { evaluate, evaluateReference, createEvalState, type ForceEvaluator } from '../../app/model/forces.ts';
+import { DEFAULT_PARAMS, type OrigamiModel } from '../../app/model/types.ts';
+import { caseModel } from '../cpu.ts';
+import { LEGACY_PATTERNS } from '../scaling.ts';
 
 const PERCENT = 50;
 const quick = process.argv.includes('--quick');

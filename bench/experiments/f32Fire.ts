@@ -1,6 +1,6 @@
 // Why GPU FIRE stalls on the stiff 10×10 Miura, and what fixes it: app/model/fireSolver.ts's FIRE with the GPU's
 // float32 storage (RGBA32F positions and velocities) and, optionally, its float32 force arithmetic
-// (bench/f32Forces.ts), emulated with Math.fround. Modes (storage / forces):
+// (bench/experiments/f32Forces.ts), emulated with Math.fround. Modes (storage / forces):
 //   f64             float64 / float64 (the CPU FIRE itself)
 //   store32         float32 x += dt·v / float64 from the stored x
 //   kahan-hi64      compensated x (hi, lo) / float64 from hi only
@@ -14,15 +14,15 @@
 // Velocities are float32 in every mode but f64. FIRE's decisions use float64 sums of the float32 terms (the GPU
 // sums them in float32; the sign of P is what matters). Prints steps to 1e-2 / 1e-3 of the Newton reference
 // (max node distance after rigid alignment, panel lengths), the error at 25,000 steps and at the end.
-//   npx tsx bench/f32Fire.ts [modes=kahan-two-float,...] [steps=30000] [cells=10] [dashpot ζ=0]
-import { compileModel } from '../app/model/compile.ts';
-import { solveStatic } from '../app/model/staticSolver.ts';
-import { alignedError } from '../app/model/kabsch.ts';
-import { evaluate } from '../app/model/forces.ts';
-import { FireSolver } from '../app/model/fireSolver.ts';
-import type { OrigamiModel } from '../app/model/types.ts';
-import { miuraOri } from '../patterns/generators/miura.ts';
-import { STIFF_PARAMS } from './cpu.ts';
+//   npx tsx bench/experiments/f32Fire.ts [modes=kahan-two-float,...] [steps=30000] [cells=10] [dashpot ζ=0]
+import { compileModel } from '../../app/model/compile.ts';
+import { solveStatic } from '../../app/model/staticSolver.ts';
+import { alignedError } from '../../app/model/kabsch.ts';
+import { evaluate } from '../../app/model/forces.ts';
+import { FireSolver } from '../../app/model/fireSolver.ts';
+import type { OrigamiModel } from '../../app/model/types.ts';
+import { miuraOri } from '../../patterns/generators/miura.ts';
+import { STIFF_PARAMS } from '../cpu.ts';
 import { F32Forces, type Geometry } from './f32Forces.ts';
 
 export const FIRE_F32_MODES = [

@@ -1,9 +1,9 @@
-// "Legacy emulation" for the benchmark (browser side, bench/page.ts): our GPU explicit solver run the way the
+// "Legacy emulation" for the benchmark (browser side, tests/browser/lab/page.ts): our GPU explicit solver run the way the
 // original Origami Simulator runs its own — frames of 100 steps, each frame ending in one synchronous full
 // readback of the position texture (readRenderTargetPixels) — so the cost of that per-frame readback is measured
 // here on our solver, next to the same solver without it. Only the readback pattern is emulated: our solver keeps
 // its two passes per step (the original has five), so this isolates the readback's share, not the whole app.
-import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
+import { GpuSolver } from '../../../app/gpgpu/GpuSolver.ts';
 
 export class LegacyReadbackSolver extends GpuSolver {
   override readonly name: string = 'gpu-webgl2-f32-sync-readback';

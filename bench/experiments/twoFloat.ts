@@ -1,6 +1,6 @@
 // Two-float ("double-float") arithmetic in emulated float32 (Math.fround after every operation), as a fragment
 // shader would do it: a value is an unevaluated sum hi + lo of two float32 numbers, ~48 significant bits. Used by
-// bench/f32Forces.ts to find how much precision the GPU FIRE's beam strain needs; the GLSL twin is in
+// bench/experiments/f32Forces.ts to find how much precision the GPU FIRE's beam strain needs; the GLSL twin is in
 // app/shaders/node.frag.glsl (beamStretch). Algorithms: Knuth's TwoSum, Dekker's split and TwoProduct.
 const f = Math.fround;
 

@@ -4,14 +4,14 @@
 // (compensated: the part of dt·v that x could not take is kept in a float32 `lo` and added to the next update).
 // Prints error vs steps against the Newton reference and, per sample, how many position updates were lost
 // entirely (fl(x + dx) = x with dx ≠ 0) and the median |dx| / ulp(x).
-//   npx tsx bench/f32Creep.ts [cells=10] [steps=120000] [modes=f64,f32,f32-kahan]
-import { compileModel } from '../app/model/compile.ts';
-import { createEvalState, evaluate } from '../app/model/forces.ts';
-import { timeStep } from '../app/model/dt.ts';
-import { solveStatic } from '../app/model/staticSolver.ts';
-import { alignedError } from '../app/model/kabsch.ts';
-import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../app/model/types.ts';
-import { miuraOri } from '../patterns/generators/miura.ts';
+//   npx tsx bench/experiments/f32Creep.ts [cells=10] [steps=120000] [modes=f64,f32,f32-kahan]
+import { compileModel } from '../../app/model/compile.ts';
+import { createEvalState, evaluate } from '../../app/model/forces.ts';
+import { timeStep } from '../../app/model/dt.ts';
+import { solveStatic } from '../../app/model/staticSolver.ts';
+import { alignedError } from '../../app/model/kabsch.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../../app/model/types.ts';
+import { miuraOri } from '../../patterns/generators/miura.ts';
 
 export type CreepMode = 'f64' | 'f32' | 'f32-kahan';
 

@@ -1,17 +1,17 @@
-// Page side of bench/passCost.ts: where a small model's step goes. The same GpuSolver, node pass and targets are
+// Page side of bench/experiments/passCost.ts: where a small model's step goes. The same GpuSolver, node pass and targets are
 // driven (a) through FullScreenPass.run as it was before the change (renderer.render per pass), (b) through
 // FullScreenPass.run as it is now, (c) through renderBufferDirect inside one render() (the floor of three's
 // per-draw path), (d) with raw gl calls on three's compiled program (the floor of ANGLE + SwiftShader per
 // draw with all state changes), (e) drawArrays alone. Times end in a 1×1 readback whose own cost is subtracted.
 import { Mesh, OrthographicCamera, Scene, WebGLRenderer, type Texture, type WebGLRenderTarget } from 'three';
-import { importPattern } from '../app/fold/import.ts';
-import { compileModel } from '../app/model/compile.ts';
-import type { OrigamiModel } from '../app/model/types.ts';
-import { DEFAULT_PARAMS } from '../app/model/types.ts';
-import { FullScreenPass } from '../app/gpgpu/FullScreenPass.ts';
-import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
-import { miuraOri } from '../patterns/generators/miura.ts';
-import { LegacyReadbackSolver } from './legacy.ts';
+import { importPattern } from '../../app/fold/import.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import type { OrigamiModel } from '../../app/model/types.ts';
+import { DEFAULT_PARAMS } from '../../app/model/types.ts';
+import { FullScreenPass } from '../../app/gpgpu/FullScreenPass.ts';
+import { GpuSolver } from '../../app/gpgpu/GpuSolver.ts';
+import { miuraOri } from '../../patterns/generators/miura.ts';
+import { LegacyReadbackSolver } from '../../tests/browser/lab/legacy.ts';
 
 const canvas = document.createElement('canvas');
 canvas.width = 16;
@@ -280,7 +280,7 @@ const passCost = {
     const t = await timed(() => nodePasses(kind, n, which));
     return { msPerPass: t.ms / n, issueMsPerPass: t.issueMs / n };
   },
-  /** The original app's pattern of use (bench/legacy.ts): frames of 100 steps, each ending in a sync full readback. */
+  /** The original app's pattern of use (tests/browser/lab/legacy.ts): frames of 100 steps, each ending in a sync full readback. */
   legacyFrames(run: RunName, n: number) {
     FullScreenPass.prototype.run = RUNS[run === 'direct' ? 'current' : run];
     try {

@@ -1,12 +1,12 @@
-// The float32 emulation of GPU FIRE (bench/f32Fire.ts, bench/f32Forces.ts) on the stiff 4×4 Miura: what the GPU
+// The float32 emulation of GPU FIRE (bench/experiments/f32Fire.ts, bench/experiments/f32Forces.ts) on the stiff 4×4 Miura: what the GPU
 // showed (tests/browser/gpuFire.test.ts) must show here too, or the emulation is no guide for the shaders.
 // Oracle: the same FIRE in float64 against the Newton reference.
 import { describe, expect, it } from 'vitest';
-import { compileModel } from '../../../app/model/compile.ts';
-import { solveStatic } from '../../../app/model/staticSolver.ts';
-import { miuraOri } from '../../../patterns/generators/miura.ts';
-import { STIFF_PARAMS } from '../../../bench/cpu.ts';
-import { runMode } from '../../../bench/f32Fire.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import { solveStatic } from '../../app/model/staticSolver.ts';
+import { miuraOri } from '../../patterns/generators/miura.ts';
+import { STIFF_PARAMS } from '../cpu.ts';
+import { runMode } from './f32Fire.ts';
 
 describe('emulated float32 GPU FIRE, stiff 4×4 Miura, 50 %', () => {
   const model = compileModel(miuraOri({ cellsX: 4, cellsY: 4, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);

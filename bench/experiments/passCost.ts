@@ -1,7 +1,7 @@
-// `npx tsx bench/passCost.ts [cells | pattern file …]`: where a small model's GPU step goes (issue #4). Builds bench/passCost.html
+// `npx tsx bench/experiments/passCost.ts [cells | pattern file …]`: where a small model's GPU step goes (issue #4). Builds bench/experiments/passCost.html
 // into a temporary folder (not dist/, which other runs share), opens it in Chromium with the browser tests' flags
 // and prints, per Miura size, ms per solver step and per node pass for each way of issuing a pass
-// (bench/passCostPage.ts), interleaved and best of the repeats, and the gl calls each way makes.
+// (bench/experiments/passCostPage.ts), interleaved and best of the repeats, and the gl calls each way makes.
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import type { AddressInfo } from 'node:net';
 import { tmpdir, loadavg } from 'node:os';
@@ -9,9 +9,9 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { build, preview } from 'vite';
-import { CHROMIUM_FLAGS, chromiumPath } from '../tests/browser/harness.ts';
+import { CHROMIUM_FLAGS, chromiumPath } from '../../tests/browser/harness.ts';
 
-const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const REPEATS = 3;
 
 async function main(argv: string[]): Promise<void> {
@@ -21,7 +21,7 @@ async function main(argv: string[]): Promise<void> {
   try {
     await build({
       root: ROOT, configFile: false, base: './', logLevel: 'warn',
-      build: { outDir, emptyOutDir: true, rollupOptions: { input: join(ROOT, 'bench/passCost.html') } },
+      build: { outDir, emptyOutDir: true, rollupOptions: { input: join(ROOT, 'bench/experiments/passCost.html') } },
     });
     const server = await preview({
       root: ROOT, configFile: false, logLevel: 'error', build: { outDir },
@@ -34,7 +34,7 @@ async function main(argv: string[]): Promise<void> {
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
       page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-      await page.goto(`http://127.0.0.1:${port}/bench/passCost.html`);
+      await page.goto(`http://127.0.0.1:${port}/bench/experiments/passCost.html`);
       await page.waitForFunction(() => !!window.passCost, undefined, { timeout: 60_000 });
       console.log(`${await page.evaluate(() => window.passCost.renderer)}; load average ${load0} at start`);
       for (const spec of specs) {

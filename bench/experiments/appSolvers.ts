@@ -3,12 +3,12 @@
 // compare: GPU explicit and CPU explicit on the main thread at N steps a frame, the CPU solver in its Web Worker at
 // the same N as its cap per 60 Hz period, and the worker at its own default budget (1000 a period: time-slice bound).
 // Then the solver alone: API step(n) while paused (no frames drawn), main-thread 'cpu' against 'cpu-worker'.
-// Needs dist/ (npx vite build). Usage: npx tsx bench/appSolvers.ts [stepsPerFrame=100] [windows=2]
+// Needs dist/ (npx vite build). Usage: npx tsx bench/experiments/appSolvers.ts [stepsPerFrame=100] [windows=2]
 import { readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
-import { startHarness } from '../tests/browser/harness.ts';
-import { DEFAULT_STEPS_PER_FRAME, type SolverChoice } from '../app/store.ts';
-import { appRow, measureApp } from './appRate.ts';
+import { startHarness } from '../../tests/browser/harness.ts';
+import { DEFAULT_STEPS_PER_FRAME, type SolverChoice } from '../../app/store.ts';
+import { appRow, measureApp } from '../appRate.ts';
 
 const REF = 'tests/fixtures/reference/origamisimulator';
 // The Miura settles (and the app sleeps) within ~2 s on the CPU solvers: short windows there, or none would count.

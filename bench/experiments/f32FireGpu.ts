@@ -2,10 +2,10 @@
 // harness; needs a fresh `npx vite build`): error vs steps against the Newton reference on an n×n Miura (γ 60°,
 // 50 %, EA 1e5, kFold 0.1, kFacet 1e4) with GpuFireSolver.compensatedPositions false (float32 state and geometry)
 // and true (compensated state, two-float stretch and hinge), for each axial dashpot ζ asked for.
-// bench/f32Fire.ts is the float32 emulation of the same comparison in node. Then the cost per step of each
+// bench/experiments/f32Fire.ts is the float32 emulation of the same comparison in node. Then the cost per step of each
 // (alternating timed runs of `timing` steps, median; 0 skips it).
-//   npx tsx bench/f32FireGpu.ts [cells=10] [maxSteps=30000] [zetas=0,0.3] [variants=plain,precise] [timing=0] [reps=5]
-import { startHarness } from '../tests/browser/harness.ts';
+//   npx tsx bench/experiments/f32FireGpu.ts [cells=10] [maxSteps=30000] [zetas=0,0.3] [variants=plain,precise] [timing=0] [reps=5]
+import { startHarness } from '../../tests/browser/harness.ts';
 
 const cells = Number(process.argv[2] ?? 10);
 const maxSteps = Number(process.argv[3] ?? 30_000);

@@ -2,8 +2,8 @@
 // chunks (paused, so no frame loop timing enters), reading stats() after each chunk: recoveries, dtScale, whether the
 // app paused (the probe pauses first, so `paused` is always true: the banner says whether the solver gave up), the
 // banner, the largest |coordinate|. Then the pull is removed and the solver runs on: does dtScale come back to 1?
-// Needs dist/ (npx vite build). Usage: npx tsx bench/recoveryProbe.ts [solver=gpu] [chunks=40] [chunkSteps=256] [waitMs=200]
-import { startHarness } from '../tests/browser/harness.ts';
+// Needs dist/ (npx vite build). Usage: npx tsx bench/experiments/recoveryProbe.ts [solver=gpu] [chunks=40] [chunkSteps=256] [waitMs=200]
+import { startHarness } from '../../tests/browser/harness.ts';
 
 const solver = process.argv[2] ?? 'gpu';
 const chunks = Number(process.argv[3] ?? 40);

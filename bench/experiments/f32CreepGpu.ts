@@ -2,8 +2,8 @@
 // SwiftShader via the test harness; needs a fresh `npx vite build`): error vs steps against the Newton reference
 // on an n×n Miura (γ 60°, 50 %, default material) with GpuSolver.compensatedPositions false and true, then the
 // cost per step of each (alternating timed runs of `timing` steps, median).
-//   npx tsx bench/f32CreepGpu.ts [cells=10] [maxSteps=120000] [timing=4000] [reps=5]
-import { startHarness } from '../tests/browser/harness.ts';
+//   npx tsx bench/experiments/f32CreepGpu.ts [cells=10] [maxSteps=120000] [timing=4000] [reps=5]
+import { startHarness } from '../../tests/browser/harness.ts';
 
 const cells = Number(process.argv[2] ?? 10);
 const maxSteps = Number(process.argv[3] ?? 120_000);

@@ -1,10 +1,10 @@
-// Emulated two-float arithmetic (bench/twoFloat.ts) against exact float64 oracles: the sum or product of two float32
+// Emulated two-float arithmetic (bench/experiments/twoFloat.ts) against exact float64 oracles: the sum or product of two float32
 // numbers is exact in float64 (24 + 24 significant bits ≤ 53, exponents kept close), so TwoSum and TwoProduct must
 // reproduce it to the last bit. The beam stretch in two-float must match float64 to ~1e-6 of the stretch, where
 // plain float32 is off by ~ulp(|d|) — orders of magnitude more for the tiny strains of stiff paper.
 import { describe, expect, it } from 'vitest';
-import { split, square, twoProd, twoSum, type TwoFloat } from '../../../bench/twoFloat.ts';
-import { stretchTwoFloat } from '../../../bench/f32Forces.ts';
+import { split, square, twoProd, twoSum, type TwoFloat } from './twoFloat.ts';
+import { stretchTwoFloat } from './f32Forces.ts';
 
 const f = Math.fround;
 

@@ -1,20 +1,20 @@
 // The solver lab: a bare page (no React, no render loop) exposing `window.lab` so browser tests and the
 // benchmark can load a pattern, run either solver on the same compiled model, and read positions back.
 import { WebGLRenderer } from 'three';
-import type { CreasePattern } from '../app/fold/types.ts';
-import { importPattern } from '../app/fold/import.ts';
-import { compileModel } from '../app/model/compile.ts';
-import { CpuSolver } from '../app/model/cpuSolver.ts';
-import { FireSolver } from '../app/model/fireSolver.ts';
-import { HeavyBallSolver } from '../app/model/heavyBall.ts';
-import { solveStatic } from '../app/model/staticSolver.ts';
-import { alignedError } from '../app/model/kabsch.ts';
-import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../app/model/types.ts';
-import { GpuSolver } from '../app/gpgpu/GpuSolver.ts';
-import { GpuFireSolver, type GpuFireState } from '../app/gpgpu/GpuFireSolver.ts';
-import { DEFAULT_HEAVY_BALL_BETA, GpuHeavyBallSolver } from '../app/gpgpu/GpuHeavyBallSolver.ts';
-import type { SolverHealth } from '../app/gpgpu/HealthMonitor.ts';
-import { miuraOri, type MiuraOptions } from '../patterns/generators/miura.ts';
+import type { CreasePattern } from '../../../app/fold/types.ts';
+import { importPattern } from '../../../app/fold/import.ts';
+import { compileModel } from '../../../app/model/compile.ts';
+import { CpuSolver } from '../../../app/model/cpuSolver.ts';
+import { FireSolver } from '../../../app/model/fireSolver.ts';
+import { HeavyBallSolver } from '../../../app/model/heavyBall.ts';
+import { solveStatic } from '../../../app/model/staticSolver.ts';
+import { alignedError } from '../../../app/model/kabsch.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../../../app/model/types.ts';
+import { GpuSolver } from '../../../app/gpgpu/GpuSolver.ts';
+import { GpuFireSolver, type GpuFireState } from '../../../app/gpgpu/GpuFireSolver.ts';
+import { DEFAULT_HEAVY_BALL_BETA, GpuHeavyBallSolver } from '../../../app/gpgpu/GpuHeavyBallSolver.ts';
+import type { SolverHealth } from '../../../app/gpgpu/HealthMonitor.ts';
+import { miuraOri, type MiuraOptions } from '../../../patterns/generators/miura.ts';
 import { LegacyReadbackSolver } from './legacy.ts';
 
 export interface RunOptions {
@@ -304,7 +304,7 @@ export interface LegacyOptions {
 }
 
 /**
- * Our GPU explicit solver with the original app's per-frame synchronous full readback (bench/legacy.ts), from the
+ * Our GPU explicit solver with the original app's per-frame synchronous full readback (tests/browser/lab/legacy.ts), from the
  * rest state. Wall time covers the steps and every readback; the last readback blocks, so nothing is subtracted.
  */
 async function legacy(opts: LegacyOptions) {

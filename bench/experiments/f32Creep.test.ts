@@ -1,12 +1,12 @@
-// The float32 emulation behind the GPU explicit solver's stall (bench/f32Creep.ts): with float32 storage the plain
+// The float32 emulation behind the GPU explicit solver's stall (bench/experiments/f32Creep.ts): with float32 storage the plain
 // x += dt·v freezes short of the Newton reference once every |dt·v| is under half an ulp of |x|; the compensated
 // (Kahan) update the node pass now uses does not.
 import { expect, test } from 'vitest';
-import { creep, ulp32 } from '../../../bench/f32Creep.ts';
-import { compileModel } from '../../../app/model/compile.ts';
-import { solveStatic } from '../../../app/model/staticSolver.ts';
-import { DEFAULT_PARAMS } from '../../../app/model/types.ts';
-import { miuraOri } from '../../../patterns/generators/miura.ts';
+import { creep, ulp32 } from './f32Creep.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import { solveStatic } from '../../app/model/staticSolver.ts';
+import { DEFAULT_PARAMS } from '../../app/model/types.ts';
+import { miuraOri } from '../../patterns/generators/miura.ts';
 
 test('ulp32 is the float32 spacing: x ± ulp/2·0.99 rounds back to x, x + ulp does not', () => {
   expect(ulp32(1)).toBe(2 ** -23);

@@ -1,10 +1,10 @@
 // Time from a fold-% change (0 → 50 %) to the app falling asleep, per solver choice, on the original Origami
 // Simulator's two reference patterns, in ONE browser run (app/worker/README.md "Settle time"). Timed in the page
 // (performance.now() around the change and a 20 ms stats poll): wall seconds and the solver steps taken.
-// Needs dist/ (npx vite build). Usage: npx tsx bench/settleTime.ts [capSeconds=120] [solvers=cpu-worker,cpu-fire-worker,gpu-fire]
+// Needs dist/ (npx vite build). Usage: npx tsx bench/experiments/settleTime.ts [capSeconds=120] [solvers=cpu-worker,cpu-fire-worker,gpu-fire]
 import { readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
-import { startHarness } from '../tests/browser/harness.ts';
+import { startHarness } from '../../tests/browser/harness.ts';
 
 const REF = 'tests/fixtures/reference/origamisimulator';
 const FILES = ['Tessellations/miura-ori.svg', 'Pleating/BoxPleatPyramid.fold'];

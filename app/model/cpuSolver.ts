@@ -5,6 +5,7 @@ import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import { evaluate, type ForceEvaluator } from './forces.ts';
 import { dtRule, pullTimeStep, type DtRule } from './dt.ts';
 import { CpuSolverBase } from './cpuSolverBase.ts';
+import type { ContactTerm } from './contact.ts';
 
 export class CpuSolver extends CpuSolverBase implements Solver {
   readonly name = 'cpu-explicit-f64';
@@ -32,7 +33,9 @@ export class CpuSolver extends CpuSolverBase implements Solver {
   }
 
   setParams(params: Partial<SolverParams>): void {
+    const EA = this.params.EA;
     this.params = { ...this.params, ...params };
+    if (this.params.EA !== EA) this.rebuildContact();
     const m = this.model;
     if (!m) return;
     this.rule = dtRule(m, this.params);
@@ -55,7 +58,8 @@ export class CpuSolver extends CpuSolverBase implements Solver {
     const fixed = pins.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
     this.fixedNode = Int32Array.from(fixed, (p) => p.node);
     this.fixedTarget = Float64Array.from(fixed.flatMap((p) => [p.x, p.y, p.z]));
-    this.applyFixedPins();
+    // With contact a pinned node travels to its target through the step bound (it stops at a surface); else at once.
+    if (!this.contact) this.applyFixedPins();
   }
 
   step(n: number): void {
@@ -63,8 +67,10 @@ export class CpuSolver extends CpuSolverBase implements Solver {
     if (!m) return;
     const { x, v, f, dt, damping } = this;
     const { nodeMass: mass, beams, beamCount, nodeCount } = m;
+    const contact = this.contact;
     for (let s = 0; s < n; s++) {
       this.lastEnergy = this.evaluator(m, this.params, this.foldFraction, x, f, this.state);
+      if (contact) this.lastEnergy += contact.addForces(x, f);
       // Beam damping c (v_q − v_p), written out per axis (same arithmetic as a loop over the axes).
       for (let b = 0; b < beamCount; b++) {
         const c = damping[b];
@@ -75,6 +81,11 @@ export class CpuSolver extends CpuSolverBase implements Solver {
         f[q] -= dx; f[q + 1] -= dy; f[q + 2] -= dz;
       }
       this.addPullForces();
+      if (contact) {
+        this.contactStep(contact);
+        this.steps++;
+        continue;
+      }
       for (let node = 0; node < nodeCount; node++) {
         const w = dt / mass[node];
         const o = 3 * node;
@@ -86,9 +97,34 @@ export class CpuSolver extends CpuSolverBase implements Solver {
     }
   }
 
+  /** The same kick, then the drift through the contact bound; pinned nodes move toward their targets through it too. */
+  private contactStep(contact: ContactTerm): void {
+    const m = this.model as OrigamiModel;
+    const { x, v, f, dt, delta } = this;
+    for (let node = 0; node < m.nodeCount; node++) {
+      const w = dt / m.nodeMass[node];
+      const o = 3 * node;
+      v[o] += w * f[o]; v[o + 1] += w * f[o + 1]; v[o + 2] += w * f[o + 2];
+      delta[o] = dt * v[o]; delta[o + 1] = dt * v[o + 1]; delta[o + 2] = dt * v[o + 2];
+    }
+    for (let t = 0; t < this.fixedNode.length; t++) {
+      const o = 3 * this.fixedNode[t];
+      for (let d = 0; d < 3; d++) {
+        v[o + d] = 0;
+        delta[o + d] = this.fixedTarget[3 * t + d] - x[o + d];
+      }
+    }
+    this.advanceWithContact(contact);
+    for (let t = 0; t < this.fixedNode.length; t++) {
+      const o = 3 * this.fixedNode[t];
+      v[o] = v[o + 1] = v[o + 2] = 0;
+    }
+  }
+
   reset(): void {
     const m = this.model;
     if (!m) return;
+    this.contact?.invalidate();
     this.x.set(m.restPositions);
     this.v.fill(0);
     this.state.creaseAngle.set(m.creaseRestAngle);
@@ -106,6 +142,7 @@ export class CpuSolver extends CpuSolverBase implements Solver {
   }
   /** Starts from the given positions (xyz per node, internal frame) with the given velocities or zero. */
   setState(positions: Float64Array, velocities?: Float64Array): void {
+    this.contact?.invalidate();
     this.x.set(positions);
     if (velocities) this.v.set(velocities);
     else this.v.fill(0);

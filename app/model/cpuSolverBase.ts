@@ -3,6 +3,7 @@
 // bench, tests). Fixed pins stay with each solver: the explicit one takes pins as given, FIRE validates them first.
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from './types.ts';
 import { createEvalState, type EvalState } from './forces.ts';
+import { ContactTerm, type ContactOptions, type ContactStats } from './contact.ts';
 
 export abstract class CpuSolverBase {
   protected model: OrigamiModel | null = null;
@@ -16,6 +17,11 @@ export abstract class CpuSolverBase {
   protected pullNode = new Int32Array(0);
   protected pullTarget = new Float64Array(0);
   protected pullK = new Float64Array(0);
+  /** Self-contact (contact.ts), or null: off, and the step is exactly the one without it. */
+  protected contact: ContactTerm | null = null;
+  private contactOptions: ContactOptions | null = null;
+  /** Scratch: the step's displacement per node, for the contact step bound. */
+  protected delta = new Float64Array(0);
   /** Steps taken since load/reset. */
   steps = 0;
 
@@ -26,6 +32,40 @@ export abstract class CpuSolverBase {
     this.v = new Float64Array(3 * model.nodeCount);
     this.f = new Float64Array(3 * model.nodeCount);
     this.state = createEvalState(model);
+    this.delta = new Float64Array(3 * model.nodeCount);
+    this.rebuildContact();
+  }
+
+  /** Turns self-contact on with these options, or off (null). Takes effect at the next step. */
+  setContact(options: ContactOptions | null): void {
+    this.contactOptions = options ? { ...options } : null;
+    this.rebuildContact();
+  }
+
+  /** Contact counts of the last step; null while contact is off. */
+  get contactStats(): Readonly<ContactStats> | null {
+    return this.contact?.stats ?? null;
+  }
+
+  /** A new contact term for the model and EA (its stiffness scales with EA); none when off or unloaded. */
+  protected rebuildContact(): void {
+    this.contact = this.contactOptions && this.model ? new ContactTerm(this.model, this.params.EA, this.contactOptions) : null;
+  }
+
+  /**
+   * Applies the step `delta` (set by the caller for every node) through the contact bound: x += α·delta, and the
+   * velocity of a node held back is scaled by its α, so that it does not carry the blocked motion into the next step.
+   */
+  protected advanceWithContact(contact: ContactTerm): void {
+    const { x, v, delta } = this;
+    const alpha = contact.limit(x, delta);
+    for (let node = 0; node < alpha.length; node++) {
+      const a = alpha[node], o = 3 * node;
+      x[o] += a * delta[o]; x[o + 1] += a * delta[o + 1]; x[o + 2] += a * delta[o + 2];
+      if (a < 1) {
+        v[o] *= a; v[o + 1] *= a; v[o + 2] *= a;
+      }
+    }
   }
 
   /** The pins with a finite stiffness become the pulls, in their given order. */

@@ -101,7 +101,9 @@ export class FireSolver extends CpuSolverBase implements Solver {
   setParams(params: Partial<SolverParams>): void {
     const next = { ...this.params, ...params };
     const changed = (Object.keys(next) as (keyof SolverParams)[]).some((k) => next[k] !== this.params[k]);
+    const EA = this.params.EA;
     this.params = next;
+    if (next.EA !== EA) this.rebuildContact();
     if (!changed) return;
     this.updateMasses();
     this.restart();
@@ -155,6 +157,7 @@ export class FireSolver extends CpuSolverBase implements Solver {
   reset(): void {
     const m = this.model;
     if (!m) return;
+    this.contact?.invalidate();
     this.x.set(m.restPositions);
     this.xSafe.set(m.restPositions);
     this.state.creaseAngle.set(m.creaseRestAngle);
@@ -176,6 +179,7 @@ export class FireSolver extends CpuSolverBase implements Solver {
   setState(positions: Float64Array, creaseAngles?: Float64Array): void {
     const m = this.model;
     if (!m) return;
+    this.contact?.invalidate();
     this.x.set(positions);
     if (creaseAngles) this.state.creaseAngle.set(creaseAngles);
     else evaluate(m, this.params, this.foldFraction, this.x, null, this.state);
@@ -202,6 +206,7 @@ export class FireSolver extends CpuSolverBase implements Solver {
   protected computeForces(m: OrigamiModel): boolean {
     const { x, f } = this;
     this.lastEnergy = evaluate(m, this.params, this.foldFraction, x, f, this.state);
+    if (this.contact) this.lastEnergy += this.contact.addForces(x, f);
     this.addPullForces();
     let f2 = 0;
     for (let v = 0; v < m.nodeCount; v++) {
@@ -215,6 +220,7 @@ export class FireSolver extends CpuSolverBase implements Solver {
 
   /** Back to the last finite state, at rest, with a smaller step. */
   protected recover(): void {
+    this.contact?.invalidate();
     this.x.set(this.xSafe);
     this.state.creaseAngle.set(this.angleSafe);
     this.v.fill(0);
@@ -281,6 +287,19 @@ export class FireSolver extends CpuSolverBase implements Solver {
     const keep = fm2 > 0 ? 1 - a : 1;
     const s = fm2 > 0 ? (a * Math.sqrt(kicked)) / Math.sqrt(fm2) : 0;
     if (reset) v.fill(0);
+    const contact = this.contact;
+    if (contact) {
+      const delta = this.delta;
+      for (let node = 0; node < n; node++) {
+        const o = 3 * node, w = (keep * dt + s) / mass[node];
+        for (let d = o; d < o + 3; d++) {
+          v[d] = keep * v[d] + w * f[d];
+          delta[d] = dt * v[d];
+        }
+      }
+      this.advanceWithContact(contact);
+      return;
+    }
     for (let node = 0; node < n; node++) {
       const o = 3 * node, inv = 1 / mass[node];
       const w = (keep * dt + s) * inv;

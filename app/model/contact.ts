@@ -1,0 +1,342 @@
+// Self-contact with thickness for the float64 solvers: a barrier energy on node–triangle and edge–edge pairs closer
+// than the thickness t, a hashed-grid broad phase kept as a pair list with a skin, and a conservative step bound
+// so that no pair's distance can reach zero within a step (no tunnelling at any speed). docs/NUMERICS.md §Contact.
+import { pointTriangle, segmentSegment } from './contactGeometry.ts';
+import type { OrigamiModel } from './types.ts';
+
+export interface ContactOptions {
+  /** Thickness t, internal units (the sheet's largest extent is 1): pairs closer than this repel. */
+  thickness: number;
+  /** Barrier stiffness κ as a multiple of EA / (mean beam rest length); default 1. */
+  stiffness?: number;
+}
+
+export interface ContactStats {
+  /** Pairs closer than the thickness at the last force evaluation. */
+  contacts: number;
+  /** Smallest distance among the listed pairs (Infinity: none listed). */
+  minGap: number;
+  /** Pairs in the current list (within t + skin at its last build). */
+  candidates: number;
+  /** Broad-phase rebuilds since load. */
+  rebuilds: number;
+}
+
+/** Pairs nearer than this many thicknesses in the rest state are neighbours: never in contact. */
+export const REST_NEIGHBOUR_THICKNESSES = 1.5;
+/** A step may close at most this share of a pair's gap (conservative advancement). */
+const CLOSE_SHARE = 0.9;
+/** The pair list's skin, in thicknesses: pairs within t + skin are listed; nodes may move skin/2 between builds. */
+const SKIN_THICKNESSES = 1;
+
+/**
+ * Barrier b(d) = −κ (d − t)² ln(d / t) for 0 < d < t, 0 beyond (C² at t, unbounded as d → 0, as in IPC).
+ * Returns b and writes −b'(d) (the repulsion, ≥ 0) into out[0].
+ */
+export function barrier(d: number, t: number, kappa: number, out: Float64Array): number {
+  if (d >= t) {
+    out[0] = 0;
+    return 0;
+  }
+  const g = d - t, l = Math.log(d / t);
+  out[0] = kappa * (2 * g * l + (g * g) / d);
+  return -kappa * g * g * l;
+}
+
+export class ContactTerm {
+  readonly thickness: number;
+  readonly kappa: number;
+  private readonly skin: number;
+  private readonly model: OrigamiModel;
+  private readonly n: number;
+  // Pair lists: node–triangle (p, face) and edge–edge (beam, beam), with the gap of the last evaluation.
+  private pt: Int32Array<ArrayBuffer> = new Int32Array(1024);
+  private ptGap = new Float64Array(512);
+  private nPt = 0;
+  private ee: Int32Array<ArrayBuffer> = new Int32Array(1024);
+  private eeGap = new Float64Array(512);
+  private nEe = 0;
+  // Broad phase: positions at the last build, per-node cell, hashed buckets (counting sort), reused.
+  private readonly xBuild: Float64Array;
+  private readonly cell: Int32Array;
+  private readonly bucketStart: Int32Array;
+  private readonly bucketItems: Int32Array;
+  private readonly edgeCell: Int32Array;
+  private readonly edgeBucketStart: Int32Array;
+  private readonly edgeBucketItems: Int32Array;
+  private readonly tableSize: number;
+  private h = 1;
+  private needBuild = true;
+  private readonly scale: Float64Array;
+  private readonly w = new Float64Array(3);
+  private readonly rep = new Float64Array(1);
+  private readonly halfMaxEdge: number;
+  private readonly box = new Int32Array(6);
+  private readonly fillCursor: Int32Array;
+  readonly stats: ContactStats = { contacts: 0, minGap: Infinity, candidates: 0, rebuilds: 0 };
+
+  constructor(model: OrigamiModel, EA: number, opts: ContactOptions) {
+    if (!(opts.thickness > 0) || !Number.isFinite(opts.thickness)) {
+      throw new Error(`contact thickness must be a positive number, got ${String(opts.thickness)}`);
+    }
+    const stiffness = opts.stiffness ?? 1;
+    if (!(stiffness > 0) || !Number.isFinite(stiffness)) throw new Error(`contact stiffness must be a positive number, got ${String(stiffness)}`);
+    this.model = model;
+    this.n = model.nodeCount;
+    this.thickness = opts.thickness;
+    this.skin = SKIN_THICKNESSES * opts.thickness;
+    let sum = 0, maxLen = 0;
+    for (let b = 0; b < model.beamCount; b++) {
+      sum += model.beamRestLength[b];
+      maxLen = Math.max(maxLen, model.beamRestLength[b]);
+    }
+    const mean = model.beamCount > 0 ? sum / model.beamCount : 1;
+    this.kappa = (stiffness * EA) / mean;
+    this.halfMaxEdge = maxLen / 2;
+    this.h = Math.max(this.thickness + this.skin, mean);
+    this.tableSize = Math.max(16, 2 * Math.max(this.n, model.beamCount));
+    this.xBuild = new Float64Array(3 * this.n);
+    this.cell = new Int32Array(3 * this.n);
+    this.bucketStart = new Int32Array(this.tableSize + 1);
+    this.bucketItems = new Int32Array(this.n);
+    this.edgeCell = new Int32Array(3 * model.beamCount);
+    this.edgeBucketStart = new Int32Array(this.tableSize + 1);
+    this.edgeBucketItems = new Int32Array(model.beamCount);
+    this.scale = new Float64Array(this.n);
+    this.fillCursor = new Int32Array(this.tableSize);
+  }
+
+  /** Barrier energy at x, its forces added into f (the exact negative gradient). Rebuilds the pair list if due. */
+  addForces(x: Float64Array, f: Float64Array): number {
+    if (this.needBuild) this.build(x);
+    const { faces, beams } = this.model;
+    const t = this.thickness, kappa = this.kappa, w = this.w, rep = this.rep;
+    let energy = 0, contacts = 0, minGap = Infinity;
+    for (let k = 0; k < this.nPt; k++) {
+      const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
+      const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
+      const d = Math.sqrt(pointTriangle(x, p, a, b, c, w));
+      this.ptGap[k] = d;
+      if (d < minGap) minGap = d;
+      if (d >= t || d <= 0) continue;
+      contacts++;
+      energy += barrier(d, t, kappa, rep);
+      // n̂ = (p − q)/d; F_p = rep·n̂, vertex i gets −w_i·F_p.
+      const s = rep[0] / d;
+      for (let ax = 0; ax < 3; ax++) {
+        const q = w[0] * x[3 * a + ax] + w[1] * x[3 * b + ax] + w[2] * x[3 * c + ax];
+        const fc = s * (x[3 * p + ax] - q);
+        f[3 * p + ax] += fc;
+        f[3 * a + ax] -= w[0] * fc;
+        f[3 * b + ax] -= w[1] * fc;
+        f[3 * c + ax] -= w[2] * fc;
+      }
+    }
+    for (let k = 0; k < this.nEe; k++) {
+      const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
+      const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
+      const d = Math.sqrt(segmentSegment(x, p0, p1, q0, q1, w));
+      this.eeGap[k] = d;
+      if (d < minGap) minGap = d;
+      if (d >= t || d <= 0) continue;
+      contacts++;
+      energy += barrier(d, t, kappa, rep);
+      const s = rep[0] / d, u = w[0], v = w[1];
+      for (let ax = 0; ax < 3; ax++) {
+        const c1 = x[3 * p0 + ax] + u * (x[3 * p1 + ax] - x[3 * p0 + ax]);
+        const c2 = x[3 * q0 + ax] + v * (x[3 * q1 + ax] - x[3 * q0 + ax]);
+        const fc = s * (c1 - c2);
+        f[3 * p0 + ax] += (1 - u) * fc;
+        f[3 * p1 + ax] += u * fc;
+        f[3 * q0 + ax] -= (1 - v) * fc;
+        f[3 * q1 + ax] -= v * fc;
+      }
+    }
+    this.stats.contacts = contacts;
+    this.stats.minGap = minGap;
+    return energy;
+  }
+
+  /**
+   * Scales the step `delta` (xyz per node, the displacement about to be applied at x) per node so that no listed pair
+   * closes more than CLOSE_SHARE of its gap and no node leaves the skin: then no pair, listed or not, reaches zero
+   * distance (an unlisted pair was farther than t + skin at the build, and each node has moved at most skin/2 since).
+   * Call after addForces at the same x. Returns the per-node factors (1: unchanged), valid until the next call.
+   */
+  limit(x: Float64Array, delta: Float64Array): Float64Array {
+    const { faces, beams } = this.model;
+    const alpha = this.scale;
+    alpha.fill(1);
+    const len = (i: number) => Math.sqrt(delta[3 * i] * delta[3 * i] + delta[3 * i + 1] * delta[3 * i + 1] + delta[3 * i + 2] * delta[3 * i + 2]);
+    const cap = (i: number, s: number) => {
+      if (s < alpha[i]) alpha[i] = s;
+    };
+    for (let k = 0; k < this.nPt; k++) {
+      const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
+      const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
+      const reach = len(p) + Math.max(len(a), len(b), len(c));
+      const room = CLOSE_SHARE * this.ptGap[k];
+      if (reach > room) {
+        const s = room / reach;
+        cap(p, s); cap(a, s); cap(b, s); cap(c, s);
+      }
+    }
+    for (let k = 0; k < this.nEe; k++) {
+      const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
+      const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
+      const reach = Math.max(len(p0), len(p1)) + Math.max(len(q0), len(q1));
+      const room = CLOSE_SHARE * this.eeGap[k];
+      if (reach > room) {
+        const s = room / reach;
+        cap(p0, s); cap(p1, s); cap(q0, s); cap(q1, s);
+      }
+    }
+    const half = this.skin / 2;
+    for (let i = 0; i < this.n; i++) {
+      const o = 3 * i;
+      const ex = x[o] - this.xBuild[o], ey = x[o + 1] - this.xBuild[o + 1], ez = x[o + 2] - this.xBuild[o + 2];
+      const moved = Math.sqrt(ex * ex + ey * ey + ez * ez);
+      const step = alpha[i] * len(i);
+      if (moved + step > half) cap(i, Math.max(0, half - moved) / len(i));
+      // Due for a rebuild once a node has used half its room: the next evaluation starts with a fresh list.
+      if (moved + alpha[i] * len(i) > half / 2) this.needBuild = true;
+    }
+    return alpha;
+  }
+
+  /** The list is rebuilt at the next evaluation (after positions were set from outside: reset, setState, pins). */
+  invalidate(): void {
+    this.needBuild = true;
+  }
+
+  private cellOf(v: number): number {
+    return Math.floor(v / this.h);
+  }
+
+  private hash(ix: number, iy: number, iz: number): number {
+    return (((ix * 73856093) ^ (iy * 19349663) ^ (iz * 83492791)) >>> 0) % this.tableSize;
+  }
+
+  /** Pair list from scratch: node–triangle and edge–edge pairs within t + skin, neighbours excluded. */
+  private build(x: Float64Array): void {
+    const m = this.model;
+    const { faces, beams } = m;
+    const r = this.thickness + this.skin;
+    this.xBuild.set(x);
+    for (let i = 0; i < this.n; i++) this.setCell(this.cell, i, x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+    this.sortIntoBuckets(this.n, this.cell, this.bucketStart, this.bucketItems);
+    this.nPt = 0;
+    for (let tri = 0; tri < m.faceCount; tri++) {
+      const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
+      this.boxOf(x, a, b, c, r);
+      const box = this.box;
+      for (let cx = box[0]; cx <= box[3]; cx++) {
+        for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.nodesNearTriangle(x, tri, cx, cy, cz, r);
+      }
+    }
+    const ne = m.beamCount;
+    for (let e = 0; e < ne; e++) {
+      const p = 3 * beams[2 * e], q = 3 * beams[2 * e + 1];
+      this.setCell(this.edgeCell, e, 0.5 * (x[p] + x[q]), 0.5 * (x[p + 1] + x[q + 1]), 0.5 * (x[p + 2] + x[q + 2]));
+    }
+    this.sortIntoBuckets(ne, this.edgeCell, this.edgeBucketStart, this.edgeBucketItems);
+    this.nEe = 0;
+    for (let e1 = 0; e1 < ne; e1++) {
+      const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
+      this.boxOf(x, p0, p1, p1, r + this.halfMaxEdge);
+      const box = this.box;
+      for (let cx = box[0]; cx <= box[3]; cx++) {
+        for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.edgesNearEdge(x, e1, cx, cy, cz, r);
+      }
+    }
+    this.stats.candidates = this.nPt + this.nEe;
+    this.stats.rebuilds++;
+    this.needBuild = false;
+  }
+
+  /** Lists the nodes of cell (cx, cy, cz) within r of triangle `tri` (not its own corners, not rest neighbours). */
+  private nodesNearTriangle(x: Float64Array, tri: number, cx: number, cy: number, cz: number, r: number): void {
+    const { faces, restPositions: rest } = this.model;
+    const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
+    const exclude = REST_NEIGHBOUR_THICKNESSES * this.thickness;
+    const bucket = this.hash(cx, cy, cz);
+    for (let k = this.bucketStart[bucket]; k < this.bucketStart[bucket + 1]; k++) {
+      const p = this.bucketItems[k];
+      // Hash collisions share a bucket: only the nodes of this very cell (each node is then seen once).
+      if (this.cell[3 * p] !== cx || this.cell[3 * p + 1] !== cy || this.cell[3 * p + 2] !== cz) continue;
+      if (p === a || p === b || p === c) continue;
+      if (pointTriangle(x, p, a, b, c, this.w) > r * r) continue;
+      if (pointTriangle(rest, p, a, b, c, this.w) < exclude * exclude) continue;
+      this.pushPt(p, tri);
+    }
+  }
+
+  /** Lists the beams with their midpoint in cell (cx, cy, cz), after e1, within r of it, sharing no node. */
+  private edgesNearEdge(x: Float64Array, e1: number, cx: number, cy: number, cz: number, r: number): void {
+    const { beams, restPositions: rest } = this.model;
+    const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
+    const exclude = REST_NEIGHBOUR_THICKNESSES * this.thickness;
+    const bucket = this.hash(cx, cy, cz);
+    for (let k = this.edgeBucketStart[bucket]; k < this.edgeBucketStart[bucket + 1]; k++) {
+      const e2 = this.edgeBucketItems[k];
+      if (e2 <= e1) continue;
+      if (this.edgeCell[3 * e2] !== cx || this.edgeCell[3 * e2 + 1] !== cy || this.edgeCell[3 * e2 + 2] !== cz) continue;
+      const q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
+      if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) continue;
+      if (segmentSegment(x, p0, p1, q0, q1, this.w) > r * r) continue;
+      if (segmentSegment(rest, p0, p1, q0, q1, this.w) < exclude * exclude) continue;
+      this.pushEe(e1, e2);
+    }
+  }
+
+  private setCell(cell: Int32Array, i: number, px: number, py: number, pz: number): void {
+    cell[3 * i] = this.cellOf(px);
+    cell[3 * i + 1] = this.cellOf(py);
+    cell[3 * i + 2] = this.cellOf(pz);
+  }
+
+  /** Counting sort of `count` items into hashed buckets by their cells. */
+  private sortIntoBuckets(count: number, cell: Int32Array, start: Int32Array, items: Int32Array): void {
+    start.fill(0);
+    for (let i = 0; i < count; i++) start[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2]) + 1]++;
+    for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
+    const fill = this.fillCursor;
+    fill.set(start.subarray(0, this.tableSize));
+    for (let i = 0; i < count; i++) items[fill[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2])]++] = i;
+  }
+
+  /** Cell range of the box around nodes a, b, c grown by `pad`, into this.box (lo xyz, hi xyz). */
+  private boxOf(x: Float64Array, a: number, b: number, c: number, pad: number): void {
+    for (let axis = 0; axis < 3; axis++) {
+      const va = x[3 * a + axis], vb = x[3 * b + axis], vc = x[3 * c + axis];
+      this.box[axis] = this.cellOf(Math.min(va, vb, vc) - pad);
+      this.box[3 + axis] = this.cellOf(Math.max(va, vb, vc) + pad);
+    }
+  }
+
+  private pushPt(p: number, tri: number): void {
+    if (2 * this.nPt + 2 > this.pt.length) {
+      this.pt = grow(this.pt);
+      this.ptGap = new Float64Array(this.pt.length / 2);
+    }
+    this.pt[2 * this.nPt] = p;
+    this.pt[2 * this.nPt + 1] = tri;
+    this.nPt++;
+  }
+
+  private pushEe(e1: number, e2: number): void {
+    if (2 * this.nEe + 2 > this.ee.length) {
+      this.ee = grow(this.ee);
+      this.eeGap = new Float64Array(this.ee.length / 2);
+    }
+    this.ee[2 * this.nEe] = e1;
+    this.ee[2 * this.nEe + 1] = e2;
+    this.nEe++;
+  }
+}
+
+function grow(a: Int32Array): Int32Array<ArrayBuffer> {
+  const b = new Int32Array(2 * a.length);
+  b.set(a);
+  return b;
+}

@@ -1,0 +1,108 @@
+// Exact test of a triangulated surface for self-intersection: the judge of the contact term's tests and the
+// check behind a folded FOLD's `nonSelfIntersecting` attribute. Triangles that share a vertex are neighbours and
+// never count. Two triangles intersect when an edge of one passes through the other's interior (a proper crossing):
+// touching, or lying in one plane, is not an intersection. Orientation signs are exact: a float64 determinant with
+// a forward error bound, and exact BigInt arithmetic on the float64 inputs when the bound cannot decide.
+
+const EPS = 2 ** -53;
+/** Error bound of the float64 orient3d below, relative to its permanent (Shewchuk's o3derrboundA). */
+const ORIENT_BOUND = (7 + 56 * EPS) * EPS;
+
+/** Sign (−1, 0, 1) of det[a − d, b − d, c − d] for points given by index into xyz arrays, exactly. */
+export function orient3d(x: Float64Array, a: number, b: number, c: number, d: number): number {
+  const dx = x[3 * d], dy = x[3 * d + 1], dz = x[3 * d + 2];
+  const adx = x[3 * a] - dx, ady = x[3 * a + 1] - dy, adz = x[3 * a + 2] - dz;
+  const bdx = x[3 * b] - dx, bdy = x[3 * b + 1] - dy, bdz = x[3 * b + 2] - dz;
+  const cdx = x[3 * c] - dx, cdy = x[3 * c + 1] - dy, cdz = x[3 * c + 2] - dz;
+  const bc = bdx * cdy - cdx * bdy, ca = cdx * ady - adx * cdy, ab = adx * bdy - bdx * ady;
+  const det = adz * bc + bdz * ca + cdz * ab;
+  const permanent =
+    (Math.abs(bdx * cdy) + Math.abs(cdx * bdy)) * Math.abs(adz) +
+    (Math.abs(cdx * ady) + Math.abs(adx * cdy)) * Math.abs(bdz) +
+    (Math.abs(adx * bdy) + Math.abs(bdx * ady)) * Math.abs(cdz);
+  if (Math.abs(det) > ORIENT_BOUND * permanent) return det > 0 ? 1 : -1;
+  return orient3dExact(x, a, b, c, d);
+}
+
+/** The same determinant in exact integer arithmetic: every float64 is an integer multiple of 2^-1074. */
+function orient3dExact(x: Float64Array, a: number, b: number, c: number, d: number): number {
+  const big = (i: number, axis: number) => exactScaled(x[3 * i + axis]);
+  const v = (i: number) => [big(i, 0) - big(d, 0), big(i, 1) - big(d, 1), big(i, 2) - big(d, 2)];
+  const [ax, ay, az] = v(a), [bx, by, bz] = v(b), [cx, cy, cz] = v(c);
+  const det = az * (bx * cy - cx * by) + bz * (cx * ay - ax * cy) + cz * (ax * by - bx * ay);
+  return det > 0n ? 1 : det < 0n ? -1 : 0;
+}
+
+const view = new DataView(new ArrayBuffer(8));
+
+/** v · 2^1074 as a BigInt, exactly (finite v). */
+function exactScaled(v: number): bigint {
+  if (!Number.isFinite(v)) throw new Error(`self-intersection test: coordinate ${String(v)} is not finite`);
+  view.setFloat64(0, v);
+  const hi = view.getUint32(0), lo = view.getUint32(4);
+  const exp = (hi >>> 20) & 0x7ff;
+  let mant = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
+  if (exp > 0) mant |= 1n << 52n;
+  const scaled = mant << BigInt(Math.max(exp - 1, 0));
+  return hi >>> 31 ? -scaled : scaled;
+}
+
+/** Whether segment pq passes through the interior of triangle abc (strictly: both sides, inside all three edges). */
+function segmentCrossesTriangle(x: Float64Array, p: number, q: number, a: number, b: number, c: number): boolean {
+  const sp = orient3d(x, a, b, c, p), sq = orient3d(x, a, b, c, q);
+  if (sp === 0 || sq === 0 || sp === sq) return false;
+  const s1 = orient3d(x, p, q, a, b), s2 = orient3d(x, p, q, b, c), s3 = orient3d(x, p, q, c, a);
+  return s1 !== 0 && s1 === s2 && s2 === s3;
+}
+
+/** Whether two triangles (vertex index triples) that share no vertex intersect (header comment). */
+export function trianglesIntersect(x: Float64Array, t1: ArrayLike<number>, t2: ArrayLike<number>): boolean {
+  for (let e = 0; e < 3; e++) {
+    if (segmentCrossesTriangle(x, t1[e], t1[(e + 1) % 3], t2[0], t2[1], t2[2])) return true;
+    if (segmentCrossesTriangle(x, t2[e], t2[(e + 1) % 3], t1[0], t1[1], t1[2])) return true;
+  }
+  return false;
+}
+
+/**
+ * Pairs of triangles (indices into `faces`, three vertex indices each) that intersect at positions x, not counting
+ * neighbours; stops once `limit` pairs are found. Sweep over x-sorted bounding boxes, then the exact test.
+ */
+export function intersectingPairs(x: Float64Array, faces: ArrayLike<number>, limit = Infinity): [number, number][] {
+  const nf = Math.floor(faces.length / 3);
+  const lo = new Float64Array(3 * nf), hi = new Float64Array(3 * nf);
+  for (let t = 0; t < nf; t++) {
+    for (let axis = 0; axis < 3; axis++) {
+      let l = Infinity, h = -Infinity;
+      for (let k = 0; k < 3; k++) {
+        const v = x[3 * faces[3 * t + k] + axis];
+        l = Math.min(l, v);
+        h = Math.max(h, v);
+      }
+      lo[3 * t + axis] = l;
+      hi[3 * t + axis] = h;
+    }
+  }
+  const order = Array.from({ length: nf }, (_, t) => t).sort((a, b) => lo[3 * a] - lo[3 * b]);
+  const out: [number, number][] = [];
+  const t1 = [0, 0, 0], t2 = [0, 0, 0];
+  for (let i = 0; i < nf && out.length < limit; i++) {
+    const a = order[i];
+    for (let j = i + 1; j < nf; j++) {
+      const b = order[j];
+      if (lo[3 * b] > hi[3 * a]) break;
+      if (lo[3 * b + 1] > hi[3 * a + 1] || lo[3 * a + 1] > hi[3 * b + 1]) continue;
+      if (lo[3 * b + 2] > hi[3 * a + 2] || lo[3 * a + 2] > hi[3 * b + 2]) continue;
+      for (let k = 0; k < 3; k++) {
+        t1[k] = faces[3 * a + k];
+        t2[k] = faces[3 * b + k];
+      }
+      if (t1.some((v) => t2.includes(v))) continue;
+      if (trianglesIntersect(x, t1, t2)) {
+        out.push(a < b ? [a, b] : [b, a]);
+        if (out.length >= limit) break;
+      }
+    }
+  }
+  return out;
+}

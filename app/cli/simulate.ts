@@ -10,6 +10,8 @@ import { CpuSolver } from '../model/cpuSolver.ts';
 import { solveStatic } from '../model/staticSolver.ts';
 import { beamStrain, creaseAngles, edgeFoldAnglesDeg, foldAngleErrors, maxMean, residual } from '../model/metrics.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../model/types.ts';
+import type { ContactOptions } from '../model/contact.ts';
+import { intersectingPairs } from '../model/selfIntersection.ts';
 import { processIo, type CliIo } from './args.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
@@ -29,6 +31,12 @@ const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,
   --max-steps N        explicit --until-converged gives up after N steps (default 2000000)
   --ea --k-fold --k-facet --k-face --damping --dt-factor   material and integration (defaults: EA 20,
                        kFold 0.7, kFacet 0.7, kFace 0.2, damping 0.45, dtFactor 1)
+  --contact            self-contact: the paper never passes through itself (explicit solver only)
+  --thickness T        paper thickness for --contact, as a fraction of the pattern's largest side
+                       (default 0.005)
+Each folded frame says in frame_attributes whether two of its faces intersect (exact test):
+nonSelfIntersecting or selfIntersecting; the report gives selfIntersectingPairs, and with --contact,
+contacts and minGap (pattern units).
   --debug              print the stack of an internal error
 OUT and R.json are checked before the run and each replaced atomically (never left partial).
 Exit status: 0 ok (also when not converged: see the report), 2 bad input or arguments,
@@ -50,9 +58,14 @@ const SPEC = {
   'k-face': 'number',
   damping: 'number',
   'dt-factor': 'number',
+  contact: 'boolean',
+  thickness: 'number',
   debug: 'boolean',
   help: 'boolean',
 } as const;
+
+/** Paper thickness for --contact without --thickness: 0.5 % of the sheet's largest side. */
+const DEFAULT_THICKNESS = 0.005;
 
 /** Residual is checked every this many explicit steps (a residual costs about two steps). */
 const CHECK_EVERY = 100;
@@ -97,6 +110,10 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   }
 
   // Both outputs are checked before the (maybe long) run and before either is written.
+  if (flags.thickness !== undefined && !flags.contact) fail('--thickness needs --contact');
+  const thickness = flags.thickness ?? DEFAULT_THICKNESS;
+  if (!(thickness > 0 && thickness < 1)) fail(`--thickness must be a fraction of the sheet between 0 and 1, got ${thickness}`);
+  if (flags.contact && solverName === 'static') fail('--contact works with --solver explicit (the Newton solver has no contact term)');
   await checkOutputs(io, [['--out', flags.out], ['--report', flags.report]]);
 
   const { filename, text } = await readInput(io, positional[0], ctx);
@@ -109,7 +126,8 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
     throw e;
   }
 
-  const solver = solverName === 'static' ? staticFolder(model, params, tol, flags.steps) : explicitFolder(model, params, tol, flags.steps, maxSteps);
+  const contact = flags.contact ? { thickness } : null;
+  const solver = solverName === 'static' ? staticFolder(model, params, tol, flags.steps) : explicitFolder(model, params, tol, flags.steps, maxSteps, contact);
   const rows: FrameRow[] = [];
   const states: FoldedState[] = [];
   for (const [k, percent] of percents.entries()) {
@@ -121,6 +139,7 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
       fail(`${filename}: the simulation diverged (non-finite positions after ${r.steps} steps); try a smaller --dt-factor`, 1);
     }
     const strain = maxMean(beamStrain(model, r.positions));
+    const selfIntersectingPairs = intersectingPairs(r.positions, model.faces).length;
     const angleErr = maxMean(foldAngleErrors(model, percent / 100, r.angles));
     rows.push({
       foldPercent: percent,
@@ -131,13 +150,15 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
       maxStrain: strain.max,
       meanStrain: strain.mean,
       maxFoldAngleErrorDeg: (angleErr.max * 180) / Math.PI,
+      selfIntersectingPairs,
+      ...(r.contact ? { contacts: r.contact.contacts, minGap: r.contact.minGap * model.scale } : {}),
     });
     const coords = new Float64Array(r.positions.length);
     for (let v = 0; v < model.nodeCount; v++) {
       for (let d = 0; d < 3; d++) coords[3 * v + d] = r.positions[3 * v + d] * model.scale + model.center[d];
     }
     const title = percents.length > 1 ? `folded ${percent} %` : undefined;
-    states.push({ coords, edgesFoldAngle: edgeFoldAnglesDeg(model, cp.edges_vertices.length, r.angles), title });
+    states.push({ coords, edgesFoldAngle: edgeFoldAnglesDeg(model, cp.edges_vertices.length, r.angles), title, selfIntersecting: selfIntersectingPairs > 0 });
   }
   if (io.progress) io.stderr('\n');
   await writeOutput(io, flags.out, stringifyFold(foldedStatesToFold(cp, states)));
@@ -151,6 +172,7 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
     wallTimeMs: Math.round(rows.reduce((t, r) => t + r.wallTimeMs, 0) * 10) / 10,
     converged: rows.every((r) => r.converged),
     params,
+    ...(contact ? { contact: { thickness, thicknessPatternUnits: thickness * model.scale } } : {}),
     tol,
     vertices: model.nodeCount,
     beams: model.beamCount,
@@ -172,6 +194,9 @@ interface FrameRow {
   maxStrain: number;
   meanStrain: number;
   maxFoldAngleErrorDeg: number;
+  selfIntersectingPairs: number;
+  contacts?: number;
+  minGap?: number;
 }
 
 /** One fold to `percent` from where the last one ended; `onProgress` is told now and then (steps, residual). */
@@ -181,6 +206,8 @@ type Folder = (percent: number, onProgress: (steps: number, residual: number) =>
   steps: number;
   converged: boolean;
   residual: number;
+  /** With contact: its counts at the end (internal units). */
+  contact?: { contacts: number; minGap: number };
 };
 
 /** The fold percents asked for: --fold-percent P, or --frames P1,P2,… (one of the two). */
@@ -197,15 +224,21 @@ function foldPercents(single: number | undefined, frames: string | undefined): n
 }
 
 /** The paper's explicit dynamics, one solver carried from frame to frame. */
-function explicitFolder(model: OrigamiModel, params: SolverParams, tol: number, steps: number | undefined, maxSteps: number): Folder {
+function explicitFolder(
+  model: OrigamiModel, params: SolverParams, tol: number, steps: number | undefined, maxSteps: number, contact: ContactOptions | null,
+): Folder {
   const s = new CpuSolver();
   s.load(model);
   s.setParams(params);
+  s.setContact(contact);
+  const contactForces = new Float64Array(3 * model.nodeCount);
   let lastReport = 0;
   return (percent, onProgress) => {
     s.setFoldPercent(percent);
     const start = s.steps;
-    const res = () => residual(model, params, percent / 100, s.positions, { state: { creaseAngle: s.creaseAngles } }).relative;
+    // With contact its forces are part of the balance: they enter the residual as loads.
+    const loads = () => (s.contactForcesAt(contactForces) ? contactForces : undefined);
+    const res = () => residual(model, params, percent / 100, s.positions, { state: { creaseAngle: s.creaseAngles }, loads: loads() }).relative;
     let rel: number;
     if (steps !== undefined) {
       s.step(steps);
@@ -222,7 +255,11 @@ function explicitFolder(model: OrigamiModel, params: SolverParams, tol: number, 
         }
       }
     }
-    return { positions: s.positions, angles: creaseAngles(model, s.positions, s.creaseAngles), steps: s.steps - start, converged: rel <= tol, residual: rel };
+    const c = s.contactStats;
+    return {
+      positions: s.positions, angles: creaseAngles(model, s.positions, s.creaseAngles), steps: s.steps - start, converged: rel <= tol, residual: rel,
+      ...(c ? { contact: { contacts: c.contacts, minGap: c.minGap } } : {}),
+    };
   };
 }
 

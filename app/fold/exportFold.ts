@@ -21,6 +21,8 @@ export interface FoldedState {
   /** Measured fold angle of every edge, degrees (valley +, mountain −), in edge order. */
   edgesFoldAngle?: ArrayLike<number>;
   title?: string;
+  /** Whether two faces intersect (the caller's exact test); the frame says so in `frame_attributes` when known. */
+  selfIntersecting?: boolean;
 }
 
 /**
@@ -92,6 +94,7 @@ export function foldedStatesToFold(cp: CreasePattern, states: readonly FoldedSta
       vertices_coords: folded,
     };
     if (state.title !== undefined) frame.frame_title = state.title;
+    if (state.selfIntersecting !== undefined) frame.frame_attributes!.push(state.selfIntersecting ? 'selfIntersecting' : 'nonSelfIntersecting');
     const a = state.edgesFoldAngle;
     if (a !== undefined) {
       if (a.length !== ne) throw new FoldError(`${where}edgesFoldAngle`, `has ${a.length} angles, expected one per edge (${ne})`);

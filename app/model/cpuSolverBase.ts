@@ -47,6 +47,14 @@ export abstract class CpuSolverBase {
     return this.contact?.stats ?? null;
   }
 
+  /** Contact forces at the current positions into `out` (zeroed first); false (and `out` untouched) when off. */
+  contactForcesAt(out: Float64Array): boolean {
+    if (!this.contact) return false;
+    out.fill(0);
+    this.contact.addForces(this.x, out);
+    return true;
+  }
+
   /** A new contact term for the model and EA (its stiffness scales with EA); none when off or unloaded. */
   protected rebuildContact(): void {
     this.contact = this.contactOptions && this.model ? new ContactTerm(this.model, this.params.EA, this.contactOptions) : null;

@@ -1,8 +1,9 @@
 // Exact test of a triangulated surface for self-intersection: the judge of the contact term's tests and the
 // check behind a folded FOLD's `nonSelfIntersecting` attribute. Triangles that share a vertex are neighbours and
-// never count. Two triangles intersect when an edge of one passes through the other's interior (a proper crossing):
-// touching, or lying in one plane, is not an intersection. Orientation signs are exact: a float64 determinant with
-// a forward error bound, and exact BigInt arithmetic on the float64 inputs when the bound cannot decide.
+// never count. Two triangles intersect when their interiors share a point: an edge of one passes through the other's
+// interior, or both lie in one plane and overlap there (two layers of paper in the same place). Touching is not an
+// intersection. Orientation signs are exact: a float64 determinant with a forward error bound, and exact BigInt
+// arithmetic on the float64 inputs when the bound cannot decide.
 
 const EPS = 2 ** -53;
 /** Error bound of the float64 orient3d below, relative to its permanent (Shewchuk's o3derrboundA). */
@@ -55,8 +56,44 @@ function segmentCrossesTriangle(x: Float64Array, p: number, q: number, a: number
   return s1 !== 0 && s1 === s2 && s2 === s3;
 }
 
+/** Sign of the 2D orientation of a, b, c projected along `drop` (0, 1, 2: the axis left out), exactly. */
+function orient2d(x: Float64Array, a: number, b: number, c: number, drop: number): number {
+  const u = drop === 0 ? 1 : 0, v = drop === 2 ? 1 : 2;
+  const acx = x[3 * a + u] - x[3 * c + u], acy = x[3 * a + v] - x[3 * c + v];
+  const bcx = x[3 * b + u] - x[3 * c + u], bcy = x[3 * b + v] - x[3 * c + v];
+  const l = acx * bcy, r = acy * bcx, det = l - r;
+  // Shewchuk's ccwerrboundA.
+  if (Math.abs(det) > (3 + 16 * EPS) * EPS * (Math.abs(l) + Math.abs(r))) return det > 0 ? 1 : -1;
+  const big = (i: number, k: number) => exactScaled(x[3 * i + k]);
+  const ex = (big(a, u) - big(c, u)) * (big(b, v) - big(c, v)) - (big(a, v) - big(c, v)) * (big(b, u) - big(c, u));
+  return ex > 0n ? 1 : ex < 0n ? -1 : 0;
+}
+
+/** Whether coplanar triangles overlap in their interiors: no edge line of either separates them (exact signs). */
+function coplanarOverlap(x: Float64Array, t1: ArrayLike<number>, t2: ArrayLike<number>): boolean {
+  // Project along the axis of the plane normal's largest component (the projection keeps areas non-zero).
+  const a = t1[0], b = t1[1], c = t1[2];
+  const ux = x[3 * b] - x[3 * a], uy = x[3 * b + 1] - x[3 * a + 1], uz = x[3 * b + 2] - x[3 * a + 2];
+  const vx = x[3 * c] - x[3 * a], vy = x[3 * c + 1] - x[3 * a + 1], vz = x[3 * c + 2] - x[3 * a + 2];
+  const n = [Math.abs(uy * vz - uz * vy), Math.abs(uz * vx - ux * vz), Math.abs(ux * vy - uy * vx)];
+  const drop = n[0] >= n[1] && n[0] >= n[2] ? 0 : n[1] >= n[2] ? 1 : 2;
+  const separates = (s: ArrayLike<number>, o: ArrayLike<number>) => {
+    for (let e = 0; e < 3; e++) {
+      const p = s[e], q = s[(e + 1) % 3], r = s[(e + 2) % 3];
+      const inside = orient2d(x, p, q, r, drop);
+      if (inside === 0) return true; // a degenerate triangle has no interior
+      if (orient2d(x, p, q, o[0], drop) * inside <= 0 && orient2d(x, p, q, o[1], drop) * inside <= 0 && orient2d(x, p, q, o[2], drop) * inside <= 0) return true;
+    }
+    return false;
+  };
+  return !separates(t1, t2) && !separates(t2, t1);
+}
+
 /** Whether two triangles (vertex index triples) that share no vertex intersect (header comment). */
 export function trianglesIntersect(x: Float64Array, t1: ArrayLike<number>, t2: ArrayLike<number>): boolean {
+  if (orient3d(x, t1[0], t1[1], t1[2], t2[0]) === 0 && orient3d(x, t1[0], t1[1], t1[2], t2[1]) === 0 && orient3d(x, t1[0], t1[1], t1[2], t2[2]) === 0) {
+    return coplanarOverlap(x, t1, t2);
+  }
   for (let e = 0; e < 3; e++) {
     if (segmentCrossesTriangle(x, t1[e], t1[(e + 1) % 3], t2[0], t2[1], t2[2])) return true;
     if (segmentCrossesTriangle(x, t2[e], t2[(e + 1) % 3], t1[0], t1[1], t1[2])) return true;

@@ -6,6 +6,11 @@ import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { alignedError } from '../../../app/model/metrics.ts';
 import { importPattern } from '../../../app/fold/import.ts';
 import { memoryIo } from './memoryIo.ts';
+import { readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const HERE = dirname(fileURLToPath(import.meta.url));
 
 // A 2×2 Miura in pattern units with an offset (so a lost center or scale shows), rigid-path angles at θ 35°.
 const a = 1.5, b = 2;
@@ -66,7 +71,8 @@ describe('simulate', () => {
     const fold = JSON.parse(out.written['o.fold']);
     expect(fold.file_classes).toEqual(['singleModel']);
     const frame = fold.file_frames[0];
-    expect(frame.frame_attributes).toEqual(['3D']);
+    // The rigid Miura at its file's angles has no two panels through each other.
+    expect(frame.frame_attributes).toEqual(['3D', 'nonSelfIntersecting']);
     // At 100 % the rigid state folds every crease to the file's angle, and leaves borders and facet joins flat:
     // the measured angle of each input edge (found by its vertices) is the input's, to the solve's 1e-9.
     const index = new Map<string, number>(fold.edges_vertices.map((e: number[], i: number) => [[...e].sort().join(), i]));
@@ -107,6 +113,27 @@ describe('simulate', () => {
     expect(back.vertices_coords).toEqual(fold.vertices_coords);
   });
 
+  it('--contact keeps the bird base from passing through itself; without it the folded frame says selfIntersecting', async () => {
+    const bird = readFileSync(join(HERE, '../../../patterns/library/bird-base.fold'), 'utf8');
+    const frames = '10,20,30,40,50,60,70,80,90,100';
+    const attributes = async (extra: string[]) => {
+      const { io, out } = memoryIo({ 'bird.fold': bird });
+      expect(await run(['bird.fold', '--frames', frames, '--steps', '1000', '--damping', '0.1', '--out', 'o.fold', ...extra], io)).toBe(0);
+      const report = JSON.parse(out.stdout);
+      return { report, attrs: JSON.parse(out.written['o.fold']).file_frames.map((f: { frame_attributes: string[] }) => f.frame_attributes[1]) };
+    };
+    const withContact = await attributes(['--contact', '--thickness', '0.01']);
+    expect(withContact.attrs).toEqual(Array(10).fill('nonSelfIntersecting'));
+    expect(withContact.report.contact.thickness).toBe(0.01);
+    expect(withContact.report.contacts).toBeGreaterThan(0);
+    // The gap in pattern units: the bird base is a unit square, so internal and pattern units agree; the barrier
+    // keeps every listed pair apart (it may be squeezed below t, never to zero).
+    expect(withContact.report.minGap).toBeGreaterThan(0);
+    const without = await attributes([]);
+    expect(without.attrs[9]).toBe('selfIntersecting');
+    expect(without.report.selfIntersectingPairs).toBeGreaterThan(0);
+  });
+
   it('rejects bad arguments and bad input with exit 2 and one line', async () => {
     const cases: [string[], RegExp][] = [
       [['miura.fold', '--out', 'o.fold'], /--fold-percent is required/],
@@ -119,6 +146,9 @@ describe('simulate', () => {
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--steps', '2.5'], /--steps/],
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--ea', '-1'], /--ea must be > 0/],
       [['miura.fold', '--fold-percent', 'x', '--out', 'o'], /needs a number/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--thickness', '0.01'], /--thickness needs --contact/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--contact', '--thickness', '2'], /--thickness must be a fraction of the sheet between 0 and 1, got 2/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--contact', '--solver', 'static'], /--contact works with --solver explicit/],
       [['missing.fold', '--fold-percent', '50', '--out', 'o'], /cannot read missing.fold/],
       [['bad.fold', '--fold-percent', '50', '--out', 'o'], /bad.fold/],
       [[], /one input file/],

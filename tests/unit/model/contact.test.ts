@@ -244,16 +244,19 @@ describe('exact triangle–triangle judge', () => {
     }
   });
 
-  it('finds a crossing pair, ignores separated, touching-by-a-vertex and coplanar ones', () => {
+  it('finds a crossing pair and a coplanar overlapping pair, and ignores separated ones', () => {
     const tri = (pts: number[][]) => pts.flat();
     const x = Float64Array.from([
       ...tri([[0, 0, 0], [1, 0, 0], [0, 1, 0]]), // 0: in z = 0
       ...tri([[0.2, 0.2, -1], [0.3, 0.2, 1], [0.2, 0.3, 1]]), // 1: pierces 0
       ...tri([[0, 0, 2], [1, 0, 2], [0, 1, 2]]), // 2: above everything
-      ...tri([[0.5, 0.5, 0], [1.5, 0.5, 0], [0.5, 1.5, 0]]), // 3: coplanar with 0, overlapping it
+      ...tri([[0.3, 0.3, 0], [1.3, 0.3, 0], [0.3, 1.3, 0]]), // 3: coplanar with 0, overlapping it
+      ...tri([[0.5, 0.5, 0], [1.5, 0.5, 0], [0.5, 1.5, 0]].map(([u, v, w]) => [u + 3, v, w])), // 4: far off in the plane
+      ...tri([[0.5, 0.5, 0], [1.5, 0.5, 0], [0.5, 1.5, 0]].map(([u, v, w]) => [u - 0.5, v + 0.5, w])), // 5: touches 0 along its hypotenuse's end
     ]);
-    const faces = Uint32Array.from({ length: 12 }, (_, i) => i);
-    expect(intersectingPairs(x, faces)).toEqual([[0, 1]]);
+    const faces = Uint32Array.from({ length: 18 }, (_, i) => i);
+    // 3 and 5 overlap too: corner (0.3, 1.3) of 3 lies inside 5 (x ≥ 0, y ≥ 1, x + y ≤ 2); 0 and 5 share one point.
+    expect(intersectingPairs(x, faces)).toEqual([[0, 1], [0, 3], [3, 5]]);
   });
 });
 

@@ -1,5 +1,6 @@
 // The compiled simulation model and the one interface every solver (CPU float64, GPU float32) implements.
 // Pure data: flat typed arrays, no three.js, no DOM.
+import type { ContactOptions, ContactStats } from './contact.ts';
 
 /** Crease kinds. A crease is an edge shared by two triangles. */
 export const CREASE_FOLD = 0; // M/V: driven toward fold percent × its target angle, stiffness L0·kFold
@@ -113,4 +114,8 @@ export interface Solver {
   /** Back to the rest state with zero velocity. */
   reset(): void;
   dispose(): void;
+  /** Self-contact on (options) or off (null); solvers without it (the GPU ones, for now) leave this out. */
+  setContact?(options: ContactOptions | null): void;
+  /** Contact counts of the newest state; null while contact is off. */
+  readonly contactStats?: Readonly<ContactStats> | null;
 }

@@ -4,6 +4,7 @@
 /// <reference lib="webworker" />
 import { CpuSolver } from '../model/cpuSolver';
 import { FireSolver } from '../model/fireSolver';
+import type { ContactOptions } from '../model/contact';
 import type { Pin } from '../model/types';
 import { cpuRestSample, type RestSample } from '../scene/sleep';
 import { ChunkSizer, pauseBeforeNext } from './chunkSizer';
@@ -29,7 +30,11 @@ const queue: ToWorker[] = [];
 const pool: Float64Array[] = [];
 const rest: RestSample = { kinetic: 0, residual: 0 };
 const transfer: Transferable[] = [];
-const frame: WorkerFrame = { type: 'frame', gen: 0, epoch: 0, buf: null, steps: 0, explicit: false, kinetic: NaN, residual: NaN, ms: 0 };
+const frame: WorkerFrame = {
+  type: 'frame', gen: 0, epoch: 0, buf: null, steps: 0, explicit: false, kinetic: NaN, residual: NaN, ms: 0, contacts: NaN, minGap: NaN,
+};
+/** Contact options as last set: kept across a 'solver' change (the new solver gets them too). */
+let contactOptions: ContactOptions | null = null;
 
 let loaded = false;
 let nodeCount = 0;
@@ -152,6 +157,7 @@ function apply(m: Exclude<ToWorker, { type: 'step' | 'buffer' }>): void {
     case 'solver':
       // Sent first, before any load; a later one would drop the model (the main side never sends one).
       solver = m.kind === 'fire' ? new WorkerFireSolver() : new CpuSolver();
+      solver.setContact(contactOptions);
       loaded = false;
       break;
     case 'load':
@@ -174,6 +180,10 @@ function apply(m: Exclude<ToWorker, { type: 'step' | 'buffer' }>): void {
       break;
     case 'pins':
       setPins(m.pins);
+      break;
+    case 'contact':
+      contactOptions = m.options;
+      solver.setContact(m.options);
       break;
     case 'reset':
       solver.reset();
@@ -229,6 +239,9 @@ function postFrame(steps: number, explicit: boolean, ms: number): void {
     f.kinetic = NaN;
     f.residual = NaN;
   }
+  const c = solver.contactStats;
+  f.contacts = c ? c.contacts : NaN;
+  f.minGap = c ? c.minGap : NaN;
   const buf = pool.pop() ?? null;
   f.buf = buf;
   transfer.length = 0;

@@ -1,6 +1,7 @@
 // The typed messages between the main thread (WorkerSolver) and the solver worker (cpuSolver.worker.ts). Pure types
 // and guards: no three.js, React or DOM, so node tests check them. Messages are handled strictly in the order sent,
 // which is what makes positions() "the state after every command sent before it".
+import type { ContactOptions } from '../model/contact';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types';
 
 /** Which float64 solver the worker hosts: CpuSolver (the paper's explicit scheme) or FireSolver (static, fast). */
@@ -14,6 +15,8 @@ export type ToWorker =
   | { type: 'params'; params: Partial<SolverParams> }
   | { type: 'fold'; percent: number }
   | { type: 'pins'; pins: Pin[] }
+  /** Self-contact on (options) or off (null). */
+  | { type: 'contact'; options: ContactOptions | null }
   | { type: 'reset'; gen: number }
   /** Free-running on/off; at most `maxSteps` steps a frame period; `epoch` tags the rest samples (SleepController). */
   | { type: 'run'; on: boolean; maxSteps: number; epoch: number }
@@ -51,9 +54,12 @@ export interface WorkerFrame {
   residual: number;
   /** Worker ms spent stepping in this chunk. */
   ms: number;
+  /** With contact on: pairs within the thickness and the smallest gap (internal units) at the last step; else NaN. */
+  contacts: number;
+  minGap: number;
 }
 
-const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'pins', 'reset', 'run', 'step', 'read', 'buffer']);
+const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'pins', 'contact', 'reset', 'run', 'step', 'read', 'buffer']);
 
 /** Whether `d` looks like a ToWorker message (its type is one of ours); the fields are trusted: we send them. */
 export function isToWorker(d: unknown): d is ToWorker {
@@ -61,7 +67,7 @@ export function isToWorker(d: unknown): d is ToWorker {
 }
 
 /** Commands that only set state: they commute with each other, so a newer pin set may jump over them. */
-const SETTERS: ReadonlySet<string> = new Set(['params', 'fold', 'pins', 'run']);
+const SETTERS: ReadonlySet<string> = new Set(['params', 'fold', 'pins', 'contact', 'run']);
 
 /**
  * Appends `m` to the worker's queue of unhandled commands, coalescing what only matters as its newest value: a pin set

@@ -2,6 +2,7 @@
 // page renders and takes input while the other core steps. Commands are posted in order and never awaited; the
 // worker answers with frames (newest positions, steps taken, a rest sample), which this class filters (a stale load
 // or reset is dropped) and keeps only the newest of, handing older buffers straight back for reuse.
+import type { ContactOptions, ContactStats } from '../model/contact';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import type { FromWorker, ToWorker, WorkerFrame, WorkerKind } from './protocol';
 
@@ -32,6 +33,9 @@ export class WorkerSolver implements Solver {
   private run = { on: false, maxSteps: 0, epoch: -1 };
   private readonly bufferMsg: { type: 'buffer'; buf: Float64Array | null } = { type: 'buffer', buf: null };
   private readonly bufferTransfer: Transferable[] = [];
+  private contactOn = false;
+  /** Candidates and rebuilds are the worker's business: only contacts and minGap come across. */
+  private readonly contact: ContactStats = { contacts: 0, minGap: Infinity, candidates: 0, rebuilds: 0 };
 
   /** `kind`: which solver the worker hosts, told in the first message (one worker script for both). */
   constructor(private readonly hooks: WorkerSolverHooks, worker?: Worker, readonly kind: WorkerKind = 'explicit') {
@@ -63,6 +67,18 @@ export class WorkerSolver implements Solver {
 
   setPins(pins: readonly Pin[]): void {
     this.send({ type: 'pins', pins: pins as Pin[] });
+  }
+
+  setContact(options: ContactOptions | null): void {
+    this.contactOn = options !== null;
+    this.contact.contacts = 0;
+    this.contact.minGap = Infinity;
+    this.send({ type: 'contact', options });
+  }
+
+  /** Contact counts of the newest frame with steps; null while contact is off. */
+  get contactStats(): Readonly<ContactStats> | null {
+    return this.contactOn ? this.contact : null;
   }
 
   /** Solver.step: posts n steps and returns at once; stepAndWait(n) resolves when they are taken. */
@@ -152,6 +168,10 @@ export class WorkerSolver implements Solver {
           return;
         }
         this.hooks.onFrame(m, true);
+        if (m.steps > 0 && this.contactOn && !Number.isNaN(m.contacts)) {
+          this.contact.contacts = m.contacts;
+          this.contact.minGap = m.minGap;
+        }
         if (m.buf) {
           if (this.newest) this.recycle(this.newest);
           this.newest = m;

@@ -3,6 +3,7 @@
 // with getState() and never subscribes.
 import { create } from 'zustand';
 import type { CreasePattern } from './fold/types';
+import { MAX_STEPS_PER_FRAME } from './model/paramSpec';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 
 /** Ids of app/scene/deps.ts SOLVERS (the menu, the API and the driver all read that list). */
@@ -111,7 +112,7 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
     if (on !== get().strain) set({ strain: on });
   },
   setStepsPerFrame: (n) => {
-    const v = Math.max(0, Math.min(100_000, Math.round(n)));
+    const v = Math.max(0, Math.min(MAX_STEPS_PER_FRAME, Math.round(n)));
     if (v !== get().stepsPerFrame) set({ stepsPerFrame: v });
   },
   setCurrent: (c) => set({ current: c, lastError: null }),

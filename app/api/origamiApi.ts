@@ -4,7 +4,8 @@
 // frame); conversion to the solver's internal frame happens in Simulation. Documented in app/api/README.md.
 import { Matrix4 } from 'three';
 import type { PatternFormat } from '../fold/types';
-import { DEFAULT_PARAMS, type SolverParams } from '../model/types';
+import { MAX_STEPS_PER_FRAME, paramProblem } from '../model/paramSpec';
+import type { SolverParams } from '../model/types';
 import type { SimStats, Simulation } from '../scene/simulation';
 import { sheetWorldMatrix } from '../xr/modelTransform';
 import { xrRuntime, type XrStats } from '../xr/xrRuntime';
@@ -91,9 +92,10 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     },
     async setParams(p) {
       if (typeof p !== 'object' || p === null) throw new Error('setParams: expected an object like { EA: 20 }');
+      // Every value is checked before any is applied: a rejected call changes nothing.
       for (const [k, v] of Object.entries(p)) {
-        if (!(k in DEFAULT_PARAMS)) throw new Error(`setParams: unknown parameter "${k}"; known: ${Object.keys(DEFAULT_PARAMS).join(', ')}`);
-        if (typeof v !== 'number' || !Number.isFinite(v) || v < 0) throw new Error(`setParams: ${k} must be a non-negative number, got ${String(v)}`);
+        const problem = paramProblem(k, v);
+        if (problem) throw new Error(`setParams: ${problem}`);
       }
       useOrigami.getState().setParams(p);
       return { ...useOrigami.getState().params };
@@ -138,7 +140,9 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
       useOrigami.getState().setStrain(Boolean(on));
     },
     async setStepsPerFrame(n) {
-      if (typeof n !== 'number' || !Number.isFinite(n) || n < 0) throw new Error(`setStepsPerFrame: expected a non-negative number, got ${String(n)}`);
+      if (typeof n !== 'number' || !Number.isFinite(n) || n < 0 || n > MAX_STEPS_PER_FRAME) {
+        throw new Error(`setStepsPerFrame: expected a number in 0 … ${MAX_STEPS_PER_FRAME}, got ${String(n)}`);
+      }
       useOrigami.getState().setStepsPerFrame(n);
     },
     async screenPoint(vertex) {

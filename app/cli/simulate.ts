@@ -9,6 +9,7 @@ import { compileModel } from '../model/compile.ts';
 import { CpuSolver } from '../model/cpuSolver.ts';
 import { solveStatic } from '../model/staticSolver.ts';
 import { beamStrain, creaseAngles, edgeFoldAnglesDeg, foldAngleErrors, maxMean, residual } from '../model/metrics.ts';
+import { PARAM_SPECS, paramProblem, rangeText } from '../model/paramSpec.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../model/types.ts';
 import { processIo, type CliIo } from './args.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
@@ -27,8 +28,8 @@ const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,
   --until-converged    run until the relative residual is ≤ --tol (the default without --steps)
   --tol T              relative residual (default 1e-6 explicit, 1e-9 static)
   --max-steps N        explicit --until-converged gives up after N steps (default 2000000)
-  --ea --k-fold --k-facet --k-face --damping --dt-factor   material and integration (defaults: EA 20,
-                       kFold 0.7, kFacet 0.7, kFace 0.2, damping 0.45, dtFactor 1)
+  material and integration (app/model/paramSpec.ts; range, default):
+${PARAM_SPECS.map((p) => `  --${p.flag.padEnd(18)} ${p.label}: ${rangeText(p)}, default ${p.default}`).join('\n')}
   --debug              print the stack of an internal error
 OUT and R.json are checked before the run and each replaced atomically (never left partial).
 Exit status: 0 ok (also when not converged: see the report), 2 bad input or arguments,
@@ -81,19 +82,12 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   const tol = flags.tol ?? (solverName === 'static' ? 1e-9 : 1e-6);
   if (!(tol > 0)) fail(`--tol must be > 0, got ${tol}`);
   const params: SolverParams = { ...DEFAULT_PARAMS };
-  const numeric: [keyof typeof SPEC, keyof SolverParams, boolean][] = [
-    ['ea', 'EA', true],
-    ['k-fold', 'kFold', false],
-    ['k-facet', 'kFacet', false],
-    ['k-face', 'kFace', false],
-    ['damping', 'damping', false],
-    ['dt-factor', 'dtFactor', true],
-  ];
-  for (const [flag, key, positive] of numeric) {
-    const v = flags[flag] as number | undefined;
+  for (const p of PARAM_SPECS) {
+    const v = flags[p.flag as keyof typeof SPEC] as number | undefined;
     if (v === undefined) continue;
-    if (positive ? !(v > 0) : !(v >= 0)) fail(`--${flag} must be ${positive ? '> 0' : '≥ 0'}, got ${v}`);
-    params[key] = v;
+    const problem = paramProblem(p.key, v, `--${p.flag}`);
+    if (problem) fail(problem);
+    params[p.key] = v;
   }
 
   // Both outputs are checked before the (maybe long) run and before either is written.

@@ -5,7 +5,7 @@
 import { button, folder, useControls } from 'leva';
 import { useEffect } from 'react';
 import type { Assignment } from '../fold/types';
-import type { SolverParams } from '../model/types';
+import { MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, type ParamSpec } from '../model/paramSpec';
 import { CATEGORIES } from '../../patterns/index';
 import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
@@ -27,15 +27,15 @@ export const LINE_LABELS: readonly [Assignment, string][] = [
   ['J', 'triangulation'],
 ];
 
-/** Slider ranges for the material parameters (defaults from APP_DEFAULT_PARAMS sit well inside). */
-const PARAM_RANGES: Record<keyof SolverParams, [number, number, number]> = {
-  EA: [1, 200, 1],
-  kFold: [0, 10, 0.05],
-  kFacet: [0, 10, 0.05],
-  kFace: [0, 5, 0.05],
-  damping: [0.01, 1, 0.01],
-  dtFactor: [0.05, 1, 0.05],
-};
+/** Decimals the panel shows for a step (leva's own guess stops at 2, which would show kFold 0.001 as 0.00). */
+function decimals(step: number): number {
+  return Math.max(0, Math.ceil(-Math.log10(step) - 1e-9));
+}
+
+/** Hover help of a material row: what it does, its unit, range and the app's default. */
+function paramHint(p: ParamSpec): string {
+  return `${p.help}${p.unit ? ` Unit: ${p.unit}.` : ''} Range ${rangeText(p)}; app default ${APP_DEFAULT_PARAMS[p.key]}.`;
+}
 
 /** Examples menu: grouped by category in the catalogue's order (leva selects are flat, so the category leads the label). */
 export function exampleOptions(): Record<string, string> {
@@ -110,30 +110,37 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
             if (x !== useOrigami.getState().solver) useOrigami.getState().setSolver(x as typeof s.solver);
           },
         },
-        autoSteps: { label: 'auto steps', value: v.autoSteps, onChange: (x: boolean) => useView.getState().setAutoSteps(x) },
+        autoSteps: {
+          label: 'auto steps',
+          hint: 'Adjust steps per frame to the measured frame time (not the worker solvers), for about 50–60 frames per second.',
+          value: v.autoSteps, onChange: (x: boolean) => useView.getState().setAutoSteps(x) },
         stepsPerFrame: {
-          label: 'steps/frame',
+          label: 'steps per frame',
+          hint: `Solver steps per drawn frame, 0 … ${MAX_STEPS_PER_FRAME} (the app sets it while "auto steps" is on). More settles in fewer frames, at more work per frame.`,
           value: s.stepsPerFrame,
           min: 0,
-          max: 5000,
+          max: MAX_STEPS_PER_FRAME,
           step: 1,
           onChange: (x: number) => useOrigami.getState().setStepsPerFrame(x),
         },
       },
       { collapsed: true },
     ),
+    // The ranges are the API's (app/model/paramSpec.ts): every value setParams accepts shows unchanged here.
     material: folder(
       Object.fromEntries(
-        (Object.keys(PARAM_RANGES) as (keyof SolverParams)[]).map((k) => [
-          k,
+        PARAM_SPECS.map((p) => [
+          p.key,
           {
-            value: s.params[k],
-            min: PARAM_RANGES[k][0],
-            max: PARAM_RANGES[k][1],
-            step: PARAM_RANGES[k][2],
-            hint: `default ${APP_DEFAULT_PARAMS[k]}`,
+            label: p.label,
+            value: s.params[p.key],
+            min: p.min,
+            max: p.max,
+            step: p.step,
+            pad: decimals(p.step),
+            hint: paramHint(p),
             onChange: (x: number) => {
-              if (x !== useOrigami.getState().params[k]) useOrigami.getState().setParams({ [k]: x });
+              if (x !== useOrigami.getState().params[p.key]) useOrigami.getState().setParams({ [p.key]: x });
             },
           },
         ]),
@@ -174,7 +181,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
       if (st.solver !== prev.solver) patch.solver = st.solver;
       if (st.stepsPerFrame !== prev.stepsPerFrame) patch.stepsPerFrame = st.stepsPerFrame;
       if (st.params !== prev.params) {
-        for (const k of Object.keys(PARAM_RANGES) as (keyof SolverParams)[]) if (st.params[k] !== prev.params[k]) patch[k] = st.params[k];
+        for (const { key } of PARAM_SPECS) if (st.params[key] !== prev.params[key]) patch[key] = st.params[key];
       }
       if (st.current?.id && st.current.id !== prev.current?.id && exampleIds.length > 0) patch.pattern = st.current.id;
       if (Object.keys(patch).length > 0) set(patch);

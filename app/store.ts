@@ -2,7 +2,7 @@
 // React or this store (they live in the solver and its position texture); the per-frame loop reads this
 // with getState() and never subscribes.
 import { create } from 'zustand';
-import type { CreasePattern } from './fold/types';
+import type { CreasePattern, PatternFormat } from './fold/types';
 import { MAX_STEPS_PER_FRAME } from './model/paramSpec';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 
@@ -13,6 +13,8 @@ export interface LoadedPattern {
   /** Example id, or null for a pattern given as text (API load, file drop). */
   id: string | null;
   name: string;
+  /** The file's format (what its coordinates' units are: app/fold/dimensions.ts). */
+  format?: PatternFormat;
   pattern: CreasePattern;
   model: OrigamiModel;
   warnings: string[];

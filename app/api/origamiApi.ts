@@ -23,6 +23,7 @@ import {
   resolveOriginPolicy,
   type OriginPolicy,
 } from './embedPolicy';
+import { LEGACY_METHOD, parseLegacyMessage, READY_MESSAGE } from './legacyProtocol';
 
 export interface LoadSummary {
   nodes: number;
@@ -35,7 +36,7 @@ export interface OrigamiApi {
   /** Resolves when the app has a renderer, a model, and has drawn a frame. */
   ready(): Promise<void>;
   /** Imports in a Web Worker; `allowLarge` lifts the size limit (Simulation.MAX_IMPORT_CHARS). */
-  load(text: string, format?: PatternFormat, options?: { allowLarge?: boolean }): Promise<LoadSummary>;
+  load(text: string, format?: PatternFormat, options?: { allowLarge?: boolean; filename?: string }): Promise<LoadSummary>;
   /** An example of the built-in library by id (patterns/index.ts). */
   loadExample(id: string): Promise<LoadSummary>;
   setFoldPercent(p: number): Promise<void>;
@@ -79,7 +80,9 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
       if (format !== undefined && !FORMATS.includes(format)) {
         throw new Error(`load: format must be one of ${FORMATS.join(', ')}, got ${JSON.stringify(format)}`);
       }
-      await sim.loadAsync(text, { format, filename: format ? `pattern.${format}` : undefined, allowLarge: options?.allowLarge === true });
+      const name = options?.filename;
+      if (name !== undefined && (typeof name !== 'string' || name === '')) throw new Error(`load: filename must be a non-empty string, got ${JSON.stringify(name)}`);
+      await sim.loadAsync(text, { format, filename: name ?? (format ? `pattern.${format}` : undefined), allowLarge: options?.allowLarge === true });
       return summary();
     },
     async loadExample(id) {
@@ -230,11 +233,23 @@ export function installOrigamiApi(api: OrigamiApi, policy: OriginPolicy = pageOr
   // Message calls run in arrival order; a chunked step (or a load) holds the ones after it until it is done.
   let queue: Promise<unknown> = Promise.resolve();
   const onMessage = (ev: MessageEvent) => {
-    if (!isRequest(ev.data)) return;
+    const legacy = parseLegacyMessage(ev.data);
+    if (!legacy && !isRequest(ev.data)) return;
     const source = ev.source;
     // Any other window (a sibling or child frame, a window that only holds a reference) is ignored.
     const known = source !== null && (source === window || source === window.parent || source === window.opener);
     if (!known) return;
+    if (legacy) {
+      // The original app's protocol has no replies: what goes wrong is shown on the error banner.
+      const banner = (msg: string) => useOrigami.getState().setError(msg);
+      if (!OPEN_METHODS.has(LEGACY_METHOD) && !mayCallAll(policy, ev.origin)) banner(refusal(LEGACY_METHOD, ev.origin, policy.self));
+      else if ('error' in legacy) banner(legacy.error);
+      else {
+        const done = queue.then(() => api.load(legacy.text, legacy.format, { filename: legacy.filename }));
+        queue = done.catch(() => undefined); // a failed load is on the banner already (Simulation.loadAsync)
+      }
+      return;
+    }
     const { id, method } = ev.data;
     const target = source as Window;
     const targetOrigin = ev.origin && ev.origin !== 'null' ? ev.origin : '*';
@@ -273,6 +288,10 @@ export function installOrigamiApi(api: OrigamiApi, policy: OriginPolicy = pageOr
     );
   };
   window.addEventListener('message', onMessage);
+  // As the original app does, tell the framing (else the opening) page that messages are read now; only once a
+  // pattern shows, so a pattern pushed in answer is not replaced by the start pattern. It carries nothing else.
+  const host = window.parent !== window ? window.parent : (window.opener as Window | null);
+  if (host) void api.ready().then(() => host.postMessage({ ...READY_MESSAGE }, '*'), () => undefined);
   return () => {
     window.removeEventListener('message', onMessage);
     if (window.origami === api) delete window.origami;

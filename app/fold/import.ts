@@ -15,18 +15,23 @@ export interface ImportOptions {
   filename?: string;
   /** Overrides detection. */
   format?: PatternFormat;
-  /** Merge distance for the cleaning stage (its default when absent). */
+  /** Merge distance for the cleaning stage, in the file's units (its default when absent). */
   epsilon?: number;
+  /** SVG curves: largest curve-to-polyline distance as a fraction of the drawing's diagonal (svg.ts default). */
+  curveTolerance?: number;
   /** Told as each stage starts (progress for a long import). */
   onStage?: (stage: ImportStage) => void;
 }
 
+/** The import settings a user may change (the panel's "import" folder): both default when absent. */
+export type ImportSettings = Pick<ImportOptions, 'epsilon' | 'curveTolerance'>;
+
 /** The stages of an import, in order: the format's reader and the FOLD checks, then cleaning. */
 export type ImportStage = 'parse' | 'clean';
 
-const IMPORTERS: Record<PatternFormat, (text: string, source: string) => ImportResult<FoldFile>> = {
+const IMPORTERS: Record<PatternFormat, (text: string, source: string, opts: ImportOptions) => ImportResult<FoldFile>> = {
   fold: (text, source) => parseFold(text, source),
-  svg: (text, source) => svgToFold(text, { source }),
+  svg: (text, source, opts) => svgToFold(text, { source, curveTolerance: opts.curveTolerance }),
   cp: (text, source) => cpToFold(text, { source }),
   opx: (text, source) => opxToFold(text, { source }),
 };
@@ -39,7 +44,7 @@ export function importPattern(text: string, opts: ImportOptions = {}): ImportRes
   const format = opts.format ?? detectFormat(text, opts.filename);
   const source = opts.filename ?? `input.${format}`;
   opts.onStage?.('parse');
-  const imported = IMPORTERS[format](text, source);
+  const imported = IMPORTERS[format](text, source, opts);
   const checked = format === 'fold' ? imported : validateFold(imported.fold, source);
   // cleanPattern picks its default merge distance by the source's extension: give it the detected format's
   // when the name says otherwise (a sniffed "drawing.txt", or "stdin").

@@ -3,6 +3,8 @@
 // calls the rest. Settings come from the zustand store (read with getState(), never subscribed per frame);
 // positions never leave the solver except on request (API positions(), the CPU path's texture upload).
 import type { WebGLRenderer } from 'three';
+import { detectFormat } from '../fold/format';
+import type { ImportSettings } from '../fold/import';
 import type { PatternFormat } from '../fold/types';
 import type { PositionSource } from '../gpgpu/types';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
@@ -113,6 +115,10 @@ export class Simulation {
   /** Imports asked for by loadAsync and not yet ended (the running one and those queued behind it). */
   private readonly importJobs = new Set<ImportJob>();
   private model: OrigamiModel | null = null;
+  /** The user's import settings (the panel's "import" folder); every load uses them. */
+  private importSettings: ImportSettings = {};
+  /** The text and options of the pattern shown, so that new import settings can import it again. */
+  private source: { text: string; opts: LoadOptions } | null = null;
   /** Pins keyed by node, internal frame. */
   private readonly pins = new Map<number, Pin>();
   private pinList: Pin[] = [];
@@ -215,8 +221,8 @@ export class Simulation {
     const filename = loadName(opts);
     try {
       checkText(text, filename, true);
-      const { fold, model, warnings } = importAndCompile(text, { filename, format: opts.format });
-      return this.install(fold, model, warnings, filename, opts.id ?? null);
+      const { fold, model, warnings } = importAndCompile(text, { filename, format: opts.format, settings: this.importSettings });
+      return this.install(fold, model, warnings, filename, { text, opts });
     } catch (e) {
       throw this.loadFailed(e, filename);
     }
@@ -233,14 +239,14 @@ export class Simulation {
     const store = useOrigami.getState();
     try {
       checkText(text, filename, opts.allowLarge ?? false);
-      const job = this.importer.run(text, { filename, format: opts.format }, (p) => {
+      const job = this.importer.run(text, { filename, format: opts.format, settings: this.importSettings }, (p) => {
         if (this.importJobs.has(job)) useOrigami.getState().setImporting({ name, ...p });
       });
       this.importJobs.add(job);
       store.setImporting({ name, stage: 'parse', percent: 0 });
       try {
         const { fold, model, warnings } = await job.promise;
-        return this.install(fold, model, warnings, filename, opts.id ?? null);
+        return this.install(fold, model, warnings, filename, { text, opts: { filename: opts.filename, format: opts.format, id: opts.id } });
       } finally {
         this.importJobs.delete(job);
         if (this.importJobs.size === 0) useOrigami.getState().setImporting(null);
@@ -249,6 +255,27 @@ export class Simulation {
       if (e instanceof ImportCancelled) throw e; // the user asked for it: nothing for the banner
       throw this.loadFailed(e, filename);
     }
+  }
+
+  get currentImportSettings(): ImportSettings {
+    return { ...this.importSettings };
+  }
+
+  /**
+   * New import settings (merge distance, SVG curve tolerance; absent: the importer's defaults). Imports the pattern
+   * shown again with them (resolves to its new model; null when none is loaded); a failure leaves the old one shown.
+   */
+  async setImportSettings(settings: ImportSettings): Promise<OrigamiModel | null> {
+    const { epsilon, curveTolerance } = settings;
+    if (epsilon !== undefined && !(Number.isFinite(epsilon) && epsilon >= 0)) {
+      throw new Error(`merge tolerance must be a finite number ≥ 0 (file units), got ${String(epsilon)}`);
+    }
+    if (curveTolerance !== undefined && !(Number.isFinite(curveTolerance) && curveTolerance > 0)) {
+      throw new Error(`curve tolerance must be a positive number (fraction of the drawing's size), got ${String(curveTolerance)}`);
+    }
+    this.importSettings = { epsilon, curveTolerance };
+    const src = this.source;
+    return src ? this.loadAsync(src.text, { ...src.opts, allowLarge: true }) : null;
   }
 
   /** Ends every import in progress or queued (their loadAsync promises reject); the model shown stays. */
@@ -260,7 +287,13 @@ export class Simulation {
    * Shows a compiled pattern. The solver takes the new model first: if it refuses (a texture too large, a driver
    * error), it is given the previous one back and the previous model stays.
    */
-  private install(fold: CreasePattern, model: OrigamiModel, warnings: string[], filename: string | undefined, id: string | null): OrigamiModel {
+  private install(
+    fold: CreasePattern,
+    model: OrigamiModel,
+    warnings: string[],
+    filename: string | undefined,
+    source: { text: string; opts: LoadOptions },
+  ): OrigamiModel {
     if (model.nodeCount === 0) throw new Error(`${filename ?? 'pattern'}: it has no vertices`);
     const previous = this.model;
     if (this.solver) {
@@ -273,9 +306,11 @@ export class Simulation {
       }
     }
     this.model = model;
+    this.source = source;
     this.pins.clear();
     this.pinsDirty = true;
-    useOrigami.getState().setCurrent({ id, name: filename ?? 'pattern', pattern: fold, model, warnings });
+    const format = source.opts.format ?? detectFormat(source.text, filename);
+    useOrigami.getState().setCurrent({ id: source.opts.id ?? null, name: filename ?? 'pattern', format, pattern: fold, model, warnings });
     this.cpuSource.resize(model.nodeCount);
     this.beamStrainScratch = new Float64Array(model.beamCount);
     this.nodeStrainScratch = new Float64Array(model.nodeCount);

@@ -4,13 +4,16 @@
 // (API, XR) are pushed back into the panel.
 import { button, folder, useControls } from 'leva';
 import { useEffect } from 'react';
+import { dimensionsText, patternDimensions } from '../fold/dimensions';
+import type { ImportSettings } from '../fold/import';
 import type { Assignment } from '../fold/types';
 import { MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, type ParamSpec } from '../model/paramSpec';
 import { CATEGORIES } from '../../patterns/index';
 import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
-import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
+import { APP_DEFAULT_PARAMS, useOrigami, type LoadedPattern } from '../store';
 import { usePicker } from './ExamplePicker';
+import { CURVE_TOLERANCE_PERCENT, curveToleranceFraction, parseMergeTolerance } from './importSettings';
 import { exportCurrent, exportScreenshot, recordFoldAnimation } from './exportActions';
 import { openPatternFile } from './openFile';
 import { solverOptions } from './solverOptions';
@@ -35,6 +38,23 @@ function decimals(step: number): number {
 /** Hover help of a material row: what it does, its unit, range and the app's default. */
 function paramHint(p: ParamSpec): string {
   return `${p.help}${p.unit ? ` Unit: ${p.unit}.` : ''} Range ${rangeText(p)}; app default ${APP_DEFAULT_PARAMS[p.key]}.`;
+}
+
+/** The pattern's size row: width × height in its file's units, vertex and crease counts. */
+function sizeText(c: LoadedPattern | null): string {
+  return c ? dimensionsText(patternDimensions(c.pattern, c.format)) : '–';
+}
+
+/** New import settings re-import the pattern shown; a bad entry or a failed import goes to the error banner. */
+function changeImport(patch: () => ImportSettings): void {
+  let next: ImportSettings;
+  try {
+    next = { ...simulation.currentImportSettings, ...patch() };
+  } catch (e) {
+    useOrigami.getState().setError((e as Error).message);
+    return;
+  }
+  simulation.setImportSettings(next).catch(() => undefined); // an import failure is on the banner already
 }
 
 /** Examples menu: grouped by category in the catalogue's order (leva selects are flat, so the category leads the label). */
@@ -63,6 +83,39 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
     ...(exampleIds.length > 0 ? { 'browse examples…': button(() => usePicker.getState().setOpen(true)) } : {}),
     'open file…': button(() => openPatternFile()),
     'paste pattern…': button(() => useView.getState().setPasteOpen(true)),
+    size: {
+      label: 'size',
+      value: sizeText(s.current),
+      editable: false,
+      hint: 'Width × height of the crease pattern in its file units (FOLD frame_unit, SVG px, ORIPA units), its vertices and creases (M, V, F, U).',
+    },
+    import: folder(
+      {
+        mergeTolerance: {
+          label: 'merge tolerance',
+          value: 'auto',
+          hint:
+            'Vertices closer than this (file units) become one when a file is imported. auto: 0.35 % of the size, at most 3 px, ' +
+            'for SVG; one millionth of the size otherwise. Changing it imports the pattern again.',
+          onChange: (x: string, _path: string, ctx: { initial: boolean }) => {
+            if (!ctx.initial) changeImport(() => ({ epsilon: parseMergeTolerance(x) }));
+          },
+        },
+        curveTolerance: {
+          label: 'curve tolerance %',
+          value: CURVE_TOLERANCE_PERCENT.default,
+          min: CURVE_TOLERANCE_PERCENT.min,
+          max: CURVE_TOLERANCE_PERCENT.max,
+          step: CURVE_TOLERANCE_PERCENT.step,
+          pad: 3,
+          hint: "SVG curves and arcs become straight segments within this distance, in percent of the drawing's size. Changing it imports the pattern again.",
+          onChange: (x: number, _path: string, ctx: { initial: boolean }) => {
+            if (!ctx.initial) changeImport(() => ({ curveTolerance: curveToleranceFraction(x) }));
+          },
+        },
+      },
+      { collapsed: true },
+    ),
     foldPercent: {
       label: 'fold %',
       value: s.foldPercent,
@@ -184,6 +237,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
         for (const { key } of PARAM_SPECS) if (st.params[key] !== prev.params[key]) patch[key] = st.params[key];
       }
       if (st.current?.id && st.current.id !== prev.current?.id && exampleIds.length > 0) patch.pattern = st.current.id;
+      if (st.current !== prev.current) patch.size = sizeText(st.current);
       if (Object.keys(patch).length > 0) set(patch);
     });
     const unsubB = useView.subscribe((st, prev) => {

@@ -7,9 +7,9 @@ const scope = self as unknown as DedicatedWorkerGlobalScope;
 const post = (m: FromImportWorker): void => scope.postMessage(m);
 
 scope.onmessage = (ev: MessageEvent<ImportRequest>) => {
-  const { id, text, filename, format } = ev.data;
+  const { id, text, filename, format, settings } = ev.data;
   try {
-    const r = importAndCompile(text, { filename, format }, (stage) => post({ type: 'progress', id, stage, percent: STAGE_PERCENT[stage] }));
+    const r = importAndCompile(text, { filename, format, settings }, (stage) => post({ type: 'progress', id, stage, percent: STAGE_PERCENT[stage] }));
     post({ type: 'result', id, ...r });
   } catch (e) {
     const err = e instanceof Error ? e : new Error(String(e));

@@ -1,8 +1,7 @@
 // The main thread's side of the import worker: imports run there one at a time, in the order asked, each with
 // progress and a cancel. A cancel terminates the worker (an importer cannot be interrupted from outside); the next
 // import starts a fresh one. Without a Worker (node, or one that fails to start) the import runs on this thread.
-import type { PatternFormat } from '../fold/types';
-import { importAndCompile, type FromImportWorker, type ImportedPattern, type ImportProgressStage } from './importProtocol';
+import { importAndCompile, type FromImportWorker, type ImportAsk, type ImportedPattern, type ImportProgressStage } from './importProtocol';
 
 export interface ImportProgress {
   stage: ImportProgressStage;
@@ -40,7 +39,7 @@ export class ImportClient {
   /** `makeWorker`: a new import worker, or null to import on this thread. */
   constructor(private readonly makeWorker: (() => WorkerLike) | null) {}
 
-  run(text: string, opts: { filename?: string; format?: PatternFormat }, onProgress?: (p: ImportProgress) => void): ImportJob {
+  run(text: string, opts: ImportAsk, onProgress?: (p: ImportProgress) => void): ImportJob {
     const what = opts.filename ?? 'pattern';
     let cancelled = false;
     let stop: (() => void) | null = null;
@@ -66,7 +65,7 @@ export class ImportClient {
           else if (m.type === 'result') resolve({ fold: m.fold, model: m.model, warnings: m.warnings });
           else reject(Object.assign(new Error(m.message), { name: m.name }));
         };
-        worker.postMessage({ type: 'import', id, text, filename: opts.filename, format: opts.format });
+        worker.postMessage({ type: 'import', id, text, filename: opts.filename, format: opts.format, settings: opts.settings });
       }).finally(() => {
         stop = null;
       });

@@ -1,16 +1,21 @@
 // Messages between the main thread (importClient.ts) and the import worker (import.worker.ts), and the one place that
 // turns pattern text into a model, so the worker and the main-thread fallback run the same code. Pure: node tests it.
-import { importPattern, type ImportStage } from '../fold/import';
+import { importPattern, type ImportSettings, type ImportStage } from '../fold/import';
 import type { CreasePattern, PatternFormat } from '../fold/types';
 import { compileModel } from '../model/compile';
 import type { OrigamiModel } from '../model/types';
 
-export interface ImportRequest {
+/** What an import is asked with: the name in messages, the format (detected when absent), the user's settings. */
+export interface ImportAsk {
+  filename?: string;
+  format?: PatternFormat;
+  settings?: ImportSettings;
+}
+
+export interface ImportRequest extends ImportAsk {
   type: 'import';
   id: number;
   text: string;
-  filename?: string;
-  format?: PatternFormat;
 }
 
 /** What an import makes: the clean pattern, its compiled model and the importer's warnings. */
@@ -35,10 +40,10 @@ export const STAGE_PERCENT: Record<ImportProgressStage, number> = { parse: 0, cl
 /** Text → clean pattern → model; `onStage` is told each stage as it starts. Throws what the importer throws. */
 export function importAndCompile(
   text: string,
-  opts: { filename?: string; format?: PatternFormat },
+  opts: ImportAsk,
   onStage?: (stage: ImportProgressStage) => void,
 ): ImportedPattern {
-  const { fold, warnings } = importPattern(text, { filename: opts.filename, format: opts.format, onStage });
+  const { fold, warnings } = importPattern(text, { filename: opts.filename, format: opts.format, ...opts.settings, onStage });
   onStage?.('compile');
   const model = compileModel(fold);
   return { fold, model, warnings };

@@ -43,8 +43,9 @@ export function patternDimensions(cp: CreasePattern, format: PatternFormat | und
   };
 }
 
-/** "200 × 100 mm · 9 vertices · 4 creases", with up to 4 significant digits. */
+/** "200 × 100 mm · 9 vertices · 1 crease", with up to 4 significant digits. */
 export function dimensionsText(d: PatternDimensions): string {
   const num = (x: number) => String(+x.toPrecision(4));
-  return `${num(d.width)} × ${num(d.height)} ${d.unit} · ${d.vertices} vertices · ${d.creases} creases`;
+  const count = (n: number, one: string, many: string) => `${n} ${n === 1 ? one : many}`;
+  return `${num(d.width)} × ${num(d.height)} ${d.unit} · ${count(d.vertices, 'vertex', 'vertices')} · ${count(d.creases, 'crease', 'creases')}`;
 }

@@ -107,7 +107,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
           min: CURVE_TOLERANCE_PERCENT.min,
           max: CURVE_TOLERANCE_PERCENT.max,
           step: CURVE_TOLERANCE_PERCENT.step,
-          pad: 3,
+          pad: decimals(CURVE_TOLERANCE_PERCENT.step),
           hint: "SVG curves and arcs become straight segments within this distance, in percent of the drawing's size. Changing it imports the pattern again.",
           onChange: (x: number, _path: string, ctx: { initial: boolean }) => {
             if (!ctx.initial) changeImport(() => ({ curveTolerance: curveToleranceFraction(x) }));
@@ -166,7 +166,9 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
         autoSteps: {
           label: 'auto steps',
           hint: 'Adjust steps per frame to the measured frame time (not the worker solvers), for about 50–60 frames per second.',
-          value: v.autoSteps, onChange: (x: boolean) => useView.getState().setAutoSteps(x) },
+          value: v.autoSteps,
+          onChange: (x: boolean) => useView.getState().setAutoSteps(x),
+        },
         stepsPerFrame: {
           label: 'steps per frame',
           hint: `Solver steps per drawn frame, 0 … ${MAX_STEPS_PER_FRAME} (the app sets it while "auto steps" is on). More settles in fewer frames, at more work per frame.`,

@@ -3,11 +3,10 @@
 // server on another port (http://127.0.0.1:B: another origin), or, for the same-origin case, are answered by
 // Playwright at a URL of the app's origin (dist/ is the build's, not the tests'). What the pages pushed is checked
 // from the app side: Playwright evaluates in the app's frame or window, where window.origami is same-origin.
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import type { Frame, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness';
+import { appFrame as appFrameOf, startSecondOrigin, type SecondOrigin } from './secondOrigin';
 import { SQUARE } from './squareFold';
 
 /**
@@ -56,27 +55,19 @@ type EmbedderWindow = Window & {
 };
 
 let h: Harness;
-let other: Server;
+let other: SecondOrigin;
 /** The second origin, e.g. http://127.0.0.1:45678. */
 let otherOrigin = '';
 
 beforeAll(async () => {
   h = await startHarness();
-  other = createServer((req, res) => {
-    if (req.url?.startsWith('/embedder.html')) {
-      res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' });
-      res.end(EMBEDDER);
-    } else {
-      res.writeHead(404).end();
-    }
-  });
-  await new Promise<void>((resolve) => other.listen(0, '127.0.0.1', resolve));
-  otherOrigin = `http://127.0.0.1:${(other.address() as AddressInfo).port}`;
+  other = await startSecondOrigin({ '/embedder.html': EMBEDDER });
+  otherOrigin = other.origin;
 });
 
 afterAll(async () => {
   await h?.close();
-  await new Promise<void>((resolve) => (other ? other.close(() => resolve()) : resolve()));
+  await other?.close();
 });
 
 /** A fresh page (own context) at `url`, collecting console errors of it and its frames. */
@@ -91,11 +82,7 @@ async function openEmbedder(url: string, prepare?: (page: Page) => Promise<void>
 }
 
 /** The app's frame inside an embedder page. */
-function appFrame(page: Page): Frame {
-  const f = page.frames().find((fr) => fr.url().startsWith(`${h.baseUrl}/index.html`));
-  if (!f) throw new Error(`no app frame; frames: ${page.frames().map((fr) => fr.url()).join(', ')}`);
-  return f;
-}
+const appFrame = (page: Page) => appFrameOf(page, h.baseUrl);
 
 /** Methods that read the user's work or run long, with arguments that would succeed for an allowed caller. */
 const GATED: [string, unknown[]][] = [

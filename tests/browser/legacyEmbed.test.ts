@@ -1,11 +1,9 @@
 // The original Origami Simulator's embed protocol (app/api/legacyProtocol.ts): a page of another origin frames the
 // app, waits for its { from: 'OrigamiSimulator', status: 'ready' }, pushes { op: 'importFold' } and { op: 'importSVG' }
 // and a broken one; what the app shows is read in the app's frame (same origin as window.origami).
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
 import { afterAll, beforeAll, expect, test } from 'vitest';
-import type { Frame, Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness';
+import { appFrame, startSecondOrigin, type SecondOrigin } from './secondOrigin';
 import { SQUARE } from './squareFold';
 
 /** Frames the app and keeps every message its frame posts; `ready()` resolves at the first ready message. */
@@ -39,29 +37,17 @@ const CROSS_SVG = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"
 </svg>`;
 
 let h: Harness;
-let other: Server;
-let otherOrigin = '';
+let other: SecondOrigin;
 
 beforeAll(async () => {
   h = await startHarness();
-  other = createServer((req, res) => {
-    if (req.url?.startsWith('/embedder.html')) res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' }).end(EMBEDDER);
-    else res.writeHead(404).end();
-  });
-  await new Promise<void>((resolve) => other.listen(0, '127.0.0.1', resolve));
-  otherOrigin = `http://127.0.0.1:${(other.address() as AddressInfo).port}`;
+  other = await startSecondOrigin({ '/embedder.html': EMBEDDER });
 });
 
 afterAll(async () => {
   await h?.close();
-  await new Promise<void>((resolve) => (other ? other.close(() => resolve()) : resolve()));
+  await other?.close();
 });
-
-function appFrame(page: Page): Frame {
-  const f = page.frames().find((fr) => fr.url().startsWith(`${h.baseUrl}/index.html`));
-  if (!f) throw new Error(`no app frame; frames: ${page.frames().map((fr) => fr.url()).join(', ')}`);
-  return f;
-}
 
 test('a cross-origin parent gets ready, pushes importFold and importSVG, and a broken message goes to the banner', async () => {
   const page = await h.browser.newPage({ viewport: { width: 800, height: 600 } });
@@ -69,14 +55,14 @@ test('a cross-origin parent gets ready, pushes importFold and importSVG, and a b
   page.on('console', (m) => m.type() === 'error' && errors.push(`console: ${m.text()}`));
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   try {
-    await page.goto(`${otherOrigin}/embedder.html`, { waitUntil: 'load' });
+    await page.goto(`${other.origin}/embedder.html`, { waitUntil: 'load' });
     const seen = await page.evaluate(async (src) => {
       const w = window as unknown as EmbedderWindow;
       w.frameApp(src);
       return w.ready();
     }, `${h.baseUrl}/index.html?pattern=square-base&solver=gpu`);
     expect(seen).toEqual([{ from: 'OrigamiSimulator', status: 'ready' }]);
-    const app = appFrame(page);
+    const app = appFrame(page, h.baseUrl);
     const stats = () => app.evaluate(() => window.origami!.stats());
     // Ready comes once the start pattern shows, so what is pushed now is not replaced by it.
     expect((await stats()).pattern).toMatch(/square-base/);

@@ -29,6 +29,9 @@ describe('material', () => {
         await expect.poll(async () => Number(await input.inputValue())).toBe(v);
       }
     }
+    // Finer than leva's own 2 decimals: the Kresling tower's soft creases (kFold 0.001) show as they are.
+    await t.page.evaluate(() => window.origami!.setParams({ kFold: 0.001 }));
+    await expect.poll(() => panel().locator('input[id="material.kFold"]').inputValue()).toBe('0.001');
     // Labels in words.
     expect(await panel().innerText()).toMatch(/axial stiffness \(EA\)[\s\S]*damping ratio ζ[\s\S]*time step \(× stable dt\)/);
   });

@@ -8,6 +8,7 @@ import { processIo, type CliIo } from './args.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
 const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|svg|cp|opx] [--epsilon E]
+                              [--curve-tolerance T]
   Reads IN (.fold, .svg, .cp or .opx; '-' reads standard input), planarizes, builds faces and triangulates,
   and writes FOLD 1.2.
   --out OUT.fold   write the FOLD file there and print a one-line JSON summary on stdout:
@@ -15,12 +16,13 @@ const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|s
                    without --out the FOLD goes to stdout and the summary to stderr
   --format F       skip format detection (by extension, else by content)
   --epsilon E      merge distance for the cleaning stage, in the file's units
+  --curve-tolerance T   SVG: curves and arcs become segments within T × the drawing's diagonal (default 0.001)
   --debug          print the stack of an internal error
 OUT is checked before anything is done and replaced atomically (never left partial).
 Exit status: 0 ok, 2 bad input or arguments (one line on stderr naming the file and the problem),
 1 internal error (one line naming the file).`;
 
-const SPEC = { out: 'string', format: 'string', epsilon: 'number', debug: 'boolean', help: 'boolean' } as const;
+const SPEC = { out: 'string', format: 'string', epsilon: 'number', 'curve-tolerance': 'number', debug: 'boolean', help: 'boolean' } as const;
 const FORMATS: readonly PatternFormat[] = ['fold', 'svg', 'cp', 'opx'];
 
 export function run(args: string[], io: CliIo = processIo): Promise<number> {
@@ -35,13 +37,15 @@ async function convert(args: string[], io: CliIo, ctx: RunContext): Promise<numb
   const format = flags.format as PatternFormat | undefined;
   if (format !== undefined && !FORMATS.includes(format)) fail(`--format must be one of ${FORMATS.join(', ')}, got "${format}"`);
   if (flags.epsilon !== undefined && !(flags.epsilon >= 0)) fail(`--epsilon must be ≥ 0, got ${flags.epsilon}`);
+  const curveTolerance = flags['curve-tolerance'];
+  if (curveTolerance !== undefined && !(curveTolerance > 0)) fail(`--curve-tolerance must be > 0, got ${curveTolerance}`);
 
   await checkOutputs(io, [['--out', flags.out]]);
 
   const { filename, text } = await readInput(io, positional[0], ctx);
   let result;
   try {
-    result = importPattern(text, { filename, format, epsilon: flags.epsilon });
+    result = importPattern(text, { filename, format, epsilon: flags.epsilon, curveTolerance });
   } catch (e) {
     // Anything else is a bug in an importer: runCommand reports it on one line naming the file, exit 1.
     if (e instanceof FoldError) fail(e.message.startsWith(filename) ? e.message : `${filename}: ${e.message}`);

@@ -7,6 +7,7 @@ import { ArgError, parseArgs } from '../../../app/cli/args.ts';
 import { run } from '../../../app/cli/convert.ts';
 import { parseFold } from '../../../app/fold/parseFold.ts';
 import { memoryIo } from './memoryIo.ts';
+import { GAP_FOLD } from '../../fixtures/gapFold.ts';
 import { REFERENCE_DIR } from '../../fixtures/reference.ts';
 
 const ROOT = join(__dirname, '../../..');
@@ -82,6 +83,7 @@ describe('convert run()', () => {
     ['two inputs', ['a', 'b'], {}, /^convert: expected one input file, got 2/],
     ['bad --format', ['sq.fold', '--format', 'pdf'], { 'sq.fold': square }, /^convert: --format must be one of/],
     ['negative --epsilon', ['sq.fold', '--epsilon', '-1'], { 'sq.fold': square }, /^convert: --epsilon must be ≥ 0/],
+    ['zero --curve-tolerance', ['sq.fold', '--curve-tolerance', '0'], { 'sq.fold': square }, /^convert: --curve-tolerance must be > 0, got 0/],
     ['unwritable --out', ['sq.fold', '--out', '/nonexistent/o.fold'], { 'sq.fold': square }, /^convert: cannot write --out \/nonexistent\/o\.fold: folder \/nonexistent does not exist\n$/],
   ])('%s → exit 2, one line on stderr, nothing on stdout', async (_what, args, files, line) => {
     const { io, out } = memoryIo(files);
@@ -89,6 +91,18 @@ describe('convert run()', () => {
     expect(out.stderr).toMatch(line);
     expect(out.stderr.split('\n')).toEqual([expect.any(String), '']);
     expect(out.stdout).toBe('');
+  });
+  it('--epsilon and --curve-tolerance reach the importer', async () => {
+    // GAP_FOLD: two vertices 0.2 apart; a circle of radius 100 flattens to more rim points at a finer tolerance.
+    const circle = '<svg xmlns="http://www.w3.org/2000/svg"><circle cx="0" cy="0" r="100" stroke="#000" fill="none"/></svg>';
+    const vertices = async (args: string[]) => {
+      const { io, out } = memoryIo({ 'gap.fold': GAP_FOLD, 'c.svg': circle });
+      expect(await run([...args, '--out', 'o.fold'], io)).toBe(0);
+      return JSON.parse(out.stdout).vertices as number;
+    };
+    expect(await vertices(['gap.fold', '--epsilon', '0.1'])).toBe(6);
+    expect(await vertices(['gap.fold', '--epsilon', '0.3'])).toBe(5);
+    expect(await vertices(['c.svg', '--curve-tolerance', '1e-4'])).toBeGreaterThan(await vertices(['c.svg', '--curve-tolerance', '1e-2']));
   });
   it('--format overrides detection', async () => {
     const cp = '1 0 0 1 0\n1 1 0 1 1\n1 1 1 0 1\n1 0 1 0 0\n3 0 0 1 1\n';

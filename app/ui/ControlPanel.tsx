@@ -108,7 +108,9 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
           max: CURVE_TOLERANCE_PERCENT.max,
           step: CURVE_TOLERANCE_PERCENT.step,
           pad: decimals(CURVE_TOLERANCE_PERCENT.step),
-          hint: "SVG curves and arcs become straight segments within this distance, in percent of the drawing's size. Changing it imports the pattern again.",
+          hint:
+            "SVG curves and arcs become straight segments within this distance, in percent of the drawing's size (detail " +
+            'below the merge tolerance is merged again). Changing it imports the pattern again.',
           onChange: (x: number, _path: string, ctx: { initial: boolean }) => {
             if (!ctx.initial) changeImport(() => ({ curveTolerance: curveToleranceFraction(x) }));
           },

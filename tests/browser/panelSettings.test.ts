@@ -85,6 +85,30 @@ describe('pattern', () => {
     expect(await banner.innerText()).toMatch(/merge tolerance must be "auto" or a distance ≥ 0/);
     expect((await stats()).nodes).toBe(6);
     await banner.getByRole('button', { name: 'Dismiss' }).click();
+  });
+
+  test('a finer curve tolerance flattens an SVG circle into more segments', async () => {
+    // Radius 100, diagonal 200√2: within t of the diagonal a circle needs n ≥ π / acos(1 − t·200√2/100) chords.
+    const circle = '<svg xmlns="http://www.w3.org/2000/svg"><circle cx="0" cy="0" r="100" stroke="#000" fill="none"/></svg>';
+    const minChords = (percent: number) => Math.PI / Math.acos(1 - ((percent / 100) * 200 * Math.SQRT2) / 100);
+    // Merge tolerance 0: the SVG default (~1 px here) would merge back the detail of chords flatter than that.
+    const merge = panel().locator('input[id="import.mergeTolerance"]');
+    await merge.fill('0');
+    await merge.press('Enter');
+    await t.page.evaluate((text) => window.origami!.load(text, 'svg', { filename: 'circle.svg' }), circle);
+    const curve = panel().locator('input[id="import.curveTolerance"]');
+    const nodesAt = async (percent: number) => {
+      const before = (await stats()).nodes;
+      await curve.fill(String(percent));
+      await curve.press('Enter');
+      await expect.poll(async () => (await stats()).nodes).not.toBe(before);
+      return (await stats()).nodes;
+    };
+    const coarse = await nodesAt(1);
+    const fine = await nodesAt(0.01);
+    expect(coarse).toBeGreaterThanOrEqual(Math.floor(minChords(1)));
+    expect(fine).toBeGreaterThanOrEqual(Math.floor(minChords(0.01)));
+    expect(fine).toBeGreaterThan(coarse);
     expect(t.errors).toEqual([]);
   });
 });

@@ -4,13 +4,16 @@
 // (API, XR) are pushed back into the panel.
 import { button, folder, useControls } from 'leva';
 import { useEffect } from 'react';
+import { dimensionsText, patternDimensions } from '../fold/dimensions';
+import type { ImportSettings } from '../fold/import';
 import type { Assignment } from '../fold/types';
-import type { SolverParams } from '../model/types';
+import { MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, type ParamSpec } from '../model/paramSpec';
 import { CATEGORIES } from '../../patterns/index';
 import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
-import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
+import { APP_DEFAULT_PARAMS, useOrigami, type LoadedPattern } from '../store';
 import { usePicker } from './ExamplePicker';
+import { CURVE_TOLERANCE_PERCENT, curveToleranceFraction, parseMergeTolerance } from './importSettings';
 import { exportCurrent, exportScreenshot, recordFoldAnimation } from './exportActions';
 import { openPatternFile } from './openFile';
 import { solverOptions } from './solverOptions';
@@ -27,15 +30,32 @@ export const LINE_LABELS: readonly [Assignment, string][] = [
   ['J', 'triangulation'],
 ];
 
-/** Slider ranges for the material parameters (defaults from APP_DEFAULT_PARAMS sit well inside). */
-const PARAM_RANGES: Record<keyof SolverParams, [number, number, number]> = {
-  EA: [1, 200, 1],
-  kFold: [0, 10, 0.05],
-  kFacet: [0, 10, 0.05],
-  kFace: [0, 5, 0.05],
-  damping: [0.01, 1, 0.01],
-  dtFactor: [0.05, 1, 0.05],
-};
+/** Decimals the panel shows for a step (leva's own guess stops at 2, which would show kFold 0.001 as 0.00). */
+function decimals(step: number): number {
+  return Math.max(0, Math.ceil(-Math.log10(step) - 1e-9));
+}
+
+/** Hover help of a material row: what it does, its unit, range and the app's default. */
+function paramHint(p: ParamSpec): string {
+  return `${p.help}${p.unit ? ` Unit: ${p.unit}.` : ''} Range ${rangeText(p)}; app default ${APP_DEFAULT_PARAMS[p.key]}.`;
+}
+
+/** The pattern's size row: width × height in its file's units, vertex and crease counts. */
+function sizeText(c: LoadedPattern | null): string {
+  return c ? dimensionsText(patternDimensions(c.pattern, c.format)) : '–';
+}
+
+/** New import settings re-import the pattern shown; a bad entry or a failed import goes to the error banner. */
+function changeImport(patch: () => ImportSettings): void {
+  let next: ImportSettings;
+  try {
+    next = { ...simulation.currentImportSettings, ...patch() };
+  } catch (e) {
+    useOrigami.getState().setError((e as Error).message);
+    return;
+  }
+  simulation.setImportSettings(next).catch(() => undefined); // an import failure is on the banner already
+}
 
 /** Examples menu: grouped by category in the catalogue's order (leva selects are flat, so the category leads the label). */
 export function exampleOptions(): Record<string, string> {
@@ -63,6 +83,41 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
     ...(exampleIds.length > 0 ? { 'browse examples…': button(() => usePicker.getState().setOpen(true)) } : {}),
     'open file…': button(() => openPatternFile()),
     'paste pattern…': button(() => useView.getState().setPasteOpen(true)),
+    size: {
+      label: 'size',
+      value: sizeText(s.current),
+      editable: false,
+      hint: 'Width × height of the crease pattern in its file units (FOLD frame_unit, SVG px, ORIPA units), its vertices and creases (M, V, F, U).',
+    },
+    import: folder(
+      {
+        mergeTolerance: {
+          label: 'merge tolerance',
+          value: 'auto',
+          hint:
+            'Vertices closer than this (file units) become one when a file is imported. auto: 0.35 % of the size, at most 3 px, ' +
+            'for SVG; one millionth of the size otherwise. Changing it imports the pattern again.',
+          onChange: (x: string, _path: string, ctx: { initial: boolean }) => {
+            if (!ctx.initial) changeImport(() => ({ epsilon: parseMergeTolerance(x) }));
+          },
+        },
+        curveTolerance: {
+          label: 'curve tolerance %',
+          value: CURVE_TOLERANCE_PERCENT.default,
+          min: CURVE_TOLERANCE_PERCENT.min,
+          max: CURVE_TOLERANCE_PERCENT.max,
+          step: CURVE_TOLERANCE_PERCENT.step,
+          pad: decimals(CURVE_TOLERANCE_PERCENT.step),
+          hint:
+            "SVG curves and arcs become straight segments within this distance, in percent of the drawing's size (detail " +
+            'below the merge tolerance is merged again). Changing it imports the pattern again.',
+          onChange: (x: number, _path: string, ctx: { initial: boolean }) => {
+            if (!ctx.initial) changeImport(() => ({ curveTolerance: curveToleranceFraction(x) }));
+          },
+        },
+      },
+      { collapsed: true },
+    ),
     foldPercent: {
       label: 'fold %',
       value: s.foldPercent,
@@ -110,30 +165,39 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
             if (x !== useOrigami.getState().solver) useOrigami.getState().setSolver(x as typeof s.solver);
           },
         },
-        autoSteps: { label: 'auto steps', value: v.autoSteps, onChange: (x: boolean) => useView.getState().setAutoSteps(x) },
+        autoSteps: {
+          label: 'auto steps',
+          hint: 'Adjust steps per frame to the measured frame time (not the worker solvers), for about 50–60 frames per second.',
+          value: v.autoSteps,
+          onChange: (x: boolean) => useView.getState().setAutoSteps(x),
+        },
         stepsPerFrame: {
-          label: 'steps/frame',
+          label: 'steps per frame',
+          hint: `Solver steps per drawn frame, 0 … ${MAX_STEPS_PER_FRAME} (the app sets it while "auto steps" is on). More settles in fewer frames, at more work per frame.`,
           value: s.stepsPerFrame,
           min: 0,
-          max: 5000,
+          max: MAX_STEPS_PER_FRAME,
           step: 1,
           onChange: (x: number) => useOrigami.getState().setStepsPerFrame(x),
         },
       },
       { collapsed: true },
     ),
+    // The ranges are the API's (app/model/paramSpec.ts): every value setParams accepts shows unchanged here.
     material: folder(
       Object.fromEntries(
-        (Object.keys(PARAM_RANGES) as (keyof SolverParams)[]).map((k) => [
-          k,
+        PARAM_SPECS.map((p) => [
+          p.key,
           {
-            value: s.params[k],
-            min: PARAM_RANGES[k][0],
-            max: PARAM_RANGES[k][1],
-            step: PARAM_RANGES[k][2],
-            hint: `default ${APP_DEFAULT_PARAMS[k]}`,
+            label: p.label,
+            value: s.params[p.key],
+            min: p.min,
+            max: p.max,
+            step: p.step,
+            pad: decimals(p.step),
+            hint: paramHint(p),
             onChange: (x: number) => {
-              if (x !== useOrigami.getState().params[k]) useOrigami.getState().setParams({ [k]: x });
+              if (x !== useOrigami.getState().params[p.key]) useOrigami.getState().setParams({ [p.key]: x });
             },
           },
         ]),
@@ -174,9 +238,10 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
       if (st.solver !== prev.solver) patch.solver = st.solver;
       if (st.stepsPerFrame !== prev.stepsPerFrame) patch.stepsPerFrame = st.stepsPerFrame;
       if (st.params !== prev.params) {
-        for (const k of Object.keys(PARAM_RANGES) as (keyof SolverParams)[]) if (st.params[k] !== prev.params[k]) patch[k] = st.params[k];
+        for (const { key } of PARAM_SPECS) if (st.params[key] !== prev.params[key]) patch[key] = st.params[key];
       }
       if (st.current?.id && st.current.id !== prev.current?.id && exampleIds.length > 0) patch.pattern = st.current.id;
+      if (st.current !== prev.current) patch.size = sizeText(st.current);
       if (Object.keys(patch).length > 0) set(patch);
     });
     const unsubB = useView.subscribe((st, prev) => {

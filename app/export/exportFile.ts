@@ -4,6 +4,7 @@ import { foldedStateToFold, stringifyFold } from '../fold/exportFold';
 import type { CreasePattern } from '../fold/types';
 import type { OrigamiModel } from '../model/types';
 import { creasePatternToSvg } from './creasePatternSvg';
+import { exportScaleFactor, sanitiseFileBase, type ExportOptions } from './exportOptions';
 import { meshToGlb } from './glb';
 import { flattenPositions, type MeshData } from './meshData';
 import { meshToObj } from './obj';
@@ -29,11 +30,18 @@ export interface ExportInput {
   baseName: string;
   /** Strain shown, full red at `clip` (|Δl|/l0): the GLB carries the strain colours per vertex instead of the paper's. */
   strain?: { clip: number };
+  /** Scale and units (OBJ, STL, GLB only) and a file name (every kind): app/export/exportOptions.ts. */
+  options?: ExportOptions;
 }
+
+const EXTENSIONS: Record<ExportKind, string> = { fold: 'fold', obj: 'obj', stl: 'stl', glb: 'glb', svg: 'svg' };
 
 /** Async because the GLB writer (three's GLTFExporter) is. */
 export async function exportFile(kind: ExportKind, input: ExportInput): Promise<ExportedFile> {
-  const base = input.baseName.replace(/\.[a-z0-9]+$/i, '').replace(/[^\w.-]+/g, '_') || 'origami';
+  const asked = input.options?.filename?.trim();
+  const base = asked
+    ? sanitiseFileBase(asked, EXTENSIONS[kind])
+    : input.baseName.replace(/\.[a-z0-9]+$/i, '').replace(/[^\w.-]+/g, '_') || 'origami';
   if (kind === 'svg') {
     return { filename: `${base}-cp.svg`, mime: 'image/svg+xml', data: creasePatternToSvg(input.pattern) };
   }
@@ -48,7 +56,10 @@ export async function exportFile(kind: ExportKind, input: ExportInput): Promise<
   if (flat.length !== 3 * input.model.nodeCount) {
     throw new Error(`${kind.toUpperCase()} export: got ${flat.length / 3} positions for ${input.model.nodeCount} nodes`);
   }
-  const mesh: MeshData = { positions: flat, triangles: input.model.faces };
+  // Scale and units: one factor on the pattern-frame coordinates (strain colours are measured before, unscaled).
+  const factor = exportScaleFactor(input.pattern, input.options);
+  const scaled = factor === 1 ? flat : flat.map((v) => v * factor);
+  const mesh: MeshData = { positions: scaled, triangles: input.model.faces };
   if (kind === 'obj') return { filename: `${base}.obj`, mime: 'text/plain', data: meshToObj(mesh, base) };
   if (kind === 'stl') return { filename: `${base}.stl`, mime: 'model/stl', data: meshToStl(mesh) };
   const vertexColors = input.strain ? strainVertexColors(input.model, flat, input.strain.clip) : undefined;

@@ -11,7 +11,7 @@ import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
 import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
 import { usePicker } from './ExamplePicker';
-import { exportCurrent, exportScreenshot, recordFoldAnimation } from './exportActions';
+import { exportCurrent, exportScreenshot } from './exportActions';
 import { openPatternFile } from './openFile';
 import { solverOptions } from './solverOptions';
 import { useView } from './viewStore';
@@ -158,7 +158,6 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
         'glTF (GLB)': button(() => void exportCurrent('glb')),
         'crease pattern SVG': button(() => void exportCurrent('svg')),
         'PNG screenshot': button(() => void exportScreenshot()),
-        'record fold (WebM)': button(() => void recordFoldAnimation()),
       },
       { collapsed: true },
     ),

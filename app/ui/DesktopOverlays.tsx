@@ -1,11 +1,13 @@
 // The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
-// loaded example's credit, and the paste dialog and example picker.
+// loaded example's credit, the paste dialog and example picker, and the export-options and record panels.
 import { loadExampleById } from '../scene/loadExample';
 import { StrainLegend } from '../scene/StrainLegend';
 import { ExampleCredit, ExamplePicker } from './ExamplePicker';
+import { ExportOptionsPanel } from './ExportOptionsPanel';
 import { ImportStatus } from './ImportStatus';
 import { ImportWarnings } from './ImportWarnings';
 import { PasteDialog } from './PasteDialog';
+import { RecordPanel } from './record/RecordPanel';
 import { StatsOverlay } from './StatsOverlay';
 import { useView } from './viewStore';
 
@@ -20,6 +22,8 @@ export function DesktopOverlays() {
       <ImportStatus />
       <ExampleCredit />
       <PasteDialog open={pasteOpen} onClose={() => setPasteOpen(false)} />
+      <ExportOptionsPanel />
+      <RecordPanel />
       <ExamplePicker onPick={(id) => void loadExampleById(id).catch(() => undefined)} />
     </>
   );

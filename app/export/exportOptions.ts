@@ -61,9 +61,9 @@ export const MAX_FILENAME_CHARS = 100;
 
 /**
  * The rule for file names: every run of characters other than ASCII letters, digits, '.', '-' and '_' (spaces,
- * slashes, accents, control characters…) becomes one '_'; leading dots and underscores go (no hidden files, no
- * '..'); a trailing `.<ext>` of the file's own kind is dropped (it is added back); at most MAX_FILENAME_CHARS
- * characters. Nothing usable left throws.
+ * slashes, accents, control characters…) becomes one '_'; leading and trailing dots and underscores go (no hidden
+ * files, no '..'); a trailing `.<ext>` of the file's own kind is dropped (it is added back); at most
+ * MAX_FILENAME_CHARS characters. Nothing usable left throws.
  */
 export function sanitiseFileBase(name: string, ext = ''): string {
   let base = name.trim();

@@ -138,16 +138,21 @@ export interface WebmInfo {
   pixelWidth: number;
   pixelHeight: number;
   simpleBlocks: number;
+  /** Blocks inside BlockGroups (a muxer may write one, e.g. the last frame with its duration). */
+  groupBlocks: number;
   /** The first SimpleBlock has the keyframe flag (a WebM must start on one). */
   firstBlockKeyframe: boolean;
+  /** Every block's frame data in file order, and whether it is a keyframe (SimpleBlock flag; a Block without ReferenceBlock). */
+  frames: { data: Uint8Array; key: boolean }[];
 }
 
 /** EBML master elements descended into: EBML header, Segment, Tracks, TrackEntry, Video, Cluster, BlockGroup. */
 const MASTERS = new Set([0x1a45dfa3, 0x18538067, 0x1654ae6b, 0xae, 0xe0, 0x1f43b675, 0xa0]);
+const BLOCK_GROUP = 0xa0;
 
 export function parseWebm(bytes: Uint8Array): WebmInfo {
   const b = bytes;
-  const info: WebmInfo = { docType: '', codecId: '', pixelWidth: 0, pixelHeight: 0, simpleBlocks: 0, firstBlockKeyframe: false };
+  const info: WebmInfo = { docType: '', codecId: '', pixelWidth: 0, pixelHeight: 0, simpleBlocks: 0, groupBlocks: 0, firstBlockKeyframe: false, frames: [] };
   if (b[0] !== 0x1a || b[1] !== 0x45 || b[2] !== 0xdf || b[3] !== 0xa3) throw new Error('WebM: no EBML header');
   const vint = (p: number, keepMarker: boolean): { value: number; len: number; unknown: boolean } => {
     const first = b[p];
@@ -168,6 +173,9 @@ export function parseWebm(bytes: Uint8Array): WebmInfo {
     return v;
   };
   const text = (p: number, n: number) => String.fromCharCode(...b.subarray(p, p + n)).replace(/\0+$/, '');
+  /** A (Simple)Block's frame: after the track number (a vint), a 16-bit relative timecode and the flags byte. */
+  const blockFrame = (body: number, size: number) => b.subarray(body + vint(body, false).len + 3, body + size);
+  let group: { data: Uint8Array | null; hasRef: boolean } | null = null;
   const walk = (start: number, end: number) => {
     let p = start;
     while (p < end) {
@@ -175,7 +183,12 @@ export function parseWebm(bytes: Uint8Array): WebmInfo {
       const size = vint(p + id.len, false);
       const body = p + id.len + size.len;
       const bodyEnd = size.unknown ? end : body + size.value;
-      if (MASTERS.has(id.value)) walk(body, bodyEnd);
+      if (id.value === BLOCK_GROUP) {
+        group = { data: null, hasRef: false };
+        walk(body, bodyEnd);
+        if (group.data) info.frames.push({ data: group.data, key: !group.hasRef });
+        group = null;
+      } else if (MASTERS.has(id.value)) walk(body, bodyEnd);
       else if (id.value === 0x4282) info.docType = text(body, size.value);
       else if (id.value === 0x86) info.codecId = text(body, size.value);
       else if (id.value === 0xb0) info.pixelWidth = uint(body, size.value);
@@ -183,7 +196,11 @@ export function parseWebm(bytes: Uint8Array): WebmInfo {
       else if (id.value === 0xa3) {
         if (info.simpleBlocks === 0) info.firstBlockKeyframe = (b[body + vint(body, false).len + 2] & 0x80) !== 0;
         info.simpleBlocks++;
-      }
+        info.frames.push({ data: blockFrame(body, size.value), key: (b[body + vint(body, false).len + 2] & 0x80) !== 0 });
+      } else if (id.value === 0xa1) {
+        info.groupBlocks++;
+        if (group) group.data = blockFrame(body, size.value);
+      } else if (id.value === 0xfb && group) group.hasRef = true;
       p = bodyEnd;
     }
   };

@@ -1,6 +1,6 @@
 // Export buttons in the panel download files that parse: FOLD (parseFold), SVG (svgToFold), OBJ, STL (counts
-// against the loaded model), GLB (container, counts, POSITION data, front/back materials, strain colours), a PNG screenshot and a WebM recording
-// of the fold. One page for the file.
+// against the loaded model), GLB (container, counts, POSITION data, front/back materials, strain colours), a PNG
+// screenshot, and the export options (scale, filename) on GLB/OBJ. One page for the file. Recording: record.test.ts.
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { parseFold } from '../../app/fold/parseFold';
@@ -200,14 +200,41 @@ describe('export', () => {
     expect(bytes.length).toBeGreaterThan(5000);
   });
 
-  test('recording the fold downloads a WebM (EBML header) and leaves the fold percent where it was', async () => {
-    const { name, bytes } = await download('record fold (WebM)');
-    expect(name).toMatch(/\.webm$/);
-    expect([...bytes.subarray(0, 4)]).toEqual([0x1a, 0x45, 0xdf, 0xa3]);
-    expect(bytes.length).toBeGreaterThan(1000);
-    const st = await t.page.evaluate(() => window.origami!.stats());
-    expect(st.foldPercent).toBe(60);
-    expect(st.lastError).toBeNull();
+  test('export options: GLB POSITION and its accessor min/max scaled by the panel’s scale; the filename applied', async () => {
+    await t.page.locator('#leva__root').getByText('export options', { exact: true }).click();
+    const scale = t.page.locator('#leva__root input[id="export options.scale"]');
+    const filename = t.page.locator('#leva__root input[id="export options.filename"]');
+    await scale.fill('2.5');
+    await scale.press('Enter');
+    await filename.fill('my crane/v2');
+    await filename.press('Enter');
+    const pos = await t.page.evaluate(() => window.origami!.positions());
+    const { name, bytes } = await download('glTF (GLB)');
+    const obj = await download('OBJ');
+    await scale.fill('1');
+    await scale.press('Enter');
+    await filename.fill('');
+    await filename.press('Enter');
+    // The rule: runs of characters other than letters, digits, '.', '-', '_' become one '_'.
+    expect(name).toBe('my_crane_v2.glb');
+    expect(obj.name).toBe('my_crane_v2.obj');
+    const { json, bin } = parseGlb(bytes);
+    const acc = json.accessors[json.meshes[0].primitives[0].attributes.POSITION];
+    const view = json.bufferViews[acc.bufferView];
+    const off = (view.byteOffset ?? 0) + (acc.byteOffset ?? 0);
+    const stride = view.byteStride ?? 12;
+    const lo = [Infinity, Infinity, Infinity];
+    const hi = [-Infinity, -Infinity, -Infinity];
+    pos.forEach((p, i) => {
+      for (let k = 0; k < 3; k++) {
+        const want = Math.fround(p[k] * 2.5);
+        expect(bin.readFloatLE(off + i * stride + 4 * k)).toBe(want);
+        lo[k] = Math.min(lo[k], want);
+        hi[k] = Math.max(hi[k], want);
+      }
+    });
+    expect(acc.min).toEqual(lo);
+    expect(acc.max).toEqual(hi);
     expect(t.errors).toEqual([]);
   });
 });

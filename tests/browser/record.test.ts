@@ -1,9 +1,10 @@
 // The record panel writes frame-exact GIF and WebM files of the fold (one solver state per frame), read back here by
 // independent parsers (tests/unit/export/mediaParse.ts); Cancel downloads nothing and restores the fold and pause.
-import { readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { parseGif, parseWebm } from '../unit/export/mediaParse';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { artifactsDir, startHarness, type Harness, type TestPage } from './harness';
 
 let h: Harness;
 let t: TestPage;
@@ -69,6 +70,8 @@ describe('record', () => {
     await configure('gif', 6, [96, 64], 150);
     const { name, bytes } = await record();
     expect(name).toBe('waterbomb-base-fold.gif');
+    mkdirSync(artifactsDir, { recursive: true });
+    writeFileSync(resolve(artifactsDir, 'record-fold.gif'), bytes);
     const gif = parseGif(bytes);
     expect(gif.version).toBe('GIF89a');
     expect([gif.width, gif.height]).toEqual([96, 64]);

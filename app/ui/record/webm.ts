@@ -10,15 +10,16 @@ export interface WebmWriter {
 
 export async function createWebmWriter(canvas: HTMLCanvasElement, fps: number): Promise<WebmWriter> {
   if (typeof VideoEncoder === 'undefined') throw new Error('this browser has no WebCodecs VideoEncoder, so it cannot write a WebM');
-  const mb = await import('mediabunny');
+  // Destructured so the bundler keeps only these parts of the muxer in the lazily loaded chunk.
+  const { BufferTarget, CanvasSource, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } = await import('mediabunny');
   const size = { width: canvas.width, height: canvas.height };
   let codec: 'vp9' | 'vp8' | null = null;
-  if (await mb.canEncodeVideo('vp9', size)) codec = 'vp9';
-  else if (await mb.canEncodeVideo('vp8', size)) codec = 'vp8';
+  if (await canEncodeVideo('vp9', size)) codec = 'vp9';
+  else if (await canEncodeVideo('vp8', size)) codec = 'vp8';
   if (!codec) throw new Error(`this browser cannot encode VP9 or VP8 at ${size.width}×${size.height}`);
-  const target = new mb.BufferTarget();
-  const output = new mb.Output({ format: new mb.WebMOutputFormat(), target });
-  const source = new mb.CanvasSource(canvas, { codec, bitrate: mb.QUALITY_HIGH });
+  const target = new BufferTarget();
+  const output = new Output({ format: new WebMOutputFormat(), target });
+  const source = new CanvasSource(canvas, { codec, bitrate: QUALITY_HIGH });
   output.addVideoTrack(source, { frameRate: fps });
   await output.start();
   return {

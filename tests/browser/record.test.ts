@@ -130,6 +130,20 @@ describe('record', () => {
     expect(t.errors).toEqual([]);
   });
 
+  test('frame-exact on the CPU worker too: the same settings give the same GIF twice, each frame a new state', async () => {
+    await t.page.evaluate(() => window.origami!.setSolver('cpu-worker'));
+    await configure('gif', 5, [64, 48], 100);
+    const a = await record();
+    const b = await record();
+    await t.page.evaluate(() => window.origami!.setSolver('gpu'));
+    // A worker frame picked up late (the state before the last steps) would make the two files differ.
+    expect(a.bytes.equals(b.bytes)).toBe(true);
+    const gif = parseGif(a.bytes);
+    expect(gif.frames.length).toBe(5);
+    for (let i = 1; i < 5; i++) expect(Buffer.from(gif.frames[i].rgb).equals(Buffer.from(gif.frames[i - 1].rgb)), `frame ${i}`).toBe(false);
+    expect(t.errors).toEqual([]);
+  });
+
   test('Cancel mid-way: no download, the fold percent and the running state as they were', async () => {
     const size = await canvasSize();
     await t.page.evaluate(() => window.origami!.resume());

@@ -14,7 +14,7 @@ import { simulation } from '../scene/simulation';
 import { APP_DEFAULT_PARAMS, useOrigami, type LoadedPattern } from '../store';
 import { usePicker } from './ExamplePicker';
 import { CURVE_TOLERANCE_PERCENT, curveToleranceFraction, parseMergeTolerance } from './importSettings';
-import { exportCurrent, exportScreenshot, recordFoldAnimation } from './exportActions';
+import { exportCurrent, exportScreenshot } from './exportActions';
 import { openPatternFile } from './openFile';
 import { solverOptions } from './solverOptions';
 import { useView } from './viewStore';
@@ -222,7 +222,6 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
         'glTF (GLB)': button(() => void exportCurrent('glb')),
         'crease pattern SVG': button(() => void exportCurrent('svg')),
         'PNG screenshot': button(() => void exportScreenshot()),
-        'record fold (WebM)': button(() => void recordFoldAnimation()),
       },
       { collapsed: true },
     ),

@@ -2,7 +2,8 @@
 // React or this store (they live in the solver and its position texture); the per-frame loop reads this
 // with getState() and never subscribes.
 import { create } from 'zustand';
-import type { CreasePattern } from './fold/types';
+import type { CreasePattern, PatternFormat } from './fold/types';
+import { MAX_STEPS_PER_FRAME } from './model/paramSpec';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 
 /** Ids of app/scene/deps.ts SOLVERS (the menu, the API and the driver all read that list). */
@@ -12,6 +13,8 @@ export interface LoadedPattern {
   /** Example id, or null for a pattern given as text (API load, file drop). */
   id: string | null;
   name: string;
+  /** The file's format (what its coordinates' units are: app/fold/dimensions.ts). */
+  format?: PatternFormat;
   pattern: CreasePattern;
   model: OrigamiModel;
   warnings: string[];
@@ -111,7 +114,7 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
     if (on !== get().strain) set({ strain: on });
   },
   setStepsPerFrame: (n) => {
-    const v = Math.max(0, Math.min(100_000, Math.round(n)));
+    const v = Math.max(0, Math.min(MAX_STEPS_PER_FRAME, Math.round(n)));
     if (v !== get().stepsPerFrame) set({ stepsPerFrame: v });
   },
   setCurrent: (c) => set({ current: c, lastError: null }),

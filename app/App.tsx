@@ -4,6 +4,7 @@ import { OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
 import { useMemo, useRef } from 'react';
 import { probeRendererName, wantAntialias } from './scene/antialias';
+import { AutoRotate } from './scene/AutoRotate';
 import { CameraFraming } from './scene/CameraFraming';
 import { CreaseLayers } from './scene/CreaseLayers';
 import { decideSolver } from './scene/defaultSolver';
@@ -97,6 +98,7 @@ export function App() {
           <SolverDriver />
           <Sheet />
           <OrbitControls makeDefault enableDamping={false} />
+          <AutoRotate />
           <DesktopDrag />
           <XrInteraction />
           <XrPanel />

@@ -10,6 +10,7 @@ import { meshToObj } from './obj';
 import { strainVertexColors } from './strainColors';
 import { meshToStl } from './stl';
 import { creaseAngles, edgeFoldAnglesDeg } from '../model/metrics';
+import type { PaperColors } from '../model/paperColors';
 
 export type ExportKind = 'fold' | 'obj' | 'stl' | 'glb' | 'svg';
 export const EXPORT_KINDS: readonly ExportKind[] = ['fold', 'obj', 'stl', 'glb', 'svg'];
@@ -29,6 +30,8 @@ export interface ExportInput {
   baseName: string;
   /** Strain shown, full red at `clip` (|Δl|/l0): the GLB carries the strain colours per vertex instead of the paper's. */
   strain?: { clip: number };
+  /** The paper's two colours as the view shows them (GLB only; the other formats carry no colour). */
+  colors?: PaperColors;
 }
 
 /** Async because the GLB writer (three's GLTFExporter) is. */
@@ -52,5 +55,5 @@ export async function exportFile(kind: ExportKind, input: ExportInput): Promise<
   if (kind === 'obj') return { filename: `${base}.obj`, mime: 'text/plain', data: meshToObj(mesh, base) };
   if (kind === 'stl') return { filename: `${base}.stl`, mime: 'model/stl', data: meshToStl(mesh) };
   const vertexColors = input.strain ? strainVertexColors(input.model, flat, input.strain.clip) : undefined;
-  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: await meshToGlb(mesh, base, { vertexColors }) };
+  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: await meshToGlb(mesh, base, { vertexColors, colors: input.colors }) };
 }

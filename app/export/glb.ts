@@ -9,18 +9,23 @@
 // (COLOR_0 per vertex) both sides show the strain, as in the app: one double-sided, white, vertex-coloured primitive.
 import { BufferAttribute, BufferGeometry, Color, DoubleSide, FrontSide, Mesh, MeshStandardMaterial, type Side } from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
-import { PAPER_BACK, PAPER_FRONT } from '../scene/paperMaterial';
+import { checkHexColor, DEFAULT_PAPER_COLORS, type PaperColors } from '../model/paperColors';
 import { checkMesh, type MeshData } from './meshData';
 
 export interface GlbOptions {
   /** Linear RGB per vertex (strainVertexColors): exported as COLOR_0 instead of the two paper colours. */
   vertexColors?: Float32Array;
+  /** The two sides' colours (sRGB hex), as the view shows them; the default paper colours when absent. */
+  colors?: PaperColors;
 }
 
 export async function meshToGlb(mesh: MeshData, name = 'origami', opts: GlbOptions = {}): Promise<ArrayBuffer> {
   const { vertexCount } = checkMesh(mesh, 'glTF export');
   if (vertexCount === 0) throw new Error('glTF export: the mesh has no vertices');
-  const m = paperMesh(mesh, opts.vertexColors, vertexCount);
+  const colors = opts.colors ?? DEFAULT_PAPER_COLORS;
+  checkHexColor(colors.front, 'glTF export: the front colour');
+  checkHexColor(colors.back, 'glTF export: the back colour');
+  const m = paperMesh(mesh, opts.vertexColors, vertexCount, colors);
   m.name = name;
   // glTF is y-up: the node's −90° about x takes the pattern's +z to +y, laying the sheet flat without
   // touching the vertex data. trs keeps it a rotation rather than a matrix.
@@ -30,7 +35,7 @@ export async function meshToGlb(mesh: MeshData, name = 'origami', opts: GlbOptio
   return out;
 }
 
-function paperMesh(mesh: MeshData, colors: Float32Array | undefined, vertexCount: number): Mesh {
+function paperMesh(mesh: MeshData, colors: Float32Array | undefined, vertexCount: number, sides: PaperColors): Mesh {
   const geometry = new BufferGeometry();
   geometry.setAttribute('position', new BufferAttribute(Float32Array.from(mesh.positions), 3));
   const tri = mesh.triangles;
@@ -56,7 +61,7 @@ function paperMesh(mesh: MeshData, colors: Float32Array | undefined, vertexCount
   geometry.setIndex(new BufferAttribute(index, 1));
   geometry.addGroup(0, t, 0);
   geometry.addGroup(t, t, 1);
-  return new Mesh(geometry, [paper('paper front', PAPER_FRONT, FrontSide), paper('paper back', PAPER_BACK, FrontSide)]);
+  return new Mesh(geometry, [paper('paper front', new Color(sides.front), FrontSide), paper('paper back', new Color(sides.back), FrontSide)]);
 }
 
 function paper(name: string, color: Color, side: Side): MeshStandardMaterial {

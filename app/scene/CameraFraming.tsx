@@ -1,14 +1,16 @@
-// Frames the camera on the model: it looks at it from the front, ~37° above the horizon, from the distance at which
+// Frames the camera on the model: it looks at it from the view preset's direction (viewStore; by default from the
+// front, ~37° above the horizon; top, bottom, front edge-on, iso from the panel), from the distance at which
 // the bounds of its CURRENT shape fill the part of the canvas beside the panel (framing.ts). The current shape comes
 // from an asynchronous positions read (never a synchronous readback); the rest bounds are the fallback.
 //  - On load: the rest bounds at once (the shape is the rest shape then), and once more when the new model first comes
 //    to rest (the folded shape is usually much smaller than the flat sheet), unless the user has moved the camera.
-//  - On re-centre (`recentre`, a remount): the current shape's bounds.
+//  - On re-centre (`recentre`, a remount; a preset is a re-centre from its direction): the current shape's bounds.
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useRef } from 'react';
 import { Matrix4, PerspectiveCamera, Vector3 } from 'three';
 import type { OrigamiModel } from '../model/types';
-import { frameBox, VIEW_DIR, worldBounds, type Box3Like } from './framing';
+import { useView } from '../ui/viewStore';
+import { frameBox, VIEW_PRESETS, worldBounds, type Box3Like } from './framing';
 import { panelCover } from './panelCover';
 import { simulation } from './simulation';
 import { internalToWorld, patternToWorld } from './worldFrame';
@@ -42,9 +44,10 @@ export function CameraFraming({
       const size = get().size;
       const fov = camera instanceof PerspectiveCamera ? (camera.fov * Math.PI) / 180 : Math.PI / 4;
       const aspect = size.height > 0 ? panelCover(size).freeWidth / size.height : 1;
-      const { target, distance } = frameBox(box, fov, aspect);
+      const dir = VIEW_PRESETS[useView.getState().viewPreset];
+      const { target, distance } = frameBox(box, fov, aspect, dir);
       const t = new Vector3(target[0], target[1], target[2]);
-      camera.position.set(target[0] + VIEW_DIR[0] * distance, target[1] + VIEW_DIR[1] * distance, target[2] + VIEW_DIR[2] * distance);
+      camera.position.set(target[0] + dir[0] * distance, target[1] + dir[1] * distance, target[2] + dir[2] * distance);
       camera.near = distance / 100;
       camera.far = distance * 100;
       camera.lookAt(t);

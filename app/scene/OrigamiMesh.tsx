@@ -3,6 +3,7 @@
 import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry } from 'three';
 import type { OrigamiModel } from '../model/types';
+import { useView } from '../ui/viewStore';
 import { createPaperMaterial } from './paperMaterial';
 import { simulation } from './simulation';
 
@@ -23,6 +24,18 @@ export function OrigamiMesh({ model }: { model: OrigamiModel }) {
   const material = useMemo(() => createPaperMaterial(simulation.uniforms), []);
   useEffect(() => () => geometry.dispose(), [geometry]);
   useEffect(() => () => material.dispose(), [material]);
+  // The two sides' colours from the view settings (the shader picks one per face with gl_FrontFacing).
+  useEffect(() => {
+    const apply = ({ paperFront, paperBack }: { paperFront: string; paperBack: string }) => {
+      material.uniforms.uFront.value.set(paperFront);
+      material.uniforms.uBack.value.set(paperBack);
+      simulation.requestRender();
+    };
+    apply(useView.getState());
+    return useView.subscribe((st, prev) => {
+      if (st.paperFront !== prev.paperFront || st.paperBack !== prev.paperBack) apply(st);
+    });
+  }, [material]);
   // Folded shapes leave the rest bounds: never cull.
   return <mesh name="origami-paper" geometry={geometry} material={material} frustumCulled={false} />;
 }

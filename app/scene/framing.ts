@@ -10,6 +10,22 @@ export interface Box3Like {
 /** The camera looks at the model from the front, ~37° above the horizon (y up, z toward the viewer). */
 export const VIEW_DIR: Vec3 = normalize([0, 0.75, 1]);
 
+/** Camera presets: the direction from the target to the camera (world y up, the sheet at rest in the x–z plane). */
+export const VIEW_PRESETS = {
+  /** Straight down the sheet normal (world +y), world −z at the top of the screen. */
+  top: [0, 1, 0],
+  /** Straight up from below: the paper's back. */
+  bottom: [0, -1, 0],
+  /** Along the sheet plane from the front (+z): the flat sheet is seen edge-on. */
+  front: [0, 0, 1],
+  /** Isometric: equal angles to the three axes. */
+  iso: normalize([1, 1, 1]),
+  /** The app's starting view. */
+  default: VIEW_DIR,
+} as const satisfies Record<string, Vec3>;
+
+export type ViewPreset = keyof typeof VIEW_PRESETS;
+
 /**
  * Fraction of the limiting half-size of the view the box's projection may take: 0.85 leaves a margin so the
  * model is clearly on screen, and the box is looser than the shape inside it, so the shape fills a bit less.
@@ -44,8 +60,10 @@ export function worldBounds(p: ArrayLike<number>, m: ArrayLike<number>): Box3Lik
 export function frameBox(box: Box3Like, fovY: number, aspect: number, dir: Vec3 = VIEW_DIR): { target: Vec3; distance: number } {
   const target: Vec3 = [(box.min[0] + box.max[0]) / 2, (box.min[1] + box.max[1]) / 2, (box.min[2] + box.max[2]) / 2];
   const d = normalize(dir);
-  // Right = forward × world up, with forward = −d; up = right × forward.
-  const r = normalize(cross([-d[0], -d[1], -d[2]], [0, 1, 0]));
+  // Right = forward × world up, with forward = −d; up = right × forward. Looking straight up or down, world up is
+  // along the view: −z stands in (OrbitControls then shows the far edge, −z, at the top).
+  const worldUp: Vec3 = Math.abs(d[1]) > 0.999 ? [0, 0, -1] : [0, 1, 0];
+  const r = normalize(cross([-d[0], -d[1], -d[2]], worldUp));
   const u = cross(r, [-d[0], -d[1], -d[2]]);
   const tanV = Math.tan(fovY / 2) * FILL;
   const tanH = tanV * aspect;

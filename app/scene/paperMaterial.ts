@@ -1,11 +1,8 @@
 // Materials that draw straight from the solver's position texture: the vertex shader fetches node
 // `nodeIndex` at texel (n % width, n / width), so positions never pass through the CPU on the GPU path.
 import { Color, DoubleSide, GLSL3, ShaderMaterial } from 'three';
+import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../model/paperColors';
 import type { PositionUniforms } from './simulation';
-
-/** Paper colours: cream front (the CCW side, +z of the pattern, world +y at rest), kami orange back. */
-export const PAPER_FRONT = new Color('#f4efe4');
-export const PAPER_BACK = new Color('#e39a2d');
 
 const FETCH = /* glsl */ `
 uniform highp sampler2D uPositions;
@@ -75,8 +72,9 @@ export function createPaperMaterial(shared: PositionUniforms): ShaderMaterial {
     polygonOffsetUnits: 1,
     uniforms: {
       ...shared,
-      uFront: { value: PAPER_FRONT.clone() },
-      uBack: { value: PAPER_BACK.clone() },
+      // The view's own colours replace these each frame (ViewSettings: useView's paperFront / paperBack).
+      uFront: { value: new Color(PAPER_FRONT_HEX) },
+      uBack: { value: new Color(PAPER_BACK_HEX) },
       // Full red at 1 % strain: the paper's strain display saturates at a few per cent.
       uStrainMax: { value: 0.01 },
     },

@@ -1,5 +1,5 @@
 // The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
-// loaded example's credit, and the paste dialog and example picker.
+// loaded example's credit, the paste dialog and example picker, and the panel's 'view' folder (ViewPanel).
 import { loadExampleById } from '../scene/loadExample';
 import { StrainLegend } from '../scene/StrainLegend';
 import { ExampleCredit, ExamplePicker } from './ExamplePicker';
@@ -8,12 +8,14 @@ import { ImportWarnings } from './ImportWarnings';
 import { PasteDialog } from './PasteDialog';
 import { StatsOverlay } from './StatsOverlay';
 import { useView } from './viewStore';
+import { ViewPanel } from './ViewPanel';
 
 export function DesktopOverlays() {
   const pasteOpen = useView((s) => s.pasteOpen);
   const setPasteOpen = useView((s) => s.setPasteOpen);
   return (
     <>
+      <ViewPanel />
       <StatsOverlay />
       <StrainLegend />
       <ImportWarnings />

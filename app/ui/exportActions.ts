@@ -18,7 +18,9 @@ export async function exportCurrent(kind: ExportKind): Promise<void> {
     if (!c) throw new Error('no pattern is loaded');
     const positions = kind === 'svg' ? undefined : await simulation.positions();
     const strain = useOrigami.getState().strain ? { clip: useView.getState().strainClip } : undefined;
-    const f = await exportFile(kind, { pattern: c.pattern, model: c.model, positions, baseName: baseName(), strain });
+    const v = useView.getState();
+    const colors = { front: v.paperFront, back: v.paperBack };
+    const f = await exportFile(kind, { pattern: c.pattern, model: c.model, positions, baseName: baseName(), strain, colors });
     downloadFile(f.filename, f.data, f.mime);
   } catch (e) {
     simulation.reportError(`Export ${kind.toUpperCase()} failed: ${(e as Error).message}`);

@@ -8,9 +8,9 @@ import { svgToFold } from '../../app/fold/svg';
 import { importPattern } from '../../app/fold/import';
 import { compileModel } from '../../app/model/compile';
 import { strainVertexColors } from '../../app/export/strainColors';
-import { PAPER_BACK, PAPER_FRONT } from '../../app/scene/paperMaterial';
+import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../../app/model/paperColors';
 import { DEFAULT_STRAIN_CLIP } from '../../app/ui/viewStore';
-import type { Color } from 'three';
+import { Color } from 'three';
 import { startHarness, type Harness, type TestPage } from './harness';
 
 let h: Harness;
@@ -156,8 +156,8 @@ describe('export', () => {
     // glTF colours are linear: the app's paper colours through three's sRGB → linear, as GLTFExporter writes them.
     // Same double arithmetic on both sides of the exporter; 1e-9 only absorbs printing of the JSON numbers.
     const expectColor = (got: number[], want: Color) => [want.r, want.g, want.b].forEach((c, i) => expect(got[i]).toBeCloseTo(c, 9));
-    expectColor(mf.pbrMetallicRoughness.baseColorFactor, PAPER_FRONT);
-    expectColor(mb.pbrMetallicRoughness.baseColorFactor, PAPER_BACK);
+    expectColor(mf.pbrMetallicRoughness.baseColorFactor, new Color(PAPER_FRONT_HEX));
+    expectColor(mb.pbrMetallicRoughness.baseColorFactor, new Color(PAPER_BACK_HEX));
   });
 
   test('GLB with strain shown: COLOR_0 per vertex is the strain ramp of the exported positions, on both sides', async () => {

@@ -1,7 +1,7 @@
 // Camera framing maths (app/scene/framing.ts): the box's corners, projected by a pinhole camera placed where
 // frameBox says, land inside FILL of the view, and at least one touches that limit (the fit is tight).
 import { describe, expect, test } from 'vitest';
-import { FILL, frameBox, VIEW_DIR, worldBounds, type Box3Like, type Vec3 } from '../../../app/scene/framing.ts';
+import { FILL, frameBox, VIEW_DIR, VIEW_PRESETS, worldBounds, type Box3Like, type Vec3 } from '../../../app/scene/framing.ts';
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
@@ -62,5 +62,27 @@ describe('worldBounds', () => {
     expect(worldBounds([0, 0, 0, 1, -1, 0.5], m)).toEqual({ min: [1, -2, -1], max: [3, 0, 0] });
     expect(worldBounds([0, NaN, 0], identity)).toBeNull();
     expect(worldBounds([], identity)).toBeNull();
+  });
+});
+
+describe('frameBox from the view presets', () => {
+  const fov = (45 * Math.PI) / 180;
+  const sheet: Box3Like = { min: [-0.2, 0, -0.3], max: [0.2, 0, 0.3] };
+  test('top and bottom (looking along world up, where world up cannot be the screen up): the flat sheet fills FILL', () => {
+    // Seen straight down, the sheet's half-sizes 0.2 (x, across) and 0.3 (z, up the screen) lie in the image plane at
+    // depth 0, so the distance is the larger of 0.2/tanH and 0.3/tanV, with tanV = tan(fov/2)·FILL, tanH = aspect·tanV.
+    const tanV = Math.tan(fov / 2) * FILL;
+    for (const dir of [VIEW_PRESETS.top, VIEW_PRESETS.bottom]) {
+      expect(frameBox(sheet, fov, 1, dir).distance).toBeCloseTo(0.3 / tanV, 12);
+      expect(frameBox(sheet, fov, 2, dir).distance).toBeCloseTo(Math.max(0.2 / (2 * tanV), 0.3 / tanV), 12);
+    }
+  });
+  test('front (edge-on): the sheet spans x across the screen and depth z along the view', () => {
+    // Nearest corners at depth +0.3 toward the camera and ±0.2 across: D = 0.3 + 0.2/tanH.
+    const tanH = Math.tan(fov / 2) * FILL * 1.5;
+    expect(frameBox(sheet, fov, 1.5, VIEW_PRESETS.front).distance).toBeCloseTo(0.3 + 0.2 / tanH, 12);
+  });
+  test('every preset is a unit direction', () => {
+    for (const d of Object.values(VIEW_PRESETS)) expect(Math.hypot(...d)).toBeCloseTo(1, 12);
   });
 });

@@ -2,8 +2,9 @@
 // (animation) mode: for each ζ, steps and simulated time to error 1e-2 / 1e-3 against the Newton reference, and
 // the overshoot — the largest error AFTER the run first got below 1e-2, i.e. how visibly the settled sheet rings.
 // dt follows the app's rule (app/model/dt.ts: the paper's ω_max step capped by the damped-stability limit), so a
-// larger ζ can also shorten the step. Writes bench/results/damping.json and docs/DAMPING.md.
-//   npx tsx bench/dampingSweep.ts [--quick]   (--report: docs/DAMPING.md again from bench/results/damping.json)
+// larger ζ can also shorten the step. Writes bench/results/damping.json, docs/DAMPING.md and its charts
+// (bench/results/damping-time.svg, damping-overshoot.svg).
+//   npx tsx bench/dampingSweep.ts [--quick]   (--report: docs/DAMPING.md and the charts again from bench/results/damping.json)
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -12,6 +13,7 @@ import { timeStep } from '../app/model/dt.ts';
 import { alignedError } from '../app/model/metrics.ts';
 import { DEFAULT_PARAMS, type OrigamiModel } from '../app/model/types.ts';
 import { caseModel } from './cpu.ts';
+import { dampingOvershootChart, dampingTimeChart } from './docCharts.ts';
 import { solveStatic } from '../app/model/staticSolver.ts';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -96,6 +98,8 @@ export function markdown(results: { c: SweepCase; nodes: number; rows: SweepRow[
   L.push('rigid alignment against the Newton reference (app/model/staticSolver.ts), in model units × model.scale (Miura: panel');
   L.push('lengths). Sampled every 10 steps. **Overshoot**: the largest error after the run first reached 1e-2 — at or above 1e-2');
   L.push('the settled sheet visibly rings back out (re-exits counts how often). "Time" = steps × dt in the model\'s units.', '');
+  L.push('![time to converge vs ζ](../bench/results/damping-time.svg)', '');
+  L.push('![ringing after 1e-2 vs ζ](../bench/results/damping-overshoot.svg)', '');
   for (const { c, nodes, rows } of results) {
     L.push(`## ${c.name}`, '', `${c.description}, ${nodes} nodes.`, '');
     L.push('| ζ | dt | steps to 1e−2 / 1e−3 | time to 1e−2 / 1e−3 | overshoot after 1e−2 (re-exits) | final: steps, error |');
@@ -119,7 +123,7 @@ export function markdown(results: { c: SweepCase; nodes: number; rows: SweepRow[
 async function main(): Promise<void> {
   if (process.argv.includes('--report')) {
     const saved = JSON.parse(readFileSync(join(ROOT, 'bench', 'results', 'damping.json'), 'utf8')) as { date: string; results: Parameters<typeof markdown>[0] };
-    writeFileSync(join(ROOT, 'docs', 'DAMPING.md'), markdown(saved.results, saved.date) + '\n');
+    writeDoc(saved.results, saved.date);
     return;
   }
   const quick = process.argv.includes('--quick');
@@ -139,7 +143,14 @@ async function main(): Promise<void> {
   }
   mkdirSync(join(ROOT, 'bench', 'results'), { recursive: true });
   writeFileSync(join(ROOT, 'bench', 'results', 'damping.json'), JSON.stringify({ date, quick, results }, null, 1));
-  if (!quick) writeFileSync(join(ROOT, 'docs', 'DAMPING.md'), markdown(results, date) + '\n');
+  if (!quick) writeDoc(results, date);
+}
+
+/** docs/DAMPING.md and the two charts it shows. */
+function writeDoc(results: Parameters<typeof markdown>[0], date: string): void {
+  writeFileSync(join(ROOT, 'bench', 'results', 'damping-time.svg'), dampingTimeChart(results));
+  writeFileSync(join(ROOT, 'bench', 'results', 'damping-overshoot.svg'), dampingOvershootChart(results));
+  writeFileSync(join(ROOT, 'docs', 'DAMPING.md'), markdown(results, date) + '\n');
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) void main();

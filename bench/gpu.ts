@@ -1,6 +1,7 @@
 // The GPU half of `npm run bench`: makes sure dist/ holds a build of the current sources, opens the solver lab
 // (bench.html → bench/page.ts) in Chromium through the browser tests' harness (tests/browser/harness.ts), and runs
 // the GPU convergence rows of every case against the same Newton reference as the CPU rows.
+import { load1 } from './progress.ts';
 import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -165,6 +166,7 @@ export async function runGpuCase(
   quick: boolean,
   machine: Machine,
   log: (s: string) => void,
+  onRow?: (what: string) => void,
 ): Promise<Omit<CaseResult, 'description' | 'pattern' | 'errorUnit' | 'reference' | 'speedup'>> {
   const { page } = lab;
   const nodes = c.file
@@ -198,7 +200,8 @@ export async function runGpuCase(
     }
     const t = out.thresholds.map((x) => `${x.tol}: ${x.steps ?? '—'}`).join(', ');
     log(`  ${out.label} [gpu]: steps to ${t}; final error ${out.final?.error.toExponential(2)} after ${out.final?.steps} steps, ${out.final?.ms} ms (stopped: ${s.stopped})`);
-    series.push(out);
+    series.push({ ...out, loadAverage: load1() });
+    onRow?.(`${c.name} ${out.label} [gpu]`);
   }
   return { kind: 'origami-xr-bench', version: 1, case: c.name, source: 'gpu', params: { ...c.params }, machine, date: new Date().toISOString(), quick, series };
 }

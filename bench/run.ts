@@ -6,6 +6,8 @@
 //   --skip <part>      skip a part: cpu, gpu (the GPU convergence rows), scaling, savings (repeatable)
 //   --build            rebuild dist/ even when it looks fresh
 //   --report           run nothing: rebuild the charts and docs/BENCHMARKS.md from bench/results/*.json
+//   --force            let a --quick result replace a full run's file (refused otherwise, bench/resultGuard.ts)
+// Progress (done/total rows, elapsed, ETA) goes to stderr; every result row records the load average at its end.
 //   --import <file>    add a result file from another source and rebuild the report
 // Results: bench/results/<source>-<case>.json (source "cpu" or "gpu"), bench/results/<case>.svg (error vs wall
 // time, all sources), bench/results/scaling.json + scaling.svg (scaling-quick.* with --quick),
@@ -22,8 +24,10 @@ import { mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { lineChart } from './chart.ts';
+import { load1, Progress } from './progress.ts';
+import { writeResultFile } from './resultGuard.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
-import { type ScalingResult, machineLine, scalingChart, scalingMarkdown } from './scaling.ts';
+import { type ScalingResult, machineLine, scalingChart, scalingMarkdown, scalingUnits } from './scaling.ts';
 import { type SavingsResult, savingsMarkdown } from './savingsReport.ts';
 import {
   type CpuCase,
@@ -76,6 +80,8 @@ export interface BenchSeries {
   thresholds: Threshold[];
   final: BenchPoint | null;
   points: BenchPoint[];
+  /** 1-minute load average when the row finished (os.loadavg()[0]): a loaded machine skews its wall times. */
+  loadAverage?: number;
 }
 
 export interface Machine {
@@ -219,14 +225,21 @@ export function caseHeader(c: CpuCase, ref: Reference): Pick<CaseResult, 'descri
   };
 }
 
-export function runCpuCase(c: CpuCase, quick: boolean, log: (s: string) => void = console.log, ref: Reference = reference(c, log)): CaseResult {
+export function runCpuCase(
+  c: CpuCase,
+  quick: boolean,
+  log: (s: string) => void = console.log,
+  ref: Reference = reference(c, log),
+  onRow?: (what: string) => void,
+): CaseResult {
   const machine = machineInfo();
   const series: BenchSeries[] = [];
   for (const spec of c.solvers) {
     const s = runSolver(c, ref, spec);
     const t = s.thresholds.map((x) => `${x.tol}: ${x.steps ?? '—'}`).join(', ');
     log(`  ${spec.label}: steps to ${t}; final error ${s.final?.error.toExponential(2)} after ${s.final?.steps} steps, ${s.final?.cpuMs} ms CPU`);
-    series.push(s);
+    series.push({ ...s, loadAverage: load1() });
+    onRow?.(`${c.name} ${spec.label} [cpu]`);
   }
   const result: CaseResult = {
     kind: 'origami-xr-bench',
@@ -278,8 +291,11 @@ export function speedup(series: readonly BenchSeries[], ids = { paper: 'paper-ze
   };
 }
 
-/** The hook for other sources: stores `result` as bench/results/<source>-<case>.json and rebuilds the report. */
-export function addResult(result: CaseResult): void {
+/**
+ * The hook for other sources: stores `result` as bench/results/<source>-<case>.json and rebuilds the report. A quick
+ * result never replaces a full run's file unless `force` (bench/resultGuard.ts).
+ */
+export function addResult(result: CaseResult, force = false): void {
   if (result.kind !== 'origami-xr-bench' || !result.case || !result.source || !Array.isArray(result.series)) {
     throw new Error('addResult: not an origami-xr-bench result (needs kind, case, source, series)');
   }
@@ -287,7 +303,7 @@ export function addResult(result: CaseResult): void {
     throw new Error(`addResult: case and source must be plain names (got "${result.case}", "${result.source}")`);
   }
   mkdirSync(RESULTS, { recursive: true });
-  writeFileSync(join(RESULTS, `${result.source}-${result.case}.json`), JSON.stringify(result, null, 1) + '\n');
+  writeResultFile(join(RESULTS, `${result.source}-${result.case}.json`), JSON.stringify(result, null, 1) + '\n', result.quick, force, ROOT);
   writeReport();
 }
 
@@ -350,7 +366,7 @@ export function writeReport(results: CaseResult[] = loadResults()): void {
 /** bench/results/savings.json (savings-quick.json with --quick, so a quick run does not replace the full one). */
 export function saveSavings(r: SavingsResult): void {
   mkdirSync(RESULTS, { recursive: true });
-  writeFileSync(join(RESULTS, r.quick ? 'savings-quick.json' : 'savings.json'), JSON.stringify(r, null, 1) + '\n');
+  writeResultFile(join(RESULTS, r.quick ? 'savings-quick.json' : 'savings.json'), JSON.stringify(r, null, 1) + '\n', r.quick, false, ROOT);
 }
 
 /** The full savings run when there is one; the quick one only in its absence. */
@@ -368,7 +384,7 @@ function loadSavings(): SavingsResult | null {
 
 export function saveScaling(r: ScalingResult): void {
   mkdirSync(RESULTS, { recursive: true });
-  writeFileSync(join(RESULTS, `${r.quick ? 'scaling-quick' : 'scaling'}.json`), JSON.stringify(r, null, 1) + '\n');
+  writeResultFile(join(RESULTS, `${r.quick ? 'scaling-quick' : 'scaling'}.json`), JSON.stringify(r, null, 1) + '\n', r.quick, false, ROOT);
 }
 
 function loadScaling(name: string): ScalingResult | null {
@@ -389,9 +405,12 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   L.push('npm run bench              # full: CPU and GPU convergence (Miura 10×10 default/stiff, waterbomb, crane, box pleat), scaling, legacy, savings');
   L.push('npm run bench -- --quick   # 4×4 default and 3×3 stiff, capped; fewer sizes and shorter timings; savings on one pattern');
   L.push('npm run bench -- --skip cpu --skip scaling   # parts: cpu, gpu, scaling, savings; --case <name> for one case (no savings)');
-  L.push('npm run bench -- --report  # rebuild this file and the charts from bench/results/*.json');
+  L.push('npm run bench -- --report  # rebuild this file and the charts from bench/results/*.json (runs nothing)');
   L.push('npm run bench -- --import some-result.json   # add another source (same JSON shape), rebuild');
   L.push('```', '');
+  L.push('Progress (rows done / total, elapsed, ETA) goes to stderr. Every result row records the 1-minute load average');
+  L.push('when it finished (`loadAverage`). A `--quick` result never replaces a full run\'s file (quick runs write');
+  L.push('`*-quick` files or quick-only cases); `--force` overrides that.', '');
   L.push('One run does the CPU rows (node) and the GPU rows (Chromium driving bench.html → bench/page.ts through');
   L.push('tests/browser/harness.ts). It first runs `vite build` unless dist/index.html and dist/bench.html are both');
   L.push('newer than every file under app/, bench/, patterns/, public/ and the root HTML/config files (mtimes; `--build`');
@@ -474,6 +493,7 @@ async function main(argv: string[]): Promise<number> {
   const only: string[] = [];
   const skip = new Set<Part>();
   let forceBuild = false;
+  let force = false;
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     if (a === '--case') only.push(argv[++i] ?? '');
@@ -482,10 +502,11 @@ async function main(argv: string[]): Promise<number> {
       if (!PARTS.includes(p)) { console.error(`--skip takes one of ${PARTS.join(', ')} (got "${p ?? ''}")`); return 2; }
       skip.add(p);
     } else if (a === '--build') forceBuild = true;
+    else if (a === '--force') force = true;
     else if (a === '--import') {
       const file = argv[++i];
       if (!file) { console.error('--import needs a file'); return 2; }
-      addResult(JSON.parse(readFileSync(file, 'utf8')) as CaseResult);
+      addResult(JSON.parse(readFileSync(file, 'utf8')) as CaseResult, argv.includes('--force'));
       console.log(`imported ${file}; report rebuilt`);
       return 0;
     } else if (a === '--report') {
@@ -493,7 +514,7 @@ async function main(argv: string[]): Promise<number> {
       console.log('report rebuilt from bench/results/*.json');
       return 0;
     } else if (a !== '--quick') {
-      console.error(`unknown argument "${a}" (use --quick, --case <name>, --skip cpu|gpu|scaling|savings, --build, --report, --import <file>)`);
+      console.error(`unknown argument "${a}" (use --quick, --case <name>, --skip cpu|gpu|scaling|savings, --build, --force, --report, --import <file>)`);
       return 2;
     }
   }
@@ -509,16 +530,23 @@ async function main(argv: string[]): Promise<number> {
       `${budget.gpuStepCapped ? `, ${budget.gpuStepCapped} GPU rows capped by steps only` : ''}` +
       ` (plus references, samples${skip.has('scaling') ? '' : ', scaling'}${skip.has('savings') || only.length ? '' : ', savings'})`,
   );
+  // Savings measure the app, not a case: a run limited to named cases leaves them out.
+  if (only.length > 0) skip.add('savings');
+  const units =
+    (skip.has('cpu') ? 0 : list.reduce((n, c) => n + c.solvers.length, 0)) +
+    (gpuCaps ? list.reduce((n, c) => n + gpuCaps(c, quick).length, 0) : 0) +
+    (skip.has('scaling') ? 0 : scalingUnits(quick)) +
+    (skip.has('savings') ? 0 : 1);
+  const progress = new Progress(units);
+  const tick = (what: string) => progress.tick(what);
   const refs = new Map<string, Reference>();
   const ref = (c: CpuCase) => {
     let r = refs.get(c.name);
     if (!r) { r = reference(c); refs.set(c.name, r); }
     return r;
   };
-  if (!skip.has('cpu')) for (const c of list) addResult(runCpuCase(c, quick, console.log, ref(c)));
+  if (!skip.has('cpu')) for (const c of list) addResult(runCpuCase(c, quick, console.log, ref(c), tick), force);
 
-  // Savings measure the app, not a case: a run limited to named cases leaves them out.
-  if (only.length > 0) skip.add('savings');
   let build: { built: boolean; reason: string } | null = null;
   const needBuild = async () => {
     if (build) return build;
@@ -540,16 +568,16 @@ async function main(argv: string[]): Promise<number> {
           const r = ref(c);
           console.log(`${c.name}: GPU rows`);
           const machine = labMachine(machineInfo(), lab);
-          const g = await runGpuCase(lab, c, r, quick, machine, console.log);
+          const g = await runGpuCase(lab, c, r, quick, machine, console.log, tick);
           const result: CaseResult = { ...g, ...caseHeader(c, r), build: build.reason, machine: { ...machine, loadAverageEnd: machineInfo().loadAverage } };
           if (c.params.EA !== DEFAULT_PARAMS.EA) result.speedup = speedup(result.series, { paper: 'gpu-paper-zeta0.45', fire: 'gpu-fire' });
-          addResult(result);
+          addResult(result, force);
         }
       }
       if (!skip.has('scaling')) {
         console.log('scaling and legacy comparison');
         const machine = labMachine(machineInfo(), lab);
-        const s = await runScaling({ page: lab.page, gpuSource: `gpu-f32 (${lab.renderer})`, log: console.log }, quick, machine);
+        const s = await runScaling({ page: lab.page, gpuSource: `gpu-f32 (${lab.renderer})`, log: console.log, onUnit: tick }, quick, machine);
         s.machine.loadAverageEnd = machineInfo().loadAverage;
         saveScaling(s);
         writeReport();
@@ -566,6 +594,7 @@ async function main(argv: string[]): Promise<number> {
     const r = await runSavings({ quick, machine: machineInfo(), build: b.reason, log: console.log });
     for (const f of r.findings) console.log(`  finding: ${f}`);
     saveSavings(r);
+    tick('savings');
     writeReport();
   }
   console.log(`wrote bench/results/ and docs/BENCHMARKS.md in ${((performance.now() - t0) / 1000).toFixed(0)} s`);

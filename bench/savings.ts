@@ -5,6 +5,7 @@
 // per frame, ms per frame, steps/s), GPU memory when another pattern or solver replaces the current one, and the
 // texture sizes packModel picks (bench/savingsLayout.ts). Awake windows keep the model moving the way a user does:
 // the fold percent slides a little every animation frame (a driver on the page's own rAF, not counted as a frame).
+import { load1 } from './progress.ts';
 import { readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { dirname, join } from 'node:path';
@@ -170,7 +171,7 @@ async function patternRows(c: Ctx, p: SavingsPattern, windowMs: number, rounds: 
     const f = await measureWindow(c, windowMs, 700);
     await stopDriver(c);
     await undo();
-    rows.push({ pattern: p.name, nodes, config, label, ...(round ? { round } : {}), ...f });
+    rows.push({ pattern: p.name, nodes, config, label, ...(round ? { round } : {}), ...f, loadAverage: load1() });
     c.log(`  ${p.name}, ${label}${round ? ` (round ${round})` : ''}: ${f.framesPerSecond} frames/s (${f.simFrames} sim frames), ${f.solverPassesPerFrame ?? '—'} passes/frame, ${f.stepsPerSecond} steps/s, interval ${f.frameIntervalMs ?? '—'} ms, rAF ${f.rafMsPerFrame ?? '—'} ms/frame`);
   };
   const none = async () => undefined;
@@ -190,7 +191,7 @@ async function patternRows(c: Ctx, p: SavingsPattern, windowMs: number, rounds: 
   const slept = await untilAsleep(c, 90_000);
   if (!slept) c.log(`  ${p.name}: did not fall asleep within 90 s`);
   const f = await measureWindow(c, windowMs, 300);
-  rows.push({ pattern: p.name, nodes, config: 'asleep', label: slept ? 'asleep (at rest, nothing changing)' : 'at rest? (did not fall asleep in 90 s)', ...f });
+  rows.push({ pattern: p.name, nodes, config: 'asleep', label: slept ? 'asleep (at rest, nothing changing)' : 'at rest? (did not fall asleep in 90 s)', ...f, loadAverage: load1() });
   c.log(`  ${p.name}, asleep: ${f.appFrames} frames, ${f.solverPassesPerSecond} passes/s, ${f.stepsPerSecond} steps/s, main thread ${f.mainThreadMsPerSecond ?? '—'} ms/s`);
   await run('awake-again', 'awake again (baseline repeated: run-to-run noise)', none, none);
   return rows;
@@ -214,7 +215,7 @@ async function memoryRows(c: Ctx, box: { name: string; file: string }): Promise<
     }
     const least = { ...looks[0] };
     for (const l of looks) for (const k of Object.keys(least) as (keyof ProbeCounts)[]) least[k] = Math.min(least[k], l[k]);
-    rows.push(memoryRow(step, pattern, nodes, least));
+    rows.push({ ...memoryRow(step, pattern, nodes, least), loadAverage: load1() });
     const r = rows[rows.length - 1];
     c.log(`  memory, ${r.step}: ${r.liveTextures} textures, ${r.textureBytes} B; ${r.liveBuffers} buffers, ${r.bufferBytes} B; ${r.liveFramebuffers} framebuffers`);
   };

@@ -53,9 +53,11 @@ export interface SavingsRow extends WindowFigures {
   readSizes?: Record<string, number>;
   /** 1, 2, …: the awake configurations run in rounds (baseline, strain, kFace 0, readback, again) against drift. */
   round?: number;
+  /** 1-minute load average when the row was finished (os.loadavg()[0]): a loaded machine skews its wall times. */
+  loadAverage?: number;
 }
 
-export type MemoryRow = { step: string; pattern: string; nodes: number } & Pick<ProbeCounts, MemoryKey>;
+export type MemoryRow = { step: string; pattern: string; nodes: number; loadAverage?: number } & Pick<ProbeCounts, MemoryKey>;
 type MemoryKey = 'liveTextures' | 'textureBytes' | 'liveBuffers' | 'bufferBytes' | 'liveRenderbuffers' | 'renderbufferBytes' | 'liveFramebuffers';
 const MEMORY_KEYS: readonly MemoryKey[] = ['liveTextures', 'textureBytes', 'liveBuffers', 'bufferBytes', 'liveRenderbuffers', 'renderbufferBytes', 'liveFramebuffers'];
 

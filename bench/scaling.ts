@@ -9,6 +9,7 @@ import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright-core';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { DEFAULT_PARAMS, type OrigamiModel } from '../app/model/types.ts';
+import { load1 } from './progress.ts';
 import { lineChart } from './chart.ts';
 import { caseModel, miuraModel } from './cpu.ts';
 import { appRow, measureApp } from './appRate.ts';
@@ -33,6 +34,8 @@ export interface RateRow {
   repeatsMsPerStep: number[];
   /** GPU: health-monitor recoveries during the timed runs (a recovery changes dt, hence the work). */
   recoveries?: number;
+  /** 1-minute load average when the row was finished (os.loadavg()[0]): a loaded machine skews its wall times. */
+  loadAverage?: number;
   /** Legacy emulation: synchronous full readbacks per timed run. */
   readbacks?: number;
   /** The app as it runs (gpu-app): frames per second and the canvas size in CSS px. */
@@ -180,6 +183,8 @@ export interface ScalingContext {
   /** "gpu-f32 (<renderer>)" */
   gpuSource: string;
   log: (s: string) => void;
+  /** Called after each unit of scalingUnits (a sheet size, a legacy pattern): progress. */
+  onUnit?: (what: string) => void;
 }
 
 const LABELS = {
@@ -213,11 +218,11 @@ async function measureAll(ctx: ScalingContext, pattern: string, model: OrigamiMo
         ...(m.readbacks === undefined ? {} : { readbacks: m.readbacks }),
       });
       ctx.log(`  ${pattern} (${model.nodeCount} nodes) ${row.label}: ${row.msPerStep} ms/step, ${row.stepsPerSecond} steps/s (${row.steps} steps)`);
-      rows.push(row);
+      rows.push({ ...row, loadAverage: load1() });
     } catch (e) {
       const msg = (e as Error).message.split('\n')[0];
       ctx.log(`  ${pattern} ${LABELS[solver]}: FAILED ${msg}`);
-      rows.push({ ...base, steps: 0, ms: 0, msPerStep: NaN, stepsPerSecond: 0, repeatsMsPerStep: [], error: msg });
+      rows.push({ ...base, steps: 0, ms: 0, msPerStep: NaN, stepsPerSecond: 0, repeatsMsPerStep: [], error: msg, loadAverage: load1() });
     }
   }
   return rows;
@@ -244,11 +249,11 @@ async function appRateRow(ctx: ScalingContext, p: (typeof LEGACY_PATTERNS)[numbe
     if (m.errors.length) throw new Error(`page errors: ${m.errors.join('; ')}`);
     const row = appRow(base, m.windows, m.viewport);
     ctx.log(`  ${p.name} (${nodes} nodes) ${row.label}: ${row.stepsPerSecond} steps/s, ${row.framesPerSecond} frames/s (${m.viewport})`);
-    return row;
+    return { ...row, loadAverage: load1() };
   } catch (e) {
     const msg = (e as Error).message.split('\n')[0];
     ctx.log(`  ${p.name} ${LABELS[id]}: FAILED ${msg}`);
-    return { ...base, steps: 0, ms: 0, msPerStep: NaN, stepsPerSecond: 0, repeatsMsPerStep: [], error: msg };
+    return { ...base, steps: 0, ms: 0, msPerStep: NaN, stepsPerSecond: 0, repeatsMsPerStep: [], error: msg, loadAverage: load1() };
   }
 }
 
@@ -259,6 +264,11 @@ async function loadInPage(page: Page, spec: { cells: number } | { file: string }
   }
   const text = readFileSync(join(ROOT, spec.file), 'utf8');
   return page.evaluate(({ text, name }) => window.lab.importText(text, name).nodeCount, { text, name: spec.file });
+}
+
+/** Progress units of runScaling: one per sheet size and one per legacy pattern. */
+export function scalingUnits(quick: boolean): number {
+  return scalingSizes(quick).length + LEGACY_PATTERNS.length;
 }
 
 export async function runScaling(ctx: ScalingContext, quick: boolean, machine: Machine): Promise<ScalingResult> {
@@ -273,9 +283,11 @@ export async function runScaling(ctx: ScalingContext, quick: boolean, machine: M
     } catch (e) {
       ctx.log(`  ${pattern}: could not load in the page (${(e as Error).message.split('\n')[0]}); GPU rows skipped`);
       rows.push(...(await measureAll(ctx, pattern, model, ['cpu'], t)));
+      ctx.onUnit?.(`scaling ${pattern}`);
       continue;
     }
     rows.push(...(await measureAll(ctx, pattern, model, ['gpu', 'gpu-fire', 'cpu'], t)));
+    ctx.onUnit?.(`scaling ${pattern}`);
   }
   const legacyRows: RateRow[] = [];
   for (const p of LEGACY_PATTERNS) {
@@ -285,6 +297,7 @@ export async function runScaling(ctx: ScalingContext, quick: boolean, machine: M
     legacyRows.push(...(await measureAll(ctx, p.name, model, ['gpu', 'gpu-legacy-readback', 'gpu-fire', 'cpu'], t)));
     legacyRows.push(await appRateRow(ctx, p, model.nodeCount, quick));
     legacyRows.push(await appRateRow(ctx, p, model.nodeCount, quick, 'cpu-worker-app'));
+    ctx.onUnit?.(`legacy ${p.name}`);
   }
   return {
     kind: 'origami-xr-scaling',

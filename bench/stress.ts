@@ -1,8 +1,11 @@
 // `npm run stress` (tsx bench/stress.ts): the stability stress sweep of bench/stressCases.ts.
 //   --quick    the CI-sized sweep (under a minute on 2 cores)
 //   --gpu      also run the sweep on the GPU solver in the lab page (needs a production build: npx vite build)
-// Output: a table on stdout, bench/results/stress.json, and the results section of docs/STRESS.md (between the
-// <!-- results --> markers; the rest of that file is written by hand and kept). --quick writes only
+//   --report   run nothing: the results section of docs/STRESS.md and its chart again from bench/results/stress.json
+//   --force    let a --quick result replace a full run's file (bench/resultGuard.ts; --quick writes stress-quick.json)
+// Progress (cases done / total, elapsed, ETA) goes to stderr; every case row records the load average at its end.
+// Output: a table on stdout, bench/results/stress.json, the results section of docs/STRESS.md (between the
+// <!-- results --> markers; the rest of that file is written by hand and kept) and its chart, bench/results/stress-dt.svg. --quick writes only
 // bench/results/stress-quick.json, so a quick look never replaces the full results.
 import { cpus, loadavg } from 'node:os';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -20,6 +23,9 @@ import {
   type StressCase,
 } from './stressCases.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
+import { stressDtChart } from './docCharts.ts';
+import { load1, Progress } from './progress.ts';
+import { writeResultFile } from './resultGuard.ts';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -30,6 +36,16 @@ interface Row {
   gpu: RunStats | null;
   gpuFire: RunStats | null;
   limit: string | null;
+  /** 1-minute load average when the case's CPU runs finished. */
+  loadAverage?: number;
+}
+
+/** bench/results/stress.json as main writes it. */
+interface SavedStress {
+  command: string;
+  machine: { cpus: number; cpu?: string; loadavg: number[]; node: string };
+  cases: (StressCase & { verdict: string; limit: string | null; explicit: RunStats; fire: RunStats | null; gpu: RunStats | null; gpuFire: RunStats | null; loadAverage?: number })[];
+  materials: { material: string; stable: number; unstable: number }[];
 }
 
 function verdict(c: StressCase, r: RunStats): string {
@@ -49,20 +65,31 @@ function fmtRun(r: RunStats | null): string {
 async function main(argv: string[]): Promise<number> {
   const quick = argv.includes('--quick');
   const withGpu = argv.includes('--gpu');
-  const unknown = argv.filter((a) => a !== '--quick' && a !== '--gpu');
+  const force = argv.includes('--force');
+  const unknown = argv.filter((a) => !['--quick', '--gpu', '--force', '--report'].includes(a));
   if (unknown.length) {
-    console.error(`stress: unknown argument(s) ${unknown.join(' ')} (use --quick, --gpu)`);
+    console.error(`stress: unknown argument(s) ${unknown.join(' ')} (use --quick, --gpu, --force, --report)`);
     return 2;
+  }
+  if (argv.includes('--report')) {
+    const saved = JSON.parse(readFileSync(join(root, 'bench/results/stress.json'), 'utf8')) as SavedStress;
+    const rows: Row[] = saved.cases.map(({ verdict: _v, limit, explicit, fire, gpu, gpuFire, loadAverage, ...c }) => ({ case: c, explicit, fire, gpu, gpuFire, limit, loadAverage }));
+    writeDoc(rows, saved.materials, saved.command, saved.machine, rows.some((r) => r.gpu !== null));
+    console.log('docs/STRESS.md (results section) and bench/results/stress-dt.svg rebuilt from bench/results/stress.json');
+    return 0;
   }
   const t0 = performance.now();
   const sweep = buildSweep(quick);
   console.log(`stress: ${sweep.cases.length} cases, ${sweep.materials.length} materials${quick ? ' (quick)' : ''}`);
+  const at1Count = sweep.cases.filter((c) => (c.params.dtFactor ?? 1) === 1).length;
+  const progress = new Progress(sweep.cases.length + (withGpu ? sweep.cases.length + at1Count : 0) + sweep.materials.length);
 
   const rows: Row[] = sweep.cases.map((c) => {
     // Run to the end even after a blow-up, so that NaN reaching the positions is counted (the CPU has no guard).
     const explicit = runCpu(c, 'explicit', false);
     const fire = (c.params.dtFactor ?? 1) === 1 ? runCpu(c, 'fire', false) : null;
-    return { case: c, explicit, fire, gpu: null, gpuFire: null, limit: isKnownLimit(c) };
+    progress.tick(`CPU ${c.id}`);
+    return { case: c, explicit, fire, gpu: null, gpuFire: null, limit: isKnownLimit(c), loadAverage: load1() };
   });
 
   if (withGpu) {
@@ -72,11 +99,12 @@ async function main(argv: string[]): Promise<number> {
     try {
       const { page, errors } = await h.openPage('/bench.html');
       await page.waitForFunction(() => !!window.lab);
-      const gpu = await runGpuCases(page, sweep.cases);
+      const onDone = (n: number, what: string) => progress.tick(what, n);
+      const gpu = await runGpuCases(page, sweep.cases, 'explicit', onDone);
       gpu.forEach((r, i) => (rows[i].gpu = r));
       // GPU FIRE has its own step (dtFactor does not apply): once per case at dt×1.
       const at1 = rows.filter((r) => (r.case.params.dtFactor ?? 1) === 1);
-      const fire = await runGpuCases(page, at1.map((r) => r.case), 'fire');
+      const fire = await runGpuCases(page, at1.map((r) => r.case), 'fire', onDone);
       fire.forEach((r, i) => (at1[i].gpuFire = r));
       if (errors.length) console.error(`stress: page errors:\n  ${errors.join('\n  ')}`);
     } finally {
@@ -86,7 +114,8 @@ async function main(argv: string[]): Promise<number> {
 
   const materials = sweep.materials.map((m) => {
     const b = largestStableDtFactor(m);
-    return { material: paramLabel(m.params), params: { ...DEFAULT_PARAMS, ...m.params }, stable: b.stable, unstable: b.unstable };
+    progress.tick(`dtFactor bisection ${paramLabel(m.params)}`);
+    return { material: paramLabel(m.params), params: { ...DEFAULT_PARAMS, ...m.params }, stable: b.stable, unstable: b.unstable, loadAverage: load1() };
   });
   const seconds = (performance.now() - t0) / 1000;
 
@@ -114,13 +143,13 @@ async function main(argv: string[]): Promise<number> {
     blowupBound: BLOWUP_BOUND,
     seconds: +seconds.toFixed(1),
     patterns: Object.fromEntries(Object.entries(PATTERNS).map(([k, p]) => [k, p.what])),
-    cases: rows.map((r) => ({ ...r.case, verdict: verdict(r.case, r.explicit), limit: r.limit, explicit: r.explicit, fire: r.fire, gpu: r.gpu, gpuFire: r.gpuFire })),
+    cases: rows.map((r) => ({ ...r.case, verdict: verdict(r.case, r.explicit), limit: r.limit, explicit: r.explicit, fire: r.fire, gpu: r.gpu, gpuFire: r.gpuFire, loadAverage: r.loadAverage })),
     materials,
   };
   mkdirSync(join(root, 'bench/results'), { recursive: true });
   // The quick sweep is for CI and quick looks: it never replaces the full results or the doc.
   const json = quick ? 'bench/results/stress-quick.json' : 'bench/results/stress.json';
-  writeFileSync(join(root, json), JSON.stringify(out, null, 1) + '\n');
+  writeResultFile(join(root, json), JSON.stringify(out, null, 1) + '\n', quick, force, root);
   if (!quick) writeDoc(rows, materials, out.command, out.machine, withGpu);
   console.log(`wrote ${json}${quick ? '' : ', docs/STRESS.md (results section)'}`);
   return bugs.length || undocumented.length || gpuNaN.length ? 1 : 0;
@@ -152,6 +181,8 @@ function writeDoc(
     '|---|---|---|',
     ...materials.map((m) => `| ${m.material} | ${m.stable.toFixed(2)} | ${Number.isFinite(m.unstable) ? m.unstable.toFixed(2) : '—'} |`),
     '',
+    '![largest stable dtFactor per material](../bench/results/stress-dt.svg)',
+    '',
     '### Every run',
     '',
     '`div@N`: diverged at step N; `nan a/b`: steps with a non-finite force/velocity seen by the solver / steps with a ' +
@@ -168,6 +199,7 @@ function writeDoc(
   const next = a >= 0 && b > a ? doc.slice(0, a) + lines.join('\n') + doc.slice(b + end.length) : `${doc}\n${lines.join('\n')}\n`;
   mkdirSync(dirname(path), { recursive: true });
   writeFileSync(path, next);
+  writeFileSync(join(root, 'bench/results/stress-dt.svg'), stressDtChart(materials));
 }
 
 main(process.argv.slice(2)).then(

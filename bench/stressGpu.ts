@@ -33,7 +33,13 @@ interface PageCase {
  * Runs `cases` on lab.gpu (the paper's explicit scheme) or lab.gpuFire (FIRE, Gershgorin masses, its own step)
  * in an open bench.html page; patterns are loaded once each, in order of first use.
  */
-export async function runGpuCases(page: Page, cases: readonly StressCase[], solver: SolverKind = 'explicit'): Promise<RunStats[]> {
+export async function runGpuCases(
+  page: Page,
+  cases: readonly StressCase[],
+  solver: SolverKind = 'explicit',
+  /** After each pattern's cases (one page call): how many finished, for progress. */
+  onDone?: (n: number, what: string) => void,
+): Promise<RunStats[]> {
   const byPattern = new Map<PatternKey, StressCase[]>();
   for (const c of cases) byPattern.set(c.pattern, [...(byPattern.get(c.pattern) ?? []), c]);
   const out = new Map<string, RunStats>();
@@ -50,6 +56,7 @@ export async function runGpuCases(page: Page, cases: readonly StressCase[], solv
     }));
     const results = await page.evaluate(runInPage, { pattern, cases: pageCases, bound: BLOWUP_BOUND, solver });
     for (const r of results) out.set(r.id, r);
+    onDone?.(group.length, `GPU ${solver} ${key} (${group.length} cases)`);
   }
   return cases.map((c) => out.get(c.id)!);
 }

@@ -20,9 +20,12 @@ export function overwriteProblem(file: string, existingText: string | null, quic
   return `${file} holds a full-run result (${when.slice(0, 10)}); a --quick run does not replace it. Pass --force to overwrite it anyway.`;
 }
 
+/** The guard's refusal: the CLIs print its message alone (it says what to do), not a stack. */
+export class ResultOverwriteError extends Error {}
+
 /** Writes `text` to `path` unless overwriteProblem refuses it (then throws, naming the file relative to `root`). */
 export function writeResultFile(path: string, text: string, quick: boolean, force: boolean, root = process.cwd()): void {
   const problem = overwriteProblem(relative(root, path), existsSync(path) ? readFileSync(path, 'utf8') : null, quick, force);
-  if (problem) throw new Error(problem);
+  if (problem) throw new ResultOverwriteError(problem);
   writeFileSync(path, text);
 }

@@ -25,7 +25,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { lineChart } from './chart.ts';
 import { load1, Progress } from './progress.ts';
-import { writeResultFile } from './resultGuard.ts';
+import { ResultOverwriteError, writeResultFile } from './resultGuard.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
 import { type ScalingResult, machineLine, scalingChart, scalingMarkdown, scalingUnits } from './scaling.ts';
 import { type SavingsResult, savingsMarkdown } from './savingsReport.ts';
@@ -602,5 +602,11 @@ async function main(argv: string[]): Promise<number> {
 }
 
 if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
-  main(process.argv.slice(2)).then((code) => { process.exitCode = code; });
+  main(process.argv.slice(2)).then(
+    (code) => { process.exitCode = code; },
+    (e) => {
+      console.error(e instanceof ResultOverwriteError ? `bench: ${e.message}` : e);
+      process.exitCode = 1;
+    },
+  );
 }

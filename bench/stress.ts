@@ -25,7 +25,7 @@ import {
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
 import { stressDtChart } from './docCharts.ts';
 import { load1, Progress } from './progress.ts';
-import { writeResultFile } from './resultGuard.ts';
+import { ResultOverwriteError, writeResultFile } from './resultGuard.ts';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -205,7 +205,7 @@ function writeDoc(
 main(process.argv.slice(2)).then(
   (code) => process.exit(code),
   (e) => {
-    console.error(e);
+    console.error(e instanceof ResultOverwriteError ? `stress: ${e.message}` : e);
     process.exit(1);
   },
 );

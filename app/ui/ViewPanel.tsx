@@ -1,6 +1,7 @@
 // The panel's 'view' folder (its own leva hook, beside ControlPanel's): camera presets (frame the current shape
 // from the top, the bottom, the front edge-on or an isometric corner), auto-rotation and its speed, and the
-// paper's front and back colours. Edits go to viewStore; store changes made elsewhere are pushed back.
+// paper's front and back colours; collapsed at start (the panel stays short). Edits go to viewStore; store changes
+// made elsewhere are pushed back.
 import { button, useControls } from 'leva';
 import { useEffect } from 'react';
 import { useView } from './viewStore';
@@ -24,7 +25,7 @@ export function ViewPanel() {
     },
     paperFront: { label: 'front side', value: v.paperFront, onChange: (x: string) => applyColor('front', x) },
     paperBack: { label: 'back side', value: v.paperBack, onChange: (x: string) => applyColor('back', x) },
-  }));
+  }), { collapsed: true });
   useEffect(
     () =>
       useView.subscribe((st, prev) => {

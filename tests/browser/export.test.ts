@@ -160,6 +160,28 @@ describe('export', () => {
     expectColor(mb.pbrMetallicRoughness.baseColorFactor, new Color(PAPER_BACK_HEX));
   });
 
+  test("GLB keeps the view's paper colours: set in the panel's view folder, they are the two materials' colours", async () => {
+    const setColours = async (front: string, back: string) => {
+      for (const [id, hex] of [['view.paperFront', front], ['view.paperBack', back]]) {
+        const input = t.page.locator(`#leva__root input[id="${id}"]`);
+        await input.fill(hex);
+        await input.press('Enter');
+      }
+    };
+    // Open the collapsed view folder of the panel.
+    await t.page.locator('#leva__root').getByText('view', { exact: true }).click();
+    await setColours('#ff0000', '#0000ff');
+    try {
+      const { json } = parseGlb((await download('glTF (GLB)')).bytes);
+      const [front, back] = json.meshes[0].primitives.map((p: { material: number }) => json.materials[p.material]);
+      // Pure red and pure blue are (1, 0, 0) and (0, 0, 1) in linear RGB as in sRGB: no transfer function needed.
+      expect(front.pbrMetallicRoughness.baseColorFactor.slice(0, 3)).toEqual([1, 0, 0]);
+      expect(back.pbrMetallicRoughness.baseColorFactor.slice(0, 3)).toEqual([0, 0, 1]);
+    } finally {
+      await setColours(PAPER_FRONT_HEX, PAPER_BACK_HEX);
+    }
+  });
+
   test('GLB with strain shown: COLOR_0 per vertex is the strain ramp of the exported positions, on both sides', async () => {
     await t.page.evaluate(() => window.origami!.setStrain(true));
     const pos = await t.page.evaluate(() => window.origami!.positions());

@@ -5,7 +5,7 @@
 //  - 'front' looks along the sheet plane: the sheet is edge-on, all four corners on one screen row;
 //  - the front colour is what 'top' shows and the back colour what 'bottom' shows (pure hues: see hueDeg);
 //  - auto-rotate moves the camera from frame to frame when on and leaves it still over as many frames when off.
-import { describe, expect, test } from 'vitest';
+import { beforeAll, describe, expect, test } from 'vitest';
 import { useAppPage } from './appPage';
 import { decodePng, type Harness, type TestPage } from './harness';
 import { SQUARE } from './squareFold';
@@ -16,6 +16,11 @@ let t: TestPage;
 useAppPage((page, harness) => {
   t = page;
   h = harness;
+});
+
+// The view folder starts collapsed: open it once.
+beforeAll(async () => {
+  await t.page.locator('#leva__root').getByText('view', { exact: true }).click();
 });
 
 type Pt = [number, number];

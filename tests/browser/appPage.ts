@@ -3,6 +3,7 @@
 // repeating the hooks. The page is opened with `?solver=gpu` unless `path` says otherwise: under SwiftShader the app
 // starts on the CPU worker (app/scene/defaultSolver.ts), and these tests are what keeps the GPU solver tested in CI.
 import { afterAll, beforeAll } from 'vitest';
+import type { Page } from 'playwright-core';
 import { startHarness, type Harness, type TestPage } from './harness';
 
 /** The path the app tests open: the GPU solver, whatever the renderer. */
@@ -23,4 +24,13 @@ export function useAppPage(
   afterAll(async () => {
     await h?.close();
   });
+}
+
+/** Types the paper's front and back colours ('#rrggbb') into the panel's view folder (which must be open). */
+export async function setPaperColours(page: Page, front: string, back: string): Promise<void> {
+  for (const [id, hex] of [['view.paperFront', front], ['view.paperBack', back]]) {
+    const input = page.locator(`#leva__root input[id="${id}"]`);
+    await input.fill(hex);
+    await input.press('Enter');
+  }
 }

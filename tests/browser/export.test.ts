@@ -11,6 +11,7 @@ import { strainVertexColors } from '../../app/export/strainColors';
 import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../../app/model/paperColors';
 import { DEFAULT_STRAIN_CLIP } from '../../app/ui/viewStore';
 import { Color } from 'three';
+import { setPaperColours } from './appPage';
 import { startHarness, type Harness, type TestPage } from './harness';
 
 let h: Harness;
@@ -161,13 +162,7 @@ describe('export', () => {
   });
 
   test("GLB keeps the view's paper colours: set in the panel's view folder, they are the two materials' colours", async () => {
-    const setColours = async (front: string, back: string) => {
-      for (const [id, hex] of [['view.paperFront', front], ['view.paperBack', back]]) {
-        const input = t.page.locator(`#leva__root input[id="${id}"]`);
-        await input.fill(hex);
-        await input.press('Enter');
-      }
-    };
+    const setColours = (front: string, back: string) => setPaperColours(t.page, front, back);
     // Open the collapsed view folder of the panel.
     await t.page.locator('#leva__root').getByText('view', { exact: true }).click();
     await setColours('#ff0000', '#0000ff');

@@ -6,7 +6,7 @@
 //  - the front colour is what 'top' shows and the back colour what 'bottom' shows (pure hues: see hueDeg);
 //  - auto-rotate moves the camera from frame to frame when on and leaves it still over as many frames when off.
 import { beforeAll, describe, expect, test } from 'vitest';
-import { useAppPage } from './appPage';
+import { setPaperColours, useAppPage } from './appPage';
 import { decodePng, type Harness, type TestPage } from './harness';
 import { SQUARE } from './squareFold';
 
@@ -127,11 +127,7 @@ describe('view presets', () => {
 
   test('front and back colours: the front colour from the top, the back colour from below', async () => {
     // Pure red front, pure blue back: far from the default cream and orange, and each a single channel.
-    for (const [id, hex] of [['view.paperFront', '#ff0000'], ['view.paperBack', '#0000ff']]) {
-      const input = t.page.locator(`#leva__root input[id="${id}"]`);
-      await input.fill(hex);
-      await input.press('Enter');
-    }
+    await setPaperColours(t.page, '#ff0000', '#0000ff');
     const fromTop = await hueAt(paperSample(await preset('top')), 'view-top-red');
     const fromBelow = await hueAt(paperSample(await preset('bottom')), 'view-bottom-blue');
     // Hue within 10° of pure red (0°/360°) and of pure blue (240°): antialiasing does not reach the patch and

@@ -11,6 +11,7 @@ import { meshToObj } from './obj';
 import { strainVertexColors } from './strainColors';
 import { meshToStl } from './stl';
 import { creaseAngles, edgeFoldAnglesDeg } from '../model/metrics';
+import type { PaperColors } from '../model/paperColors';
 
 export type ExportKind = 'fold' | 'obj' | 'stl' | 'glb' | 'svg';
 export const EXPORT_KINDS: readonly ExportKind[] = ['fold', 'obj', 'stl', 'glb', 'svg'];
@@ -32,6 +33,8 @@ export interface ExportInput {
   strain?: { clip: number };
   /** Scale and units (OBJ, STL, GLB only) and a file name (every kind): app/export/exportOptions.ts. */
   options?: ExportOptions;
+  /** The paper's two colours as the view shows them (GLB only; the other formats carry no colour). */
+  colors?: PaperColors;
 }
 
 const EXTENSIONS: Record<ExportKind, string> = { fold: 'fold', obj: 'obj', stl: 'stl', glb: 'glb', svg: 'svg' };
@@ -63,5 +66,5 @@ export async function exportFile(kind: ExportKind, input: ExportInput): Promise<
   if (kind === 'obj') return { filename: `${base}.obj`, mime: 'text/plain', data: meshToObj(mesh, base) };
   if (kind === 'stl') return { filename: `${base}.stl`, mime: 'model/stl', data: meshToStl(mesh) };
   const vertexColors = input.strain ? strainVertexColors(input.model, flat, input.strain.clip) : undefined;
-  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: await meshToGlb(mesh, base, { vertexColors }) };
+  return { filename: `${base}.glb`, mime: 'model/gltf-binary', data: await meshToGlb(mesh, base, { vertexColors, colors: input.colors }) };
 }

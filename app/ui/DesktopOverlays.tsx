@@ -1,5 +1,6 @@
 // The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
-// loaded example's credit, the paste dialog and example picker, and the export-options and record panels.
+// loaded example's credit, the paste dialog and example picker, the export-options and record panels, and the
+// panel's 'view' folder (ViewPanel).
 import { loadExampleById } from '../scene/loadExample';
 import { StrainLegend } from '../scene/StrainLegend';
 import { ExampleCredit, ExamplePicker } from './ExamplePicker';
@@ -10,12 +11,14 @@ import { PasteDialog } from './PasteDialog';
 import { RecordPanel } from './record/RecordPanel';
 import { StatsOverlay } from './StatsOverlay';
 import { useView } from './viewStore';
+import { ViewPanel } from './ViewPanel';
 
 export function DesktopOverlays() {
   const pasteOpen = useView((s) => s.pasteOpen);
   const setPasteOpen = useView((s) => s.setPasteOpen);
   return (
     <>
+      <ViewPanel />
       <StatsOverlay />
       <StrainLegend />
       <ImportWarnings />

@@ -8,9 +8,10 @@ import { svgToFold } from '../../app/fold/svg';
 import { importPattern } from '../../app/fold/import';
 import { compileModel } from '../../app/model/compile';
 import { strainVertexColors } from '../../app/export/strainColors';
-import { PAPER_BACK, PAPER_FRONT } from '../../app/scene/paperMaterial';
+import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../../app/model/paperColors';
 import { DEFAULT_STRAIN_CLIP } from '../../app/ui/viewStore';
-import type { Color } from 'three';
+import { Color } from 'three';
+import { setPaperColours } from './appPage';
 import { startHarness, type Harness, type TestPage } from './harness';
 
 let h: Harness;
@@ -156,8 +157,24 @@ describe('export', () => {
     // glTF colours are linear: the app's paper colours through three's sRGB → linear, as GLTFExporter writes them.
     // Same double arithmetic on both sides of the exporter; 1e-9 only absorbs printing of the JSON numbers.
     const expectColor = (got: number[], want: Color) => [want.r, want.g, want.b].forEach((c, i) => expect(got[i]).toBeCloseTo(c, 9));
-    expectColor(mf.pbrMetallicRoughness.baseColorFactor, PAPER_FRONT);
-    expectColor(mb.pbrMetallicRoughness.baseColorFactor, PAPER_BACK);
+    expectColor(mf.pbrMetallicRoughness.baseColorFactor, new Color(PAPER_FRONT_HEX));
+    expectColor(mb.pbrMetallicRoughness.baseColorFactor, new Color(PAPER_BACK_HEX));
+  });
+
+  test("GLB keeps the view's paper colours: set in the panel's view folder, they are the two materials' colours", async () => {
+    const setColours = (front: string, back: string) => setPaperColours(t.page, front, back);
+    // Open the collapsed view folder of the panel.
+    await t.page.locator('#leva__root').getByText('view', { exact: true }).click();
+    await setColours('#ff0000', '#0000ff');
+    try {
+      const { json } = parseGlb((await download('glTF (GLB)')).bytes);
+      const [front, back] = json.meshes[0].primitives.map((p: { material: number }) => json.materials[p.material]);
+      // Pure red and pure blue are (1, 0, 0) and (0, 0, 1) in linear RGB as in sRGB: no transfer function needed.
+      expect(front.pbrMetallicRoughness.baseColorFactor.slice(0, 3)).toEqual([1, 0, 0]);
+      expect(back.pbrMetallicRoughness.baseColorFactor.slice(0, 3)).toEqual([0, 0, 1]);
+    } finally {
+      await setColours(PAPER_FRONT_HEX, PAPER_BACK_HEX);
+    }
   });
 
   test('GLB with strain shown: COLOR_0 per vertex is the strain ramp of the exported positions, on both sides', async () => {

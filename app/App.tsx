@@ -5,6 +5,7 @@ import { Canvas } from '@react-three/fiber';
 import { useMemo, useRef } from 'react';
 import { probeRendererName, wantAntialias } from './scene/antialias';
 import { CameraFraming } from './scene/CameraFraming';
+import { CreaseHighlight } from './scene/CreaseHighlight';
 import { CreaseLayers } from './scene/CreaseLayers';
 import { decideSolver } from './scene/defaultSolver';
 import { SOLVERS } from './scene/deps';
@@ -16,6 +17,7 @@ import { SolverDriver } from './scene/useSolverDriver';
 import { internalToWorld } from './scene/worldFrame';
 import { useOrigami } from './store';
 import { ControlPanel } from './ui/ControlPanel';
+import { CreasePatternView, useCanvasStyle } from './ui/CreasePatternView';
 import { ErrorBanner } from './ui/ErrorBanner';
 import { FileDrop } from './ui/FileDrop';
 import { DesktopOverlays } from './ui/DesktopOverlays';
@@ -45,6 +47,7 @@ function Sheet() {
         <group name="origami" matrixAutoUpdate={false} matrix={matrix}>
           <OrigamiMesh model={current.model} />
           <CreaseLayers pattern={current.pattern} />
+          <CreaseHighlight pattern={current.pattern} />
         </group>
       </ModelTransformGroup>
       {/* Re-centre: a new key remounts the framing, which frames the model's current shape. */}
@@ -80,6 +83,7 @@ function startup(): { antialias: boolean } {
 export function App() {
   // Read once: the canvas's context attributes are fixed at creation.
   const { antialias } = useMemo(startup, []);
+  const canvasStyle = useCanvasStyle();
   return (
     <>
       {/* 'demand': frames only while the solver steps or something changes (app/scene/sleep.ts); XR always draws. */}
@@ -89,7 +93,7 @@ export function App() {
         dpr={[1, 2]}
         camera={{ fov: 45, position: [0, 0.4, 0.55], near: 0.01, far: 100 }}
         onCreated={({ gl }) => simulation.attach(gl)}
-        style={{ position: 'fixed', inset: 0 }}
+        style={canvasStyle}
       >
         <color attach="background" args={[BACKGROUND]} />
         <ViewSettings />
@@ -104,6 +108,7 @@ export function App() {
       </Canvas>
       <EnterVrButton />
       <ControlPanel onPickExample={(id) => void loadExampleById(id).catch(() => undefined)} />
+      <CreasePatternView />
       <ErrorBanner />
       <DesktopOverlays />
       <FileDrop />

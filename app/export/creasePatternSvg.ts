@@ -14,29 +14,35 @@ export const SVG_STROKE: Record<Assignment, string> = {
 };
 
 /** Draw order: faint facets first, boundary last, so the lines a person cares about sit on top. */
-const ORDER: readonly Assignment[] = ['J', 'F', 'U', 'C', 'V', 'M', 'B'];
+export const SVG_DRAW_ORDER: readonly Assignment[] = ['J', 'F', 'U', 'C', 'V', 'M', 'B'];
 
 export interface CreasePatternSvgOptions {
   /** Leave out F/J lines (the triangulation the importer adds again). Default false. */
   omitFacets?: boolean;
 }
 
-export function creasePatternToSvg(cp: CreasePattern, opts: CreasePatternSvgOptions = {}): string {
+/** SVG user units of a pattern drawn y-flipped: the view box (with a 2 % margin) and a stroke width to match. */
+export function creasePatternViewBox(cp: CreasePattern, what = 'SVG export'): { viewBox: [number, number, number, number]; stroke: number } {
   const v = cp.vertices_coords;
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
   for (let i = 0; i < v.length; i++) {
     const x = v[i][0];
     const y = -v[i][1];
-    if (!Number.isFinite(x) || !Number.isFinite(y)) throw new Error(`SVG export: vertices_coords[${i}] is not finite`);
+    if (!Number.isFinite(x) || !Number.isFinite(y)) throw new Error(`${what}: vertices_coords[${i}] is not finite`);
     if (x < minX) minX = x;
     if (x > maxX) maxX = x;
     if (y < minY) minY = y;
     if (y > maxY) maxY = y;
   }
-  if (v.length === 0) throw new Error('SVG export: the pattern has no vertices');
+  if (v.length === 0) throw new Error(`${what}: the pattern has no vertices`);
   const size = Math.max(maxX - minX, maxY - minY) || 1;
   const margin = size * 0.02;
-  const stroke = size / 400;
+  return { viewBox: [minX - margin, minY - margin, maxX - minX + 2 * margin, maxY - minY + 2 * margin], stroke: size / 400 };
+}
+
+export function creasePatternToSvg(cp: CreasePattern, opts: CreasePatternSvgOptions = {}): string {
+  const v = cp.vertices_coords;
+  const { viewBox, stroke } = creasePatternViewBox(cp);
   const byType = new Map<Assignment, string[]>();
   cp.edges_vertices.forEach(([a, b], i) => {
     const asg = cp.edges_assignment[i];
@@ -54,13 +60,13 @@ export function creasePatternToSvg(cp: CreasePattern, opts: CreasePatternSvgOpti
     if (!list) byType.set(asg, (list = []));
     list.push(`    <line ${attrs}/>`);
   });
-  const vb = [minX - margin, minY - margin, maxX - minX + 2 * margin, maxY - minY + 2 * margin].map(n).join(' ');
+  const vb = viewBox.map(n).join(' ');
   const out = [
     '<?xml version="1.0" encoding="UTF-8"?>',
     `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${vb}">`,
     `  <title>${escapeXml(cp.file_title ?? cp.frame_title ?? 'crease pattern')} (Origami XR)</title>`,
   ];
-  for (const asg of ORDER) {
+  for (const asg of SVG_DRAW_ORDER) {
     const lines = byType.get(asg);
     if (!lines) continue;
     out.push(`  <g stroke="${SVG_STROKE[asg]}" stroke-width="${n(stroke)}" fill="none" stroke-linecap="round">`);

@@ -1,18 +1,23 @@
 // Mouse/touch pulling on the desktop: press near a vertex of the sheet and drag; the vertex is pinned to the
 // point under the pointer on a camera-facing plane through it, and released on pointer up.
 // Picking uses positions read back (async) while the pointer hovers, at most every HOVER_READ_MS: no
-// per-frame readback. The press is caught in the capture phase, before the orbit controls see it.
+// per-frame readback. The press is caught in the capture phase, before the orbit controls see it. While the
+// crease-pattern view is open the same positions pick the vertex or crease under the pointer for its highlight.
 import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import { Matrix4, Plane, Raycaster, Vector2, Vector3 } from 'three';
 import { useOrigami } from '../store';
+import { useHighlight } from '../ui/highlightStore';
 import { useView } from '../ui/viewStore';
+import { pickNearest } from './hoverPick';
 import { simulation } from './simulation';
 import { patternToWorld } from './worldFrame';
 
 /** How close (CSS px) a press must be to a vertex to grab it. */
 export const PICK_RADIUS_PX = 18;
 const HOVER_READ_MS = 120;
+/** How close (CSS px) the pointer must be to a crease to highlight it (a vertex: PICK_RADIUS_PX). */
+const EDGE_HOVER_PX = 6;
 
 type Enableable = { enabled: boolean };
 
@@ -35,6 +40,9 @@ export function DesktopDrag() {
     let lastRead = 0;
     let reading = false;
     let grabbed: number | null = null;
+    let screen = new Float64Array(0);
+    let downX = NaN;
+    let downY = NaN;
 
     const refresh = () => {
       const now = performance.now();
@@ -54,13 +62,31 @@ export function DesktopDrag() {
       );
     };
 
-    /** Screen position (CSS px, relative to the page) of a point in the pattern frame. */
-    const project = (p: readonly number[]): [number, number] => {
+    /** Screen position (CSS px, relative to the page) of a point in the pattern frame, into out[at], out[at + 1]. */
+    const projectTo = (p: readonly number[], out: Float64Array | number[], at: number): void => {
       const model = simulation.currentModel!;
       patternToWorld(model, toWorld, useOrigami.getState().placement);
       v.set(p[0], p[1], p[2]).applyMatrix4(toWorld).project(camera);
       const r = el.getBoundingClientRect();
-      return [r.left + ((v.x + 1) / 2) * r.width, r.top + ((1 - v.y) / 2) * r.height];
+      out[at] = r.left + ((v.x + 1) / 2) * r.width;
+      out[at + 1] = r.top + ((1 - v.y) / 2) * r.height;
+    };
+    const project = (p: readonly number[]): [number, number] => {
+      const out: [number, number] = [0, 0];
+      projectTo(p, out, 0);
+      return out;
+    };
+
+    /** The crease-pattern view's highlight from the 3D side: the vertex, else the crease, under the pointer. */
+    const hover = (e: PointerEvent) => {
+      const hl = useHighlight.getState();
+      const pattern = useOrigami.getState().current?.pattern;
+      if (!hl.viewOpen || !cache || cacheModel !== simulation.currentModel || !pattern) return;
+      if (screen.length < 2 * cache.length) screen = new Float64Array(2 * cache.length);
+      for (let i = 0; i < cache.length; i++) projectTo(cache[i], screen, 2 * i);
+      const hit = pickNearest(screen, cache.length, pattern.edges_vertices, e.clientX, e.clientY, PICK_RADIUS_PX, EDGE_HOVER_PX);
+      if (hit) hl.setHover({ ...hit, from: '3d' });
+      else hl.clearHover('3d');
     };
     simulation.setProjector((vertex) => {
       const model = simulation.currentModel;
@@ -77,6 +103,8 @@ export function DesktopDrag() {
     };
 
     const onDown = (e: PointerEvent) => {
+      downX = e.clientX;
+      downY = e.clientY;
       // Shift, or the panel's "mouse: orbit" mode, leaves every press to the camera controls.
       if (e.shiftKey || useView.getState().mouseMode === 'orbit') return;
       if (e.target !== el || e.button !== 0 || !cache || cacheModel !== simulation.currentModel) return;
@@ -105,6 +133,7 @@ export function DesktopDrag() {
     const onMove = (e: PointerEvent) => {
       if (grabbed === null) {
         refresh();
+        hover(e);
         return;
       }
       pointerRay(e);
@@ -123,13 +152,24 @@ export function DesktopDrag() {
       lastRead = 0;
     };
 
+    // A click (no drag) on a highlighted crease opens its info box in the crease-pattern view.
+    const onClick = (e: MouseEvent) => {
+      const h = useHighlight.getState();
+      if (h.hover?.from === '3d' && h.hover.kind === 'edge' && Math.hypot(e.clientX - downX, e.clientY - downY) < 4) h.select(h.hover.index);
+    };
+    const onLeave = () => useHighlight.getState().clearHover('3d');
+
     window.addEventListener('pointerdown', onDown, { capture: true });
     el.addEventListener('pointermove', onMove);
+    el.addEventListener('click', onClick);
+    el.addEventListener('pointerleave', onLeave);
     window.addEventListener('pointerup', onUp);
     window.addEventListener('pointercancel', onUp);
     return () => {
       window.removeEventListener('pointerdown', onDown, { capture: true });
       el.removeEventListener('pointermove', onMove);
+      el.removeEventListener('click', onClick);
+      el.removeEventListener('pointerleave', onLeave);
       window.removeEventListener('pointerup', onUp);
       window.removeEventListener('pointercancel', onUp);
       simulation.setProjector(null);

@@ -89,7 +89,7 @@ function Pane({ pattern, model }: { pattern: CreasePattern; model: OrigamiModel 
   // Only the shown lines can be hovered: their indices, and their vertex pairs for the picker.
   const shown = useMemo(() => {
     const edges: number[] = [];
-    for (const [a, list] of byType) if (visible[a]) edges.push(...list);
+    for (const [a, list] of byType) if (visible[a]) for (const e of list) edges.push(e);
     return { edges, pairs: edges.map((e) => pattern.edges_vertices[e]) };
   }, [byType, visible, pattern]);
   useEffect(() => useHighlight.getState().select(null), [pattern]);

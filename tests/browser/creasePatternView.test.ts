@@ -191,6 +191,11 @@ describe('crease-pattern view', () => {
     await expect.poll(() => t.page.locator('[data-testid="cp-highlight-edge"]').getAttribute('data-edge')).toBe(String(e));
     await t.page.mouse.click(third[0], third[1]);
     await expect.poll(() => box.getAttribute('data-edge')).toBe(String(e));
+
+    // The panel's checkbox closes the view, and the canvas takes the whole window again.
+    await t.page.locator('#leva__root input[id="crease pattern.cpView"]').evaluate((el) => (el as HTMLInputElement).click());
+    await expect.poll(() => t.page.locator('[data-testid="cp-view"]').count()).toBe(0);
+    await expect.poll(async () => (await t.page.locator('canvas').first().boundingBox())!.width).toBeCloseTo(1280, 0);
     expect(t.errors).toEqual([]);
   });
 });

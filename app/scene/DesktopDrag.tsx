@@ -62,18 +62,22 @@ export function DesktopDrag() {
       );
     };
 
+    let rect = el.getBoundingClientRect();
+    /** Reads the frame transform and the canvas box once for a batch of projectPrepared calls. */
+    const prepare = () => {
+      patternToWorld(simulation.currentModel!, toWorld, useOrigami.getState().placement);
+      rect = el.getBoundingClientRect();
+    };
     /** Screen position (CSS px, relative to the page) of a point in the pattern frame, into out[at], out[at + 1]. */
-    const projectTo = (p: readonly number[], out: Float64Array | number[], at: number): void => {
-      const model = simulation.currentModel!;
-      patternToWorld(model, toWorld, useOrigami.getState().placement);
+    const projectPrepared = (p: readonly number[], out: Float64Array | number[], at: number): void => {
       v.set(p[0], p[1], p[2]).applyMatrix4(toWorld).project(camera);
-      const r = el.getBoundingClientRect();
-      out[at] = r.left + ((v.x + 1) / 2) * r.width;
-      out[at + 1] = r.top + ((1 - v.y) / 2) * r.height;
+      out[at] = rect.left + ((v.x + 1) / 2) * rect.width;
+      out[at + 1] = rect.top + ((1 - v.y) / 2) * rect.height;
     };
     const project = (p: readonly number[]): [number, number] => {
       const out: [number, number] = [0, 0];
-      projectTo(p, out, 0);
+      prepare();
+      projectPrepared(p, out, 0);
       return out;
     };
 
@@ -83,7 +87,8 @@ export function DesktopDrag() {
       const pattern = useOrigami.getState().current?.pattern;
       if (!hl.viewOpen || !cache || cacheModel !== simulation.currentModel || !pattern) return;
       if (screen.length < 2 * cache.length) screen = new Float64Array(2 * cache.length);
-      for (let i = 0; i < cache.length; i++) projectTo(cache[i], screen, 2 * i);
+      prepare();
+      for (let i = 0; i < cache.length; i++) projectPrepared(cache[i], screen, 2 * i);
       const hit = pickNearest(screen, cache.length, pattern.edges_vertices, e.clientX, e.clientY, PICK_RADIUS_PX, EDGE_HOVER_PX);
       if (hit) hl.setHover({ ...hit, from: '3d' });
       else hl.clearHover('3d');

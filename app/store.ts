@@ -20,9 +20,23 @@ export interface LoadedPattern {
   warnings: string[];
 }
 
+/** Self-contact (app/model/contact.ts): the paper never passes through itself. */
+export interface ContactSetting {
+  enabled: boolean;
+  /** Paper thickness as a fraction of the sheet's largest side (the solver's internal unit). */
+  thickness: number;
+}
+
+/** Contact off; when on, 0.5 % of the sheet (0.75 mm on a 15 cm square). */
+export const DEFAULT_CONTACT: Readonly<ContactSetting> = Object.freeze({ enabled: false, thickness: 0.005 });
+
+/** The thickness range the panel and the API accept: below 1e-4 the step bound crawls, above 5 % it is a board. */
+export const THICKNESS_RANGE: readonly [number, number] = [1e-4, 0.05];
+
 export interface OrigamiState {
   foldPercent: number;
   params: SolverParams;
+  contact: ContactSetting;
   paused: boolean;
   solver: SolverChoice;
   strain: boolean;
@@ -38,6 +52,8 @@ export interface OrigamiState {
 
   setFoldPercent(p: number): void;
   setParams(p: Partial<SolverParams>): void;
+  /** Throws (naming the field) on a non-boolean `enabled` or a thickness outside THICKNESS_RANGE. */
+  setContact(c: Partial<ContactSetting>): void;
   setPaused(paused: boolean): void;
   setSolver(s: SolverChoice): void;
   setStrain(on: boolean): void;
@@ -87,6 +103,7 @@ export function clampFoldPercent(p: number): number {
 export const useOrigami = create<OrigamiState>()((set, get) => ({
   foldPercent: 0,
   params: { ...APP_DEFAULT_PARAMS },
+  contact: { ...DEFAULT_CONTACT },
   paused: false,
   // The explicit scheme stays the default: it animates (the fold, pulls and XR grabs move as a sheet would), and
   // with ζ 0.1 it settles the 10×10 Miura in ~7.5k steps (~40 frames at 200 steps a frame). FIRE settles in
@@ -104,6 +121,16 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
     if (v !== get().foldPercent) set({ foldPercent: v });
   },
   setParams: (p) => set({ params: { ...get().params, ...p } }),
+  setContact: (c) => {
+    const next = { ...get().contact, ...c };
+    if (typeof next.enabled !== 'boolean') throw new Error(`contact.enabled must be true or false, got ${JSON.stringify(next.enabled)}`);
+    const [lo, hi] = THICKNESS_RANGE;
+    if (!(typeof next.thickness === 'number' && next.thickness >= lo && next.thickness <= hi)) {
+      throw new Error(`contact.thickness must be a fraction of the sheet in ${lo} … ${hi}, got ${JSON.stringify(next.thickness)}`);
+    }
+    const cur = get().contact;
+    if (next.enabled !== cur.enabled || next.thickness !== cur.thickness) set({ contact: next });
+  },
   setPaused: (paused) => {
     if (paused !== get().paused) set({ paused });
   },

@@ -10,7 +10,7 @@ import type { SimStats, Simulation } from '../scene/simulation';
 import { sheetWorldMatrix } from '../xr/modelTransform';
 import { xrRuntime, type XrStats } from '../xr/xrRuntime';
 import { SOLVERS } from '../scene/deps';
-import { useOrigami, type SolverChoice } from '../store';
+import { useOrigami, type ContactSetting, type SolverChoice } from '../store';
 import {
   ALLOW_META_NAME,
   ALLOW_URL_PARAM,
@@ -55,6 +55,8 @@ export interface OrigamiApi {
   /** Extras for tests and tools: which solver runs (the model restarts from rest), strain colouring. */
   setSolver(solver: SolverChoice): Promise<void>;
   setStrain(on: boolean): Promise<void>;
+  /** Self-contact on/off and the paper thickness (fraction of the sheet's largest side); resolves to the setting. */
+  setContact(c: Partial<ContactSetting>): Promise<ContactSetting>;
   setStepsPerFrame(n: number): Promise<void>;
   /** Page coordinates (CSS px) of a vertex in the desktop view, from positions last read for picking. */
   screenPoint(vertex: number): Promise<[number, number]>;
@@ -141,6 +143,18 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     },
     async setStrain(on) {
       useOrigami.getState().setStrain(Boolean(on));
+    },
+    async setContact(c) {
+      if (typeof c !== 'object' || c === null) throw new Error('setContact: expected an object like { enabled: true, thickness: 0.005 }');
+      const unknown = Object.keys(c).filter((k) => k !== 'enabled' && k !== 'thickness');
+      if (unknown.length > 0) throw new Error(`setContact: unknown key ${unknown.map((k) => JSON.stringify(k)).join(', ')}; known: enabled, thickness`);
+      try {
+        useOrigami.getState().setContact(c);
+      } catch (e) {
+        throw new Error(`setContact: ${(e as Error).message}`);
+      }
+      sim.syncSolver(); // a GPU choice has become its CPU counterpart: the next call talks to it
+      return { ...useOrigami.getState().contact };
     },
     async setStepsPerFrame(n) {
       if (typeof n !== 'number' || !Number.isFinite(n) || n < 0 || n > MAX_STEPS_PER_FRAME) {

@@ -52,17 +52,24 @@ export interface SolverEntry {
   create: ((renderer: WebGLRenderer) => GpuSolverLike) | null;
   /** A CPU solver run in a Web Worker (create is null), of this kind: the main thread only uploads its positions. */
   worker?: WorkerKind;
+  /** The solver has no self-contact term: with contact on, the app runs this one (same method, on the CPU) instead. */
+  withContact?: SolverChoice;
 }
 
 /** Every solver the app can run, in menu order; the first is the default. Adding one is one line here. */
 export const SOLVERS: readonly SolverEntry[] = [
-  { id: 'gpu', label: 'GPU explicit (paper)', create: (r) => new GpuSolver(r) },
-  { id: 'gpu-fire', label: 'GPU FIRE (static, fast)', create: (r) => new GpuFireSolver(r) },
-  { id: 'gpu-heavy-ball', label: 'GPU heavy ball (static)', create: (r) => new GpuHeavyBallSolver(r) },
+  { id: 'gpu', label: 'GPU explicit (paper)', create: (r) => new GpuSolver(r), withContact: 'cpu-worker' },
+  { id: 'gpu-fire', label: 'GPU FIRE (static, fast)', create: (r) => new GpuFireSolver(r), withContact: 'cpu-fire-worker' },
+  { id: 'gpu-heavy-ball', label: 'GPU heavy ball (static)', create: (r) => new GpuHeavyBallSolver(r), withContact: 'cpu-fire-worker' },
   { id: 'cpu', label: 'CPU explicit (float64)', create: null },
   { id: 'cpu-worker', label: 'CPU explicit, worker (float64)', create: null, worker: 'explicit' },
   { id: 'cpu-fire-worker', label: 'CPU FIRE, worker (static, fast)', create: null, worker: 'fire' },
 ];
+
+/** The solver to run for `id` when self-contact is on: itself, or its CPU counterpart (the GPU has no contact yet). */
+export function contactSolverFor(id: SolverChoice): SolverChoice {
+  return SOLVERS.find((e) => e.id === id)?.withContact ?? id;
+}
 
 export const EXAMPLES: readonly ExampleEntry[] = CATALOGUE;
 export const DEFAULT_EXAMPLE_ID: string | undefined = CATALOGUE.length > 0 ? DEFAULT_ID : undefined;

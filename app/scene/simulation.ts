@@ -8,7 +8,7 @@ import type { ImportSettings } from '../fold/import';
 import type { PatternFormat } from '../fold/types';
 import type { PositionSource } from '../gpgpu/types';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
-import { useOrigami, type SolverChoice } from '../store';
+import { useOrigami, type ContactSetting, type SolverChoice } from '../store';
 import { beamStrain } from '../model/metrics';
 import { blowUpBound, extentOf, firstOutOfBound } from '../model/blowUp';
 import { CpuPositionSource } from './cpuPositionSource';
@@ -19,6 +19,7 @@ import type { CreasePattern } from '../fold/types';
 import { createImportClient, ImportCancelled, type ImportJob } from '../worker/importClient';
 import { importAndCompile } from '../worker/importProtocol';
 import {
+  contactSolverFor,
   createCpuSolver,
   createCpuWorkerSolver,
   hasGpuSolver,
@@ -63,6 +64,11 @@ export interface SimStats {
   warnings: string[];
   /** GPU solver only: NaN/blow-up checks and recoveries (see app/gpgpu/HealthMonitor.ts). */
   health?: unknown;
+  /**
+   * Self-contact: the setting (thickness as a fraction of the sheet's largest side) and, while on, the pairs within
+   * the thickness and the smallest gap among the listed pairs (pattern units) at the solver's newest state.
+   */
+  contact: { enabled: boolean; thickness: number; contacts: number | null; minGap: number | null };
   /** The model is at rest (two rest checks in a row, app/scene/sleep.ts): no solver steps, frames only on change. */
   asleep: boolean;
   /** Solver steps (frame loop and step() alike) in the last second; 0 while asleep or paused. */
@@ -127,6 +133,7 @@ export class Simulation {
   // What the solver was last told, to forward only changes.
   private appliedFold = NaN;
   private appliedParams: SolverParams | null = null;
+  private appliedContact: ContactSetting | null = null;
   private appliedStrain = false;
 
   private uploadPending = false;
@@ -171,6 +178,12 @@ export class Simulation {
   constructor() {
     // Every settings change wakes the solver or at least asks for a frame, even while the loop is stopped.
     useOrigami.subscribe((next, prev) => {
+      // Self-contact runs on the CPU solvers only: with it on, a GPU choice becomes its CPU counterpart.
+      const via = next.contact.enabled ? contactSolverFor(next.solver) : next.solver;
+      if (via !== next.solver) {
+        next.setSolver(via);
+        return;
+      }
       const change = settingsChange(prev, next);
       if (change === 'render') this.requestRender();
       else if (change) this.wake(change);
@@ -512,6 +525,7 @@ export class Simulation {
       lastError: s.lastError,
       warnings: s.current?.warnings ?? [],
       ...(this.gpu && m ? { health: { ...this.gpu.health } } : {}),
+      contact: this.contactFigures(s.contact),
       asleep: this.sleep.asleep,
       stepsLastSecond: this.stepCounter.total(now),
       framesLastSecond: this.frameCounter.total(now),
@@ -528,6 +542,18 @@ export class Simulation {
         lastWake: this.sleep.lastWake,
         wakes: this.sleep.wakes,
       },
+    };
+  }
+
+  /** stats().contact: the setting, and with it on the solver's counts (minGap in pattern units; null before a step). */
+  private contactFigures(c: ContactSetting): SimStats['contact'] {
+    const counts = c.enabled ? this.solver?.contactStats : null;
+    const scale = this.model?.scale ?? 1;
+    return {
+      enabled: c.enabled,
+      thickness: c.thickness,
+      contacts: counts ? counts.contacts : null,
+      minGap: counts && Number.isFinite(counts.minGap) ? counts.minGap * scale : null,
     };
   }
 
@@ -649,6 +675,7 @@ export class Simulation {
     this.haltsSeen = this.gpu ? this.gpu.health.halts : 0;
     this.appliedFold = NaN;
     this.appliedParams = null;
+    this.appliedContact = null;
     this.appliedStrain = false;
     this.pinsDirty = true;
     this.sync();
@@ -663,6 +690,10 @@ export class Simulation {
       solver.setParams(s.params);
       this.appliedParams = s.params;
       if (this.model) this.sleep.thresholds = restThresholds(this.model, s.params, { float32: this.gpu !== null });
+    }
+    if (s.contact !== this.appliedContact) {
+      solver.setContact?.(s.contact.enabled ? { thickness: s.contact.thickness } : null);
+      this.appliedContact = s.contact;
     }
     if (s.foldPercent !== this.appliedFold) {
       solver.setFoldPercent(s.foldPercent);

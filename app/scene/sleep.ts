@@ -95,6 +95,7 @@ export type WakeReason =
   | 'solver'
   | 'fold'
   | 'params'
+  | 'contact'
   | 'pins'
   | 'step'
   | 'resume'
@@ -104,6 +105,7 @@ export type WakeReason =
 export interface SceneSettings {
   foldPercent: number;
   params: unknown;
+  contact?: unknown;
   paused: boolean;
   solver: string;
   strain: boolean;
@@ -118,6 +120,7 @@ export function settingsChange(prev: SceneSettings, next: SceneSettings): WakeRe
   if (next.solver !== prev.solver) return 'solver';
   if (next.foldPercent !== prev.foldPercent) return 'fold';
   if (next.params !== prev.params) return 'params';
+  if (next.contact !== prev.contact) return 'contact';
   if (prev.paused && !next.paused) return 'resume';
   if (next.strain !== prev.strain || next.paused !== prev.paused || next.stepsPerFrame !== prev.stepsPerFrame) return 'render';
   return null;

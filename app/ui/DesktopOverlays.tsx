@@ -1,6 +1,6 @@
 // The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
 // loaded example's credit, the paste dialog and example picker, the export-options and record panels, and the
-// panel's 'view' folder (ViewPanel).
+// panel's 'view' and 'contact' folders (ViewPanel, ContactPanel).
 import { loadExampleById } from '../scene/loadExample';
 import { StrainLegend } from '../scene/StrainLegend';
 import { ExampleCredit, ExamplePicker } from './ExamplePicker';
@@ -12,6 +12,7 @@ import { RecordPanel } from './record/RecordPanel';
 import { StatsOverlay } from './StatsOverlay';
 import { useView } from './viewStore';
 import { ViewPanel } from './ViewPanel';
+import { ContactPanel } from './ContactPanel';
 
 export function DesktopOverlays() {
   const pasteOpen = useView((s) => s.pasteOpen);
@@ -19,6 +20,7 @@ export function DesktopOverlays() {
   return (
     <>
       <ViewPanel />
+      <ContactPanel />
       <StatsOverlay />
       <StrainLegend />
       <ImportWarnings />

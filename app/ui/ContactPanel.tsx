@@ -1,0 +1,44 @@
+// The panel's 'contact' folder (its own leva hook): self-contact on/off and the paper thickness in % of the sheet's
+// largest side. Turning it on while a GPU solver runs moves the app to that solver's CPU counterpart (the GPU has no
+// contact term yet), and the stats overlay says why. Store changes made elsewhere (the API) are pushed back.
+import { useControls } from 'leva';
+import { useEffect } from 'react';
+import { contactSolverFor } from '../scene/deps';
+import { THICKNESS_RANGE, useOrigami } from '../store';
+import { useView } from './viewStore';
+
+export function ContactPanel() {
+  const c = useOrigami.getState().contact;
+  const [, set] = useControls('contact', () => ({
+    contactOn: {
+      label: 'self-contact',
+      value: c.enabled,
+      hint: 'the paper never passes through itself (CPU solvers)',
+      onChange: (x: boolean) => useOrigami.getState().setContact({ enabled: x }),
+    },
+    thickness: {
+      label: 'thickness %',
+      value: c.thickness * 100,
+      min: THICKNESS_RANGE[0] * 100,
+      max: THICKNESS_RANGE[1] * 100,
+      step: 0.01,
+      hint: "paper thickness, % of the sheet's largest side",
+      onChange: (x: number) => {
+        const t = x / 100;
+        if (t >= THICKNESS_RANGE[0] && t <= THICKNESS_RANGE[1]) useOrigami.getState().setContact({ thickness: t });
+      },
+    },
+  }), { collapsed: true });
+  useEffect(
+    () =>
+      useOrigami.subscribe((st, prev) => {
+        if (st.contact !== prev.contact) set({ contactOn: st.contact.enabled, thickness: st.contact.thickness * 100 });
+        // The switch the simulation made for contact (a GPU choice became its CPU counterpart): say so.
+        if (st.contact.enabled && st.solver !== prev.solver && contactSolverFor(prev.solver) === st.solver) {
+          useView.getState().setSolverHint({ solver: st.solver, text: 'self-contact runs on the CPU solvers: switched from the GPU' });
+        }
+      }),
+    [set],
+  );
+  return null;
+}

@@ -78,7 +78,7 @@ describe('self-contact in the app', () => {
     expect((await t.page.evaluate(() => window.origami!.stats())).contact.thickness).toBe(0.01);
     await t.page.evaluate(() => window.origami!.setContact({ enabled: true, thickness: 0.02 }));
     await t.page.locator('#leva__root').getByText('contact', { exact: true }).click();
-    await expect.poll(() => t.page.locator('#leva__root input[id="contact.thickness"]').inputValue(), { timeout: 10_000 }).toBe('2');
+    await expect.poll(async () => Number(await t.page.locator('#leva__root input[id="contact.thickness"]').inputValue()), { timeout: 10_000 }).toBe(2);
     expect(await t.page.locator('#leva__root input[id="contact.contactOn"]').isChecked()).toBe(true);
   }, 120_000);
 });

@@ -167,41 +167,39 @@ export class ContactTerm {
     const { faces, beams } = this.model;
     const alpha = this.scale;
     alpha.fill(1);
-    const len = (i: number) => Math.sqrt(delta[3 * i] * delta[3 * i] + delta[3 * i + 1] * delta[3 * i + 1] + delta[3 * i + 2] * delta[3 * i + 2]);
-    const cap = (i: number, s: number) => {
-      if (s < alpha[i]) alpha[i] = s;
-    };
     for (let k = 0; k < this.nPt; k++) {
       const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-      const reach = len(p) + Math.max(len(a), len(b), len(c));
+      const reach = stepLength(delta, p) + Math.max(stepLength(delta, a), stepLength(delta, b), stepLength(delta, c));
       const room = CLOSE_SHARE * this.ptGap[k];
-      if (reach > room) {
-        const s = room / reach;
-        cap(p, s); cap(a, s); cap(b, s); cap(c, s);
-      }
+      if (reach > room) this.capAll(room / reach, p, a, b, c);
     }
     for (let k = 0; k < this.nEe; k++) {
       const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      const reach = Math.max(len(p0), len(p1)) + Math.max(len(q0), len(q1));
+      const reach = Math.max(stepLength(delta, p0), stepLength(delta, p1)) + Math.max(stepLength(delta, q0), stepLength(delta, q1));
       const room = CLOSE_SHARE * this.eeGap[k];
-      if (reach > room) {
-        const s = room / reach;
-        cap(p0, s); cap(p1, s); cap(q0, s); cap(q1, s);
-      }
+      if (reach > room) this.capAll(room / reach, p0, p1, q0, q1);
     }
     const half = this.skin / 2;
     for (let i = 0; i < this.n; i++) {
       const o = 3 * i;
       const ex = x[o] - this.xBuild[o], ey = x[o + 1] - this.xBuild[o + 1], ez = x[o + 2] - this.xBuild[o + 2];
       const moved = Math.sqrt(ex * ex + ey * ey + ez * ez);
-      const step = alpha[i] * len(i);
-      if (moved + step > half) cap(i, Math.max(0, half - moved) / len(i));
+      const len = stepLength(delta, i);
+      if (moved + alpha[i] * len > half) alpha[i] = Math.min(alpha[i], Math.max(0, half - moved) / len);
       // Due for a rebuild once a node has used half its room: the next evaluation starts with a fresh list.
-      if (moved + alpha[i] * len(i) > half / 2) this.needBuild = true;
+      if (moved + alpha[i] * len > half / 2) this.needBuild = true;
     }
     return alpha;
+  }
+
+  private capAll(s: number, a: number, b: number, c: number, d: number): void {
+    const alpha = this.scale;
+    if (s < alpha[a]) alpha[a] = s;
+    if (s < alpha[b]) alpha[b] = s;
+    if (s < alpha[c]) alpha[c] = s;
+    if (s < alpha[d]) alpha[d] = s;
   }
 
   /** The list is rebuilt at the next evaluation (after positions were set from outside: reset, setState, pins). */
@@ -333,6 +331,11 @@ export class ContactTerm {
     this.ee[2 * this.nEe + 1] = e2;
     this.nEe++;
   }
+}
+
+function stepLength(delta: Float64Array, i: number): number {
+  const o = 3 * i;
+  return Math.sqrt(delta[o] * delta[o] + delta[o + 1] * delta[o + 1] + delta[o + 2] * delta[o + 2]);
 }
 
 function grow(a: Int32Array): Int32Array<ArrayBuffer> {

@@ -5,7 +5,7 @@ import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import { evaluate, type ForceEvaluator } from './forces.ts';
 import { dtRule, pullTimeStep, type DtRule } from './dt.ts';
 import { CpuSolverBase } from './cpuSolverBase.ts';
-import type { ContactTerm } from './contact.ts';
+import type { ContactOptions, ContactTerm } from './contact.ts';
 
 export class CpuSolver extends CpuSolverBase implements Solver {
   readonly name = 'cpu-explicit-f64';
@@ -17,6 +17,8 @@ export class CpuSolver extends CpuSolverBase implements Solver {
   /** The dt rule's model/params part (setParams); the pulls join it on setPins. */
   private rule: DtRule | null = null;
   private pins: readonly Pin[] = [];
+  /** The pins as given (setPins); `pins` is what applies (effectivePins). */
+  private given: readonly Pin[] = [];
 
   /** `evaluator`: the energy/force evaluation (the fast kernel; bench/experiments/cpuKernel.ts passes the reference for an A/B). */
   constructor(private readonly evaluator: ForceEvaluator = evaluate) {
@@ -52,14 +54,20 @@ export class CpuSolver extends CpuSolverBase implements Solver {
   }
 
   setPins(pins: readonly Pin[]): void {
+    this.given = pins.slice();
+    pins = this.effectivePins(pins);
     this.setPulls(pins);
     this.pins = pins.slice();
     if (this.rule && this.model) this.dt = pullTimeStep(this.rule, this.model, this.pins);
     const fixed = pins.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
     this.fixedNode = Int32Array.from(fixed, (p) => p.node);
     this.fixedTarget = Float64Array.from(fixed.flatMap((p) => [p.x, p.y, p.z]));
-    // With contact a pinned node travels to its target through the step bound (it stops at a surface); else at once.
-    if (!this.contact) this.applyFixedPins();
+    this.applyFixedPins();
+  }
+
+  override setContact(options: ContactOptions | null): void {
+    super.setContact(options);
+    this.setPins(this.given); // fixed pins become pulls, or back
   }
 
   step(n: number): void {
@@ -97,28 +105,17 @@ export class CpuSolver extends CpuSolverBase implements Solver {
     }
   }
 
-  /** The same kick, then the drift through the contact bound; pinned nodes move toward their targets through it too. */
+  /** The same kick, then the drift through the contact bound (with contact on there are no fixed pins: pulls). */
   private contactStep(contact: ContactTerm): void {
     const m = this.model as OrigamiModel;
-    const { x, v, f, dt, delta } = this;
+    const { v, f, dt, delta } = this;
     for (let node = 0; node < m.nodeCount; node++) {
       const w = dt / m.nodeMass[node];
       const o = 3 * node;
       v[o] += w * f[o]; v[o + 1] += w * f[o + 1]; v[o + 2] += w * f[o + 2];
       delta[o] = dt * v[o]; delta[o + 1] = dt * v[o + 1]; delta[o + 2] = dt * v[o + 2];
     }
-    for (let t = 0; t < this.fixedNode.length; t++) {
-      const o = 3 * this.fixedNode[t];
-      for (let d = 0; d < 3; d++) {
-        v[o + d] = 0;
-        delta[o + d] = this.fixedTarget[3 * t + d] - x[o + d];
-      }
-    }
     this.advanceWithContact(contact);
-    for (let t = 0; t < this.fixedNode.length; t++) {
-      const o = 3 * this.fixedNode[t];
-      v[o] = v[o + 1] = v[o + 2] = 0;
-    }
   }
 
   reset(): void {

@@ -42,6 +42,19 @@ export abstract class CpuSolverBase {
     this.rebuildContact();
   }
 
+  /**
+   * The pins as the solver applies them: as given, or with contact on, each fixed pin as a pull as stiff as the
+   * stiffest bar. A fixed pin would move its node to the target whatever is in the way; a pull lets the contact
+   * barrier hold the node at the surface (a hand pressing it into the paper), and the dt rule already covers it.
+   */
+  protected effectivePins(pins: readonly Pin[]): readonly Pin[] {
+    const m = this.model;
+    if (!this.contact || !m) return pins;
+    let k = 0;
+    for (let b = 0; b < m.beamCount; b++) k = Math.max(k, this.params.EA / m.beamRestLength[b]);
+    return pins.map((p) => (Number.isFinite(p.stiffness ?? Infinity) ? p : { ...p, stiffness: k }));
+  }
+
   /** Contact counts of the last step; null while contact is off. */
   get contactStats(): Readonly<ContactStats> | null {
     return this.contact?.stats ?? null;

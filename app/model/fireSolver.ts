@@ -16,6 +16,7 @@
 // momentum belongs to the old energy landscape; keeping it overshoots the new minimum.
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import { evaluate } from './forces.ts';
+import type { ContactOptions } from './contact.ts';
 import { CpuSolverBase } from './cpuSolverBase.ts';
 import { gershgorinMasses } from './nodeMasses.ts';
 import { residual } from './metrics.ts';
@@ -192,7 +193,7 @@ export class FireSolver extends CpuSolverBase implements Solver {
   /** Relative residual at the current positions (metrics.ts `residual`). */
   residualNow() {
     const m = this.model as OrigamiModel;
-    return residual(m, this.params, this.foldFraction, this.x, { state: this.state, pins: this.pins });
+    return residual(m, this.params, this.foldFraction, this.x, { state: this.state, pins: this.effectivePins(this.pins) });
   }
 
   protected restart(): void {
@@ -312,7 +313,14 @@ export class FireSolver extends CpuSolverBase implements Solver {
   protected updateMasses(): void {
     const m = this.model;
     if (!m) return;
-    gershgorinMasses(m, this.params, m.restPositions, this.pins, this.mass);
+    gershgorinMasses(m, this.params, m.restPositions, this.effectivePins(this.pins), this.mass);
+  }
+
+  override setContact(options: ContactOptions | null): void {
+    super.setContact(options);
+    this.setPinsNow(this.pins); // fixed pins become pulls, or back
+    this.updateMasses();
+    this.restart();
   }
 
   protected setPinsNow(pins: readonly Pin[]): void {
@@ -323,9 +331,10 @@ export class FireSolver extends CpuSolverBase implements Solver {
         Number.isFinite(p.x) && Number.isFinite(p.y) && Number.isFinite(p.z) && !((p.stiffness ?? Infinity) < 0),
     );
     this.pins = pins.map((p) => ({ ...p }));
-    this.setPulls(ok);
+    const applied = this.effectivePins(ok);
+    this.setPulls(applied);
     this.fixed.fill(0);
-    this.fixedPins = ok.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
+    this.fixedPins = applied.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
     for (const p of this.fixedPins) this.fixed[p.node] = 1;
     this.applyFixedPins();
   }

@@ -1,8 +1,8 @@
 // Exact test of a triangulated surface for self-intersection: the judge of the contact term's tests and the
-// check behind a folded FOLD's `nonSelfIntersecting` attribute. Triangles that share a vertex are neighbours and
-// never count. Two triangles intersect when their interiors share a point: an edge of one passes through the other's
-// interior, or both lie in one plane and overlap there (two layers of paper in the same place). Touching is not an
-// intersection. Orientation signs are exact: a float64 determinant with a forward error bound, and exact BigInt
+// check behind a folded FOLD's `nonSelfIntersecting` attribute. Two triangles intersect when their interiors share a
+// point: an edge of one passes through the other's interior, or, sharing no vertex, both lie in one plane and overlap
+// there (two layers of paper in the same place). Touching is not an intersection; triangles that share a vertex or an
+// edge are judged as trianglesIntersect says. Orientation signs are exact: a float64 determinant with a forward error bound, and exact BigInt
 // arithmetic on the float64 inputs when the bound cannot decide.
 
 const EPS = 2 ** -53;
@@ -89,8 +89,27 @@ function coplanarOverlap(x: Float64Array, t1: ArrayLike<number>, t2: ArrayLike<n
   return !separates(t1, t2) && !separates(t2, t1);
 }
 
-/** Whether two triangles (vertex index triples) that share no vertex intersect (header comment). */
+/**
+ * Whether two triangles (vertex index triples) intersect (header comment). Sharing an edge, they are neighbours across
+ * a crease: never. Sharing one vertex, they intersect when the edge of either opposite that vertex crosses the other:
+ * an edge from the shared vertex can meet the other triangle only at that vertex unless the two are coplanar, and
+ * coplanar neighbours that overlap are a flat fold at zero thickness, not a crossing.
+ */
 export function trianglesIntersect(x: Float64Array, t1: ArrayLike<number>, t2: ArrayLike<number>): boolean {
+  let shared = 0, v = -1;
+  for (let i = 0; i < 3; i++) {
+    for (let j = 0; j < 3; j++) {
+      if (t1[i] === t2[j]) {
+        shared++;
+        v = t1[i];
+      }
+    }
+  }
+  if (shared >= 2) return false;
+  if (shared === 1) {
+    const [a, b] = opposite(t1, v), [c, d] = opposite(t2, v);
+    return segmentCrossesTriangle(x, a, b, t2[0], t2[1], t2[2]) || segmentCrossesTriangle(x, c, d, t1[0], t1[1], t1[2]);
+  }
   if (orient3d(x, t1[0], t1[1], t1[2], t2[0]) === 0 && orient3d(x, t1[0], t1[1], t1[2], t2[1]) === 0 && orient3d(x, t1[0], t1[1], t1[2], t2[2]) === 0) {
     return coplanarOverlap(x, t1, t2);
   }
@@ -101,9 +120,14 @@ export function trianglesIntersect(x: Float64Array, t1: ArrayLike<number>, t2: A
   return false;
 }
 
+/** The two corners of triangle t other than v. */
+function opposite(t: ArrayLike<number>, v: number): [number, number] {
+  return t[0] === v ? [t[1], t[2]] : t[1] === v ? [t[2], t[0]] : [t[0], t[1]];
+}
+
 /**
- * Pairs of triangles (indices into `faces`, three vertex indices each) that intersect at positions x, not counting
- * neighbours; stops once `limit` pairs are found. Sweep over x-sorted bounding boxes, then the exact test.
+ * Pairs of triangles (indices into `faces`, three vertex indices each) that intersect at positions x; stops once
+ * `limit` pairs are found. Sweep over x-sorted bounding boxes, then the exact test.
  */
 export function intersectingPairs(x: Float64Array, faces: ArrayLike<number>, limit = Infinity): [number, number][] {
   const nf = Math.floor(faces.length / 3);
@@ -134,7 +158,6 @@ export function intersectingPairs(x: Float64Array, faces: ArrayLike<number>, lim
         t1[k] = faces[3 * a + k];
         t2[k] = faces[3 * b + k];
       }
-      if (t1.some((v) => t2.includes(v))) continue;
       if (trianglesIntersect(x, t1, t2)) {
         out.push(a < b ? [a, b] : [b, a]);
         if (out.length >= limit) break;

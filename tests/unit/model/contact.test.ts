@@ -244,6 +244,19 @@ describe('exact triangle–triangle judge', () => {
     }
   });
 
+  it('triangles sharing a vertex: the edge opposite it crossing the other counts; sharing an edge never does', () => {
+    const x = Float64Array.from([
+      0, 0, 0, 1, 0, 0, 0, 1, 0, // 0 1 2: in z = 0
+      0.3, 0.3, -1, 0.3, 0.3, 1, // 3 4: with 0, a triangle whose edge 3-4 pierces 0-1-2
+      1, 1, 1, 1, 1, 2, // 5 6: with 0, a triangle well clear of 0-1-2
+      0.5, 0.5, 0, // 7: with 1, 2 the flat neighbour across edge 1-2, folded onto 0-1-2 below
+    ]);
+    x[3 * 7] = 0.2; x[3 * 7 + 1] = 0.2; // folded through 180° onto the first triangle: coplanar, sharing an edge
+    const faces = Uint32Array.from([0, 1, 2, 0, 3, 4, 0, 5, 6, 1, 2, 7]);
+    // 1-2-3 pierces 0-1-2 through its edge 3-4, and also 1-2-7: (0.3, 0.3) lies inside (1, 0), (0, 1), (0.2, 0.2).
+    expect(intersectingPairs(x, faces)).toEqual([[0, 1], [1, 3]]);
+  });
+
   it('finds a crossing pair and a coplanar overlapping pair, and ignores separated ones', () => {
     const tri = (pts: number[][]) => pts.flat();
     const x = Float64Array.from([
@@ -275,5 +288,57 @@ describe('contact off', () => {
       toggled.step(500);
       expect(Array.from(toggled.positions)).toEqual(Array.from(plain.positions));
     }
+  });
+});
+
+describe('a pinned node pressed into the paper', () => {
+  // The 4 × 4 sheet: its lower half (y ≤ 0) held by pins, the upper half stood up at 50 % (90°); a hand then presses
+  // the upper half's middle edge node down through the lower half, 0.3 from the crease, and lifts it off again.
+  const t = 0.02;
+  const model = compileModel(creasedSheet(4, 4, 180));
+  const rest = model.restPositions;
+  const pinAt = (node: number, p: number[]) => ({ node, x: p[0], y: p[1], z: p[2] });
+  const lower = Array.from({ length: model.nodeCount }, (_, v) => v)
+    .filter((v) => rest[3 * v + 1] <= 1e-9)
+    .map((v) => pinAt(v, [rest[3 * v], rest[3 * v + 1], rest[3 * v + 2]]));
+  // The node in the middle of the far edge (internal frame: the sheet is centred, its far edge at y = 0.5).
+  const node = Array.from({ length: model.nodeCount }, (_, v) => v).find((v) => Math.abs(rest[3 * v]) < 1e-9 && Math.abs(rest[3 * v + 1] - 0.5) < 1e-9)!;
+  const lowerFaces = Array.from({ length: model.faceCount }, (_, f) => f).filter((f) => [0, 1, 2].every((k) => rest[3 * model.faces[3 * f + k] + 1] <= 1e-9));
+  const below = [0, -0.3, -0.1], above = [0, -0.3, 0.2];
+  const run = (contact: boolean) => {
+    const s = new CpuSolver();
+    s.load(model);
+    if (contact) s.setContact({ thickness: t });
+    s.setPins(lower);
+    s.setFoldPercent(50);
+    s.step(5000);
+    s.setPins([...lower, pinAt(node, below)]);
+    s.step(3000);
+    const pressed = Float64Array.from(s.positions);
+    s.setPins([...lower, pinAt(node, above)]);
+    s.step(3000);
+    return { pressed, lifted: Float64Array.from(s.positions) };
+  };
+  /** Distance from the pressed node to the lower half as it is (held by pulls, it gives a little under the press). */
+  const gapToLower = (x: Float64Array) => {
+    const w = new Float64Array(3);
+    return Math.min(...lowerFaces.map((f) => Math.sqrt(pointTriangle(x, node, model.faces[3 * f], model.faces[3 * f + 1], model.faces[3 * f + 2], w))));
+  };
+
+  it('with contact stops at the surface and lifts off again', () => {
+    const r = run(true);
+    expect(intersectingPairs(r.pressed, model.faces)).toEqual([]);
+    // Still on the upper side of the lower half, within the thickness of it (the barrier holds it there).
+    expect(gapToLower(r.pressed)).toBeGreaterThan(0);
+    expect(gapToLower(r.pressed)).toBeLessThan(t);
+    expect(Math.hypot(...[0, 1, 2].map((k) => r.pressed[3 * node + k] - below[k]))).toBeGreaterThan(0.05);
+    // Lifted, it follows the hand up again: most of the 0.3 rise.
+    expect(r.lifted[3 * node + 2] - r.pressed[3 * node + 2]).toBeGreaterThan(0.2);
+  });
+
+  it('without contact goes straight through', () => {
+    const r = run(false);
+    for (let k = 0; k < 3; k++) expect(Math.abs(r.pressed[3 * node + k] - below[k])).toBeLessThan(1e-12);
+    expect(intersectingPairs(r.pressed, model.faces).length).toBeGreaterThan(0);
   });
 });

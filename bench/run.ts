@@ -426,6 +426,9 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   L.push("The explicit (animation) mode's damping, ζ 0.45 to 0.02 on the 10×10 Miura and the crane, and the app's default:");
   L.push('[DAMPING.md](DAMPING.md) (`npx tsx bench/dampingSweep.ts`).');
   L.push('');
+  L.push('Self-contact: what it costs per step against contact off (box pleat, 50×50 Miura) and the intersecting pairs it');
+  L.push('removes while folding: [CONTACT.md](CONTACT.md) (`npx tsx bench/contact.ts`).');
+  L.push('');
   for (const [name, results] of groups) {
     const first = results[0];
     L.push(`## ${name}`, '');

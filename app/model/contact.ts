@@ -26,8 +26,14 @@ export interface ContactStats {
 export const REST_NEIGHBOUR_THICKNESSES = 1.5;
 /** A step may close at most this share of a pair's gap (conservative advancement). */
 const CLOSE_SHARE = 0.9;
-/** The pair list's skin, in thicknesses: pairs within t + skin are listed; nodes may move skin/2 between builds. */
+/**
+ * The pair list's skin: pairs within t + skin are listed, and nodes may move skin/2 between builds. At least t, and at
+ * least half the mean bar length: a thin sheet of coarse triangles then rebuilds rarely while it folds.
+ */
 const SKIN_THICKNESSES = 1;
+const SKIN_BARS = 0.5;
+/** Grid cell size, in mean bar lengths (at least t + skin): a triangle or bar then spans about two cells a side. */
+const CELL_BARS = 1;
 
 /**
  * Barrier b(d) = −κ (d − t)² ln(d / t) for 0 < d < t, 0 beyond (C² at t, unbounded as d → 0, as in IPC).
@@ -72,6 +78,7 @@ export class ContactTerm {
   private readonly rep = new Float64Array(1);
   private readonly halfMaxEdge: number;
   private readonly box = new Int32Array(6);
+  private readonly bounds = new Float64Array(6);
   private readonly fillCursor: Int32Array;
   readonly stats: ContactStats = { contacts: 0, minGap: Infinity, candidates: 0, rebuilds: 0 };
 
@@ -84,16 +91,16 @@ export class ContactTerm {
     this.model = model;
     this.n = model.nodeCount;
     this.thickness = opts.thickness;
-    this.skin = SKIN_THICKNESSES * opts.thickness;
     let sum = 0, maxLen = 0;
     for (let b = 0; b < model.beamCount; b++) {
       sum += model.beamRestLength[b];
       maxLen = Math.max(maxLen, model.beamRestLength[b]);
     }
     const mean = model.beamCount > 0 ? sum / model.beamCount : 1;
+    this.skin = Math.max(SKIN_THICKNESSES * opts.thickness, SKIN_BARS * mean);
     this.kappa = (stiffness * EA) / mean;
     this.halfMaxEdge = maxLen / 2;
-    this.h = Math.max(this.thickness + this.skin, mean);
+    this.h = Math.max(this.thickness + this.skin, CELL_BARS * mean);
     this.tableSize = Math.max(16, 2 * Math.max(this.n, model.beamCount));
     this.xBuild = new Float64Array(3 * this.n);
     this.cell = new Int32Array(3 * this.n);
@@ -227,6 +234,7 @@ export class ContactTerm {
     for (let tri = 0; tri < m.faceCount; tri++) {
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
       this.boxOf(x, a, b, c, r);
+      this.boundsOf(x, a, b, c, r);
       const box = this.box;
       for (let cx = box[0]; cx <= box[3]; cx++) {
         for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.nodesNearTriangle(x, tri, cx, cy, cz, r);
@@ -242,6 +250,7 @@ export class ContactTerm {
     for (let e1 = 0; e1 < ne; e1++) {
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
       this.boxOf(x, p0, p1, p1, r + this.halfMaxEdge);
+      this.boundsOf(x, p0, p1, p1, r);
       const box = this.box;
       for (let cx = box[0]; cx <= box[3]; cx++) {
         for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.edgesNearEdge(x, e1, cx, cy, cz, r);
@@ -263,6 +272,9 @@ export class ContactTerm {
       // Hash collisions share a bucket: only the nodes of this very cell (each node is then seen once).
       if (this.cell[3 * p] !== cx || this.cell[3 * p + 1] !== cy || this.cell[3 * p + 2] !== cz) continue;
       if (p === a || p === b || p === c) continue;
+      const lo = this.bounds;
+      const px = x[3 * p], py = x[3 * p + 1], pz = x[3 * p + 2];
+      if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) continue;
       if (pointTriangle(x, p, a, b, c, this.w) > r * r) continue;
       if (pointTriangle(rest, p, a, b, c, this.w) < exclude * exclude) continue;
       this.pushPt(p, tri);
@@ -281,6 +293,14 @@ export class ContactTerm {
       if (this.edgeCell[3 * e2] !== cx || this.edgeCell[3 * e2 + 1] !== cy || this.edgeCell[3 * e2 + 2] !== cz) continue;
       const q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
       if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) continue;
+      // Boxes first: the other edge's box must meet this one's grown by r.
+      const lo = this.bounds;
+      let apart = false;
+      for (let k = 0; k < 3 && !apart; k++) {
+        const u = x[3 * q0 + k], v = x[3 * q1 + k];
+        apart = Math.max(u, v) < lo[k] || Math.min(u, v) > lo[3 + k];
+      }
+      if (apart) continue;
       if (segmentSegment(x, p0, p1, q0, q1, this.w) > r * r) continue;
       if (segmentSegment(rest, p0, p1, q0, q1, this.w) < exclude * exclude) continue;
       this.pushEe(e1, e2);
@@ -301,6 +321,15 @@ export class ContactTerm {
     const fill = this.fillCursor;
     fill.set(start.subarray(0, this.tableSize));
     for (let i = 0; i < count; i++) items[fill[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2])]++] = i;
+  }
+
+  /** The box around nodes a, b, c grown by `pad`, into this.bounds (lo xyz, hi xyz). */
+  private boundsOf(x: Float64Array, a: number, b: number, c: number, pad: number): void {
+    for (let axis = 0; axis < 3; axis++) {
+      const va = x[3 * a + axis], vb = x[3 * b + axis], vc = x[3 * c + axis];
+      this.bounds[axis] = Math.min(va, vb, vc) - pad;
+      this.bounds[3 + axis] = Math.max(va, vb, vc) + pad;
+    }
   }
 
   /** Cell range of the box around nodes a, b, c grown by `pad`, into this.box (lo xyz, hi xyz). */

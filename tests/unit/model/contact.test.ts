@@ -146,11 +146,14 @@ describe('contact energy', () => {
     const model = compileModel(creasedSheet(4, 4, 180));
     const t = 0.05;
     const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
-    // At rest the sheet is flat: every listed pair is at least 1.5 t apart (nodes 0.25 apart: none within reach).
-    term.addForces(Float64Array.from(model.restPositions), new Float64Array(3 * model.nodeCount));
+    // At rest the sheet is flat: every listed pair is at least 1.5 t apart, so none is in contact and the rest state
+    // carries no contact force.
+    const f = new Float64Array(3 * model.nodeCount);
+    expect(term.addForces(Float64Array.from(model.restPositions), f)).toBe(0);
     expect(REST_NEIGHBOUR_THICKNESSES).toBe(1.5);
     expect(term.stats.contacts).toBe(0);
-    expect(term.stats.minGap).toBe(Infinity);
+    expect(term.stats.minGap).toBeGreaterThanOrEqual(1.5 * t);
+    expect(f.every((v) => v === 0)).toBe(true);
   });
 });
 

@@ -1,0 +1,136 @@
+// `npx tsx bench/contact.ts [--quick]`: what self-contact costs and what it buys, on the float64 CPU solver in node.
+// Cost: ms per explicit step with contact off and on, interleaved in one run, on the original app's box pleat
+// (2,704 nodes) and a 50 × 50 Miura, each folded to 50 % first. Effect: intersecting triangle pairs (the exact test)
+// against fold percent, folded from flat to 100 %, with and without contact. Writes bench/results/contact.json,
+// bench/results/contact-pairs.svg and docs/CONTACT.md.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { cpus, loadavg } from 'node:os';
+import { importPattern } from '../app/fold/import.ts';
+import { compileModel } from '../app/model/compile.ts';
+import { CpuSolver } from '../app/model/cpuSolver.ts';
+import { intersectingPairs } from '../app/model/selfIntersection.ts';
+import type { OrigamiModel } from '../app/model/types.ts';
+import { APP_DEFAULT_PARAMS } from '../app/store.ts';
+import { miuraOri } from '../patterns/generators/miura.ts';
+import { lineChart } from './chart.ts';
+
+const quick = process.argv.includes('--quick');
+const THICKNESS = 0.005;
+
+function fromFile(path: string): OrigamiModel {
+  return compileModel(importPattern(readFileSync(path, 'utf8'), { filename: path }).fold);
+}
+
+interface CostRow {
+  pattern: string;
+  nodes: number;
+  msOff: number;
+  msOn: number;
+  ratio: number;
+  contacts: number;
+  candidates: number;
+  rebuilds: number;
+  loadAverage: number;
+}
+
+/** Best of `rounds` interleaved timings of `steps` steps, contact off and on, each solver folded to 50 % first. */
+function cost(pattern: string, model: OrigamiModel, warm: number, steps: number, rounds: number): CostRow {
+  const make = (contact: boolean) => {
+    const s = new CpuSolver();
+    s.load(model);
+    s.setParams({ ...APP_DEFAULT_PARAMS });
+    if (contact) s.setContact({ thickness: THICKNESS });
+    s.setFoldPercent(50);
+    s.step(warm);
+    return s;
+  };
+  const off = make(false), on = make(true);
+  const rebuilds0 = on.contactStats!.rebuilds;
+  let bestOff = Infinity, bestOn = Infinity;
+  for (let r = 0; r < rounds; r++) {
+    for (const [s, isOn] of [[off, false], [on, true]] as const) {
+      const t0 = performance.now();
+      s.step(steps);
+      const ms = (performance.now() - t0) / steps;
+      if (isOn) bestOn = Math.min(bestOn, ms);
+      else bestOff = Math.min(bestOff, ms);
+    }
+  }
+  const c = on.contactStats!;
+  const row = {
+    pattern, nodes: model.nodeCount, msOff: bestOff, msOn: bestOn, ratio: bestOn / bestOff,
+    contacts: c.contacts, candidates: c.candidates, rebuilds: c.rebuilds - rebuilds0, loadAverage: loadavg()[0],
+  };
+  console.error(`contact cost: ${pattern}: ${bestOff.toFixed(3)} → ${bestOn.toFixed(3)} ms/step (${row.ratio.toFixed(2)}×)`);
+  return row;
+}
+
+interface PairsSeries {
+  pattern: string;
+  contact: boolean;
+  /** [fold percent, intersecting pairs] after each 5 %. */
+  points: [number, number][];
+}
+
+function pairs(pattern: string, model: OrigamiModel, contact: boolean): PairsSeries {
+  const s = new CpuSolver();
+  s.load(model);
+  s.setParams({ ...APP_DEFAULT_PARAMS });
+  if (contact) s.setContact({ thickness: THICKNESS });
+  const points: [number, number][] = [];
+  for (let k = 1; k <= 20; k++) {
+    s.setFoldPercent(5 * k);
+    s.step(1000);
+    points.push([5 * k, intersectingPairs(s.positions, model.faces).length]);
+  }
+  console.error(`contact pairs: ${pattern}, contact ${contact ? 'on' : 'off'}: ${points.map((p) => p[1]).join(' ')}`);
+  return { pattern, contact, points };
+}
+
+const REF = 'tests/fixtures/reference/origamisimulator';
+const miuraCells = quick ? 20 : 50;
+const miura = compileModel(miuraOri({ cellsX: miuraCells, cellsY: miuraCells, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
+const costRows = [
+  cost('BoxPleatPyramid.fold', fromFile(`${REF}/Pleating/BoxPleatPyramid.fold`), quick ? 500 : 3000, quick ? 50 : 200, 3),
+  cost(`Miura ${miuraCells}×${miuraCells}`, miura, quick ? 200 : 1000, quick ? 20 : 50, 3),
+];
+const pairSeries: PairsSeries[] = [];
+for (const id of ['bird-base', 'frog-base', 'crane']) {
+  const model = fromFile(`patterns/library/${id}.fold`);
+  for (const contact of [false, true]) pairSeries.push(pairs(id, model, contact));
+}
+
+const machine = `${cpus()[0]?.model ?? 'unknown CPU'}, ${cpus().length} cores, node ${process.version}`;
+const date = new Date().toISOString();
+writeFileSync('bench/results/contact.json', JSON.stringify({ date, machine, quick, thickness: THICKNESS, cost: costRows, pairs: pairSeries }, null, 1) + '\n');
+// Log axes: pairs + 1, so that zero (the contact runs) sits on the bottom line.
+const svg = lineChart({
+  title: 'Intersecting triangle pairs while folding from flat (explicit, 1,000 steps per 5 %)',
+  xLabel: 'fold percent',
+  yLabel: 'intersecting pairs + 1',
+  series: pairSeries.map((p) => ({ label: `${p.pattern}, contact ${p.contact ? 'on' : 'off'}`, points: p.points.map(([x, y]) => [x, y + 1] as const), dashed: p.contact })),
+});
+writeFileSync('bench/results/contact-pairs.svg', svg);
+
+const L: string[] = [];
+L.push('# Self-contact: cost and effect', '');
+L.push(`Generated by \`npx tsx bench/contact.ts${quick ? ' --quick' : ''}\` on ${date.slice(0, 10)} (${machine}); the float64 CPU`);
+L.push(`explicit solver in node, app material (ζ 0.1), thickness ${THICKNESS} of the sheet's largest side. The method is`);
+L.push('in [NUMERICS.md](NUMERICS.md) §Contact. The GPU solvers have no contact term yet: with contact on, the app runs');
+L.push('their CPU counterparts.', '');
+L.push('## Cost per step', '');
+L.push('Each solver was folded to 50 % first. Timings are the best of 3 interleaved rounds in one run, so use the ratio.', '');
+L.push('| pattern | nodes | ms/step, contact off | ms/step, on | on / off | pairs in contact | listed pairs | list rebuilds in the timed steps | load |');
+L.push('|---|---|---|---|---|---|---|---|---|');
+for (const r of costRows) {
+  L.push(`| ${r.pattern} | ${r.nodes} | ${r.msOff.toFixed(3)} | ${r.msOn.toFixed(3)} | ${r.ratio.toFixed(2)}× | ${r.contacts} | ${r.candidates} | ${r.rebuilds} | ${r.loadAverage.toFixed(1)} |`);
+}
+L.push('', '## Intersecting triangle pairs against fold percent', '');
+L.push('Each pattern is folded from flat to 100 % in steps of 5 %, with 1,000 explicit steps each. After each step the');
+L.push('exact test counts the intersecting triangle pairs.', '');
+L.push('![intersecting pairs against fold percent](../bench/results/contact-pairs.svg)', '');
+L.push(`| pattern | contact | ${pairSeries[0].points.map(([x]) => `${x} %`).join(' | ')} |`);
+L.push(`|---|---|${pairSeries[0].points.map(() => '---').join('|')}|`);
+for (const p of pairSeries) L.push(`| ${p.pattern} | ${p.contact ? 'on' : 'off'} | ${p.points.map(([, y]) => y).join(' | ')} |`);
+writeFileSync('docs/CONTACT.md', L.join('\n') + '\n');
+console.error('wrote bench/results/contact.json, bench/results/contact-pairs.svg, docs/CONTACT.md');

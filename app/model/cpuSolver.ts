@@ -83,6 +83,7 @@ export class CpuSolver extends CpuSolverBase implements Solver {
       this.addPullForces();
       if (contact) {
         this.contactStep(contact);
+        this.plasticStep();
         this.steps++;
         continue;
       }
@@ -93,6 +94,7 @@ export class CpuSolver extends CpuSolverBase implements Solver {
         x[o] += dt * v[o]; x[o + 1] += dt * v[o + 1]; x[o + 2] += dt * v[o + 2];
       }
       this.applyFixedPins();
+      this.plasticStep();
       this.steps++;
     }
   }
@@ -128,6 +130,7 @@ export class CpuSolver extends CpuSolverBase implements Solver {
     this.x.set(m.restPositions);
     this.v.fill(0);
     this.state.creaseAngle.set(m.creaseRestAngle);
+    this.resetPlastic();
     this.applyFixedPins();
     this.steps = 0;
   }

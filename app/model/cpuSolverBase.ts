@@ -4,6 +4,7 @@
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from './types.ts';
 import { createEvalState, type EvalState } from './forces.ts';
 import { ContactTerm, type ContactOptions, type ContactStats } from './contact.ts';
+import { checkPlasticity, createPlasticState, plasticReturn, type PlasticityOptions } from './plasticity.ts';
 
 export abstract class CpuSolverBase {
   protected model: OrigamiModel | null = null;
@@ -22,6 +23,8 @@ export abstract class CpuSolverBase {
   private contactOptions: ContactOptions | null = null;
   /** Scratch: the step's displacement per node, for the contact step bound. */
   protected delta = new Float64Array(0);
+  /** Plastic creases (plasticity.ts), or null: off, and the step is exactly the elastic one. */
+  private plasticity: PlasticityOptions | null = null;
   /** Steps taken since load/reset. */
   steps = 0;
 
@@ -34,6 +37,44 @@ export abstract class CpuSolverBase {
     this.state = createEvalState(model);
     this.delta = new Float64Array(3 * model.nodeCount);
     this.rebuildContact();
+    this.resetPlastic();
+  }
+
+  /**
+   * Plastic creases on ('pattern' or 'hand', with a yield angle) or off (null or mode 'off'); throws on bad
+   * options. Turning it on starts from θ_p = the rest angles; a change of mode or yield keeps θ_p.
+   */
+  setPlasticity(options: PlasticityOptions | null): void {
+    const next = checkPlasticity(options);
+    const old = this.plasticity;
+    if (old === next || (old && next && old.mode === next.mode && old.yieldDeg === next.yieldDeg)) return;
+    this.plasticity = next;
+    const m = this.model;
+    if (!m) return;
+    const p = next ? createPlasticState(m, next) : null;
+    if (p && old) p.rest.set(this.state.plastic?.rest ?? m.creaseRestAngle);
+    this.state.plastic = p;
+    this.onPlasticityChange();
+  }
+
+  /** Plastic rest angle θ_p per crease, or null while plasticity is off. */
+  get plasticAngles(): Float64Array | null {
+    return this.state.plastic?.rest ?? null;
+  }
+
+  /** Hook for a solver that restarts on a changed landscape (FIRE). */
+  protected onPlasticityChange(): void {}
+
+  /** θ_p back to the rest angles (load, reset). */
+  protected resetPlastic(): void {
+    const m = this.model;
+    this.state.plastic = m && this.plasticity ? createPlasticState(m, this.plasticity) : null;
+  }
+
+  /** The return map after a step, from the step's angles (state.creaseAngle); nothing while off. */
+  protected plasticStep(): void {
+    const p = this.state.plastic;
+    if (p && this.model) plasticReturn(this.model, this.foldFraction, this.state.creaseAngle, p);
   }
 
   /** Turns self-contact on with these options, or off (null). Takes effect at the next step. */

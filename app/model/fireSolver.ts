@@ -162,6 +162,7 @@ export class FireSolver extends CpuSolverBase implements Solver {
     this.xSafe.set(m.restPositions);
     this.state.creaseAngle.set(m.creaseRestAngle);
     this.angleSafe.set(m.creaseRestAngle);
+    this.resetPlastic();
     this.steps = 0;
     this.restarts = 0;
     this.applyFixedPins();
@@ -193,6 +194,11 @@ export class FireSolver extends CpuSolverBase implements Solver {
   residualNow() {
     const m = this.model as OrigamiModel;
     return residual(m, this.params, this.foldFraction, this.x, { state: this.state, pins: this.pins });
+  }
+
+  /** A new plastic landscape: the old momentum belongs to the old one (header: restart rule). */
+  protected override onPlasticityChange(): void {
+    this.restart();
   }
 
   protected restart(): void {
@@ -238,6 +244,7 @@ export class FireSolver extends CpuSolverBase implements Solver {
     this.xSafe.set(this.x);
     this.angleSafe.set(this.state.creaseAngle);
     this.integrate(m);
+    this.plasticStep();
     this.steps++;
   }
 

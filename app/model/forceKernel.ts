@@ -14,6 +14,8 @@ import type { EvalState } from './forces.ts';
 import { MIN_FLAP_HEIGHT } from './creaseForces.ts';
 import { cornerAngle } from './faceForces.ts';
 import { forceTables, type ForceTables } from './forceTables.ts';
+import type { PlasticState } from './plasticity.ts';
+import { CREASE_FOLD } from './types.ts';
 
 const TWO_PI = 2 * Math.PI;
 // Read once: an imported binding can cost a getter call per read under some loaders (tsx).
@@ -46,7 +48,7 @@ export function evaluateFast(
   let energy = beamTerms(model.beamCount, model.beams, model.beamRestLength, tables.beamK, positions, f);
   energy += creaseTerms(
     model.creaseCount, model.creases, tables.creaseK, tables.targetDriven, tables.targetFixed, foldFraction,
-    state ? state.creaseAngle : null, model.creaseRestAngle, positions, f,
+    state ? state.creaseAngle : null, model.creaseRestAngle, positions, f, state?.plastic ?? null, model.creaseKind,
   );
   if (params.kFace !== 0) {
     if (!tables.framed) frameFaces(model, tables);
@@ -83,6 +85,7 @@ function beamTerms(
 function creaseTerms(
   count: number, creases: Uint32Array, creaseK: Float64Array, targetDriven: Float64Array, targetFixed: Float64Array,
   foldFraction: number, angles: Float64Array | null, restAngles: Float64Array, x: Float64Array, f: Float64Array | null,
+  plastic: PlasticState | null, kinds: Uint8Array,
 ): number {
   let energy = 0;
   for (let c = 0; c < count; c++) {
@@ -112,7 +115,12 @@ function creaseTerms(
     if (angles !== null) angles[c] = theta;
     const k = creaseK[c];
     if (k === 0) continue;
-    const d = theta - (targetDriven[c] * foldFraction + targetFixed[c]);
+    let target = targetDriven[c] * foldFraction + targetFixed[c];
+    // plasticity.ts plasticTarget, inlined (M/V only; F/J stay elastic).
+    if (plastic !== null && kinds[c] === CREASE_FOLD) {
+      target = plastic.hand ? plastic.rest[c] : target + (plastic.rest[c] - restAngles[c]);
+    }
+    const d = theta - target;
     energy += 0.5 * k * d * d;
     if (f === null) continue;
     const floor = FLAP * e2 * (FLAP * e2);

@@ -2,11 +2,12 @@
 // every solver (explicit, static, FIRE and the GPU parity tests) evaluates. `evaluateReference` states the model
 // element by element through the small helpers; `evaluate` is forceKernel.ts's fast form of it (same answers up
 // to rounding, tested against it in tests/unit/model/forceKernel.test.ts).
-import type { OrigamiModel, SolverParams } from './types.ts';
+import { CREASE_FOLD, type OrigamiModel, type SolverParams } from './types.ts';
 import { creaseStiffness, creaseTarget } from './creaseConstants.ts';
 import { beamLength } from './beamForces.ts';
 import { foldAngle, unwrapAngle } from './creaseForces.ts';
 import { cornerAngle } from './faceForces.ts';
+import { plasticTarget, type PlasticState } from './plasticity.ts';
 
 export { evaluateFast as evaluate } from './forceKernel.ts';
 export { creaseStiffness, creaseTarget } from './creaseConstants.ts';
@@ -14,6 +15,8 @@ export { creaseStiffness, creaseTarget } from './creaseConstants.ts';
 /** Per-crease unwrapped fold angle, carried between evaluations so that angles pass ±π continuously. */
 export interface EvalState {
   readonly creaseAngle: Float64Array;
+  /** Plastic creases (plasticity.ts): M/V springs act toward θ* of θ_p, read only here. Absent or null: elastic. */
+  plastic?: PlasticState | null;
 }
 
 export function createEvalState(model: OrigamiModel): EvalState {
@@ -67,7 +70,12 @@ export function evaluateReference(
     const theta = unwrapAngle(rho, prev);
     if (state) state.creaseAngle[c] = theta;
     if (k === 0) continue;
-    const d = theta - creaseTarget(model, foldFraction, c);
+    const plastic = state?.plastic;
+    const elastic = creaseTarget(model, foldFraction, c);
+    const target = plastic && model.creaseKind[c] === CREASE_FOLD
+      ? plasticTarget(plastic, c, elastic, model.creaseRestAngle[c])
+      : elastic;
+    const d = theta - target;
     energy += 0.5 * k * d * d;
     if (f) {
       const s = -k * d;

@@ -107,7 +107,9 @@ export function residual(
 ): Residual {
   const n = model.nodeCount;
   const f = new Float64Array(3 * n);
-  const stateCopy = opts.state ? { creaseAngle: Float64Array.from(opts.state.creaseAngle) } : undefined;
+  const stateCopy = opts.state
+    ? { creaseAngle: Float64Array.from(opts.state.creaseAngle), plastic: opts.state.plastic }
+    : undefined;
   evaluate(model, params, foldFraction, positions, f, stateCopy);
   const fixed = new Uint8Array(n);
   for (const p of opts.pins ?? []) {

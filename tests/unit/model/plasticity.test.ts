@@ -7,8 +7,9 @@ import { compileModel } from '../../../app/model/compile.ts';
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';
 import { FireSolver } from '../../../app/model/fireSolver.ts';
 import { foldAngle } from '../../../app/model/creaseForces.ts';
-import { checkPlasticity, EASY_YIELD, type PlasticityOptions } from '../../../app/model/plasticity.ts';
-import type { OrigamiModel, Pin } from '../../../app/model/types.ts';
+import { createEvalState, evaluate, evaluateReference } from '../../../app/model/forces.ts';
+import { checkPlasticity, createPlasticState, EASY_YIELD, type PlasticityOptions } from '../../../app/model/plasticity.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type Pin } from '../../../app/model/types.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { singleCrease } from './patterns.ts';
 
@@ -147,4 +148,45 @@ describe('plastic creases: options', () => {
     expect(() => checkPlasticity({ mode: 'hand', yieldDeg: NaN })).toThrow(/plasticity\.yieldDeg/);
     expect(checkPlasticity({ mode: 'off', yieldDeg: NaN })).toBeNull();
   });
+});
+
+describe('plastic creases: energy and forces for a fixed θ_p', () => {
+  const { pattern } = miuraOri({ cellsX: 2, cellsY: 2, a: 1, b: 1, gamma: 70 * DEG, theta: 60 * DEG });
+  const model = compileModel(pattern);
+  const s = new CpuSolver();
+  s.load(model);
+  s.setFoldPercent(60);
+  s.step(300);
+  const x = Float64Array.from(s.positions);
+  for (const mode of ['pattern', 'hand'] as const) {
+    it(`${mode}: the kernel equals the reference, and the forces are −∇E (central differences)`, () => {
+      const params = { ...DEFAULT_PARAMS, kFace: 0 };
+      const state = () => {
+        const st = createEvalState(model);
+        st.creaseAngle.set(s.creaseAngles);
+        st.plastic = createPlasticState(model, { mode, yieldDeg: 5 });
+        // A different θ_p per crease: a set of up to ±30°.
+        for (let c = 0; c < model.creaseCount; c++) st.plastic.rest[c] = 30 * DEG * Math.sin(3.7 * c + 1);
+        return st;
+      };
+      const fRef = new Float64Array(x.length), fFast = new Float64Array(x.length);
+      const eRef = evaluateReference(model, params, 0.6, x, fRef, state());
+      const eFast = evaluate(model, params, 0.6, x, fFast, state());
+      expect(fFast).toEqual(fRef);
+      expect(Math.abs(eFast - eRef)).toBeLessThanOrEqual(1e-13 * Math.abs(eRef));
+      // The elastic energy differs: θ_p enters it.
+      expect(Math.abs(evaluate(model, params, 0.6, x, null) - eRef)).toBeGreaterThan(1e-6);
+      const h = 1e-6;
+      let worst = 0, scale = 0;
+      for (let d = 0; d < x.length; d++) {
+        const xp = Float64Array.from(x), xm = Float64Array.from(x);
+        xp[d] += h; xm[d] -= h;
+        const g = (evaluate(model, params, 0.6, xp, null, state()) - evaluate(model, params, 0.6, xm, null, state())) / (2 * h);
+        worst = Math.max(worst, Math.abs(g + fFast[d]));
+        scale = Math.max(scale, Math.abs(fFast[d]));
+      }
+      // Central differences: O(h²) truncation and ~ε·E/h rounding, both ≪ 1e-6 of the largest force here.
+      expect(worst).toBeLessThan(1e-6 * scale);
+    });
+  }
 });

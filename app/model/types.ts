@@ -1,6 +1,8 @@
 // The compiled simulation model and the one interface every solver (CPU float64, GPU float32) implements.
 // Pure data: flat typed arrays, no three.js, no DOM.
 
+import type { PlasticityOptions } from './plasticity.ts';
+
 /** Crease kinds. A crease is an edge shared by two triangles. */
 export const CREASE_FOLD = 0; // M/V: driven toward fold percent × its target angle, stiffness L0·kFold
 export const CREASE_FACET = 1; // F/J: driven to its rest angle (flat for a flat sheet), stiffness L0·kFacet
@@ -107,6 +109,8 @@ export interface Solver {
   setFoldPercent(percent: number): void;
   /** Replaces the whole set of pins and pulls. */
   setPins(pins: readonly Pin[]): void;
+  /** Plastic creases (plasticity.ts): on with a mode and yield, or off (null / mode 'off'). Bad options throw. */
+  setPlasticity?(options: PlasticityOptions | null): void;
   step(n: number): void;
   /** xyz per node, internal frame. */
   readPositions(): Promise<Float64Array>;

@@ -172,6 +172,9 @@ function apply(m: Exclude<ToWorker, { type: 'step' | 'buffer' }>): void {
     case 'fold':
       solver.setFoldPercent(m.percent);
       break;
+    case 'plasticity':
+      solver.setPlasticity(m.options);
+      break;
     case 'pins':
       setPins(m.pins);
       break;

@@ -2,6 +2,7 @@
 // and guards: no three.js, React or DOM, so node tests check them. Messages are handled strictly in the order sent,
 // which is what makes positions() "the state after every command sent before it".
 import type { OrigamiModel, Pin, SolverParams } from '../model/types';
+import type { PlasticityOptions } from '../model/plasticity';
 
 /** Which float64 solver the worker hosts: CpuSolver (the paper's explicit scheme) or FireSolver (static, fast). */
 export type WorkerKind = 'explicit' | 'fire';
@@ -13,6 +14,8 @@ export type ToWorker =
   | { type: 'load'; gen: number; model: OrigamiModel }
   | { type: 'params'; params: Partial<SolverParams> }
   | { type: 'fold'; percent: number }
+  /** Plastic creases (app/model/plasticity.ts), checked on the main side; null: off. */
+  | { type: 'plasticity'; options: PlasticityOptions | null }
   | { type: 'pins'; pins: Pin[] }
   | { type: 'reset'; gen: number }
   /** Free-running on/off; at most `maxSteps` steps a frame period; `epoch` tags the rest samples (SleepController). */
@@ -53,7 +56,7 @@ export interface WorkerFrame {
   ms: number;
 }
 
-const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'pins', 'reset', 'run', 'step', 'read', 'buffer']);
+const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'plasticity', 'pins', 'reset', 'run', 'step', 'read', 'buffer']);
 
 /** Whether `d` looks like a ToWorker message (its type is one of ours); the fields are trusted: we send them. */
 export function isToWorker(d: unknown): d is ToWorker {
@@ -61,7 +64,7 @@ export function isToWorker(d: unknown): d is ToWorker {
 }
 
 /** Commands that only set state: they commute with each other, so a newer pin set may jump over them. */
-const SETTERS: ReadonlySet<string> = new Set(['params', 'fold', 'pins', 'run']);
+const SETTERS: ReadonlySet<string> = new Set(['params', 'fold', 'plasticity', 'pins', 'run']);
 
 /**
  * Appends `m` to the worker's queue of unhandled commands, coalescing what only matters as its newest value: a pin set

@@ -4,6 +4,7 @@
 // or reset is dropped) and keeps only the newest of, handing older buffers straight back for reuse.
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import type { FromWorker, ToWorker, WorkerFrame, WorkerKind } from './protocol';
+import { checkPlasticity, type PlasticityOptions } from '../model/plasticity';
 
 export interface WorkerSolverHooks {
   /**
@@ -59,6 +60,11 @@ export class WorkerSolver implements Solver {
 
   setFoldPercent(percent: number): void {
     this.send({ type: 'fold', percent });
+  }
+
+  /** Plastic creases on or off (plasticity.ts); bad options throw here, on the main thread. */
+  setPlasticity(options: PlasticityOptions | null): void {
+    this.send({ type: 'plasticity', options: checkPlasticity(options) });
   }
 
   setPins(pins: readonly Pin[]): void {

@@ -53,6 +53,39 @@ describe('worker round trip', () => {
     ws.recycle(f!);
   });
 
+  test('plasticity reaches the hosted solver in order: a hand-mode pull and release equals CpuSolver, bit for bit', async () => {
+    const plastic = { mode: 'hand', yieldDeg: 4 } as const;
+    const pull = [{ node: 5, x: 0.3, y: -0.2, z: 0.6, stiffness: 2 }];
+    const ref = new CpuSolver();
+    ref.load(model);
+    ref.setParams({ damping: 0.1 });
+    ref.setPlasticity(plastic);
+    ref.setPins(pull);
+    ref.step(200);
+    ref.setPins([]);
+    ref.step(200);
+    const elastic = new CpuSolver();
+    elastic.load(model);
+    elastic.setParams({ damping: 0.1 });
+    elastic.setPins(pull);
+    elastic.step(200);
+    elastic.setPins([]);
+    elastic.step(200);
+    ws.load(model);
+    ws.setParams({ damping: 0.1 }); // as the first test left it; fold percent 0
+    ws.setFoldPercent(0);
+    ws.setPlasticity(plastic);
+    ws.setPins(pull);
+    await ws.stepAndWait(200);
+    ws.setPins([]);
+    await ws.stepAndWait(200);
+    expect(Array.from(await ws.readPositions())).toEqual(Array.from(ref.positions));
+    // The plastic run differs from the elastic one (the message did something).
+    expect(Array.from(ref.positions)).not.toEqual(Array.from(elastic.positions));
+    expect(() => ws.setPlasticity({ mode: 'hand', yieldDeg: -1 })).toThrow(/yieldDeg/);
+    ws.setPlasticity(null);
+  });
+
   test('a fixed pin is applied before a read sent after it; reset restores rest with the pin', async () => {
     const target = { node: 3, x: 0.1, y: 0.2, z: 0.3 };
     ws.setPins([target]);

@@ -100,6 +100,11 @@ export class GpuFireSolver extends GpuSolver {
   }
   private axialZeta: number;
 
+  /** FireSolver's restart rule: a new plastic landscape restarts FIRE. */
+  protected override onPlasticityChange(): void {
+    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+  }
+
   constructor(
     renderer: ConstructorParameters<typeof GpuSolver>[0],
     options: GpuSolverOptions & { fire?: Partial<FireOptions>; axialDamping?: number } = {},

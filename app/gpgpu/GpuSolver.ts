@@ -5,6 +5,7 @@ import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'thr
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
 import { dtRule, pullTimeStep, type DtRule } from '../model/dt.ts';
 import { blowUpBound } from '../model/blowUp.ts';
+import { checkPlasticity, type PlasticityOptions } from '../model/plasticity.ts';
 import creaseShader from '../shaders/crease.frag.glsl?raw';
 import nodeShader from '../shaders/node.frag.glsl?raw';
 import copyShader from '../shaders/copy.frag.glsl?raw';
@@ -79,6 +80,10 @@ export class GpuSolver implements Solver, PositionSource {
   private readonly healthInterval: number;
   protected params: SolverParams = { ...DEFAULT_PARAMS };
   protected foldFraction = 0;
+  /** Plastic creases, or null: off (crease.frag.glsl uPlastic 0, the elastic pass). */
+  private plasticity: PlasticityOptions | null = null;
+  /** The next crease pass starts θ_p from the rest angles (plasticity just turned on). */
+  private plasticFresh = false;
   protected loaded: Loaded | null = null;
   private dt = 0;
   /** The dt rule's model/params part (setParams); the pulls join it on setPins (app/model/dt.ts). */
@@ -143,6 +148,7 @@ export class GpuSolver implements Solver, PositionSource {
     const creaseUniforms = () => ({
       uPos: u(), uCreaseNodes: u(), uCreaseInfo: u(), uAnglePrev: u(),
       uCount: { value: 0 }, uKFold: { value: 0 }, uKFacet: { value: 0 }, uFoldFraction: { value: 0 },
+      uPlastic: { value: 0 }, uYield: { value: 0 }, uPlasticFresh: { value: false },
     });
     this.creasePass = new FullScreenPass(creaseShader, creaseUniforms());
     const preciseUniforms = () => ({
@@ -262,6 +268,25 @@ export class GpuSolver implements Solver, PositionSource {
     this.foldFraction = percent / 100;
   }
 
+  /** Plastic creases (app/model/plasticity.ts; θ_p in the crease state's .z); bad options throw. */
+  setPlasticity(options: PlasticityOptions | null): void {
+    const next = checkPlasticity(options);
+    const old = this.plasticity;
+    if (old === next || (old && next && old.mode === next.mode && old.yieldDeg === next.yieldDeg)) return;
+    if (next && !old) this.plasticFresh = true;
+    this.plasticity = next;
+    this.onPlasticityChange();
+  }
+
+  /** Hook for a solver that restarts on a changed landscape (GpuFireSolver), as FireSolver does. */
+  protected onPlasticityChange(): void {}
+
+  /** Plastic rest angle θ_p per crease (async, as readPositions); null while plasticity is off. */
+  async readPlasticAngles(): Promise<Float64Array | null> {
+    if (!this.plasticity) return null;
+    return this.readCreaseChannel(2);
+  }
+
   setPins(pins: readonly Pin[]): void {
     const l = this.need();
     for (const p of pins) {
@@ -355,12 +380,17 @@ export class GpuSolver implements Solver, PositionSource {
 
   /** Unwrapped fold angle per crease (async, as readPositions). */
   async readCreaseAngles(): Promise<Float64Array> {
+    return this.readCreaseChannel(0);
+  }
+
+  /** One channel of the crease state per crease: 0 the unwrapped angle, 2 θ_p. */
+  private async readCreaseChannel(channel: number): Promise<Float64Array> {
     const l = this.need();
     const lay = l.packed.creaseNodes.layout;
     const buf = new Float32Array(lay.width * lay.height * 4);
     await this.renderer.readRenderTargetPixelsAsync(l.crease.read, 0, 0, lay.width, lay.height, buf, undefined, 0);
     const out = new Float64Array(l.model.creaseCount);
-    for (let c = 0; c < out.length; c++) out[c] = buf[4 * c];
+    for (let c = 0; c < out.length; c++) out[c] = buf[4 * c + channel];
     return out;
   }
 
@@ -504,6 +534,11 @@ export class GpuSolver implements Solver, PositionSource {
       cu.uKFold.value = this.params.kFold;
       cu.uKFacet.value = this.params.kFacet;
       cu.uFoldFraction.value = this.foldFraction;
+      const plastic = this.plasticity;
+      cu.uPlastic.value = plastic === null ? 0 : plastic.mode === 'hand' ? 2 : 1;
+      cu.uYield.value = plastic === null ? 0 : (plastic.yieldDeg * Math.PI) / 180;
+      cu.uPlasticFresh.value = this.plasticFresh;
+      this.plasticFresh = false;
       pass.run(this.renderer, l.crease.write);
       l.crease.swap();
     }

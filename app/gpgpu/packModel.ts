@@ -90,6 +90,7 @@ export function packModel(model: OrigamiModel): PackedModel {
       4 * c,
     );
     creaseInitial.data[4 * c] = model.creaseRestAngle[c];
+    creaseInitial.data[4 * c + 2] = model.creaseRestAngle[c]; // θ_p (crease.frag.glsl)
   }
   const cw = creaseNodes.layout.width;
   const creaseEntries = packed(model.nodeCreases.length);

@@ -19,11 +19,16 @@ precision highp sampler2D;
 uniform sampler2D uPos;         // node positions, xyz
 uniform sampler2D uCreaseNodes; // i, j, k, l as packed texels (x + 4096·y)
 uniform sampler2D uCreaseInfo;  // kind, hinge rest length, target at 100 %, rest angle
-uniform sampler2D uAnglePrev;   // .x: unwrapped fold angle of the previous step
+uniform sampler2D uAnglePrev;   // .x: unwrapped fold angle of the previous step; .z: plastic rest angle θ_p
 uniform int uCount;
 uniform float uKFold;
 uniform float uKFacet;
 uniform float uFoldFraction;    // fold percent / 100
+// Plastic creases (app/model/plasticity.ts): 0 off, 1 pattern (drive + set), 2 hand (target θ_p); the yield in
+// radians; uPlasticFresh: start from θ_p = the rest angle (plasticity just turned on).
+uniform int uPlastic;
+uniform float uYield;
+uniform bool uPlasticFresh;
 #ifdef PRECISE
 uniform sampler2D uLo;          // position compensation: the node is at uPos + uLo
 uniform bool uTwoFloatFold;     // two-float sin/cos for M/V creases
@@ -31,13 +36,14 @@ uniform bool uTwoFloatFacet;    // … for F/J creases
 // @two-float
 #endif
 
-layout(location = 0) out vec4 outAngle; // θ (unwrapped), target, 0, 0
+layout(location = 0) out vec4 outAngle; // θ (unwrapped), target, θ_p, 0
 layout(location = 1) out vec4 outFlapI; // τ ∇_i θ, a
 layout(location = 2) out vec4 outFlapL; // τ ∇_l θ, b
 
 const float PI = 3.141592653589793;
 const float TWO_PI = 6.283185307179586;
 const float MIN_FLAP_HEIGHT = 1e-8; // as app/model/creaseForces.ts
+const float EASY_YIELD = 0.5;       // as app/model/plasticity.ts
 
 vec3 nodePos(float packedTexel) {
   int p = int(packedTexel);
@@ -106,14 +112,28 @@ void main() {
 #endif
   float rho = atan2Safe(sinPart, cosPart);
 
-  float prev = texelFetch(uAnglePrev, t, 0).x;
+  vec4 prevState = texelFetch(uAnglePrev, t, 0);
+  float prev = prevState.x;
   float d = rho - prev;
   d -= TWO_PI * floor((d + PI) / TWO_PI); // nearest branch to the previous angle
   float theta = prev + d;
 
   float k = kind == 0 ? info.y * uKFold : (kind == 1 ? info.y * uKFacet : 0.0);
   float target = kind == 0 ? uFoldFraction * info.z : info.z;
+  // θ_p: held at the rest angle while off, so that turning plasticity on starts from it (as the CPU solvers do).
+  float plasticRest = uPlastic == 0 || uPlasticFresh ? info.w : prevState.z;
+  if (uPlastic != 0 && kind == 0) {
+    target = uPlastic == 2 ? plasticRest : target + (plasticRest - info.w);
+  }
   float tau = -k * (theta - target);
+  // The return map after the forces (plasticity.ts plasticReturn): θ_p for the next step.
+  if (uPlastic != 0 && kind == 0) {
+    float excess = theta - target;
+    float up = uPlastic == 2 && info.z > 0.0 ? EASY_YIELD * uYield : uYield;
+    float down = uPlastic == 2 && info.z < 0.0 ? EASY_YIELD * uYield : uYield;
+    if (excess > up) plasticRest += excess - up;
+    else if (excess < -down) plasticRest += excess + down;
+  }
 
   float floorH = MIN_FLAP_HEIGHT * e2;
   float m2 = max(dot(m, m), floorH * floorH);
@@ -123,7 +143,7 @@ void main() {
   float a = e2 > 0.0 ? dot(rij, e) / e2 : 0.0;
   float b = e2 > 0.0 ? dot(rkl, e) / e2 : 0.0;
 
-  outAngle = vec4(theta, target, 0.0, 0.0);
+  outAngle = vec4(theta, target, plasticRest, 0.0);
   outFlapI = vec4(tau * gi, a);
   outFlapL = vec4(tau * gl, b);
 }

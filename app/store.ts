@@ -4,6 +4,7 @@
 import { create } from 'zustand';
 import type { CreasePattern, PatternFormat } from './fold/types';
 import { MAX_STEPS_PER_FRAME } from './model/paramSpec';
+import { checkPlasticity, PLASTICITY_OFF, type PlasticityOptions } from './model/plasticity';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 
 /** Ids of app/scene/deps.ts SOLVERS (the menu, the API and the driver all read that list). */
@@ -35,8 +36,12 @@ export interface OrigamiState {
   placement: readonly [number, number, number];
   /** An import running off the main thread (Simulation.loadAsync): what, which stage, how far; null when none. */
   importing: ImportStatus | null;
+  /** Plastic creases (app/model/plasticity.ts): mode 'off' (default), 'pattern' or 'hand', and the yield angle. */
+  plasticity: PlasticityOptions;
 
   setFoldPercent(p: number): void;
+  /** Throws on bad options (checkPlasticity); mode 'off' keeps the last yield angle when none is given. */
+  setPlasticity(p: PlasticityOptions): void;
   setParams(p: Partial<SolverParams>): void;
   setPaused(paused: boolean): void;
   setSolver(s: SolverChoice): void;
@@ -98,10 +103,17 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   lastError: null,
   placement: [0, 0, 0],
   importing: null,
+  plasticity: PLASTICITY_OFF,
 
   setFoldPercent: (p) => {
     const v = clampFoldPercent(p);
     if (v !== get().foldPercent) set({ foldPercent: v });
+  },
+  setPlasticity: (p) => {
+    checkPlasticity(p);
+    const old = get().plasticity;
+    const yieldDeg = p.mode === 'off' && !(p.yieldDeg > 0 && p.yieldDeg <= 180) ? old.yieldDeg : p.yieldDeg;
+    if (p.mode !== old.mode || yieldDeg !== old.yieldDeg) set({ plasticity: { mode: p.mode, yieldDeg } });
   },
   setParams: (p) => set({ params: { ...get().params, ...p } }),
   setPaused: (paused) => {

@@ -6,6 +6,7 @@ import { Matrix4 } from 'three';
 import type { PatternFormat } from '../fold/types';
 import { MAX_STEPS_PER_FRAME, paramProblem } from '../model/paramSpec';
 import type { SolverParams } from '../model/types';
+import type { PlasticityOptions } from '../model/plasticity';
 import type { SimStats, Simulation } from '../scene/simulation';
 import { sheetWorldMatrix } from '../xr/modelTransform';
 import { xrRuntime, type XrStats } from '../xr/xrRuntime';
@@ -41,6 +42,8 @@ export interface OrigamiApi {
   loadExample(id: string): Promise<LoadSummary>;
   setFoldPercent(p: number): Promise<void>;
   setParams(p: Partial<SolverParams>): Promise<SolverParams>;
+  /** Plastic creases: mode 'off' | 'pattern' | 'hand' and the yield angle in degrees; resolves to the setting. */
+  setPlasticity(p: PlasticityOptions): Promise<PlasticityOptions>;
   pause(): Promise<void>;
   resume(): Promise<void>;
   reset(): Promise<void>;
@@ -102,6 +105,15 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
       }
       useOrigami.getState().setParams(p);
       return { ...useOrigami.getState().params };
+    },
+    async setPlasticity(p) {
+      if (typeof p !== 'object' || p === null) throw new Error("setPlasticity: expected an object like { mode: 'hand', yieldDeg: 10 }");
+      try {
+        useOrigami.getState().setPlasticity(p);
+      } catch (e) {
+        throw new Error(`setPlasticity: ${e instanceof Error ? e.message : String(e)}`);
+      }
+      return { ...useOrigami.getState().plasticity };
     },
     async pause() {
       useOrigami.getState().setPaused(true);

@@ -127,6 +127,7 @@ export class Simulation {
   // What the solver was last told, to forward only changes.
   private appliedFold = NaN;
   private appliedParams: SolverParams | null = null;
+  private appliedPlasticity: unknown = null;
   private appliedStrain = false;
 
   private uploadPending = false;
@@ -649,6 +650,7 @@ export class Simulation {
     this.haltsSeen = this.gpu ? this.gpu.health.halts : 0;
     this.appliedFold = NaN;
     this.appliedParams = null;
+    this.appliedPlasticity = null;
     this.appliedStrain = false;
     this.pinsDirty = true;
     this.sync();
@@ -667,6 +669,10 @@ export class Simulation {
     if (s.foldPercent !== this.appliedFold) {
       solver.setFoldPercent(s.foldPercent);
       this.appliedFold = s.foldPercent;
+    }
+    if (s.plasticity !== this.appliedPlasticity) {
+      solver.setPlasticity?.(s.plasticity);
+      this.appliedPlasticity = s.plasticity;
     }
     if (s.strain !== this.appliedStrain) {
       this.gpu?.setStrainEnabled?.(s.strain);

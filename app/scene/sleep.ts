@@ -104,6 +104,8 @@ export type WakeReason =
 export interface SceneSettings {
   foldPercent: number;
   params: unknown;
+  /** Plastic creases (store.plasticity); optional so that older callers need not name it. */
+  plasticity?: unknown;
   paused: boolean;
   solver: string;
   strain: boolean;
@@ -117,7 +119,7 @@ export interface SceneSettings {
 export function settingsChange(prev: SceneSettings, next: SceneSettings): WakeReason | 'render' | null {
   if (next.solver !== prev.solver) return 'solver';
   if (next.foldPercent !== prev.foldPercent) return 'fold';
-  if (next.params !== prev.params) return 'params';
+  if (next.params !== prev.params || next.plasticity !== prev.plasticity) return 'params';
   if (prev.paused && !next.paused) return 'resume';
   if (next.strain !== prev.strain || next.paused !== prev.paused || next.stepsPerFrame !== prev.stepsPerFrame) return 'render';
   return null;

@@ -144,6 +144,7 @@ describe('settingsChange', () => {
   test('solver-relevant changes wake, view-only ones only ask for a frame, others nothing', () => {
     expect(settingsChange(base, { ...base, foldPercent: 10 })).toBe('fold');
     expect(settingsChange(base, { ...base, params: { ...DEFAULT_PARAMS } })).toBe('params');
+    expect(settingsChange(base, { ...base, plasticity: { mode: 'hand', yieldDeg: 10 } })).toBe('params');
     expect(settingsChange(base, { ...base, solver: 'cpu' })).toBe('solver');
     expect(settingsChange({ ...base, paused: true }, base)).toBe('resume');
     expect(settingsChange(base, { ...base, paused: true })).toBe('render');

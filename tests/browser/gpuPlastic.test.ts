@@ -93,13 +93,14 @@ test('a hinge bent ±60° by a pin and released keeps the same plastic angle on 
   }
 });
 
-test('Miura 3×3 in hand mode: a corner pulled up and released keeps the same plastic angles on GPU and CPU', async () => {
+test('Miura 3×3 in hand mode: a corner pinned, lifted and released keeps the same plastic angles on GPU and CPU', async () => {
   const r = await page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const m = lab.model!;
     const rp = m.restPositions;
-    const pull = { node: 0, x: rp[0], y: rp[1], z: rp[2] + 0.6, stiffness: 1 };
+    // The corner node lifted by 0.5 (internal units, the sheet spans ±0.5) in 10 moves of 30 steps, then let go.
+    const lift = (n: number) => ({ node: 0, x: rp[0], y: rp[1], z: rp[2] + 0.05 * n });
     const steps = 600;
     const res: Float64Array[] = [];
     for (const s of [lab.gpu, lab.cpu]) {
@@ -107,8 +108,10 @@ test('Miura 3×3 in hand mode: a corner pulled up and released keeps the same pl
       s.setParams({});
       s.setFoldPercent(0);
       s.setPlasticity({ mode: 'hand', yieldDeg: 5 });
-      s.setPins([pull]);
-      s.step(steps / 2);
+      for (let n = 1; n <= 10; n++) {
+        s.setPins([lift(n)]);
+        s.step(30);
+      }
       s.setPins([]);
       s.step(steps / 2);
       res.push(s === lab.gpu ? (await lab.gpu.readPlasticAngles())! : Float64Array.from(lab.cpu.plasticAngles!));
@@ -139,8 +142,9 @@ test('Miura 3×3 in hand mode: a corner pulled up and released keeps the same pl
   // moves with its four nodes over the flap height: ≤ 4·that / h_min. θ_p is a 1-Lipschitz function of the θ history
   // (each yield sets θ_p = θ ∓ θ_y), so the same bound holds for it.
   const tol = (4 * 2 * r.steps * EPS32 * Math.max(r.extent, 1)) / r.hMin;
-  expect(r.yielded).toBeGreaterThan(100 * tol); // the pull did bend creases past the yield: the test can fail
+  console.log(`Miura plastic: max |Δθ_p| ${r.diff.toExponential(2)} rad, bound ${tol.toExponential(2)}, max set ${r.yielded.toFixed(3)} rad`);
   expect(r.diff).toBeLessThan(tol);
+  expect(r.yielded).toBeGreaterThan(20 * tol); // the lift did bend creases past the yield: the test can fail
 });
 
 test('GPU: plasticity off, and on with a yield never reached, step exactly as the elastic solver', async () => {

@@ -134,6 +134,7 @@ export class Simulation {
   private appliedFold = NaN;
   private appliedParams: SolverParams | null = null;
   private appliedContact: ContactSetting | null = null;
+  private appliedPlasticity: unknown = null;
   private appliedStrain = false;
 
   private uploadPending = false;
@@ -676,6 +677,7 @@ export class Simulation {
     this.appliedFold = NaN;
     this.appliedParams = null;
     this.appliedContact = null;
+    this.appliedPlasticity = null;
     this.appliedStrain = false;
     this.pinsDirty = true;
     this.sync();
@@ -698,6 +700,10 @@ export class Simulation {
     if (s.foldPercent !== this.appliedFold) {
       solver.setFoldPercent(s.foldPercent);
       this.appliedFold = s.foldPercent;
+    }
+    if (s.plasticity !== this.appliedPlasticity) {
+      solver.setPlasticity?.(s.plasticity);
+      this.appliedPlasticity = s.plasticity;
     }
     if (s.strain !== this.appliedStrain) {
       this.gpu?.setStrainEnabled?.(s.strain);

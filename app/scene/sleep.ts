@@ -106,6 +106,8 @@ export interface SceneSettings {
   foldPercent: number;
   params: unknown;
   contact?: unknown;
+  /** Plastic creases (store.plasticity); optional so that older callers need not name it. */
+  plasticity?: unknown;
   paused: boolean;
   solver: string;
   strain: boolean;
@@ -119,7 +121,7 @@ export interface SceneSettings {
 export function settingsChange(prev: SceneSettings, next: SceneSettings): WakeReason | 'render' | null {
   if (next.solver !== prev.solver) return 'solver';
   if (next.foldPercent !== prev.foldPercent) return 'fold';
-  if (next.params !== prev.params) return 'params';
+  if (next.params !== prev.params || next.plasticity !== prev.plasticity) return 'params';
   if (next.contact !== prev.contact) return 'contact';
   if (prev.paused && !next.paused) return 'resume';
   if (next.strain !== prev.strain || next.paused !== prev.paused || next.stepsPerFrame !== prev.stepsPerFrame) return 'render';

@@ -3,12 +3,13 @@
 import { ASSIGNMENTS, FoldError } from '../fold/types.ts';
 import type { PatternFormat } from '../fold/types.ts';
 import { importPattern } from '../fold/import.ts';
+import { triangulationProblem, type TriangulationRule } from '../fold/triangulate.ts';
 import { creasePatternToFold, stringifyFold } from '../fold/exportFold.ts';
 import { processIo, type CliIo } from './args.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
 const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|svg|cp|opx] [--epsilon E]
-                              [--curve-tolerance T]
+                              [--curve-tolerance T] [--triangulation conditioned|original]
   Reads IN (.fold, .svg, .cp or .opx; '-' reads standard input), planarizes, builds faces and triangulates,
   and writes FOLD 1.2.
   --out OUT.fold   write the FOLD file there and print a one-line JSON summary on stdout:
@@ -17,12 +18,15 @@ const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|s
   --format F       skip format detection (by extension, else by content)
   --epsilon E      merge distance for the cleaning stage, in the file's units
   --curve-tolerance T   SVG: curves and arcs become segments within T × the drawing's diagonal (default 0.001)
+  --triangulation R   how faces of 4+ corners become triangles: conditioned (default: earcut, then diagonals
+                   flipped to the largest smallest angle) or original (Origami Simulator's: a quad along its
+                   shorter diagonal, other polygons earcut as is); facet lines the file draws are always kept
   --debug          print the stack of an internal error
 OUT is checked before anything is done and replaced atomically (never left partial).
 Exit status: 0 ok, 2 bad input or arguments (one line on stderr naming the file and the problem),
 1 internal error (one line naming the file).`;
 
-const SPEC = { out: 'string', format: 'string', epsilon: 'number', 'curve-tolerance': 'number', debug: 'boolean', help: 'boolean' } as const;
+const SPEC = { out: 'string', format: 'string', epsilon: 'number', 'curve-tolerance': 'number', triangulation: 'string', debug: 'boolean', help: 'boolean' } as const;
 const FORMATS: readonly PatternFormat[] = ['fold', 'svg', 'cp', 'opx'];
 
 export function run(args: string[], io: CliIo = processIo): Promise<number> {
@@ -40,12 +44,13 @@ async function convert(args: string[], io: CliIo, ctx: RunContext): Promise<numb
   const curveTolerance = flags['curve-tolerance'];
   if (curveTolerance !== undefined && !(curveTolerance > 0)) fail(`--curve-tolerance must be > 0, got ${curveTolerance}`);
 
+  const triangulation = cliTriangulation(flags.triangulation);
   await checkOutputs(io, [['--out', flags.out]]);
 
   const { filename, text } = await readInput(io, positional[0], ctx);
   let result;
   try {
-    result = importPattern(text, { filename, format, epsilon: flags.epsilon, curveTolerance });
+    result = importPattern(text, { filename, format, epsilon: flags.epsilon, curveTolerance, triangulation });
   } catch (e) {
     // Anything else is a bug in an importer: runCommand reports it on one line naming the file, exit 1.
     if (e instanceof FoldError) fail(e.message.startsWith(filename) ? e.message : `${filename}: ${e.message}`);
@@ -72,4 +77,12 @@ async function convert(args: string[], io: CliIo, ctx: RunContext): Promise<numb
   await writeOutput(io, flags.out, fold);
   io.stdout(JSON.stringify(summary) + '\n');
   return 0;
+}
+
+/** The --triangulation flag of convert and simulate: undefined (the default rule) or a known rule; else exit 2. */
+export function cliTriangulation(value: string | undefined): TriangulationRule | undefined {
+  if (value === undefined) return undefined;
+  const problem = triangulationProblem(value, '--triangulation');
+  if (problem) fail(problem);
+  return value as TriangulationRule;
 }

@@ -14,6 +14,7 @@ import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../model/t
 import type { ContactOptions } from '../model/contact.ts';
 import { intersectingPairs } from '../model/selfIntersection.ts';
 import { processIo, type CliIo } from './args.ts';
+import { cliTriangulation } from './convert.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
 const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,P2,…) --out OUT.fold [options]
@@ -35,6 +36,7 @@ ${PARAM_SPECS.map((p) => `  --${p.flag.padEnd(18)} ${p.label}: ${rangeText(p)}, 
   --contact            self-contact: the paper never passes through itself (explicit solver only)
   --thickness T        paper thickness for --contact, as a fraction of the pattern's largest side
                        (default 0.005)
+  --triangulation R    conditioned (default) or original (Origami Simulator's rule): see convert --help
   --debug              print the stack of an internal error
 Each folded frame says in frame_attributes whether two of its faces intersect (exact test):
 nonSelfIntersecting or selfIntersecting; the report gives selfIntersectingPairs, and with --contact,
@@ -61,6 +63,7 @@ const SPEC = {
   'dt-factor': 'number',
   contact: 'boolean',
   thickness: 'number',
+  triangulation: 'string',
   debug: 'boolean',
   help: 'boolean',
 } as const;
@@ -108,12 +111,13 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   const thickness = flags.thickness ?? DEFAULT_THICKNESS;
   if (!(thickness > 0 && thickness < 1)) fail(`--thickness must be a fraction of the sheet between 0 and 1, got ${thickness}`);
   if (flags.contact && solverName === 'static') fail('--contact works with --solver explicit (the Newton solver has no contact term)');
+  const triangulation = cliTriangulation(flags.triangulation);
   await checkOutputs(io, [['--out', flags.out], ['--report', flags.report]]);
 
   const { filename, text } = await readInput(io, positional[0], ctx);
   let cp, model;
   try {
-    cp = importPattern(text, { filename }).fold;
+    cp = importPattern(text, { filename, triangulation }).fold;
     model = compileModel(cp);
   } catch (e) {
     if (e instanceof FoldError) fail(e.message.startsWith(filename) ? e.message : `${filename}: ${e.message}`);

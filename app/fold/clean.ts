@@ -16,7 +16,7 @@ import { ASSIGNMENTS, FoldError } from './types.ts';
 import { planarize, planarityProblem, type PlanarGraph } from './planarize.ts';
 import { buildFaces } from './faces.ts';
 import { applyCuts } from './cuts.ts';
-import { triangulateFace } from './triangulate.ts';
+import { triangulateFace, triangulationProblem, type TriangulationRule } from './triangulate.ts';
 import { polygonArea } from './geometry2d.ts';
 
 export const EPSILON_SVG = 3.5e-3;
@@ -45,12 +45,16 @@ export interface CleanOptions {
   epsilon?: number;
   /** File name (or format) of the input: its extension picks the default epsilon. */
   source?: string;
+  /** How faces of four or more corners are split (triangulate.ts; default 'conditioned'). Drawn facets stay. */
+  triangulation?: TriangulationRule;
 }
 
 /** Per-element fields that cleaning makes stale (renumbered or re-derived), dropped from the output. */
 const STALE = /^(vertices_|edges_|faces_)|^(faceOrders|edgeOrders)$/;
 
 export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportResult<CreasePattern> {
+  const ruleProblem = opts.triangulation === undefined ? null : triangulationProblem(opts.triangulation);
+  if (ruleProblem) throw new FoldError('triangulation', ruleProblem.slice('triangulation '.length));
   const warnings: string[] = [];
   const { coords, dim, ev, asg, ang } = readInput(fold);
   const nv = coords.length;
@@ -171,7 +175,7 @@ export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportRes
       continue;
     }
     const px = project(rings, m.coords, flat);
-    const t = triangulateFace(rings, px);
+    const t = triangulateFace(rings, px, opts.triangulation);
     if (!t.areaOk) bad++;
     split++;
     for (let i = 0; i < t.triangles.length; i += 3) {

@@ -7,6 +7,7 @@ import { cpToFold, opxToFold } from './oripa.ts';
 import { parseFold } from './parseFold.ts';
 import { svgToFold } from './svg.ts';
 import { FoldError } from './types.ts';
+import type { TriangulationRule } from './triangulate.ts';
 import type { CreasePattern, FoldFile, ImportResult, PatternFormat } from './types.ts';
 import { validateFold } from './validate.ts';
 
@@ -19,12 +20,14 @@ export interface ImportOptions {
   epsilon?: number;
   /** SVG curves: largest curve-to-polyline distance as a fraction of the drawing's diagonal (svg.ts default). */
   curveTolerance?: number;
+  /** How faces of four or more corners become triangles (triangulate.ts; default 'conditioned'). */
+  triangulation?: TriangulationRule;
   /** Told as each stage starts (progress for a long import). */
   onStage?: (stage: ImportStage) => void;
 }
 
 /** The import settings a user may change (the panel's "import" folder): both default when absent. */
-export type ImportSettings = Pick<ImportOptions, 'epsilon' | 'curveTolerance'>;
+export type ImportSettings = Pick<ImportOptions, 'epsilon' | 'curveTolerance' | 'triangulation'>;
 
 /** The stages of an import, in order: the format's reader and the FOLD checks, then cleaning. */
 export type ImportStage = 'parse' | 'clean';
@@ -52,7 +55,7 @@ export function importPattern(text: string, opts: ImportOptions = {}): ImportRes
   opts.onStage?.('clean');
   let cleaned: ImportResult<CreasePattern>;
   try {
-    cleaned = cleanPattern(checked.fold, { epsilon: opts.epsilon, source: cleanSource });
+    cleaned = cleanPattern(checked.fold, { epsilon: opts.epsilon, source: cleanSource, triangulation: opts.triangulation });
   } catch (e) {
     // The cleaning stage names the field; the message also names the file.
     if (e instanceof FoldError && !e.where.startsWith(source)) {

@@ -1,11 +1,22 @@
 // Stage 4: triangulate one face (a CCW ring, maybe with hole rings) with earcut, put back vertices earcut
-// dropped as collinear, then Lawson-flip the new diagonals toward the largest minimum angle. Only diagonals
-// inside the face ever flip, and only when the quad around them is strictly convex, so the result stays a
-// triangulation of the same polygon.
+// dropped as collinear, then, by the default rule ('conditioned'), Lawson-flip the new diagonals toward the largest
+// minimum angle. Only diagonals inside the face ever flip, and only when the quad around them is strictly convex,
+// so the result stays a triangulation of the same polygon. The 'original' rule is Origami Simulator's: a quad is
+// split along its shorter diagonal, any other polygon is earcut's triangulation as it comes (no flips).
 
 import earcut from 'earcut';
 import { orient2d, pointSegmentDist2, triangleMinAngle } from './geometry2d.ts';
 import { SpatialGrid, cellSizeFor } from './spatialGrid.ts';
+
+/** How faces with more than three corners are split: see the head of this file and docs/NUMERICS.md. */
+export type TriangulationRule = 'conditioned' | 'original';
+export const TRIANGULATION_RULES: readonly TriangulationRule[] = ['conditioned', 'original'];
+
+/** Null for a known rule, else the reason (naming `name`, how the caller spells the setting). */
+export function triangulationProblem(value: unknown, name = 'triangulation'): string | null {
+  if (TRIANGULATION_RULES.includes(value as TriangulationRule)) return null;
+  return `${name} must be one of ${TRIANGULATION_RULES.join(', ')}, got ${JSON.stringify(value) ?? String(value)}`;
+}
 
 export interface FaceTriangulation {
   /** Three global vertex indices per triangle, CCW in the face's plane. */
@@ -19,7 +30,9 @@ export interface FaceTriangulation {
  * `rings[0]` is the face (CCW in `px`), the others are holes; `px` holds 2D coordinates (x, y) for every
  * entry of the concatenated rings, in order (so a vertex repeated in a ring has one entry per occurrence).
  */
-export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceTriangulation {
+export function triangulateFace(
+  rings: number[][], px: ArrayLike<number>, rule: TriangulationRule = 'conditioned',
+): FaceTriangulation {
   const global: number[] = [];
   const holeStarts: number[] = [];
   for (let r = 0; r < rings.length; r++) {
@@ -31,6 +44,7 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
   let tris: number[];
   const ear = pullApart(rings, global, flat);
   if (rings.length === 1 && n === 3) tris = [0, 1, 2];
+  else if (rule === 'original' && rings.length === 1 && n === 4 && ear === flat) tris = shorterDiagonal(flat);
   else tris = earcut(ear, holeStarts.length ? holeStarts : undefined, 2);
   // Orient CCW.
   for (let t = 0; t < tris.length; t += 3) {
@@ -53,7 +67,7 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
     for (let i = 0; i < r.length; i++) fixed.add(key(r[i], r[(i + 1) % r.length]));
     off += r.length;
   }
-  const flips = lawsonFlips(tris, global, flat, fixed, key);
+  const flips = rule === 'conditioned' ? lawsonFlips(tris, global, flat, fixed, key) : 0;
 
   let want = 0;
   off = 0;
@@ -76,6 +90,19 @@ export function triangulateFace(rings: number[][], px: ArrayLike<number>): FaceT
   // Area agreement to 1e-9 of the coordinate scale squared: far above round-off, far below any missing triangle.
   const areaOk = Math.abs(got - want) <= 1e-9 * Math.max(scale * scale, 1e-300) + 1e-9 * Math.abs(want);
   return { triangles: tris.map((l) => global[l]), areaOk, flips };
+}
+
+/**
+ * A CCW quad (corners 0…3) split along its shorter diagonal, on a tie along 0–2; along the other one when the
+ * shorter runs outside a non-convex quad.
+ */
+function shorterDiagonal(p: number[]): number[] {
+  const d2 = (i: number, j: number) => (p[2 * i] - p[2 * j]) ** 2 + (p[2 * i + 1] - p[2 * j + 1]) ** 2;
+  const inside = (t: number[]) => [0, 3].every((o) => orient2d(
+    p[2 * t[o]], p[2 * t[o] + 1], p[2 * t[o + 1]], p[2 * t[o + 1] + 1], p[2 * t[o + 2]], p[2 * t[o + 2] + 1]) > 0);
+  const a = [0, 1, 3, 1, 2, 3], b = [0, 1, 2, 0, 2, 3];
+  const [first, second] = d2(1, 3) < d2(0, 2) ? [a, b] : [b, a];
+  return inside(first) || !inside(second) ? first : second;
 }
 
 /** Largest entry, by a loop: a face ring may have 10^6 vertices, too many to spread into Math.max. */

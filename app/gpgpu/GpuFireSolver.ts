@@ -22,6 +22,7 @@
 import type { DataTexture, Texture, WebGLRenderTarget } from 'three';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
 import { FIRE_DEFAULTS, type FireOptions } from '../model/fireSolver.ts';
+import { faceStiffness } from '../model/creaseConstants.ts';
 import { gershgorinMasses } from '../model/nodeMasses.ts';
 import { samePins } from '../model/samePins.ts';
 import nodeShader from '../shaders/node.frag.glsl?raw';
@@ -267,7 +268,7 @@ export class GpuFireSolver extends GpuSolver {
     fu.uMass.value = f.mass;
     fu.uCount.value = m.nodeCount;
     fu.uEA.value = this.params.EA;
-    fu.uKFace.value = this.params.kFace;
+    fu.uKFace.value = faceStiffness(m, this.params);
     fu.uBound.value = l.bound;
     fu.uAxialDamping.value = this.axialDamping;
     forcePass.run(this.renderer, f.forces);

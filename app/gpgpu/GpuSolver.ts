@@ -4,6 +4,7 @@
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
 import { dtRule, pullTimeStep, type DtRule } from '../model/dt.ts';
+import { faceStiffness } from '../model/creaseConstants.ts';
 import { blowUpBound } from '../model/blowUp.ts';
 import creaseShader from '../shaders/crease.frag.glsl?raw';
 import nodeShader from '../shaders/node.frag.glsl?raw';
@@ -530,7 +531,7 @@ export class GpuSolver implements Solver, PositionSource {
     nu.uDt.value = this.dt * h.dtScale;
     nu.uEA.value = this.params.EA;
     nu.uZeta.value = this.params.damping;
-    nu.uKFace.value = this.params.kFace;
+    nu.uKFace.value = faceStiffness(m, this.params);
     nu.uBound.value = l.bound;
     pass.run(this.renderer, l.state.write);
     l.state.swap();

@@ -44,10 +44,14 @@ export function compileModel(cp: CreasePattern, opts: CompileOptions = {}): Orig
   if (!(scale > 0) || !Number.isFinite(scale)) throw new FoldError('vertices_coords', 'all vertices coincide');
   const flat = hi[2] - lo[2] <= 1e-12 * scale;
   const rest = new Float64Array(3 * n);
+  let radius2 = 0;
   for (let v = 0; v < n; v++) {
     const c = coords[v];
     for (let d = 0; d < 3; d++) rest[3 * v + d] = ((d < c.length ? c[d] : 0) - center[d]) / scale;
+    radius2 = Math.max(radius2, rest[3 * v] ** 2 + rest[3 * v + 1] ** 2 + rest[3 * v + 2] ** 2);
   }
+  // Origami Simulator's unit of length is this bounding-sphere radius (about the bounding box's centre).
+  const faceStiffnessScale = Math.sqrt(radius2);
 
   // Edges.
   const ev = cp.edges_vertices;
@@ -212,6 +216,7 @@ export function compileModel(cp: CreasePattern, opts: CompileOptions = {}): Orig
     nodeFaceStart: nodeFaces.start,
     nodeFaces: nodeFaces.entries,
     scale,
+    faceStiffnessScale,
     center,
   };
 }

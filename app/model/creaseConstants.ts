@@ -9,6 +9,14 @@ export function creaseStiffness(model: OrigamiModel, params: SolverParams, c: nu
   return k * model.creaseRestLength[c];
 }
 
+/**
+ * Face-angle spring constant in the model frame: the panel's kFace is in Origami Simulator's units (lengths per
+ * bounding-sphere radius), and a face-angle force goes as kFace / length, so it is kFace · R / scale here.
+ */
+export function faceStiffness(model: OrigamiModel, params: Pick<SolverParams, 'kFace'>): number {
+  return params.kFace * model.faceStiffnessScale;
+}
+
 /** Target angle at fold fraction f = percent/100 (negative swaps M and V); facets keep their rest angle. */
 export function creaseTarget(model: OrigamiModel, foldFraction: number, c: number): number {
   const kind = model.creaseKind[c];

@@ -12,6 +12,7 @@
 import type { OrigamiModel, SolverParams } from './types.ts';
 import type { EvalState } from './forces.ts';
 import { MIN_FLAP_HEIGHT } from './creaseForces.ts';
+import { faceStiffness } from './creaseConstants.ts';
 import { cornerAngle } from './faceForces.ts';
 import { forceTables, type ForceTables } from './forceTables.ts';
 
@@ -48,11 +49,12 @@ export function evaluateFast(
     model.creaseCount, model.creases, tables.creaseK, tables.targetDriven, tables.targetFixed, foldFraction,
     state ? state.creaseAngle : null, model.creaseRestAngle, positions, f,
   );
-  if (params.kFace !== 0) {
+  const kFace = faceStiffness(model, params);
+  if (kFace !== 0) {
     if (!tables.framed) frameFaces(model, tables);
     energy += faceTerms(
       model.faceCount, model.faces, model.faceRestAngles, tables.restNormal, tables.restDot, tables.restOffset,
-      params.kFace, positions, f, false,
+      kFace, positions, f, false,
     );
   }
   return energy;

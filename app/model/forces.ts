@@ -3,7 +3,7 @@
 // element by element through the small helpers; `evaluate` is forceKernel.ts's fast form of it (same answers up
 // to rounding, tested against it in tests/unit/model/forceKernel.test.ts).
 import type { OrigamiModel, SolverParams } from './types.ts';
-import { creaseStiffness, creaseTarget } from './creaseConstants.ts';
+import { creaseStiffness, creaseTarget, faceStiffness } from './creaseConstants.ts';
 import { beamLength } from './beamForces.ts';
 import { foldAngle, unwrapAngle } from './creaseForces.ts';
 import { cornerAngle } from './faceForces.ts';
@@ -78,16 +78,17 @@ export function evaluateReference(
     }
   }
 
-  if (params.kFace !== 0) {
+  const kFace = faceStiffness(model, params);
+  if (kFace !== 0) {
     const { faces, faceRestAngles } = model;
     for (let t = 0; t < model.faceCount; t++) {
       for (let corner = 0; corner < 3; corner++) {
         const a = faces[3 * t + corner], b = faces[3 * t + ((corner + 1) % 3)], c = faces[3 * t + ((corner + 2) % 3)];
         const alpha = cornerAngle(positions, a, b, c, f ? g9 : undefined);
         const d = alpha - faceRestAngles[3 * t + corner];
-        energy += 0.5 * params.kFace * d * d;
+        energy += 0.5 * kFace * d * d;
         if (f) {
-          const s = -params.kFace * d;
+          const s = -kFace * d;
           addScaled(f, a, s, g9, 0);
           addScaled(f, b, s, g9, 3);
           addScaled(f, c, s, g9, 6);

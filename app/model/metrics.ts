@@ -3,6 +3,7 @@
 import { CREASE_FREE, type OrigamiModel, type Pin, type SolverParams } from './types.ts';
 import { beamLength } from './beamForces.ts';
 import { foldAngle, unwrapAngle } from './creaseForces.ts';
+import { faceStiffness } from './creaseConstants.ts';
 import { cornerAngle } from './faceForces.ts';
 import { creaseStiffness, creaseTarget, evaluate, type EvalState } from './forces.ts';
 export { alignedError, type AlignmentError } from './kabsch.ts';
@@ -153,11 +154,12 @@ function absoluteForceScale(
     const s = Math.abs(k * (theta - creaseTarget(model, foldFraction, c)));
     for (let t = 0; t < 4; t++) a[model.creases[o + t]] += s * Math.hypot(g12[3 * t], g12[3 * t + 1], g12[3 * t + 2]);
   }
-  if (params.kFace !== 0) {
+  const kFace = faceStiffness(model, params);
+  if (kFace !== 0) {
     for (let t = 0; t < model.faceCount; t++) {
       for (let corner = 0; corner < 3; corner++) {
         const p = model.faces[3 * t + corner], q = model.faces[3 * t + ((corner + 1) % 3)], r = model.faces[3 * t + ((corner + 2) % 3)];
-        const s = Math.abs(params.kFace * (cornerAngle(x, p, q, r, g9) - model.faceRestAngles[3 * t + corner]));
+        const s = Math.abs(kFace * (cornerAngle(x, p, q, r, g9) - model.faceRestAngles[3 * t + corner]));
         a[p] += s * Math.hypot(g9[0], g9[1], g9[2]);
         a[q] += s * Math.hypot(g9[3], g9[4], g9[5]);
         a[r] += s * Math.hypot(g9[6], g9[7], g9[8]);

@@ -10,6 +10,7 @@
 import type { OrigamiModel, Pin, SolverParams } from './types.ts';
 import { creaseStiffness } from './forces.ts';
 import { foldAngle } from './creaseForces.ts';
+import { faceStiffness } from './creaseConstants.ts';
 import { cornerAngle } from './faceForces.ts';
 
 const g12 = new Float64Array(12);
@@ -43,7 +44,7 @@ export function gershgorinMasses(
     foldAngle(positions, creases[o], creases[o + 1], creases[o + 2], creases[o + 3], g12);
     addRows(out, creases, o, 4, k, g12);
   }
-  const kFace = Math.abs(params.kFace);
+  const kFace = Math.abs(faceStiffness(model, params));
   if (kFace !== 0) {
     const { faces } = model;
     const idx = new Uint32Array(3);

@@ -5,6 +5,7 @@
 // envelope Cholesky.
 import { CREASE_FREE, type OrigamiModel, type Pin, type SolverParams } from './types.ts';
 import { foldAngle } from './creaseForces.ts';
+import { faceStiffness } from './creaseConstants.ts';
 import { cornerAngle } from './faceForces.ts';
 import { createEvalState, creaseStiffness, creaseTarget, evaluate, type EvalState } from './forces.ts';
 import { EnvelopeMatrix, reverseCuthillMcKee } from './envelope.ts';
@@ -253,20 +254,21 @@ class HessianSystem {
       this.addBlock(nodes, 4, B);
     }
     // Face-angle springs.
-    if (params.kFace !== 0) {
+    const kFace = faceStiffness(model, params);
+    if (kFace !== 0) {
       for (let f = 0; f < model.faceCount; f++) {
         for (let corner = 0; corner < 3; corner++) {
           nodes[0] = model.faces[3 * f + corner];
           nodes[1] = model.faces[3 * f + ((corner + 1) % 3)];
           nodes[2] = model.faces[3 * f + ((corner + 2) % 3)];
           const alpha = cornerAngle(x, nodes[0], nodes[1], nodes[2]);
-          const stress = params.kFace * (alpha - model.faceRestAngles[3 * f + corner]);
+          const stress = kFace * (alpha - model.faceRestAngles[3 * f + corner]);
           let lmin = Infinity;
           for (let a = 0; a < 3; a++) {
             const u = nodes[a], v = nodes[(a + 1) % 3];
             lmin = Math.min(lmin, Math.hypot(x[3 * u] - x[3 * v], x[3 * u + 1] - x[3 * v + 1], x[3 * u + 2] - x[3 * v + 2]));
           }
-          this.secondOrder(x, nodes, 3, lmin, params.kFace, stress, localCornerAngle);
+          this.secondOrder(x, nodes, 3, lmin, kFace, stress, localCornerAngle);
           this.addBlock(nodes, 3, B);
         }
       }

@@ -59,6 +59,11 @@ export interface OrigamiModel {
   readonly nodeFaces: Uint32Array;
 
   readonly scale: number;
+  /**
+   * R / scale, R the largest distance of a vertex from the bounding box's centre (Origami Simulator's length
+   * unit): faceStiffness (creaseConstants.ts) multiplies kFace by it. docs/NUMERICS.md "Units".
+   */
+  readonly faceStiffnessScale: number;
   readonly center: readonly [number, number, number];
 }
 

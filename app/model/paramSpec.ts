@@ -1,7 +1,8 @@
 // The one table of the material and integration parameters: label, help, unit and the accepted range. The desktop
 // panel, the automation API (setParams) and the CLI's material flags all read it, so a value one accepts the others
-// accept and show unchanged. Pure data and checks, no DOM. Meanings: docs/NUMERICS.md; units are the model's
-// (app/model/compile.ts scales every sheet to size ~1 with unit node mass), so they do not depend on the file's units.
+// accept and show unchanged. Pure data and checks, no DOM. Meanings: docs/NUMERICS.md §Units and triangulation:
+// every value means what it means in the original Origami Simulator (lengths per the sheet's bounding-sphere
+// radius, unit node mass), so it does not depend on the file's units.
 import { DEFAULT_PARAMS, type SolverParams } from './types.ts';
 
 export interface ParamSpec {
@@ -34,7 +35,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     key: 'EA',
     label: 'axial stiffness (EA)',
     help: 'Bar (edge) stiffness: a bar of rest length L0 has spring constant EA / L0. Higher keeps the paper inextensible but needs smaller time steps.',
-    unit: 'force, model units',
+    unit: 'force; lengths per sheet radius (as Origami Simulator)',
     min: 0.1,
     max: 1e6,
     step: 0.1,
@@ -44,7 +45,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     key: 'kFold',
     label: 'fold stiffness',
     help: 'Mountain/valley crease stiffness per unit length: a crease of length L0 has torsional constant L0·kFold toward its target angle.',
-    unit: 'torque per radian per length, model units',
+    unit: 'torque per radian per length; lengths per sheet radius (as Origami Simulator)',
     min: 0,
     max: 1e4,
     step: 0.001,
@@ -54,7 +55,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     key: 'kFacet',
     label: 'facet stiffness',
     help: 'Stiffness per unit length of facet (F) and triangulation (J) creases, which keep panels flat.',
-    unit: 'torque per radian per length, model units',
+    unit: 'torque per radian per length; lengths per sheet radius (as Origami Simulator)',
     min: 0,
     max: 1e5,
     step: 0.001,
@@ -63,8 +64,8 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
   spec({
     key: 'kFace',
     label: 'face stiffness',
-    help: "Spring on each triangle corner's angle, against shearing the paper.",
-    unit: 'torque per radian, model units',
+    help: "Spring on each triangle corner's angle, against shearing the paper. In Origami Simulator's units (lengths per the sheet's bounding-sphere radius), so 0.2 there is 0.2 here.",
+    unit: 'torque per radian; lengths per sheet radius (as Origami Simulator)',
     min: 0,
     max: 1e4,
     step: 0.001,

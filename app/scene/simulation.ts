@@ -5,6 +5,7 @@
 import type { WebGLRenderer } from 'three';
 import { detectFormat } from '../fold/format';
 import type { ImportSettings } from '../fold/import';
+import { triangulationProblem } from '../fold/triangulate';
 import type { PatternFormat } from '../fold/types';
 import type { PositionSource } from '../gpgpu/types';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
@@ -262,18 +263,20 @@ export class Simulation {
   }
 
   /**
-   * New import settings (merge distance, SVG curve tolerance; absent: the importer's defaults). Imports the pattern
+   * New import settings (merge distance, SVG curve tolerance, triangulation rule; absent: the importer's defaults). Imports the pattern
    * shown again with them (resolves to its new model; null when none is loaded); a failure leaves the old one shown.
    */
   async setImportSettings(settings: ImportSettings): Promise<OrigamiModel | null> {
-    const { epsilon, curveTolerance } = settings;
+    const { epsilon, curveTolerance, triangulation } = settings;
     if (epsilon !== undefined && !(Number.isFinite(epsilon) && epsilon >= 0)) {
       throw new Error(`merge tolerance must be a finite number ≥ 0 (file units), got ${String(epsilon)}`);
     }
     if (curveTolerance !== undefined && !(Number.isFinite(curveTolerance) && curveTolerance > 0)) {
       throw new Error(`curve tolerance must be a positive number (fraction of the drawing's size), got ${String(curveTolerance)}`);
     }
-    this.importSettings = { epsilon, curveTolerance };
+    const ruleProblem = triangulation === undefined ? null : triangulationProblem(triangulation);
+    if (ruleProblem) throw new Error(ruleProblem);
+    this.importSettings = { epsilon, curveTolerance, triangulation };
     const src = this.source;
     return src ? this.loadAsync(src.text, { ...src.opts, allowLarge: true }) : null;
   }

@@ -13,7 +13,8 @@ import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
 import { APP_DEFAULT_PARAMS, useOrigami, type LoadedPattern } from '../store';
 import { usePicker } from './ExamplePicker';
-import { CURVE_TOLERANCE_PERCENT, curveToleranceFraction, parseMergeTolerance } from './importSettings';
+import { CURVE_TOLERANCE_PERCENT, TRIANGULATION_OPTIONS, curveToleranceFraction, parseMergeTolerance } from './importSettings';
+import type { TriangulationRule } from '../fold/triangulate';
 import { exportCurrent, exportScreenshot } from './exportActions';
 import { openPatternFile } from './openFile';
 import { solverOptions } from './solverOptions';
@@ -113,6 +114,17 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
             'below the merge tolerance is merged again). Changing it imports the pattern again.',
           onChange: (x: number, _path: string, ctx: { initial: boolean }) => {
             if (!ctx.initial) changeImport(() => ({ curveTolerance: curveToleranceFraction(x) }));
+          },
+        },
+        triangulation: {
+          label: 'triangulation',
+          value: TRIANGULATION_OPTIONS[0],
+          options: TRIANGULATION_OPTIONS as string[],
+          hint:
+            "How faces of 4+ corners become triangles: conditioned (best-conditioned facets) or original (Origami Simulator's " +
+            'rule, to reproduce its results). Facet lines the file draws are always kept. Changing it imports the pattern again.',
+          onChange: (x: string, _path: string, ctx: { initial: boolean }) => {
+            if (!ctx.initial) changeImport(() => ({ triangulation: x as TriangulationRule }));
           },
         },
       },

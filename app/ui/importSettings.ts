@@ -1,6 +1,10 @@
 // The panel's import settings as text and numbers: the merge tolerance ("auto" or a distance in file units) and the
 // SVG curve tolerance (percent of the drawing's size). Pure, so unit tests read it without React.
 import { DEFAULT_CURVE_TOLERANCE } from '../fold/svg';
+import { TRIANGULATION_RULES } from '../fold/triangulate';
+
+/** Triangulation row: the rules by name (app/fold/triangulate.ts), the default first. */
+export const TRIANGULATION_OPTIONS: readonly string[] = TRIANGULATION_RULES;
 
 /** Curve tolerance row: percent of the drawing's diagonal (the importer takes a fraction). */
 export const CURVE_TOLERANCE_PERCENT = { min: 0.001, max: 10, step: 0.001, default: DEFAULT_CURVE_TOLERANCE * 100 } as const;

@@ -84,6 +84,8 @@ describe('convert run()', () => {
     ['bad --format', ['sq.fold', '--format', 'pdf'], { 'sq.fold': square }, /^convert: --format must be one of/],
     ['negative --epsilon', ['sq.fold', '--epsilon', '-1'], { 'sq.fold': square }, /^convert: --epsilon must be ≥ 0/],
     ['zero --curve-tolerance', ['sq.fold', '--curve-tolerance', '0'], { 'sq.fold': square }, /^convert: --curve-tolerance must be > 0, got 0/],
+    ['bad --triangulation', ['sq.fold', '--triangulation', 'delaunay'], { 'sq.fold': square },
+      /^convert: --triangulation must be one of conditioned, original, got "delaunay"\n$/],
     ['unwritable --out', ['sq.fold', '--out', '/nonexistent/o.fold'], { 'sq.fold': square }, /^convert: cannot write --out \/nonexistent\/o\.fold: folder \/nonexistent does not exist\n$/],
   ])('%s → exit 2, one line on stderr, nothing on stdout', async (_what, args, files, line) => {
     const { io, out } = memoryIo(files);
@@ -91,6 +93,19 @@ describe('convert run()', () => {
     expect(out.stderr).toMatch(line);
     expect(out.stderr.split('\n')).toEqual([expect.any(String), '']);
     expect(out.stdout).toBe('');
+  });
+  it('--triangulation reaches the importer', async () => {
+    // The quad of tests/unit/fold/triangulate.test.ts: shorter diagonal 1–3, better-conditioned 0–2.
+    const quad = JSON.stringify({ vertices_coords: [[0, 0], [2, 0], [3, 3], [-1, 1]], edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0]], edges_assignment: ['B', 'B', 'B', 'B'] });
+    const join = async (args: string[]) => {
+      const { io, out } = memoryIo({ 'q.fold': quad });
+      expect(await run(['q.fold', ...args, '--out', 'o.fold'], io)).toBe(0);
+      const fold = parseFold(out.written['o.fold']).fold;
+      return fold.edges_vertices.filter((_, e) => fold.edges_assignment![e] === 'J').map((p) => [...p].sort().join('–'));
+    };
+    expect(await join([])).toEqual(['0–2']);
+    expect(await join(['--triangulation', 'original'])).toEqual(['1–3']);
+    expect(await join(['--triangulation', 'conditioned'])).toEqual(['0–2']);
   });
   it('--epsilon and --curve-tolerance reach the importer', async () => {
     // GAP_FOLD: two vertices 0.2 apart; a circle of radius 100 flattens to more rim points at a finer tolerance.

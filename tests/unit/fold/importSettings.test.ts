@@ -91,3 +91,31 @@ describe('patternDimensions', () => {
     });
   });
 });
+
+describe('triangulation rule', () => {
+  // One quad (the dart-free convex quad of triangulate.test.ts) whose rules disagree, and the same quad with its
+  // longer diagonal drawn as a facet line.
+  const quad = (facet: boolean) => JSON.stringify({
+    vertices_coords: [[0, 0], [2, 0], [3, 3], [-1, 1]],
+    edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], ...(facet ? [[0, 2]] : [])],
+    edges_assignment: ['B', 'B', 'B', 'B', ...(facet ? ['F'] : [])],
+  });
+  const inner = (text: string, triangulation?: 'conditioned' | 'original') => {
+    const cp = importPattern(text, { filename: 'q.fold', triangulation }).fold;
+    return cp.edges_vertices.filter((_, e) => cp.edges_assignment[e] !== 'B').map((p) => [...p].sort().join('–'));
+  };
+  it('picks the diagonal by the rule, default conditioned, and reaches the import worker', () => {
+    expect(inner(quad(false))).toEqual(['0–2']);
+    expect(inner(quad(false), 'original')).toEqual(['1–3']);
+    const m = importAndCompile(quad(false), { filename: 'q.fold', settings: { triangulation: 'original' } }).fold;
+    expect(m.edges_vertices.some(([a, b]) => (a === 1 && b === 3) || (a === 3 && b === 1))).toBe(true);
+  });
+  it('keeps a facet line the file draws under either rule', () => {
+    expect(inner(quad(true), 'original')).toEqual(['0–2']);
+    expect(inner(quad(true), 'conditioned')).toEqual(['0–2']);
+  });
+  it('names a rule it does not know', () => {
+    expect(() => importPattern(quad(false), { filename: 'q.fold', triangulation: 'delaunay' as never }))
+      .toThrow('triangulation: must be one of conditioned, original, got "delaunay"');
+  });
+});

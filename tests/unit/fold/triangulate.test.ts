@@ -111,3 +111,35 @@ describe('triangulateFace', () => {
     expect(t.triangles.length).toBe(3 * 8);
   });
 });
+
+describe('triangulation rules', () => {
+  // A convex quad whose shorter diagonal (1–3, √10) makes the smaller smallest angle: the rules split it apart.
+  const px = [0, 0, 2, 0, 3, 3, -1, 1];
+  const ring = [0, 1, 2, 3];
+  const diagonalOf = (tris: number[]) => {
+    const shared = tris.slice(0, 3).filter((v) => tris.slice(3).includes(v));
+    return shared.sort().join('–');
+  };
+  const split = (a: number, b: number) => {
+    const [c, d] = ring.filter((v) => v !== a && v !== b);
+    return [a, b, c, b, a, d];
+  };
+  it("'original' takes the shorter diagonal, 'conditioned' the larger smallest angle", () => {
+    const d = (i: number, j: number) => Math.hypot(px[2 * i] - px[2 * j], px[2 * i + 1] - px[2 * j + 1]);
+    expect(d(1, 3)).toBeLessThan(d(0, 2));
+    expect(minAngle(px, split(0, 2), ring)).toBeGreaterThan(minAngle(px, split(1, 3), ring));
+    const original = triangulateFace([ring], px, 'original');
+    const conditioned = triangulateFace([ring], px, 'conditioned');
+    expect(diagonalOf(original.triangles)).toBe('1–3');
+    expect(diagonalOf(conditioned.triangles)).toBe('0–2');
+    for (const t of [original, conditioned]) expect(triArea(px, t.triangles, ring)).toBeCloseTo(shoelace(px), 12);
+    expect(triangulateFace([ring], px).triangles).toEqual(conditioned.triangles); // the default
+  });
+  it("'original' never puts a dart's diagonal outside it", () => {
+    // Dart with reflex corner 3 at (1, 1): its shorter diagonal 0–2 (length 2) runs outside, so 1–3 (√82) is taken.
+    const dart = [0, 0, 10, 1, 0, 2, 1, 1];
+    const t = triangulateFace([ring], dart, 'original');
+    expect(diagonalOf(t.triangles)).toBe('1–3');
+    expect(triArea(dart, t.triangles, ring)).toBeCloseTo(shoelace(dart), 12);
+  });
+});

@@ -1,0 +1,113 @@
+// Frame-free comparison of this app's folded state with a recorded equilibrium of the original Origami Simulator
+// (tests/fixtures/original-equilibria.json, bench/experiments/originalEquilibria.ts): vertices matched by rest
+// position, shapes compared by distance matrix (a fraction of the sheet diagonal), creases by fold angle.
+import { foldAngle } from '../../app/model/creaseForces.ts';
+import { CREASE_FOLD, type OrigamiModel } from '../../app/model/types.ts';
+
+export interface OriginalCase {
+  file: string;
+  /** Rest positions in the original's frame (the sheet in its x–z plane, y up). */
+  rest: number[][];
+  faces: number[][];
+  frames: { foldPercent: number; steps: number; lastMove: number; positions: number[][] }[];
+}
+
+export interface Agreement {
+  /** Largest |d_ij / D − d'_ij / D'| over vertex pairs, D the rest sheet's diagonal. */
+  distanceError: number;
+  /** M/V creases folded the other way (of `folds`), and the largest fold-angle difference of any crease. */
+  flipped: number;
+  folds: number;
+  maxAngleDiffDeg: number;
+}
+
+/** ours[v] ↔ original[map[v]], by rest position; throws when a vertex has no counterpart within 1e-6 of the diagonal. */
+export function matchRest(oursFlat: readonly number[][], orig: readonly number[][]): { map: number[]; mirror: [number, number] } {
+  const a = normalise(oursFlat.map((p) => [p[0], p[1]]));
+  if (orig.length !== oursFlat.length) throw new Error(`vertex counts differ: ${oursFlat.length} here, ${orig.length} in the original`);
+  let best: { map: number[]; worst: number; mirror: [number, number] } | null = null;
+  for (const sx of [1, -1]) {
+    for (const sz of [1, -1]) {
+      const b = normalise(orig.map((p) => [sx * p[0], sz * p[2]]));
+      const map: number[] = [];
+      let worst = 0;
+      for (const p of a) {
+        let d = Infinity, k = -1;
+        for (let j = 0; j < b.length; j++) {
+          const e = (p[0] - b[j][0]) ** 2 + (p[1] - b[j][1]) ** 2;
+          if (e < d) { d = e; k = j; }
+        }
+        map.push(k);
+        worst = Math.max(worst, Math.sqrt(d));
+      }
+      if (!best || worst < best.worst) best = { map, worst, mirror: [sx, sz] };
+    }
+  }
+  if (!best || best.worst > 1e-6) throw new Error(`rest positions do not match (worst vertex ${best?.worst.toExponential(2)} of the diagonal)`);
+  if (new Set(best.map).size !== best.map.length) throw new Error('two vertices match one vertex of the original');
+  return { map: best.map, mirror: best.mirror };
+}
+
+/** Compares our folded positions (any frame, our vertex order) with one original frame. */
+export function agreement(
+  model: OrigamiModel, oursFlat: readonly number[][], oursFolded: ArrayLike<number>, orig: OriginalCase, frame: number,
+): Agreement {
+  const { map, mirror } = matchRest(oursFlat, orig.rest);
+  const n = map.length;
+  const q = orig.frames[frame].positions;
+  // The original's (x, z) ↔ our (x, y), with the signs found by matchRest; its y ↔ our z with the sign that keeps
+  // the map a rotation (so fold angles keep their sign up to the side called "front", fixed below by majority).
+  const theirs = new Float64Array(3 * n);
+  for (let v = 0; v < n; v++) {
+    const p = q[map[v]];
+    theirs[3 * v] = mirror[0] * p[0];
+    theirs[3 * v + 1] = mirror[1] * p[2];
+    theirs[3 * v + 2] = -mirror[0] * mirror[1] * p[1];
+  }
+  const dOurs = diagonal(oursFlat.map((p) => [p[0], p[1]]));
+  const dTheirs = diagonal(orig.rest.map((p) => [p[0], p[2]]));
+  let distanceError = 0;
+  for (let i = 0; i < n; i++) {
+    for (let j = i + 1; j < n; j++) {
+      const a = dist(oursFolded, i, j) / dOurs, b = dist(theirs, i, j) / dTheirs;
+      distanceError = Math.max(distanceError, Math.abs(a - b));
+    }
+  }
+  const ours: number[] = [], them: number[] = [], fold: boolean[] = [];
+  for (let c = 0; c < model.creaseCount; c++) {
+    const [i, j, k, l] = model.creases.subarray(4 * c, 4 * c + 4);
+    ours.push(foldAngle(oursFolded, i, j, k, l));
+    them.push(foldAngle(theirs, i, j, k, l));
+    fold.push(model.creaseKind[c] === CREASE_FOLD);
+  }
+  // Which side each app calls the front: the sign that most M/V creases agree on.
+  let same = 0;
+  for (let c = 0; c < ours.length; c++) if (fold[c]) same += Math.sign(ours[c]) === Math.sign(them[c]) ? 1 : -1;
+  const side = same >= 0 ? 1 : -1;
+  let flipped = 0, folds = 0, maxAngleDiff = 0;
+  for (let c = 0; c < ours.length; c++) {
+    const t = side * them[c];
+    maxAngleDiff = Math.max(maxAngleDiff, Math.abs(ours[c] - t));
+    if (!fold[c]) continue;
+    folds++;
+    if (Math.sign(ours[c]) !== Math.sign(t)) flipped++;
+  }
+  return { distanceError, flipped, folds, maxAngleDiffDeg: (maxAngleDiff * 180) / Math.PI };
+}
+
+function normalise(p: number[][]): number[][] {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const [x, y] of p) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
+  const d = Math.hypot(x1 - x0, y1 - y0), cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+  return p.map(([x, y]) => [(x - cx) / d, (y - cy) / d]);
+}
+
+function diagonal(p: number[][]): number {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const [x, y] of p) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
+  return Math.hypot(x1 - x0, y1 - y0);
+}
+
+function dist(p: ArrayLike<number>, i: number, j: number): number {
+  return Math.hypot(p[3 * i] - p[3 * j], p[3 * i + 1] - p[3 * j + 1], p[3 * i + 2] - p[3 * j + 2]);
+}

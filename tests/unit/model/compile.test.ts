@@ -7,6 +7,36 @@ import { FoldError, type CreasePattern } from '../../../app/fold/types.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { fromTriangles, singleCrease } from './patterns.ts';
 
+describe('face stiffness in Origami Simulator units', () => {
+  // A 4 × 2 sheet: its bounding-sphere radius is the half diagonal √5, the model frame's unit its extent 4.
+  const cp = fromTriangles([[2, 1], [6, 1], [6, 3], [2, 3]], [[0, 1, 2], [0, 2, 3]], { '0-2': { assignment: 'F', angle: 0 } });
+  const m = compileModel(cp);
+  it('records R / extent', () => {
+    expect(m.faceStiffnessScale).toBeCloseTo(Math.sqrt(5) / 4, 15);
+  });
+  it('the face-angle energy is ½ kFace · R/extent · Σ (α − α0)², in any file unit', () => {
+    // Shear node 2 by 0.1 in the model frame; only the face springs are on.
+    const params = { ...DEFAULT_PARAMS, EA: 0, kFold: 0, kFacet: 0, kFace: 0.2 };
+    const x = Float64Array.from(m.restPositions);
+    x[6] += 0.1;
+    const angle = (p: number[], q: number[], r: number[]) => {
+      const u = [q[0] - p[0], q[1] - p[1]], v = [r[0] - p[0], r[1] - p[1]];
+      return Math.atan2(Math.abs(u[0] * v[1] - u[1] * v[0]), u[0] * v[0] + u[1] * v[1]);
+    };
+    const pt = (a: Float64Array, i: number) => [a[3 * i], a[3 * i + 1]];
+    let sum = 0;
+    for (const [a, b, c] of [[0, 1, 2], [0, 2, 3]]) {
+      for (const [p, q, r] of [[a, b, c], [b, c, a], [c, a, b]]) {
+        sum += (angle(pt(x, p), pt(x, q), pt(x, r)) - angle(pt(m.restPositions, p), pt(m.restPositions, q), pt(m.restPositions, r))) ** 2;
+      }
+    }
+    expect(evaluate(m, params, 0, x, null)).toBeCloseTo(0.5 * 0.2 * (Math.sqrt(5) / 4) * sum, 14);
+    // The same sheet in millimetres (× 25.4) has the same model frame and energy.
+    const mm = compileModel({ ...cp, vertices_coords: cp.vertices_coords.map((c) => c.map((v) => v * 25.4)) });
+    expect(mm.faceStiffnessScale).toBeCloseTo(m.faceStiffnessScale, 14);
+  });
+});
+
 describe('compileModel', () => {
   it('frames the pattern: internal = (pattern − center) / max extent', () => {
     const cp = fromTriangles([[2, 1], [6, 1], [6, 3], [2, 3]], [[0, 1, 2], [0, 2, 3]], { '0-2': { assignment: 'F', angle: 0 } });

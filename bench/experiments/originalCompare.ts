@@ -21,7 +21,7 @@ export interface Agreement {
   maxAngleDiffDeg: number;
 }
 
-/** ours[v] ↔ original[map[v]], by rest position; throws when a vertex has no counterpart within 1e-6 of the diagonal. */
+/** ours[v] ↔ original[map[v]], by rest position; throws when a vertex has no counterpart within 1e-4 of the diagonal (the original is float32). */
 export function matchRest(oursFlat: readonly number[][], orig: readonly number[][]): { map: number[]; mirror: [number, number] } {
   const a = normalise(oursFlat.map((p) => [p[0], p[1]]));
   if (orig.length !== oursFlat.length) throw new Error(`vertex counts differ: ${oursFlat.length} here, ${orig.length} in the original`);
@@ -43,7 +43,7 @@ export function matchRest(oursFlat: readonly number[][], orig: readonly number[]
       if (!best || worst < best.worst) best = { map, worst, mirror: [sx, sz] };
     }
   }
-  if (!best || best.worst > 1e-6) throw new Error(`rest positions do not match (worst vertex ${best?.worst.toExponential(2)} of the diagonal)`);
+  if (!best || best.worst > 1e-4) throw new Error(`rest positions do not match (worst vertex ${best?.worst.toExponential(2)} of the diagonal)`);
   if (new Set(best.map).size !== best.map.length) throw new Error('two vertices match one vertex of the original');
   return { map: best.map, mirror: best.mirror };
 }
@@ -87,7 +87,8 @@ export function agreement(
   let flipped = 0, folds = 0, maxAngleDiff = 0;
   for (let c = 0; c < ours.length; c++) {
     const t = side * them[c];
-    maxAngleDiff = Math.max(maxAngleDiff, Math.abs(ours[c] - t));
+    const d = Math.abs(ours[c] - t); // wrapped: both are in (−π, π]
+    maxAngleDiff = Math.max(maxAngleDiff, Math.min(d, 2 * Math.PI - d));
     if (!fold[c]) continue;
     folds++;
     if (Math.sign(ours[c]) !== Math.sign(t)) flipped++;

@@ -96,7 +96,8 @@ async function main(): Promise<void> {
           { material: ORIGINAL_MATERIAL, percent, chunk: CHUNK, maxSteps: MAX_STEPS, restMove: REST_MOVE },
         );
         process.stderr.write(`${c.file} ${percent} %: ${r.steps} steps, last move ${r.lastMove.toExponential(2)}\n`);
-        if (r.lastMove > REST_MOVE) throw new Error(`${c.file} ${percent} %: not at rest after ${r.steps} steps`);
+        // Kept either way (the test refuses a frame not at rest), so one slow case does not lose the others.
+        if (r.lastMove > REST_MOVE) process.stderr.write(`${c.file} ${percent} %: NOT at rest after ${r.steps} steps\n`);
         frames.push({ foldPercent: percent, steps: r.steps, lastMove: r.lastMove, positions: round(r.positions), rest: r.rest, faces: r.faces });
       }
       if (errors.length) throw new Error(`${c.file}: page errors: ${errors.join('; ')}`);
@@ -108,20 +109,21 @@ async function main(): Promise<void> {
         frames: frames.map((f) => ({ foldPercent: f.foldPercent, steps: f.steps, lastMove: f.lastMove, positions: f.positions })),
       });
       await page.close();
+      // Written after every case, so a long run keeps what it has.
+      const doc = {
+        source: 'amandaghassaei/OrigamiSimulator, its own page driven by bench/experiments/originalEquilibria.ts',
+        frame: "the original's internal frame: the mesh centred on its bounding box, divided by its bounding-sphere radius; y up",
+        material: ORIGINAL_MATERIAL,
+        restMove: REST_MOVE,
+        cases,
+      };
+      writeFileSync(out, JSON.stringify(doc) + '\n');
+      process.stderr.write(`wrote ${out} (${cases.length} of ${ORIGINAL_CASES.length} files)\n`);
     }
   } finally {
     await browser.close();
     server.close();
   }
-  const doc = {
-    source: 'amandaghassaei/OrigamiSimulator, its own page driven by bench/experiments/originalEquilibria.ts',
-    frame: "the original's internal frame: the mesh centred on its bounding box, divided by its bounding-sphere radius; y up",
-    material: ORIGINAL_MATERIAL,
-    restMove: REST_MOVE,
-    cases,
-  };
-  writeFileSync(out, JSON.stringify(doc) + '\n');
-  process.stderr.write(`wrote ${out}\n`);
 }
 
 /** 7 significant digits: the original's positions are float32. */

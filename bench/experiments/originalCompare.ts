@@ -96,17 +96,20 @@ export function agreement(
   return { distanceError, flipped, folds, maxAngleDiffDeg: (maxAngleDiff * 180) / Math.PI };
 }
 
-function normalise(p: number[][]): number[][] {
+/** Centre and diagonal of the 2D bounding box. */
+function box(p: number[][]): { cx: number; cy: number; d: number } {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   for (const [x, y] of p) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
-  const d = Math.hypot(x1 - x0, y1 - y0), cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+  return { cx: (x0 + x1) / 2, cy: (y0 + y1) / 2, d: Math.hypot(x1 - x0, y1 - y0) };
+}
+
+function normalise(p: number[][]): number[][] {
+  const { cx, cy, d } = box(p);
   return p.map(([x, y]) => [(x - cx) / d, (y - cy) / d]);
 }
 
 function diagonal(p: number[][]): number {
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-  for (const [x, y] of p) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
-  return Math.hypot(x1 - x0, y1 - y0);
+  return box(p).d;
 }
 
 function dist(p: ArrayLike<number>, i: number, j: number): number {

@@ -4,35 +4,7 @@
 //
 //   npx tsx bench/experiments/originalAgreement.ts [--solver static|explicit]
 import { readFileSync } from 'node:fs';
-import { join } from 'node:path';
-import { run } from '../../app/cli/simulate.ts';
-import { importPattern } from '../../app/fold/import.ts';
-import type { TriangulationRule } from '../../app/fold/triangulate.ts';
-import { compileModel } from '../../app/model/compile.ts';
-import { memoryIo } from '../../tests/unit/cli/memoryIo.ts';
-import { agreement, type Agreement, type OriginalCase } from './originalCompare.ts';
-
-export const FIXTURE = 'tests/fixtures/original-equilibria.json';
-export const REFERENCE_DIR = 'tests/fixtures/reference/origamisimulator';
-
-/** Folds `file` with the CLI at the original's material and compares every frame with the original's. */
-export async function compareWithOriginal(
-  c: OriginalCase, rule: TriangulationRule, kFace: (faceStiffnessScale: number) => number, solver = 'static',
-): Promise<Agreement[]> {
-  const name = c.file.split('/').pop()!;
-  const text = readFileSync(join(REFERENCE_DIR, c.file), 'utf8');
-  const cp = importPattern(text, { filename: name, triangulation: rule }).fold;
-  const model = compileModel(cp);
-  const percents = c.frames.map((f) => f.foldPercent).join(',');
-  const { io, out } = memoryIo({ [name]: text });
-  const args = [name, '--frames', percents, '--solver', solver, '--out', 'o.fold', '--ea', '20', '--k-fold', '0.7',
-    '--k-facet', '0.7', '--k-face', String(kFace(model.faceStiffnessScale)), '--triangulation', rule];
-  const code = await run(args, io);
-  if (code !== 0) throw new Error(`simulate ${args.join(' ')}: exit ${code}: ${out.stderr}`);
-  const fold = JSON.parse(out.written['o.fold']);
-  return c.frames.map((_, k) =>
-    agreement(model, fold.vertices_coords, Float64Array.from(fold.file_frames[k].vertices_coords.flat()), c, k));
-}
+import { compareWithOriginal, FIXTURE, type Agreement, type OriginalCase } from '../../tests/unit/model/originalCompare.ts';
 
 async function main(): Promise<void> {
   const si = process.argv.indexOf('--solver');
@@ -48,9 +20,7 @@ async function main(): Promise<void> {
   }
 }
 
-if (process.argv[1]?.endsWith('originalAgreement.ts')) {
-  main().catch((e) => {
-    console.error(e);
-    process.exit(1);
-  });
-}
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});

@@ -4,8 +4,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { join } from 'node:path';
-import { compareWithOriginal, FIXTURE, REFERENCE_DIR } from '../../../bench/experiments/originalAgreement.ts';
-import { matchRest, type OriginalCase } from '../../../bench/experiments/originalCompare.ts';
+import { compareWithOriginal, FIXTURE, matchRest, REFERENCE_DIR, type OriginalCase } from './originalCompare.ts';
 import { importPattern } from '../../../app/fold/import.ts';
 
 const doc = JSON.parse(readFileSync(FIXTURE, 'utf8')) as { material: Record<string, number>; cases: OriginalCase[] };

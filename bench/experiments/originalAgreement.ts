@@ -11,12 +11,14 @@ async function main(): Promise<void> {
   const solver = si >= 0 ? process.argv[si + 1] : 'static';
   const doc = JSON.parse(readFileSync(FIXTURE, 'utf8')) as { cases: OriginalCase[] };
   const fmt = (a: Agreement) => `${a.distanceError.toExponential(1)}, ${a.flipped} of ${a.folds} flipped, ≤ ${a.maxAngleDiffDeg.toFixed(3)}°`;
-  console.log('| pattern, fold % | as shipped | --triangulation original, kFace in its units |\n|---|---|---|');
+  console.log('| pattern, fold % | as shipped | --triangulation original, kFace in its units | the same on its recorded triangles |\n|---|---|---|---|');
   for (const c of doc.cases) {
     // As shipped: kFace 0.2 meant 0.2 in bounding-box units, i.e. 0.2 / faceStiffnessScale in the original's.
     const before = await compareWithOriginal(c, 'conditioned', (s) => 0.2 / s, solver);
     const after = await compareWithOriginal(c, 'original', () => 0.2, solver);
-    c.frames.forEach((f, k) => console.log(`| ${c.file.split('/').pop()} ${f.foldPercent} | ${fmt(before[k])} | ${fmt(after[k])} |`));
+    const mesh = await compareWithOriginal(c, 'original', () => 0.2, solver, 'recorded');
+    c.frames.forEach((f, k) => console.log(
+      `| ${c.file.split('/').pop()} ${f.foldPercent}${f.lastMove > 2e-6 ? ' (original not at rest)' : ''} | ${fmt(before[k])} | ${fmt(after[k])} | ${fmt(mesh[k])} |`));
   }
 }
 

@@ -4,7 +4,9 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { run } from '../../../app/cli/simulate.ts';
+import { creasePatternToFold, stringifyFold } from '../../../app/fold/exportFold.ts';
 import { importPattern } from '../../../app/fold/import.ts';
+import type { CreasePattern } from '../../../app/fold/types.ts';
 import type { TriangulationRule } from '../../../app/fold/triangulate.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import { foldAngle } from '../../../app/model/creaseForces.ts';
@@ -14,13 +16,22 @@ import { memoryIo } from '../cli/memoryIo.ts';
 export const FIXTURE = 'tests/fixtures/original-equilibria.json';
 export const REFERENCE_DIR = 'tests/fixtures/reference/origamisimulator';
 
-/** Folds `file` with the CLI at the original's material and compares every frame with the original's. */
+/**
+ * Folds `file` with the CLI at the original's material and compares every frame with the original's. With
+ * `mesh: 'recorded'` the CLI gets the file as our cleaned FOLD with the original's recorded triangles instead.
+ */
 export async function compareWithOriginal(
   c: OriginalCase, rule: TriangulationRule, kFace: (faceStiffnessScale: number) => number, solver = 'static',
+  mesh: 'file' | 'recorded' = 'file',
 ): Promise<Agreement[]> {
-  const name = c.file.split('/').pop()!;
-  const text = readFileSync(join(REFERENCE_DIR, c.file), 'utf8');
-  const cp = importPattern(text, { filename: name, triangulation: rule }).fold;
+  let name = c.file.split('/').pop()!;
+  let text = readFileSync(join(REFERENCE_DIR, c.file), 'utf8');
+  let cp = importPattern(text, { filename: name, triangulation: rule }).fold;
+  if (mesh === 'recorded') {
+    cp = withRecordedTriangles(cp, c);
+    name = name.replace(/\.svg$/, '.fold');
+    text = stringifyFold(creasePatternToFold(cp));
+  }
   const model = compileModel(cp);
   const percents = c.frames.map((f) => f.foldPercent).join(',');
   const { io, out } = memoryIo({ [name]: text });
@@ -31,6 +42,35 @@ export async function compareWithOriginal(
   const fold = JSON.parse(out.written['o.fold']);
   return c.frames.map((_, k) =>
     agreement(model, fold.vertices_coords, Float64Array.from(fold.file_frames[k].vertices_coords.flat()), c, k));
+}
+
+/** Our cleaned pattern re-split into the original's triangles: diagonals it lacks become drawn facet lines (F). */
+export function withRecordedTriangles(cp: CreasePattern, c: OriginalCase): CreasePattern {
+  const { map } = matchRest(cp.vertices_coords, c.rest);
+  const ours = new Map(map.map((o, v) => [o, v]));
+  const xy = cp.vertices_coords;
+  const faces = c.faces.map((t) => {
+    const [a, b, d] = t.map((o) => ours.get(o)!);
+    const o = (xy[b][0] - xy[a][0]) * (xy[d][1] - xy[a][1]) - (xy[b][1] - xy[a][1]) * (xy[d][0] - xy[a][0]);
+    return o > 0 ? [a, b, d] : [a, d, b];
+  });
+  const key = (a: number, b: number) => `${Math.min(a, b)},${Math.max(a, b)}`;
+  const want = new Set<string>();
+  for (const t of faces) for (let k = 0; k < 3; k++) want.add(key(t[k], t[(k + 1) % 3]));
+  const edges: [number, number][] = [], assignment: CreasePattern['edges_assignment'] = [];
+  const angle: CreasePattern['edges_foldAngle'] = [];
+  cp.edges_vertices.forEach(([a, b], e) => {
+    if (!want.delete(key(a, b))) return;
+    edges.push([a, b]);
+    assignment.push(cp.edges_assignment[e]);
+    angle.push(cp.edges_foldAngle[e]);
+  });
+  for (const k of want) {
+    edges.push(k.split(',').map(Number) as [number, number]);
+    assignment.push('F');
+    angle.push(0);
+  }
+  return { ...cp, edges_vertices: edges, edges_assignment: assignment, edges_foldAngle: angle, faces_vertices: faces };
 }
 
 export interface OriginalCase {
@@ -50,7 +90,7 @@ export interface Agreement {
   maxAngleDiffDeg: number;
 }
 
-/** ours[v] ↔ original[map[v]], by rest position; throws when a vertex has no counterpart within 1e-4 of the diagonal (the original is float32). */
+/** ours[v] ↔ original[map[v]], by rest position; throws when a vertex has no counterpart within 1e-3 of the diagonal (float32 there; merged vertices may sit apart). */
 export function matchRest(oursFlat: readonly number[][], orig: readonly number[][]): { map: number[]; mirror: [number, number] } {
   const a = normalise(oursFlat.map((p) => [p[0], p[1]]));
   if (orig.length !== oursFlat.length) throw new Error(`vertex counts differ: ${oursFlat.length} here, ${orig.length} in the original`);
@@ -72,7 +112,7 @@ export function matchRest(oursFlat: readonly number[][], orig: readonly number[]
       if (!best || worst < best.worst) best = { map, worst, mirror: [sx, sz] };
     }
   }
-  if (!best || best.worst > 1e-4) throw new Error(`rest positions do not match (worst vertex ${best?.worst.toExponential(2)} of the diagonal)`);
+  if (!best || best.worst > 1e-3) throw new Error(`rest positions do not match (worst vertex ${best?.worst.toExponential(2)} of the diagonal)`);
   if (new Set(best.map).size !== best.map.length) throw new Error('two vertices match one vertex of the original');
   return { map: best.map, mirror: best.mirror };
 }

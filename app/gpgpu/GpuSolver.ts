@@ -4,6 +4,7 @@
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
 import { dtRule, pullTimeStep, type DtRule } from '../model/dt.ts';
+import { faceStiffness } from '../model/creaseConstants.ts';
 import { blowUpBound } from '../model/blowUp.ts';
 import { checkPlasticity, type PlasticityOptions } from '../model/plasticity.ts';
 import creaseShader from '../shaders/crease.frag.glsl?raw';
@@ -565,7 +566,7 @@ export class GpuSolver implements Solver, PositionSource {
     nu.uDt.value = this.dt * h.dtScale;
     nu.uEA.value = this.params.EA;
     nu.uZeta.value = this.params.damping;
-    nu.uKFace.value = this.params.kFace;
+    nu.uKFace.value = faceStiffness(m, this.params);
     nu.uBound.value = l.bound;
     pass.run(this.renderer, l.state.write);
     l.state.swap();

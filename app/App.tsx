@@ -25,9 +25,11 @@ import { DesktopOverlays } from './ui/DesktopOverlays';
 import { useView } from './ui/viewStore';
 import { ViewSettings } from './scene/ViewSettings';
 import { XR } from '@react-three/xr';
+import { ArPlacement } from './xr/ArPlacement';
 import { EnterVrButton } from './xr/EnterVrButton';
 import { ModelTransformGroup } from './xr/ModelTransformGroup';
 import { XrInteraction } from './xr/XrInteraction';
+import { XrEnvironment } from './xr/XrEnvironment';
 import { XrPanel } from './xr/XrPanel';
 import { xrStore } from './xr/xrStore';
 
@@ -105,6 +107,8 @@ export function App() {
           <AutoRotate />
           <DesktopDrag />
           <XrInteraction />
+          <XrEnvironment />
+          <ArPlacement />
           <XrPanel />
         </XR>
       </Canvas>

@@ -8,6 +8,7 @@ import { stepsFollowFrameTime } from '../scene/autoSteps';
 import { simulation } from '../scene/simulation';
 import { patternToWorld } from '../scene/worldFrame';
 import { useOrigami } from '../store';
+import { arPlacement } from './arPlacement';
 import { GrabLogic, HAND_IDS, type GrabEffects, type GrabKind, type HandId, type HandInput } from './grabLogic';
 import { modelTransform, resetModelTransform } from './modelTransform';
 import { StepBudget } from './stepBudget';
@@ -45,6 +46,10 @@ export interface XrStats {
   hapticPulses: number;
   hands: Record<HandId, XrHandStats>;
   modelTransform: number[];
+  /** The store's placement (world position of the sheet's centre). */
+  placement: [number, number, number];
+  /** immersive-ar placing: places done, each controller's reticle (hit point) or null. */
+  ar: ReturnType<typeof arPlacement.stats>;
 }
 
 type Haptic = { pulse?: (value: number, duration: number) => Promise<boolean> };
@@ -180,6 +185,8 @@ class XrRuntime {
       hapticPulses: this.hapticPulses,
       hands,
       modelTransform: Array.from(modelTransform.elements),
+      placement: [...useOrigami.getState().placement] as [number, number, number],
+      ar: arPlacement.stats(),
     };
   }
 

@@ -14,13 +14,13 @@ export const xrStore = createXRStore({
   emulate: false,
   baseAssetPath: profilesBase(),
   frameRate: 'high',
-  // Only what folding needs: fewer features, fewer ways for a session request to fail on some runtime.
+  // Only what folding and placing need: fewer features, fewer ways for a session request to fail on some runtime.
   handTracking: true,
   anchors: false,
   layers: false,
   meshDetection: false,
   planeDetection: false,
-  hitTest: false,
+  hitTest: true, // optional: immersive-ar places the sheet on a real surface (ArPlacement.tsx)
   domOverlay: false,
   offerSession: false,
 });

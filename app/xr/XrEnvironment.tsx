@@ -6,7 +6,7 @@ import { Grid } from '@react-three/drei';
 import { useFrame, useThree } from '@react-three/fiber';
 import { useXR } from '@react-three/xr';
 import { useEffect, useMemo, useRef } from 'react';
-import { BackSide, CanvasTexture, Color, type Mesh, PMREMGenerator, ShaderMaterial, Vector3 } from 'three';
+import { BackSide, BufferAttribute, CanvasTexture, Color, type Mesh, PMREMGenerator, SphereGeometry, Vector3 } from 'three';
 import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
 import { useOrigami } from '../store';
 import { modelTransform } from './modelTransform';
@@ -14,24 +14,24 @@ import { modelTransform } from './modelTransform';
 const SKY_ZENITH = '#6f9fd8';
 const SKY_HORIZON = '#dfe8f0';
 const GROUND = '#5b5f66';
-/** Inside the camera's far plane (100 m). */
-const DOME_RADIUS_M = 60;
+/** Well inside the camera's far plane, which CameraFraming sets to 100× the desktop view distance (≥ ~10 m). */
+const DOME_RADIUS_M = 8;
 const SHADOW_DIAMETER_M = 0.9;
 
-/** The dome: zenith → horizon colour above, the ground colour below, by the view direction's height. */
-function domeMaterial(): ShaderMaterial {
-  return new ShaderMaterial({
-    side: BackSide,
-    depthWrite: false,
-    uniforms: { zenith: { value: new Color(SKY_ZENITH) }, horizon: { value: new Color(SKY_HORIZON) }, ground: { value: new Color(GROUND) } },
-    vertexShader: `varying vec3 vDir; void main() { vDir = normalize(position); gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }`,
-    fragmentShader: `uniform vec3 zenith; uniform vec3 horizon; uniform vec3 ground; varying vec3 vDir;
-      void main() { float h = normalize(vDir).y;
-        vec3 c = h >= 0.0 ? mix(horizon, zenith, pow(h, 0.6)) : mix(horizon, ground, min(1.0, -h * 12.0));
-        gl_FragColor = vec4(c, 1.0);
-        #include <colorspace_fragment>
-      }`,
-  });
+/** The dome: zenith → horizon colour above, the ground colour below, as vertex colours by the vertex's height. */
+function domeGeometry(): SphereGeometry {
+  const g = new SphereGeometry(DOME_RADIUS_M, 32, 24);
+  const pos = g.getAttribute('position');
+  const colours = new Float32Array(pos.count * 3);
+  const [zenith, horizon, ground, c] = [new Color(SKY_ZENITH), new Color(SKY_HORIZON), new Color(GROUND), new Color()];
+  for (let i = 0; i < pos.count; i++) {
+    const h = pos.getY(i) / DOME_RADIUS_M;
+    if (h >= 0) c.lerpColors(horizon, zenith, Math.pow(h, 0.6));
+    else c.lerpColors(horizon, ground, Math.min(1, -h * 12));
+    c.toArray(colours, 3 * i);
+  }
+  g.setAttribute('color', new BufferAttribute(colours, 3));
+  return g;
 }
 
 /** A radial gradient, dark in the middle and clear at the rim: the sheet's soft shadow. */
@@ -72,7 +72,7 @@ function Lights() {
 }
 
 function VrWorld() {
-  const dome = useMemo(domeMaterial, []);
+  const dome = useMemo(domeGeometry, []);
   const shadowTex = useMemo(shadowTexture, []);
   const shadow = useRef<Mesh>(null);
   const centre = useMemo(() => new Vector3(), []);
@@ -93,8 +93,8 @@ function VrWorld() {
   });
   return (
     <>
-      <mesh name="xr-sky" material={dome} renderOrder={-10} frustumCulled={false}>
-        <sphereGeometry args={[DOME_RADIUS_M, 32, 16]} />
+      <mesh name="xr-sky" geometry={dome} renderOrder={-10} frustumCulled={false}>
+        <meshBasicMaterial vertexColors side={BackSide} depthWrite={false} fog={false} />
       </mesh>
       <Grid
         name="xr-floor-grid"
@@ -106,7 +106,7 @@ function VrWorld() {
         sectionSize={1}
         sectionThickness={1.2}
         sectionColor="#c3c8cf"
-        fadeDistance={25}
+        fadeDistance={DOME_RADIUS_M}
         fadeStrength={1.5}
         infiniteGrid
       />

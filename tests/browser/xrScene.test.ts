@@ -71,7 +71,6 @@ const isMagenta = (p: number[]) => p.every((v, k) => Math.abs(v - MAGENTA[k]) <=
 
 test('VR: the controller model is lit (not a black silhouette) and the floor is drawn', async () => {
   await enter('vr');
-  const s0 = await stats();
   expect(await page.evaluate(() => window.__xrDevice!.activeSession!.environmentBlendMode)).toBe('opaque');
   // Without the controller in view (far behind the head), then with it 30 cm ahead, a little below eye level.
   await setController('right', [0, 1.6, 3]);
@@ -96,9 +95,12 @@ test('VR: the controller model is lit (not a black silhouette) and the floor is 
   // pixels wide). Unlit, a MeshStandardMaterial renders black (luminance ≈ 0); lit, the grey plastic is well above.
   const median = changed[changed.length >> 1];
   expect(median).toBeGreaterThan(40);
-  // The floor: drawn (ground and grid), so the magenta container behind the opaque canvas never shows.
+  // The floor is drawn (ground and grid): neither the magenta behind the canvas nor the app's plain clear colour
+  // (App.tsx's BACKGROUND, #1f242c, what VR showed before there was a floor) shows there.
   const floor = floorPatch(img);
-  expect(floor.filter(isMagenta).length).toBe(0);
+  const clear = [0x1f, 0x24, 0x2c];
+  expect(floor.length).toBeGreaterThan(50);
+  expect(floor.filter((p) => isMagenta(p) || p.every((v, k) => Math.abs(v - clear[k]) <= 6))).toEqual([]);
   await exit();
   expect(errors).toEqual([]);
 });

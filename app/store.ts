@@ -26,6 +26,8 @@ export interface OrigamiState {
   paused: boolean;
   solver: SolverChoice;
   strain: boolean;
+  /** How the sheet folds: to the pattern's fold percent, or by hand (the solver's side of 'hand' is elsewhere). */
+  foldMode: FoldMode;
   /** Solver steps per rendered frame. */
   stepsPerFrame: number;
   current: LoadedPattern | null;
@@ -41,12 +43,15 @@ export interface OrigamiState {
   setPaused(paused: boolean): void;
   setSolver(s: SolverChoice): void;
   setStrain(on: boolean): void;
+  setFoldMode(m: FoldMode): void;
   setStepsPerFrame(n: number): void;
   setCurrent(c: LoadedPattern): void;
   setError(message: string | null): void;
   setPlacement(p: readonly [number, number, number]): void;
   setImporting(i: ImportStatus | null): void;
 }
+
+export type FoldMode = 'pattern' | 'hand';
 
 export interface ImportStatus {
   name: string;
@@ -93,6 +98,7 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   // ~0.9k (docs/BENCHMARKS.md) but its path is not physical; it and heavy ball are one menu pick away.
   solver: 'gpu',
   strain: false,
+  foldMode: 'pattern',
   stepsPerFrame: DEFAULT_STEPS_PER_FRAME.gpu,
   current: null,
   lastError: null,
@@ -112,6 +118,10 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   },
   setStrain: (on) => {
     if (on !== get().strain) set({ strain: on });
+  },
+  setFoldMode: (m) => {
+    if (m !== 'pattern' && m !== 'hand') throw new Error(`fold mode must be 'pattern' or 'hand', got ${JSON.stringify(m)}`);
+    if (m !== get().foldMode) set({ foldMode: m });
   },
   setStepsPerFrame: (n) => {
     const v = Math.max(0, Math.min(MAX_STEPS_PER_FRAME, Math.round(n)));

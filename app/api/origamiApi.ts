@@ -9,6 +9,7 @@ import type { SolverParams } from '../model/types';
 import type { SimStats, Simulation } from '../scene/simulation';
 import { sheetWorldMatrix } from '../xr/modelTransform';
 import { xrRuntime, type XrStats } from '../xr/xrRuntime';
+import { useUndo, type UndoState } from '../ui/undo';
 import { SOLVERS } from '../scene/deps';
 import { useOrigami, type SolverChoice } from '../store';
 import {
@@ -50,7 +51,7 @@ export interface OrigamiApi {
   pull(vertex: number, xyz: [number, number, number], stiffness: number): Promise<void>;
   unpin(vertex: number): Promise<boolean>;
   /** xr: immersive-mode state (presenting, views, hands, grabs); xrStepsPerFrame: steps chosen per XR frame (0 outside XR). */
-  stats(): Promise<SimStats & { xrStepsPerFrame: number; xr: XrStats }>;
+  stats(): Promise<SimStats & { xrStepsPerFrame: number; xr: XrStats; history: UndoState }>;
   worldMatrix(): Promise<number[]>;
   /** Extras for tests and tools: which solver runs (the model restarts from rest), strain colouring. */
   setSolver(solver: SolverChoice): Promise<void>;
@@ -130,7 +131,7 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     },
     async stats() {
       const xr = xrRuntime.stats();
-      return { ...sim.stats(), xrStepsPerFrame: xr.stepsPerFrame, xr };
+      return { ...sim.stats(), xrStepsPerFrame: xr.stepsPerFrame, xr, history: { ...useUndo.getState() } };
     },
     async setSolver(solver) {
       if (!SOLVERS.some((e) => e.id === solver)) {

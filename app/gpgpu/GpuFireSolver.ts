@@ -213,6 +213,11 @@ export class GpuFireSolver extends GpuSolver {
     this.restartPending = 2;
   }
 
+  override setState(positions: Float64Array): void {
+    super.setState(positions);
+    this.restartPending = 2;
+  }
+
   override dispose(): void {
     this.disposeFire();
     super.dispose();

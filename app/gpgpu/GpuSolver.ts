@@ -71,6 +71,8 @@ export interface Loaded {
   pins: PinTable;
   /** Blow-up bound on |coordinate|, internal frame. */
   bound: number;
+  /** setState's input (positions as the rest texture lays them out), made on first use. */
+  stateUpload: DataTexture | null;
 }
 
 export class GpuSolver implements Solver, PositionSource {
@@ -241,6 +243,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.loaded = {
       model, packed, textures, state, crease, health, bound,
       strain: null,
+      stateUpload: null,
       pins: new PinTable(packed.nodeInfo.data, textures.info as DataTexture),
     };
     this.dtPins = [];
@@ -403,6 +406,39 @@ export class GpuSolver implements Solver, PositionSource {
     });
     this.pinsToSnap = false;
     this.steps = 0;
+  }
+
+  /**
+   * Starts from the given positions (xyz per node, internal frame) with zero velocity, crease angles kept (they
+   * unwrap against the current ones): undo's restore. Positions read back from this solver come back bit-identical.
+   */
+  setState(positions: Float64Array): void {
+    const l = this.need();
+    const n = l.model.nodeCount;
+    if (positions.length !== 3 * n) {
+      throw new Error(`setState: expected ${3 * n} coordinates (xyz for each of ${n} nodes), got ${positions.length}`);
+    }
+    if (!l.stateUpload) {
+      const lay = l.packed.restPositions.layout;
+      l.stateUpload = dataTexture(Float32Array.from(l.packed.restPositions.data), lay.width, lay.height);
+    }
+    const t = l.stateUpload;
+    const data = t.image.data as Float32Array;
+    for (let v = 0; v < n; v++) {
+      data[4 * v] = positions[3 * v];
+      data[4 * v + 1] = positions[3 * v + 1];
+      data[4 * v + 2] = positions[3 * v + 2];
+    }
+    t.needsUpdate = true;
+    this.halted = false;
+    this.compute(() => {
+      this.copyInto(this.stateCopy(l), t, l.textures.zero, l.state.write);
+      l.state.swap();
+      l.health.reset(l.state, l.crease);
+      if (l.pins.hasFixed) this.runPinSnap(l);
+      this.strainFresh = false;
+    });
+    this.pinsToSnap = false;
   }
 
   dispose(): void {
@@ -618,6 +654,7 @@ export class GpuSolver implements Solver, PositionSource {
     const l = this.loaded;
     if (!l) return;
     for (const t of Object.values(l.textures)) t.dispose();
+    l.stateUpload?.dispose();
     l.state.dispose();
     l.crease.dispose();
     l.strain?.dispose();

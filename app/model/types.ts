@@ -112,5 +112,7 @@ export interface Solver {
   readPositions(): Promise<Float64Array>;
   /** Back to the rest state with zero velocity. */
   reset(): void;
+  /** Starts from these positions (xyz per node, internal frame) with zero velocity (undo); absent: not supported. */
+  setState?(positions: Float64Array): void;
   dispose(): void;
 }

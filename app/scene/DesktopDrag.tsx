@@ -8,6 +8,7 @@ import { useEffect } from 'react';
 import { Matrix4, Plane, Raycaster, Vector2, Vector3 } from 'three';
 import { useOrigami } from '../store';
 import { useHighlight } from '../ui/highlightStore';
+import { recordUndo } from '../ui/undo';
 import { useView } from '../ui/viewStore';
 import { pickNearest } from './hoverPick';
 import { simulation } from './simulation';
@@ -155,6 +156,7 @@ export function DesktopDrag() {
       if (controls) controls.enabled = true;
       if (el.hasPointerCapture(e.pointerId)) el.releasePointerCapture(e.pointerId);
       lastRead = 0;
+      void recordUndo('grab');
     };
 
     // A click (no drag) on a highlighted crease opens its info box in the crease-pattern view.

@@ -435,7 +435,18 @@ export class Simulation {
 
   /** Node positions in the pattern frame and units (internal · scale + center), FOLD vertex order. */
   async positions(): Promise<number[][]> {
-    if (!this.ensureSolver() || !this.model) throw new Error('positions: no model loaded yet');
+    const { model, positions: p } = await this.readState('positions');
+    const { scale, center } = model;
+    const out: number[][] = new Array(model.nodeCount);
+    for (let i = 0; i < model.nodeCount; i++) {
+      out[i] = [p[3 * i] * scale + center[0], p[3 * i + 1] * scale + center[1], p[3 * i + 2] * scale + center[2]];
+    }
+    return out;
+  }
+
+  /** The solver's positions (xyz per node, internal frame, a fresh array) and the model they belong to. */
+  async readState(what = 'readState'): Promise<{ model: OrigamiModel; positions: Float64Array }> {
+    if (!this.ensureSolver() || !this.model) throw new Error(`${what}: no model loaded yet`);
     let model = this.model;
     let p: Float64Array;
     for (;;) {
@@ -451,12 +462,26 @@ export class Simulation {
       if (model === this.model && solver === this.solver) break;
       model = this.model;
     }
-    const { scale, center } = model;
-    const out: number[][] = new Array(model.nodeCount);
-    for (let i = 0; i < model.nodeCount; i++) {
-      out[i] = [p[3 * i] * scale + center[0], p[3 * i + 1] * scale + center[1], p[3 * i + 2] * scale + center[2]];
+    return { model, positions: p };
+  }
+
+  /**
+   * Puts the model in the given state (xyz per node, internal frame, as readState gives it) with zero velocity and
+   * redraws: undo's restore. Refused for another model's state or a solver without setState.
+   */
+  setState(model: OrigamiModel, positions: Float64Array): void {
+    if (!this.ensureSolver() || !this.model) throw new Error('setState: no model loaded yet');
+    if (model !== this.model) throw new Error('setState: the state is of another pattern than the one shown');
+    if (positions.length !== 3 * model.nodeCount) {
+      throw new Error(`setState: expected ${3 * model.nodeCount} coordinates (3 per node), got ${positions.length}`);
     }
-    return out;
+    const solver = this.solver!;
+    if (!solver.setState) throw new Error(`setState: the ${solver.name} solver cannot be set to a state`);
+    this.flush();
+    solver.setState(positions);
+    if (this.worker) this.workerPositions.set(positions);
+    this.requestUpload();
+    this.wake('reset');
   }
 
   /** Pins (stiffness undefined) or pulls a FOLD vertex toward a target given in pattern coordinates. */

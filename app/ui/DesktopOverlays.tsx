@@ -1,6 +1,6 @@
 // The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
 // loaded example's credit, the paste dialog and example picker, the export-options and record panels, and the
-// panel's 'view' folder (ViewPanel).
+// panel's 'view' and 'history' folders (ViewPanel, UndoPanel).
 import { loadExampleById } from '../scene/loadExample';
 import { StrainLegend } from '../scene/StrainLegend';
 import { ExampleCredit, ExamplePicker } from './ExamplePicker';
@@ -10,6 +10,7 @@ import { ImportWarnings } from './ImportWarnings';
 import { PasteDialog } from './PasteDialog';
 import { RecordPanel } from './record/RecordPanel';
 import { StatsOverlay } from './StatsOverlay';
+import { UndoPanel } from './UndoPanel';
 import { useView } from './viewStore';
 import { ViewPanel } from './ViewPanel';
 
@@ -19,6 +20,7 @@ export function DesktopOverlays() {
   return (
     <>
       <ViewPanel />
+      <UndoPanel />
       <StatsOverlay />
       <StrainLegend />
       <ImportWarnings />

@@ -180,6 +180,11 @@ function apply(m: Exclude<ToWorker, { type: 'step' | 'buffer' }>): void {
       gen = m.gen;
       unsent = true;
       break;
+    case 'state':
+      solver.setState(m.positions);
+      gen = m.gen;
+      unsent = true;
+      break;
     case 'run':
       running = m.on;
       maxSteps = m.maxSteps;

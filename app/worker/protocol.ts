@@ -15,6 +15,8 @@ export type ToWorker =
   | { type: 'fold'; percent: number }
   | { type: 'pins'; pins: Pin[] }
   | { type: 'reset'; gen: number }
+  /** Start from these positions (internal frame) with zero velocity: undo's restore; a new gen as for reset. */
+  | { type: 'state'; gen: number; positions: Float64Array }
   /** Free-running on/off; at most `maxSteps` steps a frame period; `epoch` tags the rest samples (SleepController). */
   | { type: 'run'; on: boolean; maxSteps: number; epoch: number }
   /** n steps now (paused or not); answered by 'done' with the same id once they are taken. */
@@ -53,7 +55,7 @@ export interface WorkerFrame {
   ms: number;
 }
 
-const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'pins', 'reset', 'run', 'step', 'read', 'buffer']);
+const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'pins', 'reset', 'state', 'run', 'step', 'read', 'buffer']);
 
 /** Whether `d` looks like a ToWorker message (its type is one of ours); the fields are trusted: we send them. */
 export function isToWorker(d: unknown): d is ToWorker {

@@ -84,6 +84,13 @@ export class WorkerSolver implements Solver {
     this.send({ type: 'reset', gen: this.gen });
   }
 
+  /** Solver.setState: the worker starts from these positions (a copy is sent); frames before it are stale. */
+  setState(positions: Float64Array): void {
+    this.gen++;
+    this.dropNewest();
+    this.send({ type: 'state', gen: this.gen, positions: Float64Array.from(positions) });
+  }
+
   /** Free-running on or off (posts only a change): at most `maxSteps` steps a frame period; samples tagged `epoch`. */
   setRunning(on: boolean, maxSteps: number, epoch: number): void {
     const r = this.run;

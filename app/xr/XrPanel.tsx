@@ -1,83 +1,249 @@
-// The in-headset panel: five text-free 3D buttons behind the sheet, facing the user, pressed with a
-// controller ray (trigger) or a hand's pinch ray: fold −, fold +, strain on/off, reset, next example.
-// Shown only in an immersive session.
-import type { ThreeEvent } from '@react-three/fiber';
-import { useXR } from '@react-three/xr';
-import { useState, type ReactNode } from 'react';
+// The in-headset panel, laid out with @react-three/uikit: the pattern (‹ title ›), a fold slider with its percent,
+// fold mode, strain, undo/redo, reset, and where the panel sits (the world, behind the sheet, or the left wrist).
+// Every control takes @react-three/xr's pointers: a controller or hand ray (trigger/pinch) and a fingertip poke;
+// hover and press change its colour. Shown only in an immersive session. panelProbe reports its layout for stats.
+import { Container, Text } from '@react-three/uikit';
+import { useXR, useXRInputSourceState, XRSpace } from '@react-three/xr';
+import { useEffect, useRef, type ReactNode } from 'react';
+import { Vector3, type Object3D } from 'three';
+import { EXAMPLES } from '../scene/deps';
 import { useOrigami } from '../store';
-import { runPanelAction, type PanelAction } from './panelActions';
+import { endFoldSlider, runPanelAction, setFoldFromSlider, sliderFraction, usePanelSettings, type PanelAction } from './panelActions';
+import { panelProbe, type PanelStats } from './panelProbe';
 import { XR_PLACEMENT } from './xrRuntime';
 
-const SIZE = 0.07;
-const GAP = 0.015;
-const ICON = '#f4f1ea';
 /** Behind the sheet's far edge, a little above it, tilted toward the user's eyes. */
-const PANEL_POSITION: [number, number, number] = [XR_PLACEMENT[0], XR_PLACEMENT[1] + 0.12, XR_PLACEMENT[2] - 0.3];
-const PANEL_TILT = -0.35;
+const WORLD_POSITION: [number, number, number] = [XR_PLACEMENT[0], XR_PLACEMENT[1] + 0.17, XR_PLACEMENT[2] - 0.32];
+const WORLD_TILT = -0.35;
+/** On the wrist: above the back of the left hand, facing up toward the eyes, smaller. */
+const WRIST_POSITION: [number, number, number] = [0, 0.06, 0.02];
+const WRIST_ROTATION: [number, number, number] = [-Math.PI / 2, 0, 0];
+const WRIST_SCALE = 0.6;
+/** Metres per uikit pixel: the world panel is 320 px = 32 cm wide. */
+const PIXEL_SIZE = 0.001;
 
-function Bar({ w, h, x = 0, y = 0, rot = 0, color = ICON }: { w: number; h: number; x?: number; y?: number; rot?: number; color?: string }) {
+const BG = '#20262f';
+const BUTTON = '#38414f';
+const HOVER = '#56657c';
+const PRESS = '#7a8fb0';
+const ON = '#3e7d5a';
+const TEXT = '#f4f1ea';
+
+const names: Partial<Record<string, Object3D>> = {};
+/** Keeps the named uikit component (for panelProbe) and names its object in the scene graph `xr-<name>`. */
+const reg = (name: string) => (o: Object3D | null) => {
+  if (o) {
+    o.name = `xr-${name}`;
+    names[name] = o;
+  } else delete names[name];
+};
+
+function Button({ action, label, active = false, width }: { action: PanelAction; label: string; active?: boolean; width?: number }) {
   return (
-    <mesh position={[x, y, 0.009]} rotation={[0, 0, rot]}>
-      <boxGeometry args={[w, h, 0.004]} />
-      <meshBasicMaterial color={color} />
-    </mesh>
+    <Container
+      ref={reg(`button-${action}`)}
+      width={width}
+      flexGrow={width === undefined ? 1 : 0}
+      height={36}
+      borderRadius={8}
+      justifyContent="center"
+      alignItems="center"
+      backgroundColor={active ? ON : BUTTON}
+      hover={{ backgroundColor: HOVER }}
+      active={{ backgroundColor: PRESS }}
+      cursor="pointer"
+      onClick={(e) => {
+        e.stopPropagation();
+        runPanelAction(action);
+      }}
+    >
+      <Text ref={reg(`label-${action}`)} fontSize={15} color={TEXT} pointerEvents="none">
+        {label}
+      </Text>
+    </Container>
   );
 }
 
-function Button({ action, x, active = false, children }: { action: PanelAction; x: number; active?: boolean; children: ReactNode }) {
-  const [hover, setHover] = useState(false);
-  const color = active ? '#3e7d5a' : hover ? '#56657c' : '#38414f';
+function Row({ children }: { children: ReactNode }) {
   return (
-    <group position={[x, 0, 0]}>
-      <mesh
-        name={`xr-button-${action}`}
-        onClick={(e: ThreeEvent<MouseEvent>) => {
-          e.stopPropagation();
-          runPanelAction(action);
-        }}
-        onPointerOver={() => setHover(true)}
-        onPointerOut={() => setHover(false)}
-      >
-        <boxGeometry args={[SIZE, SIZE, 0.014]} />
-        <meshStandardMaterial color={color} roughness={0.8} />
-      </mesh>
+    <Container flexDirection="row" gap={8} alignItems="center" width="100%">
       {children}
-    </group>
+    </Container>
   );
+}
+
+type PointerLike = { point: Vector3; pointerId: number; stopPropagation(): void; object?: Object3D };
+const a = new Vector3();
+const b = new Vector3();
+const d = new Vector3();
+
+/** Where a world point falls along the track (0 left end … 1 right end), projected on its centre line. */
+function trackFraction(track: Object3D, p: Vector3): number {
+  track.updateWorldMatrix(true, false);
+  a.set(-0.5, 0, 0).applyMatrix4(track.matrixWorld);
+  b.set(0.5, 0, 0).applyMatrix4(track.matrixWorld);
+  d.subVectors(b, a);
+  return d.lengthSq() > 0 ? d.dot(b.subVectors(p, a)) / d.lengthSq() : 0;
+}
+
+function FoldSlider() {
+  const fold = useOrigami((s) => s.foldPercent);
+  const track = useRef<Object3D | null>(null);
+  const dragging = useRef<number | null>(null);
+  const move = (e: PointerLike) => {
+    if (dragging.current !== e.pointerId || !track.current) return;
+    e.stopPropagation();
+    setFoldFromSlider(trackFraction(track.current, e.point));
+  };
+  const end = (e: PointerLike) => {
+    if (dragging.current !== e.pointerId) return;
+    dragging.current = null;
+    endFoldSlider();
+  };
+  return (
+    <Container
+      ref={(o) => {
+        track.current = o;
+        reg('slider')(o);
+      }}
+      width="100%"
+      height={30}
+      borderRadius={15}
+      backgroundColor={BUTTON}
+      hover={{ backgroundColor: HOVER }}
+      active={{ backgroundColor: PRESS }}
+      cursor="pointer"
+      onPointerDown={(e) => {
+        e.stopPropagation();
+        dragging.current = e.pointerId;
+        (e.object as Object3D & { setPointerCapture?(id: number): void }).setPointerCapture?.(e.pointerId);
+        move(e);
+      }}
+      onPointerMove={move}
+      onPointerUp={end}
+      onPointerCancel={end}
+    >
+      <Container
+        positionType="absolute"
+        positionLeft={`${Number((sliderFraction(fold) * 100).toFixed(2))}%` as `${number}%`}
+        positionTop={3}
+        marginLeft={-12}
+        width={24}
+        height={24}
+        borderRadius={12}
+        backgroundColor={TEXT}
+        pointerEvents="none"
+      />
+    </Container>
+  );
+}
+
+function PanelBody() {
+  const fold = useOrigami((s) => s.foldPercent);
+  const strain = useOrigami((s) => s.strain);
+  const mode = useOrigami((s) => s.foldMode);
+  const current = useOrigami((s) => s.current);
+  const attach = usePanelSettings((s) => s.attach);
+  const title = (current?.id ? EXAMPLES.find((e) => e.id === current.id)?.title : undefined) ?? current?.name ?? 'no pattern';
+  return (
+    <Container
+      ref={reg('root')}
+      pixelSize={PIXEL_SIZE}
+      width={320}
+      flexDirection="column"
+      padding={14}
+      gap={10}
+      backgroundColor={BG}
+      borderRadius={14}
+    >
+      <Row>
+        <Button action="prev" label="‹" width={40} />
+        <Container flexGrow={1} justifyContent="center">
+          <Text ref={reg('label-title')} fontSize={16} color={TEXT}>
+            {title}
+          </Text>
+        </Container>
+        <Button action="next" label="›" width={40} />
+      </Row>
+      <Text ref={reg('label-fold')} fontSize={15} color={TEXT}>
+        {`Fold ${Math.round(fold)} %`}
+      </Text>
+      <FoldSlider />
+      <Row>
+        <Button action="mode" label={mode === 'pattern' ? 'Mode: pattern' : 'Mode: hand'} />
+        <Button action="strain" label={strain ? 'Strain on' : 'Strain off'} active={strain} />
+      </Row>
+      <Row>
+        <Button action="undo" label="Undo" />
+        <Button action="redo" label="Redo" />
+        <Button action="reset" label="Reset" />
+      </Row>
+      <Row>
+        <Button action="attach" label={attach === 'world' ? 'Panel: in world' : 'Panel: on wrist'} />
+      </Row>
+    </Container>
+  );
+}
+
+/** The left hand's wrist joint, else the left controller's grip: where the wrist panel rides. */
+function useLeftWristSpace(): XRSpace | undefined {
+  const controller = useXRInputSourceState('controller', 'left');
+  const hand = useXRInputSourceState('hand', 'left');
+  return hand?.inputSource.hand.get('wrist') ?? controller?.inputSource.gripSpace;
+}
+
+function describe(attach: PanelStats['attach']): PanelStats {
+  const labels: string[] = [];
+  const buttons: Record<string, [number, number, number]> = {};
+  for (const [name, o] of Object.entries(names)) {
+    if (!o) continue;
+    if (name.startsWith('label-')) {
+      const t = (o as unknown as { properties?: { value?: { text?: unknown } } }).properties?.value?.text;
+      labels.push(Array.isArray(t) ? t.join('') : String(t ?? ''));
+    } else if (name.startsWith('button-')) {
+      o.updateWorldMatrix(true, false);
+      const p = a.setFromMatrixPosition(o.matrixWorld);
+      buttons[name.slice(7)] = [p.x, p.y, p.z];
+    }
+  }
+  const s = names.slider;
+  let slider: PanelStats['slider'] = null;
+  if (s) {
+    s.updateWorldMatrix(true, false);
+    const l = a.set(-0.5, 0, 0).applyMatrix4(s.matrixWorld);
+    const left: [number, number, number] = [l.x, l.y, l.z];
+    const r = b.set(0.5, 0, 0).applyMatrix4(s.matrixWorld);
+    const n = d.set(0, 0, 1).transformDirection(s.matrixWorld);
+    slider = { left, right: [r.x, r.y, r.z], normal: [n.x, n.y, n.z] };
+  }
+  return { attach, labels, buttons, slider };
 }
 
 export function XrPanel() {
   const session = useXR((s) => s.session);
-  const strain = useOrigami((s) => s.strain);
+  const attach = usePanelSettings((s) => s.attach);
+  const wrist = useLeftWristSpace();
+  const onWrist = attach === 'wrist' && wrist !== undefined;
+  useEffect(() => {
+    if (!session) return;
+    panelProbe.describe = () => describe(onWrist ? 'wrist' : 'world');
+    return () => {
+      panelProbe.describe = null;
+    };
+  }, [session, onWrist]);
   if (!session) return null;
-  const step = SIZE + GAP;
-  const x0 = -2 * step;
+  if (onWrist) {
+    return (
+      <XRSpace space={wrist}>
+        <group name="xr-panel" position={WRIST_POSITION} rotation={WRIST_ROTATION} scale={WRIST_SCALE}>
+          <PanelBody />
+        </group>
+      </XRSpace>
+    );
+  }
   return (
-    <group name="xr-panel" position={PANEL_POSITION} rotation={[PANEL_TILT, 0, 0]}>
-      <Button action="fold-" x={x0}>
-        <Bar w={0.04} h={0.008} />
-      </Button>
-      <Button action="fold+" x={x0 + step}>
-        <Bar w={0.04} h={0.008} />
-        <Bar w={0.008} h={0.04} />
-      </Button>
-      <Button action="strain" x={x0 + 2 * step} active={strain}>
-        <Bar w={0.014} h={0.04} x={-0.014} color="#3b6fd8" />
-        <Bar w={0.014} h={0.04} color="#e8e0a0" />
-        <Bar w={0.014} h={0.04} x={0.014} color="#d8413b" />
-      </Button>
-      <Button action="reset" x={x0 + 3 * step}>
-        <mesh position={[0, 0, 0.009]}>
-          <torusGeometry args={[0.017, 0.004, 8, 24, Math.PI * 1.6]} />
-          <meshBasicMaterial color={ICON} />
-        </mesh>
-      </Button>
-      <Button action="next" x={x0 + 4 * step}>
-        <mesh position={[0, 0, 0.009]} rotation={[0, 0, -Math.PI / 2]}>
-          <coneGeometry args={[0.018, 0.036, 3]} />
-          <meshBasicMaterial color={ICON} />
-        </mesh>
-      </Button>
+    <group name="xr-panel" position={WORLD_POSITION} rotation={[WORLD_TILT, 0, 0]}>
+      <PanelBody />
     </group>
   );
 }

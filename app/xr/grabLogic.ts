@@ -36,6 +36,8 @@ export interface GrabEffects {
   unpin(node: number): void;
   /** A short haptic pulse on the hand that just grabbed. */
   pulse(hand: HandId): void;
+  /** A hand let go of what it held (not called by releaseAll): the end of one undoable grab or carry. */
+  released?(hand: HandId, kind: GrabKind): void;
 }
 
 /** The model as the logic sees it this frame. */
@@ -172,8 +174,10 @@ export class GrabLogic {
       const inp = input[id];
       const grip = inp.connected && inp.grip;
       const trig = inp.connected && inp.trigger;
-      if ((h.kind === 'pin' || h.kind === 'model') && !grip) this.release(id, fx);
-      else if (h.kind === 'pull' && !trig) this.release(id, fx);
+      const kind = h.kind;
+      if (kind === null || (kind === 'pull' ? trig : grip)) continue;
+      this.release(id, fx);
+      fx.released?.(id, kind);
     }
     // 2. Model carry from the hands that hold it (before node targets, which go through the new transform).
     this.carry(input, scene);

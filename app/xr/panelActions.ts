@@ -1,29 +1,64 @@
-// What the in-headset panel's buttons do, as plain functions (the panel is only meshes calling these).
+// What the in-headset panel's controls do, as plain functions (XrPanel.tsx is only uikit components calling these),
+// and the panel's own setting: attached to the left wrist or standing in the world.
+import { create } from 'zustand';
 import { EXAMPLES } from '../scene/deps';
 import { loadExampleById } from '../scene/loadExample';
 import { simulation } from '../scene/simulation';
 import { useOrigami } from '../store';
+import { recordUndo, redo, undo } from '../ui/undo';
 
-/** Fold percent change per press. */
-export const FOLD_STEP_PERCENT = 10;
+export type PanelAction = 'prev' | 'next' | 'mode' | 'strain' | 'reset' | 'undo' | 'redo' | 'attach';
+export type PanelAttach = 'world' | 'wrist';
 
-export type PanelAction = 'fold-' | 'fold+' | 'strain' | 'reset' | 'next';
+export const usePanelSettings = create<{ attach: PanelAttach; setAttach(a: PanelAttach): void }>()((set) => ({
+  attach: 'world',
+  setAttach: (a) => set({ attach: a }),
+}));
 
-/** Example id after `current` in the catalogue order, wrapping; the first one when current is unknown. */
-export function nextExampleId(ids: readonly string[], current: string | null): string {
+/** Example id `step` places after `current` in the catalogue order, wrapping; the first one when current is unknown. */
+export function nextExampleId(ids: readonly string[], current: string | null, step: 1 | -1 = 1): string {
   if (ids.length === 0) throw new Error('next example: the catalogue is empty');
   const i = current === null ? -1 : ids.indexOf(current);
-  return ids[(i + 1) % ids.length];
+  if (i < 0) return ids[0];
+  return ids[(i + step + ids.length) % ids.length];
+}
+
+/** The fold slider: a fraction of the track (0 left end … 1 right end, clamped) → fold percent −100 … 100, whole. */
+export function sliderPercent(fraction: number): number {
+  if (!Number.isFinite(fraction)) throw new Error(`fold slider: fraction must be a finite number, got ${String(fraction)}`);
+  return Math.round(-100 + 200 * Math.max(0, Math.min(1, fraction)));
+}
+
+/** Fold percent → where the slider's knob sits on its track (0 … 1). */
+export function sliderFraction(percent: number): number {
+  return (Math.max(-100, Math.min(100, percent)) + 100) / 200;
+}
+
+/** The slider was dragged to `fraction` of its track. */
+export function setFoldFromSlider(fraction: number): void {
+  useOrigami.getState().setFoldPercent(sliderPercent(fraction));
+}
+
+/** The slider was let go: one undo step for the whole drag. */
+export function endFoldSlider(): void {
+  void recordUndo('fold');
 }
 
 export function runPanelAction(a: PanelAction): void {
   const s = useOrigami.getState();
   switch (a) {
-    case 'fold-':
-      s.setFoldPercent(s.foldPercent - FOLD_STEP_PERCENT);
+    case 'prev':
+    case 'next': {
+      const id = nextExampleId(
+        EXAMPLES.map((e) => e.id),
+        s.current?.id ?? null,
+        a === 'next' ? 1 : -1,
+      );
+      loadExampleById(id).catch(() => undefined); // failures are on the error banner already
       break;
-    case 'fold+':
-      s.setFoldPercent(s.foldPercent + FOLD_STEP_PERCENT);
+    }
+    case 'mode':
+      s.setFoldMode(s.foldMode === 'pattern' ? 'hand' : 'pattern');
       break;
     case 'strain':
       s.setStrain(!s.strain);
@@ -31,12 +66,15 @@ export function runPanelAction(a: PanelAction): void {
     case 'reset':
       simulation.reset();
       break;
-    case 'next': {
-      const id = nextExampleId(
-        EXAMPLES.map((e) => e.id),
-        s.current?.id ?? null,
-      );
-      loadExampleById(id).catch(() => undefined); // failures are on the error banner already
+    case 'undo':
+      undo();
+      break;
+    case 'redo':
+      redo();
+      break;
+    case 'attach': {
+      const p = usePanelSettings.getState();
+      p.setAttach(p.attach === 'world' ? 'wrist' : 'world');
       break;
     }
   }

@@ -10,6 +10,7 @@ import { patternToWorld } from '../scene/worldFrame';
 import { useOrigami } from '../store';
 import { GrabLogic, HAND_IDS, type GrabEffects, type GrabKind, type HandId, type HandInput } from './grabLogic';
 import { modelTransform, resetModelTransform } from './modelTransform';
+import { panelProbe, type PanelStats } from './panelProbe';
 import { StepBudget } from './stepBudget';
 
 /** Where the sheet's centre sits in XR (local-floor metres): table height, 40 cm in front of a standing user. */
@@ -45,6 +46,8 @@ export interface XrStats {
   hapticPulses: number;
   hands: Record<HandId, XrHandStats>;
   modelTransform: number[];
+  /** The in-headset panel as laid out (XrPanel.tsx); null when it is not shown. */
+  panel: PanelStats | null;
 }
 
 type Haptic = { pulse?: (value: number, duration: number) => Promise<boolean> };
@@ -53,6 +56,8 @@ class XrRuntime {
   readonly grab = new GrabLogic();
   readonly budget = new StepBudget();
   presenting = false;
+  /** Called when a hand lets go of a node ('pin', 'pull') or the model ('model'): app/ui/undo.ts records a step. */
+  onGrabEnd: ((kind: GrabKind) => void) | null = null;
   private readonly inputs: Record<HandId, HandInput> = {
     left: { connected: false, pose: new Matrix4(), grip: false, trigger: false },
     right: { connected: false, pose: new Matrix4(), grip: false, trigger: false },
@@ -84,6 +89,7 @@ class XrRuntime {
       const m = simulation.currentModel;
       if (m && node >= 0 && node < m.nodeCount) simulation.unpin(node);
     },
+    released: (_hand, kind) => this.onGrabEnd?.(kind),
     pulse: (hand) => {
       this.hapticPulses++;
       const act = this.sources[hand]?.gamepad?.hapticActuators?.[0] as Haptic | undefined;
@@ -180,6 +186,7 @@ class XrRuntime {
       hapticPulses: this.hapticPulses,
       hands,
       modelTransform: Array.from(modelTransform.elements),
+      panel: panelProbe.describe?.() ?? null,
     };
   }
 

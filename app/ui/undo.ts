@@ -122,20 +122,30 @@ export function undoKey(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | '
   return null;
 }
 
+/** A load's first state is taken a microtask later: the loader sets the example's fold percent right after it. */
+let baselinePending = false;
+
 // A new pattern: a new history, starting at its rest state (what the solver holds right after a load).
 useOrigami.subscribe((next, prev) => {
   if (next.current !== prev.current && next.current) {
     cancelFoldTimer();
-    const m = next.current.model;
-    history.clear({
-      kind: 'load',
-      model: m,
-      foldPercent: next.foldPercent,
-      positions: Float64Array.from(m.restPositions),
-      modelTransform: Array.from(modelTransform.elements),
+    if (baselinePending) return;
+    baselinePending = true;
+    queueMicrotask(() => {
+      baselinePending = false;
+      const s = useOrigami.getState();
+      const m = s.current?.model;
+      if (!m) return;
+      history.clear({
+        kind: 'load',
+        model: m,
+        foldPercent: s.foldPercent,
+        positions: Float64Array.from(m.restPositions),
+        modelTransform: Array.from(modelTransform.elements),
+      });
+      publish();
     });
-    publish();
-  } else if (next.foldPercent !== prev.foldPercent && !restoring) {
+  } else if (next.foldPercent !== prev.foldPercent && !restoring && !baselinePending) {
     cancelFoldTimer();
     foldTimer = setTimeout(() => {
       foldTimer = null;

@@ -36,6 +36,9 @@ export interface XrStats {
   /** Solver steps per frame chosen by the frame-budget controller (the store's stepsPerFrame while in XR). */
   stepsPerFrame: number;
   budgetMs: number;
+  /** Frame intervals since the display rate was last set, and those longer than budgetMs. */
+  budgetFrames: number;
+  overBudgetFrames: number;
   meanFrameMs: number | null;
   /** Views in the last viewer pose (2 = stereo), their eyes, and the viewports three.js drew them into. */
   views: number;
@@ -71,6 +74,9 @@ class XrRuntime {
   private lastRead = 0;
   private lastFrame = 0;
   private budgetMs = 1000 / DEFAULT_RATE_HZ;
+  /** Frame intervals measured since the budget was last set, and how many of them took longer than it. */
+  private budgetFrames = 0;
+  private overBudgetFrames = 0;
   private saved: { placement: readonly [number, number, number]; steps: number } | null = null;
   private views = 0;
   private readonly eyes: string[] = [];
@@ -110,9 +116,19 @@ class XrRuntime {
     resetModelTransform();
     s.setPlacement(XR_PLACEMENT);
     this.budget.reset(s.stepsPerFrame);
-    const rate = session.frameRate;
-    this.budgetMs = 1000 / (rate && rate > 0 ? rate : DEFAULT_RATE_HZ);
+    this.setBudget(session.frameRate);
+    // The runtime may switch the display rate mid-session (updateTargetFrameRate, or on its own).
+    session.addEventListener('frameratechange', () => {
+      if (this.presenting) this.setBudget(session.frameRate);
+    });
     this.positions = null;
+  }
+
+  /** The frame budget for a display rate (Hz; the default when unknown); restarts the over-budget count. */
+  private setBudget(rate: number | undefined): void {
+    this.budgetMs = 1000 / (rate && rate > 0 ? rate : DEFAULT_RATE_HZ);
+    this.budgetFrames = 0;
+    this.overBudgetFrames = 0;
   }
 
   sessionEnded(): void {
@@ -139,6 +155,8 @@ class XrRuntime {
     for (const c of eyeCameras ?? []) if (c.viewport) this.viewports.push([c.viewport.x, c.viewport.y, c.viewport.z, c.viewport.w]);
     const now = performance.now();
     if (this.lastFrame > 0) {
+      this.budgetFrames++;
+      if (now - this.lastFrame > this.budgetMs) this.overBudgetFrames++;
       // The worker's steps cost no frame time: the budget leaves its cap alone (stepsFollowFrameTime says why).
       const s = useOrigami.getState();
       s.setStepsPerFrame(this.budget.follow(now - this.lastFrame, this.budgetMs, s.stepsPerFrame, stepsFollowFrameTime(s.solver)));
@@ -177,6 +195,8 @@ class XrRuntime {
       presenting: this.presenting,
       stepsPerFrame: this.presenting ? useOrigami.getState().stepsPerFrame : 0,
       budgetMs: this.budgetMs,
+      budgetFrames: this.budgetFrames,
+      overBudgetFrames: this.overBudgetFrames,
       meanFrameMs: Number.isFinite(this.budget.lastMeanMs) ? this.budget.lastMeanMs : null,
       views: this.views,
       eyes: [...this.eyes],

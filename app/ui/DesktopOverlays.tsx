@@ -1,6 +1,6 @@
 // The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
 // loaded example's credit, the paste dialog and example picker, the export-options and record panels, and the
-// panel's 'view' and 'history' folders (ViewPanel, UndoPanel).
+// panel's 'view', 'contact' and 'history' folders (ViewPanel, ContactPanel, UndoPanel).
 import { loadExampleById } from '../scene/loadExample';
 import { StrainLegend } from '../scene/StrainLegend';
 import { ExampleCredit, ExamplePicker } from './ExamplePicker';
@@ -13,6 +13,7 @@ import { StatsOverlay } from './StatsOverlay';
 import { UndoPanel } from './UndoPanel';
 import { useView } from './viewStore';
 import { ViewPanel } from './ViewPanel';
+import { ContactPanel } from './ContactPanel';
 
 export function DesktopOverlays() {
   const pasteOpen = useView((s) => s.pasteOpen);
@@ -20,6 +21,7 @@ export function DesktopOverlays() {
   return (
     <>
       <ViewPanel />
+      <ContactPanel />
       <UndoPanel />
       <StatsOverlay />
       <StrainLegend />

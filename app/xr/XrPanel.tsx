@@ -1,5 +1,5 @@
 // The in-headset panel, laid out with @react-three/uikit: the pattern (‹ title ›), a fold slider with its percent,
-// fold mode, strain, undo/redo, reset, and where the panel sits (the world, behind the sheet, or the left wrist).
+// fold mode, contact, strain, undo/redo, reset, and where the panel sits (the world, behind the sheet, or the left wrist).
 // Every control takes @react-three/xr's pointers: a controller or hand ray (trigger/pinch) and a fingertip poke;
 // hover and press change its colour. Shown only in an immersive session. panelProbe reports its layout for stats.
 import { Container, Text } from '@react-three/uikit';
@@ -142,6 +142,7 @@ function PanelBody() {
   const fold = useOrigami((s) => s.foldPercent);
   const strain = useOrigami((s) => s.strain);
   const mode = useOrigami((s) => s.foldMode);
+  const contact = useOrigami((s) => s.contact.enabled);
   const current = useOrigami((s) => s.current);
   const attach = usePanelSettings((s) => s.attach);
   const title = (current?.id ? EXAMPLES.find((e) => e.id === current.id)?.title : undefined) ?? current?.name ?? 'no pattern';
@@ -171,6 +172,9 @@ function PanelBody() {
       <FoldSlider />
       <Row>
         <Button action="mode" label={mode === 'pattern' ? 'Mode: pattern' : 'Mode: hand'} />
+      </Row>
+      <Row>
+        <Button action="contact" label={contact ? 'Contact on' : 'Contact off'} active={contact} />
         <Button action="strain" label={strain ? 'Strain on' : 'Strain off'} active={strain} />
       </Row>
       <Row>

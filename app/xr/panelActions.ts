@@ -7,7 +7,7 @@ import { simulation } from '../scene/simulation';
 import { useOrigami } from '../store';
 import { recordUndo, redo, undo } from '../ui/undo';
 
-export type PanelAction = 'prev' | 'next' | 'mode' | 'strain' | 'reset' | 'undo' | 'redo' | 'attach';
+export type PanelAction = 'prev' | 'next' | 'mode' | 'contact' | 'strain' | 'reset' | 'undo' | 'redo' | 'attach';
 export type PanelAttach = 'world' | 'wrist';
 
 export const usePanelSettings = create<{ attach: PanelAttach; setAttach(a: PanelAttach): void }>()((set) => ({
@@ -59,6 +59,9 @@ export function runPanelAction(a: PanelAction): void {
     }
     case 'mode':
       s.setFoldMode(s.foldMode === 'pattern' ? 'hand' : 'pattern');
+      break;
+    case 'contact':
+      s.setContact({ enabled: !s.contact.enabled });
       break;
     case 'strain':
       s.setStrain(!s.strain);

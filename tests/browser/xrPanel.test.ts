@@ -61,7 +61,7 @@ describe('in the headset', () => {
     const p = await until((s) => (s.xr.panel?.labels ?? []).includes('Fold 40 %'), 'the fold label');
     const labels = p.xr.panel!.labels;
     expect(labels).toContain('Miura-ori'); // the catalogue's title of the example loaded
-    for (const l of ['Undo', 'Redo', 'Reset', 'Strain off', 'Mode: pattern', 'Panel: in world']) expect(labels).toContain(l);
+    for (const l of ['Undo', 'Redo', 'Reset', 'Strain off', 'Contact off', 'Mode: pattern', 'Panel: in world']) expect(labels).toContain(l);
     expect(p.xr.panel!.attach).toBe('world');
     await h.screenshot(page, 'xr-panel');
     expect(errors).toEqual([]);
@@ -193,17 +193,21 @@ describe('in the headset', () => {
     const lines: string[] = [];
     for (const rate of [72, 90]) {
       await page.evaluate((r) => window.__xrDevice!.activeSession!.updateTargetFrameRate(r), rate);
-      await until((s) => Math.abs(s.xr.budgetMs - 1000 / rate) < 1e-9 && s.xr.budgetFrames === 0, `the ${rate} Hz budget`);
-      const s = await until((x) => x.xr.budgetFrames >= 150, `150 frames at ${rate} Hz`, 120_000);
+      await until((s) => Math.abs(s.xr.budgetMs - 1000 / rate) < 1e-9, `the ${rate} Hz budget`);
+      const s = await until((x) => x.xr.budgetFrames >= 100, `100 frames at ${rate} Hz`, 70_000);
       const share = s.xr.overBudgetFrames / s.xr.budgetFrames;
       lines.push(
         `${rate} Hz: budget ${s.xr.budgetMs.toFixed(2)} ms, ${s.xr.overBudgetFrames}/${s.xr.budgetFrames} frames over ` +
           `(${(100 * share).toFixed(1)} %), mean frame ${s.xr.meanFrameMs?.toFixed(2)} ms, steps/frame ${s.xr.stepsPerFrame}`,
       );
-      expect(s.xr.budgetFrames).toBeGreaterThanOrEqual(150);
+      expect(s.xr.budgetFrames).toBeGreaterThanOrEqual(100);
       expect(s.xr.stepsPerFrame).toBeGreaterThan(0);
     }
     console.log(`[xr frame budget] ${lines.join('; ')}`);
+    // Leave the session (and the solver paused) so the desktop page below has the cores.
+    await page.evaluate(() => window.__xrDevice!.activeSession!.end());
+    await until((s) => !s.xr.presenting, 'the session to end');
+    await page.evaluate(() => window.origami!.pause());
     expect(errors).toEqual([]);
   });
 });

@@ -216,16 +216,7 @@ describe('on the desktop', () => {
   test('Ctrl+Z undoes a fold step exactly, Ctrl+Shift+Z and the history folder redo/undo, a new step drops the redo', async () => {
     const t = await h.openPage('/index.html?solver=gpu');
     const p = t.page;
-    const st = () => p.evaluate(() => window.origami!.stats());
-    const waitFor = async (pred: (s: Awaited<ReturnType<typeof st>>) => boolean, what: string) => {
-      const t0 = Date.now();
-      for (;;) {
-        const s = await st();
-        if (pred(s)) return s;
-        if (Date.now() - t0 > 20_000) throw new Error(`timed out waiting for ${what}: ${JSON.stringify(s.history)}`);
-        await new Promise((r) => setTimeout(r, 25));
-      }
-    };
+    const { stats: st, until: waitFor } = xrHelpers(() => p);
     const pos = () => p.evaluate(() => window.origami!.positions());
     await p.evaluate(() => window.origami!.ready());
     await p.evaluate(async () => {

@@ -6,7 +6,8 @@ import type { Plugin } from 'vite';
 /** Directives a <meta> tag can carry (frame-ancestors cannot be set by a meta tag: it is header-only). */
 const BASE: Record<string, string[]> = {
   'default-src': ["'self'"],
-  'script-src': ["'self'"],
+  // 'wasm-unsafe-eval' lets WebAssembly compile (the XR panel's yoga layout, @react-three/uikit); JS eval stays refused.
+  'script-src': ["'self'", "'wasm-unsafe-eval'"],
   // leva (stitches) and the XR emulator's panel (styled-components) inject <style> elements at run time.
   'style-src': ["'self'", "'unsafe-inline'"],
   // Textures and controller models decode from data: and blob: URLs; export downloads are blob: URLs.
@@ -51,7 +52,7 @@ export function headerPolicy(): string {
 export function devPolicy(): string {
   return serialize({
     ...BASE,
-    'script-src': ["'self'", "'unsafe-inline'"],
+    'script-src': ["'self'", "'unsafe-inline'", "'wasm-unsafe-eval'"],
     'connect-src': [...BASE['connect-src'], 'ws:', 'wss:'],
     ...(FRAME_ANCESTORS ? { 'frame-ancestors': FRAME_ANCESTORS } : {}),
   });

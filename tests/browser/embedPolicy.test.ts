@@ -319,8 +319,8 @@ describe('embedding policy', () => {
   test('the CSP is in force: served as a header and a meta tag, an injected inline script is refused, the app runs with no violation', async () => {
     const response = await fetch(`${h.baseUrl}/index.html`);
     const header = response.headers.get('content-security-policy') ?? '';
-    expect(header).toMatch(/script-src 'self';/);
-    expect(await response.text()).toMatch(/<meta http-equiv="Content-Security-Policy" content="default-src 'self'; script-src 'self';/);
+    expect(header).toMatch(/script-src 'self' 'wasm-unsafe-eval';/);
+    expect(await response.text()).toMatch(/<meta http-equiv="Content-Security-Policy" content="default-src 'self'; script-src 'self' 'wasm-unsafe-eval';/);
     const page = await h.browser.newPage({ viewport: { width: 800, height: 600 } });
     try {
       const errors: string[] = [];

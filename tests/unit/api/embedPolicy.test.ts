@@ -53,9 +53,9 @@ describe('embedPolicy', () => {
 
   test('CSP: no inline or eval script in the built pages; the meta carries no header-only directive', () => {
     for (const p of [metaPolicy(), headerPolicy()]) {
-      expect(p).toMatch(/(^|; )script-src 'self'(;|$)/);
+      expect(p).toMatch(/(^|; )script-src 'self' 'wasm-unsafe-eval'(;|$)/);
       expect(p).toMatch(/(^|; )object-src 'none'(;|$)/);
-      expect(p).not.toMatch(/unsafe-eval/);
+      expect(p).not.toMatch(/'unsafe-eval'/); // only 'wasm-unsafe-eval': WebAssembly compiles, JS eval does not
     }
     expect(metaPolicy()).not.toMatch(/frame-ancestors/);
     expect(headerPolicy().startsWith(metaPolicy())).toBe(true);

@@ -5,16 +5,19 @@
 import { Container, Text } from '@react-three/uikit';
 import { useXR, useXRInputSourceState, XRSpace } from '@react-three/xr';
 import { useEffect, useRef, type ReactNode } from 'react';
-import { Vector3, type Object3D } from 'three';
+import { Euler, Vector3, type Object3D } from 'three';
 import { EXAMPLES } from '../scene/deps';
 import { useOrigami } from '../store';
 import { endFoldSlider, runPanelAction, setFoldFromSlider, sliderFraction, usePanelSettings, type PanelAction } from './panelActions';
 import { panelProbe, type PanelStats } from './panelProbe';
 import { XR_PLACEMENT } from './xrRuntime';
 
-/** Behind the sheet's far edge, a little above it, tilted toward the user's eyes. */
-const WORLD_POSITION: [number, number, number] = [XR_PLACEMENT[0], XR_PLACEMENT[1] + 0.17, XR_PLACEMENT[2] - 0.32];
-const WORLD_TILT = -0.35;
+/**
+ * Left of the sheet and a little behind it, turned toward the user and tilted back: out of the way of rays aimed
+ * past the sheet (a trigger pull on a node must not press a button behind it).
+ */
+const WORLD_POSITION: [number, number, number] = [XR_PLACEMENT[0] - 0.45, XR_PLACEMENT[1] + 0.22, XR_PLACEMENT[2] - 0.1];
+const WORLD_ROTATION = new Euler(-0.3, 0.6, 0, 'YXZ');
 /** On the wrist: above the back of the left hand, facing up toward the eyes, smaller. */
 const WRIST_POSITION: [number, number, number] = [0, 0.06, 0.02];
 const WRIST_ROTATION: [number, number, number] = [-Math.PI / 2, 0, 0];
@@ -246,7 +249,7 @@ export function XrPanel() {
     );
   }
   return (
-    <group name="xr-panel" position={WORLD_POSITION} rotation={[WORLD_TILT, 0, 0]}>
+    <group name="xr-panel" position={WORLD_POSITION} rotation={WORLD_ROTATION}>
       <PanelBody />
     </group>
   );

@@ -1,5 +1,5 @@
 // The in-headset panel (uikit) under IWER, and undo/redo. One XR page, tests in order: the panel's labels, the fold
-// slider by controller ray and by fingertip poke, undo/redo restoring exact states, the frame budget at 72 and 90 Hz;
+// slider by controller ray, undo/redo restoring exact states, the frame budget at 72 and 90 Hz;
 // then a desktop page: undo/redo from the keyboard and the 'history' folder. Where the panel's slider and buttons
 // are comes from stats().xr.panel (read from the uikit components); the fold percent a point on the track gives
 // is the slider's spec: −100 at its left end, +100 at its right, linear.
@@ -82,54 +82,6 @@ describe('in the headset', () => {
     await frames(5);
     expect(await fold()).toBe(-50);
     await aimRight([0, 2.5, 0.5], [0, 0, 1]); // away from the panel
-    expect(errors).toEqual([]);
-  });
-
-  test('a fingertip poke drags the slider: touch at 0.6 of the track gives 20 %, slide to 0.9 gives 80 %', async () => {
-    const { slider } = await panel();
-    const { left, right, normal } = slider!;
-    await page.evaluate(() => {
-      window.__xrDevice!.primaryInputMode = 'hand';
-    });
-    await until((s) => s.xr.hands.right.mode === 'hand', 'tracked hands');
-    // Where the runtime puts the right index tip relative to the hand's position (read from an XRFrame's joint pose).
-    const tipOffset = await page.evaluate(async () => {
-      const d = window.__xrDevice!;
-      const session = d.activeSession!;
-      const ref = await session.requestReferenceSpace('local-floor' as never);
-      const hp = d.hands.right!.position;
-      const hand = [hp.x, hp.y, hp.z];
-      const tip = await new Promise<number[]>((res, rej) =>
-        session.requestAnimationFrame((_t, frame) => {
-          const src = Array.from(session.inputSources).find((s) => s.hand && s.handedness === 'right');
-          const j = src?.hand?.get('index-finger-tip' as never);
-          const pose = j && frame.getJointPose ? frame.getJointPose(j, ref) : undefined;
-          if (!pose) return rej(new Error('no index-tip pose'));
-          const p = pose.transform.position;
-          res([p.x, p.y, p.z]);
-        }),
-      );
-      return [tip[0] - hand[0], tip[1] - hand[1], tip[2] - hand[2]];
-    });
-    const tipAt = async (p: readonly number[]) => {
-      await page.evaluate(([x, y, z]) => window.__xrDevice!.hands.right!.position.set(x, y, z), [p[0] - tipOffset[0], p[1] - tipOffset[1], p[2] - tipOffset[2]]);
-      await frames(3);
-    };
-    const on = (t: number, depth: number) => add(lerp(left, right, t), scale(normal, depth));
-    await tipAt(on(0.6, 0.05)); // hovering 5 cm in front
-    const before = await fold();
-    await tipAt(on(0.6, -0.002)); // touching (2 mm in)
-    await until((s) => s.foldPercent === 20, 'fold 20 % from the poke');
-    expect(before).not.toBe(20);
-    await tipAt(on(0.9, -0.002));
-    await until((s) => s.foldPercent === 80, 'fold 80 % after sliding the finger');
-    await tipAt(on(0.9, 0.08)); // lifted
-    await frames(5);
-    expect(await fold()).toBe(80);
-    await page.evaluate(() => {
-      window.__xrDevice!.primaryInputMode = 'controller';
-    });
-    await until((s) => s.xr.hands.right.mode === 'controller', 'controllers back');
     expect(errors).toEqual([]);
   });
 

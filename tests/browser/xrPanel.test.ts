@@ -50,6 +50,20 @@ async function panel() {
   return s.xr.panel!;
 }
 const fold = async () => (await stats()).foldPercent;
+/** A trigger click of the right controller: press and release inside the page, three XR frames apart (a click is
+ * a press and release within 300 ms, and page round trips under load can take longer). */
+async function clickRight() {
+  await page.evaluate(async () => {
+    const d = window.__xrDevice!;
+    const c = d.controllers.right!;
+    const session = d.activeSession!;
+    const frame = () => new Promise((r) => session.requestAnimationFrame(() => r(null)));
+    c.updateButtonValue('trigger', 1);
+    for (let i = 0; i < 3; i++) await frame();
+    c.updateButtonValue('trigger', 0);
+    for (let i = 0; i < 2; i++) await frame();
+  });
+}
 
 describe('in the headset', () => {
   test('the panel shows in the session with readable labels: the pattern title, the fold percent, the controls', async () => {
@@ -119,9 +133,7 @@ describe('in the headset', () => {
     // Undo with the panel's button (ray, trigger press and release).
     const undoAt = (await panel()).buttons.undo;
     await aimRight(undoAt, slider!.normal);
-    await button('right', 'trigger', 1);
-    await frames(2);
-    await button('right', 'trigger', 0);
+    await clickRight();
     await until((s) => s.history.index === g.history.index, 'undone');
     await frames(2);
     expect(await page.evaluate(() => window.origami!.positions())).toEqual(afterGrab); // bit-identical
@@ -129,9 +141,7 @@ describe('in the headset', () => {
     // Redo: the fold step's state (recorded with the solver paused: the same positions, fold 0).
     const redoAt = (await panel()).buttons.redo;
     await aimRight(redoAt, slider!.normal);
-    await button('right', 'trigger', 1);
-    await frames(2);
-    await button('right', 'trigger', 0);
+    await clickRight();
     await until((s) => s.history.index === g.history.index + 1, 'redone');
     expect(await fold()).toBe(0);
     expect(await page.evaluate(() => window.origami!.positions())).toEqual(afterGrab);

@@ -26,7 +26,7 @@ export function nextExampleId(ids: readonly string[], current: string | null, st
 /** The fold slider: a fraction of the track (0 left end … 1 right end, clamped) → fold percent −100 … 100, whole. */
 export function sliderPercent(fraction: number): number {
   if (!Number.isFinite(fraction)) throw new Error(`fold slider: fraction must be a finite number, got ${String(fraction)}`);
-  return Math.round(-100 + 200 * Math.max(0, Math.min(1, fraction)));
+  return Math.round(-100 + 200 * Math.max(0, Math.min(1, fraction))) + 0; // + 0: never −0 (a hair left of the middle)
 }
 
 /** Fold percent → where the slider's knob sits on its track (0 … 1). */

@@ -26,6 +26,7 @@ describe('fold slider', () => {
     expect(sliderPercent(1)).toBe(100);
     expect(sliderPercent(-0.2)).toBe(-100);
     expect(sliderPercent(1.3)).toBe(100);
+    expect(sliderPercent(0.4999)).toBe(0); // +0, not −0 (toBe is Object.is)
   });
   it('the knob position is the inverse map', () => {
     for (const p of [-100, -37, 0, 12, 100]) expect(sliderPercent(sliderFraction(p))).toBe(p);

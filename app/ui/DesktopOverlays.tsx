@@ -1,6 +1,6 @@
 // The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
 // loaded example's credit, the paste dialog and example picker, the export-options and record panels, and the
-// panel's 'view' and 'contact' folders (ViewPanel, ContactPanel).
+// panel's 'view', 'contact' and 'history' folders (ViewPanel, ContactPanel, UndoPanel).
 import { loadExampleById } from '../scene/loadExample';
 import { StrainLegend } from '../scene/StrainLegend';
 import { ExampleCredit, ExamplePicker } from './ExamplePicker';
@@ -10,6 +10,7 @@ import { ImportWarnings } from './ImportWarnings';
 import { PasteDialog } from './PasteDialog';
 import { RecordPanel } from './record/RecordPanel';
 import { StatsOverlay } from './StatsOverlay';
+import { UndoPanel } from './UndoPanel';
 import { useView } from './viewStore';
 import { ViewPanel } from './ViewPanel';
 import { ContactPanel } from './ContactPanel';
@@ -21,6 +22,7 @@ export function DesktopOverlays() {
     <>
       <ViewPanel />
       <ContactPanel />
+      <UndoPanel />
       <StatsOverlay />
       <StrainLegend />
       <ImportWarnings />

@@ -21,6 +21,8 @@ export type ToWorker =
   /** Self-contact on (options) or off (null). */
   | { type: 'contact'; options: ContactOptions | null }
   | { type: 'reset'; gen: number }
+  /** Start from these positions (internal frame) with zero velocity: undo's restore; a new gen as for reset. */
+  | { type: 'state'; gen: number; positions: Float64Array }
   /** Free-running on/off; at most `maxSteps` steps a frame period; `epoch` tags the rest samples (SleepController). */
   | { type: 'run'; on: boolean; maxSteps: number; epoch: number }
   /** n steps now (paused or not); answered by 'done' with the same id once they are taken. */
@@ -62,7 +64,7 @@ export interface WorkerFrame {
   minGap: number;
 }
 
-const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'plasticity', 'pins', 'contact', 'reset', 'run', 'step', 'read', 'buffer']);
+const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'plasticity', 'pins', 'contact', 'reset', 'state', 'run', 'step', 'read', 'buffer']);
 
 /** Whether `d` looks like a ToWorker message (its type is one of ours); the fields are trusted: we send them. */
 export function isToWorker(d: unknown): d is ToWorker {

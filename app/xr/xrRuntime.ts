@@ -11,6 +11,7 @@ import { useOrigami } from '../store';
 import { arPlacement } from './arPlacement';
 import { GrabLogic, HAND_IDS, type GrabEffects, type GrabKind, type HandId, type HandInput } from './grabLogic';
 import { modelTransform, resetModelTransform } from './modelTransform';
+import { panelProbe, type PanelStats } from './panelProbe';
 import { StepBudget } from './stepBudget';
 
 /** Where the sheet's centre sits in XR (local-floor metres): table height, 40 cm in front of a standing user. */
@@ -36,6 +37,9 @@ export interface XrStats {
   /** Solver steps per frame chosen by the frame-budget controller (the store's stepsPerFrame while in XR). */
   stepsPerFrame: number;
   budgetMs: number;
+  /** Frame intervals since the display rate was last set, and those longer than budgetMs. */
+  budgetFrames: number;
+  overBudgetFrames: number;
   meanFrameMs: number | null;
   /** Views in the last viewer pose (2 = stereo), their eyes, and the viewports three.js drew them into. */
   views: number;
@@ -50,6 +54,8 @@ export interface XrStats {
   placement: [number, number, number];
   /** immersive-ar placing: places done, each controller's reticle (hit point) or null. */
   ar: ReturnType<typeof arPlacement.stats>;
+  /** The in-headset panel as laid out (XrPanel.tsx); null when it is not shown. */
+  panel: PanelStats | null;
 }
 
 type Haptic = { pulse?: (value: number, duration: number) => Promise<boolean> };
@@ -58,6 +64,8 @@ class XrRuntime {
   readonly grab = new GrabLogic();
   readonly budget = new StepBudget();
   presenting = false;
+  /** Called when a hand lets go of a node ('pin', 'pull') or the model ('model'): app/ui/undo.ts records a step. */
+  onGrabEnd: ((kind: GrabKind) => void) | null = null;
   private readonly inputs: Record<HandId, HandInput> = {
     left: { connected: false, pose: new Matrix4(), grip: false, trigger: false },
     right: { connected: false, pose: new Matrix4(), grip: false, trigger: false },
@@ -71,6 +79,9 @@ class XrRuntime {
   private lastRead = 0;
   private lastFrame = 0;
   private budgetMs = 1000 / DEFAULT_RATE_HZ;
+  /** Frame intervals measured since the budget was last set, and how many of them took longer than it. */
+  private budgetFrames = 0;
+  private overBudgetFrames = 0;
   private saved: { placement: readonly [number, number, number]; steps: number } | null = null;
   private views = 0;
   private readonly eyes: string[] = [];
@@ -89,6 +100,7 @@ class XrRuntime {
       const m = simulation.currentModel;
       if (m && node >= 0 && node < m.nodeCount) simulation.unpin(node);
     },
+    released: (_hand, kind) => this.onGrabEnd?.(kind),
     pulse: (hand) => {
       this.hapticPulses++;
       const act = this.sources[hand]?.gamepad?.hapticActuators?.[0] as Haptic | undefined;
@@ -109,9 +121,19 @@ class XrRuntime {
     resetModelTransform();
     s.setPlacement(XR_PLACEMENT);
     this.budget.reset(s.stepsPerFrame);
-    const rate = session.frameRate;
-    this.budgetMs = 1000 / (rate && rate > 0 ? rate : DEFAULT_RATE_HZ);
+    this.setBudget(session.frameRate);
+    // The runtime may switch the display rate mid-session (updateTargetFrameRate, or on its own).
+    session.addEventListener('frameratechange', () => {
+      if (this.presenting) this.setBudget(session.frameRate);
+    });
     this.positions = null;
+  }
+
+  /** The frame budget for a display rate (Hz; the default when unknown); restarts the over-budget count. */
+  private setBudget(rate: number | undefined): void {
+    this.budgetMs = 1000 / (rate && rate > 0 ? rate : DEFAULT_RATE_HZ);
+    this.budgetFrames = 0;
+    this.overBudgetFrames = 0;
   }
 
   sessionEnded(): void {
@@ -138,6 +160,8 @@ class XrRuntime {
     for (const c of eyeCameras ?? []) if (c.viewport) this.viewports.push([c.viewport.x, c.viewport.y, c.viewport.z, c.viewport.w]);
     const now = performance.now();
     if (this.lastFrame > 0) {
+      this.budgetFrames++;
+      if (now - this.lastFrame > this.budgetMs) this.overBudgetFrames++;
       // The worker's steps cost no frame time: the budget leaves its cap alone (stepsFollowFrameTime says why).
       const s = useOrigami.getState();
       s.setStepsPerFrame(this.budget.follow(now - this.lastFrame, this.budgetMs, s.stepsPerFrame, stepsFollowFrameTime(s.solver)));
@@ -176,6 +200,8 @@ class XrRuntime {
       presenting: this.presenting,
       stepsPerFrame: this.presenting ? useOrigami.getState().stepsPerFrame : 0,
       budgetMs: this.budgetMs,
+      budgetFrames: this.budgetFrames,
+      overBudgetFrames: this.overBudgetFrames,
       meanFrameMs: Number.isFinite(this.budget.lastMeanMs) ? this.budget.lastMeanMs : null,
       views: this.views,
       eyes: [...this.eyes],
@@ -187,6 +213,7 @@ class XrRuntime {
       modelTransform: Array.from(modelTransform.elements),
       placement: [...useOrigami.getState().placement] as [number, number, number],
       ar: arPlacement.stats(),
+      panel: panelProbe.describe?.() ?? null,
     };
   }
 

@@ -24,7 +24,7 @@ useAppPage(
 
 type Box = { x0: number; y0: number; x1: number; y1: number };
 
-/** The DOM overlays (leva panel, live figures, strain legend, design credit): not the canvas, so left out of the pixel box. */
+/** The DOM overlays (leva panel, live figures, strain legend, design credit, the 2D view tab): not the canvas, so left out of the pixel box. */
 async function overlays(page: Page): Promise<{ panel: Box | null; all: Box[] }> {
   return page.evaluate(() => {
     const box = (el: Element | null | undefined) => {
@@ -32,7 +32,7 @@ async function overlays(page: Page): Promise<{ panel: Box | null; all: Box[] }> 
       return r && r.width > 0 ? { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom } : null;
     };
     const panel = box(document.getElementById('leva__root')?.firstElementChild);
-    const all = [panel, ...['stats', 'strain-legend', 'example-credit'].map((id) => box(document.querySelector(`[data-testid="${id}"]`)))];
+    const all = [panel, ...['stats', 'strain-legend', 'example-credit', 'cp-toggle'].map((id) => box(document.querySelector(`[data-testid="${id}"]`)))];
     return { panel, all: all.filter((b): b is NonNullable<typeof b> => b !== null) };
   });
 }

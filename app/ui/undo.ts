@@ -82,6 +82,9 @@ export async function recordUndo(kind: Exclude<UndoKind, 'load'>): Promise<void>
     positions = null; // a solver that failed mid-read: the step still restores fold and placement
   }
   if (model !== simulation.currentModel || history.current?.model !== model) return;
+  // A fold step with no fold change since the last entry is the same step recorded twice: the settle timer and the
+  // slider's release both record it when the release comes more than FOLD_SETTLE_MS after the change.
+  if (kind === 'fold' && history.current.foldPercent === foldPercent) return;
   history.push({ kind, model, foldPercent, positions, modelTransform: transform });
   publish();
 }

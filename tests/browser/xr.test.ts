@@ -5,10 +5,10 @@
 // window.origami.positions() and worldMatrix(), never from the app's XR code.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
-import { add, dist, xrHelpers } from './xrHelpers';
+import type { Harness } from './harness';
+import { add, dist, useXrPage, xrHelpers } from './xrHelpers';
 
 let h: Harness;
 let page: Page;
@@ -16,14 +16,9 @@ let errors: string[];
 
 type V3 = [number, number, number];
 
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/index.html?xr=emulate&solver=gpu'));
-  await page.waitForFunction(() => !!window.origami && !!window.__xrDevice);
-  await page.evaluate(() => window.origami!.ready());
-});
-afterAll(async () => {
-  await h?.close();
+useXrPage((t, harness) => {
+  ({ page, errors } = t);
+  h = harness;
 });
 
 const { stats, until, frames, worldPositions, settle, setController, button, waitHand } = xrHelpers(() => page);

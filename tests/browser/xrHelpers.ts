@@ -1,6 +1,8 @@
-// Helpers shared by the IWER browser tests (xr.test.ts, xrBistable.test.ts): drive the emulated Quest 3's
+// Helpers shared by the IWER browser tests (xr, xrBistable, xrPanel, xrScene): drive the emulated Quest 3's
 // controllers through window.__xrDevice and read the app back through window.origami only.
+import { afterAll, beforeAll } from 'vitest';
 import type { Page } from 'playwright-core';
+import { startHarness, type Harness, type TestPage } from './harness';
 import type { OrigamiApi } from '../../app/api/origamiApi';
 
 export type V3 = [number, number, number];
@@ -63,4 +65,19 @@ export function xrHelpers(getPage: () => Page) {
     return until((s) => pred(s.xr.hands[hand]), `${hand} hand: ${what}`);
   }
   return { stats, until, frames, worldPositions, settle, setController, button, waitHand };
+}
+
+/** The emulated-headset app page (?xr=emulate, GPU solver) for one test file, ready; opened before its tests. */
+export function useXrPage(onReady: (t: TestPage, h: Harness) => void): void {
+  let h: Harness | undefined;
+  beforeAll(async () => {
+    h = await startHarness();
+    const t = await h.openPage('/index.html?xr=emulate&solver=gpu');
+    await t.page.waitForFunction(() => !!window.origami && !!window.__xrDevice);
+    await t.page.evaluate(() => window.origami!.ready());
+    onReady(t, h);
+  });
+  afterAll(async () => {
+    await h?.close();
+  });
 }

@@ -3,23 +3,18 @@
 // then a desktop page: undo/redo from the keyboard and the 'history' folder. Where the panel's slider and buttons
 // are comes from stats().xr.panel (read from the uikit components); the fold percent a point on the track gives
 // is the slider's spec: −100 at its left end, +100 at its right, linear.
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
-import { add, dist, xrHelpers, type V3 } from './xrHelpers';
+import type { Harness } from './harness';
+import { add, dist, useXrPage, xrHelpers, type V3 } from './xrHelpers';
 
 let h: Harness;
 let page: Page;
 let errors: string[];
 
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/index.html?xr=emulate&solver=gpu'));
-  await page.waitForFunction(() => !!window.origami && !!window.__xrDevice);
-  await page.evaluate(() => window.origami!.ready());
-});
-afterAll(async () => {
-  await h?.close();
+useXrPage((t, harness) => {
+  ({ page, errors } = t);
+  h = harness;
 });
 
 const { stats, until, frames, worldPositions, settle, setController, button, waitHand } = xrHelpers(() => page);

@@ -3,24 +3,21 @@
 // session blends with the room, hit-test places the sheet on the emulated table, and nothing is drawn where
 // the floor is (the room shows through). Pixels are read from page screenshots; the IWER canvas container
 // behind the app canvas is painted magenta, so a pixel the app leaves transparent reads magenta.
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { beforeAll, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { decodePng, startHarness, type Harness, type RgbaImage } from './harness';
-import { add, dist, xrHelpers, type V3 } from './xrHelpers';
+import { decodePng, type Harness, type RgbaImage } from './harness';
+import { add, dist, useXrPage, xrHelpers, type V3 } from './xrHelpers';
 
 let h: Harness;
 let page: Page;
 let errors: string[];
 
-beforeAll(async () => {
-  h = await startHarness();
-  ({ page, errors } = await h.openPage('/index.html?xr=emulate&solver=gpu'));
-  await page.waitForFunction(() => !!window.origami && !!window.__xrDevice);
-  await page.evaluate(() => window.origami!.ready());
-  await page.evaluate(() => window.origami!.loadExample('miura-ori'));
+useXrPage((t, harness) => {
+  ({ page, errors } = t);
+  h = harness;
 });
-afterAll(async () => {
-  await h?.close();
+beforeAll(async () => {
+  await page.evaluate(() => window.origami!.loadExample('miura-ori'));
 });
 
 const { stats, until, frames, setController, button } = xrHelpers(() => page);

@@ -4,21 +4,15 @@
 import { expect, test } from 'vitest';
 import { useAppPage } from './appPage';
 import type { TestPage } from './harness';
+import { DIAGONAL_CREASE } from './squareFold';
 
 let t: TestPage;
 useAppPage((page) => {
   t = page;
 }, { path: '/index.html?solver=cpu-worker' });
 
-// Two triangles on the diagonal 0–2 of a unit square, valley 90°.
-const DIAGONAL = JSON.stringify({
-  file_spec: 1.2,
-  vertices_coords: [[0, 0], [1, 0], [1, 1], [0, 1]],
-  edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [0, 2]],
-  edges_assignment: ['B', 'B', 'B', 'B', 'V'],
-  edges_foldAngle: [0, 0, 0, 0, 90],
-  faces_vertices: [[0, 1, 2], [0, 2, 3]],
-});
+/** A single crease: the diagonal of a unit square, valley 90°. */
+const DIAGONAL = DIAGONAL_CREASE;
 
 /** Loads the square, bends vertex 1 up by 60° about the diagonal (toward +z: a valley), lets go; the fold angle after. */
 async function bendAndRelease(mode: 'off' | 'hand'): Promise<{ bent: number; after: number }> {

@@ -6,6 +6,7 @@ import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { useLabPage } from './labPage';
 import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
+import { DIAGONAL_CREASE } from './squareFold';
 
 let page: Page;
 let errors: string[];
@@ -51,15 +52,8 @@ async function compare(c: Case) {
   }, { c });
 }
 
-// A single crease: two triangles sharing the diagonal of a unit square, valley 90°.
-const SQUARE = JSON.stringify({
-  file_spec: 1.2,
-  vertices_coords: [[0, 0], [1, 0], [1, 1], [0, 1]],
-  edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [0, 2]],
-  edges_assignment: ['B', 'B', 'B', 'B', 'V'],
-  edges_foldAngle: [0, 0, 0, 0, 90],
-  faces_vertices: [[0, 1, 2], [0, 2, 3]],
-});
+/** A single crease: the diagonal of a unit square, valley 90°. */
+const SQUARE = DIAGONAL_CREASE;
 
 const transient: Case[] = [
   { name: 'single crease, valley 90°', load: `lab.load(${JSON.stringify(SQUARE)})`, steps: 300, foldPercent: 100 },

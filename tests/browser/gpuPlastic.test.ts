@@ -3,6 +3,7 @@
 import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { useLabPage } from './labPage';
+import { DIAGONAL_CREASE } from './squareFold';
 
 let page: Page;
 let errors: string[];
@@ -15,15 +16,8 @@ useLabPage((p, e) => {
 const EPS32 = 2 ** -24;
 const DEG = Math.PI / 180;
 
-// A single crease: two triangles sharing the diagonal of a unit square, valley 90° (as gpuParity.test.ts).
-const SQUARE = JSON.stringify({
-  file_spec: 1.2,
-  vertices_coords: [[0, 0], [1, 0], [1, 1], [0, 1]],
-  edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], [0, 2]],
-  edges_assignment: ['B', 'B', 'B', 'B', 'V'],
-  edges_foldAngle: [0, 0, 0, 0, 90],
-  faces_vertices: [[0, 1, 2], [0, 2, 3]],
-});
+/** A single crease: the diagonal of a unit square, valley 90°. */
+const SQUARE = DIAGONAL_CREASE;
 
 /**
  * On both explicit solvers: hinge nodes j, k and flap l held; flap node i pinned on its rigid rotation about the

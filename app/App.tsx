@@ -8,7 +8,7 @@ import { AutoRotate } from './scene/AutoRotate';
 import { CameraFraming } from './scene/CameraFraming';
 import { CreaseHighlight } from './scene/CreaseHighlight';
 import { CreaseLayers } from './scene/CreaseLayers';
-import { decideSolver } from './scene/defaultSolver';
+import { decideSolver } from './engine/defaultSolver';
 import { SOLVERS } from './scene/deps';
 import { DesktopDrag } from './scene/DesktopDrag';
 import { loadExampleById } from './scene/loadExample';
@@ -89,7 +89,7 @@ export function App() {
   const canvasStyle = useCanvasStyle();
   return (
     <>
-      {/* 'demand': frames only while the solver steps or something changes (app/scene/sleep.ts); XR always draws. */}
+      {/* 'demand': frames only while the solver steps or something changes (app/engine/sleep.ts); XR always draws. */}
       <Canvas
         frameloop="demand"
         gl={{ antialias }}

@@ -63,7 +63,7 @@ export async function measureApp(lab: Page, text: string, filename: string, o: A
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   try {
-    // Started on the solver measured (not the renderer's default, app/scene/defaultSolver.ts): none built and dropped.
+    // Started on the solver measured (not the renderer's default, app/engine/defaultSolver.ts): none built and dropped.
     await page.goto(new URL(`index.html?solver=${o.solver ?? 'gpu'}`, lab.url()).href);
     // A second page of the browser can start hidden, and a hidden page's animation frames are throttled.
     await page.bringToFront();

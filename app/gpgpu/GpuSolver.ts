@@ -26,7 +26,7 @@ import type { PositionSource } from './types.ts';
 export interface GpuSolverOptions {
   /** Steps between health checks (NaN / blow-up reduction + snapshot). */
   healthInterval?: number;
-  /** Steps between rest-metric checks while a restListener is set (app/scene/sleep.ts). */
+  /** Steps between rest-metric checks while a restListener is set (app/engine/sleep.ts). */
   restInterval?: number;
 }
 

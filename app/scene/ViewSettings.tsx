@@ -8,7 +8,7 @@ import { useOrigami } from '../store';
 import { setCanvasHandle } from '../ui/canvasHandle';
 import { liveFigures } from '../ui/liveFigures';
 import { useView } from '../ui/viewStore';
-import { FrameClock, nextAutoSteps, stepsFollowFrameTime } from './autoSteps';
+import { FrameClock, nextAutoSteps, stepsFollowFrameTime } from '../engine/autoSteps';
 import { panelCover } from './panelCover';
 import { simulation } from './simulation';
 

@@ -37,7 +37,7 @@ import {
   type RestSample,
   type RestThresholds,
   type WakeReason,
-} from './sleep';
+} from '../engine/sleep';
 
 /** Uniforms shared (same objects) by every material that draws from the solver's position texture. */
 export interface PositionUniforms {
@@ -70,7 +70,7 @@ export interface SimStats {
    * the thickness and the smallest gap among the listed pairs (pattern units) at the solver's newest state.
    */
   contact: { enabled: boolean; thickness: number; contacts: number | null; minGap: number | null };
-  /** The model is at rest (two rest checks in a row, app/scene/sleep.ts): no solver steps, frames only on change. */
+  /** The model is at rest (two rest checks in a row, app/engine/sleep.ts): no solver steps, frames only on change. */
   asleep: boolean;
   /** Solver steps (frame loop and step() alike) in the last second; 0 while asleep or paused. */
   stepsLastSecond: number;

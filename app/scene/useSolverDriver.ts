@@ -1,7 +1,7 @@
 // The per-frame loop: one useFrame that steps the solver (settings read with getState inside) and
 // rebinds the position texture the materials sample. Allocation-free per frame.
 // With <Canvas frameloop="demand"> the loop runs only while something asks for frames: the simulation asks every
-// frame while its solver steps and stops asking once the model is at rest (app/scene/sleep.ts). View settings
+// frame while its solver steps and stops asking once the model is at rest (app/engine/sleep.ts). View settings
 // that a useFrame applies (the strain clip) ask for a frame here; camera orbit and resize invalidate in R3F itself.
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect } from 'react';

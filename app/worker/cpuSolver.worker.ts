@@ -6,7 +6,7 @@ import { CpuSolver } from '../model/cpuSolver';
 import { FireSolver } from '../model/fireSolver';
 import type { ContactOptions } from '../model/contact';
 import type { Pin } from '../model/types';
-import { cpuRestSample, type RestSample } from '../scene/sleep';
+import { cpuRestSample, type RestSample } from '../engine/sleep';
 import { ChunkSizer, pauseBeforeNext } from './chunkSizer';
 import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame } from './protocol';
 

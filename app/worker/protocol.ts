@@ -54,7 +54,7 @@ export interface WorkerFrame {
   steps: number;
   /** The chunk ran for a 'step' command (not free-running): stats().stepsPerSecond counts only free-running. */
   explicit: boolean;
-  /** Rest sample of the chunk's last step (app/scene/sleep.ts cpuRestSample); NaN when steps is 0. */
+  /** Rest sample of the chunk's last step (app/engine/sleep.ts cpuRestSample); NaN when steps is 0. */
   kinetic: number;
   residual: number;
   /** Worker ms spent stepping in this chunk. */

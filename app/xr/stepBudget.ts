@@ -60,7 +60,7 @@ export class StepBudget {
 
   /**
    * One XR frame, with the running solver's say: `active` false (a solver whose steps cost no frame time, the
-   * worker's: app/scene/autoSteps.ts stepsFollowFrameTime) leaves its `current` steps alone and measures nothing;
+   * worker's: app/engine/autoSteps.ts stepsFollowFrameTime) leaves its `current` steps alone and measures nothing;
    * once active again the controller restarts from `current` (what the newly chosen solver has), not from its old
    * value. Returns the steps to run from now on.
    */

@@ -4,7 +4,7 @@
 // table height and back, and restore the desktop settings, so leaving XR returns to the view as it was.
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import type { OrigamiModel } from '../model/types';
-import { stepsFollowFrameTime } from '../scene/autoSteps';
+import { stepsFollowFrameTime } from '../engine/autoSteps';
 import { simulation } from '../scene/simulation';
 import { patternToWorld } from '../scene/worldFrame';
 import { useOrigami } from '../store';

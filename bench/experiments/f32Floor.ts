@@ -1,5 +1,5 @@
 // The force that float32 storage alone leaves at an exact equilibrium: the Newton solution (float64) of a Miura-ori
-// rounded to float32 and evaluated in float64, against the sleep thresholds of app/scene/sleep.ts with and without
+// rounded to float32 and evaluated in float64, against the sleep thresholds of app/engine/sleep.ts with and without
 // their float32 floor. The GPU's float32 arithmetic adds more noise on top, so this is a lower bound of its floor.
 //   npx tsx bench/experiments/f32Floor.ts [cells=10]
 import { compileModel } from '../../app/model/compile.ts';
@@ -7,7 +7,7 @@ import { evaluate } from '../../app/model/forces.ts';
 import { residual } from '../../app/model/metrics.ts';
 import { solveStatic } from '../../app/model/staticSolver.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../../app/model/types.ts';
-import { restThresholds } from '../../app/scene/sleep.ts';
+import { restThresholds } from '../../app/engine/sleep.ts';
 import { miuraOri } from '../../patterns/generators/miura.ts';
 import { STIFF_PARAMS } from '../cpu.ts';
 

@@ -1,7 +1,7 @@
 // The app (index.html, window.origami) for one test file: a harness and one page, ready (and paused unless asked
 // otherwise), opened before the file's tests and closed after them. The app-level test files share this instead of
 // repeating the hooks. The page is opened with `?solver=gpu` unless `path` says otherwise: under SwiftShader the app
-// starts on the CPU worker (app/scene/defaultSolver.ts), and these tests are what keeps the GPU solver tested in CI.
+// starts on the CPU worker (app/engine/defaultSolver.ts), and these tests are what keeps the GPU solver tested in CI.
 import { afterAll, beforeAll } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness, type TestPage } from './harness';

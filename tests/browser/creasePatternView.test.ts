@@ -172,7 +172,7 @@ describe('crease-pattern view', () => {
     await expect.poll(() => box.locator('[data-testid="cp-info-measured"]').count()).toBe(1);
     expect(await num('cp-info-target')).toBeCloseTo((percent / 100) * fileAngle, 9);
     // One hinge between two free flaps: its rest state is exactly the target. At sleep the residual is under
-    // 1e-4 of a crease force (app/scene/sleep.ts), a few hundredths of a degree on this hinge; 0.5° leaves room
+    // 1e-4 of a crease force (app/engine/sleep.ts), a few hundredths of a degree on this hinge; 0.5° leaves room
     // for float32 and still fails for any other angle (a different percent, a sign error, the wrong crease).
     expect(Math.abs((await num('cp-info-measured')) - (percent / 100) * fileAngle)).toBeLessThan(0.5);
     // Stiffness: kFold × the hinge's rest length in model units (the 1 × 1 sheet is scale 1, so L0 = 1).

@@ -1,4 +1,4 @@
-// The solver the app starts on (app/scene/defaultSolver.ts, applied in App.tsx): under SwiftShader — CI's renderer,
+// The solver the app starts on (app/engine/defaultSolver.ts, applied in App.tsx): under SwiftShader — CI's renderer,
 // a software rasterizer — index.html with no query starts on the CPU worker, says why in the stats overlay, and
 // folds the default pattern; `?solver=` picks another; an unknown `?solver=` logs a warning and changes nothing.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';

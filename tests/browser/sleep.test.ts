@@ -1,4 +1,4 @@
-// The solver sleeps when the model is at rest and wakes on any change (app/scene/sleep.ts), through the production
+// The solver sleeps when the model is at rest and wakes on any change (app/engine/sleep.ts), through the production
 // build: a settled sheet costs no solver steps, no GPU passes and no frames; fold percent, pins, API step() and a
 // solver switch wake it; camera orbit and resize draw frames without waking it. Also prints (does not assert) frames,
 // steps and main-thread time per second asleep vs awake.

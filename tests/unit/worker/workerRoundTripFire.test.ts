@@ -8,7 +8,7 @@ import { compileModel } from '../../../app/model/compile.ts';
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';
 import { FireSolver } from '../../../app/model/fireSolver.ts';
 import type { OrigamiModel } from '../../../app/model/types.ts';
-import { cpuRestSample, isAtRest, restThresholds } from '../../../app/scene/sleep.ts';
+import { cpuRestSample, isAtRest, restThresholds } from '../../../app/engine/sleep.ts';
 import { APP_DEFAULT_PARAMS } from '../../../app/store.ts';
 import { WorkerSolver } from '../../../app/worker/workerSolver.ts';
 import { startFakeWorker, type FakeWorkerRig } from './fakeWorker.ts';

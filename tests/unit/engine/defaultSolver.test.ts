@@ -1,7 +1,7 @@
-// The starting solver (app/scene/defaultSolver.ts): `?solver=` wins, else the CPU worker on a software rasterizer,
+// The starting solver (app/engine/defaultSolver.ts): `?solver=` wins, else the CPU worker on a software rasterizer,
 // else the GPU; an unknown query value is ignored with a warning.
 import { describe, expect, test } from 'vitest';
-import { decideSolver } from '../../../app/scene/defaultSolver';
+import { decideSolver } from '../../../app/engine/defaultSolver';
 import type { SolverChoice } from '../../../app/store';
 
 const SWIFTSHADER = 'ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver)';

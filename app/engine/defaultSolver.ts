@@ -3,7 +3,7 @@
 // emulating a GPU, and the float64 CPU solver beats it at every size measured (app/worker/README.md); in a worker it
 // also leaves the page responsive. On a real GPU the GPU solver stays the default (the store's own, 'gpu').
 import type { SolverChoice } from '../store';
-import { isSoftwareRenderer } from './antialias';
+import { isSoftwareRenderer } from './softwareRenderer';
 
 export interface SolverDecision {
   solver: SolverChoice;
@@ -41,7 +41,7 @@ export function decideSolver(search: string, rendererName: string, known: readon
 
 /**
  * The rasterizer's short name ("SwiftShader", "llvmpipe") out of a long renderer string: the first word that alone
- * passes isSoftwareRenderer (so the one list of names stays in antialias.ts); '' when it takes several words.
+ * passes isSoftwareRenderer (so the one list of names stays in softwareRenderer.ts); '' when it takes several words.
  */
 function softwareLabel(rendererName: string): string {
   for (const w of rendererName.split(/[^A-Za-z0-9]+/)) if (w && isSoftwareRenderer(w)) return w;

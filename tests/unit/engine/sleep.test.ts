@@ -1,4 +1,4 @@
-// The rest-detection logic of app/scene/sleep.ts: thresholds, the two-check rule with epochs, wake
+// The rest-detection logic of app/engine/sleep.ts: thresholds, the two-check rule with epochs, wake
 // classification, the per-second counter, and (the physics oracle) that "asleep" on the CPU solver means the sheet
 // has no visible motion left to make.
 import { readFileSync } from 'node:fs';
@@ -19,7 +19,7 @@ import {
   settingsChange,
   SleepController,
   type SceneSettings,
-} from '../../../app/scene/sleep.ts';
+} from '../../../app/engine/sleep.ts';
 
 function libraryModel(name: string): OrigamiModel {
   const path = resolve(__dirname, '../../../patterns/library', `${name}.fold`);

@@ -1,4 +1,4 @@
-// The automatic steps-per-frame controller and the frame clock that feeds it (app/scene/autoSteps.ts): it raises the
+// The automatic steps-per-frame controller and the frame clock that feeds it (app/engine/autoSteps.ts): it raises the
 // steps while frames are faster than its lower threshold, lowers them above the upper one, holds in between, and
 // a sleep/wake cycle (a long idle gap in R3F's clock delta) moves neither the frame average nor the steps.
 import { describe, expect, test } from 'vitest';
@@ -11,7 +11,7 @@ import {
   FrameClock,
   nextAutoSteps,
   stepsFollowFrameTime,
-} from '../../../app/scene/autoSteps.ts';
+} from '../../../app/engine/autoSteps.ts';
 import type { SolverChoice } from '../../../app/store.ts';
 
 /** Runs `frames` frames of `ms` each through the clock and the controller, as ViewSettings does. */

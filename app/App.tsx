@@ -9,7 +9,7 @@ import { CameraFraming } from './scene/CameraFraming';
 import { CreaseHighlight } from './scene/CreaseHighlight';
 import { CreaseLayers } from './scene/CreaseLayers';
 import { decideSolver } from './engine/defaultSolver';
-import { SOLVERS } from './scene/deps';
+import { SOLVER_IDS } from './engine/solvers';
 import { DesktopDrag } from './scene/DesktopDrag';
 import { loadExampleById } from './scene/loadExample';
 import { OrigamiMesh } from './scene/OrigamiMesh';
@@ -75,7 +75,7 @@ function startup(): { antialias: boolean } {
   if (started) return started;
   const search = window.location.search;
   const renderer = probeRendererName();
-  const d = decideSolver(search, renderer, SOLVERS.map((e) => e.id));
+  const d = decideSolver(search, renderer, SOLVER_IDS);
   if (d.warning) console.warn(d.warning);
   useOrigami.getState().setSolver(d.solver);
   if (d.hint) useView.getState().setSolverHint({ solver: d.solver, text: d.hint });

@@ -6,9 +6,12 @@ import type { CreasePattern, PatternFormat } from './fold/types';
 import { MAX_STEPS_PER_FRAME } from './model/paramSpec';
 import { checkPlasticity, PLASTICITY_OFF, type PlasticityOptions } from './model/plasticity';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
+import { DEFAULT_STEPS_PER_FRAME, HARDWARE_DEFAULT, type SolverId } from './engine/solvers';
 
-/** Ids of app/scene/deps.ts SOLVERS (the menu, the API and the driver all read that list). */
-export type SolverChoice = 'gpu' | 'gpu-fire' | 'gpu-heavy-ball' | 'cpu' | 'cpu-worker' | 'cpu-fire-worker';
+/** Ids of the solver registry (app/engine/solvers.ts SOLVERS: the menu, the API and the driver all read it). */
+export type SolverChoice = SolverId;
+/** Each choice's default steps per frame, from its backend (app/engine/solvers.ts BACKENDS). */
+export { DEFAULT_STEPS_PER_FRAME };
 
 export interface LoadedPattern {
   /** Example id, or null for a pattern given as text (API load, file drop). */
@@ -82,20 +85,6 @@ export interface ImportStatus {
 }
 
 /**
- * Explicit steps are cheap on the GPU and costly on the CPU; these defaults keep ~60 fps on a laptop. The worker's is
- * a cap per 60 Hz period, not a cost per frame: its chunks are cut to a ~12 ms time slice (app/worker/README.md), so a
- * high cap means "as fast as the worker's core allows" without delaying a drag.
- */
-export const DEFAULT_STEPS_PER_FRAME: Record<SolverChoice, number> = {
-  cpu: 50,
-  gpu: 200,
-  'gpu-fire': 200,
-  'gpu-heavy-ball': 200,
-  'cpu-worker': 1000,
-  'cpu-fire-worker': 1000,
-};
-
-/**
  * The material the app starts with: the model's DEFAULT_PARAMS (the paper's, ζ 0.45) with the explicit mode's
  * damping lowered to ζ 0.1, measured in docs/DAMPING.md (bench/dampingSweep.ts): ζ 0.45 over-damps the folding
  * mode (the damping scales with the bars' stiffness, not the creases'); 0.1 reaches 1e-3 in 5.6× fewer steps on
@@ -118,10 +107,10 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   // The explicit scheme stays the default: it animates (the fold, pulls and XR grabs move as a sheet would), and
   // with ζ 0.1 it settles the 10×10 Miura in ~7.5k steps (~40 frames at 200 steps a frame). FIRE settles in
   // ~0.9k (docs/BENCHMARKS.md) but its path is not physical; it and heavy ball are one menu pick away.
-  solver: 'gpu',
+  solver: HARDWARE_DEFAULT,
   strain: false,
   foldMode: 'pattern',
-  stepsPerFrame: DEFAULT_STEPS_PER_FRAME.gpu,
+  stepsPerFrame: DEFAULT_STEPS_PER_FRAME[HARDWARE_DEFAULT],
   current: null,
   lastError: null,
   placement: [0, 0, 0],

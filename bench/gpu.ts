@@ -7,6 +7,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright-core';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
+import type { LabSolverId } from '../app/engine/solvers.ts';
 import { startHarness, type Harness } from '../tests/browser/harness.ts';
 import { type CpuCase, type Reference, THRESHOLDS, pointFromPositions } from './cpu.ts';
 import type { BenchSeries, CaseResult, Machine } from './run.ts';
@@ -115,7 +116,7 @@ export function labMachine(base: Machine, lab: Lab): Machine {
 
 export interface GpuSpec {
   id: string;
-  solver: 'gpu' | 'gpu-fire' | 'gpu-heavy-ball';
+  solver: Extract<LabSolverId, `gpu${string}`>;
   params: { damping?: number };
   axialDamping?: number;
   /** gpu-heavy-ball: its momentum β. */

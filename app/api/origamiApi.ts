@@ -11,7 +11,7 @@ import type { SimStats, Simulation } from '../scene/simulation';
 import { sheetWorldMatrix } from '../xr/modelTransform';
 import { xrRuntime, type XrStats } from '../xr/xrRuntime';
 import { useUndo, type UndoState } from '../ui/undo';
-import { SOLVERS } from '../scene/deps';
+import { SOLVERS } from '../engine/solvers';
 import { useOrigami, type ContactSetting, type SolverChoice } from '../store';
 import {
   ALLOW_META_NAME,

@@ -13,6 +13,7 @@ import { PARAM_SPECS, paramProblem, rangeText } from '../model/paramSpec.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../model/types.ts';
 import type { ContactOptions } from '../model/contact.ts';
 import { intersectingPairs } from '../model/selfIntersection.ts';
+import { CLI_SOLVERS, isCliSolver } from '../engine/solvers.ts';
 import { processIo, type CliIo } from './args.ts';
 import { cliTriangulation } from './convert.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
@@ -86,9 +87,7 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   const percents = foldPercents(flags['fold-percent'], flags.frames);
   if (flags.out === undefined) fail('--out OUT.fold is required');
   const solverName = flags.solver ?? 'explicit';
-  if (solverName !== 'explicit' && solverName !== 'static') {
-    fail(`--solver must be explicit or static, got "${solverName}"`);
-  }
+  if (!isCliSolver(solverName)) fail(`--solver must be ${Object.keys(CLI_SOLVERS).join(' or ')}, got "${solverName}"`);
   if (flags.steps !== undefined && flags['until-converged']) fail('give --steps or --until-converged, not both');
   if (flags.steps !== undefined && !(Number.isInteger(flags.steps) && flags.steps >= 0)) {
     fail(`--steps must be a whole number ≥ 0, got ${flags.steps}`);

@@ -1,6 +1,6 @@
 // Frame-time measurement and the automatic steps-per-frame controller, as pure functions (ViewSettings calls them
 // per frame; unit tests drive them with made-up frame times). No three.js, React or DOM.
-import type { SolverChoice } from '../store';
+import { BACKENDS, solverEntry, type SolverId } from './solvers';
 
 /** Back off above this frame interval (ms), grow below the lower one; 60 Hz frames are ~16.7 ms. */
 export const AUTO_SLOW_MS = 21;
@@ -12,17 +12,14 @@ export const AUTO_EVERY = 10;
 /** Weight of the newest frame in the frame-time average: ~20 frames, steady enough to read, quick to follow. */
 export const FRAME_EMA_WEIGHT = 0.05;
 
-/** The choices whose solver runs in the Web Worker (app/scene/deps.ts SOLVERS entries with `worker`). */
-const WORKER_CHOICES: ReadonlySet<SolverChoice> = new Set<SolverChoice>(['cpu-worker', 'cpu-fire-worker']);
-
 /**
  * Whether a frame-time controller (auto steps here, the XR frame budget in app/xr/stepBudget.ts) may size this
- * solver's steps per frame. Not a worker solver's ('cpu-worker', 'cpu-fire-worker'): the worker steps on its own core
+ * solver's steps per frame (its backend's rule, app/engine/solvers.ts BACKENDS). Not a worker solver's: the worker steps on its own core
  * and its steps-per-frame is a cap per 60 Hz period (app/worker/README.md), so the frame time does not depend on it;
  * on a slow-drawing machine the controllers would only lower the cap, slowing the fold for nothing.
  */
-export function stepsFollowFrameTime(solver: SolverChoice): boolean {
-  return !WORKER_CHOICES.has(solver);
+export function stepsFollowFrameTime(solver: SolverId): boolean {
+  return BACKENDS[solverEntry(solver).backend].stepsFollowFrameTime;
 }
 
 /**

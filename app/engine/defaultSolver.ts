@@ -1,12 +1,12 @@
 // The solver the app starts on, as a pure decision (App.tsx applies it once, before the first solver is built).
 // On a software rasterizer (SwiftShader, llvmpipe: no GPU driver, a VM, a headless browser) the GPU solver is a CPU
 // emulating a GPU, and the float64 CPU solver beats it at every size measured (app/worker/README.md); in a worker it
-// also leaves the page responsive. On a real GPU the GPU solver stays the default (the store's own, 'gpu').
-import type { SolverChoice } from '../store';
+// also leaves the page responsive. On a real GPU the GPU solver stays the default (the store's own, HARDWARE_DEFAULT).
+import { HARDWARE_DEFAULT, SOFTWARE_DEFAULT, type SolverId } from './solvers';
 import { isSoftwareRenderer } from './softwareRenderer';
 
 export interface SolverDecision {
-  solver: SolverChoice;
+  solver: SolverId;
   /** 'query': `?solver=` named it; 'software': the software-rasterizer rule; 'default': the store's default. */
   reason: 'query' | 'software' | 'default';
   /** The panel's one-line why, for the software rule only (null otherwise). */
@@ -15,15 +15,12 @@ export interface SolverDecision {
   warning: string | null;
 }
 
-/** The store's own default (app/store.ts), kept for machines with a real GPU. */
-export const HARDWARE_DEFAULT: SolverChoice = 'gpu';
-export const SOFTWARE_DEFAULT: SolverChoice = 'cpu-worker';
-
 /**
- * `?solver=<id>` wins when `id` is one of `known` (app/scene/deps.ts SOLVERS ids); an unknown one is ignored (with
- * a warning to log). Otherwise 'cpu-worker' on a software rasterizer, else 'gpu'.
+ * `?solver=<id>` wins when `id` is one of `known` (app/engine/solvers.ts SOLVER_IDS); an unknown one is ignored
+ * (with a warning to log). Otherwise the registry's start choices: SOFTWARE_DEFAULT on a software rasterizer, else
+ * HARDWARE_DEFAULT.
  */
-export function decideSolver(search: string, rendererName: string, known: readonly SolverChoice[]): SolverDecision {
+export function decideSolver(search: string, rendererName: string, known: readonly SolverId[]): SolverDecision {
   const asked = new URLSearchParams(search).get('solver');
   const hit = known.find((id) => id === asked);
   if (hit) return { solver: hit, reason: 'query', hint: null, warning: null };

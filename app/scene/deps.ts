@@ -1,19 +1,13 @@
-// The other parts the app is built from, in one place: the CPU solver (app/model), the GPU solver (app/gpgpu) and
-// the example library (patterns/: the catalogue, and the files bundled as text, loaded on demand). The built-in
-// fixture stands in for an empty library. (Imports run through app/worker/importProtocol.ts.)
+// The other parts the app is built from, in one place: the GPU solvers by method (app/gpgpu; which choices exist is
+// app/engine/solvers.ts) and the example library (patterns/: the catalogue, and the files bundled as text, loaded on
+// demand). The built-in fixture stands in for an empty library. (Imports run through app/worker/importProtocol.ts.)
 import type { WebGLRenderer } from 'three';
+import type { GpuMethod } from '../engine/solvers';
 import { GpuFireSolver } from '../gpgpu/GpuFireSolver';
 import { GpuHeavyBallSolver } from '../gpgpu/GpuHeavyBallSolver';
 import { GpuSolver } from '../gpgpu/GpuSolver';
-import { CpuSolver } from '../model/cpuSolver';
-import type { WorkerKind } from '../worker/protocol';
-import { WorkerSolver, type WorkerSolverHooks } from '../worker/workerSolver';
-import type { Solver } from '../model/types';
-import type { SolverChoice } from '../store';
 import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index';
 import { FIXTURE_FOLD } from './fixture';
-
-export type GpuSolverLike = GpuSolver;
 
 export type ExampleEntry = Example;
 
@@ -26,49 +20,19 @@ const libraryFiles = import.meta.glob<string>(['../../patterns/library/*.fold', 
   import: 'default',
 });
 
-export const hasGpuSolver = true;
-
-export function createCpuSolver(): Solver {
-  return new CpuSolver();
-}
-
 /** Where module workers exist (every WebGL2 browser); false in node. */
 export const hasWorker = typeof Worker !== 'undefined';
 
-/** A float64 CPU solver (explicit or FIRE) in a Web Worker (app/worker); throws where a worker cannot be made. */
-export function createCpuWorkerSolver(hooks: WorkerSolverHooks, kind: WorkerKind): WorkerSolver {
-  return new WorkerSolver(hooks, undefined, kind);
-}
+/** The GPU implementation of each method the registry runs on the GPU (app/engine/solvers.ts SOLVERS). */
+const GPU_SOLVERS: Record<GpuMethod, new (renderer: WebGLRenderer) => GpuSolver> = {
+  explicit: GpuSolver,
+  fire: GpuFireSolver,
+  heavyBall: GpuHeavyBallSolver,
+};
 
-export function createGpuSolver(renderer: WebGLRenderer): GpuSolverLike {
-  return new GpuSolver(renderer);
-}
-
-export interface SolverEntry {
-  id: SolverChoice;
-  /** What the panel's menu shows. */
-  label: string;
-  /** GPU solvers draw from their own position texture and need float render targets; the CPU one is the fallback. */
-  create: ((renderer: WebGLRenderer) => GpuSolverLike) | null;
-  /** A CPU solver run in a Web Worker (create is null), of this kind: the main thread only uploads its positions. */
-  worker?: WorkerKind;
-  /** The solver has no self-contact term: with contact on, the app runs this one (same method, on the CPU) instead. */
-  withContact?: SolverChoice;
-}
-
-/** Every solver the app can run, in menu order; the first is the default. Adding one is one line here. */
-export const SOLVERS: readonly SolverEntry[] = [
-  { id: 'gpu', label: 'GPU explicit (paper)', create: (r) => new GpuSolver(r), withContact: 'cpu-worker' },
-  { id: 'gpu-fire', label: 'GPU FIRE (static, fast)', create: (r) => new GpuFireSolver(r), withContact: 'cpu-fire-worker' },
-  { id: 'gpu-heavy-ball', label: 'GPU heavy ball (static)', create: (r) => new GpuHeavyBallSolver(r), withContact: 'cpu-fire-worker' },
-  { id: 'cpu', label: 'CPU explicit (float64)', create: null },
-  { id: 'cpu-worker', label: 'CPU explicit, worker (float64)', create: null, worker: 'explicit' },
-  { id: 'cpu-fire-worker', label: 'CPU FIRE, worker (static, fast)', create: null, worker: 'fire' },
-];
-
-/** The solver to run for `id` when self-contact is on: itself, or its CPU counterpart (the GPU has no contact yet). */
-export function contactSolverFor(id: SolverChoice): SolverChoice {
-  return SOLVERS.find((e) => e.id === id)?.withContact ?? id;
+/** A GPU solver of `method`; throws where the GPU lacks what it needs (float render targets). */
+export function createGpuSolver(method: GpuMethod, renderer: WebGLRenderer): GpuSolver {
+  return new GPU_SOLVERS[method](renderer);
 }
 
 export const EXAMPLES: readonly ExampleEntry[] = CATALOGUE;

@@ -15,19 +15,14 @@ import { blowUpBound, extentOf, firstOutOfBound } from '../model/blowUp';
 import { CpuPositionSource } from './cpuPositionSource';
 import type { WorkerFrame } from '../worker/protocol';
 import type { WorkerKind } from '../worker/protocol';
-import type { WorkerSolver } from '../worker/workerSolver';
+import { WorkerSolver } from '../worker/workerSolver';
 import type { CreasePattern } from '../fold/types';
 import { createImportClient, ImportCancelled, type ImportJob } from '../worker/importClient';
 import { importAndCompile } from '../worker/importProtocol';
-import {
-  contactSolverFor,
-  createCpuSolver,
-  createCpuWorkerSolver,
-  hasGpuSolver,
-  hasWorker,
-  SOLVERS,
-  type GpuSolverLike,
-} from './deps';
+import { createGpuSolver, hasWorker } from './deps';
+import { contactSolverFor, SOLVERS } from '../engine/solvers';
+import { CpuSolver } from '../model/cpuSolver';
+import type { GpuSolver } from '../gpgpu/GpuSolver';
 import {
   cpuRestSample,
   PerSecondCounter,
@@ -110,7 +105,7 @@ export class Simulation {
   private renderer: WebGLRenderer | null = null;
   private solver: Solver | null = null;
   private solverKind: SolverChoice | null = null;
-  private gpu: GpuSolverLike | null = null;
+  private gpu: GpuSolver | null = null;
   /** The CPU solver in a Web Worker (app/worker): it steps on its own; frame() uploads its newest positions. */
   private worker: WorkerSolver | null = null;
   /** Worker path: the positions last drawn (a copy, so strain and re-uploads need no worker round trip). */
@@ -602,7 +597,7 @@ export class Simulation {
     if (!this.renderer) return false;
     let want = useOrigami.getState().solver;
     let entry = SOLVERS.find((e) => e.id === want);
-    if (!entry || (entry.create && !hasGpuSolver) || (entry.worker && !hasWorker)) want = 'cpu';
+    if (!entry || (entry.backend === 'worker' && !hasWorker)) want = 'cpu';
     if (this.solver && this.solverKind === want) return true;
     entry = SOLVERS.find((e) => e.id === want);
     this.releaseGpuReads();
@@ -610,9 +605,9 @@ export class Simulation {
     this.gpu = null;
     this.worker = null;
     if (this.solver) this.wake('solver');
-    if (entry?.create) {
+    if (entry?.backend === 'gpu') {
       try {
-        this.gpu = entry.create(this.renderer);
+        this.gpu = createGpuSolver(entry.method, this.renderer);
       } catch (e) {
         // No float render targets (old GPU/driver): say so and run on the CPU instead.
         const st = useOrigami.getState();
@@ -621,9 +616,9 @@ export class Simulation {
         want = 'cpu';
       }
     }
-    if (entry?.worker && want === entry.id) {
+    if (entry?.backend === 'worker' && want === entry.id) {
       try {
-        this.worker = this.startWorker(entry.worker);
+        this.worker = this.startWorker(entry.method);
       } catch (e) {
         const st = useOrigami.getState();
         st.setError(`The worker solver could not start (${(e as Error).message}); using the main-thread CPU solver.`);
@@ -633,7 +628,7 @@ export class Simulation {
     }
     // A GPU solver draws from its own textures: the CPU path's upload textures would sit unused on the GPU.
     if (this.gpu) this.cpuSource.dispose();
-    this.solver = this.gpu ?? this.worker ?? createCpuSolver();
+    this.solver = this.gpu ?? this.worker ?? new CpuSolver();
     if (this.gpu) this.gpu.restListener = this.restListener;
     this.solverKind = want;
     if (this.model) this.loadIntoSolver();
@@ -641,7 +636,7 @@ export class Simulation {
   }
 
   private startWorker(kind: WorkerKind): WorkerSolver {
-    const w: WorkerSolver = createCpuWorkerSolver({
+    const w: WorkerSolver = new WorkerSolver({
       onFrame: (f, current) => {
         if (w === this.worker) this.onWorkerFrame(f, current);
       },
@@ -653,7 +648,7 @@ export class Simulation {
         st.setSolver('cpu');
         this.ensureSolver();
       },
-    }, kind);
+    }, undefined, kind);
     return w;
   }
 

@@ -3,7 +3,7 @@
 // contact term yet), and the stats overlay says why. Store changes made elsewhere (the API) are pushed back.
 import { useControls } from 'leva';
 import { useEffect } from 'react';
-import { contactSolverFor } from '../scene/deps';
+import { contactSolverFor } from '../engine/solvers';
 import { THICKNESS_RANGE, useOrigami } from '../store';
 import { useView } from './viewStore';
 

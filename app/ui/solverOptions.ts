@@ -1,6 +1,6 @@
-// The solver menu, from the one list of solvers the app can run (app/scene/deps.ts SOLVERS): adding a solver
+// The solver menu, from the one list of solvers the app can run (app/engine/solvers.ts SOLVERS): adding a solver
 // there adds it here.
-import { SOLVERS } from '../scene/deps';
+import { SOLVERS } from '../engine/solvers';
 
 export function solverOptions(): { id: string; label: string }[] {
   return SOLVERS.map((s) => ({ id: s.id, label: s.label }));

@@ -8,7 +8,7 @@ import type { ContactOptions } from '../model/contact';
 import type { Pin } from '../model/types';
 import { cpuRestSample, type RestSample } from '../engine/sleep';
 import { ChunkSizer, pauseBeforeNext } from './chunkSizer';
-import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame } from './protocol';
+import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame, type WorkerKind } from './protocol';
 
 /** Position buffers in circulation: one the main thread holds, one in flight, one free to fill. */
 const POOL_SIZE = 3;
@@ -23,6 +23,12 @@ class WorkerFireSolver extends FireSolver {
     return this.f;
   }
 }
+
+/** The solver of each kind: a worker method added to the registry fails to compile until it is built here. */
+const BUILD: Record<WorkerKind, () => CpuSolver | WorkerFireSolver> = {
+  explicit: () => new CpuSolver(),
+  fire: () => new WorkerFireSolver(),
+};
 
 let solver: CpuSolver | WorkerFireSolver = new CpuSolver();
 const sizer = new ChunkSizer();
@@ -156,7 +162,7 @@ function apply(m: Exclude<ToWorker, { type: 'step' | 'buffer' }>): void {
   switch (m.type) {
     case 'solver':
       // Sent first, before any load; a later one would drop the model (the main side never sends one).
-      solver = m.kind === 'fire' ? new WorkerFireSolver() : new CpuSolver();
+      solver = BUILD[m.kind]();
       solver.setContact(contactOptions);
       loaded = false;
       break;

@@ -4,9 +4,10 @@
 import type { ContactOptions } from '../model/contact';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types';
 import type { PlasticityOptions } from '../model/plasticity';
+import type { WorkerMethod } from '../engine/solvers';
 
-/** Which float64 solver the worker hosts: CpuSolver (the paper's explicit scheme) or FireSolver (static, fast). */
-export type WorkerKind = 'explicit' | 'fire';
+/** Which float64 solver the worker hosts: the methods of the registry's worker entries (app/engine/solvers.ts). */
+export type WorkerKind = WorkerMethod;
 
 /** Main thread → worker. `gen` numbers a load or reset: frames of an older gen are stale and dropped. */
 export type ToWorker =

@@ -73,7 +73,7 @@ describe('examples', () => {
   test('every solver of the panel menu runs the waterbomb base: it folds, stays finite, no error', async () => {
     const menu = t.page.locator('#leva__root select[id="solver.solver"]');
     const labels = await menu.locator('option').allTextContents();
-    // The menu is data-driven (SOLVERS in app/scene/deps.ts): at least a GPU and the CPU explicit solver.
+    // The menu is data-driven (SOLVERS in app/engine/solvers.ts): at least a GPU and the CPU explicit solver.
     expect(labels.length).toBeGreaterThanOrEqual(2);
     const seen = new Set<string>();
     for (const label of labels) {

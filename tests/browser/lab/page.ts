@@ -14,12 +14,13 @@ import { GpuSolver } from '../../../app/gpgpu/GpuSolver.ts';
 import { GpuFireSolver, type GpuFireState } from '../../../app/gpgpu/GpuFireSolver.ts';
 import { DEFAULT_HEAVY_BALL_BETA, GpuHeavyBallSolver } from '../../../app/gpgpu/GpuHeavyBallSolver.ts';
 import type { SolverHealth } from '../../../app/gpgpu/HealthMonitor.ts';
+import type { LabSolverId } from '../../../app/engine/solvers.ts';
 import { miuraOri, type MiuraOptions } from '../../../patterns/generators/miura.ts';
 import { LegacyReadbackSolver } from './legacy.ts';
 
 export interface RunOptions {
   /** gpu / cpu: the paper's explicit scheme; gpu-fire / cpu-fire: FIRE; *-heavy-ball: heavy ball (both Gershgorin masses). */
-  solver: 'gpu' | 'cpu' | 'gpu-fire' | 'cpu-fire' | 'gpu-heavy-ball' | 'cpu-heavy-ball';
+  solver: LabSolverId;
   /** Heavy ball's β (default DEFAULT_HEAVY_BALL_BETA); set before the run, it restarts the iteration. */
   beta?: number;
   steps: number;

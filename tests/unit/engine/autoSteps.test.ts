@@ -105,8 +105,9 @@ describe('stepsFollowFrameTime', () => {
   });
 
   test('the choices left alone are exactly the menu’s worker solvers (a new worker entry gets the same treatment)', async () => {
-    const { SOLVERS } = await import('../../../app/scene/deps.ts');
-    expect(SOLVERS.filter((e) => !stepsFollowFrameTime(e.id)).map((e) => e.id)).toEqual(SOLVERS.filter((e) => e.worker).map((e) => e.id));
-    expect(SOLVERS.find((e) => e.id === 'cpu-fire-worker')?.worker).toBe('fire');
+    const { SOLVERS } = await import('../../../app/engine/solvers.ts');
+    const workers = SOLVERS.filter((e) => e.backend === 'worker').map((e) => e.id);
+    expect(SOLVERS.filter((e) => !stepsFollowFrameTime(e.id)).map((e) => e.id)).toEqual(workers);
+    expect(workers).toEqual(['cpu-worker', 'cpu-fire-worker']);
   });
 });

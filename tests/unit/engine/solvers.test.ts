@@ -1,0 +1,77 @@
+// The solver registry (app/engine/solvers.ts): the app's choices and their rules as they were before the registry
+// (ids, menu order, contact counterparts, start choices, steps per frame), the id naming rule, and clear errors.
+import { describe, expect, test } from 'vitest';
+import {
+  CLI_SOLVERS,
+  contactSolverFor,
+  DEFAULT_STEPS_PER_FRAME,
+  HARDWARE_DEFAULT,
+  isCliSolver,
+  isSolverId,
+  SOFTWARE_DEFAULT,
+  SOLVER_IDS,
+  SOLVERS,
+  solverEntry,
+  solverId,
+} from '../../../app/engine/solvers';
+import { solverOptions } from '../../../app/ui/solverOptions';
+
+describe('solver registry', () => {
+  test('the app runs the same six choices, in the same menu order, each a backend × method', () => {
+    expect(SOLVER_IDS).toEqual(['gpu', 'gpu-fire', 'gpu-heavy-ball', 'cpu', 'cpu-worker', 'cpu-fire-worker']);
+    expect(SOLVERS.map((e) => [e.backend, e.method])).toEqual([
+      ['gpu', 'explicit'],
+      ['gpu', 'fire'],
+      ['gpu', 'heavyBall'],
+      ['cpu', 'explicit'],
+      ['worker', 'explicit'],
+      ['worker', 'fire'],
+    ]);
+    expect(new Set(SOLVER_IDS).size).toBe(SOLVER_IDS.length);
+    expect(solverOptions().map((o) => o.id)).toEqual(SOLVER_IDS);
+    expect(solverOptions()[0].label).toBe('GPU explicit (paper)');
+  });
+
+  test('the id naming rule covers the lab ids too', () => {
+    expect(solverId('gpu', 'explicit')).toBe('gpu');
+    expect(solverId('cpu', 'fire')).toBe('cpu-fire');
+    expect(solverId('gpu', 'heavyBall')).toBe('gpu-heavy-ball');
+    expect(solverId('worker', 'fire')).toBe('cpu-fire-worker');
+    expect(solverId('worker', 'heavyBall')).toBe('cpu-heavy-ball-worker');
+  });
+
+  test('with contact on, each GPU choice runs its worker counterpart; CPU choices run themselves', () => {
+    const via = Object.fromEntries(SOLVER_IDS.map((id) => [id, contactSolverFor(id)]));
+    expect(via).toEqual({
+      gpu: 'cpu-worker',
+      'gpu-fire': 'cpu-fire-worker',
+      'gpu-heavy-ball': 'cpu-fire-worker',
+      cpu: 'cpu',
+      'cpu-worker': 'cpu-worker',
+      'cpu-fire-worker': 'cpu-fire-worker',
+    });
+  });
+
+  test('start choices and steps per frame are as before', () => {
+    expect(HARDWARE_DEFAULT).toBe('gpu');
+    expect(SOFTWARE_DEFAULT).toBe('cpu-worker');
+    expect(DEFAULT_STEPS_PER_FRAME).toEqual({
+      cpu: 50,
+      gpu: 200,
+      'gpu-fire': 200,
+      'gpu-heavy-ball': 200,
+      'cpu-worker': 1000,
+      'cpu-fire-worker': 1000,
+    });
+  });
+
+  test('unknown ids are refused with the known ones named', () => {
+    expect(() => solverEntry('gpu-magic')).toThrow(/unknown solver "gpu-magic"; known: gpu, gpu-fire/);
+    expect(isSolverId('cpu-fire-worker')).toBe(true);
+    expect(isSolverId('cpu-fire')).toBe(false);
+    expect(Object.keys(CLI_SOLVERS)).toEqual(['explicit', 'static']);
+    expect(isCliSolver('static')).toBe(true);
+    expect(isCliSolver('fire')).toBe(false);
+    expect(isCliSolver('toString')).toBe(false);
+  });
+});

@@ -1,0 +1,103 @@
+// Layers import downward only (fold → model → engine/solvers → scene/xr/ui): a scan of every import in app/ with the
+// TypeScript parser. The solver-side folders never import scene/, ui/ or xr/, and the pure ones (fold, model,
+// engine) use neither three.js, React nor the DOM, so node runs them as they are.
+import { readdirSync, readFileSync } from 'node:fs';
+import { join, posix } from 'node:path';
+import ts from 'typescript';
+import { describe, expect, test } from 'vitest';
+
+const ROOT = join(import.meta.dirname, '../..');
+
+/** Folders below the app's view layers, and the view layers they must not import. */
+const LOWER = new Set(['fold', 'model', 'gpgpu', 'worker', 'engine', 'export']);
+const UPPER = new Set(['scene', 'ui', 'xr']);
+/** Framework-free folders: no renderer, UI framework or state library, and no browser globals. */
+const PURE = new Set(['fold', 'model', 'engine']);
+const FRAMEWORK = /^(three|react|react-dom|@react-three\/[^/]+|zustand|leva)(\/|$)/;
+const DOM_GLOBALS = new Set(['document', 'window', 'navigator', 'localStorage', 'DOMParser', 'HTMLElement', 'HTMLCanvasElement', 'requestAnimationFrame']);
+
+/** The folder under app/ a repository path is in ('' for app/*.ts itself or outside app/). */
+function layerOf(path: string): string {
+  const m = /^app\/([^/]+)\//.exec(path);
+  return m ? m[1] : '';
+}
+
+/** Every module specifier of the file: static and type imports, re-exports, `import()` calls and `import('x').T` types. */
+function specifiers(src: ts.SourceFile): string[] {
+  const out: string[] = [];
+  const visit = (n: ts.Node): void => {
+    if ((ts.isImportDeclaration(n) || ts.isExportDeclaration(n)) && n.moduleSpecifier && ts.isStringLiteral(n.moduleSpecifier)) {
+      out.push(n.moduleSpecifier.text);
+    } else if (ts.isCallExpression(n) && n.expression.kind === ts.SyntaxKind.ImportKeyword && n.arguments[0] && ts.isStringLiteral(n.arguments[0])) {
+      out.push(n.arguments[0].text);
+    } else if (ts.isImportTypeNode(n) && ts.isLiteralTypeNode(n.argument) && ts.isStringLiteral(n.argument.literal)) {
+      out.push(n.argument.literal.text);
+    }
+    ts.forEachChild(n, visit);
+  };
+  visit(src);
+  return out;
+}
+
+/** Browser globals the file reads (an identifier used as itself, not a property name like `x.window`). */
+function domGlobals(src: ts.SourceFile): string[] {
+  const out = new Set<string>();
+  const visit = (n: ts.Node): void => {
+    if (ts.isIdentifier(n) && DOM_GLOBALS.has(n.text)) {
+      const p = n.parent;
+      const isName = (ts.isPropertyAccessExpression(p) || ts.isPropertyAssignment(p) || ts.isPropertySignature(p) || ts.isPropertyDeclaration(p) || ts.isMethodDeclaration(p)) && p.name === n;
+      if (!isName) out.add(n.text);
+    }
+    ts.forEachChild(n, visit);
+  };
+  visit(src);
+  return [...out];
+}
+
+/** The layer rules broken by one file (`path` relative to the repository, posix), one line each. */
+export function layerViolations(path: string, text: string): string[] {
+  const layer = layerOf(path);
+  if (!LOWER.has(layer)) return [];
+  const src = ts.createSourceFile(path, text, ts.ScriptTarget.Latest, true, path.endsWith('x') ? ts.ScriptKind.TSX : ts.ScriptKind.TS);
+  const found: string[] = [];
+  for (const spec of specifiers(src)) {
+    const target = spec.startsWith('.') ? posix.normalize(posix.join(posix.dirname(path), spec)) : spec;
+    const up = layerOf(`${target}/`);
+    if (spec.startsWith('.') && UPPER.has(up)) found.push(`${path} imports ${spec} (app/${layer} must not import app/${up})`);
+    if (PURE.has(layer) && FRAMEWORK.test(spec)) found.push(`${path} imports ${spec} (app/${layer} is framework-free)`);
+  }
+  if (PURE.has(layer)) for (const g of domGlobals(src)) found.push(`${path} reads the DOM global ${g} (app/${layer} is framework-free)`);
+  return found;
+}
+
+describe('import layers', () => {
+  test('the scan catches each kind of violation and passes what is allowed', () => {
+    expect(layerViolations('app/worker/w.ts', "import { cpuRestSample } from '../scene/sleep';")).toEqual([
+      'app/worker/w.ts imports ../scene/sleep (app/worker must not import app/scene)',
+    ]);
+    expect(layerViolations('app/export/glb.ts', "import type { X } from '../ui/x';\nexport { y } from '../xr/y';")).toHaveLength(2);
+    expect(layerViolations('app/gpgpu/a/b.ts', "type T = import('../../scene/simulation').Simulation;")).toHaveLength(1);
+    expect(layerViolations('app/engine/e.ts', "import { Matrix4 } from 'three';\nconst r = await import('react');")).toEqual([
+      'app/engine/e.ts imports three (app/engine is framework-free)',
+      'app/engine/e.ts imports react (app/engine is framework-free)',
+    ]);
+    expect(layerViolations('app/model/m.ts', "import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';")).toHaveLength(1);
+    expect(layerViolations('app/fold/f.ts', 'const c = document.createElement("canvas");')).toEqual([
+      'app/fold/f.ts reads the DOM global document (app/fold is framework-free)',
+    ]);
+    // Allowed: a property named like a global, three.js below the pure layers, and anything in the view layers.
+    expect(layerViolations('app/engine/e.ts', "const o = { window: 1 }; o.window; import { x } from './threeish';")).toEqual([]);
+    expect(layerViolations('app/gpgpu/g.ts', "import { DataTexture } from 'three';")).toEqual([]);
+    expect(layerViolations('app/export/x.ts', "import { Mesh } from 'three';\nimport { f } from '../model/forces';")).toEqual([]);
+    expect(layerViolations('app/scene/s.ts', "import { useView } from '../ui/viewStore';\nimport { Mesh } from 'three';")).toEqual([]);
+  });
+
+  test('app/ keeps the layers', () => {
+    const files = readdirSync(join(ROOT, 'app'), { recursive: true, encoding: 'utf8' })
+      .filter((f) => /\.tsx?$/.test(f))
+      .map((f) => `app/${f.split('\\').join('/')}`);
+    expect(files).toContain('app/engine/sleep.ts');
+    const found = files.flatMap((f) => layerViolations(f, readFileSync(join(ROOT, f), 'utf8')));
+    expect(found).toEqual([]);
+  });
+});

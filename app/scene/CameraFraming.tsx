@@ -10,7 +10,7 @@ import { useEffect, useRef } from 'react';
 import { Matrix4, PerspectiveCamera, Vector3 } from 'three';
 import type { OrigamiModel } from '../model/types';
 import { useView } from '../ui/viewStore';
-import { frameBox, VIEW_PRESETS, worldBounds, type Box3Like } from './framing';
+import { frameBox, VIEW_PRESETS, worldBounds, type Box3Like } from '../engine/framing';
 import { panelCover } from './panelCover';
 import { simulation } from './simulation';
 import { internalToWorld, patternToWorld } from './worldFrame';

@@ -10,7 +10,7 @@ import { useOrigami } from '../store';
 import { useHighlight } from '../ui/highlightStore';
 import { recordUndo } from '../ui/undo';
 import { useView } from '../ui/viewStore';
-import { pickNearest } from './hoverPick';
+import { pickNearest } from '../engine/hoverPick';
 import { simulation } from './simulation';
 import { patternToWorld } from './worldFrame';
 

@@ -10,7 +10,7 @@ import { creaseInfo, edgeCreaseIndex, type CreaseInfo } from '../model/creaseInf
 import type { OrigamiModel } from '../model/types';
 import { HIGHLIGHT_COLOR } from '../scene/CreaseHighlight';
 import { CREASE_COLORS } from '../scene/CreaseLines';
-import { pickNearest } from '../scene/hoverPick';
+import { pickNearest } from '../engine/hoverPick';
 import { simulation } from '../scene/simulation';
 import { useOrigami } from '../store';
 import { LINE_LABELS } from './ControlPanel';

@@ -4,7 +4,7 @@
 import { create } from 'zustand';
 import type { Assignment } from '../fold/types';
 import { checkHexColor, PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../model/paperColors';
-import { VIEW_PRESETS, type ViewPreset } from '../scene/framing';
+import { VIEW_PRESETS, type ViewPreset } from '../engine/framing';
 import type { SolverChoice } from '../store';
 
 /** Full red at this strain (|Δl|/l0) unless the user sets another clip; the paper's display saturates at ~1 %. */

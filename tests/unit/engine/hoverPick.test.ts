@@ -1,6 +1,6 @@
 // pickNearest: a vertex within its radius beats an edge; else the nearest edge within its radius; else nothing.
 import { describe, expect, it } from 'vitest';
-import { pickNearest, segmentDistance } from '../../../app/scene/hoverPick.ts';
+import { pickNearest, segmentDistance } from '../../../app/engine/hoverPick.ts';
 
 // A unit square, its four sides and one diagonal 0–2.
 const xy = [0, 0, 10, 0, 10, 10, 0, 10];

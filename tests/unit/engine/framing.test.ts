@@ -1,7 +1,7 @@
-// Camera framing maths (app/scene/framing.ts): the box's corners, projected by a pinhole camera placed where
+// Camera framing maths (app/engine/framing.ts): the box's corners, projected by a pinhole camera placed where
 // frameBox says, land inside FILL of the view, and at least one touches that limit (the fit is tight).
 import { describe, expect, test } from 'vitest';
-import { FILL, frameBox, VIEW_DIR, VIEW_PRESETS, worldBounds, type Box3Like, type Vec3 } from '../../../app/scene/framing.ts';
+import { FILL, frameBox, VIEW_DIR, VIEW_PRESETS, worldBounds, type Box3Like, type Vec3 } from '../../../app/engine/framing.ts';
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 

@@ -65,8 +65,9 @@ export type SolverEntry = (typeof SOLVERS)[number];
 export type SolverId = SolverEntry['id'];
 /** The methods the worker runs (app/worker/protocol.ts WorkerKind). */
 export type WorkerMethod = Extract<SolverEntry, { backend: 'worker' }>['method'];
-/** The methods with a GPU implementation (app/scene/deps.ts builds them). */
+/** The methods with a GPU or a main-thread CPU implementation (app/scene/deps.ts builds them). */
 export type GpuMethod = Extract<SolverEntry, { backend: 'gpu' }>['method'];
+export type CpuMethod = Extract<SolverEntry, { backend: 'cpu' }>['method'];
 
 export const SOLVER_IDS: readonly SolverId[] = SOLVERS.map((e) => e.id);
 

@@ -2,10 +2,12 @@
 // app/engine/solvers.ts) and the example library (patterns/: the catalogue, and the files bundled as text, loaded on
 // demand). The built-in fixture stands in for an empty library. (Imports run through app/worker/importProtocol.ts.)
 import type { WebGLRenderer } from 'three';
-import type { GpuMethod } from '../engine/solvers';
+import type { CpuMethod, GpuMethod } from '../engine/solvers';
 import { GpuFireSolver } from '../gpgpu/GpuFireSolver';
 import { GpuHeavyBallSolver } from '../gpgpu/GpuHeavyBallSolver';
 import { GpuSolver } from '../gpgpu/GpuSolver';
+import { CpuSolver } from '../model/cpuSolver';
+import type { Solver } from '../model/types';
 import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index';
 import { FIXTURE_FOLD } from './fixture';
 
@@ -29,6 +31,15 @@ const GPU_SOLVERS: Record<GpuMethod, new (renderer: WebGLRenderer) => GpuSolver>
   fire: GpuFireSolver,
   heavyBall: GpuHeavyBallSolver,
 };
+
+/** The main-thread float64 implementation of each method the registry runs on the CPU. */
+const CPU_SOLVERS: Record<CpuMethod, () => Solver> = {
+  explicit: () => new CpuSolver(),
+};
+
+export function createCpuSolver(method: CpuMethod): Solver {
+  return CPU_SOLVERS[method]();
+}
 
 /** A GPU solver of `method`; throws where the GPU lacks what it needs (float render targets). */
 export function createGpuSolver(method: GpuMethod, renderer: WebGLRenderer): GpuSolver {

@@ -19,9 +19,8 @@ import { WorkerSolver } from '../worker/workerSolver';
 import type { CreasePattern } from '../fold/types';
 import { createImportClient, ImportCancelled, type ImportJob } from '../worker/importClient';
 import { importAndCompile } from '../worker/importProtocol';
-import { createGpuSolver, hasWorker } from './deps';
+import { createCpuSolver, createGpuSolver, hasWorker } from './deps';
 import { contactSolverFor, SOLVERS } from '../engine/solvers';
-import { CpuSolver } from '../model/cpuSolver';
 import type { GpuSolver } from '../gpgpu/GpuSolver';
 import {
   cpuRestSample,
@@ -628,7 +627,7 @@ export class Simulation {
     }
     // A GPU solver draws from its own textures: the CPU path's upload textures would sit unused on the GPU.
     if (this.gpu) this.cpuSource.dispose();
-    this.solver = this.gpu ?? this.worker ?? new CpuSolver();
+    this.solver = this.gpu ?? this.worker ?? createCpuSolver(entry?.backend === 'cpu' ? entry.method : 'explicit');
     if (this.gpu) this.gpu.restListener = this.restListener;
     this.solverKind = want;
     if (this.model) this.loadIntoSolver();

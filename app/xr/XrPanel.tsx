@@ -41,7 +41,13 @@ const reg = (name: string) => (o: Object3D | null) => {
   } else delete names[name];
 };
 
+/** A panel button acts on release over itself after a press on it, however long the press: pointer-events' click
+ * needs the release within 300 ms, which a slow frame or a deliberate trigger pull overruns. */
 function Button({ action, label, active = false, width }: { action: PanelAction; label: string; active?: boolean; width?: number }) {
+  const pressedBy = useRef<number | null>(null);
+  const forget = (e: PointerLike) => {
+    if (pressedBy.current === e.pointerId) pressedBy.current = null;
+  };
   return (
     <Container
       ref={reg(`button-${action}`)}
@@ -55,10 +61,18 @@ function Button({ action, label, active = false, width }: { action: PanelAction;
       hover={{ backgroundColor: HOVER }}
       active={{ backgroundColor: PRESS }}
       cursor="pointer"
-      onClick={(e) => {
+      onPointerDown={(e) => {
         e.stopPropagation();
+        pressedBy.current = e.pointerId;
+      }}
+      onPointerUp={(e) => {
+        e.stopPropagation();
+        if (pressedBy.current !== e.pointerId) return;
+        pressedBy.current = null;
         runPanelAction(action);
       }}
+      onPointerLeave={forget}
+      onPointerCancel={forget}
     >
       <Text ref={reg(`label-${action}`)} fontSize={15} color={TEXT} pointerEvents="none">
         {label}

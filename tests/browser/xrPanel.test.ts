@@ -45,8 +45,8 @@ async function panel() {
   return s.xr.panel!;
 }
 const fold = async () => (await stats()).foldPercent;
-/** A trigger click of the right controller: press and release inside the page, three XR frames apart (a click is
- * a press and release within 300 ms, and page round trips under load can take longer). */
+/** A trigger press and release of the right controller inside the page, held for at least three XR frames and
+ * 400 ms: longer than pointer-events' 300 ms click window, since a panel button must act on a slow, deliberate pull. */
 async function clickRight() {
   await page.evaluate(async () => {
     const d = window.__xrDevice!;
@@ -54,7 +54,8 @@ async function clickRight() {
     const session = d.activeSession!;
     const frame = () => new Promise((r) => session.requestAnimationFrame(() => r(null)));
     c.updateButtonValue('trigger', 1);
-    for (let i = 0; i < 3; i++) await frame();
+    const pressedAt = performance.now();
+    for (let i = 0; i < 3 || performance.now() - pressedAt < 400; i++) await frame();
     c.updateButtonValue('trigger', 0);
     for (let i = 0; i < 2; i++) await frame();
   });

@@ -91,9 +91,20 @@ export abstract class CpuSolverBase {
   protected effectivePins(pins: readonly Pin[]): readonly Pin[] {
     const m = this.model;
     if (!this.contact || !m) return pins;
+    if (pins.every((p) => Number.isFinite(p.stiffness ?? Infinity))) return pins;
+    const k = this.stiffestBar(m);
+    return pins.map((p) => (Number.isFinite(p.stiffness ?? Infinity) ? p : { ...p, stiffness: k }));
+  }
+
+  private stiffest: { model: OrigamiModel; EA: number; k: number } | null = null;
+  /** max EA / L over the bars, cached per model and EA (a drag sets pins every frame). */
+  private stiffestBar(m: OrigamiModel): number {
+    const c = this.stiffest;
+    if (c && c.model === m && c.EA === this.params.EA) return c.k;
     let k = 0;
     for (let b = 0; b < m.beamCount; b++) k = Math.max(k, this.params.EA / m.beamRestLength[b]);
-    return pins.map((p) => (Number.isFinite(p.stiffness ?? Infinity) ? p : { ...p, stiffness: k }));
+    this.stiffest = { model: m, EA: this.params.EA, k };
+    return k;
   }
 
   /** Contact counts of the last step; null while contact is off. */

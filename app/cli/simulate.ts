@@ -137,7 +137,12 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
       fail(`${filename}: the simulation diverged (non-finite positions after ${r.steps} steps); try a smaller --dt-factor`, 1);
     }
     const strain = maxMean(beamStrain(model, r.positions));
-    const selfIntersectingPairs = intersectingPairs(r.positions, model.faces).length;
+    const coords = new Float64Array(r.positions.length);
+    for (let v = 0; v < model.nodeCount; v++) {
+      for (let d = 0; d < 3; d++) coords[3 * v + d] = r.positions[3 * v + d] * model.scale + model.center[d];
+    }
+    // Judged on the coordinates the frame carries, as the app's export does (selfIntersects).
+    const selfIntersectingPairs = intersectingPairs(coords, model.faces).length;
     const angleErr = maxMean(foldAngleErrors(model, percent / 100, r.angles));
     rows.push({
       foldPercent: percent,
@@ -151,10 +156,6 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
       selfIntersectingPairs,
       ...(r.contact ? { contacts: r.contact.contacts, minGap: r.contact.minGap * model.scale } : {}),
     });
-    const coords = new Float64Array(r.positions.length);
-    for (let v = 0; v < model.nodeCount; v++) {
-      for (let d = 0; d < 3; d++) coords[3 * v + d] = r.positions[3 * v + d] * model.scale + model.center[d];
-    }
     const title = percents.length > 1 ? `folded ${percent} %` : undefined;
     states.push({ coords, edgesFoldAngle: edgeFoldAnglesDeg(model, cp.edges_vertices.length, r.angles), title, selfIntersecting: selfIntersectingPairs > 0 });
   }

@@ -1,6 +1,6 @@
 // One entry point for the UI's export buttons: the loaded pattern, its compiled model and the positions read
 // back (asynchronously) from the solver → a named file. Pure: the download itself is the UI's job.
-import { foldedStateToFold, stringifyFold } from '../fold/exportFold';
+import { foldedStatesToFold, stringifyFold } from '../fold/exportFold';
 import type { CreasePattern } from '../fold/types';
 import type { OrigamiModel } from '../model/types';
 import { creasePatternToSvg } from './creasePatternSvg';
@@ -11,6 +11,7 @@ import { meshToObj } from './obj';
 import { strainVertexColors } from './strainColors';
 import { meshToStl } from './stl';
 import { creaseAngles, edgeFoldAnglesDeg } from '../model/metrics';
+import { selfIntersects } from '../model/selfIntersection';
 import type { PaperColors } from '../model/paperColors';
 
 export type ExportKind = 'fold' | 'obj' | 'stl' | 'glb' | 'svg';
@@ -50,14 +51,18 @@ export async function exportFile(kind: ExportKind, input: ExportInput): Promise<
   }
   if (!input.positions) throw new Error(`${kind.toUpperCase()} export: no positions were read from the solver`);
   const flat = flattenPositions(input.positions);
+  if (flat.length !== 3 * input.model.nodeCount) {
+    throw new Error(`${kind.toUpperCase()} export: got ${flat.length / 3} positions for ${input.model.nodeCount} nodes`);
+  }
   if (kind === 'fold') {
     // Fold angles measured on the shape (scale and offset of the pattern frame leave them unchanged).
     const angles = edgeFoldAnglesDeg(input.model, input.pattern.edges_vertices.length, creaseAngles(input.model, flat));
-    const fold = foldedStateToFold(input.pattern, flat, { title: input.pattern.file_title ?? base }, angles);
+    // The exact judge on the very coordinates written: the frame says nonSelfIntersecting only when it is so.
+    // (Non-finite coordinates are left to foldedStatesToFold, which names the vertex.)
+    const selfIntersecting = flat.every(Number.isFinite) ? selfIntersects(flat, input.model.faces) : undefined;
+    const state = { coords: flat, edgesFoldAngle: angles, selfIntersecting };
+    const fold = foldedStatesToFold(input.pattern, [state], { title: input.pattern.file_title ?? base });
     return { filename: `${base}-folded.fold`, mime: 'application/json', data: stringifyFold(fold) };
-  }
-  if (flat.length !== 3 * input.model.nodeCount) {
-    throw new Error(`${kind.toUpperCase()} export: got ${flat.length / 3} positions for ${input.model.nodeCount} nodes`);
   }
   // Scale and units: one factor on the pattern-frame coordinates (strain colours are measured before, unscaled).
   const factor = exportScaleFactor(input.pattern, input.options);

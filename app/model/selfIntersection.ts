@@ -166,3 +166,11 @@ export function intersectingPairs(x: Float64Array, faces: ArrayLike<number>, lim
   }
   return out;
 }
+
+/**
+ * Whether any two triangles intersect at x: the check behind a FOLD frame's selfIntersecting / nonSelfIntersecting
+ * attribute (app export and CLI alike), on the coordinates the frame carries.
+ */
+export function selfIntersects(x: Float64Array, faces: ArrayLike<number>): boolean {
+  return intersectingPairs(x, faces, 1).length > 0;
+}

@@ -7,6 +7,7 @@ import { parseFold } from '../../app/fold/parseFold';
 import { svgToFold } from '../../app/fold/svg';
 import { importPattern } from '../../app/fold/import';
 import { compileModel } from '../../app/model/compile';
+import { intersectingPairs } from '../../app/model/selfIntersection';
 import { strainVertexColors } from '../../app/export/strainColors';
 import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../../app/model/paperColors';
 import { DEFAULT_STRAIN_CLIP } from '../../app/ui/viewStore';
@@ -81,6 +82,11 @@ describe('export', () => {
     // And it is folded: a 60 % waterbomb base leaves the plane.
     expect(Math.max(...frame.map((p) => Math.abs(p[2])))).toBeGreaterThan(0);
     expect(fold.edges_assignment!.filter((a) => a === 'M' || a === 'V').length).toBeGreaterThan(0);
+    // The exact judge, here in node on the file's own coordinates, finds no crossing faces: the frame says so.
+    const text = readFileSync(new URL('../../patterns/library/waterbomb-base.fold', import.meta.url), 'utf8');
+    const faces = compileModel(importPattern(text, { filename: 'waterbomb-base.fold' }).fold).faces;
+    expect(intersectingPairs(Float64Array.from(frame.flat()), faces)).toEqual([]);
+    expect(fold.file_frames![0].frame_attributes).toEqual(['3D', 'nonSelfIntersecting']);
   });
 
   test('crease pattern SVG parses back to the same mountain and valley creases', async () => {

@@ -30,11 +30,25 @@ describe('exportFile', () => {
     const turned = valley.vertices_coords.map(([x, y]) => (x > 0.5 ? [0.5, y, x - 0.5] : [x, y, 0]));
     const f = await exportFile('fold', { pattern: valley, model: m, positions: turned, baseName: 'v' });
     const frame = parseFold(f.data as string, f.filename).fold.file_frames![0];
-    expect(frame.frame_attributes).toEqual(['3D']);
+    // Two half-planes meeting at the crease cannot cross: the exact judge finds no intersecting faces.
+    expect(frame.frame_attributes).toEqual(['3D', 'nonSelfIntersecting']);
     valley.edges_assignment.forEach((a, i) => {
       const want = a === 'V' ? 90 : 0; // the crease 90°; borders are no crease, and the facet joins stay flat
       expect(Math.abs((frame.edges_foldAngle![i] ?? NaN) - want), `edge ${i} (${a})`).toBeLessThan(1e-9);
     });
+  });
+
+  it('folded FOLD: a flap pushed through the other half says selfIntersecting, never nonSelfIntersecting', async () => {
+    // Valley fold (vertices 2, 3 are the free edge x = 1): the flap folded over, with its free edge tilted through
+    // the left half. Edge 2–3 runs from (0.1, 0, 0.1) to (0.1, 1, −0.1), crossing z = 0 at (0.1, 0.5), inside the
+    // left half (0 < x < 0.5) and off both of its possible diagonals (y = 2x, y = 1 − 2x).
+    const valley = importPattern(readFileSync(new URL('../../../patterns/library/valley-fold.fold', import.meta.url), 'utf8'), { filename: 'v.fold' }).fold;
+    const m = compileModel(valley);
+    const through = valley.vertices_coords.map(([x, y]) => (x > 0.5 ? [0.1, y, 0.1 - 0.2 * y] : [x, y, 0]));
+    const f = await exportFile('fold', { pattern: valley, model: m, positions: through, baseName: 'v' });
+    const frame = parseFold(f.data as string, f.filename).fold.file_frames![0];
+    expect(frame.frame_attributes).toEqual(['3D', 'selfIntersecting']);
+    expect(frame.vertices_coords).toEqual(through);
   });
 
   // GLB needs FileReader (three's GLTFExporter), which node 20 lacks: tests/browser/export.test.ts checks it.

@@ -3,6 +3,8 @@
 //   --gpu      also run the sweep on the GPU solver in the lab page (needs a production build: npx vite build)
 //   --report   run nothing: the results section of docs/STRESS.md and its chart again from bench/results/stress.json
 //   --force    let a --quick result replace a full run's file (bench/resultGuard.ts; --quick writes stress-quick.json)
+//   --contact  self-contact on in every CPU run (STRESS_CONTACT's thickness); writes stress-contact[-quick].json
+//              only, never the doc (the GPU solvers have no contact term: not with --gpu)
 // Progress (cases done / total, elapsed, ETA) goes to stderr; every case row records the load average at its end.
 // Output: a table on stdout, bench/results/stress.json, the results section of docs/STRESS.md (between the
 // <!-- results --> markers; the rest of that file is written by hand and kept) and its chart, bench/results/stress-dt.svg. --quick writes only
@@ -19,6 +21,7 @@ import {
   largestStableDtFactor,
   paramLabel,
   runCpu,
+  STRESS_CONTACT,
   type RunStats,
   type StressCase,
 } from './stressCases.ts';
@@ -66,9 +69,14 @@ async function main(argv: string[]): Promise<number> {
   const quick = argv.includes('--quick');
   const withGpu = argv.includes('--gpu');
   const force = argv.includes('--force');
-  const unknown = argv.filter((a) => !['--quick', '--gpu', '--force', '--report'].includes(a));
+  const contact = argv.includes('--contact') ? STRESS_CONTACT : null;
+  const unknown = argv.filter((a) => !['--quick', '--gpu', '--force', '--report', '--contact'].includes(a));
   if (unknown.length) {
-    console.error(`stress: unknown argument(s) ${unknown.join(' ')} (use --quick, --gpu, --force, --report)`);
+    console.error(`stress: unknown argument(s) ${unknown.join(' ')} (use --quick, --gpu, --force, --report, --contact)`);
+    return 2;
+  }
+  if (contact && (withGpu || argv.includes('--report'))) {
+    console.error('stress: --contact runs the CPU solvers only (no --gpu), and has no --report of its own');
     return 2;
   }
   if (argv.includes('--report')) {
@@ -80,14 +88,14 @@ async function main(argv: string[]): Promise<number> {
   }
   const t0 = performance.now();
   const sweep = buildSweep(quick);
-  console.log(`stress: ${sweep.cases.length} cases, ${sweep.materials.length} materials${quick ? ' (quick)' : ''}`);
+  console.log(`stress: ${sweep.cases.length} cases, ${sweep.materials.length} materials${quick ? ' (quick)' : ''}${contact ? `, contact t ${contact.thickness}` : ''}`);
   const at1Count = sweep.cases.filter((c) => (c.params.dtFactor ?? 1) === 1).length;
   const progress = new Progress(sweep.cases.length + (withGpu ? sweep.cases.length + at1Count : 0) + sweep.materials.length);
 
   const rows: Row[] = sweep.cases.map((c) => {
     // Run to the end even after a blow-up, so that NaN reaching the positions is counted (the CPU has no guard).
-    const explicit = runCpu(c, 'explicit', false);
-    const fire = (c.params.dtFactor ?? 1) === 1 ? runCpu(c, 'fire', false) : null;
+    const explicit = runCpu(c, 'explicit', false, contact);
+    const fire = (c.params.dtFactor ?? 1) === 1 ? runCpu(c, 'fire', false, contact) : null;
     progress.tick(`CPU ${c.id}`);
     return { case: c, explicit, fire, gpu: null, gpuFire: null, limit: isKnownLimit(c), loadAverage: load1() };
   });
@@ -113,7 +121,7 @@ async function main(argv: string[]): Promise<number> {
   }
 
   const materials = sweep.materials.map((m) => {
-    const b = largestStableDtFactor(m);
+    const b = largestStableDtFactor(m, undefined, undefined, undefined, contact);
     progress.tick(`dtFactor bisection ${paramLabel(m.params)}`);
     return { material: paramLabel(m.params), params: { ...DEFAULT_PARAMS, ...m.params }, stable: b.stable, unstable: b.unstable, loadAverage: load1() };
   });
@@ -131,15 +139,19 @@ async function main(argv: string[]): Promise<number> {
   const bugs = rows.filter((r) => verdict(r.case, r.explicit).startsWith('BUG'));
   const undocumented = rows.filter((r) => verdict(r.case, r.explicit) === 'UNDOCUMENTED');
   const gpuNaN = rows.filter((r) => (r.gpu?.nanRenderedSteps ?? 0) > 0 || (r.gpuFire?.nanRenderedSteps ?? 0) > 0);
+  // NaN inside the rule is a bug (counted above); this counts every CPU run with NaN, beyond the rule too.
+  const cpuNaN = rows.filter((r) => [r.explicit, r.fire].some((x) => x !== null && x.nanSolverSteps + x.nanRenderedSteps > 0));
   console.log(`\n${bugs.length} divergences inside the rule, ${undocumented.length} undocumented beyond it` +
-    (withGpu ? `, ${gpuNaN.length} GPU runs with NaN in the rendered positions` : '') + `; ${seconds.toFixed(1)} s`);
+    (withGpu ? `, ${gpuNaN.length} GPU runs with NaN in the rendered positions` : '') +
+    `; ${cpuNaN.length} of ${rows.length} cases with NaN on the CPU; ${seconds.toFixed(1)} s`);
 
   // JSON
   const out = {
     generated: new Date().toISOString(),
-    command: `npm run stress --${quick ? ' --quick' : ''}${withGpu ? ' --gpu' : ''}`,
+    command: `npm run stress --${quick ? ' --quick' : ''}${withGpu ? ' --gpu' : ''}${contact ? ' --contact' : ''}`,
     machine: { cpus: cpus().length, cpu: cpus()[0]?.model, loadavg: loadavg().map((x) => +x.toFixed(2)), node: process.version },
     quick,
+    contact,
     blowupBound: BLOWUP_BOUND,
     seconds: +seconds.toFixed(1),
     patterns: Object.fromEntries(Object.entries(PATTERNS).map(([k, p]) => [k, p.what])),
@@ -148,10 +160,11 @@ async function main(argv: string[]): Promise<number> {
   };
   mkdirSync(join(root, 'bench/results'), { recursive: true });
   // The quick sweep is for CI and quick looks: it never replaces the full results or the doc.
-  const json = quick ? 'bench/results/stress-quick.json' : 'bench/results/stress.json';
+  const json = `bench/results/stress${contact ? '-contact' : ''}${quick ? '-quick' : ''}.json`;
   writeResultFile(join(root, json), JSON.stringify(out, null, 1) + '\n', quick, force, root);
-  if (!quick) writeDoc(rows, materials, out.command, out.machine, withGpu);
-  console.log(`wrote ${json}${quick ? '' : ', docs/STRESS.md (results section)'}`);
+  const doc = !quick && !contact;
+  if (doc) writeDoc(rows, materials, out.command, out.machine, withGpu);
+  console.log(`wrote ${json}${doc ? ', docs/STRESS.md (results section)' : ''}`);
   return bugs.length || undocumented.length || gpuNaN.length ? 1 : 0;
 }
 

@@ -7,6 +7,7 @@ import { fileURLToPath } from 'node:url';
 import type { Assignment, CreasePattern } from '../app/fold/types.ts';
 import { importPattern } from '../app/fold/import.ts';
 import { compileModel } from '../app/model/compile.ts';
+import type { ContactOptions } from '../app/model/contact.ts';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { FireSolver } from '../app/model/fireSolver.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../app/model/types.ts';
@@ -216,16 +217,25 @@ export interface RunStats {
   recoveries?: number;
   /** The GPU health monitor's dt scale at the end of the run (halved per recovery). */
   dtScaleEnd?: number;
+  /** With contact on: the most pairs in contact at any step. */
+  maxContacts?: number;
 }
 
 const solvers = { explicit: new CpuSolver(), fire: new FireSolver() };
 
-/** Runs one case on a float64 CPU solver, checking every step (the checks are O(n), the force pass far more). */
-export function runCpu(c: StressCase, solverKind: SolverKind = 'explicit', stopOnDiverge = true): RunStats {
+/** The contact-on sweep's thickness (`npm run stress -- --contact`): the CLI's default, of the sheet's largest side. */
+export const STRESS_CONTACT: ContactOptions = { thickness: 0.005 };
+
+/**
+ * Runs one case on a float64 CPU solver, checking every step (the checks are O(n), the force pass far more); with
+ * `contact`, self-contact on (app/model/contact.ts).
+ */
+export function runCpu(c: StressCase, solverKind: SolverKind = 'explicit', stopOnDiverge = true, contact: ContactOptions | null = null): RunStats {
   const model = modelOf(c.pattern);
   const solver = solvers[solverKind];
   solver.load(model);
   solver.setParams({ ...DEFAULT_PARAMS, ...c.params });
+  solver.setContact(contact); // the solvers are shared: a run without contact turns it off
   solver.setPins([]);
   solver.setState(initialPositions(model, c.init));
   const x = solver.positions, v = solver.velocities;
@@ -239,6 +249,8 @@ export function runCpu(c: StressCase, solverKind: SolverKind = 'explicit', stopO
     for (let s = 0; s < c.batchSteps; s++) {
       solver.step(1);
       stats.steps++;
+      const cs = solver.contactStats;
+      if (cs) stats.maxContacts = Math.max(stats.maxContacts ?? 0, cs.contacts);
       let badSolver = !allFinite(v) || (f !== null && !allFinite(f));
       let badX = false, big = false;
       for (let t = 0; t < x.length; t++) {
@@ -270,8 +282,8 @@ function allFinite(a: Float64Array): boolean {
  * doubling from 1 until it diverges, then bisection to `tol` relative. Returns [stable, unstable] brackets;
  * stable = 0 if even dtFactor `lo` diverges, unstable = Infinity if `hi` still holds.
  */
-export function largestStableDtFactor(c: StressCase, lo = 0.5, hi = 64, tol = 0.02): { stable: number; unstable: number } {
-  const ok = (dtFactor: number) => !runCpu({ ...c, params: { ...c.params, dtFactor } }).diverged;
+export function largestStableDtFactor(c: StressCase, lo = 0.5, hi = 64, tol = 0.02, contact: ContactOptions | null = null): { stable: number; unstable: number } {
+  const ok = (dtFactor: number) => !runCpu({ ...c, params: { ...c.params, dtFactor } }, 'explicit', true, contact).diverged;
   if (!ok(lo)) return { stable: 0, unstable: lo };
   let a = lo, b = Math.min(1, hi);
   while (ok(b)) {

@@ -8,6 +8,7 @@ import {
   largestStableDtFactor,
   modelOf,
   runCpu,
+  STRESS_CONTACT,
   type StressCase,
 } from '../../../bench/stressCases.ts';
 import { evaluate } from '../../../app/model/forces.ts';
@@ -45,6 +46,27 @@ describe('FIRE with Gershgorin masses (its own step rule) holds on the same case
     const r = runCpu(c, 'fire');
     expect(r.nanRenderedSteps).toBe(0);
     expect(r.diverged).toBe(false);
+  });
+});
+
+describe('with self-contact on (npm run stress -- --contact): the folding, flipped and cut cases draw no NaN', () => {
+  // The geometry cases at the default material and the rule, where layers meet (flipped and perturbed Miura, holes,
+  // cuts): the barrier and its step bound must not bring NaN or a blow-up. The full sweep is `npm run stress`.
+  const picked = cases.filter((c) => dtOf(c) === 1 && c.group !== 'material' && c.group !== 'sliver' && !/EA=/.test(c.id));
+  it('picks the flipped, degenerate, perturbed and holes/cuts cases', () => {
+    expect(new Set(picked.map((c) => c.group))).toEqual(new Set(['flipped', 'degenerate', 'perturbed', 'holes/cuts']));
+  });
+  const touched: string[] = [];
+  it.each(picked.map((c) => [c.id, c] as const))('%s', (_id, c) => {
+    const r = runCpu(c, 'explicit', true, STRESS_CONTACT);
+    if ((r.maxContacts ?? 0) > 0) touched.push(c.id);
+    expect(r.nanRenderedSteps).toBe(0);
+    expect(r.nanSolverSteps).toBe(0);
+    expect(r.diverged).toBe(false);
+    expect(r.steps).toBe(c.batches * c.batchSteps);
+  });
+  it('the barrier acted in some of them (layers did meet)', () => {
+    expect(touched.length).toBeGreaterThan(0);
   });
 });
 

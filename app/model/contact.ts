@@ -2,6 +2,7 @@
 // than the thickness t, a hashed-grid broad phase kept as a pair list with a skin, and a conservative step bound
 // so that no pair's distance can reach zero within a step (no tunnelling at any speed). docs/NUMERICS.md §Contact.
 import { pointTriangle, segmentSegment } from './contactGeometry.ts';
+import { HingeBarrier } from './hingeContact.ts';
 import type { OrigamiModel } from './types.ts';
 
 export interface ContactOptions {
@@ -12,7 +13,7 @@ export interface ContactOptions {
 }
 
 export interface ContactStats {
-  /** Pairs closer than the thickness at the last force evaluation. */
+  /** Pairs closer than the thickness at the last force evaluation, and hinges within their barrier (hingeContact.ts). */
   contacts: number;
   /** Smallest distance among the listed pairs (Infinity: none listed). */
   minGap: number;
@@ -81,6 +82,8 @@ export class ContactTerm {
   private readonly bounds = new Float64Array(6);
   private readonly fillCursor: Int32Array;
   readonly stats: ContactStats = { contacts: 0, minGap: Infinity, candidates: 0, rebuilds: 0 };
+  /** The crease hinges' own barrier (their two triangles are rest neighbours, left out of the pair lists). */
+  readonly hinges: HingeBarrier;
 
   constructor(model: OrigamiModel, EA: number, opts: ContactOptions) {
     if (!(opts.thickness > 0) || !Number.isFinite(opts.thickness)) {
@@ -111,6 +114,7 @@ export class ContactTerm {
     this.edgeBucketItems = new Int32Array(model.beamCount);
     this.scale = new Float64Array(this.n);
     this.fillCursor = new Int32Array(this.tableSize);
+    this.hinges = new HingeBarrier(model, this.thickness, this.kappa);
   }
 
   /** Barrier energy at x, its forces added into f (the exact negative gradient). Rebuilds the pair list if due. */
@@ -159,7 +163,8 @@ export class ContactTerm {
         f[3 * q1 + ax] -= v * fc;
       }
     }
-    this.stats.contacts = contacts;
+    energy += this.hinges.addForces(x, f);
+    this.stats.contacts = contacts + this.hinges.active;
     this.stats.minGap = minGap;
     return energy;
   }
@@ -188,6 +193,7 @@ export class ContactTerm {
       const room = CLOSE_SHARE * this.eeGap[k];
       if (reach > room) this.capAll(room / reach, p0, p1, q0, q1);
     }
+    this.hinges.limit(x, delta, alpha);
     const half = this.skin / 2;
     for (let i = 0; i < this.n; i++) {
       const o = 3 * i;
@@ -362,7 +368,8 @@ export class ContactTerm {
   }
 }
 
-function stepLength(delta: Float64Array, i: number): number {
+/** Length of node i's step in `delta` (xyz per node). */
+export function stepLength(delta: Float64Array, i: number): number {
   const o = 3 * i;
   return Math.sqrt(delta[o] * delta[o] + delta[o + 1] * delta[o + 1] + delta[o + 2] * delta[o + 2]);
 }

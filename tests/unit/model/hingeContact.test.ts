@@ -1,0 +1,118 @@
+// The hinge barrier of the contact term (app/model/hingeContact.ts): its forces against finite differences of its
+// energy, and a flap driven past 180° about its own hinge stopping short of passing through its neighbour.
+import { describe, expect, it } from 'vitest';
+import { compileModel } from '../../../app/model/compile.ts';
+import { ContactTerm } from '../../../app/model/contact.ts';
+import { CpuSolver } from '../../../app/model/cpuSolver.ts';
+import { FireSolver } from '../../../app/model/fireSolver.ts';
+import { HingeBarrier } from '../../../app/model/hingeContact.ts';
+import { DEFAULT_PARAMS, type Pin } from '../../../app/model/types.ts';
+import { singleCrease } from './patterns.ts';
+import { rng } from './rng.ts';
+
+// Hinge 0–1 (x from 0 to 1), flap node 2 at H = t above it, the other face's node 3 at 1 below. The flap is lower
+// than 1.5 t: node 2 is a rest neighbour of the other face, left out of the pair lists, and folded flat it lands
+// inside that face, so no other pair meets (3 outside the flap, no edges crossing): only the hinge barrier holds it.
+const H = 0.02;
+const model = compileModel(singleCrease('V', 180, H), { scale: 1 });
+const t = 0.02;
+const rest = model.restPositions;
+const at = (x: Float64Array, i: number) => [x[3 * i], x[3 * i + 1], x[3 * i + 2]];
+
+/** Rest positions with node 2 turned by φ about the hinge (φ > 0: toward +z, a valley). */
+function turned(phi: number): Float64Array {
+  const x = Float64Array.from(rest);
+  const y0 = rest[3 * 0 + 1], z0 = rest[3 * 0 + 2];
+  const r = rest[3 * 2 + 1] - y0; // H: node 2's height over the hinge
+  x[3 * 2 + 1] = y0 + r * Math.cos(phi);
+  x[3 * 2 + 2] = z0 + r * Math.sin(phi);
+  return x;
+}
+
+/** Signed distance of node 2 from the plane of the other face (1, 0, 3), normal +z at rest. */
+function side(x: Float64Array): number {
+  const [a, b, c, p] = [at(x, 1), at(x, 0), at(x, 3), at(x, 2)];
+  const u = [0, 1, 2].map((k) => b[k] - a[k]), v = [0, 1, 2].map((k) => c[k] - a[k]);
+  const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+  const len = Math.hypot(n[0], n[1], n[2]);
+  return (n[0] * (p[0] - a[0]) + n[1] * (p[1] - a[1]) + n[2] * (p[2] - a[2])) / len;
+}
+
+describe('hinge barrier', () => {
+  it('is off at rest and its forces are the negative gradient of its energy near ±180° (central differences)', () => {
+    const h = new HingeBarrier(model, t, 50);
+    expect(h.addForces(Float64Array.from(rest), new Float64Array(rest.length))).toBe(0);
+    // The far-edge height is the smaller flap height H floored at 1.5 t: g = 1.5 t (π − |ρ|) = 0.5 t at π − |ρ| = 1/3.
+    for (const sign of [1, -1]) {
+      const x = turned(sign * (Math.PI - 1 / 3));
+      const r = rng(sign > 0 ? 7 : 8);
+      for (let k = 0; k < x.length; k++) x[k] += 1e-4 * t * (2 * r() - 1);
+      const f = new Float64Array(x.length);
+      expect(h.addForces(x, f)).toBeGreaterThan(0);
+      expect(h.active).toBe(1);
+      const energyAt = (y: Float64Array) => h.addForces(y, new Float64Array(y.length));
+      let worst = 0, scale = 0;
+      const d = 1e-7;
+      for (let k = 0; k < x.length; k++) {
+        const y = Float64Array.from(x);
+        y[k] = x[k] + d;
+        const ep = energyAt(y);
+        y[k] = x[k] - d;
+        worst = Math.max(worst, Math.abs(-(ep - energyAt(y)) / (2 * d) - f[k]));
+        scale = Math.max(scale, Math.abs(f[k]));
+      }
+      expect(worst).toBeLessThan(1e-6 * scale);
+      // It opens the fold: the flap node is pushed back toward the side it came from.
+      expect(Math.sign(f[3 * 2 + 2])).toBe(sign);
+    }
+  });
+
+  it('the contact term includes it: a turned flap inside the thickness is a contact, the rest state is not', () => {
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(Float64Array.from(rest), new Float64Array(rest.length));
+    expect(term.stats.contacts).toBe(0);
+    term.invalidate();
+    term.addForces(turned(Math.PI - 1 / 3), new Float64Array(rest.length));
+    expect(term.hinges.active).toBe(1);
+    expect(term.stats.contacts).toBeGreaterThanOrEqual(1);
+  });
+});
+
+describe('a flap driven past 180° about its own hinge', () => {
+  // The other face held (pins), the flap's node pulled toward where a 200° turn would put it, H·sin 20° below that
+  // face's plane; the crease itself asks for 180°.
+  const target = at(turned((200 * Math.PI) / 180), 2);
+  const held: Pin[] = [0, 1, 3].map((v) => ({ node: v, x: rest[3 * v], y: rest[3 * v + 1], z: rest[3 * v + 2] }));
+  const pull: Pin = { node: 2, x: target[0], y: target[1], z: target[2], stiffness: DEFAULT_PARAMS.EA };
+  for (const make of [() => new CpuSolver(), () => new FireSolver()]) {
+    const name = make().name;
+    const run = (contact: boolean) => {
+      const s = make();
+      s.load(model);
+      s.setParams({ ...DEFAULT_PARAMS });
+      if (contact) s.setContact({ thickness: t });
+      s.setPins(held);
+      s.setFoldPercent(50);
+      s.step(3000);
+      const start = side(s.positions);
+      s.setFoldPercent(100);
+      s.setPins([...held, pull]);
+      let worst = Infinity;
+      for (let k = 0; k < 20; k++) {
+        s.step(1000);
+        worst = Math.min(worst, side(s.positions));
+      }
+      return { start, worst, end: side(s.positions) };
+    };
+    it(`${name}: with contact it stops short, on its side, within the thickness; without, it passes through`, () => {
+      const on = run(true);
+      expect(on.start).toBeGreaterThan(0.9 * H); // folded to 90°: about H above the other face
+      expect(on.worst).toBeGreaterThan(0); // never on the far side
+      // Pulled past flat and held by the barrier, it got there: inside g < t, H·sin(π − |ρ|) < H·sin(2/3) = 0.62 H.
+      expect(on.end).toBeLessThan(0.62 * H);
+      const off = run(false);
+      // Through flat to the far side (the crease's own 180° spring holds it near there, against the pull).
+      expect(off.end).toBeLessThan(0);
+    });
+  }
+});

@@ -54,7 +54,8 @@ function signedDistance(p: number[], a: number[], b: number[], c: number[]): num
 
 /**
  * Loads FLAP with contact on or off (CPU worker, paused), folds to 95 %, pins the lower square, grips NODE with the
- * right controller and moves it in one jump to 0.1 pattern units under the lower layer (along its normal); steps 3000 with it held.
+ * right controller and moves it in one jump to 0.1 pattern units under the lower layer (along its normal); steps
+ * 3000 with it held.
  */
 async function push(contact: boolean) {
   await page.evaluate(

@@ -233,11 +233,10 @@ export class GpuFireSolver extends GpuSolver {
   /** FIRE's scalar state and last sums, read back asynchronously (never needed per step). */
   async readFireState(): Promise<GpuFireState> {
     const f = this.needFire();
-    const r = this.renderer;
     const st = new Float32Array(4);
     const sums = new Float32Array(4);
-    await r.readRenderTargetPixelsAsync(f.scalar.read, 0, 0, 1, 1, st, undefined, 0);
-    await r.readRenderTargetPixelsAsync(f.sums.resultTarget, 0, 0, 1, 1, sums, undefined, 0);
+    await this.readback.read(f.scalar.read, 1, 1, st, 'fire');
+    await this.readback.read(f.sums.resultTarget, 1, 1, sums, 'fire');
     return {
       dt: st[0], alpha: st[1], positiveSteps: st[2], restarts: st[3],
       power: sums[0], velocityNorm2: sums[1], forceNorm2Weighted: sums[2], forceNorm: Math.sqrt(sums[3]),

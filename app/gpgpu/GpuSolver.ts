@@ -22,6 +22,7 @@ import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
 import { needsTwoFloatHinge, twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 import type { PositionSource } from './types.ts';
+import { ReadbackCounter } from './readback.ts';
 
 export interface GpuSolverOptions {
   /** Steps between health checks (NaN / blow-up reduction + snapshot). */
@@ -37,6 +38,15 @@ export interface GpuSolverOptions {
 export interface RestListener {
   tag(): number;
   sample(kinetic: number, residual: number, tag: number): void;
+}
+
+/** The live figures' reduction: per-node max beam strain (strain.frag.glsl .y) → max pyramid → one 1×1 read. */
+interface FigureResources {
+  loaded: Loaded;
+  perNode: WebGLRenderTarget;
+  max: Reduction;
+  buffer: Float32Array;
+  inFlight: Promise<number> | null;
 }
 
 interface RestResources {
@@ -131,6 +141,9 @@ export class GpuSolver implements Solver, PositionSource {
   private restPass: FullScreenPass | null = null;
   private rest: RestResources | null = null;
   private readonly restBuffer = new Float32Array(4);
+  private figures: FigureResources | null = null;
+  /** Every readback this solver issues, counted by purpose (stats().gpuReadback). */
+  readonly readback: ReadbackCounter;
   /** Rest-metric reductions run (each is 1 + Reduction levels passes and one 1×1 async read). */
   restChecks = 0;
   /** Steps since load/reset. */
@@ -145,6 +158,7 @@ export class GpuSolver implements Solver, PositionSource {
       throw new Error('GpuSolver needs EXT_color_buffer_float (render to RGBA32F)');
     }
     this.renderer = renderer;
+    this.readback = new ReadbackCounter(renderer);
     this.healthInterval = Math.max(1, Math.floor(options.healthInterval ?? 64));
     this.restInterval = Math.max(1, Math.floor(options.restInterval ?? 32));
     const u = () => ({ value: null as unknown });
@@ -245,7 +259,7 @@ export class GpuSolver implements Solver, PositionSource {
     const bound = blowUpBound(packed.extent);
     const health = new HealthMonitor(
       this.renderer, nodeLayout, creaseLayout, model.nodeCount, model.creaseCount, bound, this.copy2, this.copy1,
-      textures.zero, textures.creaseZero,
+      textures.zero, textures.creaseZero, this.readback,
     );
     this.loaded = {
       model, packed, textures, state, crease, health, bound,
@@ -371,7 +385,7 @@ export class GpuSolver implements Solver, PositionSource {
     const lay = l.packed.restPositions.layout;
     const buf = new Float32Array(lay.width * lay.height * 4);
     // PBO + fence + polling: three r187 does exactly what we want (see README.md).
-    await this.renderer.readRenderTargetPixelsAsync(l.state.read, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    await this.readback.read(l.state.read, lay.width, lay.height, buf, 'positions');
     const n = l.model.nodeCount;
     const out = new Float64Array(3 * n);
     for (let v = 0; v < n; v++) {
@@ -392,7 +406,7 @@ export class GpuSolver implements Solver, PositionSource {
     const l = this.need();
     const lay = l.packed.creaseNodes.layout;
     const buf = new Float32Array(lay.width * lay.height * 4);
-    await this.renderer.readRenderTargetPixelsAsync(l.crease.read, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    await this.readback.read(l.crease.read, lay.width, lay.height, buf, 'creases');
     const out = new Float64Array(l.model.creaseCount);
     for (let c = 0; c < out.length; c++) out[c] = buf[4 * c + channel];
     return out;
@@ -405,7 +419,7 @@ export class GpuSolver implements Solver, PositionSource {
     if (!this.strainFresh) this.compute(() => this.runStrain(l));
     const lay = l.packed.restPositions.layout;
     const buf = new Float32Array(lay.width * lay.height * 4);
-    await this.renderer.readRenderTargetPixelsAsync(l.strain, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    await this.readback.read(l.strain, lay.width, lay.height, buf, 'strain');
     const out = new Float64Array(l.model.nodeCount);
     for (let v = 0; v < out.length; v++) out[v] = buf[4 * v];
     return out;
@@ -413,7 +427,44 @@ export class GpuSolver implements Solver, PositionSource {
 
   /** Resolves when the GPU has finished all work queued so far (a 1×1 async readback): for timing. */
   async fence(): Promise<void> {
-    await this.renderer.readRenderTargetPixelsAsync(this.need().state.read, 0, 0, 1, 1, this.probe, undefined, 0);
+    await this.readback.read(this.need().state.read, 1, 1, this.probe, 'fence');
+  }
+
+  /**
+   * Max beam strain |l − l0| / l0 over the model at the newest state, from a GPU reduction and one 1×1 async read
+   * (the live figures' only read: no positions leave the GPU). A call while one is in flight shares its answer.
+   */
+  readMaxStrain(): Promise<number> {
+    const l = this.need();
+    let f = this.figures;
+    if (!f || f.loaded !== l) {
+      this.disposeFigures();
+      const lay = l.packed.restPositions.layout;
+      f = this.figures = {
+        loaded: l, perNode: makeFloatTarget(lay.width, lay.height), max: new Reduction(lay.width, lay.height, 'max'),
+        buffer: new Float32Array(4), inFlight: null,
+      };
+    }
+    if (f.inFlight) return f.inFlight;
+    const res = f;
+    this.compute(() => {
+      this.strainInto(l, res.perNode);
+      res.max.run(this.renderer, res.perNode.texture);
+    });
+    const done = (): void => {
+      res.inFlight = null;
+    };
+    res.inFlight = this.readback.read(res.max.resultTarget, 1, 1, res.buffer, 'figures').then(
+      () => {
+        done();
+        return res.buffer[1];
+      },
+      (e: unknown) => {
+        done();
+        throw e;
+      },
+    );
+    return res.inFlight;
   }
 
   /** Resolves once every health check issued so far has been read back (and acted on). */
@@ -530,8 +581,8 @@ export class GpuSolver implements Solver, PositionSource {
     r.pending = true;
     const tag = listener.tag();
     const res = r;
-    this.renderer
-      .readRenderTargetPixelsAsync(r.max.resultTarget, 0, 0, 1, 1, this.restBuffer, undefined, 0)
+    this.readback
+      .read(r.max.resultTarget, 1, 1, this.restBuffer, 'rest')
       .then(() => {
         res.pending = false;
         if (this.rest !== res || this.restListener !== listener) return; // reloaded or disposed meanwhile
@@ -611,13 +662,24 @@ export class GpuSolver implements Solver, PositionSource {
 
   protected runStrain(l: Loaded): void {
     if (!l.strain) return;
+    this.strainInto(l, l.strain);
+    this.strainFresh = true;
+  }
+
+  /** Per node: mean (.x, what the paper draws) and max (.y) strain of its beams at the current state. */
+  private strainInto(l: Loaded, target: WebGLRenderTarget): void {
     const su = this.strainPass.uniforms;
     su.uPos.value = l.state.read.textures[0];
     su.uAdjacency.value = l.textures.adjacency;
     su.uBeamEntries.value = l.textures.beamEntries;
     su.uCount.value = l.model.nodeCount;
-    this.strainPass.run(this.renderer, l.strain);
-    this.strainFresh = true;
+    this.strainPass.run(this.renderer, target);
+  }
+
+  private disposeFigures(): void {
+    this.figures?.perNode.dispose();
+    this.figures?.max.dispose();
+    this.figures = null;
   }
 
   private runPinSnap(l: Loaded): void {
@@ -701,6 +763,7 @@ export class GpuSolver implements Solver, PositionSource {
       this.rest.max.dispose();
       this.rest = null;
     }
+    this.disposeFigures();
     this.loaded = null;
   }
 }

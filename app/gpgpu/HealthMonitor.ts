@@ -12,6 +12,7 @@ import { FullScreenPass } from './FullScreenPass.ts';
 import { makeFloatTarget, PingPong } from './PingPong.ts';
 import type { TextureLayout } from './textureLayout.ts';
 import { DtAdaptation, type BadVerdict } from './dtAdaptation.ts';
+import type { ReadbackCounter } from './readback.ts';
 
 export interface SolverHealth {
   /** Health flags read back so far. */
@@ -57,6 +58,7 @@ export class HealthMonitor {
     private readonly copy1: FullScreenPass,
     private readonly nodeZero: Texture,
     private readonly creaseZero: Texture,
+    private readonly reads: ReadbackCounter,
   ) {
     // Level 0 covers the node and the crease textures alike (each texel scans a tile of both).
     let w = Math.max(nodeLayout.width, creaseLayout.width);
@@ -120,8 +122,8 @@ export class HealthMonitor {
 
     if (this.pending) return; // one read in flight at a time; the GPU-side snapshot guard covers the gap
     const epoch = this.epoch;
-    this.pending = this.renderer
-      .readRenderTargetPixelsAsync(flag, 0, 0, 1, 1, this.flagBuffer, undefined, 0)
+    this.pending = this.reads
+      .read(flag, 1, 1, this.flagBuffer, 'health')
       .then(() => {
         if (epoch !== this.epoch) return;
         this.pending = null;

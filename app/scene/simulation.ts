@@ -8,6 +8,7 @@ import type { ImportSettings } from '../fold/import';
 import { triangulationProblem } from '../fold/triangulate';
 import type { PatternFormat } from '../fold/types';
 import type { PositionSource } from '../gpgpu/types';
+import type { ReadbackCounts } from '../gpgpu/readback';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import { useOrigami, type ContactSetting, type SolverChoice } from '../store';
 import { beamStrain } from '../model/metrics';
@@ -65,6 +66,8 @@ export interface SimStats {
   warnings: string[];
   /** GPU solver only: NaN/blow-up checks and recoveries (see app/gpgpu/HealthMonitor.ts). */
   health?: unknown;
+  /** GPU solver only: texels it has read back so far, by purpose (app/gpgpu/readback.ts). */
+  gpuReadback?: ReadbackCounts;
   /**
    * Self-contact: the setting (thickness as a fraction of the sheet's largest side) and, while on, the pairs within
    * the thickness and the smallest gap among the listed pairs (pattern units) at the solver's newest state.
@@ -461,6 +464,11 @@ export class Simulation {
     return out;
   }
 
+  /** GPU solvers: the max beam strain now, from a 1×1 reduction (no positions read back); null on the CPU paths. */
+  gpuMaxStrain(): Promise<number> | null {
+    return this.gpu && this.model ? this.gpu.readMaxStrain() : null;
+  }
+
   /** The solver's positions (xyz per node, internal frame, a fresh array) and the model they belong to. */
   async readState(what = 'readState'): Promise<{ model: OrigamiModel; positions: Float64Array }> {
     if (!this.ensureSolver() || !this.model) throw new Error(`${what}: no model loaded yet`);
@@ -553,7 +561,7 @@ export class Simulation {
       pattern: s.current?.name ?? null,
       lastError: s.lastError,
       warnings: s.current?.warnings ?? [],
-      ...(this.gpu && m ? { health: { ...this.gpu.health } } : {}),
+      ...(this.gpu && m ? { health: { ...this.gpu.health }, gpuReadback: this.gpu.readback.snapshot() } : {}),
       contact: this.contactFigures(s.contact),
       asleep: this.sleep.asleep,
       stepsLastSecond: this.stepCounter.total(now),

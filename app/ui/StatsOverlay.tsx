@@ -1,11 +1,12 @@
-// Live figures, top left: nodes, steps/s, frame time, max strain, convergence. Polled twice a second; the
-// positions for strain and convergence come from one async readback per poll (never a per-frame readback), and only
-// when they can have changed: a poll that finds the same model, solver step count and wake count as the last read
-// (the scene asleep or paused, nothing changed) keeps the last strain and reads nothing back.
+// Live figures, top left: nodes, steps/s, frame time, max strain, convergence. Polled twice a second. The max strain
+// is a GPU reduction read back as one texel (simulation.gpuMaxStrain; on the CPU paths it comes from positions
+// already on the CPU), and only when it can have changed: a poll that finds the same model, solver, step count and
+// wake count as the last read (asleep, paused, nothing changed) keeps the last value and reads nothing. Convergence
+// is the rest detector's verdict (app/scene/sleep.ts): settled once the model sleeps.
 import { useEffect, useRef, useState } from 'react';
 import { simulation } from '../scene/simulation';
 import { useOrigami } from '../store';
-import { liveFigures, SETTLED_FRACTION, StrainProbe, type Convergence } from './liveFigures';
+import { liveFigures, StrainProbe, type Convergence } from './liveFigures';
 import { useView } from './viewStore';
 
 interface Figures {
@@ -39,22 +40,21 @@ export function StatsOverlay() {
         const s = simulation.stats();
         const model = simulation.currentModel;
         let maxStrain: number | null = null;
-        let convergence: Convergence = 'unknown';
-        const paused = useOrigami.getState().paused;
-        if (model && last && last.model === model && last.solver === s.solver && last.steps === s.stepsTotal && last.wakes === s.rest.wakes) {
-          // Nothing moved since the last read: the figures a read would give (same strain, moved 0), without one.
-          maxStrain = last.maxStrain;
-          convergence = paused ? 'paused' : 'settled';
+        const unchanged = !!model && !!last && last.model === model && last.solver === s.solver && last.steps === s.stepsTotal && last.wakes === s.rest.wakes;
+        if (unchanged) {
+          // Nothing moved since the last read: the figure a read would give, without one.
+          maxStrain = last!.maxStrain;
         } else if (model) {
-          const p = await simulation.positions();
+          const gpu = simulation.gpuMaxStrain();
+          const m = gpu ? await gpu : probe.current.measure(model, await simulation.positions());
           if (model === simulation.currentModel) {
-            const m = probe.current.measure(model, p);
-            maxStrain = m.maxStrain;
-            convergence = useOrigami.getState().paused ? 'paused' : m.moved < SETTLED_FRACTION ? 'settled' : 'moving';
+            maxStrain = m;
             // The key as it was when the read was issued: steps taken while it was in flight make the next poll read.
             last = { model, solver: s.solver, steps: s.stepsTotal, wakes: s.rest.wakes, maxStrain };
           }
         }
+        const paused = useOrigami.getState().paused;
+        const convergence: Convergence = !model ? 'unknown' : paused ? 'paused' : simulation.asleep || unchanged ? 'settled' : 'moving';
         if (alive) {
           setF({ nodes: s.nodes, faces: s.faces, solver: s.solver, stepsPerSecond: s.stepsPerSecond, frameMs: liveFigures.frameMs, maxStrain, convergence });
         }

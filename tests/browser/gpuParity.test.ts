@@ -149,6 +149,33 @@ test('strain texture: null while off; per-node mean |l − l0|/l0 when on', asyn
   expect(r.err).toBeLessThan(4 * EPS32 / 0.1);
 });
 
+test('readMaxStrain: the max beam strain |l − l0|/l0 from a reduction, one texel read, strain shown or not', async () => {
+  const r = await page.evaluate(async () => {
+    const lab = window.lab;
+    lab.loadMiura({ cellsX: 3, cellsY: 3 });
+    const g = await lab.run({ solver: 'gpu', steps: 200, foldPercent: 100, strain: false });
+    const m = lab.model!;
+    // Oracle: the max over beams in float64 on the GPU's own positions.
+    let want = 0;
+    for (let b = 0; b < m.beamCount; b++) {
+      const p = m.beams[2 * b], q = m.beams[2 * b + 1];
+      const l = Math.hypot(...[0, 1, 2].map((k) => g.positions[3 * p + k] - g.positions[3 * q + k]));
+      want = Math.max(want, Math.abs(l - m.beamRestLength[b]) / m.beamRestLength[b]);
+    }
+    const before = lab.gpu.readback.snapshot();
+    const off = await lab.gpu.readMaxStrain();
+    const after = lab.gpu.readback.snapshot();
+    lab.gpu.setStrainEnabled(true);
+    const on = await lab.gpu.readMaxStrain();
+    lab.gpu.setStrainEnabled(false);
+    return { want, off, on, texels: after.texels - before.texels, figures: after.byPurpose.figures - before.byPurpose.figures };
+  });
+  expect(r.want).toBeGreaterThan(1e-4);
+  expect(Math.abs(r.off - r.want)).toBeLessThan(4 * EPS32 / 0.1);
+  expect(r.on).toBe(r.off);
+  expect({ texels: r.texels, figures: r.figures }).toEqual({ texels: 1, figures: 1 });
+});
+
 test('no page errors', () => {
   expect(errors).toEqual([]);
 });

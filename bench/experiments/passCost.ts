@@ -1,4 +1,4 @@
-// `npx tsx bench/experiments/passCost.ts [cells | pattern file …]`: where a small model's GPU step goes (issue #4). Builds bench/experiments/passCost.html
+// `npx tsx bench/experiments/passCost.ts [--step-cost] [cells | pattern file …]`: where a small model's GPU step goes (issue #4). Builds bench/experiments/passCost.html
 // into a temporary folder (not dist/, which other runs share), opens it in Chromium with the browser tests' flags
 // and prints, per Miura size, ms per solver step and per node pass for each way of issuing a pass
 // (bench/experiments/passCostPage.ts), interleaved and best of the repeats, and the gl calls each way makes.
@@ -14,7 +14,10 @@ import { CHROMIUM_FLAGS, chromiumPath } from '../../tests/browser/harness.ts';
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const REPEATS = 3;
 
-async function main(argv: string[]): Promise<void> {
+async function main(args: string[]): Promise<void> {
+  // --step-cost: only the solver step as the app issues it (FullScreenPass.run as it is): µs per step and gl calls.
+  const stepCost = args.includes('--step-cost');
+  const argv = args.filter((a) => a !== '--step-cost');
   const specs = (argv.length ? argv : ['5']).map((a) => (/^\d+$/.test(a) ? { cells: Number(a), name: `Miura ${a}×${a}` } : { text: readFileSync(a, 'utf8'), filename: a, name: a }));
   const outDir = mkdtempSync(join(tmpdir(), 'origami-passcost-'));
   const load0 = loadavg()[0].toFixed(2);
@@ -45,11 +48,13 @@ async function main(argv: string[]): Promise<void> {
         const keep = (k: string, ms: number, issue: number) => {
           if (!best[k] || ms < best[k].ms) best[k] = { ms, issue };
         };
+        const runs = stepCost ? (['current'] as const) : (['legacy', 'current', 'direct'] as const);
         for (let r = 0; r < REPEATS; r++) {
-          for (const run of ['legacy', 'current', 'direct'] as const) {
+          for (const run of runs) {
             const x = await page.evaluate(({ run, steps }) => window.passCost.solverSteps(run, steps), { run, steps });
             keep(`step: ${run}`, x.msPerStep, x.issueMsPerStep);
           }
+          if (stepCost) continue;
           for (const run of ['legacy', 'current'] as const) {
             const x = await page.evaluate(({ run, steps }) => window.passCost.legacyFrames(run, steps), { run, steps: Math.max(200, Math.round(steps / 200) * 100) });
             keep(`original app's pattern (100 steps + sync readback a frame): ${run}`, x.msPerStep, x.msPerStep);
@@ -63,7 +68,7 @@ async function main(argv: string[]): Promise<void> {
         }
         const issue: Record<string, number> = {};
         for (let r = 0; r < 5 * REPEATS; r++) {
-          for (const run of ['legacy', 'current', 'direct'] as const) {
+          for (const run of runs) {
             const x = await page.evaluate(({ run }) => window.passCost.issueSteps(run, 25), { run });
             issue[run] = Math.min(issue[run] ?? Infinity, x);
           }
@@ -73,12 +78,12 @@ async function main(argv: string[]): Promise<void> {
         for (const [k, v] of Object.entries(best)) console.log(`| ${k} | ${(1000 * v.ms).toFixed(1)} | ${(1000 * v.issue).toFixed(1)} |`);
         console.log(`JS µs per step issuing bursts of 25 steps (best of ${5 * REPEATS}): ` +
           Object.entries(issue).map(([k, v]) => `${k} ${(1000 * v).toFixed(1)}`).join(', '));
-        for (const run of ['legacy', 'current', 'direct'] as const) {
+        for (const run of runs) {
           const c = await page.evaluate((run) => window.passCost.callsPerStep(run, 64), run);
           const total = Object.values(c).reduce((a, b) => a + b, 0);
           console.log(`gl calls per step, ${run}: ${total.toFixed(1)} — ${fmtCalls(c)}`);
         }
-        for (const kind of ['legacy', 'current', 'direct'] as const) {
+        for (const kind of stepCost ? [] : (['legacy', 'current', 'direct'] as const)) {
           const c = await page.evaluate((kind) => window.passCost.callsPerNodePass(kind, 64), kind);
           const total = Object.values(c).reduce((a, b) => a + b, 0);
           console.log(`gl calls per node pass, ${kind}: ${total.toFixed(1)} — ${fmtCalls(c)}`);

@@ -103,6 +103,15 @@ function load(spec: { cells: number } | { text: string; filename: string }): num
   return model.nodeCount;
 }
 
+/**
+ * Back to rest with the health monitor's dt scale cleared: the single-pass timings above alternate the state targets
+ * without the crease pass, which can leave a state that a health check rejects until the solver halts (no steps).
+ */
+function fresh(): void {
+  solver.reset();
+  solver.setParams({ ...DEFAULT_PARAMS });
+}
+
 const RUNS = {
   legacy: legacyRun,
   current: currentRun,
@@ -294,12 +303,14 @@ const passCost = {
   },
   /** JS time of issuing `n` steps alone (a short burst: the command buffer does not fill, so no waiting), ms/step. */
   async issueSteps(run: RunName, n: number) {
+    fresh();
     stepWith(run, n);
     const t = await timed(() => stepWith(run, n));
     return t.issueMs / n;
   },
   /** gl calls per solver step (over `n` steps) with FullScreenPass.run swapped. */
   callsPerStep(run: RunName, n: number) {
+    fresh();
     stepWith(run, 5);
     const c = countCalls(() => stepWith(run, n));
     return Object.fromEntries(Object.entries(c).map(([k, v]) => [k, v / n]));

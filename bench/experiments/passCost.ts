@@ -69,14 +69,14 @@ async function main(args: string[]): Promise<void> {
         const issue: Record<string, number> = {};
         for (let r = 0; r < 5 * REPEATS; r++) {
           for (const run of runs) {
-            const x = await page.evaluate(({ run }) => window.passCost.issueSteps(run, 25), { run });
+            const x = await page.evaluate(({ run, bursts }) => window.passCost.issueSteps(run, 25, bursts), { run, bursts: stepCost ? 40 : 1 });
             issue[run] = Math.min(issue[run] ?? Infinity, x);
           }
         }
         console.log(`\n${name} (${nodes} nodes), ${steps} steps / passes per timed run, best of ${REPEATS}:`);
         console.log('| what | µs (to the GPU being done) | µs issuing (JS returns) |\n|---|---|---|');
         for (const [k, v] of Object.entries(best)) console.log(`| ${k} | ${(1000 * v.ms).toFixed(1)} | ${(1000 * v.issue).toFixed(1)} |`);
-        console.log(`JS µs per step issuing bursts of 25 steps (best of ${5 * REPEATS}): ` +
+        console.log(`JS µs per step issuing bursts of 25 steps (${stepCost ? 'mean of 40 bursts, ' : ''}best of ${5 * REPEATS}): ` +
           Object.entries(issue).map(([k, v]) => `${k} ${(1000 * v).toFixed(1)}`).join(', '));
         for (const run of runs) {
           const c = await page.evaluate((run) => window.passCost.callsPerStep(run, 64), run);

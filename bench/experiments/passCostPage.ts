@@ -301,12 +301,16 @@ const passCost = {
       FullScreenPass.prototype.run = currentRun;
     }
   },
-  /** JS time of issuing `n` steps alone (a short burst: the command buffer does not fill, so no waiting), ms/step. */
-  async issueSteps(run: RunName, n: number) {
+  /**
+   * JS time of issuing `n` steps alone (a short burst: the command buffer does not fill, so no waiting), ms/step,
+   * over `bursts` bursts each after a fence: performance.now() is coarse (100 µs here), so one burst cannot tell.
+   */
+  async issueSteps(run: RunName, n: number, bursts = 1) {
     fresh();
     stepWith(run, n);
-    const t = await timed(() => stepWith(run, n));
-    return t.issueMs / n;
+    let ms = 0;
+    for (let b = 0; b < bursts; b++) ms += (await timed(() => stepWith(run, n))).issueMs;
+    return ms / (n * bursts);
   },
   /** gl calls per solver step (over `n` steps) with FullScreenPass.run swapped. */
   callsPerStep(run: RunName, n: number) {

@@ -20,7 +20,7 @@
 // `pointFromPositions` per readback (error, fold-angle error, strain, residual from positions alone),
 // `thresholdsOf(points)`, then a BenchSeries with its own `source` label and a CaseResult with the same case name.
 import { cpus, loadavg, platform, release, totalmem } from 'node:os';
-import { mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { lineChart } from './chart.ts';
@@ -471,6 +471,9 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   }
   for (const [r, svg] of scaling) L.push(...scalingMarkdown(r, svg));
   if (savings) L.push(...savingsMarkdown(savings, machineLine(savings.machine)));
+  // Hand-run measurements that no bench part repeats (e.g. before/after a change), kept verbatim.
+  const notes = join(RESULTS, 'notes.md');
+  if (existsSync(notes)) L.push(readFileSync(notes, 'utf8').trimEnd(), '');
   if (groups.length === 0 && scaling.length === 0 && !savings) L.push('No results yet: run `npm run bench -- --quick`.', '');
   return L.join('\n');
 }

@@ -15,6 +15,7 @@ import pinSnapShader from '../shaders/pinSnap.frag.glsl?raw';
 import restShader from '../shaders/restMetric.frag.glsl?raw';
 import { FullScreenPass } from './FullScreenPass.ts';
 import { HealthMonitor, type SolverHealth } from './HealthMonitor.ts';
+import type { BadVerdict } from './dtAdaptation.ts';
 import { makeFloatTarget, PingPong } from './PingPong.ts';
 import { packModel, type PackedModel } from './packModel.ts';
 import { PinTable } from './PinTable.ts';
@@ -372,7 +373,7 @@ export class GpuSolver implements Solver, PositionSource {
         this.runStep(l);
         this.steps++;
         if (this.steps % this.healthInterval === 0) {
-          l.health.check(l.state, l.crease, this.steps, (verdict) => (verdict === 'halt' ? this.halt(l) : this.restore(l)));
+          l.health.check(l.state, l.crease, this.steps, this.onHealthBad);
         }
         if (this.restListener && this.steps % this.restInterval === 0) this.runRestCheck(l);
       }
@@ -695,6 +696,17 @@ export class GpuSolver implements Solver, PositionSource {
     pass.run(this.renderer, l.state.write);
     l.state.swap();
   }
+
+  /**
+   * A health check came back bad: made once, not per check (no allocation in step()). A replaced model's monitor
+   * never calls back (its epoch ended on dispose), so the loaded model is the one checked.
+   */
+  private readonly onHealthBad = (verdict: BadVerdict): void => {
+    const l = this.loaded;
+    if (!l) return;
+    if (verdict === 'halt') this.halt(l);
+    else this.restore(l);
+  };
 
   /** Last good snapshot back into the state; called by the health monitor when a check comes back bad. */
   protected restore(l: Loaded): void {

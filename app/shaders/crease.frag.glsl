@@ -16,10 +16,11 @@ precision highp float;
 precision highp int;
 precision highp sampler2D;
 
+// Changing samplers first (texture units in this order; see node.frag.glsl).
 uniform sampler2D uPos;         // node positions, xyz
+uniform sampler2D uAnglePrev;   // .x: unwrapped fold angle of the previous step; .z: plastic rest angle θ_p
 uniform sampler2D uCreaseNodes; // i, j, k, l as packed texels (x + 4096·y)
 uniform sampler2D uCreaseInfo;  // kind, hinge rest length, target at 100 %, rest angle
-uniform sampler2D uAnglePrev;   // .x: unwrapped fold angle of the previous step; .z: plastic rest angle θ_p
 uniform int uCount;
 uniform float uKFold;
 uniform float uKFacet;

@@ -16,14 +16,16 @@ precision highp float;
 precision highp int;
 precision highp sampler2D;
 
+// Sampler order = texture unit order (three numbers units by active uniform): the ones that change every step
+// first, so the crease pass (crease.frag.glsl, same rule) and this one overwrite only units that change anyway.
 uniform sampler2D uPos;           // xyz, w: sticky "went non-finite" marker
 uniform sampler2D uVel;
+uniform sampler2D uCreaseFlapI;   // from pass 1: τ ∇_i θ, a
+uniform sampler2D uCreaseFlapL;   // from pass 1: τ ∇_l θ, b
 uniform sampler2D uAdjacency;     // beam CSR start, end, crease CSR start, end
 uniform sampler2D uInfo;          // face CSR start, end, mass, pin slot (−1 none)
 uniform sampler2D uBeamEntries;   // other node's texel xy, rest length, damping mass
 uniform sampler2D uCreaseEntries; // crease texel xy, role
-uniform sampler2D uCreaseFlapI;   // from pass 1: τ ∇_i θ, a
-uniform sampler2D uCreaseFlapL;   // from pass 1: τ ∇_l θ, b
 uniform sampler2D uFaceEntries;   // packed texel of the next corner, of the previous corner; rest angle here, at next
 uniform sampler2D uPins;          // target xyz, stiffness (< 0: hard pin)
 uniform int uCount;

@@ -41,15 +41,6 @@ export interface RestListener {
   sample(kinetic: number, residual: number, tag: number): void;
 }
 
-/** The live figures' reduction: per-node max beam strain (strain.frag.glsl .y) → max pyramid → one 1×1 read. */
-interface FigureResources {
-  loaded: Loaded;
-  perNode: WebGLRenderTarget;
-  max: Reduction;
-  buffer: Float32Array;
-  inFlight: Promise<number> | null;
-}
-
 interface RestResources {
   loaded: Loaded;
   perNode: WebGLRenderTarget;
@@ -142,7 +133,9 @@ export class GpuSolver implements Solver, PositionSource {
   private restPass: FullScreenPass | null = null;
   private rest: RestResources | null = null;
   private readonly restBuffer = new Float32Array(4);
-  private figures: FigureResources | null = null;
+  /** readMaxStrain's 1×1 result and the read in flight (its passes use the rest metric's targets). */
+  private readonly figureBuffer = new Float32Array(4);
+  private figureRead: Promise<number> | null = null;
   /** Every readback this solver issues, counted by purpose (stats().gpuReadback). */
   readonly readback: ReadbackCounter;
   /** Rest-metric reductions run (each is 1 + Reduction levels passes and one 1×1 async read). */
@@ -437,35 +430,23 @@ export class GpuSolver implements Solver, PositionSource {
    */
   readMaxStrain(): Promise<number> {
     const l = this.need();
-    let f = this.figures;
-    if (!f || f.loaded !== l) {
-      this.disposeFigures();
-      const lay = l.packed.restPositions.layout;
-      f = this.figures = {
-        loaded: l, perNode: makeFloatTarget(lay.width, lay.height), max: new Reduction(lay.width, lay.height, 'max'),
-        buffer: new Float32Array(4), inFlight: null,
-      };
-    }
-    if (f.inFlight) return f.inFlight;
-    const res = f;
+    if (this.figureRead) return this.figureRead;
+    // The rest metric's per-node target and max pyramid: the same shapes, and no targets made for the figures alone.
+    // Its 1×1 read in flight is unaffected (a read is taken in command order, when issued).
+    const r = this.restTargets(l);
     this.compute(() => {
-      this.strainInto(l, res.perNode);
-      res.max.run(this.renderer, res.perNode.texture);
+      this.strainInto(l, r.perNode);
+      r.max.run(this.renderer, r.perNode.texture);
     });
-    const done = (): void => {
-      res.inFlight = null;
-    };
-    res.inFlight = this.readback.read(res.max.resultTarget, 1, 1, res.buffer, 'figures').then(
-      () => {
-        done();
-        return res.buffer[1];
-      },
-      (e: unknown) => {
-        done();
-        throw e;
-      },
+    const read = this.readback.read(r.max.resultTarget, 1, 1, this.figureBuffer, 'figures').then(
+      () => this.figureBuffer[1],
     );
-    return res.inFlight;
+    const done = (): void => {
+      if (this.figureRead === shared) this.figureRead = null;
+    };
+    const shared = read.finally(done);
+    this.figureRead = shared;
+    return shared;
   }
 
   /** Resolves once every health check issued so far has been read back (and acted on). */
@@ -544,13 +525,8 @@ export class GpuSolver implements Solver, PositionSource {
     return null;
   }
 
-  /**
-   * Rest metric of the step just taken: per node (restMetric.frag.glsl) → max pyramid to 1×1 → async 1×1 read.
-   * Skipped, passes included, while the previous read is in flight: its result would have nowhere to go.
-   */
-  private runRestCheck(l: Loaded): void {
-    const listener = this.restListener;
-    if (!listener) return;
+  /** The rest metric's per-node target and max pyramid for `l`, made on first use (also readMaxStrain's). */
+  private restTargets(l: Loaded): RestResources {
     let r = this.rest;
     if (!r || r.loaded !== l) {
       r?.perNode.dispose();
@@ -558,6 +534,17 @@ export class GpuSolver implements Solver, PositionSource {
       const lay = l.packed.restPositions.layout;
       r = this.rest = { loaded: l, perNode: makeFloatTarget(lay.width, lay.height), max: new Reduction(lay.width, lay.height, 'max'), pending: false };
     }
+    return r;
+  }
+
+  /**
+   * Rest metric of the step just taken: per node (restMetric.frag.glsl) → max pyramid to 1×1 → async 1×1 read.
+   * Skipped, passes included, while the previous read is in flight: its result would have nowhere to go.
+   */
+  private runRestCheck(l: Loaded): void {
+    const listener = this.restListener;
+    if (!listener) return;
+    const r = this.restTargets(l);
     if (r.pending) return;
     const force = this.restForceTexture();
     if (!this.restPass) {
@@ -677,11 +664,6 @@ export class GpuSolver implements Solver, PositionSource {
     this.strainPass.run(this.renderer, target);
   }
 
-  private disposeFigures(): void {
-    this.figures?.perNode.dispose();
-    this.figures?.max.dispose();
-    this.figures = null;
-  }
 
   private runPinSnap(l: Loaded): void {
     const compensated = l.state.read.textures.length > 2;
@@ -775,7 +757,7 @@ export class GpuSolver implements Solver, PositionSource {
       this.rest.max.dispose();
       this.rest = null;
     }
-    this.disposeFigures();
+    this.figureRead = null;
     this.loaded = null;
   }
 }

@@ -15,6 +15,7 @@ import pinSnapShader from '../shaders/pinSnap.frag.glsl?raw';
 import restShader from '../shaders/restMetric.frag.glsl?raw';
 import { FullScreenPass } from './FullScreenPass.ts';
 import { HealthMonitor, type SolverHealth } from './HealthMonitor.ts';
+import type { BadVerdict } from './dtAdaptation.ts';
 import { makeFloatTarget, PingPong } from './PingPong.ts';
 import { packModel, type PackedModel } from './packModel.ts';
 import { PinTable } from './PinTable.ts';
@@ -22,6 +23,7 @@ import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
 import { needsTwoFloatHinge, twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 import type { PositionSource } from './types.ts';
+import { ReadbackCounter } from './readback.ts';
 
 export interface GpuSolverOptions {
   /** Steps between health checks (NaN / blow-up reduction + snapshot). */
@@ -131,6 +133,11 @@ export class GpuSolver implements Solver, PositionSource {
   private restPass: FullScreenPass | null = null;
   private rest: RestResources | null = null;
   private readonly restBuffer = new Float32Array(4);
+  /** readMaxStrain's 1×1 result and the read in flight (its passes use the rest metric's targets). */
+  private readonly figureBuffer = new Float32Array(4);
+  private figureRead: Promise<number> | null = null;
+  /** Every readback this solver issues, counted by purpose (stats().gpuReadback). */
+  readonly readback: ReadbackCounter;
   /** Rest-metric reductions run (each is 1 + Reduction levels passes and one 1×1 async read). */
   restChecks = 0;
   /** Steps since load/reset. */
@@ -145,6 +152,7 @@ export class GpuSolver implements Solver, PositionSource {
       throw new Error('GpuSolver needs EXT_color_buffer_float (render to RGBA32F)');
     }
     this.renderer = renderer;
+    this.readback = new ReadbackCounter(renderer);
     this.healthInterval = Math.max(1, Math.floor(options.healthInterval ?? 64));
     this.restInterval = Math.max(1, Math.floor(options.restInterval ?? 32));
     const u = () => ({ value: null as unknown });
@@ -245,7 +253,7 @@ export class GpuSolver implements Solver, PositionSource {
     const bound = blowUpBound(packed.extent);
     const health = new HealthMonitor(
       this.renderer, nodeLayout, creaseLayout, model.nodeCount, model.creaseCount, bound, this.copy2, this.copy1,
-      textures.zero, textures.creaseZero,
+      textures.zero, textures.creaseZero, this.readback,
     );
     this.loaded = {
       model, packed, textures, state, crease, health, bound,
@@ -358,7 +366,7 @@ export class GpuSolver implements Solver, PositionSource {
         this.runStep(l);
         this.steps++;
         if (this.steps % this.healthInterval === 0) {
-          l.health.check(l.state, l.crease, this.steps, (verdict) => (verdict === 'halt' ? this.halt(l) : this.restore(l)));
+          l.health.check(l.state, l.crease, this.steps, this.onHealthBad);
         }
         if (this.restListener && this.steps % this.restInterval === 0) this.runRestCheck(l);
       }
@@ -371,7 +379,7 @@ export class GpuSolver implements Solver, PositionSource {
     const lay = l.packed.restPositions.layout;
     const buf = new Float32Array(lay.width * lay.height * 4);
     // PBO + fence + polling: three r187 does exactly what we want (see README.md).
-    await this.renderer.readRenderTargetPixelsAsync(l.state.read, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    await this.readback.read(l.state.read, lay.width, lay.height, buf, 'positions');
     const n = l.model.nodeCount;
     const out = new Float64Array(3 * n);
     for (let v = 0; v < n; v++) {
@@ -392,7 +400,7 @@ export class GpuSolver implements Solver, PositionSource {
     const l = this.need();
     const lay = l.packed.creaseNodes.layout;
     const buf = new Float32Array(lay.width * lay.height * 4);
-    await this.renderer.readRenderTargetPixelsAsync(l.crease.read, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    await this.readback.read(l.crease.read, lay.width, lay.height, buf, 'creases');
     const out = new Float64Array(l.model.creaseCount);
     for (let c = 0; c < out.length; c++) out[c] = buf[4 * c + channel];
     return out;
@@ -405,7 +413,7 @@ export class GpuSolver implements Solver, PositionSource {
     if (!this.strainFresh) this.compute(() => this.runStrain(l));
     const lay = l.packed.restPositions.layout;
     const buf = new Float32Array(lay.width * lay.height * 4);
-    await this.renderer.readRenderTargetPixelsAsync(l.strain, 0, 0, lay.width, lay.height, buf, undefined, 0);
+    await this.readback.read(l.strain, lay.width, lay.height, buf, 'strain');
     const out = new Float64Array(l.model.nodeCount);
     for (let v = 0; v < out.length; v++) out[v] = buf[4 * v];
     return out;
@@ -413,7 +421,32 @@ export class GpuSolver implements Solver, PositionSource {
 
   /** Resolves when the GPU has finished all work queued so far (a 1×1 async readback): for timing. */
   async fence(): Promise<void> {
-    await this.renderer.readRenderTargetPixelsAsync(this.need().state.read, 0, 0, 1, 1, this.probe, undefined, 0);
+    await this.readback.read(this.need().state.read, 1, 1, this.probe, 'fence');
+  }
+
+  /**
+   * Max beam strain |l − l0| / l0 over the model at the newest state, from a GPU reduction and one 1×1 async read
+   * (the live figures' only read: no positions leave the GPU). A call while one is in flight shares its answer.
+   */
+  readMaxStrain(): Promise<number> {
+    const l = this.need();
+    if (this.figureRead) return this.figureRead;
+    // The rest metric's per-node target and max pyramid: the same shapes, and no targets made for the figures alone.
+    // Its 1×1 read in flight is unaffected (a read is taken in command order, when issued).
+    const r = this.restTargets(l);
+    this.compute(() => {
+      this.strainInto(l, r.perNode);
+      r.max.run(this.renderer, r.perNode.texture);
+    });
+    const read = this.readback.read(r.max.resultTarget, 1, 1, this.figureBuffer, 'figures').then(
+      () => this.figureBuffer[1],
+    );
+    const done = (): void => {
+      if (this.figureRead === shared) this.figureRead = null;
+    };
+    const shared = read.finally(done);
+    this.figureRead = shared;
+    return shared;
   }
 
   /** Resolves once every health check issued so far has been read back (and acted on). */
@@ -492,13 +525,8 @@ export class GpuSolver implements Solver, PositionSource {
     return null;
   }
 
-  /**
-   * Rest metric of the step just taken: per node (restMetric.frag.glsl) → max pyramid to 1×1 → async 1×1 read.
-   * Skipped, passes included, while the previous read is in flight: its result would have nowhere to go.
-   */
-  private runRestCheck(l: Loaded): void {
-    const listener = this.restListener;
-    if (!listener) return;
+  /** The rest metric's per-node target and max pyramid for `l`, made on first use (also readMaxStrain's). */
+  private restTargets(l: Loaded): RestResources {
     let r = this.rest;
     if (!r || r.loaded !== l) {
       r?.perNode.dispose();
@@ -506,6 +534,17 @@ export class GpuSolver implements Solver, PositionSource {
       const lay = l.packed.restPositions.layout;
       r = this.rest = { loaded: l, perNode: makeFloatTarget(lay.width, lay.height), max: new Reduction(lay.width, lay.height, 'max'), pending: false };
     }
+    return r;
+  }
+
+  /**
+   * Rest metric of the step just taken: per node (restMetric.frag.glsl) → max pyramid to 1×1 → async 1×1 read.
+   * Skipped, passes included, while the previous read is in flight: its result would have nowhere to go.
+   */
+  private runRestCheck(l: Loaded): void {
+    const listener = this.restListener;
+    if (!listener) return;
+    const r = this.restTargets(l);
     if (r.pending) return;
     const force = this.restForceTexture();
     if (!this.restPass) {
@@ -530,8 +569,8 @@ export class GpuSolver implements Solver, PositionSource {
     r.pending = true;
     const tag = listener.tag();
     const res = r;
-    this.renderer
-      .readRenderTargetPixelsAsync(r.max.resultTarget, 0, 0, 1, 1, this.restBuffer, undefined, 0)
+    this.readback
+      .read(r.max.resultTarget, 1, 1, this.restBuffer, 'rest')
       .then(() => {
         res.pending = false;
         if (this.rest !== res || this.restListener !== listener) return; // reloaded or disposed meanwhile
@@ -611,14 +650,20 @@ export class GpuSolver implements Solver, PositionSource {
 
   protected runStrain(l: Loaded): void {
     if (!l.strain) return;
+    this.strainInto(l, l.strain);
+    this.strainFresh = true;
+  }
+
+  /** Per node: mean (.x, what the paper draws) and max (.y) strain of its beams at the current state. */
+  private strainInto(l: Loaded, target: WebGLRenderTarget): void {
     const su = this.strainPass.uniforms;
     su.uPos.value = l.state.read.textures[0];
     su.uAdjacency.value = l.textures.adjacency;
     su.uBeamEntries.value = l.textures.beamEntries;
     su.uCount.value = l.model.nodeCount;
-    this.strainPass.run(this.renderer, l.strain);
-    this.strainFresh = true;
+    this.strainPass.run(this.renderer, target);
   }
+
 
   private runPinSnap(l: Loaded): void {
     const compensated = l.state.read.textures.length > 2;
@@ -633,6 +678,17 @@ export class GpuSolver implements Solver, PositionSource {
     pass.run(this.renderer, l.state.write);
     l.state.swap();
   }
+
+  /**
+   * A health check came back bad: made once, not per check (no allocation in step()). A replaced model's monitor
+   * never calls back (its epoch ended on dispose), so the loaded model is the one checked.
+   */
+  private readonly onHealthBad = (verdict: BadVerdict): void => {
+    const l = this.loaded;
+    if (!l) return;
+    if (verdict === 'halt') this.halt(l);
+    else this.restore(l);
+  };
 
   /** Last good snapshot back into the state; called by the health monitor when a check comes back bad. */
   protected restore(l: Loaded): void {
@@ -701,6 +757,7 @@ export class GpuSolver implements Solver, PositionSource {
       this.rest.max.dispose();
       this.rest = null;
     }
+    this.figureRead = null;
     this.loaded = null;
   }
 }

@@ -6,7 +6,7 @@
 // ~16 (the 1 MB cases allocate enough to pay for major GCs). We allow 30: that is under n^1.5's 31.6 and far
 // under quadratic work's ~100, so a regression to either fails. Noise only ever adds time, so each size is
 // timed as the minimum over several rounds, each running the import repeatedly for at least MIN_ROUND_MS (so
-// timer resolution and a single GC pause do not count). The 10 KB → 100 KB ratio is checked first, so a quadratic importer fails in seconds rather than running
+// timer resolution and a single GC pause do not count; CPU time, not wall time, so other processes' load does not count either). The 10 KB → 100 KB ratio is checked first, so a quadratic importer fails in seconds rather than running
 // its 1 MB case for minutes.
 import { describe, expect, it } from 'vitest';
 import { detectFormat } from '../../../app/fold/format.ts';
@@ -32,15 +32,22 @@ function attempt(f: () => unknown): void {
   }
 }
 
-/** Time per call of f in one round of at least MIN_ROUND_MS (ms). */
+/** This process's CPU time in ms (user + system). Unlike wall time, it leaves out other processes' turns on the
+ * cores, which on a loaded machine (a paired suite, other engineers' builds) dwarf the work measured. */
+function cpuMs(): number {
+  const u = process.cpuUsage();
+  return (u.user + u.system) / 1000;
+}
+
+/** CPU time per call of f in one round of at least MIN_ROUND_MS of CPU time (ms). */
 function round(f: () => void): number {
   let calls = 0;
-  const t0 = performance.now();
+  const t0 = cpuMs();
   let t = t0;
   do {
     f();
     calls++;
-    t = performance.now();
+    t = cpuMs();
   } while (t - t0 < MIN_ROUND_MS);
   return (t - t0) / calls;
 }

@@ -101,8 +101,10 @@ export function CreaseHighlight({ pattern }: { pattern: CreasePattern }) {
   parts.vertexMat.uniforms.uSize.value = VERTEX_POINT_PX * dpr;
 
   const nodes = pattern.vertices_coords.length;
-  const edge = hover?.kind === 'edge' ? hover.index : selected;
-  const ends = open && edge !== null ? pattern.edges_vertices[edge] : undefined;
+  const active = useHighlight((s) => s.active);
+  // An XR crease grab's crease first (no 2D view in a headset), else the 2D view's hover or selection.
+  const edge = active ?? (!open ? null : hover?.kind === 'edge' ? hover.index : selected);
+  const ends = edge !== null ? pattern.edges_vertices[edge] : undefined;
   const vertex = open && hover?.kind === 'vertex' && hover.index < nodes ? hover.index : null;
   useLayoutEffect(() => {
     if (ends) setEnds(parts.edge, ends[0], ends[1]);

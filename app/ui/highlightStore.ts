@@ -15,6 +15,9 @@ export interface HighlightState {
   hover: HighlightTarget | null;
   /** FOLD edge whose info box is shown, or null. */
   selected: number | null;
+  /** FOLD edge an XR crease grab holds (shown with the 2D view open or not), or null. */
+  active: number | null;
+  setActive(edge: number | null): void;
   setViewOpen(open: boolean): void;
   setHover(h: HighlightTarget | null): void;
   /** Clears the hover only if it came from `from`. */
@@ -29,6 +32,11 @@ export const useHighlight = create<HighlightState>()((set, get) => ({
   viewOpen: false,
   hover: null,
   selected: null,
+  active: null,
+  setActive: (edge) => {
+    if (edge !== null && (!Number.isInteger(edge) || edge < 0)) throw new Error(`crease grab: edge must be a non-negative integer, got ${String(edge)}`);
+    if (edge !== get().active) set({ active: edge });
+  },
   setViewOpen: (open) => {
     if (open !== get().viewOpen) set(open ? { viewOpen: true } : { viewOpen: false, hover: null, selected: null });
   },

@@ -8,6 +8,8 @@
 // pattern frame (FOLD units) the simulation's pin() takes; `patternToWorld` (the sheet's world matrix
 // WITHOUT the model transform) links them: world = modelTransform · patternToWorld · pattern.
 import { Matrix4, Quaternion, Vector3 } from 'three';
+import type { OrigamiModel } from '../model/types';
+import { gripPatch, separatingCrease } from './creaseGrab';
 
 /** How far (world metres) from a node a hand may be to grab it: about a fingertip's reach. */
 export const REACH_RADIUS_M = 0.05;
@@ -16,6 +18,8 @@ export const PULL_STIFFNESS = 4;
 /** Bounds on the model transform's scale, so a two-hand scale cannot make the sheet vanish or swallow the room. */
 export const MIN_MODEL_SCALE = 0.1;
 export const MAX_MODEL_SCALE = 10;
+/** Most nodes one hand's grip holds in a crease grab besides its own (the triangles around the grabbed node). */
+export const MAX_GRIP_PATCH = 32;
 
 export type HandId = 'left' | 'right';
 export const HAND_IDS: readonly HandId[] = ['left', 'right'];
@@ -38,6 +42,8 @@ export interface GrabEffects {
   pulse(hand: HandId): void;
   /** A hand let go of what it held (not called by releaseAll): the end of one undoable grab or carry. */
   released?(hand: HandId, kind: GrabKind): void;
+  /** The crease a two-hand crease grab holds (model crease index), or −1 when that grab ends. */
+  creaseGrab?(crease: number): void;
 }
 
 /** The model as the logic sees it this frame. */
@@ -49,6 +55,8 @@ export interface GrabScene {
   patternToWorld: Matrix4;
   /** World ← world: the carried/scaled model; the logic updates it in place. */
   modelTransform: Matrix4;
+  /** The compiled model, for the crease grab (which crease lies between the hands); without it there is none. */
+  model?: OrigamiModel | null;
 }
 
 export interface HandState {
@@ -62,6 +70,10 @@ export interface HandState {
   readonly marker: Vector3;
   prevGrip: boolean;
   prevTrigger: boolean;
+  /** Crease grab: the other nodes this hand's grip holds, their count, and their hand-local offsets (xyz each). */
+  readonly patch: Int32Array;
+  patchCount: number;
+  readonly patchOffsets: Float64Array;
 }
 
 const vA = new Vector3();
@@ -143,7 +155,18 @@ export function twoHandTransform(a0: Vector3, b0: Vector3, a: Vector3, b: Vector
 }
 
 export function createHandState(): HandState {
-  return { kind: null, node: -1, offset: new Vector3(), hover: -1, marker: new Vector3(), prevGrip: false, prevTrigger: false };
+  return {
+    kind: null,
+    node: -1,
+    offset: new Vector3(),
+    hover: -1,
+    marker: new Vector3(),
+    prevGrip: false,
+    prevTrigger: false,
+    patch: new Int32Array(MAX_GRIP_PATCH),
+    patchCount: 0,
+    patchOffsets: new Float64Array(3 * MAX_GRIP_PATCH),
+  };
 }
 
 /**
@@ -166,6 +189,10 @@ export class GrabLogic {
   private readonly target = new Vector3();
   private readonly pa = new Vector3();
   private readonly pb = new Vector3();
+  /** The crease the two hands hold between them (model crease index), −1 for none; `creaseCheck`: a node grab began. */
+  private crease = -1;
+  private creaseCheck = false;
+  private readonly xyz: [number, number, number] = [0, 0, 0];
 
   update(input: Record<HandId, HandInput>, scene: GrabScene, fx: GrabEffects): void {
     // 1. Releases first, so a hand that lets go and the other that grabs in one frame see a consistent state.
@@ -212,6 +239,60 @@ export class GrabLogic {
       h.prevGrip = grip;
       h.prevTrigger = trig;
     }
+    // 4. Crease grab: both hands on nodes either side of a crease hold a patch each, so turning them folds it.
+    if (this.creaseCheck) {
+      this.creaseCheck = false;
+      this.beginCreaseGrab(input, scene, fx);
+    }
+    if (this.crease >= 0) for (const id of HAND_IDS) this.holdPatch(id, input[id].pose, fx);
+  }
+
+  /** The crease a crease grab holds (model crease index), −1 for none. */
+  get activeCrease(): number {
+    return this.crease;
+  }
+
+  private beginCreaseGrab(input: Record<HandId, HandInput>, scene: GrabScene, fx: GrabEffects): void {
+    const l = this.hands.left;
+    const r = this.hands.right;
+    const m = scene.model;
+    const nodeGrab = (h: HandState) => (h.kind === 'pin' || h.kind === 'pull') && h.node >= 0 && h.node < scene.nodeCount;
+    if (this.crease >= 0 || !m || !scene.positions || !nodeGrab(l) || !nodeGrab(r) || m.nodeCount !== scene.nodeCount) return;
+    const c = separatingCrease(m, l.node, r.node);
+    if (c < 0) return;
+    this.crease = c;
+    for (const id of HAND_IDS) {
+      const h = this.hands[id];
+      h.patchCount = gripPatch(m, h.node, c, h.patch);
+      mA.copy(input[id].pose).invert();
+      for (let q = 0; q < h.patchCount; q++) {
+        this.nodeWorld(scene, h.patch[q], vA).applyMatrix4(mA);
+        vA.toArray(h.patchOffsets, 3 * q);
+      }
+    }
+    fx.creaseGrab?.(c);
+  }
+
+  /** Pins a hand's grip patch where the hand has carried it (same stiffness as its own grab). */
+  private holdPatch(id: HandId, pose: Matrix4, fx: GrabEffects): void {
+    const h = this.hands[id];
+    const k = h.kind === 'pull' ? this.pullStiffness : undefined;
+    for (let q = 0; q < h.patchCount; q++) {
+      vA.fromArray(h.patchOffsets, 3 * q).applyMatrix4(pose).applyMatrix4(this.fullInv);
+      vA.toArray(this.xyz);
+      fx.pin(h.patch[q], this.xyz, k);
+    }
+  }
+
+  private endCreaseGrab(fx: GrabEffects): void {
+    if (this.crease < 0) return;
+    this.crease = -1;
+    for (const id of HAND_IDS) {
+      const h = this.hands[id];
+      for (let q = 0; q < h.patchCount; q++) fx.unpin(h.patch[q]);
+      h.patchCount = 0;
+    }
+    fx.creaseGrab?.(-1);
   }
 
   /** Lets go of everything (session end, model change). */
@@ -231,6 +312,7 @@ export class GrabLogic {
     h.node = h.hover;
     grabOffset(pose, h.marker, h.offset);
     h.hover = -1;
+    this.creaseCheck = true;
     fx.pulse(id);
   }
 
@@ -246,7 +328,10 @@ export class GrabLogic {
 
   private release(id: HandId, fx: GrabEffects): void {
     const h = this.hands[id];
-    if (h.kind === 'pin' || h.kind === 'pull') fx.unpin(h.node);
+    if (h.kind === 'pin' || h.kind === 'pull') {
+      this.endCreaseGrab(fx);
+      fx.unpin(h.node);
+    }
     const wasModel = h.kind === 'model';
     h.kind = null;
     h.node = -1;

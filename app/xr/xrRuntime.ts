@@ -8,6 +8,7 @@ import { stepsFollowFrameTime } from '../scene/autoSteps';
 import { simulation } from '../scene/simulation';
 import { patternToWorld } from '../scene/worldFrame';
 import { useOrigami } from '../store';
+import { useHighlight } from '../ui/highlightStore';
 import { arPlacement } from './arPlacement';
 import { GrabLogic, HAND_IDS, type GrabEffects, type GrabKind, type HandId, type HandInput } from './grabLogic';
 import { modelTransform, resetModelTransform } from './modelTransform';
@@ -56,6 +57,8 @@ export interface XrStats {
   ar: ReturnType<typeof arPlacement.stats>;
   /** The in-headset panel as laid out (XrPanel.tsx); null when it is not shown. */
   panel: PanelStats | null;
+  /** The two-hand crease grab: the crease held (model index, FOLD edge) and the nodes each grip holds; null when none. */
+  creaseGrab: { crease: number; edge: number; held: Record<HandId, number[]> } | null;
 }
 
 type Haptic = { pulse?: (value: number, duration: number) => Promise<boolean> };
@@ -101,6 +104,11 @@ class XrRuntime {
       if (m && node >= 0 && node < m.nodeCount) simulation.unpin(node);
     },
     released: (_hand, kind) => this.onGrabEnd?.(kind),
+    // The held crease is highlighted like a hovered one (CreaseHighlight), by its FOLD edge.
+    creaseGrab: (c) => {
+      const m = simulation.currentModel;
+      useHighlight.getState().setActive(c >= 0 && m ? m.creaseEdge[c] : null);
+    },
     pulse: (hand) => {
       this.hapticPulses++;
       const act = this.sources[hand]?.gamepad?.hapticActuators?.[0] as Haptic | undefined;
@@ -184,7 +192,7 @@ class XrRuntime {
     patternToWorld(model, this.p2w, useOrigami.getState().placement);
     this.grab.update(
       this.inputs,
-      { positions: this.positions, nodeCount: model.nodeCount, patternToWorld: this.p2w, modelTransform },
+      { positions: this.positions, nodeCount: model.nodeCount, patternToWorld: this.p2w, modelTransform, model },
       this.effects,
     );
   }
@@ -214,7 +222,20 @@ class XrRuntime {
       placement: [...useOrigami.getState().placement] as [number, number, number],
       ar: arPlacement.stats(),
       panel: panelProbe.describe?.() ?? null,
+      creaseGrab: this.creaseGrabStats(),
     };
+  }
+
+  private creaseGrabStats(): XrStats['creaseGrab'] {
+    const c = this.grab.activeCrease;
+    const m = simulation.currentModel;
+    if (c < 0 || !m) return null;
+    const held = {} as Record<HandId, number[]>;
+    for (const id of HAND_IDS) {
+      const h = this.grab.hands[id];
+      held[id] = [h.node, ...Array.from(h.patch.subarray(0, h.patchCount))];
+    }
+    return { crease: c, edge: m.creaseEdge[c], held };
   }
 
   private readViews(frame: XRFrame, ref: XRReferenceSpace): void {

@@ -59,6 +59,8 @@ export interface XrStats {
   panel: PanelStats | null;
   /** The two-hand crease grab: the crease held (model index, FOLD edge) and the nodes each grip holds; null when none. */
   creaseGrab: { crease: number; edge: number; held: Record<HandId, number[]> } | null;
+  /** The FOLD edge the highlight store shows for a crease grab (what CreaseHighlight draws), or null. */
+  highlightEdge: number | null;
 }
 
 type Haptic = { pulse?: (value: number, duration: number) => Promise<boolean> };
@@ -223,6 +225,7 @@ class XrRuntime {
       ar: arPlacement.stats(),
       panel: panelProbe.describe?.() ?? null,
       creaseGrab: this.creaseGrabStats(),
+      highlightEdge: useHighlight.getState().active,
     };
   }
 

@@ -19,6 +19,13 @@ export function toWorld(m: number[], p: readonly number[]): V3 {
 }
 export const dist = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 export const add = (a: readonly number[], b: readonly number[]): V3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+export const scale = (a: readonly number[], k: number): V3 => [a[0] * k, a[1] * k, a[2] * k];
+/** The unit quaternion turning +z onto the unit vector n (a controller's ray, −z, then points along −n). */
+export function facing(n: readonly number[]): [number, number, number, number] {
+  const [x, y, z, w] = [-n[1], n[0], 0, 1 + n[2]];
+  const l = Math.hypot(x, y, z, w);
+  return [x / l, y / l, z / l, w / l];
+}
 
 /** The page-bound helpers; `getPage` is read on every call, so a test file may open its page in beforeAll. */
 export function xrHelpers(getPage: () => Page) {
@@ -64,7 +71,35 @@ export function xrHelpers(getPage: () => Page) {
   async function waitHand(hand: 'left' | 'right', pred: (h: HandStats) => boolean, what: string) {
     return until((s) => pred(s.xr.hands[hand]), `${hand} hand: ${what}`);
   }
-  return { stats, until, frames, worldPositions, settle, setController, button, waitHand };
+  /** Points the right controller's ray at `at` from `back` metres along `normal` (a panel control's front). */
+  async function aimRight(at: readonly number[], normal: readonly number[], back = 0.3) {
+    const p = add(at, scale(normal, back));
+    const q = facing(normal);
+    await getPage().evaluate(
+      ([x, y, z, qx, qy, qz, qw]) => {
+        const c = window.__xrDevice!.controllers.right!;
+        c.position.set(x, y, z);
+        c.quaternion.set(qx, qy, qz, qw);
+      },
+      [...p, ...q],
+    );
+    await frames(3);
+  }
+  /** A trigger click of the right controller: press and release inside the page, three XR frames apart (a click is
+   * a press and release within 300 ms, and page round trips under load can take longer). */
+  async function clickRight() {
+    await getPage().evaluate(async () => {
+      const d = window.__xrDevice!;
+      const c = d.controllers.right!;
+      const session = d.activeSession!;
+      const frame = () => new Promise((r) => session.requestAnimationFrame(() => r(null)));
+      c.updateButtonValue('trigger', 1);
+      for (let i = 0; i < 3; i++) await frame();
+      c.updateButtonValue('trigger', 0);
+      for (let i = 0; i < 2; i++) await frame();
+    });
+  }
+  return { stats, until, frames, worldPositions, settle, setController, button, waitHand, aimRight, clickRight };
 }
 
 /** The emulated-headset app page (?xr=emulate, GPU solver) for one test file, ready; opened before its tests. */

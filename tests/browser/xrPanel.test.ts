@@ -17,48 +17,14 @@ useXrPage((t, harness) => {
   h = harness;
 });
 
-const { stats, until, frames, worldPositions, settle, setController, button, waitHand } = xrHelpers(() => page);
+const { stats, until, frames, worldPositions, settle, setController, button, waitHand, aimRight, clickRight } = xrHelpers(() => page);
 
 const lerp = (a: readonly number[], b: readonly number[], t: number): V3 => [0, 1, 2].map((i) => a[i] + (b[i] - a[i]) * t) as V3;
-const scale = (a: readonly number[], k: number): V3 => [a[0] * k, a[1] * k, a[2] * k];
-/** The unit quaternion turning +z onto the unit vector n (a controller's ray, −z, then points along −n). */
-function facing(n: readonly number[]): [number, number, number, number] {
-  const [x, y, z, w] = [-n[1], n[0], 0, 1 + n[2]];
-  const l = Math.hypot(x, y, z, w);
-  return [x / l, y / l, z / l, w / l];
-}
-async function aimRight(at: readonly number[], normal: readonly number[], back = 0.3) {
-  const p = add(at, scale(normal, back));
-  const q = facing(normal);
-  await page.evaluate(
-    ([x, y, z, qx, qy, qz, qw]) => {
-      const c = window.__xrDevice!.controllers.right!;
-      c.position.set(x, y, z);
-      c.quaternion.set(qx, qy, qz, qw);
-    },
-    [...p, ...q],
-  );
-  await frames(3);
-}
 async function panel() {
   const s = await until((x) => x.xr.panel?.slider != null, 'the panel laid out');
   return s.xr.panel!;
 }
 const fold = async () => (await stats()).foldPercent;
-/** A trigger click of the right controller: press and release inside the page, three XR frames apart (a click is
- * a press and release within 300 ms, and page round trips under load can take longer). */
-async function clickRight() {
-  await page.evaluate(async () => {
-    const d = window.__xrDevice!;
-    const c = d.controllers.right!;
-    const session = d.activeSession!;
-    const frame = () => new Promise((r) => session.requestAnimationFrame(() => r(null)));
-    c.updateButtonValue('trigger', 1);
-    for (let i = 0; i < 3; i++) await frame();
-    c.updateButtonValue('trigger', 0);
-    for (let i = 0; i < 2; i++) await frame();
-  });
-}
 
 describe('in the headset', () => {
   test('the panel shows in the session with readable labels: the pattern title, the fold percent, the controls', async () => {

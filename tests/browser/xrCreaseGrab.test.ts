@@ -1,0 +1,176 @@
+// The two-controller crease grab and the panel's attachment, under IWER (an emulated Quest 3). One XR page, in order:
+// on a strip with three parallel creases (CREASE_STRIP) the two controllers grip either side of the middle crease and
+// turn ±45° about its line: that crease folds, its neighbours barely move, the highlight names it; with plastic hand
+// mode the fold stays after release; then the panel follows the left controller on the wrist and not in the world.
+// Fold angles come from window.origami.positions() (the two triangles' normals), never from the app's XR code.
+import { Quaternion, Vector3 } from 'three';
+import { expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { add, dist, useXrPage, xrHelpers, type V3 } from './xrHelpers';
+import { CREASE_STRIP, STRIP_CREASE_EDGES } from './squareFold';
+
+let page: Page;
+let errors: string[];
+useXrPage((t) => {
+  ({ page, errors } = t);
+});
+const { stats, until, frames, worldPositions, settle, setController, button, waitHand, aimRight, clickRight } = xrHelpers(() => page);
+
+const DEG = 180 / Math.PI;
+/** The strip's creases by their bottom vertex i (hinge i – 9+i; triangles [i−1, i, 9+i] and [i, 10+i, 9+i] beside it). */
+const CREASES = { left: 2, middle: 4, right: 6 } as const;
+
+/** Unsigned fold angle (degrees) of the strip crease at bottom vertex i, from pattern positions. */
+function foldAngle(p: number[][], i: number): number {
+  const v = (n: number) => new Vector3(...(p[n] as V3));
+  const normal = (a: number, b: number, c: number) => v(b).sub(v(a)).cross(v(c).sub(v(a))).normalize();
+  const n1 = normal(i - 1, i, 9 + i);
+  const n2 = normal(i, 10 + i, 9 + i);
+  return Math.acos(Math.min(1, Math.max(-1, n1.dot(n2)))) * DEG;
+}
+async function angles(): Promise<Record<keyof typeof CREASES, number>> {
+  const p = await page.evaluate(() => window.origami!.positions());
+  return { left: foldAngle(p, CREASES.left), middle: foldAngle(p, CREASES.middle), right: foldAngle(p, CREASES.right) };
+}
+
+type Pose = { p: Vector3; q: Quaternion };
+async function controllerPose(hand: 'left' | 'right'): Promise<Pose> {
+  const [x, y, z, qx, qy, qz, qw] = await page.evaluate((hd) => {
+    const c = window.__xrDevice!.controllers[hd]!;
+    return [c.position.x, c.position.y, c.position.z, c.quaternion.x, c.quaternion.y, c.quaternion.z, c.quaternion.w];
+  }, hand);
+  return { p: new Vector3(x, y, z), q: new Quaternion(qx, qy, qz, qw) };
+}
+
+/**
+ * Loads the strip flat, grips nodes 3 (1.5, 0) and 5 (2.5, 0) — either side of the middle crease — and turns each
+ * controller rigidly by 45° about the crease line, toward the sheet's +z side (a valley), in 2.5° steps.
+ */
+async function gripAndTurn(): Promise<void> {
+  await page.evaluate(async (text) => {
+    const o = window.origami!;
+    await o.load(text);
+    await o.setFoldPercent(0);
+  }, JSON.stringify(CREASE_STRIP));
+  await settle(500);
+  const { world, matrix } = await worldPositions();
+  const hinge = new Vector3(...world[4]);
+  const axis = new Vector3(...world[13]).sub(hinge).normalize();
+  const up = new Vector3(matrix[8], matrix[9], matrix[10]).normalize(); // the pattern's +z in the world
+  const grips = { left: 3, right: 5 } as const;
+  const start: Record<'left' | 'right', Pose & { sign: number }> = {} as never;
+  for (const hand of ['left', 'right'] as const) {
+    const node = grips[hand];
+    await setController(hand, world[node]);
+    await waitHand(hand, (x) => x.hover === node, `hover ${node}`);
+    const pose = await controllerPose(hand);
+    // +angle about the axis lifts this side toward +z when (axis × (node − hinge)) · up > 0.
+    const sign = Math.sign(axis.clone().cross(new Vector3(...world[node]).sub(hinge)).dot(up));
+    start[hand] = { ...pose, sign };
+  }
+  await button('left', 'squeeze', 1);
+  await button('right', 'squeeze', 1);
+  await waitHand('left', (x) => x.kind === 'pin' && x.node === grips.left, 'left pin');
+  await waitHand('right', (x) => x.kind === 'pin' && x.node === grips.right, 'right pin');
+  await until((s) => s.xr.creaseGrab !== null, 'the crease grab');
+  for (let k = 1; k <= 18; k++) {
+    const poses: number[] = [];
+    for (const hand of ['left', 'right'] as const) {
+      const s = start[hand];
+      const r = new Quaternion().setFromAxisAngle(axis, (s.sign * 45 * k) / 18 / DEG);
+      const p = s.p.clone().sub(hinge).applyQuaternion(r).add(hinge);
+      const q = r.clone().multiply(s.q);
+      poses.push(p.x, p.y, p.z, q.x, q.y, q.z, q.w);
+    }
+    await page.evaluate((v) => {
+      const d = window.__xrDevice!;
+      for (const [i, hd] of (['left', 'right'] as const).entries()) {
+        const c = d.controllers[hd]!;
+        c.position.set(v[7 * i], v[7 * i + 1], v[7 * i + 2]);
+        c.quaternion.set(v[7 * i + 3], v[7 * i + 4], v[7 * i + 5], v[7 * i + 6]);
+      }
+    }, poses);
+    await frames(3); // the XR frames read the new poses and move the grips' pins
+    await settle(200);
+  }
+  await settle(3000);
+}
+
+async function release(): Promise<void> {
+  await button('left', 'squeeze', 0);
+  await button('right', 'squeeze', 0);
+  await until((s) => s.xr.creaseGrab === null && s.pins === 0, 'both grips released');
+}
+
+test('two controllers turning about the middle crease fold it; its neighbours move only elastically; it is highlighted', async () => {
+  await page.waitForSelector('[data-testid=enter-vr]', { timeout: 30_000 });
+  await page.click('[data-testid=enter-vr]');
+  await until((s) => s.xr.presenting, 'a presenting session', 30_000);
+  const before = await (async () => {
+    await page.evaluate(async (text) => {
+      await window.origami!.load(text);
+      await window.origami!.setFoldPercent(0);
+    }, JSON.stringify(CREASE_STRIP));
+    await settle(500);
+    return angles();
+  })();
+  await gripAndTurn();
+  const s = await stats();
+  expect(s.xr.creaseGrab?.edge).toBe(STRIP_CREASE_EDGES.middle);
+  expect(s.xr.highlightEdge).toBe(STRIP_CREASE_EDGES.middle); // what CreaseHighlight draws
+  const turned = await angles();
+  console.log(`[crease grab] fold angles before ${JSON.stringify(before)}, turned ${JSON.stringify(turned)} (degrees)`);
+  // The grips turned 90° relative to each other about the crease line.
+  expect(turned.middle - before.middle).toBeGreaterThanOrEqual(60);
+  // Nothing loads the flaps beyond x = 1 and x = 3 (no gravity): those creases' equilibrium is their target, flat at
+  // 0 %; 5° covers the float32 solver's settling after the last turn step (the CPU test in tests/unit/xr sees < 2°).
+  expect(Math.abs(turned.left - before.left)).toBeLessThan(5);
+  expect(Math.abs(turned.right - before.right)).toBeLessThan(5);
+  await release();
+  expect((await stats()).xr.highlightEdge).toBeNull();
+  expect(errors).toEqual([]);
+});
+
+test('plastic hand mode (yield 2°): the crease folded by the two hands keeps its angle after release, within 2°', async () => {
+  await page.evaluate(() => window.origami!.setPlasticity({ mode: 'hand', yieldDeg: 2 }));
+  await gripAndTurn();
+  const held = (await angles()).middle;
+  expect(held).toBeGreaterThanOrEqual(60);
+  await release();
+  await settle(6000);
+  const after = (await angles()).middle;
+  console.log(`[crease grab] plastic: held ${held.toFixed(2)}°, after release ${after.toFixed(2)}°`);
+  expect(Math.abs(after - held)).toBeLessThan(2);
+  await page.evaluate(() => window.origami!.setPlasticity({ mode: 'off', yieldDeg: 2 }));
+  expect(errors).toEqual([]);
+});
+
+test('the panel rides on the left controller in wrist mode and stays put in world mode', async () => {
+  await page.evaluate(() => window.origami!.resume());
+  const panel = async () => (await until((x) => x.xr.panel?.slider != null, 'the panel laid out')).xr.panel!;
+  const leftAt: V3 = [-0.3, 1.0, -0.1];
+  await setController('left', leftAt);
+  await frames(3);
+  const world = await panel();
+  expect(world.attach).toBe('world');
+  const move: V3 = [0.1, 0.05, 0];
+  await setController('left', add(leftAt, move));
+  await frames(5);
+  expect(dist((await panel()).buttons.attach, world.buttons.attach)).toBeLessThan(1e-9);
+
+  // The panel's own button, by the right controller's ray: to the wrist.
+  await aimRight(world.buttons.attach, world.slider!.normal);
+  await clickRight();
+  await until((x) => x.xr.panel?.attach === 'wrist', 'the panel on the wrist');
+  await aimRight([0, 2.5, 0.5], [0, 0, 1]); // away from the panel
+  await frames(3);
+  const on = await panel();
+  const grip = add(leftAt, move);
+  expect(dist(on.buttons.attach, grip)).toBeLessThan(0.3); // on the hand, not where it stood
+  await setController('left', add(grip, move));
+  await frames(5);
+  const moved = await panel();
+  // Rigidly attached, a pure translation of the controller moves every control by it.
+  for (const name of Object.keys(on.buttons)) expect(dist(moved.buttons[name], add(on.buttons[name], move))).toBeLessThan(1e-4);
+  expect(errors).toEqual([]);
+});

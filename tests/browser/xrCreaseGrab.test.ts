@@ -104,16 +104,16 @@ async function release(): Promise<void> {
 
 test('two controllers turning about the middle crease fold it; its neighbours move only elastically; it is highlighted', async () => {
   await page.waitForSelector('[data-testid=enter-vr]', { timeout: 30_000 });
-  await page.click('[data-testid=enter-vr]');
+  await page.evaluate(async (text) => {
+    await window.origami!.load(text);
+    await window.origami!.setFoldPercent(0);
+  }, JSON.stringify(CREASE_STRIP));
+  // A DOM click in the page: a Playwright click can stall waiting for its input ack once the session takes over the
+  // frames on a loaded machine (IWER asks for no user activation).
+  await page.evaluate(() => (document.querySelector('[data-testid=enter-vr]') as HTMLButtonElement).click());
   await until((s) => s.xr.presenting, 'a presenting session', 30_000);
-  const before = await (async () => {
-    await page.evaluate(async (text) => {
-      await window.origami!.load(text);
-      await window.origami!.setFoldPercent(0);
-    }, JSON.stringify(CREASE_STRIP));
-    await settle(500);
-    return angles();
-  })();
+  await settle(500);
+  const before = await angles();
   await gripAndTurn();
   const s = await stats();
   expect(s.xr.creaseGrab?.edge).toBe(STRIP_CREASE_EDGES.middle);

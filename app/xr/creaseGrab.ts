@@ -31,10 +31,27 @@ function segmentDistance(model: OrigamiModel, c: number, n: number): number {
   return Math.hypot(px - t * dx, py - t * dy);
 }
 
+/** Whether the path from rest node a to b crosses crease c's hinge segment (ends included), a and b strictly either side. */
+function crosses(model: OrigamiModel, c: number, a: number, b: number): boolean {
+  const sa = sideOfCrease(model, c, a);
+  const sb = sideOfCrease(model, c, b);
+  if (!(Math.abs(sa) > ON_LINE && Math.abs(sb) > ON_LINE && Math.sign(sa) !== Math.sign(sb))) return false;
+  // Where a → b meets the line, as a fraction along the hinge j → k: inside [0, 1] or it passes beside the crease.
+  const t = sa / (sa - sb);
+  const r = model.restPositions;
+  const j = model.creases[4 * c + 1];
+  const k = model.creases[4 * c + 2];
+  const px = r[3 * a] + t * (r[3 * b] - r[3 * a]) - r[3 * j];
+  const py = r[3 * a + 1] + t * (r[3 * b + 1] - r[3 * a + 1]) - r[3 * j + 1];
+  const dx = r[3 * k] - r[3 * j], dy = r[3 * k + 1] - r[3 * j + 1];
+  const u = (px * dx + py * dy) / (dx * dx + dy * dy);
+  return u >= -ON_LINE && u <= 1 + ON_LINE;
+}
+
 /**
- * The M/V crease separating rest nodes a and b — the straight path a → b crosses its hinge segment (ends included)
- * with a and b strictly on opposite sides of its line — whose segment is nearest both (least sum of distances);
- * −1 when none does (same side, or a node on every candidate's line).
+ * The one M/V crease line between rest nodes a and b: the path a → b crosses its hinge segment, a and b strictly
+ * either side (the segment nearest both when pieces of one straight crease qualify). −1 when the path crosses no
+ * M/V crease, or more than one crease line (hands far apart hold the sheet, they do not fold one crease).
  */
 export function separatingCrease(model: OrigamiModel, a: number, b: number): number {
   if (!(a >= 0 && a < model.nodeCount && b >= 0 && b < model.nodeCount)) {
@@ -43,25 +60,18 @@ export function separatingCrease(model: OrigamiModel, a: number, b: number): num
   let best = -1;
   let bestScore = Infinity;
   for (let c = 0; c < model.creaseCount; c++) {
-    if (model.creaseKind[c] !== CREASE_FOLD) continue;
-    const sa = sideOfCrease(model, c, a);
-    const sb = sideOfCrease(model, c, b);
-    if (!(Math.abs(sa) > ON_LINE && Math.abs(sb) > ON_LINE && Math.sign(sa) !== Math.sign(sb))) continue;
-    // Where a → b meets the line, as a fraction along the hinge j → k: inside [0, 1] or it passes beside the crease.
-    const t = sa / (sa - sb);
-    const r = model.restPositions;
-    const j = model.creases[4 * c + 1];
-    const k = model.creases[4 * c + 2];
-    const px = r[3 * a] + t * (r[3 * b] - r[3 * a]) - r[3 * j];
-    const py = r[3 * a + 1] + t * (r[3 * b + 1] - r[3 * a + 1]) - r[3 * j + 1];
-    const dx = r[3 * k] - r[3 * j], dy = r[3 * k + 1] - r[3 * j + 1];
-    const u = (px * dx + py * dy) / (dx * dx + dy * dy);
-    if (u < -ON_LINE || u > 1 + ON_LINE) continue;
+    if (model.creaseKind[c] !== CREASE_FOLD || !crosses(model, c, a, b)) continue;
     const score = segmentDistance(model, c, a) + segmentDistance(model, c, b);
     if (score < bestScore) {
       bestScore = score;
       best = c;
     }
+  }
+  if (best < 0) return -1;
+  for (let c = 0; c < model.creaseCount; c++) {
+    if (c === best || model.creaseKind[c] !== CREASE_FOLD || !crosses(model, c, a, b)) continue;
+    const onBestLine = (n: number) => Math.abs(sideOfCrease(model, best, n)) <= ON_LINE;
+    if (!onBestLine(model.creases[4 * c + 1]) || !onBestLine(model.creases[4 * c + 2])) return -1;
   }
   return best;
 }

@@ -19,13 +19,15 @@ const MIDDLE = creaseOfEdge(STRIP_CREASE_EDGES.middle);
 const SIDES = [creaseOfEdge(STRIP_CREASE_EDGES.left), creaseOfEdge(STRIP_CREASE_EDGES.right)];
 
 describe('separatingCrease', () => {
-  it('finds the crease between two nodes, none for nodes on one side, and names bad nodes', () => {
+  it('finds the one crease between two nodes; none for one side or several creases; names bad nodes', () => {
     expect(MIDDLE).toBeGreaterThanOrEqual(0);
     expect(separatingCrease(model, 3, 5)).toBe(MIDDLE); // (1.5, 0) | x = 2 | (2.5, 0)
     expect(separatingCrease(model, 12, 5)).toBe(MIDDLE); // (1.5, 1) and (2.5, 0): across, diagonally
     expect(separatingCrease(model, 1, 3)).toBe(SIDES[0]); // (0.5, 0) | x = 1 | (1.5, 0)
     expect(separatingCrease(model, 3, 12)).toBe(-1); // one panel, only a facet line between
     expect(separatingCrease(model, 4, 5)).toBe(-1); // node 4 lies on the middle crease: not either side
+    expect(separatingCrease(model, 3, 7)).toBe(-1); // (1.5, 0) to (3.5, 0) crosses x = 2 and x = 3: no single crease
+    expect(separatingCrease(model, 1, 7)).toBe(-1); // three creases between
     expect(() => separatingCrease(model, 3, 99)).toThrow(/nodes must be in 0 … 17, got 3 and 99/);
   });
 });

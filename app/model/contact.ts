@@ -9,12 +9,14 @@ export interface ContactOptions {
   thickness: number;
   /** Barrier stiffness κ as a multiple of EA / (mean beam rest length); default 1. */
   stiffness?: number;
+  /** Skin of the pair list, internal units (see SKIN_THICKNESSES); default SKIN_THICKNESSES × t. */
+  skin?: number;
 }
 
 export interface ContactStats {
   /** Pairs closer than the thickness at the last force evaluation. */
   contacts: number;
-  /** Smallest distance among the listed pairs (Infinity: none listed). */
+  /** Smallest distance among the listed pairs: exact below t, a lower bound at or above it (Infinity: none listed). */
   minGap: number;
   /** Pairs in the current list (within t + skin at its last build). */
   candidates: number;
@@ -27,13 +29,30 @@ export const REST_NEIGHBOUR_THICKNESSES = 1.5;
 /** A step may close at most this share of a pair's gap (conservative advancement). */
 const CLOSE_SHARE = 0.9;
 /**
- * The pair list's skin: pairs within t + skin are listed, and nodes may move skin/2 between builds. At least t, and at
- * least half the mean bar length: a thin sheet of coarse triangles then rebuilds rarely while it folds.
+ * The pair list's skin, in thicknesses: pairs within t + skin are listed, and nodes may move skin/2 between builds.
+ * With t + skin = 1.5 t (the rest-neighbour distance) a flat, unstrained region lists no pair of its own at all.
  */
-const SKIN_THICKNESSES = 1;
-const SKIN_BARS = 0.5;
+export const SKIN_THICKNESSES = 0.5;
 /** Grid cell size, in mean bar lengths (at least t + skin): a triangle or bar then spans about two cells a side. */
 const CELL_BARS = 1;
+/** Default thickness, in mean bar lengths, capped at DEFAULT_THICKNESS_SHEET of the sheet: docs/CONTACT.md. */
+export const DEFAULT_THICKNESS_BARS = 0.25;
+export const DEFAULT_THICKNESS_SHEET = 0.005;
+
+/** Mean beam rest length of a model (1 with no beams). */
+function meanBar(model: OrigamiModel): number {
+  let sum = 0;
+  for (let b = 0; b < model.beamCount; b++) sum += model.beamRestLength[b];
+  return model.beamCount > 0 ? sum / model.beamCount : 1;
+}
+
+/**
+ * The default paper thickness for a model, internal units: a quarter of the mean bar, at most 0.5 % of the sheet.
+ * Thicker than a quarter bar, a fine mesh lists every in-plane neighbour of each node as a candidate.
+ */
+export function defaultThickness(model: OrigamiModel): number {
+  return Math.min(DEFAULT_THICKNESS_SHEET, DEFAULT_THICKNESS_BARS * meanBar(model));
+}
 
 /**
  * Barrier b(d) = −κ (d − t)² ln(d / t) for 0 < d < t, 0 beyond (C² at t, unbounded as d → 0, as in IPC).
@@ -55,28 +74,34 @@ export class ContactTerm {
   private readonly skin: number;
   private readonly model: OrigamiModel;
   private readonly n: number;
-  // Pair lists: node–triangle (p, face) and edge–edge (beam, beam), with the gap of the last evaluation.
+  // Pair lists: node–triangle (p, face) and edge–edge (beam, beam), with the exact distance at the build and a
+  // lower bound on the gap at the last evaluation (exact where it was below t).
   private pt: Int32Array<ArrayBuffer> = new Int32Array(1024);
+  private ptBuilt = new Float64Array(512);
   private ptGap = new Float64Array(512);
   private nPt = 0;
   private ee: Int32Array<ArrayBuffer> = new Int32Array(1024);
+  private eeBuilt = new Float64Array(512);
   private eeGap = new Float64Array(512);
   private nEe = 0;
-  // Broad phase: positions at the last build, per-node cell, hashed buckets (counting sort), reused.
+  // Broad phase: positions at the last build and each node's distance from them, per-node cell, hashed buckets.
   private readonly xBuild: Float64Array;
+  private readonly moved: Float64Array;
+  private readonly stepLen: Float64Array;
   private readonly cell: Int32Array;
   private readonly bucketStart: Int32Array;
   private readonly bucketItems: Int32Array;
-  private readonly edgeCell: Int32Array;
+  // Edges sit in every cell their box overlaps: cell ranges per edge, and (edge, cell) entries sorted by bucket.
+  private readonly edgeRange: Int32Array;
   private readonly edgeBucketStart: Int32Array;
-  private readonly edgeBucketItems: Int32Array;
+  private edgeEntry: Int32Array<ArrayBuffer> = new Int32Array(0);
+  private edgeEntryCell: Int32Array<ArrayBuffer> = new Int32Array(0);
   private readonly tableSize: number;
   private h = 1;
   private needBuild = true;
   private readonly scale: Float64Array;
   private readonly w = new Float64Array(3);
   private readonly rep = new Float64Array(1);
-  private readonly halfMaxEdge: number;
   private readonly box = new Int32Array(6);
   private readonly bounds = new Float64Array(6);
   private readonly fillCursor: Int32Array;
@@ -91,37 +116,46 @@ export class ContactTerm {
     this.model = model;
     this.n = model.nodeCount;
     this.thickness = opts.thickness;
-    let sum = 0, maxLen = 0;
-    for (let b = 0; b < model.beamCount; b++) {
-      sum += model.beamRestLength[b];
-      maxLen = Math.max(maxLen, model.beamRestLength[b]);
-    }
-    const mean = model.beamCount > 0 ? sum / model.beamCount : 1;
-    this.skin = Math.max(SKIN_THICKNESSES * opts.thickness, SKIN_BARS * mean);
+    const mean = meanBar(model);
+    const skin = opts.skin ?? SKIN_THICKNESSES * opts.thickness;
+    if (!(skin > 0) || !Number.isFinite(skin)) throw new Error(`contact skin must be a positive number, got ${String(skin)}`);
+    this.skin = skin;
     this.kappa = (stiffness * EA) / mean;
-    this.halfMaxEdge = maxLen / 2;
     this.h = Math.max(this.thickness + this.skin, CELL_BARS * mean);
     this.tableSize = Math.max(16, 2 * Math.max(this.n, model.beamCount));
     this.xBuild = new Float64Array(3 * this.n);
+    this.moved = new Float64Array(this.n);
+    this.stepLen = new Float64Array(this.n);
     this.cell = new Int32Array(3 * this.n);
     this.bucketStart = new Int32Array(this.tableSize + 1);
     this.bucketItems = new Int32Array(this.n);
-    this.edgeCell = new Int32Array(3 * model.beamCount);
+    this.edgeRange = new Int32Array(6 * model.beamCount);
     this.edgeBucketStart = new Int32Array(this.tableSize + 1);
-    this.edgeBucketItems = new Int32Array(model.beamCount);
     this.scale = new Float64Array(this.n);
     this.fillCursor = new Int32Array(this.tableSize);
   }
 
-  /** Barrier energy at x, its forces added into f (the exact negative gradient). Rebuilds the pair list if due. */
+  /**
+   * Barrier energy at x, its forces added into f (the exact negative gradient). Rebuilds the pair list if due, or if
+   * a node has left the skin since the last build (x set from outside). A pair whose distance at the build, less
+   * how far its nodes have moved since, is still at least t contributes nothing and skips the closest-point test.
+   */
   addForces(x: Float64Array, f: Float64Array): number {
+    if (!this.needBuild && this.updateMoved(x) > this.skin / 2) this.needBuild = true;
     if (this.needBuild) this.build(x);
     const { faces, beams } = this.model;
+    const moved = this.moved;
     const t = this.thickness, kappa = this.kappa, w = this.w, rep = this.rep;
     let energy = 0, contacts = 0, minGap = Infinity;
     for (let k = 0; k < this.nPt; k++) {
       const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
+      const bound = this.ptBuilt[k] - moved[p] - Math.max(moved[a], moved[b], moved[c]);
+      if (bound >= t) {
+        this.ptGap[k] = bound;
+        if (bound < minGap) minGap = bound;
+        continue;
+      }
       const d = Math.sqrt(pointTriangle(x, p, a, b, c, w));
       this.ptGap[k] = d;
       if (d < minGap) minGap = d;
@@ -142,6 +176,12 @@ export class ContactTerm {
     for (let k = 0; k < this.nEe; k++) {
       const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
+      const bound = this.eeBuilt[k] - Math.max(moved[p0], moved[p1]) - Math.max(moved[q0], moved[q1]);
+      if (bound >= t) {
+        this.eeGap[k] = bound;
+        if (bound < minGap) minGap = bound;
+        continue;
+      }
       const d = Math.sqrt(segmentSegment(x, p0, p1, q0, q1, w));
       this.eeGap[k] = d;
       if (d < minGap) minGap = d;
@@ -172,31 +212,29 @@ export class ContactTerm {
    */
   limit(x: Float64Array, delta: Float64Array): Float64Array {
     const { faces, beams } = this.model;
-    const alpha = this.scale;
+    const alpha = this.scale, len = this.stepLen, moved = this.moved;
     alpha.fill(1);
+    for (let i = 0; i < this.n; i++) len[i] = stepLength(delta, i);
     for (let k = 0; k < this.nPt; k++) {
       const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-      const reach = stepLength(delta, p) + Math.max(stepLength(delta, a), stepLength(delta, b), stepLength(delta, c));
+      const reach = len[p] + Math.max(len[a], len[b], len[c]);
       const room = CLOSE_SHARE * this.ptGap[k];
       if (reach > room) this.capAll(room / reach, p, a, b, c);
     }
     for (let k = 0; k < this.nEe; k++) {
       const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      const reach = Math.max(stepLength(delta, p0), stepLength(delta, p1)) + Math.max(stepLength(delta, q0), stepLength(delta, q1));
+      const reach = Math.max(len[p0], len[p1]) + Math.max(len[q0], len[q1]);
       const room = CLOSE_SHARE * this.eeGap[k];
       if (reach > room) this.capAll(room / reach, p0, p1, q0, q1);
     }
     const half = this.skin / 2;
     for (let i = 0; i < this.n; i++) {
-      const o = 3 * i;
-      const ex = x[o] - this.xBuild[o], ey = x[o + 1] - this.xBuild[o + 1], ez = x[o + 2] - this.xBuild[o + 2];
-      const moved = Math.sqrt(ex * ex + ey * ey + ez * ez);
-      const len = stepLength(delta, i);
-      if (moved + alpha[i] * len > half) alpha[i] = Math.min(alpha[i], Math.max(0, half - moved) / len);
+      const l = len[i], m = moved[i];
+      if (m + alpha[i] * l > half) alpha[i] = Math.min(alpha[i], Math.max(0, half - m) / l);
       // Due for a rebuild once a node has used half its room: the next evaluation starts with a fresh list.
-      if (moved + alpha[i] * len > half / 2) this.needBuild = true;
+      if (m + alpha[i] * l > half / 2) this.needBuild = true;
     }
     return alpha;
   }
@@ -214,6 +252,20 @@ export class ContactTerm {
     this.needBuild = true;
   }
 
+  /** Each node's distance from its position at the last build, into this.moved; returns the largest. */
+  private updateMoved(x: Float64Array): number {
+    const xb = this.xBuild, moved = this.moved;
+    let most = 0;
+    for (let i = 0; i < this.n; i++) {
+      const o = 3 * i;
+      const ex = x[o] - xb[o], ey = x[o + 1] - xb[o + 1], ez = x[o + 2] - xb[o + 2];
+      const m = Math.sqrt(ex * ex + ey * ey + ez * ez);
+      moved[i] = m;
+      if (m > most) most = m;
+    }
+    return most;
+  }
+
   private cellOf(v: number): number {
     return Math.floor(v / this.h);
   }
@@ -225,11 +277,17 @@ export class ContactTerm {
   /** Pair list from scratch: node–triangle and edge–edge pairs within t + skin, neighbours excluded. */
   private build(x: Float64Array): void {
     const m = this.model;
-    const { faces, beams } = m;
+    const { faces } = m;
     const r = this.thickness + this.skin;
     this.xBuild.set(x);
-    for (let i = 0; i < this.n; i++) this.setCell(this.cell, i, x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-    this.sortIntoBuckets(this.n, this.cell, this.bucketStart, this.bucketItems);
+    this.moved.fill(0);
+    for (let i = 0; i < this.n; i++) {
+      const o = 3 * i;
+      this.cell[o] = this.cellOf(x[o]);
+      this.cell[o + 1] = this.cellOf(x[o + 1]);
+      this.cell[o + 2] = this.cellOf(x[o + 2]);
+    }
+    this.sortNodesIntoBuckets();
     this.nPt = 0;
     for (let tri = 0; tri < m.faceCount; tri++) {
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
@@ -240,16 +298,12 @@ export class ContactTerm {
         for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.nodesNearTriangle(x, tri, cx, cy, cz, r);
       }
     }
-    const ne = m.beamCount;
-    for (let e = 0; e < ne; e++) {
-      const p = 3 * beams[2 * e], q = 3 * beams[2 * e + 1];
-      this.setCell(this.edgeCell, e, 0.5 * (x[p] + x[q]), 0.5 * (x[p + 1] + x[q + 1]), 0.5 * (x[p + 2] + x[q + 2]));
-    }
-    this.sortIntoBuckets(ne, this.edgeCell, this.edgeBucketStart, this.edgeBucketItems);
+    this.sortEdgesIntoCells(x);
     this.nEe = 0;
-    for (let e1 = 0; e1 < ne; e1++) {
+    const { beams } = m;
+    for (let e1 = 0; e1 < m.beamCount; e1++) {
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
-      this.boxOf(x, p0, p1, p1, r + this.halfMaxEdge);
+      this.boxOf(x, p0, p1, p1, r);
       this.boundsOf(x, p0, p1, p1, r);
       const box = this.box;
       for (let cx = box[0]; cx <= box[3]; cx++) {
@@ -275,52 +329,98 @@ export class ContactTerm {
       const lo = this.bounds;
       const px = x[3 * p], py = x[3 * p + 1], pz = x[3 * p + 2];
       if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) continue;
-      if (pointTriangle(x, p, a, b, c, this.w) > r * r) continue;
+      const d2 = pointTriangle(x, p, a, b, c, this.w);
+      if (d2 > r * r) continue;
       if (pointTriangle(rest, p, a, b, c, this.w) < exclude * exclude) continue;
-      this.pushPt(p, tri);
+      this.pushPt(p, tri, Math.sqrt(d2));
     }
   }
 
-  /** Lists the beams with their midpoint in cell (cx, cy, cz), after e1, within r of it, sharing no node. */
+  /**
+   * Lists the beams after e1 in cell (cx, cy, cz) within r of it, sharing no node. Each beam sits in every cell its
+   * box overlaps, so a pair is taken only in the first cell its two cell ranges share (e1's grown by r).
+   */
   private edgesNearEdge(x: Float64Array, e1: number, cx: number, cy: number, cz: number, r: number): void {
     const { beams, restPositions: rest } = this.model;
     const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
     const exclude = REST_NEIGHBOUR_THICKNESSES * this.thickness;
+    const box = this.box, range = this.edgeRange, cells = this.edgeEntryCell;
     const bucket = this.hash(cx, cy, cz);
     for (let k = this.edgeBucketStart[bucket]; k < this.edgeBucketStart[bucket + 1]; k++) {
-      const e2 = this.edgeBucketItems[k];
+      const e2 = this.edgeEntry[k];
       if (e2 <= e1) continue;
-      if (this.edgeCell[3 * e2] !== cx || this.edgeCell[3 * e2 + 1] !== cy || this.edgeCell[3 * e2 + 2] !== cz) continue;
+      if (cells[3 * k] !== cx || cells[3 * k + 1] !== cy || cells[3 * k + 2] !== cz) continue;
+      const o = 6 * e2;
+      if (cx !== Math.max(box[0], range[o]) || cy !== Math.max(box[1], range[o + 1]) || cz !== Math.max(box[2], range[o + 2])) continue;
       const q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
       if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) continue;
       // Boxes first: the other edge's box must meet this one's grown by r.
       const lo = this.bounds;
       let apart = false;
-      for (let k = 0; k < 3 && !apart; k++) {
-        const u = x[3 * q0 + k], v = x[3 * q1 + k];
-        apart = Math.max(u, v) < lo[k] || Math.min(u, v) > lo[3 + k];
+      for (let ax = 0; ax < 3 && !apart; ax++) {
+        const u = x[3 * q0 + ax], v = x[3 * q1 + ax];
+        apart = Math.max(u, v) < lo[ax] || Math.min(u, v) > lo[3 + ax];
       }
       if (apart) continue;
-      if (segmentSegment(x, p0, p1, q0, q1, this.w) > r * r) continue;
+      const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
+      if (d2 > r * r) continue;
       if (segmentSegment(rest, p0, p1, q0, q1, this.w) < exclude * exclude) continue;
-      this.pushEe(e1, e2);
+      this.pushEe(e1, e2, Math.sqrt(d2));
     }
   }
 
-  private setCell(cell: Int32Array, i: number, px: number, py: number, pz: number): void {
-    cell[3 * i] = this.cellOf(px);
-    cell[3 * i + 1] = this.cellOf(py);
-    cell[3 * i + 2] = this.cellOf(pz);
+  /** Counting sort of the nodes into hashed buckets by their cells. */
+  private sortNodesIntoBuckets(): void {
+    const start = this.bucketStart, cell = this.cell, fill = this.fillCursor;
+    start.fill(0);
+    for (let i = 0; i < this.n; i++) start[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2]) + 1]++;
+    for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
+    fill.set(start.subarray(0, this.tableSize));
+    for (let i = 0; i < this.n; i++) this.bucketItems[fill[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2])]++] = i;
   }
 
-  /** Counting sort of `count` items into hashed buckets by their cells. */
-  private sortIntoBuckets(count: number, cell: Int32Array, start: Int32Array, items: Int32Array): void {
+  /** Each beam into every cell its box overlaps, as (beam, cell) entries counting-sorted by bucket. */
+  private sortEdgesIntoCells(x: Float64Array): void {
+    const { beams, beamCount } = this.model;
+    const start = this.edgeBucketStart, range = this.edgeRange, fill = this.fillCursor;
     start.fill(0);
-    for (let i = 0; i < count; i++) start[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2]) + 1]++;
+    let total = 0;
+    for (let e = 0; e < beamCount; e++) {
+      this.boxOf(x, beams[2 * e], beams[2 * e + 1], beams[2 * e + 1], 0);
+      range.set(this.box, 6 * e);
+      total += this.forEachCell(e, false);
+    }
+    if (total > this.edgeEntry.length) {
+      this.edgeEntry = new Int32Array(2 * total);
+      this.edgeEntryCell = new Int32Array(6 * total);
+    }
     for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
-    const fill = this.fillCursor;
     fill.set(start.subarray(0, this.tableSize));
-    for (let i = 0; i < count; i++) items[fill[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2])]++] = i;
+    for (let e = 0; e < beamCount; e++) this.forEachCell(e, true);
+  }
+
+  /** Visits the cells of beam e's range: counts them into their buckets, or (place) writes its entries. */
+  private forEachCell(e: number, place: boolean): number {
+    const r = this.edgeRange, o = 6 * e;
+    let count = 0;
+    for (let cx = r[o]; cx <= r[o + 3]; cx++) {
+      for (let cy = r[o + 1]; cy <= r[o + 4]; cy++) {
+        for (let cz = r[o + 2]; cz <= r[o + 5]; cz++) {
+          const b = this.hash(cx, cy, cz);
+          count++;
+          if (!place) {
+            this.edgeBucketStart[b + 1]++;
+            continue;
+          }
+          const k = this.fillCursor[b]++;
+          this.edgeEntry[k] = e;
+          this.edgeEntryCell[3 * k] = cx;
+          this.edgeEntryCell[3 * k + 1] = cy;
+          this.edgeEntryCell[3 * k + 2] = cz;
+        }
+      }
+    }
+    return count;
   }
 
   /** The box around nodes a, b, c grown by `pad`, into this.bounds (lo xyz, hi xyz). */
@@ -341,24 +441,36 @@ export class ContactTerm {
     }
   }
 
-  private pushPt(p: number, tri: number): void {
+  private pushPt(p: number, tri: number, d: number): void {
     if (2 * this.nPt + 2 > this.pt.length) {
       this.pt = grow(this.pt);
+      this.ptBuilt = growF(this.ptBuilt);
       this.ptGap = new Float64Array(this.pt.length / 2);
     }
     this.pt[2 * this.nPt] = p;
     this.pt[2 * this.nPt + 1] = tri;
+    this.ptBuilt[this.nPt] = d;
     this.nPt++;
   }
 
-  private pushEe(e1: number, e2: number): void {
+  private pushEe(e1: number, e2: number, d: number): void {
     if (2 * this.nEe + 2 > this.ee.length) {
       this.ee = grow(this.ee);
+      this.eeBuilt = growF(this.eeBuilt);
       this.eeGap = new Float64Array(this.ee.length / 2);
     }
     this.ee[2 * this.nEe] = e1;
     this.ee[2 * this.nEe + 1] = e2;
+    this.eeBuilt[this.nEe] = d;
     this.nEe++;
+  }
+
+  /** The listed pairs as sorted keys ('p:tri' and 'e1:e2'), for tests against a brute-force list. */
+  listedPairs(): { pt: string[]; ee: string[] } {
+    const pt: string[] = [], ee: string[] = [];
+    for (let k = 0; k < this.nPt; k++) pt.push(`${this.pt[2 * k]}:${this.pt[2 * k + 1]}`);
+    for (let k = 0; k < this.nEe; k++) ee.push(`${this.ee[2 * k]}:${this.ee[2 * k + 1]}`);
+    return { pt: pt.sort(), ee: ee.sort() };
   }
 }
 
@@ -369,6 +481,12 @@ function stepLength(delta: Float64Array, i: number): number {
 
 function grow(a: Int32Array): Int32Array<ArrayBuffer> {
   const b = new Int32Array(2 * a.length);
+  b.set(a);
+  return b;
+}
+
+function growF(a: Float64Array): Float64Array<ArrayBuffer> {
+  const b = new Float64Array(2 * a.length);
   b.set(a);
   return b;
 }

@@ -1,0 +1,101 @@
+// The contact broad phase (app/model/contact.ts) against a brute-force oracle: every node–triangle and edge–edge pair
+// within reach (t + skin) that shares no node and was not a rest neighbour is listed, and nothing else, on a randomly
+// crumpled sheet folded onto itself and on bases folded through themselves.
+import { readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { importPattern } from '../../../app/fold/import.ts';
+import { compileModel } from '../../../app/model/compile.ts';
+import { ContactTerm, REST_NEIGHBOUR_THICKNESSES } from '../../../app/model/contact.ts';
+import { pointTriangle, segmentSegment } from '../../../app/model/contactGeometry.ts';
+import { CpuSolver } from '../../../app/model/cpuSolver.ts';
+import { DEFAULT_PARAMS, type OrigamiModel } from '../../../app/model/types.ts';
+import { APP_DEFAULT_PARAMS } from '../../../app/store.ts';
+import { fromTriangles } from './patterns.ts';
+import { rng } from './rng.ts';
+
+const LIBRARY = join(dirname(fileURLToPath(import.meta.url)), '../../../patterns/library');
+
+/** All pairs within `reach` at x, by testing every node against every triangle and every beam against every beam. */
+function bruteForce(model: OrigamiModel, x: Float64Array, t: number, reach: number): { pt: string[]; ee: string[] } {
+  const w = new Float64Array(3);
+  const { faces, beams, restPositions: rest } = model;
+  const near = (d2: number) => d2 <= reach * reach;
+  const restNeighbour = (d2: number) => d2 < (REST_NEIGHBOUR_THICKNESSES * t) ** 2;
+  const pt: string[] = [], ee: string[] = [];
+  for (let tri = 0; tri < model.faceCount; tri++) {
+    const [a, b, c] = [faces[3 * tri], faces[3 * tri + 1], faces[3 * tri + 2]];
+    for (let p = 0; p < model.nodeCount; p++) {
+      if (p === a || p === b || p === c) continue;
+      if (near(pointTriangle(x, p, a, b, c, w)) && !restNeighbour(pointTriangle(rest, p, a, b, c, w))) pt.push(`${p}:${tri}`);
+    }
+  }
+  for (let e1 = 0; e1 < model.beamCount; e1++) {
+    for (let e2 = e1 + 1; e2 < model.beamCount; e2++) {
+      const [p0, p1, q0, q1] = [beams[2 * e1], beams[2 * e1 + 1], beams[2 * e2], beams[2 * e2 + 1]];
+      if (p0 === q0 || p0 === q1 || p1 === q0 || p1 === q1) continue;
+      if (near(segmentSegment(x, p0, p1, q0, q1, w)) && !restNeighbour(segmentSegment(rest, p0, p1, q0, q1, w))) ee.push(`${e1}:${e2}`);
+    }
+  }
+  return { pt: pt.sort(), ee: ee.sort() };
+}
+
+/** The term's list at x (built by its first evaluation). */
+function listed(model: OrigamiModel, x: Float64Array, t: number, skin: number) {
+  const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t, skin });
+  term.addForces(x, new Float64Array(x.length));
+  return term.listedPairs();
+}
+
+/** An n × n grid on [0,1]², one diagonal per cell, no creases. */
+function grid(n: number): OrigamiModel {
+  const coords: number[][] = [];
+  for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) coords.push([i / n, j / n]);
+  const id = (i: number, j: number) => j * (n + 1) + i;
+  const faces: number[][] = [];
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) faces.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)], [id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+  return compileModel(fromTriangles(coords, faces));
+}
+
+describe('broad phase against brute force', () => {
+  it('a crumpled sheet folded onto itself: the same pairs, and many of them', () => {
+    const model = grid(12);
+    const r = rng(7);
+    const t = 0.02;
+    for (const skin of [0.5 * t, 2 * t]) {
+      // The upper half folded down onto the lower one a little above it, everything jittered by about t.
+      const x = Float64Array.from(model.restPositions);
+      for (let i = 0; i < model.nodeCount; i++) {
+        const y = x[3 * i + 1];
+        if (y > 0) {
+          x[3 * i + 1] = -y;
+          x[3 * i + 2] = 1.5 * t;
+        }
+        for (let k = 0; k < 3; k++) x[3 * i + k] += 2 * t * (r() - 0.5);
+      }
+      const want = bruteForce(model, x, t, t + skin);
+      expect(want.pt.length).toBeGreaterThan(100);
+      expect(want.ee.length).toBeGreaterThan(100);
+      expect(listed(model, x, t, skin)).toEqual(want);
+    }
+  });
+
+  for (const id of ['bird-base', 'frog-base']) {
+    it(`${id} folded to 100 % without contact (layers through each other): the same pairs`, () => {
+      const model = compileModel(importPattern(readFileSync(join(LIBRARY, `${id}.fold`), 'utf8'), { format: 'fold' }).fold);
+      const s = new CpuSolver();
+      s.load(model);
+      s.setParams({ ...APP_DEFAULT_PARAMS });
+      s.setFoldPercent(100);
+      s.step(3000);
+      const x = Float64Array.from(s.positions);
+      const t = 0.005;
+      for (const skin of [0.5 * t, 4 * t]) {
+        const want = bruteForce(model, x, t, t + skin);
+        expect(want.pt.length + want.ee.length).toBeGreaterThan(20);
+        expect(listed(model, x, t, skin)).toEqual(want);
+      }
+    });
+  }
+});

@@ -11,7 +11,7 @@ import { solveStatic } from '../model/staticSolver.ts';
 import { beamStrain, creaseAngles, edgeFoldAnglesDeg, foldAngleErrors, maxMean, residual } from '../model/metrics.ts';
 import { PARAM_SPECS, paramProblem, rangeText } from '../model/paramSpec.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../model/types.ts';
-import type { ContactOptions } from '../model/contact.ts';
+import { defaultThickness, type ContactOptions } from '../model/contact.ts';
 import { intersectingPairs } from '../model/selfIntersection.ts';
 import { processIo, type CliIo } from './args.ts';
 import { cliTriangulation } from './convert.ts';
@@ -35,6 +35,7 @@ const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,
 ${PARAM_SPECS.map((p) => `  --${p.flag.padEnd(18)} ${p.label}: ${rangeText(p)}, default ${p.default}`).join('\n')}
   --contact            self-contact: the paper never passes through itself (explicit solver only)
   --thickness T        paper thickness for --contact, as a fraction of the pattern's largest side
+                       (default: a quarter of the mean bar, at most 0.005)
                        (default 0.005)
   --triangulation R    conditioned (default) or original (Origami Simulator's rule): see convert --help
   --debug              print the stack of an internal error
@@ -67,9 +68,6 @@ const SPEC = {
   debug: 'boolean',
   help: 'boolean',
 } as const;
-
-/** Paper thickness for --contact without --thickness: 0.5 % of the sheet's largest side. */
-const DEFAULT_THICKNESS = 0.005;
 
 /** Residual is checked every this many explicit steps (a residual costs about two steps). */
 const CHECK_EVERY = 100;
@@ -108,8 +106,9 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
 
   // Both outputs are checked before the (maybe long) run and before either is written.
   if (flags.thickness !== undefined && !flags.contact) fail('--thickness needs --contact');
-  const thickness = flags.thickness ?? DEFAULT_THICKNESS;
-  if (!(thickness > 0 && thickness < 1)) fail(`--thickness must be a fraction of the sheet between 0 and 1, got ${thickness}`);
+  if (flags.thickness !== undefined && !(flags.thickness > 0 && flags.thickness < 1)) {
+    fail(`--thickness must be a fraction of the sheet between 0 and 1, got ${flags.thickness}`);
+  }
   if (flags.contact && solverName === 'static') fail('--contact works with --solver explicit (the Newton solver has no contact term)');
   const triangulation = cliTriangulation(flags.triangulation);
   await checkOutputs(io, [['--out', flags.out], ['--report', flags.report]]);
@@ -124,6 +123,8 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
     throw e;
   }
 
+  // Without --thickness: the mesh's default (a quarter of the mean bar, at most 0.5 % of the sheet).
+  const thickness = flags.thickness ?? defaultThickness(model);
   const contact = flags.contact ? { thickness } : null;
   const solver = solverName === 'static' ? staticFolder(model, params, tol, flags.steps) : explicitFolder(model, params, tol, flags.steps, maxSteps, contact);
   const rows: FrameRow[] = [];

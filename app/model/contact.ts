@@ -30,9 +30,9 @@ export const REST_NEIGHBOUR_THICKNESSES = 1.5;
 const CLOSE_SHARE = 0.9;
 /**
  * The pair list's skin, in thicknesses: pairs within t + skin are listed, and nodes may move skin/2 between builds.
- * With t + skin = 1.5 t (the rest-neighbour distance) a flat, unstrained region lists no pair of its own at all.
+ * Tied to t, not to the bars: a flat region then lists only its pairs between 1.5 t and 2 t apart at rest.
  */
-export const SKIN_THICKNESSES = 0.5;
+export const SKIN_THICKNESSES = 1;
 /** Grid cell size, in mean bar lengths (at least t + skin): a triangle or bar then spans about two cells a side. */
 const CELL_BARS = 1;
 /** Default thickness, in mean bar lengths, capped at DEFAULT_THICKNESS_SHEET of the sheet: docs/CONTACT.md. */
@@ -346,9 +346,10 @@ export class ContactTerm {
     const exclude = REST_NEIGHBOUR_THICKNESSES * this.thickness;
     const box = this.box, range = this.edgeRange, cells = this.edgeEntryCell;
     const bucket = this.hash(cx, cy, cz);
-    for (let k = this.edgeBucketStart[bucket]; k < this.edgeBucketStart[bucket + 1]; k++) {
+    // A bucket's entries are in beam order (a stable counting sort): walk down from the top to e1.
+    for (let k = this.edgeBucketStart[bucket + 1] - 1; k >= this.edgeBucketStart[bucket]; k--) {
       const e2 = this.edgeEntry[k];
-      if (e2 <= e1) continue;
+      if (e2 <= e1) break;
       if (cells[3 * k] !== cx || cells[3 * k + 1] !== cy || cells[3 * k + 2] !== cz) continue;
       const o = 6 * e2;
       if (cx !== Math.max(box[0], range[o]) || cy !== Math.max(box[1], range[o + 1]) || cz !== Math.max(box[2], range[o + 2])) continue;

@@ -99,3 +99,53 @@ describe('broad phase against brute force', () => {
     });
   }
 });
+
+describe('between builds', () => {
+  const model = grid(12);
+  const t = 0.02;
+  /** The sheet folded onto itself 0.8 t above, so that pairs are in contact, jittered by `jitter`. */
+  const folded = (seed: number, jitter: number) => {
+    const r = rng(seed);
+    const x = Float64Array.from(model.restPositions);
+    for (let i = 0; i < model.nodeCount; i++) {
+      if (x[3 * i + 1] > 0) {
+        x[3 * i + 1] = -x[3 * i + 1];
+        x[3 * i + 2] = 0.8 * t;
+      }
+      for (let k = 0; k < 3; k++) x[3 * i + k] += jitter * (r() - 0.5);
+    }
+    return x;
+  };
+
+  it('forces and energy equal those of a list built afresh, while nodes move within the skin', () => {
+    const x0 = folded(3, 0.2 * t);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    const r = rng(11);
+    for (let trial = 0; trial < 5; trial++) {
+      // Each node moves at most 0.2 t (≤ skin/2 with skin = t): the old list is kept.
+      const x = Float64Array.from(x0, (v) => v + 0.2 * t * (r() - 0.5));
+      const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
+      const e = term.addForces(x, f);
+      const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+      const eFresh = fresh.addForces(x, fFresh);
+      expect(term.stats.rebuilds).toBe(1);
+      expect(term.stats.contacts).toBe(fresh.stats.contacts);
+      expect(fresh.stats.contacts).toBeGreaterThan(10);
+      expect(e).toBeCloseTo(eFresh, 9);
+      const scale = Math.max(...fFresh.map(Math.abs));
+      for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
+    }
+  });
+
+  it('rebuilds when a node is set beyond skin/2 from outside, and lists nothing on a flat sheet', () => {
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    const rest = Float64Array.from(model.restPositions);
+    term.addForces(rest, new Float64Array(rest.length));
+    expect(term.stats.candidates).toBe(0);
+    const x = folded(5, 0);
+    term.addForces(x, new Float64Array(x.length));
+    expect(term.stats.rebuilds).toBe(2);
+    expect(term.stats.candidates).toBeGreaterThan(0);
+  });
+});

@@ -123,13 +123,14 @@ L.push('their CPU counterparts.', '');
 L.push('## Default thickness', '');
 L.push('`defaultThickness(model)` in app/model/contact.ts: a quarter of the mean bar length, at most 0.5 % of the');
 L.push("sheet's largest side. The pair list holds pairs within t + skin (skin = t) that were at least 1.5 t apart at");
-L.push('rest, so its length grows with (t / bar)² per node on a flat or gently folded sheet: at 0.005 a 50 × 50 Miura');
-L.push('(mean bar 0.01) listed 750k pairs, most of them in-plane neighbours that can never touch. A quarter bar keeps the');
+L.push('rest, so on a flat or gently folded sheet its length per node grows with ((t + skin) / bar)². With t = 0.005 and');
+L.push('the former skin of half a bar, a 50 × 50 Miura (mean bar 0.01) listed 780k pairs for 326 in contact. A quarter bar keeps the');
 L.push('barrier well inside a panel (a node meets the paper, not its neighbours), and coarse patterns (the bases, the');
 L.push('crane, the box pleat: mean bar ≥ 0.02) keep the 0.5 % of the sheet they had. A thickness set in the panel,');
 L.push('the API or `simulate --thickness` is used as given.', '');
 L.push('## Cost per step', '');
-L.push('Each solver was folded to 50 % first. Timings are the best of 3 interleaved rounds in one run, so use the ratio.', '');
+L.push('Each solver was folded to 50 % first. Timings are the best of 3 interleaved rounds in one run, so use the ratio.');
+L.push('The same bench on the broad phase before this one: [BENCHMARKS.md](BENCHMARKS.md) §Self-contact.', '');
 L.push('| pattern | nodes | thickness | ms/step, contact off | ms/step, on | on / off | pairs in contact | listed pairs | list rebuilds in the timed steps | load |');
 L.push('|---|---|---|---|---|---|---|---|---|---|');
 for (const r of costRows) {

@@ -2,7 +2,9 @@
 // dropped as collinear, then, by the default rule ('conditioned'), Lawson-flip the new diagonals toward the largest
 // minimum angle. Only diagonals inside the face ever flip, and only when the quad around them is strictly convex,
 // so the result stays a triangulation of the same polygon. The 'original' rule is Origami Simulator's: a quad is
-// split along its shorter diagonal, any other polygon is earcut's triangulation as it comes (no flips).
+// split along its shorter diagonal, any other polygon is earcut's triangulation as it comes (no flips). Both rules
+// start a quad from that split, so where both splits are equally well conditioned (a square, a rectangle) the
+// default agrees with the original too.
 
 import earcut from 'earcut';
 import { orient2d, pointSegmentDist2, triangleMinAngle } from './geometry2d.ts';
@@ -44,7 +46,8 @@ export function triangulateFace(
   let tris: number[];
   const ear = pullApart(rings, global, flat);
   if (rings.length === 1 && n === 3) tris = [0, 1, 2];
-  else if (rule === 'original' && rings.length === 1 && n === 4 && ear === flat) tris = shorterDiagonal(flat);
+  // A quad starts from the original's split; 'conditioned' then flips it only where that is strictly better.
+  else if (rings.length === 1 && n === 4 && ear === flat) tris = shorterDiagonal(flat);
   else tris = earcut(ear, holeStarts.length ? holeStarts : undefined, 2);
   // Orient CCW.
   for (let t = 0; t < tris.length; t += 3) {

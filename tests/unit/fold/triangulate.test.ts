@@ -113,8 +113,9 @@ describe('triangulateFace', () => {
 });
 
 describe('triangulation rules', () => {
-  // A convex quad whose shorter diagonal (1–3, √10) makes the smaller smallest angle: the rules split it apart.
-  const px = [0, 0, 2, 0, 3, 3, -1, 1];
+  // A convex quad whose shorter diagonal (1–3, √17 against √18) makes the smaller smallest angle (14.0° against
+  // 18.4°): the rules split it apart.
+  const px = [0, 0, 3, 0, 3, 3, -1, 1];
   const ring = [0, 1, 2, 3];
   const diagonalOf = (tris: number[]) => {
     const shared = tris.slice(0, 3).filter((v) => tris.slice(3).includes(v));
@@ -134,6 +135,21 @@ describe('triangulation rules', () => {
     expect(diagonalOf(conditioned.triangles)).toBe('0–2');
     for (const t of [original, conditioned]) expect(triArea(px, t.triangles, ring)).toBeCloseTo(shoelace(px), 12);
     expect(triangulateFace([ring], px).triangles).toEqual(conditioned.triangles); // the default
+  });
+  it('a tie (a rectangle: both splits equally conditioned) goes the original\'s way in both rules', () => {
+    // Equal diagonals and equal smallest angles: the original splits along the diagonal from the ring's first
+    // corner, so rotating the ring's start alternates the diagonal; 'conditioned' must follow it.
+    const rect = [0, 0, 2, 0, 2, 1, 0, 1];
+    for (let start = 0; start < 4; start++) {
+      const rot = [0, 1, 2, 3].map((k) => (k + start) % 4);
+      const px = rot.flatMap((v) => [rect[2 * v], rect[2 * v + 1]]);
+      const want = start % 2 === 0 ? '0–2' : '1–3'; // in vertex names of `rect`
+      for (const rule of ['original', 'conditioned'] as const) {
+        const t = triangulateFace([rot], px, rule);
+        expect(diagonalOf(t.triangles), `${rule}, ring from corner ${start}`).toBe(want);
+        expect(t.flips).toBe(0);
+      }
+    }
   });
   it("'original' never puts a dart's diagonal outside it", () => {
     // Dart with reflex corner 3 at (1, 1): its shorter diagonal 0–2 (length 2) runs outside, so 1–3 (√82) is taken.

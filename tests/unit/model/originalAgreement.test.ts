@@ -6,14 +6,15 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { compareWithOriginal, FIXTURE, matchRest, REFERENCE_DIR, type OriginalCase } from './originalCompare.ts';
 import { importPattern } from '../../../app/fold/import.ts';
+import type { TriangulationRule } from '../../../app/fold/triangulate.ts';
 
 const doc = JSON.parse(readFileSync(FIXTURE, 'utf8')) as { material: Record<string, number>; restMove: number; cases: OriginalCase[] };
 const byName = (s: string) => doc.cases.find((c) => c.file.endsWith(s))!;
 const atRest = (c: OriginalCase, k: number) => c.frames[k].lastMove <= doc.restMove;
 
-/** Triangles of `--triangulation original` that the original does not have, as vertex-index keys. */
-function missingTriangles(c: OriginalCase): string[] {
-  const cp = importPattern(readFileSync(join(REFERENCE_DIR, c.file), 'utf8'), { filename: c.file, triangulation: 'original' }).fold;
+/** Triangles of `--triangulation <rule>` that the original does not have, as vertex-index keys. */
+function missingTriangles(c: OriginalCase, rule: TriangulationRule = 'original'): string[] {
+  const cp = importPattern(readFileSync(join(REFERENCE_DIR, c.file), 'utf8'), { filename: c.file, triangulation: rule }).fold;
   const { map } = matchRest(cp.vertices_coords, c.rest);
   const key = (t: number[]) => [...t].sort((a, b) => a - b).join(',');
   const theirs = new Set(c.faces.map(key));
@@ -53,6 +54,18 @@ describe("agreement with the original app's equilibria", () => {
     // sit up to 4e-4 of the diagonal from ours, so two squares (4 triangles) come out split the other way.
     expect(missingTriangles(c).length).toBeLessThanOrEqual(4);
     expectAgreement(c, await compareWithOriginal(c, 'original', () => 0.2, 'static', 'recorded'));
+  });
+  it('miura-ori.svg: the default rule too makes its triangles and its shape at 50 and 90 %', { timeout: 240_000 }, async () => {
+    // On its parallelograms the better-conditioned split is also the shorter diagonal: the rules agree.
+    const c = byName('miura-ori.svg');
+    expect(missingTriangles(c, 'conditioned')).toEqual([]);
+    expectAgreement(c, await compareWithOriginal(c, 'conditioned', () => 0.2));
+  });
+  it("huffmanWaterbomb.svg: the default rule makes the same triangles as the original's rule", () => {
+    // Its squares are ties only to the drawing's precision: both rules take our shorter diagonal, and miss the
+    // same two squares, which the original splits the other way on its own merged vertices (docs/NUMERICS.md).
+    const c = byName('huffmanWaterbomb.svg');
+    expect(missingTriangles(c, 'conditioned')).toEqual(missingTriangles(c, 'original'));
   });
   it('tells the shipped settings apart: the crane at 50 % folds otherwise with the conditioned rule and old kFace', async () => {
     const [a] = await compareWithOriginal(byName('traditionalCrane.svg'), 'conditioned', (s) => 0.2 / s);

@@ -3,6 +3,7 @@
 // Vertices and coordinates are FOLD vertex indices and pattern coordinates (the file's own units and
 // frame); conversion to the solver's internal frame happens in Simulation. Documented in app/api/README.md.
 import { Matrix4 } from 'three';
+import type { ImportSettings } from '../fold/import';
 import type { PatternFormat } from '../fold/types';
 import { MAX_STEPS_PER_FRAME, paramProblem } from '../model/paramSpec';
 import type { SolverParams } from '../model/types';
@@ -41,6 +42,10 @@ export interface OrigamiApi {
   load(text: string, format?: PatternFormat, options?: { allowLarge?: boolean; filename?: string }): Promise<LoadSummary>;
   /** An example of the built-in library by id (patterns/index.ts). */
   loadExample(id: string): Promise<LoadSummary>;
+  /** Import settings for this and later loads (any subset; null: back to the default); resolves to all of them. */
+  setImportSettings(s: ImportSettingsPatch): Promise<ImportSettings>;
+  /** The loaded pattern's triangles: three FOLD vertex indices each (the same numbering as positions()). */
+  faces(): Promise<number[][]>;
   setFoldPercent(p: number): Promise<void>;
   setParams(p: Partial<SolverParams>): Promise<SolverParams>;
   /** Plastic creases: mode 'off' | 'pattern' | 'hand' and the yield angle in degrees; resolves to the setting. */
@@ -74,6 +79,10 @@ declare global {
 
 const FORMATS: readonly PatternFormat[] = ['fold', 'svg', 'cp', 'opx'];
 
+/** setImportSettings' argument: a key left out keeps its value, null restores the importer's default. */
+export type ImportSettingsPatch = { [K in keyof ImportSettings]?: ImportSettings[K] | null };
+const IMPORT_KEYS: readonly (keyof ImportSettings)[] = ['epsilon', 'curveTolerance', 'triangulation'];
+
 export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => Promise<void>): OrigamiApi {
   const summary = (): LoadSummary => {
     const c = useOrigami.getState().current;
@@ -94,6 +103,23 @@ export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => P
     async loadExample(id) {
       await loadExample(id);
       return summary();
+    },
+    async setImportSettings(patch) {
+      if (typeof patch !== 'object' || patch === null) throw new Error("setImportSettings: expected an object like { triangulation: 'original' }");
+      const unknown = Object.keys(patch).filter((k) => !IMPORT_KEYS.includes(k as keyof ImportSettings));
+      if (unknown.length > 0) throw new Error(`setImportSettings: unknown key ${unknown.map((k) => JSON.stringify(k)).join(', ')}; known: ${IMPORT_KEYS.join(', ')}`);
+      const next: ImportSettings = { ...sim.currentImportSettings };
+      for (const [k, v] of Object.entries(patch) as [keyof ImportSettings, unknown][]) (next as Record<string, unknown>)[k] = v ?? undefined;
+      try {
+        // Checks every value before anything changes, then imports the pattern shown again.
+        await sim.setImportSettings(next);
+      } catch (e) {
+        throw new Error(`setImportSettings: ${e instanceof Error ? e.message : String(e)}`);
+      }
+      return sim.currentImportSettings;
+    },
+    async faces() {
+      return useOrigami.getState().current?.pattern.faces_vertices.map((f) => [...f]) ?? [];
     },
     async setFoldPercent(p) {
       if (typeof p !== 'number' || !Number.isFinite(p)) throw new Error(`setFoldPercent: expected a number −100…100, got ${String(p)}`);

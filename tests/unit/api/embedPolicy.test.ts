@@ -45,7 +45,7 @@ describe('embedPolicy', () => {
 
   test('open methods push or view; reads and long runs are not among them; a refusal names method and origin', () => {
     for (const m of ['load', 'loadExample', 'ready', 'setFoldPercent']) expect(OPEN_METHODS.has(m)).toBe(true);
-    for (const m of ['positions', 'stats', 'screenPoint', 'worldMatrix', 'step', 'setParams', 'setStepsPerFrame', 'pin', 'pull', 'unpin', 'setSolver']) {
+    for (const m of ['positions', 'faces', 'setImportSettings', 'stats', 'screenPoint', 'worldMatrix', 'step', 'setParams', 'setStepsPerFrame', 'pin', 'pull', 'unpin', 'setSolver']) {
       expect(OPEN_METHODS.has(m)).toBe(false);
     }
     expect(refusal('stats', 'https://evil.example', SELF)).toMatch(/^stats: refused for origin https:\/\/evil\.example:/);

@@ -9,7 +9,7 @@ import { compileModel } from '../model/compile.ts';
 import { CpuSolver } from '../model/cpuSolver.ts';
 import { solveStatic } from '../model/staticSolver.ts';
 import { beamStrain, creaseAngles, edgeFoldAnglesDeg, foldAngleErrors, maxMean, residual } from '../model/metrics.ts';
-import { PARAM_SPECS, paramProblem, rangeText } from '../model/paramSpec.ts';
+import { labelWithUnit, PARAM_SPECS, paramProblem, rangeText, UNIT_SYMBOLS } from '../model/paramSpec.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../model/types.ts';
 import type { ContactOptions } from '../model/contact.ts';
 import { intersectingPairs } from '../model/selfIntersection.ts';
@@ -31,8 +31,9 @@ const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,
   --until-converged    run until the relative residual is ≤ --tol (the default without --steps)
   --tol T              relative residual (default 1e-6 explicit, 1e-9 static)
   --max-steps N        explicit --until-converged gives up after N steps (default 2000000)
-  material and integration (app/model/paramSpec.ts; range, default):
-${PARAM_SPECS.map((p) => `  --${p.flag.padEnd(18)} ${p.label}: ${rangeText(p)}, default ${p.default}`).join('\n')}
+  material and integration (app/model/paramSpec.ts; [unit]: range, default), whatever the file's units:
+${PARAM_SPECS.map((p) => `  --${p.flag.padEnd(18)} ${labelWithUnit(p)}: ${rangeText(p)}, default ${p.default}`).join('\n')}
+                       ${UNIT_SYMBOLS}
   --contact            self-contact: the paper never passes through itself (explicit solver only)
   --thickness T        paper thickness for --contact, as a fraction of the pattern's largest side
                        (default 0.005)

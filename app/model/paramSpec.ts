@@ -13,6 +13,8 @@ export interface ParamSpec {
   help: string;
   /** Unit words, or '' for a pure number. */
   unit: string;
+  /** The unit in symbols (UNIT_SYMBOLS), shown after the label in the panel and the CLI's help; '' for none. */
+  symbol: string;
   /** Inclusive bounds. */
   min: number;
   max: number;
@@ -36,6 +38,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     label: 'axial stiffness (EA)',
     help: 'Bar (edge) stiffness: a bar of rest length L0 has spring constant EA / L0. Higher keeps the paper inextensible but needs smaller time steps.',
     unit: 'force; lengths per sheet radius (as Origami Simulator)',
+    symbol: 'F',
     min: 0.1,
     max: 1e6,
     step: 0.1,
@@ -46,6 +49,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     label: 'fold stiffness',
     help: 'Mountain/valley crease stiffness per unit length: a crease of length L0 has torsional constant L0·kFold toward its target angle.',
     unit: 'torque per radian per length; lengths per sheet radius (as Origami Simulator)',
+    symbol: 'F/rad',
     min: 0,
     max: 1e4,
     step: 0.001,
@@ -56,6 +60,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     label: 'facet stiffness',
     help: 'Stiffness per unit length of facet (F) and triangulation (J) creases, which keep panels flat.',
     unit: 'torque per radian per length; lengths per sheet radius (as Origami Simulator)',
+    symbol: 'F/rad',
     min: 0,
     max: 1e5,
     step: 0.001,
@@ -66,6 +71,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     label: 'face stiffness',
     help: "Spring on each triangle corner's angle, against shearing the paper. In Origami Simulator's units (lengths per the sheet's bounding-sphere radius), so 0.2 there is 0.2 here.",
     unit: 'torque per radian; lengths per sheet radius (as Origami Simulator)',
+    symbol: 'F·R/rad',
     min: 0,
     max: 1e4,
     step: 0.001,
@@ -76,6 +82,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     label: 'damping ratio ζ',
     help: 'Of one bar with one end held: 1 is critical, 0 none. Only the explicit solvers use it (FIRE and heavy ball ignore it).',
     unit: '',
+    symbol: '',
     min: 0,
     max: 2,
     step: 0.01,
@@ -86,6 +93,7 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
     label: 'time step (× stable dt)',
     help: 'Multiplies the stable explicit step (paper eqs. 7–8, damping-limited). Above 1 the explicit solver may diverge.',
     unit: '× stable dt',
+    symbol: '',
     min: 0.01,
     max: 100,
     step: 0.01,
@@ -96,6 +104,15 @@ export const PARAM_SPECS: readonly ParamSpec[] = Object.freeze([
 export const PARAM_SPEC: Readonly<Record<keyof SolverParams, ParamSpec>> = Object.freeze(
   Object.fromEntries(PARAM_SPECS.map((s) => [s.key, s])) as Record<keyof SolverParams, ParamSpec>,
 );
+
+/** What the unit symbols mean (the panel's hints, the CLI's help, app/api/README.md, docs/NUMERICS.md). */
+export const UNIT_SYMBOLS =
+  "F force, R length, in Origami Simulator's units (R: the sheet's bounding-sphere radius; node mass 1)";
+
+/** The label with its unit symbol, e.g. "fold stiffness [F/rad]". */
+export function labelWithUnit(s: ParamSpec): string {
+  return s.symbol ? `${s.label} [${s.symbol}]` : s.label;
+}
 
 /** The inclusive range as message text, e.g. "0.1 … 1000000". */
 export function rangeText(s: ParamSpec): string {

@@ -7,7 +7,7 @@ import { useEffect } from 'react';
 import { dimensionsText, patternDimensions } from '../fold/dimensions';
 import type { ImportSettings } from '../fold/import';
 import type { Assignment } from '../fold/types';
-import { MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, type ParamSpec } from '../model/paramSpec';
+import { labelWithUnit, MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, UNIT_SYMBOLS, type ParamSpec } from '../model/paramSpec';
 import { CATEGORIES } from '../../patterns/index';
 import { EXAMPLES } from '../scene/deps';
 import { simulation } from '../scene/simulation';
@@ -38,7 +38,8 @@ function decimals(step: number): number {
 
 /** Hover help of a material row: what it does, its unit, range and the app's default. */
 function paramHint(p: ParamSpec): string {
-  return `${p.help}${p.unit ? ` Unit: ${p.unit}.` : ''} Range ${rangeText(p)}; app default ${APP_DEFAULT_PARAMS[p.key]}.`;
+  const unit = p.unit ? ` Unit: ${p.unit}${p.symbol ? ` (${p.symbol}; ${UNIT_SYMBOLS})` : ''}.` : '';
+  return `${p.help}${unit} Range ${rangeText(p)}; app default ${APP_DEFAULT_PARAMS[p.key]}.`;
 }
 
 /** The pattern's size row: width × height in its file's units, vertex and crease counts. */
@@ -201,7 +202,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
         PARAM_SPECS.map((p) => [
           p.key,
           {
-            label: p.label,
+            label: labelWithUnit(p),
             value: s.params[p.key],
             min: p.min,
             max: p.max,

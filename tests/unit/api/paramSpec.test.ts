@@ -1,7 +1,7 @@
 // The one parameter table (app/model/paramSpec.ts) and the API's setParams validation that reads it.
 import { describe, expect, it } from 'vitest';
 import { createOrigamiApi } from '../../../app/api/origamiApi';
-import { PARAM_SPEC, PARAM_SPECS, paramProblem } from '../../../app/model/paramSpec';
+import { labelWithUnit, PARAM_SPEC, PARAM_SPECS, paramProblem } from '../../../app/model/paramSpec';
 import { DEFAULT_PARAMS, type SolverParams } from '../../../app/model/types';
 import type { Simulation } from '../../../app/scene/simulation';
 import { APP_DEFAULT_PARAMS, useOrigami } from '../../../app/store';
@@ -20,6 +20,16 @@ describe('PARAM_SPECS', () => {
       expect(paramProblem(s.key, APP_DEFAULT_PARAMS[s.key])).toBeNull();
     }
     expect(new Set(PARAM_SPECS.map((s) => s.flag)).size).toBe(PARAM_SPECS.length);
+  });
+
+  it('unit symbols follow from the force laws (docs/NUMERICS.md), in force F and length R', () => {
+    // Bar: F = EA/L0 · ΔL, so EA is a force. Crease: torque L0·k·Δθ (F·R), so k is F·R / (R·rad). Face corner:
+    // F = kFace · Δα · |∇α| with |∇α| ~ 1/R, so kFace is F·R/rad. ζ and dtFactor are pure numbers.
+    const want: Record<string, string> = { EA: 'F', kFold: 'F/rad', kFacet: 'F/rad', kFace: 'F·R/rad', damping: '', dtFactor: '' };
+    for (const s of PARAM_SPECS) {
+      expect(s.symbol, s.key).toBe(want[s.key]);
+      expect(labelWithUnit(s)).toBe(s.symbol ? `${s.label} [${s.symbol}]` : s.label);
+    }
   });
 
   it('accepts the documented materials (docs/NUMERICS.md stiff sheet, the Kresling tower, the divergence tests)', () => {

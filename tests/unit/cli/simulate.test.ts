@@ -2,6 +2,7 @@
 // and rejects bad arguments with exit 2.
 import { describe, expect, it } from 'vitest';
 import { run } from '../../../app/cli/simulate.ts';
+import { PARAM_SPECS } from '../../../app/model/paramSpec.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { alignedError } from '../../../app/model/metrics.ts';
 import { importPattern } from '../../../app/fold/import.ts';
@@ -187,5 +188,16 @@ describe('simulate', () => {
     const { io, out } = memoryIo();
     expect(await run(['--help'], io)).toBe(0);
     expect(out.stdout).toMatch(/^usage: npm run cli -- simulate IN/);
+  });
+  it('--help names the unit of every material flag and says what its symbols mean', async () => {
+    const { io, out } = memoryIo();
+    await run(['--help'], io);
+    const material = PARAM_SPECS.filter((p) => p.unit !== '' && p.unit.includes('length'));
+    expect(material.map((p) => p.key)).toEqual(['EA', 'kFold', 'kFacet', 'kFace']);
+    for (const p of material) {
+      const line = out.stdout.split('\n').find((l) => l.startsWith(`  --${p.flag} `));
+      expect(line).toMatch(/\[[^\]]*F[^\]]*\]:/); // a unit in brackets, in terms of the force F
+    }
+    expect(out.stdout).toMatch(/F force, R length, in Origami Simulator's units \(R: the sheet's bounding-sphere radius/);
   });
 });

@@ -50,8 +50,8 @@ describe("agreement with the original app's equilibria", () => {
   }
   it("huffmanWaterbomb.svg: the original's triangles but for tied squares; on its mesh, its shape", { timeout: 240_000 }, async () => {
     const c = byName('huffmanWaterbomb.svg');
-    // Squares have equal diagonals: the original splits them by the round-off of its own merged coordinates, which
-    // sit up to 4e-4 of the diagonal from ours, so two squares (4 triangles) come out split the other way.
+    // Its squares are drawn to 0.02 px and the two importers merge their corners differently (docs/NUMERICS.md):
+    // on the original's vertices two squares (4 triangles) have the other diagonal the shorter.
     expect(missingTriangles(c).length).toBeLessThanOrEqual(4);
     expectAgreement(c, await compareWithOriginal(c, 'original', () => 0.2, 'static', 'recorded'));
   });

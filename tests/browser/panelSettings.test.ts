@@ -32,8 +32,8 @@ describe('material', () => {
     // Finer than leva's own 2 decimals: the Kresling tower's soft creases (kFold 0.001) show as they are.
     await t.page.evaluate(() => window.origami!.setParams({ kFold: 0.001 }));
     await expect.poll(() => panel().locator('input[id="material.kFold"]').inputValue()).toBe('0.001');
-    // Labels in words.
-    expect(await panel().innerText()).toMatch(/axial stiffness \(EA\)[\s\S]*damping ratio ζ[\s\S]*time step \(× stable dt\)/);
+    // Labels in words, each material one with its unit (force F, length R: app/model/paramSpec.ts).
+    expect(await panel().innerText()).toMatch(/axial stiffness \(EA\) \[F\][\s\S]*fold stiffness \[F\/rad\][\s\S]*face stiffness \[F·R\/rad\][\s\S]*damping ratio ζ[\s\S]*time step \(× stable dt\)/);
   });
 
   test('an out-of-range setParams rejects naming the parameter and range, and the panel keeps its value', async () => {

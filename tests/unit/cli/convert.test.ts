@@ -96,7 +96,7 @@ describe('convert run()', () => {
   });
   it('--triangulation reaches the importer', async () => {
     // The quad of tests/unit/fold/triangulate.test.ts: shorter diagonal 1–3, better-conditioned 0–2.
-    const quad = JSON.stringify({ vertices_coords: [[0, 0], [2, 0], [3, 3], [-1, 1]], edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0]], edges_assignment: ['B', 'B', 'B', 'B'] });
+    const quad = JSON.stringify({ vertices_coords: [[0, 0], [3, 0], [3, 3], [-1, 1]], edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0]], edges_assignment: ['B', 'B', 'B', 'B'] });
     const join = async (args: string[]) => {
       const { io, out } = memoryIo({ 'q.fold': quad });
       expect(await run(['q.fold', ...args, '--out', 'o.fold'], io)).toBe(0);

@@ -96,7 +96,7 @@ describe('triangulation rule', () => {
   // One quad (the dart-free convex quad of triangulate.test.ts) whose rules disagree, and the same quad with its
   // longer diagonal drawn as a facet line.
   const quad = (facet: boolean) => JSON.stringify({
-    vertices_coords: [[0, 0], [2, 0], [3, 3], [-1, 1]],
+    vertices_coords: [[0, 0], [3, 0], [3, 3], [-1, 1]],
     edges_vertices: [[0, 1], [1, 2], [2, 3], [3, 0], ...(facet ? [[0, 2]] : [])],
     edges_assignment: ['B', 'B', 'B', 'B', ...(facet ? ['F'] : [])],
   });

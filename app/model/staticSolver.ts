@@ -1,14 +1,13 @@
 // Converged reference: damped (Levenberg–Marquardt) Newton with Armijo line search on the same energy as the
 // explicit solver. Hessian: bars analytic; creases and face angles k∇θ∇θᵀ analytic plus k(θ − θ*)∇²θ with ∇²θ
 // from central differences of the analytic gradient (per element, 12×12 / 9×9). The rigid-body modes and the
-// indefinite flat state are handled by the λI shift, which shrinks as steps succeed. Linear solve: RCM order +
-// envelope Cholesky.
-import { CREASE_FREE, type OrigamiModel, type Pin, type SolverParams } from './types.ts';
-import { foldAngle } from './creaseForces.ts';
-import { faceStiffness } from './creaseConstants.ts';
-import { cornerAngle } from './faceForces.ts';
-import { createEvalState, creaseStiffness, creaseTarget, evaluate, type EvalState } from './forces.ts';
+// indefinite flat state are handled by the λI shift, which shrinks as steps succeed. Linear solve (`linear`): RCM
+// order + envelope Cholesky, or truncated preconditioned CG (newtonKrylov.ts) for large models.
+import type { OrigamiModel, Pin, SolverParams } from './types.ts';
+import { createEvalState, evaluate, type EvalState } from './forces.ts';
 import { EnvelopeMatrix, reverseCuthillMcKee } from './envelope.ts';
+import { HessianAssembler, nodeGraph } from './hessian.ts';
+import { KrylovSystem, type LinearOutcome, type StaticLinearSystem } from './newtonKrylov.ts';
 import { residual } from './metrics.ts';
 
 export interface StaticOptions {
@@ -27,6 +26,11 @@ export interface StaticOptions {
   loads?: Float64Array;
   /** Largest node move per Newton step, internal units (default: the mean bar length): keeps to the fold branch. */
   maxStep?: number;
+  /**
+   * Newton step solve: 'cholesky' (envelope Cholesky, exact; default) or 'cg' (Newton–Krylov: truncated,
+   * block-Jacobi preconditioned CG with an Eisenstat–Walker forcing term; scales better on thousands of nodes).
+   */
+  linear?: 'cholesky' | 'cg';
 }
 
 export interface StaticResult {
@@ -40,6 +44,8 @@ export interface StaticResult {
   energies: number[];
   /** Unwrapped fold angle per crease at the end. */
   creaseAngles: Float64Array;
+  /** CG iterations over all Newton steps (linear 'cg' only; 0 for 'cholesky'). */
+  linearIterations: number;
 }
 
 export function solveStatic(
@@ -69,7 +75,10 @@ export function solveStatic(
   if (opts.initialAngles) state.creaseAngle.set(opts.initialAngles);
   else evaluate(model, params, ff, x, null, state); // unwrap the start against the rest angles
 
-  const sys = new HessianSystem(model, params, ff, pulls, fixed);
+  const assembler = new HessianAssembler(model, params, ff, pulls, fixed);
+  const linear = opts.linear ?? 'cholesky';
+  if (linear !== 'cholesky' && linear !== 'cg') throw new Error(`solveStatic: linear must be 'cholesky' or 'cg', got "${String(linear)}"`);
+  const sys: StaticLinearSystem = linear === 'cg' ? new KrylovSystem(model) : new EnvelopeSystem(model);
   const force = new Float64Array(ndof);
   const rhs = new Float64Array(ndof);
   const dx = new Float64Array(ndof);
@@ -97,18 +106,20 @@ export function solveStatic(
   let lambda = 1e-8;
   const lambdaMin = 1e-12;
   let it = 0;
-  let rel = residual(model, params, ff, x, { state, pins, loads }).relative;
+  let res = residual(model, params, ff, x, { state, pins, loads });
+  let rel = res.relative;
   // Stop when, already within 100× of tol, the residual has stopped falling (a round-off floor above tol).
   let best = rel, bestAt = 0;
   while (rel > tol && it < maxIter && !(rel < 100 * tol && it - bestAt >= 20)) {
     it++;
-    sys.assemble(x, state);
+    assembler.assemble(x, state, sys);
     const diagScale = sys.maxDiagonal() || 1;
     let accepted = false;
+    let outcome: LinearOutcome = 'ok';
     for (let attempt = 0; attempt < 40 && !accepted; attempt++) {
-      if (!sys.factor(lambda * diagScale)) { lambda = Math.max(lambda * 10, 1e-10); continue; }
       for (let t = 0; t < ndof; t++) rhs[t] = force[t]; // −∇E
-      sys.solve(rhs, dx);
+      outcome = sys.solve(lambda * diagScale, rhs, dx, tol * res.scale);
+      if (outcome === 'fail') { lambda = Math.max(lambda * 10, 1e-10); continue; }
       // Cap the largest node move.
       let big = 0;
       for (let v = 0; v < n; v++) big = Math.max(big, Math.hypot(dx[3 * v], dx[3 * v + 1], dx[3 * v + 2]));
@@ -130,10 +141,13 @@ export function solveStatic(
           break;
         }
       }
-      if (accepted) lambda = Math.max(lambda / 10, lambdaMin);
-      else lambda *= 10;
+      // Negative curvature (CG): the Hessian is indefinite here, so the shift grows as a failed factor would make it.
+      if (!accepted) lambda *= 10;
+      else if (outcome === 'ok') lambda = Math.max(lambda / 10, lambdaMin);
+      else lambda = Math.max(lambda * 10, 1e-10);
     }
-    rel = residual(model, params, ff, x, { state, pins, loads }).relative;
+    res = residual(model, params, ff, x, { state, pins, loads });
+    rel = res.relative;
     if (rel < 0.5 * best) { best = rel; bestAt = it; }
     if (!accepted) break;
   }
@@ -145,56 +159,35 @@ export function solveStatic(
     energy,
     energies,
     creaseAngles: Float64Array.from(state.creaseAngle),
+    linearIterations: sys.linearIterations,
   };
 }
 
-const localFoldAngle = (pos: Float64Array, out: Float64Array) => foldAngle(pos, 0, 1, 2, 3, out);
-const localCornerAngle = (pos: Float64Array, out: Float64Array) => cornerAngle(pos, 0, 1, 2, out);
-
-/** The Hessian in RCM order, its envelope and factor. */
-class HessianSystem {
+/** The Hessian in RCM order, its envelope and factor: the direct (Cholesky) backend. */
+class EnvelopeSystem implements StaticLinearSystem {
+  readonly linearIterations = 0;
   private readonly perm: Int32Array;
   private readonly H: EnvelopeMatrix;
   private readonly L: EnvelopeMatrix;
-  private readonly local = new Float64Array(12);
-  private readonly g = new Float64Array(12);
-  private readonly gp = new Float64Array(12);
-  private readonly gm = new Float64Array(12);
-  private readonly block = new Float64Array(144);
   private readonly tmp: Float64Array;
 
-  constructor(
-    private readonly model: OrigamiModel,
-    private readonly params: SolverParams,
-    private readonly ff: number,
-    private readonly pulls: readonly Pin[],
-    private readonly fixed: Uint8Array,
-  ) {
+  constructor(model: OrigamiModel) {
     const n = model.nodeCount;
-    // Node graph from all elements.
-    const nbr: Set<number>[] = Array.from({ length: n }, () => new Set<number>());
-    const link = (list: Uint32Array, stride: number) => {
-      for (let e = 0; e < list.length; e += stride) {
-        for (let p = 0; p < stride; p++) for (let q = 0; q < stride; q++) if (p !== q) nbr[list[e + p]].add(list[e + q]);
-      }
-    };
-    link(model.beams, 2);
-    link(model.creases, 4);
-    link(model.faces, 3);
-    const start = new Int32Array(n + 1);
-    for (let v = 0; v < n; v++) start[v + 1] = start[v] + nbr[v].size;
-    const adj = new Int32Array(start[n]);
-    for (let v = 0; v < n; v++) adj.set([...nbr[v]], start[v]);
+    const { start, adj } = nodeGraph(model);
     this.perm = reverseCuthillMcKee(start, adj);
     const firstCol = new Int32Array(3 * n);
     for (let v = 0; v < n; v++) {
       let lo = this.perm[v];
-      for (const w of nbr[v]) lo = Math.min(lo, this.perm[w]);
+      for (let t = start[v]; t < start[v + 1]; t++) lo = Math.min(lo, this.perm[adj[t]]);
       for (let d = 0; d < 3; d++) firstCol[3 * this.perm[v] + d] = 3 * lo;
     }
     this.H = new EnvelopeMatrix(firstCol);
     this.L = new EnvelopeMatrix(firstCol);
     this.tmp = new Float64Array(3 * n);
+  }
+
+  clear(): void {
+    this.H.values.fill(0);
   }
 
   maxDiagonal(): number {
@@ -203,8 +196,7 @@ class HessianSystem {
     return m;
   }
 
-  /** Adds the symmetric block B (size s×s, s = 3·nodes.length) for the given nodes. */
-  private addBlock(nodes: ArrayLike<number>, count: number, B: Float64Array): void {
+  addBlock(nodes: ArrayLike<number>, count: number, B: Float64Array): void {
     const s = 3 * count;
     for (let p = 0; p < count; p++) {
       const rp = 3 * this.perm[nodes[p]];
@@ -221,119 +213,35 @@ class HessianSystem {
     }
   }
 
-  assemble(x: Float64Array, state: EvalState): void {
-    const { model, params } = this;
-    this.H.values.fill(0);
-    const B = this.block, nodes = new Int32Array(4);
-    // Bars: k(ê êᵀ) + k (l − l0)/l (I − ê êᵀ), exact.
-    for (let b = 0; b < model.beamCount; b++) {
-      const p = model.beams[2 * b], q = model.beams[2 * b + 1];
-      const d = this.g; // scratch: the bar vector
-      d[0] = x[3 * p] - x[3 * q]; d[1] = x[3 * p + 1] - x[3 * q + 1]; d[2] = x[3 * p + 2] - x[3 * q + 2];
-      const l = Math.hypot(d[0], d[1], d[2]), l0 = model.beamRestLength[b], k = params.EA / l0;
-      const geo = l > 0 ? (k * (l - l0)) / l : 0;
-      B.fill(0, 0, 36);
-      for (let r = 0; r < 3; r++) {
-        for (let c = 0; c < 3; c++) {
-          const er = d[r] / l, ec = d[c] / l;
-          const v = k * er * ec + geo * ((r === c ? 1 : 0) - er * ec);
-          B[r * 6 + c] = v; B[(r + 3) * 6 + c + 3] = v; B[r * 6 + c + 3] = -v; B[(r + 3) * 6 + c] = -v;
-        }
+  addNodeDiagonal(node: number, v: number): void {
+    const r = 3 * this.perm[node];
+    for (let d = 0; d < 3; d++) this.H.add(r + d, r + d, v);
+  }
+
+  fixNode(node: number): void {
+    const H = this.H, r = 3 * this.perm[node];
+    for (let d = 0; d < 3; d++) {
+      const row = r + d;
+      const fc = H.firstCol[row];
+      for (let c = fc; c <= row; c++) H.values[H.rowStart[row] + c - fc] = 0;
+      for (let rr = row + 1; rr < H.n; rr++) {
+        if (H.firstCol[rr] <= row) H.values[H.rowStart[rr] + row - H.firstCol[rr]] = 0;
       }
-      nodes[0] = p; nodes[1] = q;
-      this.addBlock(nodes, 2, B);
-    }
-    // Creases: k ∇θ∇θᵀ + k(θ − θ*) ∇²θ.
-    for (let c = 0; c < model.creaseCount; c++) {
-      if (model.creaseKind[c] === CREASE_FREE) continue;
-      const k = creaseStiffness(model, params, c);
-      if (k === 0) continue;
-      for (let t = 0; t < 4; t++) nodes[t] = model.creases[4 * c + t];
-      const stress = k * (state.creaseAngle[c] - creaseTarget(model, this.ff, c));
-      this.secondOrder(x, nodes, 4, model.creaseRestLength[c], k, stress, localFoldAngle);
-      this.addBlock(nodes, 4, B);
-    }
-    // Face-angle springs.
-    const kFace = faceStiffness(model, params);
-    if (kFace !== 0) {
-      for (let f = 0; f < model.faceCount; f++) {
-        for (let corner = 0; corner < 3; corner++) {
-          nodes[0] = model.faces[3 * f + corner];
-          nodes[1] = model.faces[3 * f + ((corner + 1) % 3)];
-          nodes[2] = model.faces[3 * f + ((corner + 2) % 3)];
-          const alpha = cornerAngle(x, nodes[0], nodes[1], nodes[2]);
-          const stress = kFace * (alpha - model.faceRestAngles[3 * f + corner]);
-          let lmin = Infinity;
-          for (let a = 0; a < 3; a++) {
-            const u = nodes[a], v = nodes[(a + 1) % 3];
-            lmin = Math.min(lmin, Math.hypot(x[3 * u] - x[3 * v], x[3 * u + 1] - x[3 * v + 1], x[3 * u + 2] - x[3 * v + 2]));
-          }
-          this.secondOrder(x, nodes, 3, lmin, kFace, stress, localCornerAngle);
-          this.addBlock(nodes, 3, B);
-        }
-      }
-    }
-    for (const p of this.pulls) {
-      const r = 3 * this.perm[p.node];
-      for (let d = 0; d < 3; d++) this.H.add(r + d, r + d, p.stiffness as number);
-    }
-    // Fixed nodes: identity rows (their step is zero).
-    for (let v = 0; v < model.nodeCount; v++) {
-      if (!this.fixed[v]) continue;
-      const r = 3 * this.perm[v];
-      for (let d = 0; d < 3; d++) {
-        const row = r + d;
-        const fc = this.H.firstCol[row];
-        for (let c = fc; c <= row; c++) this.H.values[this.H.rowStart[row] + c - fc] = 0;
-        for (let rr = row + 1; rr < this.H.n; rr++) {
-          if (this.H.firstCol[rr] <= row) this.H.values[this.H.rowStart[rr] + row - this.H.firstCol[rr]] = 0;
-        }
-        this.H.values[this.H.rowStart[row] + row - fc] = 1;
-      }
+      H.values[H.rowStart[row] + row - fc] = 1;
     }
   }
 
-  /**
-   * Fills this.block with k ∇φ∇φᵀ + stress·∇²φ for a scalar φ of `count` nodes. ∇²φ by central differences of the
-   * analytic gradient with step 1e-5 × `length`: truncation ~1e-10, round-off ~1e-11 relative.
-   */
-  private secondOrder(
-    x: Float64Array,
-    nodes: Int32Array,
-    count: number,
-    length: number,
-    k: number,
-    stress: number,
-    phi: (pos: Float64Array, out: Float64Array) => number,
-  ): void {
-    const s = 3 * count, B = this.block, loc = this.local, g = this.g;
-    for (let t = 0; t < count; t++) for (let d = 0; d < 3; d++) loc[3 * t + d] = x[3 * nodes[t] + d];
-    phi(loc, g);
-    for (let r = 0; r < s; r++) for (let c = 0; c < s; c++) B[r * s + c] = k * g[r] * g[c];
-    if (stress === 0) return;
-    const h = 1e-5 * length;
-    for (let c = 0; c < s; c++) {
-      const x0 = loc[c];
-      loc[c] = x0 + h; phi(loc, this.gp);
-      loc[c] = x0 - h; phi(loc, this.gm);
-      loc[c] = x0;
-      for (let r = 0; r < s; r++) B[r * s + c] += (stress * (this.gp[r] - this.gm[r])) / (2 * h);
-    }
-  }
-
-  factor(shift: number): boolean {
+  /** Solves (H + shift) dx = rhs in original node order; 'fail' when H + shift is not positive definite. */
+  solve(shift: number, rhs: Float64Array, out: Float64Array): LinearOutcome {
     const H = this.H;
     if (shift !== 0) for (let r = 0; r < H.n; r++) H.values[H.rowStart[r] + r - H.firstCol[r]] += shift;
     const ok = H.factorInto(this.L);
     if (shift !== 0) for (let r = 0; r < H.n; r++) H.values[H.rowStart[r] + r - H.firstCol[r]] -= shift;
-    return ok;
-  }
-
-  /** Solves (H + shift) dx = rhs in original node order. */
-  solve(rhs: Float64Array, out: Float64Array): void {
-    const n = this.model.nodeCount, t = this.tmp;
+    if (!ok) return 'fail';
+    const n = this.perm.length, t = this.tmp;
     for (let v = 0; v < n; v++) for (let d = 0; d < 3; d++) t[3 * this.perm[v] + d] = rhs[3 * v + d];
     this.L.solveFactored(t, t);
     for (let v = 0; v < n; v++) for (let d = 0; d < 3; d++) out[3 * v + d] = t[3 * this.perm[v] + d];
+    return 'ok';
   }
 }

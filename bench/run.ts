@@ -27,6 +27,7 @@ import { lineChart } from './chart.ts';
 import { load1, Progress } from './progress.ts';
 import { ResultOverwriteError, writeResultFile } from './resultGuard.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
+import { staticScalingMarkdown } from './staticScalingReport.ts';
 import { type ScalingResult, machineLine, scalingChart, scalingMarkdown, scalingUnits } from './scaling.ts';
 import { type SavingsResult, savingsMarkdown } from './savingsReport.ts';
 import {
@@ -471,6 +472,7 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   }
   for (const [r, svg] of scaling) L.push(...scalingMarkdown(r, svg));
   if (savings) L.push(...savingsMarkdown(savings, machineLine(savings.machine)));
+  L.push(...staticScalingMarkdown(join(RESULTS, 'static-scaling.json')));
   if (groups.length === 0 && scaling.length === 0 && !savings) L.push('No results yet: run `npm run bench -- --quick`.', '');
   return L.join('\n');
 }

@@ -17,6 +17,12 @@ import { processIo, type CliIo } from './args.ts';
 import { cliTriangulation } from './convert.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
+/**
+ * --linear default: Newton–Krylov from this many nodes. Measured (docs/BENCHMARKS.md): CG is faster on every
+ * pattern of the table from the box pleat up, and the envelope factor's cost grows as nodes × bandwidth².
+ */
+export const LINEAR_CG_FROM_NODES = 1000;
+
 const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,P2,…) --out OUT.fold [options]
   Folds IN (.fold, .svg, .cp or .opx) with the CPU solver (float64) and writes the crease pattern with its
   folded state as file_frames[0] (foldedForm, 3D, measured edges_foldAngle; pattern units, input vertex order).
@@ -27,6 +33,8 @@ const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,
   --report R.json      also write {steps, wallTimeMs, converged, residual, maxStrain, meanStrain,
                        maxFoldAngleErrorDeg, …}
   --solver S           explicit (the paper's dynamics, default) or static (Newton on the same energy)
+  --linear L           static: the Newton step's solve, cholesky (envelope, exact) or cg (Newton–Krylov);
+                       default cg from ${LINEAR_CG_FROM_NODES} nodes (docs/BENCHMARKS.md §Static solvers at scale)
   --steps N            explicit: exactly N steps; static: at most N Newton iterations
   --until-converged    run until the relative residual is ≤ --tol (the default without --steps)
   --tol T              relative residual (default 1e-6 explicit, 1e-9 static)
@@ -51,6 +59,7 @@ const SPEC = {
   out: 'string',
   report: 'string',
   solver: 'string',
+  linear: 'string',
   steps: 'number',
   'until-converged': 'boolean',
   tol: 'number',
@@ -89,6 +98,10 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   if (solverName !== 'explicit' && solverName !== 'static') {
     fail(`--solver must be explicit or static, got "${solverName}"`);
   }
+  if (flags.linear !== undefined && flags.linear !== 'cg' && flags.linear !== 'cholesky') {
+    fail(`--linear must be cg or cholesky, got "${flags.linear}"`);
+  }
+  if (flags.linear !== undefined && solverName !== 'static') fail('--linear goes with --solver static');
   if (flags.steps !== undefined && flags['until-converged']) fail('give --steps or --until-converged, not both');
   if (flags.steps !== undefined && !(Number.isInteger(flags.steps) && flags.steps >= 0)) {
     fail(`--steps must be a whole number ≥ 0, got ${flags.steps}`);
@@ -125,7 +138,8 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   }
 
   const contact = flags.contact ? { thickness } : null;
-  const solver = solverName === 'static' ? staticFolder(model, params, tol, flags.steps) : explicitFolder(model, params, tol, flags.steps, maxSteps, contact);
+  const linear = (flags.linear as 'cg' | 'cholesky' | undefined) ?? (model.nodeCount >= LINEAR_CG_FROM_NODES ? 'cg' : 'cholesky');
+  const solver = solverName === 'static' ? staticFolder(model, params, tol, flags.steps, linear) : explicitFolder(model, params, tol, flags.steps, maxSteps, contact);
   const rows: FrameRow[] = [];
   const states: FoldedState[] = [];
   for (const [k, percent] of percents.entries()) {
@@ -165,6 +179,7 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
     file: filename,
     out: flags.out,
     solver: solverName,
+    ...(solverName === 'static' ? { linear } : {}),
     ...last,
     steps: rows.reduce((n, r) => n + r.steps, 0),
     wallTimeMs: Math.round(rows.reduce((t, r) => t + r.wallTimeMs, 0) * 10) / 10,
@@ -262,11 +277,11 @@ function explicitFolder(
 }
 
 /** Newton on the same energy, each frame started from the state before (so it stays on the branch it follows). */
-function staticFolder(model: OrigamiModel, params: SolverParams, tol: number, maxIter: number | undefined): Folder {
+function staticFolder(model: OrigamiModel, params: SolverParams, tol: number, maxIter: number | undefined, linear: 'cg' | 'cholesky'): Folder {
   let initial: Float64Array | undefined;
   let initialAngles: Float64Array | undefined;
   return (percent, onProgress) => {
-    const r = solveStatic(model, params, percent, { tol, maxIter: maxIter ?? 2000, initial, initialAngles });
+    const r = solveStatic(model, params, percent, { tol, maxIter: maxIter ?? 2000, initial, initialAngles, linear });
     initial = r.positions;
     initialAngles = r.creaseAngles;
     onProgress(r.iterations, r.residual);

@@ -1,7 +1,9 @@
 // Newton–Krylov step solve for the static solver (staticSolver.ts, linear 'cg'): the Hessian in 3×3 block sparse
 // rows (the same element blocks as the envelope Cholesky, hessian.ts), truncated preconditioned CG in the
 // Steihaug manner (stop on negative curvature and keep the last descent direction), a block-Jacobi
-// preconditioner and the Eisenstat–Walker forcing term. Memory and work per CG step grow as the node count,
+// preconditioner and the Eisenstat–Walker forcing term. On the 2,704-node box pleat at 50 % this lands where FIRE
+// (the dynamics) goes, while the envelope Newton's LM steps from flat reach another equilibrium
+// (docs/BENCHMARKS.md §Static solvers at scale). Memory and work per CG step grow as the node count,
 // where the envelope factor grows as nodes × bandwidth².
 import type { OrigamiModel } from './types.ts';
 import { nodeGraph, type BlockSink } from './hessian.ts';

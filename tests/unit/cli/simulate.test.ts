@@ -44,6 +44,18 @@ describe('simulate', () => {
     expect(JSON.parse(out.stdout)).toEqual(report);
   });
 
+  it('static --linear cg (Newton–Krylov) reaches the same closed-form state; small models default to cholesky', async () => {
+    const { io, out } = memoryIo({ 'miura.fold': input });
+    expect(await run(['miura.fold', '--fold-percent', '100', '--solver', 'static', '--linear', 'cg', '--out', 'o.fold'], io)).toBe(0);
+    const report = JSON.parse(out.stdout);
+    expect(report.linear).toBe('cg');
+    expect(report.converged).toBe(true);
+    expect(alignedError(foldedCoords(out.written['o.fold']).xyz, folded).max / a).toBeLessThan(1e-6);
+    const plain = memoryIo({ 'miura.fold': input });
+    expect(await run(['miura.fold', '--fold-percent', '100', '--solver', 'static', '--out', 'o.fold'], plain.io)).toBe(0);
+    expect(JSON.parse(plain.out.stdout).linear).toBe('cholesky'); // 2×2 Miura: far below LINEAR_CG_FROM_NODES
+  });
+
   it('explicit --until-converged reaches the same state', async () => {
     const { io, out } = memoryIo({ 'miura.fold': input });
     const code = await run(['miura.fold', '--fold-percent', '100', '--until-converged', '--tol', '1e-7', '--out', 'o.fold'], io);
@@ -143,6 +155,8 @@ describe('simulate', () => {
       [['miura.fold', '--fold-percent', '50'], /--out/],
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--solver', 'magic'], /explicit or static/],
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--steps', '10', '--until-converged'], /not both/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--solver', 'static', '--linear', 'lu'], /--linear must be cg or cholesky, got "lu"/],
+      [['miura.fold', '--fold-percent', '50', '--out', 'o', '--linear', 'cg'], /--linear goes with --solver static/],
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--steps', '2.5'], /--steps/],
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--ea', '-1'], /--ea \(axial stiffness \(EA\)\) must be a number in 0\.1 … 1000000, got -1/],
       [['miura.fold', '--fold-percent', '50', '--out', 'o', '--damping', '2.5'], /--damping \(damping ratio ζ\) must be a number in 0 … 2, got 2\.5/],

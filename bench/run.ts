@@ -430,6 +430,9 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   L.push('Self-contact: what it costs per step against contact off (box pleat, 50×50 Miura) and the intersecting pairs it');
   L.push('removes while folding: [CONTACT.md](CONTACT.md) (`npx tsx bench/contact.ts`).');
   L.push('');
+  L.push('The static solvers (Newton with envelope Cholesky or Newton–Krylov, against CPU FIRE) on the large patterns:');
+  L.push('§Static solvers at scale at the end (`npx tsx bench/staticScaling.ts`).');
+  L.push('');
   for (const [name, results] of groups) {
     const first = results[0];
     L.push(`## ${name}`, '');

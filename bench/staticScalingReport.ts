@@ -40,7 +40,8 @@ export function staticScalingMarkdown(file: string): string[] {
   L.push(`Default material, every M/V crease driven from flat, no pins; each solver stops at a relative residual ≤ ${r.tol.toExponential(0)} (FIRE: or after`);
   L.push(`${Math.round(r.fireBudgetMs / 1000)} s). Distances: largest node distance after rigid alignment, over the sheet's diagonal, to the Cholesky`);
   L.push('result (to CG\'s where Cholesky was not run) and to FIRE\'s end state (the branch the dynamics takes). Iterations:');
-  L.push('Newton steps (CG steps in all, in brackets), or FIRE steps.', '');
+  L.push('Newton steps (CG steps in all, in brackets), or FIRE steps. A pattern without a Cholesky row: not run there');
+  L.push('(`--skip-cholesky-above`, for time: the envelope factor costs about nodes × bandwidth² per Newton step).', '');
   L.push('| pattern | nodes | solver | wall s | iterations | residual | converged | distance to reference | distance to FIRE | load |');
   L.push('|---|---|---|---|---|---|---|---|---|---|');
   for (const row of r.rows) {

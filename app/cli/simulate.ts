@@ -18,8 +18,9 @@ import { cliTriangulation } from './convert.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
 /**
- * --linear default: Newton–Krylov from this many nodes. Measured (docs/BENCHMARKS.md): CG is faster on every
- * pattern of the table from the box pleat up, and the envelope factor's cost grows as nodes × bandwidth².
+ * --linear default: Newton–Krylov from this many nodes. docs/BENCHMARKS.md §Static solvers at scale: Cholesky is
+ * 2× faster on the 93- and 156-node patterns; CG is 1.6× faster on the 2,704-node box pleat and lands on FIRE's
+ * branch there (0.005 of the diagonal), where Cholesky's steps from flat reach another (0.27). 1,000 lies between.
  */
 export const LINEAR_CG_FROM_NODES = 1000;
 

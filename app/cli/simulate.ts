@@ -21,6 +21,7 @@ import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutpu
  * --linear default: Newton–Krylov from this many nodes. docs/BENCHMARKS.md §Static solvers at scale: Cholesky is
  * 2× faster on the 93- and 156-node patterns; CG is 1.6× faster on the 2,704-node box pleat and lands on FIRE's
  * branch there (0.005 of the diagonal), where Cholesky's steps from flat reach another (0.27). 1,000 lies between.
+ * A separate run (not in the table, load 4–6): Cholesky took 493 s on the 5,776-node tessellation, CG 256 s there.
  */
 export const LINEAR_CG_FROM_NODES = 1000;
 

@@ -27,6 +27,7 @@ import { lineChart } from './chart.ts';
 import { load1, Progress } from './progress.ts';
 import { ResultOverwriteError, writeResultFile } from './resultGuard.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
+import { staticScalingMarkdown } from './staticScalingReport.ts';
 import { type ScalingResult, machineLine, scalingChart, scalingMarkdown, scalingUnits } from './scaling.ts';
 import { type SavingsResult, savingsMarkdown } from './savingsReport.ts';
 import {
@@ -429,6 +430,9 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   L.push('Self-contact: what it costs per step against contact off (box pleat, 50×50 Miura) and the intersecting pairs it');
   L.push('removes while folding: [CONTACT.md](CONTACT.md) (`npx tsx bench/contact.ts`).');
   L.push('');
+  L.push('The static solvers (Newton with envelope Cholesky or Newton–Krylov, against CPU FIRE) on the large patterns:');
+  L.push('§Static solvers at scale at the end (`npx tsx bench/staticScaling.ts`).');
+  L.push('');
   for (const [name, results] of groups) {
     const first = results[0];
     L.push(`## ${name}`, '');
@@ -474,6 +478,7 @@ function markdown(groups: readonly (readonly [string, CaseResult[]])[], scaling:
   // Hand-run measurements that no bench part repeats (e.g. before/after a change), kept verbatim.
   const notes = join(RESULTS, 'notes.md');
   if (existsSync(notes)) L.push(readFileSync(notes, 'utf8').trimEnd(), '');
+  L.push(...staticScalingMarkdown(join(RESULTS, 'static-scaling.json')));
   if (groups.length === 0 && scaling.length === 0 && !savings) L.push('No results yet: run `npm run bench -- --quick`.', '');
   return L.join('\n');
 }

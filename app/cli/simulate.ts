@@ -18,6 +18,14 @@ import { processIo, type CliIo } from './args.ts';
 import { cliTriangulation } from './convert.ts';
 import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
 
+/**
+ * --linear default: Newton–Krylov from this many nodes. docs/BENCHMARKS.md §Static solvers at scale: Cholesky is
+ * 2× faster on the 93- and 156-node patterns; CG is 1.6× faster on the 2,704-node box pleat and lands on FIRE's
+ * branch there (0.005 of the diagonal), where Cholesky's steps from flat reach another (0.27). 1,000 lies between.
+ * A separate run (not in the table, load 4–6): Cholesky took 493 s on the 5,776-node tessellation, CG 256 s there.
+ */
+export const LINEAR_CG_FROM_NODES = 1000;
+
 const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,P2,…) --out OUT.fold [options]
   Folds IN (.fold, .svg, .cp or .opx) with the CPU solver (float64) and writes the crease pattern with its
   folded state as file_frames[0] (foldedForm, 3D, measured edges_foldAngle; pattern units, input vertex order).
@@ -28,6 +36,8 @@ const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,
   --report R.json      also write {steps, wallTimeMs, converged, residual, maxStrain, meanStrain,
                        maxFoldAngleErrorDeg, …}
   --solver S           explicit (the paper's dynamics, default) or static (Newton on the same energy)
+  --linear L           static: the Newton step's solve, cholesky (envelope, exact) or cg (Newton–Krylov);
+                       default cg from ${LINEAR_CG_FROM_NODES} nodes (docs/BENCHMARKS.md §Static solvers at scale)
   --steps N            explicit: exactly N steps; static: at most N Newton iterations
   --until-converged    run until the relative residual is ≤ --tol (the default without --steps)
   --tol T              relative residual (default 1e-6 explicit, 1e-9 static)
@@ -54,6 +64,7 @@ const SPEC = {
   out: 'string',
   report: 'string',
   solver: 'string',
+  linear: 'string',
   steps: 'number',
   'until-converged': 'boolean',
   tol: 'number',
@@ -87,6 +98,10 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   if (flags.out === undefined) fail('--out OUT.fold is required');
   const solverName = flags.solver ?? 'explicit';
   if (!isCliSolver(solverName)) fail(`--solver must be ${Object.keys(CLI_SOLVERS).join(' or ')}, got "${solverName}"`);
+  if (flags.linear !== undefined && flags.linear !== 'cg' && flags.linear !== 'cholesky') {
+    fail(`--linear must be cg or cholesky, got "${flags.linear}"`);
+  }
+  if (flags.linear !== undefined && solverName !== 'static') fail('--linear goes with --solver static');
   if (flags.steps !== undefined && flags['until-converged']) fail('give --steps or --until-converged, not both');
   if (flags.steps !== undefined && !(Number.isInteger(flags.steps) && flags.steps >= 0)) {
     fail(`--steps must be a whole number ≥ 0, got ${flags.steps}`);
@@ -126,7 +141,8 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   // Without --thickness: the mesh's default (a quarter of the mean bar, at most 0.5 % of the sheet).
   const thickness = flags.thickness ?? defaultThickness(model);
   const contact = flags.contact ? { thickness } : null;
-  const solver = solverName === 'static' ? staticFolder(model, params, tol, flags.steps) : explicitFolder(model, params, tol, flags.steps, maxSteps, contact);
+  const linear = (flags.linear as 'cg' | 'cholesky' | undefined) ?? (model.nodeCount >= LINEAR_CG_FROM_NODES ? 'cg' : 'cholesky');
+  const solver = solverName === 'static' ? staticFolder(model, params, tol, flags.steps, linear) : explicitFolder(model, params, tol, flags.steps, maxSteps, contact);
   const rows: FrameRow[] = [];
   const states: FoldedState[] = [];
   for (const [k, percent] of percents.entries()) {
@@ -167,6 +183,7 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
     file: filename,
     out: flags.out,
     solver: solverName,
+    ...(solverName === 'static' ? { linear } : {}),
     ...last,
     steps: rows.reduce((n, r) => n + r.steps, 0),
     wallTimeMs: Math.round(rows.reduce((t, r) => t + r.wallTimeMs, 0) * 10) / 10,
@@ -264,11 +281,11 @@ function explicitFolder(
 }
 
 /** Newton on the same energy, each frame started from the state before (so it stays on the branch it follows). */
-function staticFolder(model: OrigamiModel, params: SolverParams, tol: number, maxIter: number | undefined): Folder {
+function staticFolder(model: OrigamiModel, params: SolverParams, tol: number, maxIter: number | undefined, linear: 'cg' | 'cholesky'): Folder {
   let initial: Float64Array | undefined;
   let initialAngles: Float64Array | undefined;
   return (percent, onProgress) => {
-    const r = solveStatic(model, params, percent, { tol, maxIter: maxIter ?? 2000, initial, initialAngles });
+    const r = solveStatic(model, params, percent, { tol, maxIter: maxIter ?? 2000, initial, initialAngles, linear });
     initial = r.positions;
     initialAngles = r.creaseAngles;
     onProgress(r.iterations, r.residual);

@@ -4,8 +4,11 @@
 
 /** gpu: float32 WebGL2 (app/gpgpu); cpu: float64 on the main thread; worker: float64 in a Web Worker (app/worker). */
 export type Backend = 'gpu' | 'cpu' | 'worker';
-/** explicit: the paper's damped dynamics; fire / heavyBall: static relaxations; newton: the CLI's static solve. */
-export type Method = 'explicit' | 'fire' | 'heavyBall' | 'newton';
+/**
+ * explicit: the paper's damped dynamics; fire / heavyBall: static relaxations; settle: explicit while the input
+ * moves, FIRE once it is still (app/model/settlePolicy.ts); newton: the CLI's static solve.
+ */
+export type Method = 'explicit' | 'fire' | 'heavyBall' | 'settle' | 'newton';
 
 /** What each backend means for the host: its default steps per frame, and whether frame time limits it. */
 export const BACKENDS = {
@@ -17,7 +20,7 @@ export const BACKENDS = {
   worker: { stepsPerFrame: 1000, stepsFollowFrameTime: false },
 } as const satisfies Record<Backend, { stepsPerFrame: number; stepsFollowFrameTime: boolean }>;
 
-const METHOD_SUFFIX = { explicit: '', fire: '-fire', heavyBall: '-heavy-ball', newton: '-newton' } as const satisfies Record<Method, string>;
+const METHOD_SUFFIX = { explicit: '', fire: '-fire', heavyBall: '-heavy-ball', settle: '-settle', newton: '-newton' } as const satisfies Record<Method, string>;
 
 /** The id naming rule: 'gpu-fire', 'cpu', 'cpu-fire-worker' (a worker runs the CPU code, so its ids start 'cpu'). */
 export type SolverIdOf<B extends Backend, M extends Method> = B extends 'worker'
@@ -55,9 +58,12 @@ export const SOLVERS = [
   entry('gpu', 'explicit', 'GPU explicit (paper)', { contact: 'explicit', start: 'hardware' }),
   entry('gpu', 'fire', 'GPU FIRE (static, fast)', { contact: 'fire' }),
   entry('gpu', 'heavyBall', 'GPU heavy ball (static)', { contact: 'fire' }),
+  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)', { contact: 'settle' }),
   entry('cpu', 'explicit', 'CPU explicit (float64)'),
+  entry('cpu', 'settle', 'CPU settle (float64)'),
   entry('worker', 'explicit', 'CPU explicit, worker (float64)', { start: 'software' }),
   entry('worker', 'fire', 'CPU FIRE, worker (static, fast)'),
+  entry('worker', 'settle', 'CPU settle, worker (float64)'),
 ] as const;
 
 export type SolverEntry = (typeof SOLVERS)[number];

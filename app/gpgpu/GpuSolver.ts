@@ -620,7 +620,8 @@ export class GpuSolver implements Solver, PositionSource {
     }
   }
 
-  private runNodePass(l: Loaded): void {
+  /** Pass 2: the paper's explicit update per node (GpuSettleSolver runs it between FIRE steps too). */
+  protected runNodePass(l: Loaded): void {
     const h = l.health.state;
     const m = l.model;
     const compensated = l.state.read.textures.length > 2;
@@ -704,6 +705,16 @@ export class GpuSolver implements Solver, PositionSource {
     if (this.loaded !== l) return;
     this.reset();
     this.halted = true;
+  }
+
+  /** Velocities to zero, positions kept (a settle method switch: the other scheme's velocity means something else). */
+  protected zeroVelocity(): void {
+    const l = this.loaded;
+    if (!l) return;
+    this.compute(() => {
+      this.copyInto(this.stateCopy(l), l.state.read.textures[0], l.textures.zero, l.state.write);
+      l.state.swap();
+    });
   }
 
   /** The copy pass that fills every state attachment (the compensation, when there is one, with zero). */

@@ -178,3 +178,21 @@ function absoluteForceScale(
   for (let v = 0; v < model.nodeCount; v++) if (!fixed[v]) s2 += a[v] * a[v];
   return Math.sqrt(s2);
 }
+
+/** The diagonal of the bounding box of xyz-per-node positions (settle's hand-over and accuracy scale). */
+export function sheetDiagonal(p: ArrayLike<number>): number {
+  let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+  for (let i = 0; i + 2 < p.length; i += 3) {
+    x0 = Math.min(x0, p[i]); x1 = Math.max(x1, p[i]);
+    y0 = Math.min(y0, p[i + 1]); y1 = Math.max(y1, p[i + 1]);
+    z0 = Math.min(z0, p[i + 2]); z1 = Math.max(z1, p[i + 2]);
+  }
+  return Math.hypot(x1 - x0, y1 - y0, z1 - z0);
+}
+
+/** Largest node displacement between two xyz-per-node states of the same model. */
+export function maxNodeMove(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  let m = 0;
+  for (let i = 0; i + 2 < a.length; i += 3) m = Math.max(m, Math.hypot(a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]));
+  return m;
+}

@@ -5,8 +5,10 @@ import type { WebGLRenderer } from 'three';
 import type { CpuMethod, GpuMethod } from '../engine/solvers';
 import { GpuFireSolver } from '../gpgpu/GpuFireSolver';
 import { GpuHeavyBallSolver } from '../gpgpu/GpuHeavyBallSolver';
+import { GpuSettleSolver } from '../gpgpu/GpuSettleSolver';
 import { GpuSolver } from '../gpgpu/GpuSolver';
 import { CpuSolver } from '../model/cpuSolver';
+import { SettleSolver } from '../model/settleSolver';
 import type { Solver } from '../model/types';
 import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index';
 import { FIXTURE_FOLD } from './fixture';
@@ -30,11 +32,13 @@ const GPU_SOLVERS: Record<GpuMethod, new (renderer: WebGLRenderer) => GpuSolver>
   explicit: GpuSolver,
   fire: GpuFireSolver,
   heavyBall: GpuHeavyBallSolver,
+  settle: GpuSettleSolver,
 };
 
 /** The main-thread float64 implementation of each method the registry runs on the CPU. */
 const CPU_SOLVERS: Record<CpuMethod, () => Solver> = {
   explicit: () => new CpuSolver(),
+  settle: () => new SettleSolver(),
 };
 
 export function createCpuSolver(method: CpuMethod): Solver {

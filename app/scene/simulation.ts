@@ -12,6 +12,7 @@ import type { ReadbackCounts } from '../gpgpu/readback';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import { useOrigami, type ContactSetting, type SolverChoice } from '../store';
 import { beamStrain } from '../model/metrics';
+import type { SettleMethod } from '../model/settlePolicy';
 import { blowUpBound, extentOf, firstOutOfBound } from '../model/blowUp';
 import { CpuPositionSource } from './cpuPositionSource';
 import type { WorkerFrame } from '../worker/protocol';
@@ -67,6 +68,8 @@ export interface SimStats {
    * the thickness and the smallest gap among the listed pairs (pattern units) at the solver's newest state.
    */
   contact: { enabled: boolean; thickness: number; contacts: number | null; minGap: number | null };
+  /** Settle solvers: the method now running ('explicit' while the input moves, then 'polish'); null for the others. */
+  settle: SettleMethod | null;
   /** The model is at rest (two rest checks in a row, app/engine/sleep.ts): no solver steps, frames only on change. */
   asleep: boolean;
   /** Solver steps (frame loop and step() alike) in the last second; 0 while asleep or paused. */
@@ -557,6 +560,7 @@ export class Simulation {
       warnings: s.current?.warnings ?? [],
       ...(this.gpu && m ? { health: { ...this.gpu.health }, gpuReadback: this.gpu.readback.snapshot() } : {}),
       contact: this.contactFigures(s.contact),
+      settle: this.worker ? this.worker.settleMethod : ((this.solver as { method?: SettleMethod } | null)?.method ?? null),
       asleep: this.sleep.asleep,
       stepsLastSecond: this.stepCounter.total(now),
       framesLastSecond: this.frameCounter.total(now),

@@ -1,9 +1,9 @@
 // The solver worker: owns a CpuSolver (float64, the same code as the main-thread 'cpu' choice) or, when its first
-// message says so, a FireSolver ('cpu-fire-worker'), and steps it off the main thread. Commands are handled strictly in the order sent; between chunks of steps the worker yields, so new
+// message says so, a FireSolver ('cpu-fire-worker') or a SettleSolver ('cpu-settle-worker'), and steps it off the main thread. Commands are handled strictly in the order sent; between chunks of steps the worker yields, so new
 // commands (pins from a drag, fold %, params) get in within about one time slice. See app/worker/README.md.
 /// <reference lib="webworker" />
 import { CpuSolver } from '../model/cpuSolver';
-import { FireSolver } from '../model/fireSolver';
+import { FireSolverWithForces, SettleSolver } from '../model/settleSolver';
 import type { ContactOptions } from '../model/contact';
 import type { Pin } from '../model/types';
 import { cpuRestSample, type RestSample } from '../engine/sleep';
@@ -14,23 +14,18 @@ import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame, 
 const POOL_SIZE = 3;
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
-/**
- * FireSolver with its force array readable, for the rest sample: the forces at the start of its last step (elastic +
- * pulls, fixed nodes zeroed), the same residual CpuSolver's `forces` holds (that one with damping, which FIRE has not).
- */
-class WorkerFireSolver extends FireSolver {
-  get forces(): Float64Array {
-    return this.f;
-  }
-}
+// FireSolverWithForces: the rest sample's residual is FIRE's force array at the start of its last step (elastic +
+// pulls, fixed nodes zeroed), the same residual CpuSolver's `forces` holds (that one with damping, which FIRE has not).
+type HostedSolver = CpuSolver | FireSolverWithForces | SettleSolver;
 
 /** The solver of each kind: a worker method added to the registry fails to compile until it is built here. */
-const BUILD: Record<WorkerKind, () => CpuSolver | WorkerFireSolver> = {
+const BUILD: Record<WorkerKind, () => HostedSolver> = {
   explicit: () => new CpuSolver(),
-  fire: () => new WorkerFireSolver(),
+  fire: () => new FireSolverWithForces(),
+  settle: () => new SettleSolver(),
 };
 
-let solver: CpuSolver | WorkerFireSolver = new CpuSolver();
+let solver: HostedSolver = new CpuSolver();
 const sizer = new ChunkSizer();
 const queue: ToWorker[] = [];
 const pool: Float64Array[] = [];
@@ -256,6 +251,7 @@ function postFrame(steps: number, explicit: boolean, ms: number): void {
   const c = solver.contactStats;
   f.contacts = c ? c.contacts : NaN;
   f.minGap = c ? c.minGap : NaN;
+  if (solver instanceof SettleSolver) f.method = solver.method;
   const buf = pool.pop() ?? null;
   f.buf = buf;
   transfer.length = 0;

@@ -5,6 +5,7 @@ import type { ContactOptions } from '../model/contact';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types';
 import type { PlasticityOptions } from '../model/plasticity';
 import type { WorkerMethod } from '../engine/solvers';
+import type { SettleMethod } from '../model/settlePolicy';
 
 /** Which float64 solver the worker hosts: the methods of the registry's worker entries (app/engine/solvers.ts). */
 export type WorkerKind = WorkerMethod;
@@ -63,6 +64,8 @@ export interface WorkerFrame {
   /** With contact on: pairs within the thickness and the smallest gap (internal units) at the last step; else NaN. */
   contacts: number;
   minGap: number;
+  /** The settle solver's method at the chunk's end; absent for the other kinds. */
+  method?: SettleMethod;
 }
 
 const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['solver', 'load', 'params', 'fold', 'plasticity', 'pins', 'contact', 'reset', 'state', 'run', 'step', 'read', 'buffer']);

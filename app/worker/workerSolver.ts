@@ -6,6 +6,7 @@ import type { ContactOptions, ContactStats } from '../model/contact';
 import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
 import type { FromWorker, ToWorker, WorkerFrame, WorkerKind } from './protocol';
 import { checkPlasticity, type PlasticityOptions } from '../model/plasticity';
+import type { SettleMethod } from '../model/settlePolicy';
 
 export interface WorkerSolverHooks {
   /**
@@ -35,12 +36,14 @@ export class WorkerSolver implements Solver {
   private readonly bufferMsg: { type: 'buffer'; buf: Float64Array | null } = { type: 'buffer', buf: null };
   private readonly bufferTransfer: Transferable[] = [];
   private contactOn = false;
+  /** The settle kind's method as of the newest current frame (null for the other kinds, and before one). */
+  settleMethod: SettleMethod | null = null;
   /** Candidates and rebuilds are the worker's business: only contacts and minGap come across. */
   private readonly contact: ContactStats = { contacts: 0, minGap: Infinity, candidates: 0, rebuilds: 0 };
 
   /** `kind`: which solver the worker hosts, told in the first message (one worker script for both). */
   constructor(private readonly hooks: WorkerSolverHooks, worker?: Worker, readonly kind: WorkerKind = 'explicit') {
-    this.name = kind === 'fire' ? 'cpu-fire-f64-worker' : 'cpu-explicit-f64-worker';
+    this.name = `cpu-${kind}-f64-worker`;
     this.worker = worker ?? new Worker(new URL('./cpuSolver.worker.ts', import.meta.url), { type: 'module' });
     this.worker.onmessage = (ev: MessageEvent<FromWorker>) => this.receive(ev.data);
     this.worker.onerror = (ev: ErrorEvent) => {
@@ -181,6 +184,7 @@ export class WorkerSolver implements Solver {
           return;
         }
         this.hooks.onFrame(m, true);
+        if (m.method) this.settleMethod = m.method;
         if (m.steps > 0 && this.contactOn && !Number.isNaN(m.contacts)) {
           this.contact.contacts = m.contacts;
           this.contact.minGap = m.minGap;

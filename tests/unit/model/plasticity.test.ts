@@ -9,7 +9,8 @@ import { FireSolver } from '../../../app/model/fireSolver.ts';
 import { foldAngle } from '../../../app/model/creaseForces.ts';
 import { createEvalState, evaluate, evaluateReference } from '../../../app/model/forces.ts';
 import { checkPlasticity, createPlasticState, EASY_YIELD, type PlasticityOptions } from '../../../app/model/plasticity.ts';
-import { DEFAULT_PARAMS, type OrigamiModel, type Pin } from '../../../app/model/types.ts';
+import { SettleSolver } from '../../../app/model/settleSolver.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver } from '../../../app/model/types.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { singleCrease } from './patterns.ts';
 
@@ -35,7 +36,7 @@ const angleNow = (model: OrigamiModel, x: Float64Array) => {
 };
 
 /** Ramps the tip to each angle in turn (20 pin moves, 50 steps each), then releases it and lets the hinge settle. */
-function bendAndRelease(s: CpuSolver, model: OrigamiModel, angles: number[]): number {
+function bendAndRelease(s: Pick<Solver, 'setPins' | 'step' | 'positions'>, model: OrigamiModel, angles: number[]): number {
   let from = 0;
   for (const to of angles) {
     for (let i = 1; i <= 20; i++) {
@@ -50,9 +51,14 @@ function bendAndRelease(s: CpuSolver, model: OrigamiModel, angles: number[]): nu
   return angleNow(model, s.positions);
 }
 
-function hinge(assignment: 'V' | 'M', plasticity: PlasticityOptions, percent = 0) {
+function hinge<S extends Solver = CpuSolver>(
+  assignment: 'V' | 'M',
+  plasticity: PlasticityOptions,
+  percent = 0,
+  make: () => S = () => new CpuSolver() as unknown as S,
+) {
   const model = compileModel(singleCrease(assignment, assignment === 'V' ? 90 : -90), { scale: 1 });
-  const s = new CpuSolver();
+  const s = make();
   s.load(model);
   s.setPlasticity(plasticity);
   s.setFoldPercent(percent);
@@ -108,6 +114,17 @@ describe('plastic creases: single hinge', () => {
     const { model, s } = hinge('V', { mode: 'off', yieldDeg: 20 });
     expect(Math.abs(bendAndRelease(s, model, [60 * DEG]))).toBeLessThan(1e-3 * DEG);
     expect(s.plasticAngles).toBeNull();
+  });
+
+  it('settle: the hand bend keeps its angle after the switch to FIRE (θ_p goes with the hand-over)', () => {
+    const { model, s } = hinge('V', { mode: 'hand', yieldDeg: 20 }, 0, () => new SettleSolver(2));
+    const expected = 60 * DEG - EASY_YIELD * 20 * DEG; // 50°, as the explicit solver alone keeps it
+    expect(Math.abs(bendAndRelease(s, model, [60 * DEG]) - expected)).toBeLessThan(1e-3 * DEG);
+    expect(s.method).toBe('explicit'); // the bend and the release were inputs: no polish yet
+    for (let frame = 0; frame < 40; frame++) s.step(200);
+    expect(s.method).toBe('polish');
+    expect(Math.abs((s.fire.plasticAngles as Float64Array)[0] - expected)).toBeLessThan(1e-9);
+    expect(Math.abs(angleNow(model, s.positions) - expected)).toBeLessThan(1e-3 * DEG);
   });
 
   it('reset puts θ_p back to the rest angle', () => {

@@ -1,0 +1,142 @@
+// The settle policy (app/model/settlePolicy.ts) as a state machine, and the CPU settle solver that drives it
+// (app/model/settleSolver.ts): explicit while the fold or the pins move, FIRE after the quiet frames, explicit again
+// on the next input; its rest shape against the Newton reference (staticSolver.ts), and the hand-over without a jump.
+import { describe, expect, it } from 'vitest';
+import { DEFAULT_QUIET_FRAMES, RAMP_IN_DOUBLINGS, SettlePolicy } from '../../../app/model/settlePolicy.ts';
+import { SettleSolver } from '../../../app/model/settleSolver.ts';
+import { compileModel } from '../../../app/model/compile.ts';
+import { solveStatic } from '../../../app/model/staticSolver.ts';
+import { alignedError, maxNodeMove, residual, sheetDiagonal } from '../../../app/model/metrics.ts';
+import { DEFAULT_PARAMS } from '../../../app/model/types.ts';
+import { miuraOri } from '../../../patterns/generators/miura.ts';
+
+describe('SettlePolicy', () => {
+  it('is explicit for quietFrames still frames, then switches to the polish once', () => {
+    const p = new SettlePolicy(3);
+    const switched: boolean[] = [];
+    for (let i = 0; i < 6; i++) switched.push(p.frame());
+    expect(switched).toEqual([false, false, false, true, false, false]);
+    expect(p.method).toBe('polish');
+    expect(p.switches).toBe(1);
+  });
+
+  it('an input restarts the quiet count while explicit, and switches back from the polish', () => {
+    const p = new SettlePolicy(2);
+    p.frame();
+    p.frame();
+    expect(p.input()).toBe(false); // still explicit: only the count starts over
+    expect(p.frame()).toBe(false); // the frame that takes the input
+    expect(p.frame()).toBe(false);
+    expect(p.frame()).toBe(false);
+    expect(p.frame()).toBe(true);
+    expect(p.input()).toBe(true);
+    expect(p.method).toBe('explicit');
+    expect(p.switches).toBe(2);
+  });
+
+  it('restart (load, reset) goes back to explicit without counting a switch', () => {
+    const p = new SettlePolicy(0);
+    expect(p.frame()).toBe(true);
+    p.restart();
+    expect(p.method).toBe('explicit');
+    expect(p.switches).toBe(1);
+  });
+
+  it('the polish ramps in: 1/16, 1/8, 1/4, 1/2 of the steps, then all; explicit frames take all', () => {
+    const p = new SettlePolicy(0);
+    expect(p.stepsThisFrame(200)).toBe(200);
+    p.frame();
+    const taken = Array.from({ length: RAMP_IN_DOUBLINGS + 2 }, () => p.stepsThisFrame(200));
+    expect(taken).toEqual([13, 25, 50, 100, 200, 200]); // ⌈200/16⌉, ⌈200/8⌉, …
+    p.input();
+    expect(p.stepsThisFrame(200)).toBe(200);
+    p.frame(); // the input's frame
+    expect(p.frame()).toBe(true);
+    expect(p.stepsThisFrame(3)).toBe(1); // never 0 steps: the polish always moves on
+  });
+
+  it('refuses a quiet count that is not a non-negative integer, naming it', () => {
+    expect(() => new SettlePolicy(-1)).toThrow(/quietFrames must be an integer ≥ 0, got -1/);
+    expect(() => new SettlePolicy(1.5)).toThrow(/quietFrames/);
+    expect(new SettlePolicy().quietFrames).toBe(DEFAULT_QUIET_FRAMES);
+  });
+});
+
+describe('sheetDiagonal, maxNodeMove', () => {
+  it('closed forms: a 1 × 2 × 2 box has diagonal 3; one node moved by (3, 4, 0) moves 5', () => {
+    const box = new Float64Array([0, 0, 0, 1, 2, 2, 0.5, 1, 1]);
+    expect(sheetDiagonal(box)).toBe(3);
+    const moved = Float64Array.from(box);
+    moved[6] += 3;
+    moved[7] += 4;
+    expect(maxNodeMove(box, moved)).toBe(5);
+  });
+});
+
+const model = compileModel(miuraOri({ cellsX: 4, cellsY: 4, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
+const params = { ...DEFAULT_PARAMS, damping: 0.1 };
+
+describe('SettleSolver', () => {
+  it('folds in explicit, polishes to the Newton reference after the quiet frames, and goes back on input', () => {
+    const s = new SettleSolver(5);
+    s.load(model);
+    s.setParams(params);
+    const diag = sheetDiagonal(model.restPositions);
+    const steps = 50;
+    let prev = Float64Array.from(s.positions);
+    const moves: number[] = [];
+    const methods: string[] = [];
+    // The slider: 0 → 50 % over 20 frames (an input each frame), then still.
+    for (let frame = 0; frame < 420; frame++) {
+      if (frame < 20) s.setFoldPercent(2.5 * (frame + 1));
+      s.step(steps);
+      methods.push(s.method);
+      moves.push(maxNodeMove(prev, s.positions) / diag);
+      prev = Float64Array.from(s.positions);
+    }
+    // The input frames and five quiet frames explicit, the next is the polish's first.
+    const first = 20 + 5;
+    expect(methods.slice(0, first).every((m) => m === 'explicit')).toBe(true);
+    expect(methods.slice(first).every((m) => m === 'polish')).toBe(true);
+    // No jump at the hand-over: no polish frame moves farther than the explicit frames just before the switch did.
+    const explicitMove = Math.max(...moves.slice(first - 3, first));
+    expect(explicitMove).toBeGreaterThan(0);
+    expect(Math.max(...moves.slice(first))).toBeLessThanOrEqual(explicitMove);
+
+    const ref = solveStatic(model, params, 50);
+    expect(ref.converged).toBe(true);
+    const res = residual(model, params, 0.5, s.positions, { state: { creaseAngle: s.fire.creaseAngles } });
+    expect(res.relative).toBeLessThan(1e-6);
+    const err = alignedError(s.positions, ref.positions).max / diag;
+    expect(alignedError(model.restPositions, ref.positions).max / diag).toBeGreaterThan(0.05); // far from flat
+    expect(err).toBeLessThan(1e-3);
+
+    // An input: explicit from the state FIRE reached (no jump back to an older explicit state).
+    const atRest = Float64Array.from(s.positions);
+    s.setFoldPercent(60);
+    expect(s.method).toBe('explicit');
+    expect(maxNodeMove(atRest, s.positions)).toBe(0);
+    expect(s.velocities.every((v) => v === 0)).toBe(true);
+  });
+
+  it('a moved pull is an input, the same pins again are not', () => {
+    const s = new SettleSolver(1);
+    s.load(model);
+    s.setParams(params);
+    s.step(1);
+    s.step(1);
+    expect(s.method).toBe('polish');
+    const pin = { node: 0, x: 0.1, y: 0.2, z: 0.3, stiffness: 5 };
+    s.setPins([pin]);
+    expect(s.method).toBe('explicit');
+    s.step(1); // the input's frame
+    s.step(1);
+    expect(s.method).toBe('explicit');
+    s.step(1);
+    expect(s.method).toBe('polish');
+    s.setPins([{ ...pin }]);
+    expect(s.method).toBe('polish');
+    s.setPins([{ ...pin, z: 0.4 }]);
+    expect(s.method).toBe('explicit');
+  });
+});

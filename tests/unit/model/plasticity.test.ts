@@ -10,7 +10,7 @@ import { foldAngle } from '../../../app/model/creaseForces.ts';
 import { createEvalState, evaluate, evaluateReference } from '../../../app/model/forces.ts';
 import { checkPlasticity, createPlasticState, EASY_YIELD, type PlasticityOptions } from '../../../app/model/plasticity.ts';
 import { SettleSolver } from '../../../app/model/settleSolver.ts';
-import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver } from '../../../app/model/types.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type Pin } from '../../../app/model/types.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { singleCrease } from './patterns.ts';
 
@@ -36,7 +36,7 @@ const angleNow = (model: OrigamiModel, x: Float64Array) => {
 };
 
 /** Ramps the tip to each angle in turn (20 pin moves, 50 steps each), then releases it and lets the hinge settle. */
-function bendAndRelease(s: Pick<Solver, 'setPins' | 'step' | 'positions'>, model: OrigamiModel, angles: number[]): number {
+function bendAndRelease(s: CpuSolver | SettleSolver, model: OrigamiModel, angles: number[]): number {
   let from = 0;
   for (const to of angles) {
     for (let i = 1; i <= 20; i++) {
@@ -51,7 +51,7 @@ function bendAndRelease(s: Pick<Solver, 'setPins' | 'step' | 'positions'>, model
   return angleNow(model, s.positions);
 }
 
-function hinge<S extends Solver = CpuSolver>(
+function hinge<S extends CpuSolver | SettleSolver = CpuSolver>(
   assignment: 'V' | 'M',
   plasticity: PlasticityOptions,
   percent = 0,

@@ -78,6 +78,8 @@ describe('starting solver', () => {
   for (const [id, name] of [
     ['gpu', 'gpu-webgl2-f32'],
     ['cpu', 'cpu-explicit-f64'],
+    ['gpu-settle', 'gpu-settle-f32'],
+    ['cpu-settle', 'cpu-settle-f64'],
   ] as const) {
     test(`?solver=${id} starts on ${id}, without the hint`, async () => {
       const { page, errors } = await open(`/index.html?solver=${id}`);

@@ -108,6 +108,6 @@ describe('stepsFollowFrameTime', () => {
     const { SOLVERS } = await import('../../../app/engine/solvers.ts');
     const workers = SOLVERS.filter((e) => e.backend === 'worker').map((e) => e.id);
     expect(SOLVERS.filter((e) => !stepsFollowFrameTime(e.id)).map((e) => e.id)).toEqual(workers);
-    expect(workers).toEqual(['cpu-worker', 'cpu-fire-worker']);
+    expect(workers).toEqual(['cpu-worker', 'cpu-fire-worker', 'cpu-settle-worker']);
   });
 });

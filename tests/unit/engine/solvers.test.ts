@@ -17,15 +17,20 @@ import {
 import { solverOptions } from '../../../app/ui/solverOptions';
 
 describe('solver registry', () => {
-  test('the app runs the same six choices, in the same menu order, each a backend × method', () => {
-    expect(SOLVER_IDS).toEqual(['gpu', 'gpu-fire', 'gpu-heavy-ball', 'cpu', 'cpu-worker', 'cpu-fire-worker']);
+  test('the app runs the six earlier choices plus the three settle ones, each a backend × method', () => {
+    expect(SOLVER_IDS).toEqual([
+      'gpu', 'gpu-fire', 'gpu-heavy-ball', 'gpu-settle', 'cpu', 'cpu-settle', 'cpu-worker', 'cpu-fire-worker', 'cpu-settle-worker',
+    ]);
     expect(SOLVERS.map((e) => [e.backend, e.method])).toEqual([
       ['gpu', 'explicit'],
       ['gpu', 'fire'],
       ['gpu', 'heavyBall'],
+      ['gpu', 'settle'],
       ['cpu', 'explicit'],
+      ['cpu', 'settle'],
       ['worker', 'explicit'],
       ['worker', 'fire'],
+      ['worker', 'settle'],
     ]);
     expect(new Set(SOLVER_IDS).size).toBe(SOLVER_IDS.length);
     expect(solverOptions().map((o) => o.id)).toEqual(SOLVER_IDS);
@@ -46,9 +51,12 @@ describe('solver registry', () => {
       gpu: 'cpu-worker',
       'gpu-fire': 'cpu-fire-worker',
       'gpu-heavy-ball': 'cpu-fire-worker',
+      'gpu-settle': 'cpu-settle-worker',
       cpu: 'cpu',
+      'cpu-settle': 'cpu-settle',
       'cpu-worker': 'cpu-worker',
       'cpu-fire-worker': 'cpu-fire-worker',
+      'cpu-settle-worker': 'cpu-settle-worker',
     });
   });
 
@@ -60,8 +68,11 @@ describe('solver registry', () => {
       gpu: 200,
       'gpu-fire': 200,
       'gpu-heavy-ball': 200,
+      'gpu-settle': 200,
+      'cpu-settle': 50,
       'cpu-worker': 1000,
       'cpu-fire-worker': 1000,
+      'cpu-settle-worker': 1000,
     });
   });
 

@@ -2,6 +2,7 @@
 // than the thickness t, a hashed-grid broad phase kept as a pair list with a skin, and a conservative step bound
 // so that no pair's distance can reach zero within a step (no tunnelling at any speed). docs/NUMERICS.md §Contact.
 import { pointTriangle, segmentSegment } from './contactGeometry.ts';
+import { barrier, REST_NEIGHBOUR_THICKNESSES, stepLength } from './contactBarrier.ts';
 import { HingeBarrier } from './hingeContact.ts';
 import type { OrigamiModel } from './types.ts';
 
@@ -25,8 +26,6 @@ export interface ContactStats {
   rebuilds: number;
 }
 
-/** Pairs nearer than this many thicknesses in the rest state are neighbours: never in contact. */
-export const REST_NEIGHBOUR_THICKNESSES = 1.5;
 /** A step may close at most this share of a pair's gap (conservative advancement). */
 const CLOSE_SHARE = 0.9;
 /**
@@ -53,20 +52,6 @@ function meanBar(model: OrigamiModel): number {
  */
 export function defaultThickness(model: OrigamiModel): number {
   return Math.min(DEFAULT_THICKNESS_SHEET, DEFAULT_THICKNESS_BARS * meanBar(model));
-}
-
-/**
- * Barrier b(d) = −κ (d − t)² ln(d / t) for 0 < d < t, 0 beyond (C² at t, unbounded as d → 0, as in IPC).
- * Returns b and writes −b'(d) (the repulsion, ≥ 0) into out[0].
- */
-export function barrier(d: number, t: number, kappa: number, out: Float64Array): number {
-  if (d >= t) {
-    out[0] = 0;
-    return 0;
-  }
-  const g = d - t, l = Math.log(d / t);
-  out[0] = kappa * (2 * g * l + (g * g) / d);
-  return -kappa * g * g * l;
 }
 
 export class ContactTerm {
@@ -479,12 +464,6 @@ export class ContactTerm {
     for (let k = 0; k < this.nEe; k++) ee.push(`${this.ee[2 * k]}:${this.ee[2 * k + 1]}`);
     return { pt: pt.sort(), ee: ee.sort() };
   }
-}
-
-/** Length of node i's step in `delta` (xyz per node). */
-export function stepLength(delta: Float64Array, i: number): number {
-  const o = 3 * i;
-  return Math.sqrt(delta[o] * delta[o] + delta[o + 1] * delta[o + 1] + delta[o + 2] * delta[o + 2]);
 }
 
 function grow(a: Int32Array): Int32Array<ArrayBuffer> {

@@ -3,7 +3,7 @@
 // gets a barrier on its fold angle: gap g = h·(π − |ρ|), the arc its far node still has to go to lie flat on the
 // other face (h: the smaller rest height of the two flap nodes, at least 1.5 t), the same barrier as the pairs'.
 // docs/decisions/hinge-contact.md.
-import { barrier, REST_NEIGHBOUR_THICKNESSES, stepLength } from './contact.ts';
+import { barrier, REST_NEIGHBOUR_THICKNESSES, stepLength } from './contactBarrier.ts';
 import { foldAngle } from './creaseForces.ts';
 import type { OrigamiModel } from './types.ts';
 

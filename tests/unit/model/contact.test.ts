@@ -3,7 +3,8 @@
 // triangle–triangle test (app/model/selfIntersection.ts).
 import { describe, expect, it } from 'vitest';
 import { compileModel } from '../../../app/model/compile.ts';
-import { barrier, ContactTerm, REST_NEIGHBOUR_THICKNESSES } from '../../../app/model/contact.ts';
+import { ContactTerm } from '../../../app/model/contact.ts';
+import { barrier, REST_NEIGHBOUR_THICKNESSES } from '../../../app/model/contactBarrier.ts';
 import { pointTriangle, segmentSegment } from '../../../app/model/contactGeometry.ts';
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';
 import { FireSolver } from '../../../app/model/fireSolver.ts';

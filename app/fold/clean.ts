@@ -115,7 +115,7 @@ export function cleanPattern(fold: FoldFile, opts: CleanOptions = {}): ImportRes
       outCoords = coords.map((c) => c.slice());
     } else {
       const g: PlanarGraph = { xy, ev, assignment: asg, foldAngle: ang };
-      const { graph, stats } = planarize(g, eps, { mergeCollinearBoundary: true });
+      const { graph, stats } = planarize(g, eps, { mergeCollinearBoundary: true, survivor: opts.triangulation === 'original' ? 'original' : 'first' });
       report(warnings, stats.merged, `merged ${stats.merged} vertices closer than ${fmt(eps)}`);
       report(warnings, stats.zeroLength, `removed ${stats.zeroLength} zero-length edges`);
       report(warnings, stats.duplicates, `removed ${stats.duplicates} duplicate or overlapping edges`);

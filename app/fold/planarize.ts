@@ -73,10 +73,35 @@ function bboxOf(xy: number[]): number[] {
   return [x0, y0, x1, y1];
 }
 
+/**
+ * Whose coordinates a merged cluster keeps: 'first', the lowest index (ours); 'original', the endpoint drawn last
+ * of the lines in the order B, M, V, F, C, U (the original Origami Simulator's, read off its recorded vertices).
+ */
+export type MergeSurvivor = 'first' | 'original';
+const SURVIVOR_RANK = 'BMVFCU';
+
+/** Moves each cluster representative to the member the 'original' rule keeps; clusters stay as they are. */
+function keepOriginalSurvivor(xy: number[], rep: Int32Array, ev: readonly number[], asg: readonly Assignment[]): void {
+  const rank = new Int32Array(rep.length).fill(-1);
+  for (let e = 0; e < asg.length; e++) {
+    const r = SURVIVOR_RANK.indexOf(asg[e]);
+    for (const v of [ev[2 * e], ev[2 * e + 1]]) rank[v] = Math.max(rank[v], r);
+  }
+  const keep = new Int32Array(rep.length).fill(-1);
+  for (let v = 0; v < rep.length; v++) {
+    const k = keep[rep[v]];
+    if (k < 0 || rank[v] >= rank[k]) keep[rep[v]] = v;
+  }
+  for (let v = 0; v < rep.length; v++) {
+    const k = keep[v];
+    if (k >= 0 && k !== v) { xy[2 * v] = xy[2 * k]; xy[2 * v + 1] = xy[2 * k + 1]; }
+  }
+}
+
 export function planarize(
   input: PlanarGraph,
   eps: number,
-  opts: { mergeCollinearBoundary?: boolean } = {},
+  opts: { mergeCollinearBoundary?: boolean; survivor?: MergeSurvivor } = {},
 ): { graph: PlanarGraph; stats: PlanarizeStats } {
   const stats: PlanarizeStats = {
     merged: 0, zeroLength: 0, duplicates: 0, mvConflicts: 0, crossings: 0, tJunctions: 0, isolated: 0,
@@ -100,6 +125,8 @@ export function planarize(
       set.add(v);
     }
   }
+
+  if (opts.survivor === 'original') keepOriginalSurvivor(xy, rep, input.ev, input.assignment);
 
   // 2. Remap edges; `alive` marks edges kept (index = original edge index, appended ones after).
   let ev = input.ev.slice();

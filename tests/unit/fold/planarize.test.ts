@@ -91,4 +91,21 @@ describe('planarize', () => {
     const p = checkPattern(r.fold);
     expect(p.slice(0, 5)).toEqual([]);
   });
+  it("merge survivor: 'first' keeps the first-drawn corner, 'original' the last of B, M, V, F in that order", () => {
+    // Four segments ending near (1, 0): a V drawn first, then B, F and M. Order B < M < V < F: F (index 5) survives.
+    const xy = [0, 0, 1, 0.01, 2, 2, 1.02, 0, 0, 2, 1, -0.01, 2, 0, 1.01, 0.02];
+    const ev = [0, 1, 2, 3, 4, 5, 6, 7];
+    const g = { xy, ev, assignment: ['V', 'B', 'F', 'M'] as Assignment[], foldAngle: [0, 0, 0, 0] };
+    const corner = (survivor: 'first' | 'original') => {
+      const out = planarize(g, 0.1, { survivor }).graph;
+      const v = out.ev[1]; // the V segment's far end
+      return [out.xy[2 * v], out.xy[2 * v + 1]];
+    };
+    expect(corner('first')).toEqual([1, 0.01]);
+    expect(corner('original')).toEqual([1, -0.01]);
+    // Same rank: the later-drawn one survives.
+    const twoM = { ...g, assignment: ['M', 'M', 'M', 'M'] as Assignment[] };
+    const v = planarize(twoM, 0.1, { survivor: 'original' }).graph;
+    expect([v.xy[2 * v.ev[1]], v.xy[2 * v.ev[1] + 1]]).toEqual([1.01, 0.02]);
+  });
 });

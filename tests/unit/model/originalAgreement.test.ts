@@ -48,12 +48,11 @@ describe("agreement with the original app's equilibria", () => {
       expectAgreement(c, await compareWithOriginal(c, 'original', () => 0.2));
     });
   }
-  it("huffmanWaterbomb.svg: the original's triangles but for tied squares; on its mesh, its shape", { timeout: 240_000 }, async () => {
+  it("huffmanWaterbomb.svg: --triangulation original merges as the original, makes its triangles and its shape at 50 %", { timeout: 240_000 }, async () => {
     const c = byName('huffmanWaterbomb.svg');
-    // Its squares are drawn to 0.02 px and the two importers merge their corners differently (docs/NUMERICS.md):
-    // on the original's vertices two squares (4 triangles) have the other diagonal the shorter.
-    expect(missingTriangles(c).length).toBeLessThanOrEqual(4);
-    expectAgreement(c, await compareWithOriginal(c, 'original', () => 0.2, 'static', 'recorded'));
+    // Its squares are drawn to 0.02 px: only the original's merge survivor (docs/NUMERICS.md) splits them its way.
+    expect(missingTriangles(c)).toEqual([]);
+    expectAgreement(c, await compareWithOriginal(c, 'original', () => 0.2));
   });
   it('miura-ori.svg: the default rule too makes its triangles and its shape at 50 and 90 %', { timeout: 240_000 }, async () => {
     // On its parallelograms the better-conditioned split is also the shorter diagonal: the rules agree.
@@ -61,11 +60,9 @@ describe("agreement with the original app's equilibria", () => {
     expect(missingTriangles(c, 'conditioned')).toEqual([]);
     expectAgreement(c, await compareWithOriginal(c, 'conditioned', () => 0.2));
   });
-  it("huffmanWaterbomb.svg: the default rule makes the same triangles as the original's rule", () => {
-    // Its squares are ties only to the drawing's precision: both rules take our shorter diagonal, and miss the
-    // same two squares, which the original splits the other way on its own merged vertices (docs/NUMERICS.md).
-    const c = byName('huffmanWaterbomb.svg');
-    expect(missingTriangles(c, 'conditioned')).toEqual(missingTriangles(c, 'original'));
+  it("huffmanWaterbomb.svg: the default keeps the first-drawn corners and splits two squares the other way", () => {
+    // Both diagonals are within 2e-4 of each other there; which is shorter depends on whose endpoint survives.
+    expect(missingTriangles(byName('huffmanWaterbomb.svg'), 'conditioned')).toHaveLength(4);
   });
   it('tells the shipped settings apart: the crane at 50 % folds otherwise with the conditioned rule and old kFace', async () => {
     const [a] = await compareWithOriginal(byName('traditionalCrane.svg'), 'conditioned', (s) => 0.2 / s);

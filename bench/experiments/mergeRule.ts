@@ -1,3 +1,8 @@
+// Which endpoint survives a merged vertex cluster in the original Origami Simulator: fits its recorded rest
+// vertices (tests/fixtures/original-equilibria.json) to ours in px on the vertices no merge decides, then checks
+// the rule "last drawn of the lines in type order B, M, V, F, C, U" cluster by cluster.
+//
+//   npx tsx bench/experiments/mergeRule.ts [-v] [--axes] [--res]
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { svgToFold } from '../../app/fold/svg.ts';
@@ -9,7 +14,7 @@ for (const c of doc.cases) {
   const raw = svgToFold(text).fold;
   const cp = importPattern(text, { filename: c.file, triangulation: 'original' }).fold;
   const { map, mirror } = matchRest(cp.vertices_coords, c.rest);
-  const V0 = svgToFold(text).fold.vertices_coords;
+  const V0 = svgToFold(text).fold.vertices_coords!;
   const plain = cp.vertices_coords.map((p, i) => i).filter((i) => {
     const p = cp.vertices_coords[i];
     const mem = V0.filter((q) => Math.hypot(q[0] - p[0], q[1] - p[1]) < 3);
@@ -28,7 +33,7 @@ for (const c of doc.cases) {
   if (process.argv.includes('--axes')) console.log('scales', scs);
   if (process.argv.includes('--res')) for (let k = 0; k < n; k++) { const r = [px[0] + scs[0] * (O[k][0] - po[0]) - P[k][0], px[1] + scs[1] * (O[k][1] - po[1]) - P[k][1]]; if (Math.hypot(r[0], r[1]) > 5e-4) console.log('res', P[k], r); }
   console.log(c.file, 'fit on', n, 'plain vertices, worst residual px', res.toExponential(2));
-  const V = raw.vertices_coords; const ev = raw.edges_vertices; const asg = raw.edges_assignment!;
+  const V = raw.vertices_coords!; const ev = raw.edges_vertices!; const asg = raw.edges_assignment!;
   const vEdge: number[] = []; ev.forEach((e, k) => { vEdge[e[0]] = k; vEdge[e[1]] = k; });
   const eps = 3;
   // clusters around each cp vertex

@@ -2,34 +2,18 @@
 // React or this store (they live in the solver and its position texture); the per-frame loop reads this
 // with getState() and never subscribes.
 import { create } from 'zustand';
-import type { CreasePattern, PatternFormat } from './fold/types';
 import { MAX_STEPS_PER_FRAME } from './model/paramSpec';
 import { checkPlasticity, PLASTICITY_OFF, type PlasticityOptions } from './model/plasticity';
-import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
+import { DEFAULT_PARAMS, type SolverParams } from './model/types';
+import type { ContactSetting, ImportStatus, LoadedPattern } from './engine/settings';
 import { DEFAULT_STEPS_PER_FRAME, HARDWARE_DEFAULT, type SolverId } from './engine/solvers';
+
+export type { ContactSetting, ImportStatus, LoadedPattern };
 
 /** Ids of the solver registry (app/engine/solvers.ts SOLVERS: the menu, the API and the driver all read it). */
 export type SolverChoice = SolverId;
 /** Each choice's default steps per frame, from its backend (app/engine/solvers.ts BACKENDS). */
 export { DEFAULT_STEPS_PER_FRAME };
-
-export interface LoadedPattern {
-  /** Example id, or null for a pattern given as text (API load, file drop). */
-  id: string | null;
-  name: string;
-  /** The file's format (what its coordinates' units are: app/fold/dimensions.ts). */
-  format?: PatternFormat;
-  pattern: CreasePattern;
-  model: OrigamiModel;
-  warnings: string[];
-}
-
-/** Self-contact (app/model/contact.ts): the paper never passes through itself. */
-export interface ContactSetting {
-  enabled: boolean;
-  /** Paper thickness as a fraction of the sheet's largest side (the solver's internal unit). */
-  thickness: number;
-}
 
 /** Contact off; when on, 0.5 % of the sheet (0.75 mm on a 15 cm square). */
 export const DEFAULT_CONTACT: Readonly<ContactSetting> = Object.freeze({ enabled: false, thickness: 0.005 });
@@ -77,12 +61,6 @@ export interface OrigamiState {
 
 export type FoldMode = 'pattern' | 'hand';
 
-export interface ImportStatus {
-  name: string;
-  stage: string;
-  /** 0 … 100. */
-  percent: number;
-}
 
 /**
  * The material the app starts with: the model's DEFAULT_PARAMS (the paper's, ζ 0.45) with the explicit mode's

@@ -11,9 +11,9 @@ import { CreaseLayers } from './scene/CreaseLayers';
 import { decideSolver } from './engine/defaultSolver';
 import { SOLVER_IDS } from './engine/solvers';
 import { DesktopDrag } from './scene/DesktopDrag';
+import { EngineProvider, type AppEngine } from './scene/engineContext';
 import { loadExampleById } from './scene/loadExample';
 import { OrigamiMesh } from './scene/OrigamiMesh';
-import { simulation } from './scene/simulation';
 import { SolverDriver } from './scene/useSolverDriver';
 import { internalToWorld } from './scene/worldFrame';
 import { useOrigami } from './store';
@@ -67,7 +67,7 @@ function Sheet() {
 let started: { antialias: boolean } | null = null;
 
 /**
- * Once per page, before the canvas exists (so before Simulation.attach builds the first solver: none is built and
+ * Once per page, before the canvas exists (so before the engine's attach builds the first solver: none is built and
  * thrown away): one renderer probe decides MSAA (antialias.ts) and the starting solver (defaultSolver.ts), which is
  * set through setSolver, so its steps per frame are that solver's default too.
  */
@@ -83,19 +83,20 @@ function startup(): { antialias: boolean } {
   return started;
 }
 
-export function App() {
+/** `app`: the page's engine (app/main.tsx startAppEngine), handed to the scene and panels by context. */
+export function App({ app }: { app: AppEngine }) {
   // Read once: the canvas's context attributes are fixed at creation.
   const { antialias } = useMemo(startup, []);
   const canvasStyle = useCanvasStyle();
   return (
-    <>
+    <EngineProvider value={app}>
       {/* 'demand': frames only while the solver steps or something changes (app/engine/sleep.ts); XR always draws. */}
       <Canvas
         frameloop="demand"
         gl={{ antialias }}
         dpr={[1, 2]}
         camera={{ fov: 45, position: [0, 0.4, 0.55], near: 0.01, far: 100 }}
-        onCreated={({ gl }) => simulation.attach(gl)}
+        onCreated={({ gl }) => app.attach(gl)}
         style={canvasStyle}
       >
         <color attach="background" args={[BACKGROUND]} />
@@ -118,6 +119,6 @@ export function App() {
       <ErrorBanner />
       <DesktopOverlays />
       <FileDrop />
-    </>
+    </EngineProvider>
   );
 }

@@ -4,18 +4,20 @@ import { createRoot } from 'react-dom/client';
 import { createOrigamiApi, installOrigamiApi } from './api/origamiApi';
 import { App } from './App';
 import { loadExampleById, loadStartPattern } from './scene/loadExample';
-import { simulation } from './scene/simulation';
+import { startAppEngine } from './scene/engineContext';
 import { maybeInstallEmulator } from './xr/emulate';
 
 const root = document.getElementById('root');
 if (!root) throw new Error('index.html has no #root element');
 
-installOrigamiApi(createOrigamiApi(simulation, loadExampleById));
+// The page's one engine, made here (not at import): the React tree and window.origami share it.
+const app = startAppEngine();
+installOrigamiApi(createOrigamiApi(app.engine, loadExampleById));
 // ?xr=emulate installs an emulated Quest 3 (app/xr/emulate.ts) before the app asks whether VR is supported.
 maybeInstallEmulator(window.location.search).then(() => {
   createRoot(root).render(
     <StrictMode>
-      <App />
+      <App app={app} />
     </StrictMode>,
   );
   // Failures are already on the error banner (store.lastError); nothing more to do here.

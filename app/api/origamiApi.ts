@@ -1,14 +1,15 @@
 // The automation API: `window.origami` for scripts and tests in the page, and the same methods over
 // postMessage for the page that frames or opens the app, under the origin policy of embedPolicy.ts.
 // Vertices and coordinates are FOLD vertex indices and pattern coordinates (the file's own units and
-// frame); conversion to the solver's internal frame happens in Simulation. Documented in app/api/README.md.
+// frame); conversion to the solver's internal frame happens in the engine. Documented in app/api/README.md.
 import { Matrix4 } from 'three';
 import type { ImportSettings } from '../fold/import';
 import type { PatternFormat } from '../fold/types';
 import { MAX_STEPS_PER_FRAME, paramProblem } from '../model/paramSpec';
 import type { SolverParams } from '../model/types';
 import type { PlasticityOptions } from '../model/plasticity';
-import type { SimStats, Simulation } from '../scene/simulation';
+import type { Engine } from '../engine/engine';
+import type { SimStats } from '../engine/stats';
 import { sheetWorldMatrix } from '../xr/modelTransform';
 import { xrRuntime, type XrStats } from '../xr/xrRuntime';
 import { useUndo, type UndoState } from '../ui/undo';
@@ -38,7 +39,7 @@ export interface LoadSummary {
 export interface OrigamiApi {
   /** Resolves when the app has a renderer, a model, and has drawn a frame. */
   ready(): Promise<void>;
-  /** Imports in a Web Worker; `allowLarge` lifts the size limit (Simulation.MAX_IMPORT_CHARS). */
+  /** Imports in a Web Worker; `allowLarge` lifts the size limit (app/engine/loading.ts MAX_IMPORT_CHARS). */
   load(text: string, format?: PatternFormat, options?: { allowLarge?: boolean; filename?: string }): Promise<LoadSummary>;
   /** An example of the built-in library by id (patterns/index.ts). */
   loadExample(id: string): Promise<LoadSummary>;
@@ -83,7 +84,7 @@ const FORMATS: readonly PatternFormat[] = ['fold', 'svg', 'cp', 'opx'];
 export type ImportSettingsPatch = { [K in keyof ImportSettings]?: ImportSettings[K] | null };
 const IMPORT_KEYS: readonly (keyof ImportSettings)[] = ['epsilon', 'curveTolerance', 'triangulation'];
 
-export function createOrigamiApi(sim: Simulation, loadExample: (id: string) => Promise<void>): OrigamiApi {
+export function createOrigamiApi(sim: Engine, loadExample: (id: string) => Promise<void>): OrigamiApi {
   const summary = (): LoadSummary => {
     const c = useOrigami.getState().current;
     const m = c?.model;
@@ -299,7 +300,7 @@ export function installOrigamiApi(api: OrigamiApi, policy: OriginPolicy = pageOr
       else if ('error' in legacy) banner(legacy.error);
       else {
         const done = queue.then(() => api.load(legacy.text, legacy.format, { filename: legacy.filename }));
-        queue = done.catch(() => undefined); // a failed load is on the banner already (Simulation.loadAsync)
+        queue = done.catch(() => undefined); // a failed load is on the banner already (Engine.loadAsync)
       }
       return;
     }

@@ -615,7 +615,7 @@ export class Engine {
    */
   private watchHealth(): void {
     const b = this.backend;
-    if (!b?.health || !b.settleHealth || !this.model || this.healthWatch) return;
+    if (!b || !this.model || this.healthWatch || !b.settleHealth || !b.health) return;
     this.healthWatch = true;
     b.settleHealth().then(
       () => {

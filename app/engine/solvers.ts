@@ -1,6 +1,6 @@
 // The one registry of solver choices: each is a backend (where it runs) × a method (how it steps). The store's
 // SolverChoice, the menu, the API, the start rule, the worker's kinds and the bench's ids all derive from it.
-// Pure data: the implementations are picked by backend and method where they are built (app/scene/deps.ts).
+// Pure data: the implementations are picked by backend and method where they are built (app/engine/cpuBackend.ts, app/gpgpu/gpuBackend.ts, app/worker/workerBackend.ts).
 
 /** gpu: float32 WebGL2 (app/gpgpu); cpu: float64 on the main thread; worker: float64 in a Web Worker (app/worker). */
 export type Backend = 'gpu' | 'cpu' | 'worker';
@@ -71,7 +71,7 @@ export type SolverEntry = (typeof SOLVERS)[number];
 export type SolverId = SolverEntry['id'];
 /** The methods the worker runs (app/worker/protocol.ts WorkerKind). */
 export type WorkerMethod = Extract<SolverEntry, { backend: 'worker' }>['method'];
-/** The methods with a GPU or a main-thread CPU implementation (app/scene/deps.ts builds them). */
+/** The methods with a GPU or a main-thread CPU implementation (app/engine/cpuBackend.ts, app/gpgpu/gpuBackend.ts build them). */
 export type GpuMethod = Extract<SolverEntry, { backend: 'gpu' }>['method'];
 export type CpuMethod = Extract<SolverEntry, { backend: 'cpu' }>['method'];
 

@@ -1,5 +1,6 @@
 // Stats, kept apart from stepping: the engine reports steps, frames and render calls here as they happen, and
 // stats() is built from these counters plus what the engine and its backend expose. No allocation per report.
+import type { ReadbackCounts } from '../gpgpu/readback';
 import type { SettleMethod } from '../model/settlePolicy';
 import type { OrigamiModel } from '../model/types';
 import type { SolverBackend } from './backend';
@@ -25,8 +26,8 @@ export interface SimStats {
   warnings: string[];
   /** GPU solver only: NaN/blow-up checks and recoveries (see app/gpgpu/HealthMonitor.ts). */
   health?: unknown;
-  /** GPU solver only: texels it has read back so far, by purpose (app/gpgpu/readback.ts ReadbackCounts). */
-  gpuReadback?: unknown;
+  /** GPU solver only: texels it has read back so far, by purpose (app/gpgpu/readback.ts). */
+  gpuReadback?: ReadbackCounts;
   /**
    * Self-contact: the setting (thickness as a fraction of the sheet's largest side) and, while on, the pairs within
    * the thickness and the smallest gap among the listed pairs (pattern units) at the solver's newest state.

@@ -3,11 +3,12 @@
 import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import { useView } from '../ui/viewStore';
-import { simulation } from './simulation';
+import { useEngine } from './engineContext';
 
 type RotatingControls = { autoRotate: boolean; autoRotateSpeed: number };
 
 export function AutoRotate() {
+  const simulation = useEngine();
   const controls = useThree((s) => s.controls) as unknown as RotatingControls | null;
   useEffect(() => {
     if (!controls) return;

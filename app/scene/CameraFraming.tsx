@@ -12,7 +12,7 @@ import type { OrigamiModel } from '../model/types';
 import { useView } from '../ui/viewStore';
 import { frameBox, VIEW_PRESETS, worldBounds, type Box3Like } from '../engine/framing';
 import { panelCover } from './panelCover';
-import { simulation } from './simulation';
+import { useEngine } from './engineContext';
 import { internalToWorld, patternToWorld } from './worldFrame';
 
 type ControlsLike = {
@@ -31,6 +31,7 @@ export function CameraFraming({
   center?: readonly number[];
   recentre?: boolean;
 }) {
+  const simulation = useEngine();
   const camera = useThree((s) => s.camera);
   const get = useThree((s) => s.get);
   const controls = useThree((s) => s.controls) as unknown as ControlsLike | null;

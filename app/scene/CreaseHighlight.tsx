@@ -7,7 +7,8 @@ import { BufferAttribute, BufferGeometry, Color, GLSL3, ShaderMaterial } from 't
 import type { CreasePattern } from '../fold/types';
 import { useHighlight } from '../ui/highlightStore';
 import { useView } from '../ui/viewStore';
-import { simulation } from './simulation';
+import { useEngine, usePositionUniforms } from './engineContext';
+import type { PositionUniforms } from './engineDisplay';
 
 /** The highlight colour of both views: far from the paper (cream, kami orange), the crease colours and the background. */
 export const HIGHLIGHT_COLOR = '#00d5ff';
@@ -63,18 +64,20 @@ function setEnds(g: BufferGeometry, a: number, b: number): void {
   }
 }
 
-function pointsMaterial(sizePx: number): ShaderMaterial {
+function pointsMaterial(uniforms: PositionUniforms, sizePx: number): ShaderMaterial {
   return new ShaderMaterial({
     glslVersion: GLSL3,
     vertexShader: VERT,
     fragmentShader: FRAG,
     depthTest: false,
     depthWrite: false,
-    uniforms: { ...simulation.uniforms, uSize: { value: sizePx }, uColor: { value: new Color(HIGHLIGHT_COLOR) } },
+    uniforms: { ...uniforms, uSize: { value: sizePx }, uColor: { value: new Color(HIGHLIGHT_COLOR) } },
   });
 }
 
 export function CreaseHighlight({ pattern }: { pattern: CreasePattern }) {
+  const simulation = useEngine();
+  const uniforms = usePositionUniforms();
   const dpr = useThree((s) => s.viewport.dpr);
   const open = useHighlight((s) => s.viewOpen);
   const hover = useHighlight((s) => s.hover);
@@ -93,7 +96,7 @@ export function CreaseHighlight({ pattern }: { pattern: CreasePattern }) {
     }
   }, [open, width]);
   const parts = useMemo(
-    () => ({ edge: pointsGeometry(EDGE_POINTS), vertex: pointsGeometry(1), edgeMat: pointsMaterial(1), vertexMat: pointsMaterial(1) }),
+    () => ({ edge: pointsGeometry(EDGE_POINTS), vertex: pointsGeometry(1), edgeMat: pointsMaterial(uniforms, 1), vertexMat: pointsMaterial(uniforms, 1) }),
     [],
   );
   useEffect(() => () => Object.values(parts).forEach((p) => p.dispose()), [parts]);

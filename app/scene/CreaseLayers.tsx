@@ -6,12 +6,13 @@ import type { Assignment, CreasePattern } from '../fold/types';
 import { useView } from '../ui/viewStore';
 import { buildLineGeometry } from './CreaseLines';
 import { createLineMaterial } from './paperMaterial';
-import { simulation } from './simulation';
+import { usePositionUniforms } from './engineContext';
 
 const TYPES: readonly Assignment[] = ['F', 'J', 'U', 'C', 'V', 'M', 'B'];
 const FAINT_OPACITY = 0.25;
 
 export function CreaseLayers({ pattern }: { pattern: CreasePattern }) {
+  const uniforms = usePositionUniforms();
   const visible = useView((s) => s.lineVisible);
   const layers = useMemo(() => {
     const out: { type: Assignment; geometry: BufferGeometry }[] = [];
@@ -19,7 +20,7 @@ export function CreaseLayers({ pattern }: { pattern: CreasePattern }) {
     return out;
   }, [pattern]);
   const materials = useMemo(
-    () => ({ strong: createLineMaterial(simulation.uniforms, 1), faint: createLineMaterial(simulation.uniforms, FAINT_OPACITY) }),
+    () => ({ strong: createLineMaterial(uniforms, 1), faint: createLineMaterial(uniforms, FAINT_OPACITY) }),
     [],
   );
   useEffect(() => () => layers.forEach((l) => l.geometry.dispose()), [layers]);

@@ -4,7 +4,7 @@ import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry, Color } from 'three';
 import type { Assignment, CreasePattern } from '../fold/types';
 import { createLineMaterial } from './paperMaterial';
-import { simulation } from './simulation';
+import { usePositionUniforms } from './engineContext';
 
 export const CREASE_COLORS: Record<Assignment, Color> = {
   M: new Color('#d62828'),
@@ -42,10 +42,11 @@ export function buildLineGeometry(cp: CreasePattern, keep: (a: Assignment) => bo
 }
 
 export function CreaseLines({ pattern }: { pattern: CreasePattern }) {
+  const uniforms = usePositionUniforms();
   const strong = useMemo(() => buildLineGeometry(pattern, (a) => !FAINT.has(a)), [pattern]);
   const faint = useMemo(() => buildLineGeometry(pattern, (a) => FAINT.has(a)), [pattern]);
-  const strongMat = useMemo(() => createLineMaterial(simulation.uniforms, 1), []);
-  const faintMat = useMemo(() => createLineMaterial(simulation.uniforms, 0.25), []);
+  const strongMat = useMemo(() => createLineMaterial(uniforms, 1), []);
+  const faintMat = useMemo(() => createLineMaterial(uniforms, 0.25), []);
   useEffect(() => () => { strong.dispose(); faint.dispose(); }, [strong, faint]);
   useEffect(() => () => { strongMat.dispose(); faintMat.dispose(); }, [strongMat, faintMat]);
   return (

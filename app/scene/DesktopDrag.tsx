@@ -11,7 +11,7 @@ import { useHighlight } from '../ui/highlightStore';
 import { recordUndo } from '../ui/undo';
 import { useView } from '../ui/viewStore';
 import { pickNearest } from '../engine/hoverPick';
-import { simulation } from './simulation';
+import { useEngine } from './engineContext';
 import { patternToWorld } from './worldFrame';
 
 /** How close (CSS px) a press must be to a vertex to grab it. */
@@ -23,6 +23,7 @@ const EDGE_HOVER_PX = 6;
 type Enableable = { enabled: boolean };
 
 export function DesktopDrag() {
+  const simulation = useEngine();
   const gl = useThree((s) => s.gl);
   const camera = useThree((s) => s.camera);
   const controls = useThree((s) => s.controls) as unknown as Enableable | null;

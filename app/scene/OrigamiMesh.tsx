@@ -5,7 +5,7 @@ import { BufferAttribute, BufferGeometry } from 'three';
 import type { OrigamiModel } from '../model/types';
 import { useView } from '../ui/viewStore';
 import { createPaperMaterial } from './paperMaterial';
-import { simulation } from './simulation';
+import { useEngine, usePositionUniforms } from './engineContext';
 
 export function buildPaperGeometry(model: OrigamiModel): BufferGeometry {
   const g = new BufferGeometry();
@@ -20,8 +20,10 @@ export function buildPaperGeometry(model: OrigamiModel): BufferGeometry {
 }
 
 export function OrigamiMesh({ model }: { model: OrigamiModel }) {
+  const simulation = useEngine();
+  const uniforms = usePositionUniforms();
   const geometry = useMemo(() => buildPaperGeometry(model), [model]);
-  const material = useMemo(() => createPaperMaterial(simulation.uniforms), []);
+  const material = useMemo(() => createPaperMaterial(uniforms), []);
   useEffect(() => () => geometry.dispose(), [geometry]);
   useEffect(() => () => material.dispose(), [material]);
   // The two sides' colours from the view settings (the shader picks one per face with gl_FrontFacing).

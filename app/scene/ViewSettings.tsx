@@ -10,9 +10,10 @@ import { liveFigures } from '../ui/liveFigures';
 import { useView } from '../ui/viewStore';
 import { FrameClock, nextAutoSteps, stepsFollowFrameTime } from '../engine/autoSteps';
 import { panelCover } from './panelCover';
-import { simulation } from './simulation';
+import { useEngine } from './engineContext';
 
 export function ViewSettings() {
+  const simulation = useEngine();
   const gl = useThree((s) => s.gl);
   const scene = useThree((s) => s.scene);
   const camera = useThree((s) => s.camera);

@@ -1,7 +1,7 @@
 // Loading an example of the library by id: at start (?pattern=<id> or the default) and from the panel.
 import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
 import { DEFAULT_EXAMPLE_ID, EXAMPLES, loadExampleText } from './deps';
-import { simulation } from './simulation';
+import { appEngine } from './engineContext';
 
 /** Fold percent an example opens at when its catalogue entry does not say: visibly folding, not flat. */
 export const OPENING_FOLD_PERCENT = 60;
@@ -15,7 +15,7 @@ export async function loadExampleById(id: string | undefined): Promise<void> {
     useOrigami.getState().setError(msg);
     throw new Error(msg);
   }
-  simulation.load(ex.text, { filename: ex.name, id: ex.id });
+  appEngine().load(ex.text, { filename: ex.name, id: ex.id });
   const entry = EXAMPLES.find((e) => e.id === ex.id);
   const store = useOrigami.getState();
   // Each example brings its material: the defaults, plus what it needs (the Kresling tower snaps only with soft creases).

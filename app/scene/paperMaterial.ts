@@ -2,7 +2,7 @@
 // `nodeIndex` at texel (n % width, n / width), so positions never pass through the CPU on the GPU path.
 import { Color, DoubleSide, GLSL3, ShaderMaterial } from 'three';
 import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../model/paperColors';
-import type { PositionUniforms } from './simulation';
+import type { PositionUniforms } from './engineDisplay';
 
 const FETCH = /* glsl */ `
 uniform highp sampler2D uPositions;

@@ -6,9 +6,10 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import { useView } from '../ui/viewStore';
-import { simulation } from './simulation';
+import { useEngine } from './engineContext';
 
 export function useSolverDriver(): void {
+  const simulation = useEngine();
   const invalidate = useThree((s) => s.invalidate);
   useEffect(() => {
     simulation.setFrameRequester(() => invalidate());
@@ -17,7 +18,7 @@ export function useSolverDriver(): void {
       off();
       simulation.setFrameRequester(null);
     };
-  }, [invalidate]);
+  }, [invalidate, simulation]);
   // Priority −1: step before anything else reads positions this frame; a negative priority keeps R3F's own render.
   useFrame(() => simulation.frame(), -1);
 }

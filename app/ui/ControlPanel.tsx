@@ -10,7 +10,7 @@ import type { Assignment } from '../fold/types';
 import { labelWithUnit, MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, UNIT_SYMBOLS, type ParamSpec } from '../model/paramSpec';
 import { CATEGORIES } from '../../patterns/index';
 import { EXAMPLES } from '../scene/deps';
-import { simulation } from '../scene/simulation';
+import { appEngine } from '../scene/engineContext';
 import { APP_DEFAULT_PARAMS, useOrigami, type LoadedPattern } from '../store';
 import { usePicker } from './ExamplePicker';
 import { CURVE_TOLERANCE_PERCENT, TRIANGULATION_OPTIONS, curveToleranceFraction, parseMergeTolerance } from './importSettings';
@@ -51,12 +51,12 @@ function sizeText(c: LoadedPattern | null): string {
 function changeImport(patch: () => ImportSettings): void {
   let next: ImportSettings;
   try {
-    next = { ...simulation.currentImportSettings, ...patch() };
+    next = { ...appEngine().currentImportSettings, ...patch() };
   } catch (e) {
     useOrigami.getState().setError((e as Error).message);
     return;
   }
-  simulation.setImportSettings(next).catch(() => undefined); // an import failure is on the banner already
+  appEngine().setImportSettings(next).catch(() => undefined); // an import failure is on the banner already
 }
 
 /** Examples menu: grouped by category in the catalogue's order (leva selects are flat, so the category leads the label). */
@@ -148,9 +148,9 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
       // One frame's worth of steps, so a step is visible at any steps/frame setting.
       useOrigami.getState().setPaused(true);
       // The worker's steps settle later; a failure is already on the error banner (Simulation's worker hooks).
-      simulation.step(Math.max(1, useOrigami.getState().stepsPerFrame)).catch(() => undefined);
+      appEngine().step(Math.max(1, useOrigami.getState().stepsPerFrame)).catch(() => undefined);
     }),
-    reset: button(() => simulation.reset()),
+    reset: button(() => appEngine().reset()),
     strain: { value: s.strain, onChange: (x: boolean) => useOrigami.getState().setStrain(x) },
     strainClip: {
       label: 'strain clip %',

@@ -11,7 +11,7 @@ import type { OrigamiModel } from '../model/types';
 import { HIGHLIGHT_COLOR } from '../scene/CreaseHighlight';
 import { CREASE_COLORS } from '../scene/CreaseLines';
 import { pickNearest } from '../engine/hoverPick';
-import { simulation } from '../scene/simulation';
+import { useEngine } from '../scene/engineContext';
 import { useOrigami } from '../store';
 import { LINE_LABELS } from './ControlPanel';
 import { useHighlight } from './highlightStore';
@@ -150,6 +150,7 @@ function Pane({ pattern, model }: { pattern: CreasePattern; model: OrigamiModel 
 
 /** The clicked crease's figures; the measured angle from an async positions read, polled while the box is open. */
 function InfoBox({ pattern, model, edge }: { pattern: CreasePattern; model: OrigamiModel; edge: number }) {
+  const simulation = useEngine();
   const crease = useMemo(() => edgeCreaseIndex(model, pattern.edges_vertices.length), [model, pattern])[edge];
   const [info, setInfo] = useState<CreaseInfo | null>(null);
   useEffect(() => {

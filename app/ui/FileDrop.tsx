@@ -1,10 +1,11 @@
 // Drop a crease pattern file (.fold .svg .cp .opx) anywhere on the window to load it (importUserText: off the main
 // thread, with progress). Errors go to the banner; the previous model stays.
 import { useEffect, useState } from 'react';
-import { simulation } from '../scene/simulation';
+import { useEngine } from '../scene/engineContext';
 import { importUserText } from './importUserText';
 
 export function FileDrop() {
+  const simulation = useEngine();
   const [over, setOver] = useState(false);
   useEffect(() => {
     const onOver = (e: DragEvent) => {

@@ -1,7 +1,8 @@
 // While a pattern imports off the main thread: its name, stage and progress, and a Cancel. Before a file over the
 // size limit starts: how large it is, "Import anyway" or Cancel.
 import type { CSSProperties } from 'react';
-import { simulation, MAX_IMPORT_CHARS } from '../scene/simulation';
+import { MAX_IMPORT_CHARS } from '../engine/loading';
+import { useEngine } from '../scene/engineContext';
 import { useOrigami } from '../store';
 import { confirmLargeImport, dismissLargeImport, useLargeImport } from './importUserText';
 import { PANEL_CARD } from './panelStyle';
@@ -22,6 +23,7 @@ const boxStyle: CSSProperties = {
 const megabytes = (chars: number) => `${(chars / (1024 * 1024)).toFixed(1)} MB`;
 
 export function ImportStatus() {
+  const simulation = useEngine();
   const importing = useOrigami((s) => s.importing);
   const large = useLargeImport();
   if (large.name !== null) {

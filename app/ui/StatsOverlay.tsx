@@ -4,7 +4,7 @@
 // wake count as the last read (asleep, paused, nothing changed) keeps the last value and reads nothing. Convergence
 // is the rest detector's verdict (app/scene/sleep.ts): settled once the model sleeps.
 import { useEffect, useRef, useState } from 'react';
-import { simulation } from '../scene/simulation';
+import { useEngine } from '../scene/engineContext';
 import { useOrigami } from '../store';
 import { liveFigures, StrainProbe, type Convergence } from './liveFigures';
 import { useView } from './viewStore';
@@ -22,6 +22,7 @@ interface Figures {
 const POLL_MS = 500;
 
 export function StatsOverlay() {
+  const simulation = useEngine();
   const [f, setF] = useState<Figures | null>(null);
   const probe = useRef(new StrainProbe());
   // Why the app started on this solver (App.tsx startup), shown only while that solver still runs.

@@ -1,7 +1,7 @@
 // What the export buttons do: read positions back ASYNCHRONOUSLY from the running solver, turn them into a
 // file (app/export) and download it. Failures go to the error banner in plain words.
 import { exportFile, type ExportKind } from '../export/exportFile';
-import { simulation } from '../scene/simulation';
+import { appEngine } from '../scene/engineContext';
 import { useOrigami } from '../store';
 import { captureCanvasPng } from './canvasHandle';
 import { downloadFile } from './download';
@@ -18,7 +18,7 @@ export async function exportCurrent(kind: ExportKind): Promise<void> {
   try {
     const c = useOrigami.getState().current;
     if (!c) throw new Error('no pattern is loaded');
-    const positions = kind === 'svg' ? undefined : await simulation.positions();
+    const positions = kind === 'svg' ? undefined : await appEngine().positions();
     const strain = useOrigami.getState().strain ? { clip: useView.getState().strainClip } : undefined;
     const v = useView.getState();
     const colors = { front: v.paperFront, back: v.paperBack };
@@ -26,7 +26,7 @@ export async function exportCurrent(kind: ExportKind): Promise<void> {
     const f = await exportFile(kind, { pattern: c.pattern, model: c.model, positions, baseName: baseName(), strain, options, colors });
     downloadFile(f.filename, f.data, f.mime);
   } catch (e) {
-    simulation.reportError(`Export ${kind.toUpperCase()} failed: ${(e as Error).message}`);
+    appEngine().reportError(`Export ${kind.toUpperCase()} failed: ${(e as Error).message}`);
   }
 }
 
@@ -34,6 +34,6 @@ export async function exportScreenshot(): Promise<void> {
   try {
     downloadFile(`${baseName()}.png`, await captureCanvasPng(), 'image/png');
   } catch (e) {
-    simulation.reportError(`Screenshot failed: ${(e as Error).message}`);
+    appEngine().reportError(`Screenshot failed: ${(e as Error).message}`);
   }
 }

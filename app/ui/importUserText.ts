@@ -2,7 +2,8 @@
 // (ImportStatus.tsx); a text over the size limit waits for their "Import anyway" instead of starting.
 import { create } from 'zustand';
 import type { PatternFormat } from '../fold/types';
-import { MAX_IMPORT_CHARS, simulation } from '../scene/simulation';
+import { MAX_IMPORT_CHARS } from '../engine/loading';
+import { appEngine } from '../scene/engineContext';
 
 interface LargeImport {
   /** The file waiting for a yes, or null. */
@@ -38,7 +39,7 @@ export function dismissLargeImport(): void {
 }
 
 function start(text: string, opts: { filename: string; format?: PatternFormat }, allowLarge: boolean): Promise<boolean> {
-  return simulation.loadAsync(text, { ...opts, allowLarge }).then(
+  return appEngine().loadAsync(text, { ...opts, allowLarge }).then(
     () => true,
     () => false, // on the banner already (a cancel puts nothing there); the previous model stays
   );

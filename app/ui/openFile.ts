@@ -1,5 +1,5 @@
 // The "open file" button: a file picker for every supported format; the file is loaded like a dropped one.
-import { simulation } from '../scene/simulation';
+import { appEngine } from '../scene/engineContext';
 import { importUserText } from './importUserText';
 
 export const PATTERN_ACCEPT = '.fold,.svg,.cp,.opx,application/json,image/svg+xml';
@@ -16,7 +16,7 @@ export function openPatternFile(): void {
     if (!file) return;
     file.text().then(
       (text) => void importUserText(text, { filename: file.name }),
-      (err: Error) => simulation.reportError(`${file.name}: could not be read (${err.message})`),
+      (err: Error) => appEngine().reportError(`${file.name}: could not be read (${err.message})`),
     );
   });
   document.body.appendChild(input);

@@ -4,7 +4,7 @@
 // (Simulation.setState: positions bit-identical, zero velocity). A new pattern starts a new history at its rest state.
 import { create } from 'zustand';
 import type { OrigamiModel } from '../model/types';
-import { simulation } from '../scene/simulation';
+import { appEngine } from '../scene/engineContext';
 import { useOrigami } from '../store';
 import { modelTransform } from '../xr/modelTransform';
 import { xrRuntime } from '../xr/xrRuntime';
@@ -69,19 +69,19 @@ function cancelFoldTimer(): void {
 export async function recordUndo(kind: Exclude<UndoKind, 'load'>): Promise<void> {
   if (restoring) return;
   if (kind === 'fold') cancelFoldTimer();
-  const model = simulation.currentModel;
+  const model = appEngine().currentModel;
   if (!model) return;
   const foldPercent = useOrigami.getState().foldPercent;
   const transform = Array.from(modelTransform.elements);
   let positions: Float64Array | null = null;
   try {
-    const r = await simulation.readState('undo');
+    const r = await appEngine().readState('undo');
     if (r.model !== model) return;
     positions = r.positions;
   } catch {
     positions = null; // a solver that failed mid-read: the step still restores fold and placement
   }
-  if (model !== simulation.currentModel || history.current?.model !== model) return;
+  if (model !== appEngine().currentModel || history.current?.model !== model) return;
   // A fold step with no fold change since the last entry is the same step recorded twice: the settle timer and the
   // slider's release both record it when the release comes more than FOLD_SETTLE_MS after the change.
   if (kind === 'fold' && history.current.foldPercent === foldPercent) return;
@@ -94,7 +94,7 @@ function restore(s: Snapshot): void {
   restoring = true;
   try {
     useOrigami.getState().setFoldPercent(s.foldPercent);
-    if (s.positions && s.model === simulation.currentModel) simulation.setState(s.model, s.positions);
+    if (s.positions && s.model === appEngine().currentModel) appEngine().setState(s.model, s.positions);
     if (xrRuntime.presenting) modelTransform.fromArray(s.modelTransform);
   } finally {
     restoring = false;
@@ -104,14 +104,14 @@ function restore(s: Snapshot): void {
 
 /** Steps back one recorded state; false when there is none. */
 export function undo(): boolean {
-  const s = history.canUndo && history.current?.model === simulation.currentModel ? history.undo() : null;
+  const s = history.canUndo && history.current?.model === appEngine().currentModel ? history.undo() : null;
   if (s) restore(s);
   return s !== null;
 }
 
 /** Steps forward again after undo; false when there is nothing to redo. */
 export function redo(): boolean {
-  const s = history.canRedo && history.current?.model === simulation.currentModel ? history.redo() : null;
+  const s = history.canRedo && history.current?.model === appEngine().currentModel ? history.redo() : null;
   if (s) restore(s);
   return s !== null;
 }

@@ -3,7 +3,7 @@
 // (the XR store needs a connected renderer).
 import { useEffect, useState } from 'react';
 import { useStore } from 'zustand';
-import { simulation } from '../scene/simulation';
+import { useEngine } from '../scene/engineContext';
 import { useOrigami } from '../store';
 import { xrStore } from './xrStore';
 
@@ -21,6 +21,7 @@ const BUTTON = {
 } as const;
 
 export function EnterVrButton() {
+  const simulation = useEngine();
   const [supported, setSupported] = useState<readonly Mode[]>([]);
   const session = useStore(xrStore, (s) => s.session);
   useEffect(() => {

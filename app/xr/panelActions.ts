@@ -3,7 +3,7 @@
 import { create } from 'zustand';
 import { EXAMPLES } from '../scene/deps';
 import { loadExampleById } from '../scene/loadExample';
-import { simulation } from '../scene/simulation';
+import { appEngine } from '../scene/engineContext';
 import { useOrigami } from '../store';
 import { recordUndo, redo, undo } from '../ui/undo';
 
@@ -67,7 +67,7 @@ export function runPanelAction(a: PanelAction): void {
       s.setStrain(!s.strain);
       break;
     case 'reset':
-      simulation.reset();
+      appEngine().reset();
       break;
     case 'undo':
       undo();

@@ -5,7 +5,7 @@
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import type { OrigamiModel } from '../model/types';
 import { stepsFollowFrameTime } from '../engine/autoSteps';
-import { simulation } from '../scene/simulation';
+import { appEngine } from '../scene/engineContext';
 import { patternToWorld } from '../scene/worldFrame';
 import { useOrigami } from '../store';
 import { useHighlight } from '../ui/highlightStore';
@@ -100,15 +100,15 @@ class XrRuntime {
   private readonly one = new Vector3(1, 1, 1);
 
   private readonly effects: GrabEffects = {
-    pin: (node, xyz, stiffness) => simulation.pin(node, xyz, stiffness),
+    pin: (node, xyz, stiffness) => appEngine().pin(node, xyz, stiffness),
     unpin: (node) => {
-      const m = simulation.currentModel;
-      if (m && node >= 0 && node < m.nodeCount) simulation.unpin(node);
+      const m = appEngine().currentModel;
+      if (m && node >= 0 && node < m.nodeCount) appEngine().unpin(node);
     },
     released: (_hand, kind) => this.onGrabEnd?.(kind),
     // The held crease is highlighted like a hovered one (CreaseHighlight), by its FOLD edge.
     creaseGrab: (c) => {
-      const m = simulation.currentModel;
+      const m = appEngine().currentModel;
       useHighlight.getState().setActive(c >= 0 && m ? m.creaseEdge[c] : null);
     },
     pulse: (hand) => {
@@ -181,7 +181,7 @@ class XrRuntime {
     this.readViews(frame, ref);
     this.readHands(frame, ref);
 
-    const model = simulation.currentModel;
+    const model = appEngine().currentModel;
     if (!model) return;
     if (model !== this.positionsModel) {
       // A new pattern: old node indices mean nothing now.
@@ -231,7 +231,7 @@ class XrRuntime {
 
   private creaseGrabStats(): XrStats['creaseGrab'] {
     const c = this.grab.activeCrease;
-    const m = simulation.currentModel;
+    const m = appEngine().currentModel;
     if (c < 0 || !m) return null;
     const held = {} as Record<HandId, number[]>;
     for (const id of HAND_IDS) {
@@ -307,10 +307,10 @@ class XrRuntime {
     if (this.reading || now - this.lastRead < READ_MS) return;
     this.reading = true;
     this.lastRead = now;
-    simulation.positions().then(
+    appEngine().positions().then(
       (p) => {
         this.reading = false;
-        if (model !== simulation.currentModel) return;
+        if (model !== appEngine().currentModel) return;
         if (!this.positions || this.positions.length !== 3 * p.length) this.positions = new Float64Array(3 * p.length);
         const out = this.positions;
         for (let k = 0; k < p.length; k++) {

@@ -3,7 +3,7 @@
 import { button, useControls } from 'leva';
 import { useRef } from 'react';
 import { framesForSeconds, type RecordFormat, type RecordSettings } from '../../export/recordPlan';
-import { simulation } from '../../scene/simulation';
+import { appEngine } from '../../scene/engineContext';
 import { baseName } from '../exportActions';
 import { PANEL_CARD } from '../panelStyle';
 import { recordFold } from './recorder';
@@ -40,7 +40,7 @@ async function start(v: RecordControls): Promise<void> {
   try {
     await recordFold(settingsFrom(v), baseName());
   } catch (e) {
-    simulation.reportError(`Recording failed: ${(e as Error).message}`);
+    appEngine().reportError(`Recording failed: ${(e as Error).message}`);
   }
 }
 

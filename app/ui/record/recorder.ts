@@ -1,5 +1,5 @@
 // Frame-exact recording of the fold: per output frame, set that frame's fold percent, take a fixed number of solver
-// steps (awaited: simulation.step's promise), render one frame at the asked size and encode it. So the file
+// steps (awaited: appEngine().step's promise), render one frame at the asked size and encode it. So the file
 // holds one solver state per frame however slow the machine, unlike a real-time MediaRecorder capture.
 // While it runs the solver is paused and the renderer drawn at the output size; everything is restored at the end
 // or on cancel, and a cancelled recording downloads nothing.
@@ -7,7 +7,7 @@ import { advance } from '@react-three/fiber';
 import { PerspectiveCamera, Vector2 } from 'three';
 import { createGifWriter } from '../../export/gif';
 import { framePlan, type RecordSettings } from '../../export/recordPlan';
-import { simulation } from '../../scene/simulation';
+import { appEngine } from '../../scene/engineContext';
 import { useOrigami } from '../../store';
 import { canvasHandle } from '../canvasHandle';
 import { downloadFile } from '../download';
@@ -43,7 +43,7 @@ export async function recordFold(settings: RecordSettings, baseName: string): Pr
   let finished = false;
   try {
     st.setPaused(true);
-    await simulation.settled();
+    await appEngine().settled();
     // The drawing buffer at the output size (CSS size untouched), the camera's aspect to match, no panel offset.
     gl.setPixelRatio(1);
     gl.setSize(width, height, false);
@@ -52,11 +52,11 @@ export async function recordFold(settings: RecordSettings, baseName: string): Pr
       cam.clearViewOffset();
       cam.updateProjectionMatrix();
     }
-    simulation.reset();
+    appEngine().reset();
     for (let i = 0; i < plan.frames; i++) {
       if (useRecord.getState().cancelRequested) break;
       useOrigami.getState().setFoldPercent(plan.percentAt(i));
-      await simulation.step(settings.stepsPerFrame);
+      await appEngine().step(settings.stepsPerFrame);
       // One full R3F frame (the simulation's frame hook uploads the new positions), then copied in the same task,
       // while the WebGL drawing buffer still holds it.
       advance(performance.now());
@@ -85,7 +85,7 @@ export async function recordFold(settings: RecordSettings, baseName: string): Pr
     const s = useOrigami.getState();
     s.setFoldPercent(before.foldPercent);
     s.setPaused(before.paused);
-    simulation.requestRender();
+    appEngine().requestRender();
     useRecord.getState().stop();
   }
 }

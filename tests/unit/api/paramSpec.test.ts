@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { createOrigamiApi } from '../../../app/api/origamiApi';
 import { labelWithUnit, PARAM_SPEC, PARAM_SPECS, paramProblem } from '../../../app/model/paramSpec';
 import { DEFAULT_PARAMS, type SolverParams } from '../../../app/model/types';
-import type { Simulation } from '../../../app/scene/simulation';
+import type { Engine } from '../../../app/engine/engine';
 import { APP_DEFAULT_PARAMS, useOrigami } from '../../../app/store';
 
 describe('PARAM_SPECS', () => {
@@ -59,7 +59,7 @@ describe('PARAM_SPECS', () => {
 
 describe('API setParams', () => {
   // setParams talks only to the store; the simulation is never reached.
-  const api = createOrigamiApi({} as Simulation, async () => undefined);
+  const api = createOrigamiApi({} as Engine, async () => undefined);
 
   it('applies the range ends exactly', async () => {
     for (const s of PARAM_SPECS) {

@@ -1,12 +1,12 @@
-// window.origami.setPlasticity: checked and stored (the store is what Simulation.sync forwards to the solver).
+// window.origami.setPlasticity: checked and stored (the store is what the engine's sync forwards to the solver).
 import { describe, expect, it } from 'vitest';
 import { createOrigamiApi } from '../../../app/api/origamiApi';
-import type { Simulation } from '../../../app/scene/simulation';
+import type { Engine } from '../../../app/engine/engine';
 import { useOrigami } from '../../../app/store';
 
 describe('API setPlasticity', () => {
   // setPlasticity talks only to the store; the simulation is never reached.
-  const api = createOrigamiApi({} as Simulation, async () => undefined);
+  const api = createOrigamiApi({} as Engine, async () => undefined);
 
   it('is off by default, stores a valid setting and resolves to it', async () => {
     expect(useOrigami.getState().plasticity.mode).toBe('off');

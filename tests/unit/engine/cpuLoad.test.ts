@@ -1,30 +1,29 @@
-// Simulation's load path in node, on the main-thread CPU solver (no WebGL, no Worker: imports run inline): a load the
-// solver refuses keeps the previous model, shown and stepping; a bad file keeps it too; loads land in the order asked.
+// The engine's load path in node on the real main-thread CPU backend and the app's store (no WebGL, no Worker: imports
+// run inline): a load the solver refuses keeps the previous model, shown and stepping; a bad file keeps it too; loads
+// land in the order asked.
 import { readFileSync } from 'node:fs';
-import type { WebGLRenderer } from 'three';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { cpuBackend } from '../../../app/engine/cpuBackend.ts';
+import { createEngine, type Engine } from '../../../app/engine/engine.ts';
 import type { Solver } from '../../../app/model/types.ts';
-import { Simulation } from '../../../app/scene/simulation.ts';
 import { useOrigami } from '../../../app/store.ts';
+import { ImportClient } from '../../../app/worker/importClient.ts';
 
 const library = (f: string) => readFileSync(new URL(`../../../patterns/library/${f}`, import.meta.url), 'utf8');
 const MIURA = library('miura-ori.fold');
 const VALLEY = library('valley-fold.fold');
 
-/** What Simulation reads of a renderer: render-call and memory counters. */
-const renderer = { info: { render: { frame: 0 }, memory: { textures: 0, geometries: 0 } } } as unknown as WebGLRenderer;
-
-let sim: Simulation;
+let sim: Engine;
 beforeAll(() => {
   useOrigami.getState().setSolver('cpu');
   useOrigami.getState().setPaused(true);
-  sim = new Simulation();
-  sim.attach(renderer);
+  sim = createEngine({ backends: { cpu: cpuBackend }, settings: useOrigami, importer: new ImportClient(null) });
+  sim.attach();
 });
 
-const solverOf = (s: Simulation) => (s as unknown as { solver: Solver }).solver;
+const solverOf = (s: Engine) => (s as unknown as { backend: { solver: Solver } }).backend.solver;
 
-describe('Simulation load', () => {
+describe('engine load on the CPU backend', () => {
   it('a model the solver refuses leaves the previous one shown, loaded in the solver and stepping', async () => {
     const miura = sim.load(MIURA, { filename: 'miura-ori.fold' });
     const solver = solverOf(sim);

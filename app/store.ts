@@ -37,7 +37,7 @@ export interface OrigamiState {
   lastError: string | null;
   /** World position (metres, y-up) of the sheet's centre: origin on the desktop, table height in XR. */
   placement: readonly [number, number, number];
-  /** An import running off the main thread (Simulation.loadAsync): what, which stage, how far; null when none. */
+  /** An import running off the main thread (Engine.loadAsync): what, which stage, how far; null when none. */
   importing: ImportStatus | null;
   /** Plastic creases (app/model/plasticity.ts): mode 'off' (default), 'pattern' or 'hand', and the yield angle. */
   plasticity: PlasticityOptions;

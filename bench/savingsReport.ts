@@ -19,7 +19,7 @@ export interface WindowFigures {
   seconds: number;
   /** requestAnimationFrame ticks in which the app drew to the canvas. */
   appFrames: number;
-  /** Simulation frames (stats().frames) over the window: should equal appFrames. */
+  /** Engine frames (stats().frames) over the window: should equal appFrames. */
   simFrames: number;
   framesPerSecond: number;
   /** Draws into offscreen framebuffers (the solver's passes) per app frame; null without frames. */

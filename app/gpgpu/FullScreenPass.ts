@@ -85,7 +85,7 @@ export class FullScreenPass {
     }
     if (primed !== info.frame) renderer.compile(emptyScene, camera);
     renderer.renderBufferDirect(camera, emptyScene, this.mesh.geometry, this.material, this.mesh, NO_GROUP);
-    // One more "render call", as render() counted them: the app's pass counter (simulation.ts) reads this.
+    // One more "render call", as render() counted them: the engine's pass counter (app/engine/stats.ts) reads this.
     primedAt.set(renderer, ++info.frame);
   }
 

@@ -147,7 +147,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
     step: button(() => {
       // One frame's worth of steps, so a step is visible at any steps/frame setting.
       useOrigami.getState().setPaused(true);
-      // The worker's steps settle later; a failure is already on the error banner (Simulation's worker hooks).
+      // The worker's steps settle later; a failure is already on the error banner (the engine's backend hooks).
       appEngine().step(Math.max(1, useOrigami.getState().stepsPerFrame)).catch(() => undefined);
     }),
     reset: button(() => appEngine().reset()),

@@ -1,7 +1,7 @@
 // The app's undo/redo: snapshots of {fold percent, node positions, XR model placement} in a History, pushed when a
 // grab or pull is released, a fold change ends (the XR slider's release, or FOLD_SETTLE_MS after the last change
 // from anywhere else), and a model carry ends. Undo/redo put the solver in the snapshot's exact state
-// (Simulation.setState: positions bit-identical, zero velocity). A new pattern starts a new history at its rest state.
+// (Engine.setState: positions bit-identical, zero velocity). A new pattern starts a new history at its rest state.
 import { create } from 'zustand';
 import type { OrigamiModel } from '../model/types';
 import { appEngine } from '../scene/engineContext';
@@ -16,7 +16,7 @@ export interface Snapshot {
   kind: UndoKind;
   model: OrigamiModel;
   foldPercent: number;
-  /** xyz per node, internal frame (Simulation.readState); null: leave the positions as they are. */
+  /** xyz per node, internal frame (Engine.readState); null: leave the positions as they are. */
   positions: Float64Array | null;
   /** XR model carry/scale (column-major 4×4); restored only in a session. */
   modelTransform: number[];

@@ -146,7 +146,7 @@ export class WorkerSolver implements Solver {
 
   /**
    * Stops the worker. A step(n) still running settles (resolves: its solver and model are gone, nothing to wait for)
-   * and a read rejects; Simulation.positions() then reads the solver that replaced it.
+   * and a read rejects; Engine.positions() then reads the solver that replaced it.
    */
   dispose(): void {
     this.worker.terminate();

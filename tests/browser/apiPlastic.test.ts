@@ -1,4 +1,4 @@
-// window.origami.setPlasticity end to end (store → Simulation.sync → the worker solver): a diagonal valley crease
+// window.origami.setPlasticity end to end (store → Engine.sync → the worker solver): a diagonal valley crease
 // bent 60° by a pin and released keeps 60° − 10° (half the 20° yield, its assigned direction) in hand mode, and
 // springs back flat with plasticity off. The angle is measured from positions() (the two triangles' normals).
 import { expect, test } from 'vitest';

@@ -70,7 +70,7 @@ describe('settle: explicit while the fold moves, the polish once it is still', (
       const again = await untilStats(t.page, (s) => s.asleep && s.settle === 'polish', 'rest at 55 %', 150_000);
       expect(again.lastError).toBeNull();
 
-      // A pull (the path of a mouse drag and an XR grab: Simulation.pin) is an input too.
+      // A pull (the path of a mouse drag and an XR grab: Engine.pin) is an input too.
       const pulled = await t.page.evaluate(async () => {
         const o = window.origami!;
         await o.pause();

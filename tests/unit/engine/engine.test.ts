@@ -391,13 +391,14 @@ describe('engine: stats', () => {
     const m = r.engine.load(MIURA);
     const b = current(r);
     b.kinetic = 1e9;
-    // Six frames 100 ms apart, 10 steps each: the 500 ms window closes on the sixth with 60 loop steps in it.
-    for (let i = 0; i < 6; i++) {
+    // Six frames 100 ms apart, 10 steps each: the 500 ms window closes on the sixth with 60 loop steps in it. A
+    // step(7) inside the window counts in the totals, not in the loop's rate.
+    for (let i = 0; i < 5; i++) {
       r.engine.frame();
       r.clock.t += 100;
     }
-    r.clock.t -= 100;
-    await r.engine.step(7); // step() counts in the totals, not in the loop's rate
+    await r.engine.step(7);
+    r.engine.frame();
     let s = r.engine.stats();
     expect(s.stepsTotal).toBe(67);
     expect(s.frames).toBe(6);

@@ -5,6 +5,7 @@
 
 import type { Assignment } from './types.ts';
 import { FoldError } from './types.ts';
+import { DisjointSets } from './disjointSets.ts';
 
 export interface CutInput {
   coords: number[][];
@@ -33,19 +34,7 @@ export function applyCuts(m: CutInput): { duplicated: number; cutEdges: number; 
     base.push(nc);
     nc += f.length;
   }
-  const parent = new Int32Array(nc);
-  for (let i = 0; i < nc; i++) parent[i] = i;
-  const find = (x: number): number => {
-    while (parent[x] !== x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  };
-  const union = (a: number, b: number) => {
-    const ra = find(a), rb = find(b);
-    if (ra !== rb) parent[Math.max(ra, rb)] = Math.min(ra, rb);
-  };
+  const corners = new DisjointSets(nc);
   // sides[e] = list of (face, side k) with side k running faces[f][k] → faces[f][k+1].
   const sides: number[][] = Array.from({ length: ne }, () => []);
   m.faces.forEach((f, fi) => {
@@ -62,8 +51,8 @@ export function applyCuts(m: CutInput): { duplicated: number; cutEdges: number; 
     // Two faces on this edge: side (f1, k1) runs a→b, side (f2, k2) runs b→a.
     const f1 = s[0], k1 = s[1], f2 = s[2], k2 = s[3];
     const n1 = m.faces[f1].length, n2 = m.faces[f2].length;
-    union(base[f1] + k1, base[f2] + ((k2 + 1) % n2)); // at a
-    union(base[f1] + ((k1 + 1) % n1), base[f2] + k2); // at b
+    corners.union(base[f1] + k1, base[f2] + ((k2 + 1) % n2)); // at a
+    corners.union(base[f1] + ((k1 + 1) % n1), base[f2] + k2); // at b
   }
   // Only a vertex on a cut splits: elsewhere corner groups are separate only where paper meets at a single point
   // (a hole touching the sheet's edge or another hole at a vertex), which stays one shared vertex, as it is when
@@ -77,7 +66,7 @@ export function applyCuts(m: CutInput): { duplicated: number; cutEdges: number; 
   const cornerVertex = (f: number, k: number): number => {
     const v = m.faces[f][k];
     if (!onCut[v]) return v;
-    const g = find(base[f] + k);
+    const g = corners.find(base[f] + k);
     let c = copyOfGroup.get(g);
     if (c === undefined) {
       if (firstGroup[v] < 0) {

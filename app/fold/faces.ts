@@ -8,6 +8,7 @@ import type { Assignment } from './types.ts';
 import { orient2d, pointSegmentDist2, polygonArea, segmentCrossing } from './geometry2d.ts';
 import type { PlanarGraph } from './planarize.ts';
 import { SpatialGrid, cellSizeFor } from './spatialGrid.ts';
+import { DisjointSets } from './disjointSets.ts';
 
 export interface Tracing {
   /** next[h]: the half-edge after h around the face on h's left. Half-edge 2e runs ev[2e]→ev[2e+1]. */
@@ -105,20 +106,12 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
   const ne = ev.length / 2;
   const nv = xy.length / 2;
   // Components by union-find over edges.
-  const parent = new Int32Array(nv);
-  for (let v = 0; v < nv; v++) parent[v] = v;
-  const find = (x: number): number => {
-    while (parent[x] !== x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  };
-  for (let e = 0; e < ne; e++) parent[find(ev[2 * e])] = find(ev[2 * e + 1]);
+  const components = new DisjointSets(nv);
+  for (let e = 0; e < ne; e++) components.union(ev[2 * e], ev[2 * e + 1]);
   // The outer cycle of a component is its smallest-area cycle.
   const outerOf = new Map<number, number>();
   for (let c = 0; c < cycles.length; c++) {
-    const comp = find(ev[cycles[c][0]]);
+    const comp = components.find(ev[cycles[c][0]]);
     const o = outerOf.get(comp);
     if (o === undefined || area[c] < area[o]) outerOf.set(comp, c);
   }
@@ -146,7 +139,7 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
     }
     rayGrid = grid;
     for (const c of outerOf.values()) {
-      const comp = find(ev[cycles[c][0]]);
+      const comp = components.find(ev[cycles[c][0]]);
       // The lowest-then-leftmost vertex: its +x ray starts outside its own component's interior.
       let p = ev[cycles[c][0]];
       for (const h of cycles[c]) {
@@ -161,7 +154,7 @@ function classify(xy: readonly number[], ev: readonly number[], asg: readonly As
         const a = ev[2 * e], b = ev[2 * e + 1];
         const ay = xy[2 * a + 1], by = xy[2 * b + 1];
         if (ay > py === by > py) return;
-        if (find(a) === comp) return;
+        if (components.find(a) === comp) return;
         const ax = xy[2 * a], bx = xy[2 * b];
         const x = ax + ((py - ay) * (bx - ax)) / (by - ay);
         if (x <= px || x >= best) return;

@@ -1,6 +1,7 @@
 // Shows the last import or solver error in plain words, over the canvas, until dismissed or a good load.
 import { LEGEND_CLEARANCE } from '../scene/StrainLegend';
 import { useOrigami } from '../store';
+import { CloseButton } from './CloseButton';
 
 export function ErrorBanner() {
   const error = useOrigami((s) => s.lastError);
@@ -29,14 +30,7 @@ export function ErrorBanner() {
     >
       <strong>Could not do that: </strong>
       {error}
-      <button
-        type="button"
-        aria-label="Dismiss"
-        onClick={() => dismiss(null)}
-        style={{ position: 'absolute', top: 6, right: 8, border: 0, background: 'none', fontSize: 18, cursor: 'pointer', color: '#7a1111' }}
-      >
-        ×
-      </button>
+      <CloseButton label="Dismiss" color="#7a1111" onClick={() => dismiss(null)} />
     </div>
   );
 }

@@ -2,6 +2,7 @@
 // dismissed or another pattern loads. Errors proper are on the error banner.
 import { useEffect, useState } from 'react';
 import { useOrigami } from '../store';
+import { CloseButton } from './CloseButton';
 
 const SHOWN = 4;
 
@@ -36,14 +37,7 @@ export function ImportWarnings() {
         ))}
         {warnings.length > SHOWN ? <li>{`and ${warnings.length - SHOWN} more`}</li> : null}
       </ul>
-      <button
-        type="button"
-        aria-label="Dismiss warnings"
-        onClick={() => setDismissed(current)}
-        style={{ position: 'absolute', top: 4, right: 6, border: 0, background: 'none', fontSize: 18, cursor: 'pointer', color: '#5d4300' }}
-      >
-        ×
-      </button>
+      <CloseButton label="Dismiss warnings" color="#5d4300" onClick={() => setDismissed(current)} />
     </div>
   );
 }

@@ -9,7 +9,8 @@ import type { PlasticityOptions } from '../model/plasticity';
 import { createImportClient, ImportCancelled, type ImportClient } from '../worker/importClient';
 import { importAndCompile } from '../worker/importProtocol';
 import type { BackendFactories, BackendHooks, SolverBackend } from './backend';
-import { DrawGuard } from './drawGuard';
+import { CpuDrawing } from './cpuDrawing';
+import { HealthReports } from './health';
 import { checkImportSettings, checkText, describeError, ImportQueue, loadName, type LoadOptions } from './loading';
 import { checkVertex, PinSet } from './pins';
 import type { ContactSetting, EngineSettings, SettingsStore } from './settings';
@@ -87,8 +88,9 @@ export class Engine {
   /** The text and options of the pattern shown, so that new import settings can import it again. */
   private source: { text: string; opts: LoadOptions } | null = null;
   private readonly pins = new PinSet();
-  private readonly guard = new DrawGuard();
   private readonly counters = new StatsCollector();
+  private readonly drawing: CpuDrawing;
+  private readonly health: HealthReports;
   private readonly sleep = new SleepController(2);
   private readonly restScratch: RestSample = { kinetic: 0, residual: 0 };
 
@@ -99,10 +101,6 @@ export class Engine {
   private appliedPlasticity: PlasticityOptions | null = null;
   private appliedStrain = false;
 
-  private uploadPending = false;
-  private recoveriesSeen = 0;
-  private haltsSeen = 0;
-  private healthWatch = false;
   /** frame() asked for the next frame (the loop runs): positions arriving then need no extra request. */
   private looping = false;
   private requestFrame: (() => void) | null = null;
@@ -119,6 +117,19 @@ export class Engine {
     this.store = options.settings;
     this.now = options.now ?? (() => performance.now());
     this.display = options.display ?? NO_DISPLAY;
+    this.drawing = new CpuDrawing(this.display, {
+      backend: () => this.backend,
+      model: () => this.model,
+      settings: () => this.settings,
+      epoch: () => this.sleep.epoch,
+    });
+    this.health = new HealthReports({
+      backend: () => this.backend,
+      hasModel: () => this.model !== null,
+      settings: () => this.settings,
+      wake: (reason) => this.wake(reason),
+      requestRender: () => this.requestRender(),
+    });
     this.imports = new ImportQueue(options.importer ?? createImportClient(), this.store);
     // Every settings change wakes the solver or at least asks for a frame, even while the loop is stopped.
     this.unsubscribe = this.store.subscribe((next, prev) => {
@@ -260,7 +271,7 @@ export class Engine {
     const format = source.opts.format ?? detectFormat(source.text, filename);
     this.settings.setCurrent({ id: source.opts.id ?? null, name: filename ?? 'pattern', format, pattern: fold, model, warnings });
     this.display.resize(model.nodeCount);
-    this.guard.resize(model);
+    this.drawing.resize(model);
     this.display.upload(model.restPositions);
     if (this.backend) this.afterBackendLoad();
     this.wake('load');
@@ -296,7 +307,7 @@ export class Engine {
   reset(): void {
     this.flush();
     this.backend?.reset();
-    this.requestUpload();
+    this.drawing.request();
     this.wake('reset');
   }
 
@@ -320,21 +331,21 @@ export class Engine {
       // An off-thread backend steps on its own core; here only its run state (sent on change) and its newest positions.
       b.run(stepping, s.stepsPerFrame, this.sleep.epoch);
       const p = b.takeArrived?.();
-      if (p) this.uploadChecked(p);
+      if (p) this.drawing.draw(p);
     } else if (stepping) {
       this.advance(s.stepsPerFrame, true);
       this.checkRestSync();
     }
     this.counters.frame(now);
     this.bindTextures();
-    this.reportRecoveries();
+    this.health.report();
     this.countPasses(now, 1);
     this.looping = stepping && !this.sleep.asleep;
     if (this.looping) this.requestRender();
     else {
       // The loop stops after this frame: no rate to report until it runs again.
       this.counters.loopStopped();
-      this.watchHealth();
+      this.health.watch();
     }
     if (this.counters.frames === 2 && this.readyResolve) {
       this.readyResolve();
@@ -365,7 +376,7 @@ export class Engine {
     this.bindTextures();
     this.countPasses(this.now(), 0);
     this.wake('step');
-    this.watchHealth();
+    this.health.watch();
     return Promise.resolve();
   }
 
@@ -420,7 +431,7 @@ export class Engine {
     if (!b.setState) throw new Error(`setState: the ${b.name} solver cannot be set to a state`);
     this.flush();
     b.setState(positions);
-    this.requestUpload();
+    this.drawing.request();
     this.wake('reset');
   }
 
@@ -534,9 +545,7 @@ export class Engine {
 
   /** The backend has just taken this.model: forward every setting and pin again, and draw its state. */
   private afterBackendLoad(): void {
-    const h = this.backend!.health;
-    this.recoveriesSeen = h ? h.recoveries : 0;
-    this.haltsSeen = h ? h.halts : 0;
+    this.health.seen(this.backend!);
     this.appliedFold = NaN;
     this.appliedParams = null;
     this.appliedContact = null;
@@ -544,7 +553,7 @@ export class Engine {
     this.appliedStrain = false;
     this.pins.dirty = true;
     this.sync();
-    this.requestUpload();
+    this.drawing.request();
     this.bindTextures();
   }
 
@@ -571,7 +580,7 @@ export class Engine {
     if (s.strain !== this.appliedStrain) {
       b.setStrain(s.strain);
       this.appliedStrain = s.strain;
-      if (!b.textures) this.requestUpload();
+      if (!b.textures) this.drawing.request();
     }
     if (this.pins.dirty) b.setPins(this.pins.take());
   }
@@ -595,7 +604,7 @@ export class Engine {
   private advance(n: number, loop: boolean): void {
     this.backend!.step(n);
     this.counters.steps(this.now(), n, loop);
-    this.requestUpload();
+    this.drawing.request();
   }
 
   /** Main-thread CPU: the rest sample straight from the solver's arrays, once per frame (no readback needed). */
@@ -607,105 +616,6 @@ export class Engine {
 
   private countPasses(now: number, sceneDraws: number): void {
     if (this.attached) this.counters.passes(now, this.display.renderCalls(), sceneDraws);
-  }
-
-  /**
-   * With the frame loop stopped (paused, asleep) a health flag still in flight must reach reportRecoveries, which
-   * runs per frame: ask for one frame when the reads settle with a recovery among them.
-   */
-  private watchHealth(): void {
-    const b = this.backend;
-    if (!b || !this.model || this.healthWatch || !b.settleHealth || !b.health) return;
-    this.healthWatch = true;
-    b.settleHealth().then(
-      () => {
-        this.healthWatch = false;
-        if (b !== this.backend) return; // replaced (and disposed): its health is gone
-        const h = b.health!;
-        if (h.recoveries > this.recoveriesSeen || h.halts > this.haltsSeen) this.requestRender();
-      },
-      () => {
-        this.healthWatch = false;
-      },
-    );
-  }
-
-  /**
-   * A backend that rolls back blow-ups itself caught a NaN/blow-up and restored a good state, or (at the smallest
-   * time step) gave up and went back to rest; tell the user once per event, and pause on the latter.
-   */
-  private reportRecoveries(): void {
-    const b = this.backend!;
-    const h = b.health;
-    if (!h) return;
-    const n = h.recoveries;
-    if (h.halts > this.haltsSeen) {
-      this.haltsSeen = h.halts;
-      this.recoveriesSeen = n;
-      const st = this.settings;
-      st.setPaused(true);
-      b.reset(); // the solver halted at rest until reset: resuming starts from rest
-      this.wake('recovery');
-      st.setError(
-        'The simulation stayed unstable even with a 1024× smaller time step, so it was paused and reset to rest. ' +
-          'A softer or nearer pull, softer stiffness or a lower dtFactor avoids it; press play to run again.',
-      );
-    } else if (n > this.recoveriesSeen) {
-      this.recoveriesSeen = n;
-      this.wake('recovery');
-      this.settings.setError(
-        `The simulation became unstable and was rolled back (${n} time${n === 1 ? '' : 's'}); ` +
-          'the solver runs with a smaller time step until it is stable again. Softer stiffness or a lower dtFactor avoids it.',
-      );
-    }
-  }
-
-  /** Backends without their own textures: their positions into the upload texture (synchronously when they can). */
-  private requestUpload(): void {
-    const b = this.backend;
-    if (!b || b.textures) return;
-    const direct = b.positions();
-    if (direct) {
-      // Off-thread: the copy last drawn (its newest positions come with its next frame), once it fits the model.
-      if (!b.run || (this.model && direct.length === 3 * this.model.nodeCount)) this.uploadChecked(direct);
-      return;
-    }
-    if (b.run || this.uploadPending) return;
-    this.uploadPending = true;
-    b.readPositions().then(
-      (p) => {
-        this.uploadPending = false;
-        if (b === this.backend) this.uploadChecked(p);
-      },
-      (e: unknown) => {
-        this.uploadPending = false;
-        this.settings.setError(`The solver failed: ${(e as Error).message}`);
-      },
-    );
-  }
-
-  private uploadChecked(p: Float64Array): void {
-    const display = this.display;
-    const bad = this.guard.firstBad(this.model, p);
-    if (bad >= 0) {
-      // Never draw a blown-up state (non-finite, or far outside the sheet as the GPU's bound): stop, go back to
-      // rest, say so.
-      const st = this.settings;
-      st.setPaused(true);
-      st.setError(
-        `The simulation became unstable (${Number.isFinite(p[bad]) ? 'positions far outside the sheet' : 'non-finite positions'}) ` +
-          'and was reset to rest. Try a lower time step factor (dtFactor), softer stiffness or a nearer pull.',
-      );
-      const b = this.backend!;
-      // Stop a free-running backend before the reset, not at the next frame: it would diverge again at once.
-      b.run?.(false, st.stepsPerFrame, this.sleep.epoch);
-      b.reset();
-      display.upload(this.model!.restPositions);
-      return;
-    }
-    display.upload(p);
-    if (this.settings.strain) display.uploadStrain(this.guard.nodeStrain(this.model!, p));
-    else if (display.hasUploadStrain) display.uploadStrain(null);
   }
 
   private bindTextures(): void {

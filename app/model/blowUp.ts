@@ -1,6 +1,6 @@
 // The blow-up bound shared by every solver path: |coordinate| beyond 1e3 × the sheet's extent (internal frame, at
 // least 1) is far outside anything folding or pulling reaches, so a state there has diverged even while finite.
-// The GPU's node pass and health check use it (GpuSolver), the engine's CPU and worker paths too (app/engine/drawGuard.ts).
+// The GPU's node pass and health check use it (GpuSolver), the engine's CPU and worker paths too (app/engine/cpuDrawing.ts).
 
 export const BLOW_UP_FACTOR = 1e3;
 

@@ -7,7 +7,8 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadavg } from 'node:os';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
-import { FireSolverWithForces, SettleSolver } from '../app/model/settleSolver.ts';
+import { FireSolver } from '../app/model/fireSolver.ts';
+import { SettleSolver } from '../app/model/settleSolver.ts';
 import { DEFAULT_QUIET_FRAMES } from '../app/model/settlePolicy.ts';
 import { alignedError, maxNodeMove, sheetDiagonal } from '../app/model/metrics.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Solver, type SolverParams } from '../app/model/types.ts';
@@ -39,7 +40,7 @@ const SOLVERS: { id: string; label: string; damping: number; make: () => Steppab
   { id: 'settle', label: 'settle', damping: 0.1, make: () => new SettleSolver() },
   { id: 'paper-zeta0.45', label: "original's explicit, ζ 0.45", damping: 0.45, make: () => new CpuSolver() },
   { id: 'paper-zeta0.1', label: 'explicit, ζ 0.1', damping: 0.1, make: () => new CpuSolver() },
-  { id: 'fire', label: 'FIRE alone', damping: 0.1, make: () => new FireSolverWithForces() },
+  { id: 'fire', label: 'FIRE alone', damping: 0.1, make: () => new FireSolver() },
 ];
 
 function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, spec: (typeof SOLVERS)[number]): SettleRow {

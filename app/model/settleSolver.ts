@@ -10,18 +10,10 @@ import { FireSolver } from './fireSolver.ts';
 import { samePins } from './samePins.ts';
 import { SettlePolicy, type SettleMethod } from './settlePolicy.ts';
 
-/** FireSolver with its force array readable (the rest sample's residual, as CpuSolver's `forces`). */
-export class FireSolverWithForces extends FireSolver {
-  get forces(): Float64Array {
-    return this.f;
-  }
-}
-
 export class SettleSolver implements Solver {
-  readonly name = 'cpu-settle-f64';
   readonly policy: SettlePolicy;
   readonly explicit = new CpuSolver();
-  readonly fire = new FireSolverWithForces();
+  readonly fire = new FireSolver();
   private pins: Pin[] = [];
   private fold = 0;
 
@@ -32,7 +24,7 @@ export class SettleSolver implements Solver {
   get method(): SettleMethod {
     return this.policy.method;
   }
-  private get active(): CpuSolver | FireSolverWithForces {
+  private get active(): CpuSolver | FireSolver {
     return this.policy.method === 'polish' ? this.fire : this.explicit;
   }
   get positions(): Float64Array {
@@ -122,7 +114,7 @@ export class SettleSolver implements Solver {
 }
 
 /** θ_p goes with the hand-over: each solver's return map moved only its own copy while it ran. */
-function copyPlastic(from: CpuSolver | FireSolverWithForces, to: CpuSolver | FireSolverWithForces): void {
+function copyPlastic(from: CpuSolver | FireSolver, to: CpuSolver | FireSolver): void {
   const src = from.plasticAngles;
   if (src) to.plasticAngles?.set(src);
 }

@@ -106,9 +106,11 @@ export interface Pin {
   stiffness?: number;
 }
 
-/** The interface the CPU and GPU solvers share; tests hold them to each other through it. */
+/**
+ * The interface the CPU and GPU solvers share; tests hold them to each other through it. A solver has no name of its
+ * own: what runs is named by its registry id (app/engine/solvers.ts), which whoever built it knows.
+ */
 export interface Solver {
-  readonly name: string;
   load(model: OrigamiModel): void;
   setParams(params: Partial<SolverParams>): void;
   /** −100 … 100; negative swaps mountains and valleys. */

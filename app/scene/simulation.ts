@@ -498,7 +498,7 @@ export class Simulation {
       throw new Error(`setState: expected ${3 * model.nodeCount} coordinates (3 per node), got ${positions.length}`);
     }
     const solver = this.solver!;
-    if (!solver.setState) throw new Error(`setState: the ${solver.name} solver cannot be set to a state`);
+    if (!solver.setState) throw new Error(`setState: the ${this.solverKind} solver cannot be set to a state`);
     this.flush();
     solver.setState(positions);
     if (this.worker) this.workerPositions.set(positions);
@@ -550,7 +550,7 @@ export class Simulation {
       beams: m?.beamCount ?? 0,
       creases: m?.creaseCount ?? 0,
       faces: m?.faceCount ?? 0,
-      solver: this.solver?.name ?? 'none',
+      solver: (this.solver && this.solverKind) ?? 'none',
       solverChoice: s.solver,
       foldPercent: s.foldPercent,
       paused: s.paused,
@@ -592,10 +592,10 @@ export class Simulation {
     };
   }
 
-  /** Applies the store's solver choice now (instead of at the next frame); returns the running solver's name. */
+  /** Applies the store's solver choice now (instead of at the next frame); returns the running solver's registry id. */
   syncSolver(): string {
     this.ensureSolver();
-    return this.solver?.name ?? 'none';
+    return (this.solver && this.solverKind) ?? 'none';
   }
 
   private requireModel(what: string): OrigamiModel {

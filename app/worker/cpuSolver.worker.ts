@@ -3,7 +3,8 @@
 // commands (pins from a drag, fold %, params) get in within about one time slice. See app/worker/README.md.
 /// <reference lib="webworker" />
 import { CpuSolver } from '../model/cpuSolver';
-import { FireSolverWithForces, SettleSolver } from '../model/settleSolver';
+import { FireSolver } from '../model/fireSolver';
+import { SettleSolver } from '../model/settleSolver';
 import type { ContactOptions } from '../model/contact';
 import type { Pin } from '../model/types';
 import { cpuRestSample, type RestSample } from '../engine/sleep';
@@ -14,14 +15,14 @@ import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame, 
 const POOL_SIZE = 3;
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
-// FireSolverWithForces: the rest sample's residual is FIRE's force array at the start of its last step (elastic +
+// FireSolver: the rest sample's residual is FIRE's force array at the start of its last step (elastic +
 // pulls, fixed nodes zeroed), the same residual CpuSolver's `forces` holds (that one with damping, which FIRE has not).
-type HostedSolver = CpuSolver | FireSolverWithForces | SettleSolver;
+type HostedSolver = CpuSolver | FireSolver | SettleSolver;
 
 /** The solver of each kind: a worker method added to the registry fails to compile until it is built here. */
 const BUILD: Record<WorkerKind, () => HostedSolver> = {
   explicit: () => new CpuSolver(),
-  fire: () => new FireSolverWithForces(),
+  fire: () => new FireSolver(),
   settle: () => new SettleSolver(),
 };
 

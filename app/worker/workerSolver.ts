@@ -21,8 +21,6 @@ export interface WorkerSolverHooks {
 type Pending = { resolve: (v: Float64Array | undefined) => void; reject: (e: Error) => void };
 
 export class WorkerSolver implements Solver {
-  /** stats().solver: the hosted solver's name (CpuSolver 'cpu-explicit-f64', FireSolver 'cpu-fire-f64') + '-worker'. */
-  readonly name: string;
   private readonly worker: Worker;
   private gen = 0;
   private nextId = 1;
@@ -43,7 +41,6 @@ export class WorkerSolver implements Solver {
 
   /** `kind`: which solver the worker hosts, told in the first message (one worker script for both). */
   constructor(private readonly hooks: WorkerSolverHooks, worker?: Worker, readonly kind: WorkerKind = 'explicit') {
-    this.name = `cpu-${kind}-f64-worker`;
     this.worker = worker ?? new Worker(new URL('./cpuSolver.worker.ts', import.meta.url), { type: 'module' });
     this.worker.onmessage = (ev: MessageEvent<FromWorker>) => this.receive(ev.data);
     this.worker.onerror = (ev: ErrorEvent) => {

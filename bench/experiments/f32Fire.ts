@@ -19,7 +19,9 @@ import { compileModel } from '../../app/model/compile.ts';
 import { solveStatic } from '../../app/model/staticSolver.ts';
 import { alignedError } from '../../app/model/kabsch.ts';
 import { evaluate } from '../../app/model/forces.ts';
-import { FireSolver } from '../../app/model/fireSolver.ts';
+import { CpuIntegrator } from '../../app/model/cpuIntegrator.ts';
+import { fireMethod, type FireMethod } from '../../app/model/fireSolver.ts';
+import { relaxationStep } from '../../app/model/relaxation.ts';
 import type { OrigamiModel } from '../../app/model/types.ts';
 import { miuraOri } from '../../patterns/generators/miura.ts';
 import { STIFF_PARAMS } from '../cpu.ts';
@@ -33,8 +35,11 @@ export type FireF32Mode = (typeof FIRE_F32_MODES)[number];
 
 const f = Math.fround;
 
-/** CPU FIRE with the GPU's storage and (optionally) force arithmetic; `positions` is hi, `lo` the compensation. */
-export class EmulatedFire extends FireSolver {
+/**
+ * CPU FIRE with the GPU's storage and (optionally) force arithmetic; `positions` is hi, `lo` the compensation. FIRE's
+ * method (its step control, restart and fallback) with this class's forces and update in its step.
+ */
+export class EmulatedFire extends CpuIntegrator<FireMethod> {
   lo = new Float64Array(0);
   private full = new Float64Array(0);
   private f32: F32Forces | null = null;
@@ -43,7 +48,9 @@ export class EmulatedFire extends FireSolver {
   private readonly forcesFrom: 'hi' | 'full';
 
   constructor(readonly mode: FireF32Mode, readonly dashpot = 0) {
-    super();
+    const fire = fireMethod();
+    super(fire);
+    fire.step = (h) => relaxationStep(h, (_, m) => this.integrate(m), fire.recover, (_, m) => this.computeForces(m));
     this.compensated = mode.startsWith('kahan');
     this.geometry = mode === 'gpu-hi' || mode === 'kahan-f32-hi' ? 'hi'
       : mode === 'kahan-f32-lo' ? 'lo' : mode === 'kahan-two-float' ? 'two-float'
@@ -59,7 +66,7 @@ export class EmulatedFire extends FireSolver {
     if (this.mode !== 'f64') for (let t = 0; t < this.x.length; t++) this.x[t] = f(this.x[t]);
   }
 
-  protected override computeForces(m: OrigamiModel): boolean {
+  private computeForces(m: OrigamiModel): boolean {
     if (!this.f32) {
       let x = this.x;
       if (this.forcesFrom === 'full') {
@@ -78,7 +85,7 @@ export class EmulatedFire extends FireSolver {
   }
 
   // fireUpdate.frag.glsl's order: decisions from this step's sums, v ← 0 on restart, kick, mix, x += dt·v.
-  protected override integrate(m: OrigamiModel): void {
+  private integrate(m: OrigamiModel): void {
     const { x, v, mass, lo } = this;
     const F = this.f;
     if (this.dashpot > 0) this.axialDashpot(m);
@@ -90,9 +97,9 @@ export class EmulatedFire extends FireSolver {
         P += F[d] * v[d]; vm2 += mi * v[d] * v[d]; fm2 += (F[d] * F[d]) / mi;
       }
     }
-    const reset = this.steer(P, vm2);
+    const reset = this.method.steer(this, P, vm2);
     if (reset) P = vm2 = 0;
-    const dt = r(this.dt), a = this.alpha;
+    const dt = r(this.dt), a = this.method.alpha;
     const kicked = Math.max(vm2 + 2 * dt * P + dt * dt * fm2, 0);
     const keep = r(fm2 > 0 ? 1 - a : 1);
     const s = r(fm2 > 0 ? (a * Math.sqrt(kicked)) / Math.sqrt(fm2) : 0);

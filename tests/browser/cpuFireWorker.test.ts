@@ -83,7 +83,7 @@ describe('cpu-fire-worker', () => {
     const { p, s } = await stepAndRead(300);
     const r = { p, choice: s.solverChoice, solver: s.solver, steps: s.stepsTotal - a };
     expect(r.choice).toBe('cpu-fire-worker');
-    expect(r.solver).toBe('cpu-fire-f64-worker');
+    expect(r.solver).toBe('cpu-fire-worker');
     expect(r.steps).toBe(300);
     const model = miuraModel();
     const want = fireInNode(model, 70, 300);

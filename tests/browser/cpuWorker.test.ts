@@ -42,8 +42,8 @@ describe('cpu-worker', () => {
       }
       return out;
     });
-    expect(r['cpu-worker'].solver).toBe('cpu-explicit-f64-worker');
-    expect(r.cpu.solver).toBe('cpu-explicit-f64');
+    expect(r['cpu-worker'].solver).toBe('cpu-worker');
+    expect(r.cpu.solver).toBe('cpu');
     expect(r['cpu-worker'].steps).toBe(300);
     const a = r.cpu.p;
     const b = r['cpu-worker'].p;
@@ -144,10 +144,10 @@ describe('cpu-worker', () => {
     expect(r.s1.nodes).toBe(r.summary.nodes);
     expect(r.s1.pattern).toBe('waterbomb-base.fold');
     expect(allFinite(r.p1)).toBe(true);
-    expect(r.s2.solver).toBe('cpu-explicit-f64');
+    expect(r.s2.solver).toBe('cpu');
     expect(r.p2.length).toBe(r.summary.nodes);
     expect(allFinite(r.p2)).toBe(true);
-    expect(r.s3.solver).toBe('cpu-explicit-f64-worker');
+    expect(r.s3.solver).toBe('cpu-worker');
     expect(r.p3.length).toBe(r.s3.nodes);
     expect(r.s3.pattern).toBe('miura-ori.fold');
     expect(allFinite(r.p3)).toBe(true);
@@ -164,7 +164,7 @@ describe('cpu-worker', () => {
       await o.setFoldPercent(60);
     });
     const s = await until((x) => x.asleep, 'asleep');
-    expect(s.solver).toBe('cpu-explicit-f64-worker');
+    expect(s.solver).toBe('cpu-worker');
     expect(s.rest.last.kinetic).toBeLessThan(s.rest.thresholds.kinetic);
     expect(s.rest.last.residual).toBeLessThan(s.rest.thresholds.residual);
     await sleepMs(300); // the worker's last chunk and its frame land
@@ -254,7 +254,7 @@ describe('cpu-worker', () => {
           expect(r.stepError).toBe(''); // it never ran on the worker: the step went to the CPU solver
         }
         expect(r.s.solverChoice).toBe('cpu');
-        expect(r.s.solver).toBe('cpu-explicit-f64');
+        expect(r.s.solver).toBe('cpu');
         expect(r.steps).toBe(10);
         expect(r.p.length).toBe(r.s.nodes);
         expect(allFinite(r.p)).toBe(true);
@@ -311,7 +311,7 @@ describe('cpu-worker', () => {
         `main-thread cpu ${JSON.stringify({ ...c, long: c.long.length, maxLong: Math.round(Math.max(0, ...c.long)) })}`,
     );
     expect(w.nodes).toBe(2704);
-    expect(w.solver).toBe('cpu-explicit-f64-worker');
+    expect(w.solver).toBe('cpu-worker');
     expect(w.steps).toBeGreaterThan(0);
     expect(w.frames).toBeGreaterThan(0);
     // Behaviour, not a benchmark: the main thread only draws and uploads, so long tasks (≥ 50 ms) fill a small share

@@ -43,7 +43,7 @@ describe('starting solver', () => {
       expect(renderer).toMatch(/swiftshader/i); // the premise
       const s0 = await appStats(page);
       expect(s0.solverChoice).toBe('cpu-worker');
-      expect(s0.solver).toBe('cpu-explicit-f64-worker');
+      expect(s0.solver).toBe('cpu-worker');
       expect(s0.health).toBeUndefined(); // no GPU solver runs
       // The panel shows the choice, and it started as setSolver does it: with the worker's steps-per-frame default.
       const menu = page.locator('#leva__root select[id="solver.solver"]');
@@ -76,10 +76,10 @@ describe('starting solver', () => {
   });
 
   for (const [id, name] of [
-    ['gpu', 'gpu-webgl2-f32'],
-    ['cpu', 'cpu-explicit-f64'],
-    ['gpu-settle', 'gpu-settle-f32'],
-    ['cpu-settle', 'cpu-settle-f64'],
+    ['gpu', 'gpu'],
+    ['cpu', 'cpu'],
+    ['gpu-settle', 'gpu-settle'],
+    ['cpu-settle', 'cpu-settle'],
   ] as const) {
     test(`?solver=${id} starts on ${id}, without the hint`, async () => {
       const { page, errors } = await open(`/index.html?solver=${id}`);
@@ -102,7 +102,7 @@ describe('starting solver', () => {
     try {
       const s = await appStats(page);
       expect(s.solverChoice).toBe('cpu-worker');
-      expect(s.solver).toBe('cpu-explicit-f64-worker');
+      expect(s.solver).toBe('cpu-worker');
       expect(warnings.some((w) => w.includes('?solver=bogus') && w.includes('cpu-worker'))).toBe(true);
       expect(errors).toEqual([]);
     } finally {

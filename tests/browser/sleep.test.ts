@@ -69,7 +69,7 @@ describe('sleep', () => {
     expect(woke.asleep).toBe(false);
     const awake = await measure(1000);
     const s = await until((x) => x.asleep, 'asleep');
-    expect(s.solver).toBe('gpu-webgl2-f32');
+    expect(s.solver).toBe('gpu');
     expect(s.rest.checks).toBeGreaterThanOrEqual(2);
     // The last accepted sample is under the thresholds it was judged by.
     expect(s.rest.last.kinetic).toBeLessThan(s.rest.thresholds.kinetic);

@@ -6,7 +6,6 @@
 import { GpuSolver } from '../../../app/gpgpu/GpuSolver.ts';
 
 export class LegacyReadbackSolver extends GpuSolver {
-  override readonly name: string = 'gpu-webgl2-f32-sync-readback';
   private buffer = new Float32Array(0);
   /** xyz per node, rebuilt on every readback as the original rebuilds its geometry from the readback. */
   private positions = new Float64Array(0);

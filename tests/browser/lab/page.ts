@@ -113,7 +113,7 @@ async function run(opts: RunOptions): Promise<RunResult> {
   const seconds = await timedSteps(solver, opts.steps);
   const positions = Array.from(await solver.readPositions());
   const result: RunResult = {
-    solver: solver.name,
+    solver: opts.solver,
     nodeCount: model.nodeCount,
     steps: opts.steps,
     seconds,
@@ -325,7 +325,7 @@ async function legacy(opts: LegacyOptions) {
   const finite = legacySolver.lastPositions.every(Number.isFinite);
   await legacySolver.settleHealth();
   return {
-    solver: legacySolver.name,
+    solver: 'gpu-legacy-readback',
     nodeCount: model.nodeCount,
     steps: opts.steps,
     readbacks,

@@ -212,8 +212,7 @@ describe('a single crease folded to 180°', () => {
     const c = model.creases;
     return Math.abs(foldAngle(x, c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3])) / DEG;
   };
-  for (const make of [() => new CpuSolver(), () => new FireSolver()]) {
-    const name = make().name;
+  for (const [name, make] of [['cpu', () => new CpuSolver()], ['cpu-fire', () => new FireSolver()]] as const) {
     it(`${name}: with contact the halves stay ≥ 0.9 t apart with no triangles intersecting; without, they close`, () => {
       const foldedState = (contact: boolean) => {
         const s = make();

@@ -84,8 +84,7 @@ describe('a flap driven past 180° about its own hinge', () => {
   const target = at(turned((200 * Math.PI) / 180), 2);
   const held: Pin[] = [0, 1, 3].map((v) => ({ node: v, x: rest[3 * v], y: rest[3 * v + 1], z: rest[3 * v + 2] }));
   const pull: Pin = { node: 2, x: target[0], y: target[1], z: target[2], stiffness: DEFAULT_PARAMS.EA };
-  for (const make of [() => new CpuSolver(), () => new FireSolver()]) {
-    const name = make().name;
+  for (const [name, make] of [['cpu', () => new CpuSolver()], ['cpu-fire', () => new FireSolver()]] as const) {
     const run = (contact: boolean) => {
       const s = make();
       s.load(model);

@@ -29,7 +29,7 @@ beforeAll(async () => {
 
 describe('worker round trip, FIRE', () => {
   test('hosts FireSolver: positions and rest sample equal FireSolver stepped directly, bit for bit', async () => {
-    expect(ws.name).toBe('cpu-fire-f64-worker');
+    expect(ws.kind).toBe('fire');
     const ref = new FireSolver();
     ref.load(model);
     ref.setParams(APP_DEFAULT_PARAMS);

@@ -12,6 +12,7 @@ import {
   type WebGLRenderTarget,
 } from 'three';
 import vertexShader from '../shaders/fullscreen.vert.glsl?raw';
+import { withChunks } from './shaderChunks.ts';
 
 // One triangle that covers the viewport: every texel of the target runs the fragment shader once.
 let sharedGeometry: BufferGeometry | null = null;
@@ -45,7 +46,7 @@ export class FullScreenPass {
     this.material = new RawShaderMaterial({
       glslVersion: GLSL3,
       vertexShader,
-      fragmentShader,
+      fragmentShader: withChunks(fragmentShader),
       uniforms,
       defines,
       // Targets have no depth buffer (makeFloatTarget; run() refuses others), so GL's depth test passes and depth

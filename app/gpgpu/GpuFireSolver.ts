@@ -22,9 +22,8 @@
 import type { DataTexture, Texture, WebGLRenderTarget } from 'three';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
 import { FIRE_DEFAULTS, type FireOptions } from '../model/fireSolver.ts';
-import { faceStiffness } from '../model/creaseConstants.ts';
 import { gershgorinMasses } from '../model/nodeMasses.ts';
-import { samePins } from '../model/samePins.ts';
+import { foldChanged, paramsChanged, samePins } from '../model/restartRule.ts';
 import nodeShader from '../shaders/node.frag.glsl?raw';
 import fireStateShader from '../shaders/fireState.frag.glsl?raw';
 import fireUpdateShader from '../shaders/fireUpdate.frag.glsl?raw';
@@ -33,6 +32,7 @@ import { GpuSolver, type GpuSolverOptions, type Loaded } from './GpuSolver.ts';
 import { makeFloatTarget, PingPong } from './PingPong.ts';
 import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
+import { bindNodeInputs, nodeInputUniforms } from './nodeInputs.ts';
 import { twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 
 /** FIRE's scalar state as the GPU holds it (read back asynchronously, for tests and diagnostics). */
@@ -70,7 +70,6 @@ export interface FireResources {
 }
 
 export class GpuFireSolver extends GpuSolver {
-  override readonly name: string = 'gpu-fire-f32';
   private readonly fireOpts: FireOptions;
   /** [plain, precise]: float32 geometry on a two-attachment state, two-float geometry on a compensated one. */
   private readonly forcePasses: [FullScreenPass, FullScreenPass];
@@ -97,12 +96,17 @@ export class GpuFireSolver extends GpuSolver {
     if (!(zeta >= 0 && zeta <= 0.5)) throw new Error(`GpuFireSolver: axialDamping must be in [0, 0.5] (got ${zeta})`);
     if (zeta === this.axialZeta) return;
     this.axialZeta = zeta;
-    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+    this.markRestart();
   }
   private axialZeta: number;
 
-  /** FireSolver's restart rule: a new plastic landscape restarts FIRE. */
+  /** The restart rule: a new plastic landscape restarts FIRE. */
   protected override onPlasticityChange(): void {
+    this.markRestart();
+  }
+
+  /** Restart FIRE at the next step (keeping a pending count reset). */
+  protected markRestart(): void {
     this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
   }
 
@@ -110,22 +114,16 @@ export class GpuFireSolver extends GpuSolver {
     renderer: ConstructorParameters<typeof GpuSolver>[0],
     options: GpuSolverOptions & { fire?: Partial<FireOptions>; axialDamping?: number } = {},
   ) {
-    super(renderer, options);
+    super(renderer, { ...options, preciseGeometry: true });
     this.fireOpts = { ...FIRE_DEFAULTS, ...options.fire };
     this.axialZeta = options.axialDamping ?? DEFAULT_AXIAL_DAMPING;
-    this.preciseGeometry = true;
     const u = () => ({ value: null as unknown });
-    const forceUniforms = () => ({
-      uPos: u(), uVel: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
-      uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(), uMass: u(),
-      uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
-      uBound: { value: 0 }, uAxialDamping: { value: 0 },
-    });
+    const forceUniforms = () => ({ ...nodeInputUniforms(), uMass: u(), uAxialDamping: { value: 0 } });
     // Materials compile on first use: the variant a solver never runs costs nothing.
     this.forcePasses = [
       new FullScreenPass(nodeShader, forceUniforms(), { FIRE_FORCES: 1 }),
       new FullScreenPass(
-        withTwoFloat(nodeShader), { ...forceUniforms(), uLo: u(), ...twoFloatUniforms() }, { FIRE_FORCES: 1, PRECISE: 1 },
+        withTwoFloat(nodeShader), { ...forceUniforms(), ...twoFloatUniforms() }, { FIRE_FORCES: 1, PRECISE: 1 },
       ),
     ];
     const o = this.fireOpts;
@@ -187,23 +185,20 @@ export class GpuFireSolver extends GpuSolver {
     this.restartPending = 2;
   }
 
-  // The restart rule of app/model/fireSolver.ts: a changed value (not a repeated one) restarts; params and pulls
-  // also recompute the masses.
+  // The restart rule (app/model/restartRule.ts, as the CPU host's): a changed value (not a repeated one) restarts;
+  // params and pulls also recompute the masses.
   override setParams(params: Partial<SolverParams>): void {
     const before = this.params;
     super.setParams(params);
-    const after = this.params;
-    const changed = (Object.keys(after) as (keyof SolverParams)[]).some((k) => after[k] !== before[k]);
-    if (!changed) return;
+    if (!paramsChanged(before, this.params)) return;
     this.updateMasses(true);
-    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+    this.markRestart();
   }
 
   override setFoldPercent(percent: number): void {
-    const ff = percent / 100;
-    if (!Number.isFinite(ff) || ff === this.foldFraction) return;
+    if (!foldChanged(this.foldFraction, percent)) return;
     super.setFoldPercent(percent);
-    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+    this.markRestart();
   }
 
   override setPins(pins: readonly Pin[]): void {
@@ -211,7 +206,7 @@ export class GpuFireSolver extends GpuSolver {
     super.setPins(pins); // validates (throws on bad pins) before anything changes here
     this.pinList = pins.map((p) => ({ ...p }));
     this.updateMasses(false);
-    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+    this.markRestart();
   }
 
   override reset(): void {
@@ -250,7 +245,7 @@ export class GpuFireSolver extends GpuSolver {
 
   protected override restore(l: Loaded): void {
     super.restore(l);
-    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2; // the snapshot has no FIRE state: start it afresh (with the health's smaller dt)
+    this.markRestart(); // the snapshot has no FIRE state: start it afresh (with the health's smaller dt)
   }
 
   protected override runStep(l: Loaded): void {
@@ -263,22 +258,8 @@ export class GpuFireSolver extends GpuSolver {
     const updatePass = this.updatePasses[compensated ? 1 : 0];
 
     const fu = forcePass.uniforms;
-    fu.uPos.value = l.state.read.textures[0];
-    if (compensated) fu.uLo.value = l.state.read.textures[2];
-    fu.uVel.value = l.state.read.textures[1];
-    fu.uAdjacency.value = l.textures.adjacency;
-    fu.uInfo.value = l.textures.info;
-    fu.uBeamEntries.value = l.textures.beamEntries;
-    fu.uCreaseEntries.value = l.textures.creaseEntries;
-    fu.uCreaseFlapI.value = l.crease.read.textures[1];
-    fu.uCreaseFlapL.value = l.crease.read.textures[2];
-    fu.uFaceEntries.value = l.textures.faceEntries;
-    fu.uPins.value = l.pins.texture;
+    bindNodeInputs(fu, l, this.params, l.state.read.textures[1]);
     fu.uMass.value = f.mass;
-    fu.uCount.value = m.nodeCount;
-    fu.uEA.value = this.params.EA;
-    fu.uKFace.value = faceStiffness(m, this.params);
-    fu.uBound.value = l.bound;
     fu.uAxialDamping.value = this.axialDamping;
     forcePass.run(this.renderer, f.forces);
 

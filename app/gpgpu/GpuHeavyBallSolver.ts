@@ -13,7 +13,6 @@ import { dataTexture } from './dataTexture.ts';
 export const DEFAULT_HEAVY_BALL_BETA = 0.99;
 
 export class GpuHeavyBallSolver extends GpuFireSolver {
-  override readonly name: string = 'gpu-heavy-ball-f32';
   private readonly dtUnit: number;
   private betaValue: number;
   /** (zero v, keep, s, dt): [0] for the step after a restart, [1] for every other. */
@@ -45,7 +44,7 @@ export class GpuHeavyBallSolver extends GpuFireSolver {
     checkBeta(b);
     if (b === this.betaValue) return;
     this.betaValue = b;
-    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+    this.markRestart();
   }
 
   override dispose(): void {

@@ -9,7 +9,6 @@ import { GpuFireSolver } from './GpuFireSolver.ts';
 import type { GpuSolverOptions, Loaded } from './GpuSolver.ts';
 
 export class GpuSettleSolver extends GpuFireSolver {
-  override readonly name: string = 'gpu-settle-f32';
   readonly policy: SettlePolicy;
   private inputPins: Pin[] = [];
   private inputFold = 0;
@@ -61,7 +60,7 @@ export class GpuSettleSolver extends GpuFireSolver {
     if (n > 0 && this.loaded && this.policy.frame()) {
       // Hand-over to the polish: FIRE starts afresh (v = 0, dt_start, α_start) from the explicit positions.
       this.zeroVelocity();
-      this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+      this.markRestart();
     }
     if (this.policy.method === 'polish') {
       super.step(this.policy.stepsThisFrame(n));

@@ -4,7 +4,6 @@
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
 import { dtRule, pullTimeStep, type DtRule } from '../model/dt.ts';
-import { faceStiffness } from '../model/creaseConstants.ts';
 import { blowUpBound } from '../model/blowUp.ts';
 import { checkPlasticity, type PlasticityOptions } from '../model/plasticity.ts';
 import creaseShader from '../shaders/crease.frag.glsl?raw';
@@ -24,12 +23,18 @@ import { dataTexture } from './dataTexture.ts';
 import { needsTwoFloatHinge, twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 import type { PositionSource } from './types.ts';
 import { ReadbackCounter } from './readback.ts';
+import { bindNodeInputs, nodeInputUniforms } from './nodeInputs.ts';
 
 export interface GpuSolverOptions {
   /** Steps between health checks (NaN / blow-up reduction + snapshot). */
   healthInterval?: number;
   /** Steps between rest-metric checks while a restListener is set (app/engine/sleep.ts). */
   restInterval?: number;
+  /**
+   * Crease pass from positions hi + lo with two-float sin/cos parts (crease.frag.glsl, PRECISE) on a compensated
+   * state: what the relaxations need; the explicit scheme keeps the float32 crease pass (its damping hides the noise).
+   */
+  preciseGeometry?: boolean;
 }
 
 /**
@@ -48,7 +53,7 @@ interface RestResources {
   pending: boolean;
 }
 
-/** Per-model GPU resources (exported for GpuFireSolver, which extends this class). */
+/** Per-model GPU resources, for the passes of every method run on them. */
 export interface Loaded {
   model: OrigamiModel;
   packed: PackedModel;
@@ -80,7 +85,6 @@ export interface Loaded {
 }
 
 export class GpuSolver implements Solver, PositionSource {
-  readonly name: string = 'gpu-webgl2-f32';
   protected readonly renderer: WebGLRenderer;
   private readonly healthInterval: number;
   protected params: SolverParams = { ...DEFAULT_PARAMS };
@@ -118,14 +122,11 @@ export class GpuSolver implements Solver, PositionSource {
    * Kahan-compensated position update (default): float32 x += dt·v drops any update below half an ulp of x, and
    * the paper's over-damped creep toward rest gets that small long before it is converged (app/gpgpu/README.md).
    * false: the plain update with two state attachments, kept for comparisons. Takes effect at the next load().
-   * GpuFireSolver (and GpuHeavyBallSolver) honour it too: true also gives them their precise force geometry.
+   * Every integrating pass honours it; with preciseGeometry, true also gives the precise force geometry.
    */
   compensatedPositions = true;
-  /**
-   * Crease pass from positions hi + lo with two-float sin/cos parts (crease.frag.glsl, PRECISE), on a compensated
-   * state. Set by GpuFireSolver; the explicit scheme keeps the float32 crease pass (its damping hides the noise).
-   */
-  protected preciseGeometry = false;
+  /** GpuSolverOptions.preciseGeometry. */
+  protected readonly preciseGeometry: boolean;
   private readonly probe = new Float32Array(4);
   /** Set by the solver host to get rest samples; null: no rest metric passes at all. */
   restListener: RestListener | null = null;
@@ -155,6 +156,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.readback = new ReadbackCounter(renderer);
     this.healthInterval = Math.max(1, Math.floor(options.healthInterval ?? 64));
     this.restInterval = Math.max(1, Math.floor(options.restInterval ?? 32));
+    this.preciseGeometry = options.preciseGeometry ?? false;
     const u = () => ({ value: null as unknown });
     const creaseUniforms = () => ({
       uPos: u(), uCreaseNodes: u(), uCreaseInfo: u(), uAnglePrev: u(),
@@ -170,10 +172,7 @@ export class GpuSolver implements Solver, PositionSource {
       withTwoFloat(creaseShader), preciseUniforms(), { PRECISE: 1, FLOAT32_HINGE: 1 },
     );
     const nodeUniforms = () => ({
-      uPos: u(), uVel: u(), uLo: u(), uAdjacency: u(), uInfo: u(), uBeamEntries: u(), uCreaseEntries: u(),
-      uCreaseFlapI: u(), uCreaseFlapL: u(), uFaceEntries: u(), uPins: u(),
-      uCount: { value: 0 }, uDt: { value: 0 }, uEA: { value: 0 }, uZeta: { value: 0 }, uKFace: { value: 0 },
-      uBound: { value: 0 }, uOne: { value: 1 },
+      ...nodeInputUniforms(), uDt: { value: 0 }, uZeta: { value: 0 }, uOne: { value: 1 },
     });
     // Materials compile on first use, so the variant never run costs nothing.
     this.nodePass = new FullScreenPass(nodeShader, nodeUniforms(), { COMPENSATED: 1 });
@@ -244,7 +243,7 @@ export class GpuSolver implements Solver, PositionSource {
       creaseEntries: tex(packed.creaseEntries),
       faceEntries: tex(packed.faceEntries),
     };
-    // Every integrating pass (node.frag.glsl here, fireUpdate.frag.glsl in GpuFireSolver) has a COMPENSATED variant
+    // Every integrating pass (node.frag.glsl, the relaxations' fireUpdate.frag.glsl) has a COMPENSATED variant
     // that writes all three outputs: a draw that leaves an attachment unwritten is lost under ANGLE/SwiftShader.
     const compensated = this.compensatedPositions;
     const state = new PingPong(nodeLayout.width, nodeLayout.height, compensated ? 3 : 2);
@@ -290,7 +289,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.onPlasticityChange();
   }
 
-  /** Hook for a solver that restarts on a changed landscape (GpuFireSolver), as FireSolver does. */
+  /** Hook: the plastic landscape changed (a relaxation restarts on it, app/model/restartRule.ts). */
   protected onPlasticityChange(): void {}
 
   /** Plastic rest angle θ_p per crease (async, as readPositions); null while plasticity is off. */
@@ -518,7 +517,7 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   /**
-   * The force texture of the step just taken, when the solver keeps one (GpuFireSolver); null: the rest metric
+   * The force texture of the step just taken, where the method keeps one (the relaxations); null: the rest metric
    * recovers F from the velocity change of the last step (the explicit scheme's v₁ = v₀ + dt F / m).
    */
   protected restForceTexture(): Texture | null {
@@ -587,7 +586,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.runNodePass(l);
   }
 
-  /** Pass 1: fold angles (unwrapped), torques and flap gradients per crease; shared with GpuFireSolver. */
+  /** Pass 1: fold angles (unwrapped), torques and flap gradients per crease; every method's first pass. */
   protected runCreasePass(l: Loaded): void {
     const m = l.model;
     if (m.creaseCount > 0) {
@@ -620,30 +619,15 @@ export class GpuSolver implements Solver, PositionSource {
     }
   }
 
-  /** Pass 2: the paper's explicit update per node (GpuSettleSolver runs it between FIRE steps too). */
+  /** Pass 2: the paper's explicit update per node (also settle's step while the input moves). */
   protected runNodePass(l: Loaded): void {
     const h = l.health.state;
-    const m = l.model;
     const compensated = l.state.read.textures.length > 2;
     const pass = compensated ? this.nodePass : this.nodePassPlain;
     const nu = pass.uniforms;
-    nu.uPos.value = l.state.read.textures[0];
-    nu.uVel.value = l.state.read.textures[1];
-    nu.uLo.value = compensated ? l.state.read.textures[2] : null;
-    nu.uAdjacency.value = l.textures.adjacency;
-    nu.uInfo.value = l.textures.info;
-    nu.uBeamEntries.value = l.textures.beamEntries;
-    nu.uCreaseEntries.value = l.textures.creaseEntries;
-    nu.uCreaseFlapI.value = l.crease.read.textures[1];
-    nu.uCreaseFlapL.value = l.crease.read.textures[2];
-    nu.uFaceEntries.value = l.textures.faceEntries;
-    nu.uPins.value = l.pins.texture;
-    nu.uCount.value = m.nodeCount;
+    bindNodeInputs(nu, l, this.params, l.state.read.textures[1]);
     nu.uDt.value = this.dt * h.dtScale;
-    nu.uEA.value = this.params.EA;
     nu.uZeta.value = this.params.damping;
-    nu.uKFace.value = faceStiffness(m, this.params);
-    nu.uBound.value = l.bound;
     pass.run(this.renderer, l.state.write);
     l.state.swap();
     this.strainFresh = false;

@@ -87,17 +87,7 @@ bool finite3(vec3 a) {
   return all(lessThan(abs(a), vec3(1e30)));
 }
 
-// atan2 from the one-argument atan, as in crease.frag.glsl (SwiftShader's two-argument atan misbehaved near y = 0).
-float atan2Safe(float y, float x) {
-  if (abs(x) >= abs(y)) {
-    if (x == 0.0) return 0.0;
-    float a = atan(y / x);
-    if (x > 0.0) return a;
-    return y >= 0.0 ? a + PI : a - PI;
-  }
-  float a = atan(x / y);
-  return (y > 0.0 ? 0.5 * PI : -0.5 * PI) - a;
-}
+// @atan2-safe
 
 // ∂α/∂p0 of the corner angle at p0 of triangle (p0, p1, p2), as cornerAngle() in app/model/faceForces.ts.
 vec3 cornerGradient(vec3 u, vec3 v, vec3 nrm, float nl) {

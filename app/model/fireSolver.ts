@@ -164,6 +164,11 @@ export class FireSolver extends CpuIntegrator<FireMethod> implements Solver {
     return this.method.alpha;
   }
 
+  /** Steps with P > 0 in a row (a diagnostic: GPU–CPU lockstep tests compare it with GpuFireSolver's). */
+  get positiveSteps(): number {
+    return this.method.positiveSteps;
+  }
+
   /** Starts from the given positions and unwrapped angles (default: unwrapped against the current ones), v = 0. */
   setState(positions: Float64Array, creaseAngles?: Float64Array): void {
     this.startFrom(positions, null, creaseAngles ?? 'unwrap');

@@ -28,9 +28,13 @@ export interface CpuCase {
   file?: string;
   params: SolverParams;
   percent: number;
-  /** Per solver: stop after this many steps or this much CPU time, whichever first. */
+  /**
+   * Per solver: stop after this many steps (or at error 1e-6). A step budget, never a time one, so that a run
+   * repeats whatever the machine's load; a SolverSpec's own maxSteps overrides it.
+   */
   maxSteps: number;
-  maxCpuMs: number;
+  /** The GPU rows' step budgets (bench/gpu.ts gpuSpecs): the paper scheme, each FIRE row, heavy ball. */
+  gpuSteps: { paper: number; fire: number; heavyBall: number };
   solvers: readonly SolverSpec[];
   /**
    * Start Newton from CPU FIRE's state after this many steps from flat instead of from flat: for a multistable
@@ -47,6 +51,8 @@ export interface SolverSpec {
   label: string;
   settings: Record<string, number>;
   make: () => CpuSteppable;
+  /** This row's step budget where it differs from the case's (rows that never converge on a large case). */
+  maxSteps?: number;
 }
 
 export const paper = (zeta: number): SolverSpec => ({
@@ -131,6 +137,7 @@ export function runSolver(c: CpuCase, ref: Reference, spec: SolverSpec, sampleEv
   const points: BenchPoint[] = [];
   let steps = 0, ms = 0, cpuMs = 0, nextPoint = 0;
   let diverged = false;
+  const maxSteps = spec.maxSteps ?? c.maxSteps;
   for (;;) {
     const w0 = performance.now(), c0 = process.cpuUsage();
     solver.step(sampleEvery);
@@ -141,7 +148,7 @@ export function runSolver(c: CpuCase, ref: Reference, spec: SolverSpec, sampleEv
     const error = alignedError(solver.positions, ref.positions).max * model.scale;
     if (!Number.isFinite(error)) { diverged = true; break; }
     samples.push({ steps, ms, cpuMs, error });
-    const done = error <= stop || steps >= c.maxSteps || cpuMs >= c.maxCpuMs;
+    const done = error <= stop || steps >= maxSteps;
     // Detailed points on a log scale of steps (5 % apart), and the last one.
     if (steps >= nextPoint || done) {
       points.push(measure(c, ref, solver, steps, ms, cpuMs, error));
@@ -158,7 +165,7 @@ export function runSolver(c: CpuCase, ref: Reference, spec: SolverSpec, sampleEv
     settings: spec.settings,
     sampleEvery,
     diverged,
-    budget: { steps: c.maxSteps, cpuMs: c.maxCpuMs },
+    budget: { steps: maxSteps },
     thresholds,
     final: last ?? null,
     points,

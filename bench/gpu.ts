@@ -123,37 +123,30 @@ export interface GpuSpec {
   beta?: number;
   sampleEvery: number;
   maxSteps: number;
-  /** Stepping wall-time budget; none: the row stops on steps (or stall) only, whatever the machine's speed. */
-  maxMs?: number;
   stallSteps: number;
 }
 
 /**
  * The GPU rows of a case: the paper's scheme (ζ 0.45), GPU FIRE with and without its axial dashpot, and GPU heavy
- * ball with the β of the case's CPU heavy-ball row (0.99 default material, 0.999 stiff), for comparison.
- * FIRE rows stop on a step budget (30,000 stiff: the CPU float64 FIRE needs 19,750 to 1e-3 on the 10×10; 10,000
- * default), never on time, so a slow or busy machine cannot cut them short. The stiff paper row runs the issue's
- * 10 minutes with no step cap (it never gets to 1e-3: its whole run stands in, and the speedup is a lower bound).
+ * ball with the β of the case's CPU heavy-ball row (0.99 default material, 0.999 stiff), for comparison. Every row
+ * stops on the case's step budget (`gpuSteps`), a stall or error 1e-6, never on time, so a slow or busy machine runs
+ * the same steps. The stiff paper row never gets to 1e-3: its whole run stands in, and the speedup is a lower bound.
  */
-export function gpuSpecs(c: CpuCase, quick: boolean): GpuSpec[] {
+export function gpuSpecs(c: CpuCase): GpuSpec[] {
   const stiff = c.params.EA !== DEFAULT_PARAMS.EA;
-  const paperMs = quick ? 20_000 : stiff ? 600_000 : 120_000;
-  const paperSteps = stiff && !quick ? 1e9 : c.maxSteps;
-  const fireMs = quick ? 10_000 : 40_000;
-  const fireSteps = quick ? 5_000 : stiff ? 30_000 : 10_000;
   // Each sample drains the pipeline (fence, readback): at 25 steps a sample that doubled SwiftShader's measured
-  // FIRE step (2.8–3.8 ms against 1.3–1.5 ms in 1,000-step runs, load ~9–13) while the paper row samples every
-  // 1,000. Stiff FIRE needs ~14,000 steps, so 250 keeps the thresholds within 2 % and the timing comparable.
+  // FIRE step, so the stiff rows (~14,000 steps to converge) sample every 250, keeping the thresholds within 2 %.
   const fireEvery = stiff ? 250 : 25;
   // FIRE's error can sit on a plateau for thousands of steps between restarts (CPU stiff: 10,800 → 19,600 steps
   // from 1e-2 to 1e-3), so its stall window is wide; the float32 floor is what it is meant to catch.
   const fireStall = stiff ? 20_000 : 10_000;
   const beta = c.solvers.find((s) => s.settings.beta !== undefined)?.settings.beta ?? (stiff ? 0.999 : 0.99);
+  const b = c.gpuSteps;
   return [
-    { id: 'gpu-paper-zeta0.45', solver: 'gpu', params: { damping: 0.45 }, sampleEvery: stiff ? 1000 : 250, maxSteps: paperSteps, maxMs: paperMs, stallSteps: stiff ? 1e9 : 30_000 },
-    { id: 'gpu-fire', solver: 'gpu-fire', params: {}, axialDamping: 0.3, sampleEvery: fireEvery, maxSteps: fireSteps, stallSteps: fireStall },
-    { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: fireEvery, maxSteps: fireSteps, stallSteps: fireStall },
-    { id: `gpu-heavy-ball-beta${beta}`, solver: 'gpu-heavy-ball', params: {}, beta, sampleEvery: stiff ? 250 : 25, maxSteps: c.maxSteps, maxMs: fireMs, stallSteps: fireStall },
+    { id: 'gpu-paper-zeta0.45', solver: 'gpu', params: { damping: 0.45 }, sampleEvery: stiff ? 1000 : 250, maxSteps: b.paper, stallSteps: stiff ? 1e9 : 30_000 },
+    { id: 'gpu-fire', solver: 'gpu-fire', params: {}, axialDamping: 0.3, sampleEvery: fireEvery, maxSteps: b.fire, stallSteps: fireStall },
+    { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: fireEvery, maxSteps: b.fire, stallSteps: fireStall },
+    { id: `gpu-heavy-ball-beta${beta}`, solver: 'gpu-heavy-ball', params: {}, beta, sampleEvery: stiff ? 250 : 25, maxSteps: b.heavyBall, stallSteps: fireStall },
   ];
 }
 
@@ -175,7 +168,7 @@ export async function runGpuCase(
     : await page.evaluate((n) => window.lab.loadMiura({ cellsX: n, cellsY: n }).nodeCount, c.cells);
   if (nodes !== ref.model.nodeCount) throw new Error(`${c.name}: the page compiled ${nodes} nodes, node ${ref.model.nodeCount}`);
   const series: BenchSeries[] = [];
-  for (const spec of gpuSpecs(c, quick)) {
+  for (const spec of gpuSpecs(c)) {
     const s = (await page.evaluate(
       (o) => window.lab.convergence(o),
       {
@@ -185,7 +178,6 @@ export async function runGpuCase(
         maxSteps: spec.maxSteps,
         sampleEvery: spec.sampleEvery,
         tols: [...THRESHOLDS],
-        ...(spec.maxMs === undefined ? {} : { maxMs: spec.maxMs }),
         stallSteps: spec.stallSteps,
         ...(spec.axialDamping === undefined ? {} : { axialDamping: spec.axialDamping }),
         ...(spec.beta === undefined ? {} : { beta: spec.beta }),

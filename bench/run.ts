@@ -1,7 +1,7 @@
 // `npm run bench` (tsx bench/run.ts): convergence of every solver against a Newton reference, CPU (here) and GPU
 // (Chromium, bench/gpu.ts) in one run, then scaling (steps/s against nodes) and the legacy comparison
-// (bench/scaling.ts).
-//   --quick            small sheets and tight caps (a quarter of an hour on 2 shared cores)
+// (bench/scaling.ts). Every convergence row runs on a step budget (cases), so a run repeats whatever the load.
+//   --quick            small sheets and tight step budgets
 //   --case <name>      run only the named case(s) (repeatable)
 //   --skip <part>      skip a part: cpu, gpu (the GPU convergence rows), scaling, savings (repeatable)
 //   --build            rebuild dist/ even when it looks fresh
@@ -21,23 +21,25 @@
 // `thresholdsOf(points)`, then a BenchSeries with its own `source` label and a CaseResult with the same case name.
 import { cpus, loadavg, platform, release, totalmem } from 'node:os';
 import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { dirname, join, relative } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { lineChart } from './chart.ts';
-import { load1, Progress } from './progress.ts';
-import { ResultOverwriteError, writeResultFile } from './resultGuard.ts';
+import { formatDuration, load1, Progress } from './progress.ts';
+import { ResultOverwriteError, overwriteProblem, writeResultFile } from './resultGuard.ts';
 import { DEFAULT_PARAMS } from '../app/model/types.ts';
 import { staticScalingMarkdown } from './staticScalingReport.ts';
-import { type ScalingResult, machineLine, scalingChart, scalingMarkdown, scalingUnits } from './scaling.ts';
+import { LEGACY_PATTERNS, type ScalingResult, machineLine, scalingChart, scalingMarkdown, scalingSizes } from './scaling.ts';
 import { type SavingsResult, savingsMarkdown } from './savingsReport.ts';
 import { type SettleResult, settleMarkdown } from './settleReport.ts';
 import {
   type CpuCase,
   type Reference,
+  type SolverSpec,
   STIFF_PARAMS,
   THRESHOLDS,
   fire,
   heavyBall,
+  caseModel,
   newtonReference,
   paper,
   runSolver,
@@ -160,52 +162,101 @@ export function machineInfo(): Machine {
 /** The large box-pleated case's pattern: the original app's own file (tests/fixtures/reference). */
 export const BOX_PLEAT = 'tests/fixtures/reference/origamisimulator/Pleating/BoxPleatPyramid.fold';
 
+/**
+ * The convergence cases. Every budget is in steps (see CpuCase.maxSteps), sized so that the full run fits in about
+ * 10 minutes on 2 idle cores (planRows' estimate): a row that converges stops at 1e-6 well inside its budget; the
+ * rows that never converge (the stiff paper scheme and heavy ball, the box pleat's explicit rows) are what it caps.
+ */
 export function cases(quick: boolean): CpuCase[] {
   const base = 'Miura-ori, a = b = 1, γ 60°, every M/V crease driven to 50 % fold percent, from flat';
-  const solvers = (beta: number) => [paper(0.45), paper(0.1), fire(1), fire(1.5), heavyBall(beta)];
+  // Per-row step budgets where a row needs far fewer steps than the case's (FIRE) or never converges (caps).
+  type Caps = { zeta01?: number; fire?: number; fire15?: number; heavyBall?: number; explicit?: number };
+  const solvers = (beta: number, k: Caps = {}) => {
+    const cap = (s: SolverSpec, n: number | undefined): SolverSpec => (n === undefined ? s : { ...s, maxSteps: n });
+    return [cap(paper(0.45), k.explicit), cap(paper(0.1), k.zeta01 ?? k.explicit), cap(fire(1), k.fire), cap(fire(1.5), k.fire15 ?? k.fire), cap(heavyBall(beta), k.heavyBall)];
+  };
   const fileBase = 'every M/V crease driven to 50 % fold percent, from flat; default material';
   if (quick) {
     return [
-      { name: 'miura4-default', description: `${base}; default material`, cells: 4, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 150_000, maxCpuMs: 20_000, solvers: solvers(0.99) },
-      { name: 'miura3-stiff', description: `${base}; stiff material`, cells: 3, params: STIFF_PARAMS, percent: 50, maxSteps: 3_000_000, maxCpuMs: 45_000, solvers: solvers(0.999) },
+      { name: 'miura4-default', description: `${base}; default material`, cells: 4, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 150_000, gpuSteps: { paper: 70_000, fire: 5_000, heavyBall: 5_000 }, solvers: solvers(0.99) },
+      // The paper scheme and heavy ball never reach 1e-2 on the stiff sheet: 300,000 steps bound them.
+      { name: 'miura3-stiff', description: `${base}; stiff material`, cells: 3, params: STIFF_PARAMS, percent: 50, maxSteps: 300_000, gpuSteps: { paper: 60_000, fire: 12_000, heavyBall: 12_000 }, solvers: solvers(0.999) },
     ];
   }
   return [
-    // CPU caps: the slowest converging row of each default case used a fraction of them (miura10 paper ζ 0.45: 39 s
-    // to 1e-6; waterbomb, crane: ≤ 7 s), so they bound the run without cutting a row short.
-    { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 90_000, solvers: solvers(0.99) },
-    // 90 s of CPU per solver (was 200 s): the paper scheme and heavy ball never reach 1e-2 here anyway, and their
-    // three capped rows were most of the full run's time; the speedup stays a lower bound (≥ 90 s / FIRE's time).
-    { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 400_000, maxCpuMs: 90_000, solvers: solvers(0.999) },
-    { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 30_000, solvers: solvers(0.99) },
-    { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 30_000, solvers: solvers(0.99) },
+    // Default material: to 1e-6 paper ζ 0.45 takes 93,800 steps, ζ 0.1 18,250, heavy ball 4,900, FIRE 1,350.
+    { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 100_000, gpuSteps: { paper: 15_000, fire: 3_000, heavyBall: 10_000 }, solvers: solvers(0.99, { zeta01: 40_000, fire: 5_000, heavyBall: 15_000 }) },
+    // Stiff: FIRE needs 39,200 steps to 1e-6; the paper scheme and heavy ball never reach 1e-2, so their 40,000
+    // steps make the speedup a lower bound.
+    { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 40_000, gpuSteps: { paper: 30_000, fire: 20_000, heavyBall: 10_000 }, solvers: solvers(0.999) },
+    { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 50_000, gpuSteps: { paper: 25_000, fire: 5_000, heavyBall: 5_000 }, solvers: solvers(0.99, { fire: 5_000 }) },
+    { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, gpuSteps: { paper: 40_000, fire: 5_000, heavyBall: 5_000 }, solvers: solvers(0.99, { zeta01: 50_000, fire: 5_000, heavyBall: 10_000 }) },
     // The original app's 2,704-node box pleat (the #4 comparison's pattern), from the reference copies in
-    // tests/fixtures/reference; 40 s of CPU per solver keeps the case to a few minutes (a step costs ~2.5 ms there). Multistable:
-    // Newton from flat lands 0.58 (of a 1.41-wide sheet, 97° on some crease) from the equilibrium that every solver
-    // folds into (FIRE's two runs agree to 3e-4 at relative residual 2e-7), so Newton starts from FIRE's state.
-    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}. Multistable at 50 %: the reference is the equilibrium the CPU float64 solvers fold into; Newton from flat lands on another one 0.58 away (of a 1.41-wide sheet), and GPU float32 FIRE ends 0.58 away too (its rows here: apparently that other branch, not checked), so an error near 0.58 means another branch, not slow convergence`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, maxCpuMs: 40_000, solvers: solvers(0.99), referenceFromFireSteps: 12_000 },
+    // tests/fixtures/reference. FIRE reaches 1e-6 in 28,800 steps (dt_max 1.5: 19,650); the explicit rows and heavy ball are capped at
+    // 8,000 (~1 ms a step here), the GPU rows at a few thousand (SwiftShader: ~5–20 ms a step). Multistable:
+    // Newton from flat lands 0.58 (of a 1.41-wide sheet) from the equilibrium every solver folds into, so Newton
+    // starts from FIRE's state.
+    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}. Multistable at 50 %: the reference is the equilibrium the CPU float64 solvers fold into; Newton from flat lands on another one 0.58 away (of a 1.41-wide sheet), and GPU float32 FIRE ends 0.58 away too (its rows here: apparently that other branch, not checked), so an error near 0.58 means another branch, not slow convergence`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 30_000, gpuSteps: { paper: 2_000, fire: 3_000, heavyBall: 2_000 }, solvers: solvers(0.99, { explicit: 8_000, heavyBall: 8_000, fire15: 22_000 }), referenceFromFireSteps: 12_000 },
   ];
 }
 
+export interface StepCost {
+  cpuPerNodeMs: number;
+  gpuMs: number;
+  gpuPerNodeMs: number;
+  scalingSizeMs: number;
+  legacyPatternMs: number;
+  savingsUnitMs: number;
+}
+
+/** What a step costs, ms, on 2 idle cores (SwiftShader for the GPU): planRows' estimates. */
+export const STEP_COST: StepCost = {
+  /** CPU float64 step, per node (0.30–0.35 µs measured on Miura 10×10, crane and the box pleat at load ~1). */
+  cpuPerNodeMs: 0.33e-3,
+  /** GPU step under SwiftShader: a fixed part (passes, samples) and a per-node part. */
+  gpuMs: 0.3,
+  gpuPerNodeMs: 1.5e-3,
+  /** Scaling: a sheet size, a legacy pattern (both time windows: rates, not steps); a savings pattern. */
+  scalingSizeMs: 15_000,
+  legacyPatternMs: 45_000,
+  savingsUnitMs: 50_000,
+};
+
+export interface PlannedRow {
+  what: string;
+  /** Estimated ms (an upper bound for rows that stop early at 1e-6). */
+  ms: number;
+}
+
 /**
- * Upper bound of the stepping time of a run's convergence rows, minutes (pure): every CPU row stops at its case's
- * CPU-time cap (wall time is longer on a loaded machine), every GPU row with a time cap (`gpuMsCaps`, from
- * bench/gpu.ts gpuSpecs) at it; GPU rows capped by steps only are counted apart (`gpuStepCapped`). Samples,
- * references and page round trips come on top.
+ * The run's units in order, each with its estimated cost (pure): CPU rows (steps × nodes), GPU rows, then scaling
+ * units and the savings part. Progress weighs its ETA by these, so that one slow GPU row does not make the rest look free.
  */
-export function stepBudgetMinutes(
+export function planRows(
   list: readonly CpuCase[],
-  gpuMsCaps: (c: CpuCase) => readonly (number | undefined)[] | null,
-): { cpu: number; gpu: number; gpuStepCapped: number } {
-  let cpu = 0, gpu = 0, gpuStepCapped = 0;
-  for (const c of list) {
-    cpu += c.solvers.length * c.maxCpuMs;
-    for (const ms of gpuMsCaps(c) ?? []) {
-      if (ms === undefined) gpuStepCapped++;
-      else gpu += ms;
+  nodesOf: (c: CpuCase) => number,
+  /** savingsPatterns: how many the savings part measures (one unit in all; 0: skipped). */
+  parts: { cpu: boolean; gpu: boolean; scaling: { sizes: number; legacy: number } | null; savingsPatterns: number },
+  cost: StepCost = STEP_COST,
+): PlannedRow[] {
+  const rows: PlannedRow[] = [];
+  if (parts.cpu) {
+    for (const c of list) {
+      for (const s of c.solvers) rows.push({ what: `${c.name} ${s.label} [cpu]`, ms: (s.maxSteps ?? c.maxSteps) * nodesOf(c) * cost.cpuPerNodeMs });
     }
   }
-  return { cpu: Math.round(cpu / 6000) / 10, gpu: Math.round(gpu / 6000) / 10, gpuStepCapped };
+  if (parts.gpu) {
+    for (const c of list) {
+      const g = c.gpuSteps;
+      for (const [k, steps] of [['paper', g.paper], ['fire', g.fire], ['fire axial 0', g.fire], ['heavy ball', g.heavyBall]] as const) {
+        rows.push({ what: `${c.name} ${k} [gpu]`, ms: steps * (cost.gpuMs + nodesOf(c) * cost.gpuPerNodeMs) });
+      }
+    }
+  }
+  for (let i = 0; i < (parts.scaling?.sizes ?? 0); i++) rows.push({ what: 'scaling size', ms: cost.scalingSizeMs });
+  for (let i = 0; i < (parts.scaling?.legacy ?? 0); i++) rows.push({ what: 'legacy pattern', ms: cost.legacyPatternMs });
+  if (parts.savingsPatterns > 0) rows.push({ what: 'savings', ms: parts.savingsPatterns * cost.savingsUnitMs });
+  return rows.map((r) => ({ ...r, ms: Math.max(1, Math.round(r.ms)) }));
 }
 
 export function reference(c: CpuCase, log: (s: string) => void = console.log): Reference {
@@ -425,7 +476,9 @@ function markdown(
   L.push('npm run bench -- --report  # rebuild this file and the charts from bench/results/*.json (runs nothing)');
   L.push('npm run bench -- --import some-result.json   # add another source (same JSON shape), rebuild');
   L.push('```', '');
-  L.push('Progress (rows done / total, elapsed, ETA) goes to stderr. Every result row records the 1-minute load average');
+  L.push('Every convergence row stops on a step budget (or at error 1e-6), never on time, so a run does the same work');
+  L.push('on a loaded machine as on an idle one; the full run is planned at about 10 minutes on 2 idle cores.');
+  L.push('Progress (rows done / total, elapsed, ETA weighted by each row\'s estimated cost) goes to stderr. Every result row records the 1-minute load average');
   L.push('when it finished (`loadAverage`). A `--quick` result never replaces a full run\'s file (quick runs write');
   L.push('`*-quick` files or quick-only cases); `--force` overrides that.', '');
   L.push('One run does the CPU rows (node) and the GPU rows (Chromium driving bench.html → tests/browser/lab/page.ts through');
@@ -548,24 +601,43 @@ async function main(argv: string[]): Promise<number> {
   }
   const list = cases(quick).filter((c) => only.length === 0 || only.includes(c.name));
   if (list.length === 0) { console.error(`no case named ${only.join(', ')}`); return 2; }
+  // Refused before anything runs, not after the rows it would have thrown away (the write guards again).
+  if (quick && !force) {
+    const targets = [
+      ...(skip.has('cpu') ? [] : list.map((c) => `cpu-${c.name}.json`)),
+      ...(skip.has('gpu') ? [] : list.map((c) => `gpu-${c.name}.json`)),
+      ...(skip.has('scaling') ? [] : ['scaling-quick.json']),
+      ...(skip.has('savings') || only.length > 0 ? [] : ['savings-quick.json']),
+    ];
+    for (const name of targets) {
+      const path = join(RESULTS, name);
+      const problem = overwriteProblem(relative(ROOT, path), existsSync(path) ? readFileSync(path, 'utf8') : null, true, false);
+      if (problem) throw new ResultOverwriteError(problem);
+    }
+  }
   const t0 = performance.now();
   const m = machineInfo();
   console.log(`${m.cpu}, ${m.cores} cores, node ${m.node}, load ${m.loadAverage}`);
-  const gpuCaps = skip.has('gpu') ? null : (await import('./gpu.ts')).gpuSpecs;
-  const budget = stepBudgetMinutes(list, (c) => (gpuCaps ? gpuCaps(c, quick).map((g) => g.maxMs) : null));
-  console.log(
-    `stepping caps: CPU rows ≤ ${skip.has('cpu') ? 0 : budget.cpu} min of CPU time; GPU rows with a time cap ≤ ${budget.gpu} min` +
-      `${budget.gpuStepCapped ? `, ${budget.gpuStepCapped} GPU rows capped by steps only` : ''}` +
-      ` (plus references, samples${skip.has('scaling') ? '' : ', scaling'}${skip.has('savings') || only.length ? '' : ', savings'})`,
-  );
   // Savings measure the app, not a case: a run limited to named cases leaves them out.
   if (only.length > 0) skip.add('savings');
-  const units =
-    (skip.has('cpu') ? 0 : list.reduce((n, c) => n + c.solvers.length, 0)) +
-    (gpuCaps ? list.reduce((n, c) => n + gpuCaps(c, quick).length, 0) : 0) +
-    (skip.has('scaling') ? 0 : scalingUnits(quick)) +
-    (skip.has('savings') ? 0 : 1);
-  const progress = new Progress(units);
+  const nodes = new Map<string, number>();
+  const nodesOf = (c: CpuCase) => {
+    let n = nodes.get(c.name);
+    if (n === undefined) { n = caseModel(c).nodeCount; nodes.set(c.name, n); }
+    return n;
+  };
+  const plan = planRows(list, nodesOf, {
+    cpu: !skip.has('cpu'),
+    gpu: !skip.has('gpu'),
+    scaling: skip.has('scaling') ? null : { sizes: scalingSizes(quick).length, legacy: LEGACY_PATTERNS.length },
+    savingsPatterns: skip.has('savings') ? 0 : (await import('./savings.ts')).savingsPatterns(quick).length,
+  });
+  const planned = plan.reduce((t, r) => t + r.ms, 0);
+  console.log(
+    `${plan.length} units, every convergence row on a step budget; estimated ${formatDuration(planned)} on 2 idle cores ` +
+      '(rows that converge stop sooner; a loaded machine takes longer)',
+  );
+  const progress = new Progress(plan.map((r) => r.ms));
   const tick = (what: string) => progress.tick(what);
   const refs = new Map<string, Reference>();
   const ref = (c: CpuCase) => {

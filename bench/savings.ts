@@ -291,7 +291,7 @@ export async function runSavings(opts: SavingsOptions): Promise<SavingsResult> {
       ...opts.machine, gpu: gl.renderer, browser: `Chromium ${h.browser.version()}`, webglRenderer: gl.renderer,
       webglVendor: gl.vendor, gpuEmulated: isEmulatedRenderer(gl.renderer),
     };
-    const windowMs = opts.quick ? 1500 : 2500;
+    const windowMs = opts.quick ? 1500 : 2000;
     const rows: SavingsRow[] = [];
     for (const p of savingsPatterns(opts.quick)) rows.push(...(await patternRows(c, p, windowMs, opts.quick ? 1 : 2)));
     const memory = await memoryRows(c, { name: 'BoxPleatPyramid', file: BOX_PLEAT });

@@ -78,7 +78,7 @@ export interface ScalingResult {
 }
 
 export function scalingSizes(quick: boolean): number[] {
-  return quick ? [5, 20, 50] : [5, 10, 20, 50, 100, 200];
+  return quick ? [5, 20, 50] : [5, 20, 50, 100, 200];
 }
 
 /** A row from one best timed run and all repeats (pure). */
@@ -117,7 +117,7 @@ interface Timing {
 }
 
 export function timing(quick: boolean): Timing {
-  return quick ? { targetMs: 800, repeats: 1 } : { targetMs: 1500, repeats: 3 };
+  return quick ? { targetMs: 800, repeats: 1 } : { targetMs: 1500, repeats: 2 };
 }
 
 type TimedRun = (steps: number) => Promise<{ ms: number; recoveries?: number; readbacks?: number }>;

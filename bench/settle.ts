@@ -26,7 +26,7 @@ const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
 type Steppable = Solver & { readonly positions: Float64Array; readonly velocities: Float64Array; readonly forces: Float64Array };
 
-const base = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: PERCENT, maxSteps: 0, maxCpuMs: 0, solvers: [] };
+const base = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: PERCENT, maxSteps: 0, gpuSteps: { paper: 0, fire: 0, heavyBall: 0 }, solvers: [] };
 const CASES: (CpuCase & { short: string })[] = [
   { ...base, short: 'miura10', name: 'Miura-ori 10×10', description: '', cells: 10 },
   { ...base, short: 'crane', name: 'crane', description: '', file: 'patterns/library/crane.fold' },

@@ -71,7 +71,7 @@ export class FullScreenPass {
    * which only exists during render() and after compile() (three r187 leaves compile()'s state current); so after
    * any render() (the app's scene) the first pass re-creates it with compile() on an empty scene, a few µs. Hence
    * passes must not run from inside a render() (an onBeforeRender): that compile() would replace the outer one's
-   * state. Measured in bench/experiments/passCost.ts: JS per pass 4× less, the same gl calls less the depth toggles.
+   * state. Why: docs/decisions/gpu-direct-pass.md.
    */
   run(renderer: WebGLRenderer, target: WebGLRenderTarget): void {
     if (target.depthBuffer) throw new Error('FullScreenPass: targets must have no depth buffer (makeFloatTarget)');

@@ -7,18 +7,8 @@
 // sum pyramid to 1×1 (Reduction) → fireState (1×1: P > 0 or not, dt, α, restart; ping-pong) → fireUpdate (per node,
 // reads the 1×1 mixing texel). No CPU readback per step; the CPU only uploads masses when params or pulls change.
 //
-// Precision (compensatedPositions, default true): the state has three attachments, positions hi + lo, and the
-// update is Kahan-compensated; the crease and force passes form edge vectors from hi + lo and compute the two
-// quantities that a stiff constant multiplies — each bar's stretch |d| − L0 (× EA/L0) and each hinge's sin/cos
-// parts (× kFacet·L0) — in two-float arithmetic. Plain float32 there gives force noise far above the folding
-// forces near equilibrium, FIRE's P = F·v turns to noise and it stalls (stiff 10×10: 0.77 in float32, 6.6e-3
-// with two-float bars only; emulated in bench/experiments/f32Fire.ts, app/gpgpu/README.md).
-//
-// Adaptive step (the CPU's rule, app/model/fireSolver.ts, decided on the GPU in fireState.frag.glsl): after
-// N_min = 5 steps in a row with P = F·v > 0, dt ← min(1.1·dt, dt_max) and α ← 0.99·α; on P ≤ 0 while moving,
-// v ← 0, dt ← max(0.5·dt, dt_min), α ← α_start = 0.1 (a restart). dt is in units of the Gershgorin-stable step
-// (dt_start = dt_max = 1, dt_min = 0.02). The health monitor (every 64 steps) restores the last good snapshot on
-// NaN or blow-up and halves its dt scale, which multiplies dt_start, dt_max and dt_min.
+// Precision (compensatedPositions, default true): positions hi + lo, edges from both, bar stretch and stiff hinges
+// in two-float (why: docs/decisions/gpu-fire-precision.md). Adaptive step and restarts: app/gpgpu/README.md.
 import type { DataTexture, Texture, WebGLRenderTarget } from 'three';
 import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
 import { FIRE_DEFAULTS, type FireOptions } from '../model/fireSolver.ts';

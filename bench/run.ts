@@ -185,23 +185,25 @@ export function cases(quick: boolean): CpuCase[] {
   }
   return [
     // Default material: to 1e-6 paper ζ 0.45 takes 93,800 steps, ζ 0.1 18,250, heavy ball 4,900, FIRE 1,350.
-    { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 100_000, gpuSteps: { paper: 15_000, fire: 3_000, heavyBall: 10_000 }, solvers: solvers(0.99, { zeta01: 40_000, fire: 5_000, heavyBall: 15_000 }) },
+    { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 100_000, gpuSteps: { paper: 12_000, fire: 3_000, heavyBall: 6_000 }, solvers: solvers(0.99, { zeta01: 40_000, fire: 5_000, heavyBall: 15_000 }) },
     // Stiff: FIRE needs 39,200 steps to 1e-6; the paper scheme and heavy ball never reach 1e-2, so their 40,000
     // steps make the speedup a lower bound.
-    { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 40_000, gpuSteps: { paper: 30_000, fire: 20_000, heavyBall: 10_000 }, solvers: solvers(0.999) },
+    { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 40_000, gpuSteps: { paper: 15_000, fire: 20_000, heavyBall: 10_000 }, solvers: solvers(0.999) },
     { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 50_000, gpuSteps: { paper: 25_000, fire: 5_000, heavyBall: 5_000 }, solvers: solvers(0.99, { fire: 5_000 }) },
-    { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, gpuSteps: { paper: 40_000, fire: 5_000, heavyBall: 5_000 }, solvers: solvers(0.99, { zeta01: 50_000, fire: 5_000, heavyBall: 10_000 }) },
+    { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, gpuSteps: { paper: 20_000, fire: 5_000, heavyBall: 5_000 }, solvers: solvers(0.99, { zeta01: 50_000, fire: 5_000, heavyBall: 10_000 }) },
     // The original app's 2,704-node box pleat (the #4 comparison's pattern), from the reference copies in
-    // tests/fixtures/reference. FIRE reaches 1e-6 in 28,800 steps (dt_max 1.5: 19,650); the explicit rows and heavy ball are capped at
-    // 8,000 (~1 ms a step here), the GPU rows at a few thousand (SwiftShader: ~5–20 ms a step). Multistable:
+    // tests/fixtures/reference. FIRE reaches 1e-6 in 24,850 steps (dt_max 1.5: 19,650); the explicit rows and heavy ball are capped at
+    // 5,000 (~1 ms a step here), the GPU rows at a few thousand (SwiftShader: ~5–20 ms a step). Multistable:
     // Newton from flat lands 0.58 (of a 1.41-wide sheet) from the equilibrium every solver folds into, so Newton
     // starts from FIRE's state.
-    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}. Multistable at 50 %: the reference is the equilibrium the CPU float64 solvers fold into; Newton from flat lands on another one 0.58 away (of a 1.41-wide sheet), and GPU float32 FIRE ends 0.58 away too (its rows here: apparently that other branch, not checked), so an error near 0.58 means another branch, not slow convergence`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 30_000, gpuSteps: { paper: 2_000, fire: 3_000, heavyBall: 2_000 }, solvers: solvers(0.99, { explicit: 8_000, heavyBall: 8_000, fire15: 22_000 }), referenceFromFireSteps: 12_000 },
+    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}. Multistable at 50 %: the reference is the equilibrium the CPU float64 solvers fold into; Newton from flat lands on another one 0.58 away (of a 1.41-wide sheet), and GPU float32 FIRE ends 0.58 away too (its rows here: apparently that other branch, not checked), so an error near 0.58 means another branch, not slow convergence`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 30_000, gpuSteps: { paper: 1_500, fire: 2_000, heavyBall: 1_500 }, solvers: solvers(0.99, { explicit: 5_000, heavyBall: 5_000, fire: 27_000, fire15: 22_000 }), referenceFromFireSteps: 12_000 },
   ];
 }
 
 export interface StepCost {
   cpuPerNodeMs: number;
+  newtonMs: number;
+  newtonPerNode3Ms: number;
   gpuMs: number;
   gpuPerNodeMs: number;
   scalingSizeMs: number;
@@ -213,6 +215,12 @@ export interface StepCost {
 export const STEP_COST: StepCost = {
   /** CPU float64 step, per node (0.30–0.35 µs measured on Miura 10×10, crane and the box pleat at load ~1). */
   cpuPerNodeMs: 0.33e-3,
+  /**
+   * A case's Newton reference: a fixed part and one growing with nodes³ (a dense-band factorization). Calibrated
+   * on the box pleat, whose reference took about 48 s of CPU beyond its FIRE start at load ~20 on 2026-12-18.
+   */
+  newtonMs: 2_000,
+  newtonPerNode3Ms: 2.4e-6,
   /** GPU step under SwiftShader: a fixed part (passes, samples) and a per-node part. */
   gpuMs: 0.3,
   gpuPerNodeMs: 1.5e-3,
@@ -240,13 +248,20 @@ export function planRows(
   cost: StepCost = STEP_COST,
 ): PlannedRow[] {
   const rows: PlannedRow[] = [];
+  // A case's Newton reference is made once, before its first row (its CPU rows, else its GPU rows).
+  const reference = (c: CpuCase): PlannedRow => {
+    const n = nodesOf(c);
+    return { what: `${c.name} reference`, ms: (c.referenceFromFireSteps ?? 0) * n * cost.cpuPerNodeMs + cost.newtonMs + cost.newtonPerNode3Ms * n ** 3 };
+  };
   if (parts.cpu) {
     for (const c of list) {
+      rows.push(reference(c));
       for (const s of c.solvers) rows.push({ what: `${c.name} ${s.label} [cpu]`, ms: (s.maxSteps ?? c.maxSteps) * nodesOf(c) * cost.cpuPerNodeMs });
     }
   }
   if (parts.gpu) {
     for (const c of list) {
+      if (!parts.cpu) rows.push(reference(c));
       const g = c.gpuSteps;
       for (const [k, steps] of [['paper', g.paper], ['fire', g.fire], ['fire axial 0', g.fire], ['heavy ball', g.heavyBall]] as const) {
         rows.push({ what: `${c.name} ${k} [gpu]`, ms: steps * (cost.gpuMs + nodesOf(c) * cost.gpuPerNodeMs) });
@@ -642,7 +657,7 @@ async function main(argv: string[]): Promise<number> {
   const refs = new Map<string, Reference>();
   const ref = (c: CpuCase) => {
     let r = refs.get(c.name);
-    if (!r) { r = reference(c); refs.set(c.name, r); }
+    if (!r) { r = reference(c); refs.set(c.name, r); tick(`${c.name} reference`); }
     return r;
   };
   if (!skip.has('cpu')) for (const c of list) addResult(runCpuCase(c, quick, console.log, ref(c), tick), force);

@@ -8,18 +8,24 @@ import { LEGACY_PATTERNS, scalingSizes } from '../../../bench/scaling.ts';
 import { savingsPatterns } from '../../../bench/savings.ts';
 
 describe('planRows', () => {
-  const c = (name: string, maxSteps: number, solverCaps: (number | undefined)[]): CpuCase =>
-    ({ name, maxSteps, gpuSteps: { paper: 100, fire: 10, heavyBall: 20 }, solvers: solverCaps.map((m) => ({ ...paper(0.45), maxSteps: m })) }) as unknown as CpuCase;
-  const cost = { ...STEP_COST, cpuPerNodeMs: 0.001, gpuMs: 1, gpuPerNodeMs: 0.01, scalingSizeMs: 7, legacyPatternMs: 9, savingsUnitMs: 5 };
+  const c = (name: string, maxSteps: number, solverCaps: (number | undefined)[], referenceFromFireSteps?: number): CpuCase =>
+    ({ name, maxSteps, referenceFromFireSteps, gpuSteps: { paper: 100, fire: 10, heavyBall: 20 }, solvers: solverCaps.map((m) => ({ ...paper(0.45), maxSteps: m })) }) as unknown as CpuCase;
+  const cost = { ...STEP_COST, cpuPerNodeMs: 0.001, newtonMs: 3, newtonPerNode3Ms: 1e-6, gpuMs: 1, gpuPerNodeMs: 0.01, scalingSizeMs: 7, legacyPatternMs: 9, savingsUnitMs: 5 };
 
-  it('CPU rows: steps (a solver cap over the case one) × nodes × cost; GPU rows per spec; scaling; savings once', () => {
-    const rows = planRows([c('a', 1000, [undefined, 300]), c('b', 50, [undefined])], (k) => (k.name === 'a' ? 10 : 100), { cpu: true, gpu: true, scaling: { sizes: 2, legacy: 1 }, savingsPatterns: 3 }, cost);
+  it('references; CPU rows: steps (a solver cap over the case one) × nodes × cost; GPU rows; scaling; savings once', () => {
+    const rows = planRows([c('a', 1000, [undefined, 300]), c('b', 50, [undefined], 1000)], (k) => (k.name === 'a' ? 10 : 100), { cpu: true, gpu: true, scaling: { sizes: 2, legacy: 1 }, savingsPatterns: 3 }, cost);
     expect(rows.map((r) => r.ms)).toEqual([
-      10, 3, 5, // 1000·10·0.001, 300·10·0.001, 50·100·0.001
+      3, 10, 3, // a's reference: Newton 3 + 10³·1e-6 (rounded); its rows 1000·10·0.001, 300·10·0.001
+      104, 5, // b's reference: FIRE start 1000·100·0.001 + 3 + 100³·1e-6; its row 50·100·0.001
       110, 11, 11, 22, // case a on the GPU: steps · (1 + 10·0.01)
       200, 20, 20, 40, // case b: steps · (1 + 100·0.01)
       7, 7, 9, 15, // two scaling sizes, a legacy pattern, one savings unit of 3 patterns
     ]);
+  });
+
+  it('with the CPU rows skipped, each reference comes before its case\'s GPU rows', () => {
+    const rows = planRows([c('a', 1000, [undefined]), c('b', 50, [undefined])], () => 10, { cpu: false, gpu: true, scaling: null, savingsPatterns: 0 }, cost);
+    expect(rows.map((r) => r.what)).toEqual(['a reference', 'a paper [gpu]', 'a fire [gpu]', 'a fire axial 0 [gpu]', 'a heavy ball [gpu]', 'b reference', 'b paper [gpu]', 'b fire [gpu]', 'b fire axial 0 [gpu]', 'b heavy ball [gpu]']);
   });
 
   it('skipped parts plan nothing', () => {

@@ -4,6 +4,7 @@
 import { create } from 'zustand';
 import type { CreasePattern, PatternFormat } from './fold/types';
 import { MAX_STEPS_PER_FRAME } from './model/paramSpec';
+import { defaultThickness } from './model/contact';
 import { checkPlasticity, PLASTICITY_OFF, type PlasticityOptions } from './model/plasticity';
 import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
 import { DEFAULT_STEPS_PER_FRAME, HARDWARE_DEFAULT, type SolverId } from './engine/solvers';
@@ -31,16 +32,26 @@ export interface ContactSetting {
   thickness: number;
 }
 
-/** Contact off; when on, 0.5 % of the sheet (0.75 mm on a 15 cm square). */
+/**
+ * Contact off, 0.5 % of the sheet (0.75 mm on a 15 cm square) until a pattern loads: then each load sets the
+ * model's `defaultThickness` (a quarter mean bar, at most 0.5 %), until a thickness is set (panel or API).
+ */
 export const DEFAULT_CONTACT: Readonly<ContactSetting> = Object.freeze({ enabled: false, thickness: 0.005 });
 
 /** The thickness range the panel and the API accept: below 1e-4 the step bound crawls, above 5 % it is a board. */
 export const THICKNESS_RANGE: readonly [number, number] = [1e-4, 0.05];
 
+/** The thickness a load gives the contact setting: the model's default, within THICKNESS_RANGE. */
+export function modelThickness(model: OrigamiModel): number {
+  return Math.min(THICKNESS_RANGE[1], Math.max(THICKNESS_RANGE[0], defaultThickness(model)));
+}
+
 export interface OrigamiState {
   foldPercent: number;
   params: SolverParams;
   contact: ContactSetting;
+  /** Whether a thickness was set (panel or API): loads then keep it instead of the model's default. */
+  thicknessChosen: boolean;
   paused: boolean;
   solver: SolverChoice;
   strain: boolean;
@@ -103,6 +114,7 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
   foldPercent: 0,
   params: { ...APP_DEFAULT_PARAMS },
   contact: { ...DEFAULT_CONTACT },
+  thicknessChosen: false,
   paused: false,
   // The explicit scheme stays the default: it animates (the fold, pulls and XR grabs move as a sheet would), and
   // with ζ 0.1 it settles the 10×10 Miura in ~7.5k steps (~40 frames at 200 steps a frame). FIRE settles in
@@ -135,6 +147,7 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
     if (!(typeof next.thickness === 'number' && next.thickness >= lo && next.thickness <= hi)) {
       throw new Error(`contact.thickness must be a fraction of the sheet in ${lo} … ${hi}, got ${JSON.stringify(next.thickness)}`);
     }
+    if (c.thickness !== undefined && !get().thicknessChosen) set({ thicknessChosen: true });
     const cur = get().contact;
     if (next.enabled !== cur.enabled || next.thickness !== cur.thickness) set({ contact: next });
   },
@@ -155,7 +168,11 @@ export const useOrigami = create<OrigamiState>()((set, get) => ({
     const v = Math.max(0, Math.min(MAX_STEPS_PER_FRAME, Math.round(n)));
     if (v !== get().stepsPerFrame) set({ stepsPerFrame: v });
   },
-  setCurrent: (c) => set({ current: c, lastError: null }),
+  setCurrent: (c) => {
+    const { contact, thicknessChosen } = get();
+    const thickness = thicknessChosen ? contact.thickness : modelThickness(c.model);
+    set({ current: c, lastError: null, ...(thickness !== contact.thickness ? { contact: { ...contact, thickness } } : {}) });
+  },
   setError: (message) => set({ lastError: message }),
   setPlacement: (p) => {
     if (!p.every((v) => Number.isFinite(v))) throw new Error(`placement must be 3 finite numbers, got ${JSON.stringify(p)}`);

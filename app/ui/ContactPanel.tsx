@@ -1,5 +1,5 @@
 // The panel's 'contact' folder (its own leva hook): self-contact on/off and the paper thickness in % of the sheet's
-// largest side. Turning it on while a GPU solver runs moves the app to that solver's CPU counterpart (the GPU has no
+// largest side (each load starts it at the model's default: store.ts setCurrent). Turning it on while a GPU solver runs moves the app to that solver's CPU counterpart (the GPU has no
 // contact term yet), and the stats overlay says why. Store changes made elsewhere (the API) are pushed back.
 import { useControls } from 'leva';
 import { useEffect } from 'react';
@@ -23,7 +23,9 @@ export function ContactPanel() {
       max: THICKNESS_RANGE[1] * 100,
       step: 0.01,
       hint: "paper thickness, % of the sheet's largest side",
-      onChange: (x: number) => {
+      // Only a person's edit sets the thickness: the initial value and the store's own pushes (set below) are echoes.
+      onChange: (x: number, _path: string, ctx: { initial: boolean; fromPanel: boolean }) => {
+        if (ctx.initial || !ctx.fromPanel) return;
         const t = x / 100;
         if (t >= THICKNESS_RANGE[0] && t <= THICKNESS_RANGE[1]) useOrigami.getState().setContact({ thickness: t });
       },

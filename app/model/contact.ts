@@ -204,7 +204,12 @@ export class ContactTerm {
     const { faces, beams } = this.model;
     const alpha = this.scale, len = this.stepLen, moved = this.moved;
     alpha.fill(1);
-    for (let i = 0; i < this.n; i++) len[i] = stepLength(delta, i);
+    let longest = 0;
+    for (let i = 0; i < this.n; i++) {
+      const l = stepLength(delta, i);
+      len[i] = l;
+      if (l > longest) longest = l;
+    }
     for (let k = 0; k < this.nPt; k++) {
       const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
@@ -219,7 +224,7 @@ export class ContactTerm {
       const room = CLOSE_SHARE * this.eeGap[k];
       if (reach > room) this.capAll(room / reach, p0, p1, q0, q1);
     }
-    this.hinges.limit(x, delta, alpha);
+    this.hinges.limit(x, delta, alpha, len, longest);
     const half = this.skin / 2;
     for (let i = 0; i < this.n; i++) {
       const l = len[i], m = moved[i];

@@ -4,7 +4,7 @@
 // other face (h: the smaller rest height of the two flap nodes, at least 1.5 t), the same barrier as the pairs'.
 // docs/decisions/hinge-contact.md.
 import { barrier, REST_NEIGHBOUR_THICKNESSES, stepLength } from './contactBarrier.ts';
-import { foldAngle } from './creaseForces.ts';
+import { foldAngle, MIN_FLAP_HEIGHT } from './creaseForces.ts';
 import type { OrigamiModel } from './types.ts';
 
 /** A step may close at most this share of a hinge's remaining angle (as the pairs' CLOSE_SHARE). */
@@ -20,6 +20,17 @@ export class HingeBarrier {
   private readonly height: Float64Array;
   /** Remaining angle π − |ρ| per crease at the last evaluation. */
   private readonly psi: Float64Array;
+  /** Per crease, bounds on |∇ρ| at nodes i, j, k, l at the last evaluation (the step bound's weights). */
+  private readonly weight: Float64Array;
+  /** Per crease, the longest node step that cannot close CLOSE_SHARE of its remaining angle (to first order). */
+  private readonly room: Float64Array;
+  /** Creases whose room was below `watchStep` at the last evaluation: the only ones limit must visit. */
+  private readonly watch: Int32Array;
+  private nWatch = 0;
+  /** The step length the watch list covers: twice the last step's longest (Infinity until a step was seen). */
+  private watchStep = Infinity;
+  /** The watchStep the current watch list was made with. */
+  private watchMade = Infinity;
   private readonly grad = new Float64Array(12);
   private readonly rep = new Float64Array(1);
 
@@ -30,6 +41,9 @@ export class HingeBarrier {
     const n = model.creaseCount;
     this.height = new Float64Array(n);
     this.psi = new Float64Array(n).fill(Math.PI);
+    this.weight = new Float64Array(4 * n);
+    this.room = new Float64Array(n).fill(Infinity);
+    this.watch = new Int32Array(n);
     const r = model.restPositions;
     for (let c = 0; c < n; c++) {
       const [i, j, k, l] = [0, 1, 2, 3].map((s) => model.creases[4 * c + s]);
@@ -38,16 +52,40 @@ export class HingeBarrier {
     }
   }
 
-  /** Barrier energy of all hinges at x, its forces (the exact negative gradient) added into f. */
+  /**
+   * Barrier energy of all hinges at x, its forces (the exact negative gradient) added into f. One pass per crease:
+   * the fold angle (as foldAngle) and bounds on its gradient's norms for limit; the gradient itself only where active.
+   */
   addForces(x: Float64Array, f: Float64Array): number {
     const { creases, creaseCount } = this.model;
-    const grad = this.grad, t = this.t;
-    let energy = 0, active = 0;
+    const grad = this.grad, t = this.t, wt = this.weight, watchStep = this.watchStep;
+    let energy = 0, active = 0, nWatch = 0;
     for (let c = 0; c < creaseCount; c++) {
       const i = creases[4 * c], j = creases[4 * c + 1], k = creases[4 * c + 2], l = creases[4 * c + 3];
-      const rho = foldAngle(x, i, j, k, l);
+      const i3 = 3 * i, j3 = 3 * j, k3 = 3 * k, l3 = 3 * l;
+      const xj = x[j3], yj = x[j3 + 1], zj = x[j3 + 2], xk = x[k3], yk = x[k3 + 1], zk = x[k3 + 2];
+      const aix = x[i3] - xj, aiy = x[i3 + 1] - yj, aiz = x[i3 + 2] - zj;
+      const ex = xk - xj, ey = yk - yj, ez = zk - zj;
+      const blx = xk - x[l3], bly = yk - x[l3 + 1], blz = zk - x[l3 + 2];
+      const mx = aiy * ez - aiz * ey, my = aiz * ex - aix * ez, mz = aix * ey - aiy * ex;
+      const nx = bly * ez - blz * ey, ny = blz * ex - blx * ez, nz = blx * ey - bly * ex;
+      const e2 = ex * ex + ey * ey + ez * ez, e = Math.sqrt(e2);
+      const cx = my * nz - mz * ny, cy = mz * nx - mx * nz, cz = mx * ny - my * nx;
+      const rho = Math.atan2(e > 0 ? (cx * ex + cy * ey + cz * ez) / e : 0, mx * nx + my * ny + mz * nz);
       const psi = Math.PI - Math.abs(rho);
       this.psi[c] = psi;
+      // |∇_i ρ| = |e||m|/|m|², |∇_l ρ| likewise (|m|² floored as in foldAngle); ∇_j = (a−1)∇_i − b∇_l and
+      // ∇_k = (b−1)∇_l − a∇_i bound the hinge nodes' by the triangle inequality.
+      const floor = MIN_FLAP_HEIGHT * e2 * (MIN_FLAP_HEIGHT * e2);
+      const mm = mx * mx + my * my + mz * mz, nn = nx * nx + ny * ny + nz * nz;
+      const gi = e2 > 0 ? (e * Math.sqrt(mm)) / Math.max(mm, floor) : 0, gl = e2 > 0 ? (e * Math.sqrt(nn)) / Math.max(nn, floor) : 0;
+      const a = e2 > 0 ? (aix * ex + aiy * ey + aiz * ez) / e2 : 0, b = e2 > 0 ? (blx * ex + bly * ey + blz * ez) / e2 : 0;
+      const wj = Math.abs(a - 1) * gi + Math.abs(b) * gl, wk = Math.abs(b - 1) * gl + Math.abs(a) * gi;
+      wt[4 * c] = gi; wt[4 * c + 1] = wj; wt[4 * c + 2] = wk; wt[4 * c + 3] = gl;
+      const sum = gi + wj + wk + gl;
+      const room = sum > 0 ? (CLOSE_SHARE * psi) / sum : Infinity;
+      this.room[c] = room;
+      if (room < watchStep) this.watch[nWatch++] = c;
       const h = this.height[c], g = h * psi;
       if (g >= t || g <= 0) continue;
       active++;
@@ -61,20 +99,31 @@ export class HingeBarrier {
       addScaled(f, l, grad, 9, s);
     }
     this.active = active;
+    this.nWatch = nWatch;
+    this.watchMade = watchStep;
     return energy;
   }
 
   /**
    * Caps alpha (per-node step factors, see ContactTerm.limit) so that no hinge's |ρ| grows by more than CLOSE_SHARE of
-   * its remaining angle: to first order, |Δρ| ≤ Σ_v |∇_v ρ| |δ_v|. Call after addForces at the same x.
+   * its remaining angle: to first order, |Δρ| ≤ Σ_v |∇_v ρ| |δ_v|. Call after addForces at the same x. `len` (the
+   * nodes' step lengths) and `longest` (their maximum) may be given; a crease whose room is at least `longest` cannot
+   * need a cap, so only the watch list is visited when the step is no longer than it covers.
    */
-  limit(x: Float64Array, delta: Float64Array, alpha: Float64Array): void {
+  limit(x: Float64Array, delta: Float64Array, alpha: Float64Array, len?: Float64Array, longest?: number): void {
     const { creases, creaseCount } = this.model;
-    const grad = this.grad;
-    for (let c = 0; c < creaseCount; c++) {
+    let L = longest ?? 0;
+    if (longest === undefined) for (let v = 0; v < this.model.nodeCount; v++) L = Math.max(L, stepLength(delta, v));
+    const all = L > this.watchMade;
+    const count = all ? creaseCount : this.nWatch;
+    const wt = this.weight;
+    for (let q = 0; q < count; q++) {
+      const c = all ? q : this.watch[q];
+      if (this.room[c] >= L) continue;
       const i = creases[4 * c], j = creases[4 * c + 1], k = creases[4 * c + 2], l = creases[4 * c + 3];
-      foldAngle(x, i, j, k, l, grad);
-      const reach = norm3(grad, 0) * stepLength(delta, i) + norm3(grad, 3) * stepLength(delta, j) + norm3(grad, 6) * stepLength(delta, k) + norm3(grad, 9) * stepLength(delta, l);
+      const li = len ? len[i] : stepLength(delta, i), lj = len ? len[j] : stepLength(delta, j);
+      const lk = len ? len[k] : stepLength(delta, k), ll = len ? len[l] : stepLength(delta, l);
+      const reach = wt[4 * c] * li + wt[4 * c + 1] * lj + wt[4 * c + 2] * lk + wt[4 * c + 3] * ll;
       const room = CLOSE_SHARE * this.psi[c];
       if (reach <= room) continue;
       const s = room / reach;
@@ -83,6 +132,8 @@ export class HingeBarrier {
       if (s < alpha[k]) alpha[k] = s;
       if (s < alpha[l]) alpha[l] = s;
     }
+    // The next evaluation lists the creases a step twice as long as this one could need to cap.
+    this.watchStep = 2 * L;
   }
 }
 
@@ -98,8 +149,4 @@ function addScaled(f: Float64Array, v: number, g: Float64Array, off: number, s: 
   f[3 * v] += s * g[off];
   f[3 * v + 1] += s * g[off + 1];
   f[3 * v + 2] += s * g[off + 2];
-}
-
-function norm3(g: Float64Array, off: number): number {
-  return Math.sqrt(g[off] * g[off] + g[off + 1] * g[off + 1] + g[off + 2] * g[off + 2]);
 }

@@ -29,10 +29,13 @@ export interface ContactStats {
 /** A step may close at most this share of a pair's gap (conservative advancement). */
 const CLOSE_SHARE = 0.9;
 /**
- * The pair list's skin, in thicknesses: pairs within t + skin are listed, and nodes may move skin/2 between builds.
+ * The pair list's skin, in thicknesses: pairs within t + skin are listed, and nodes may move skin/2 between builds
+ * relative to the sheet's common motion (a translation of the whole sheet never rebuilds).
  * Tied to t, not to the bars: a flat region then lists only its pairs between 1.5 t and 2 t apart at rest.
  */
 export const SKIN_THICKNESSES = 1;
+/** A rebuild is due once some node could leave the skin within this many more steps of the same length. */
+export const REBUILD_STEPS = 2;
 /** Grid cell size, in mean bar lengths (at least t + skin): a triangle or bar then spans about two cells a side. */
 const CELL_BARS = 1;
 /** Default thickness, in mean bar lengths, capped at DEFAULT_THICKNESS_SHEET of the sheet: docs/CONTACT.md. */
@@ -81,7 +84,19 @@ export class ContactTerm {
   private readonly edgeRange: Int32Array;
   private readonly edgeBucketStart: Int32Array;
   private edgeEntry: Int32Array<ArrayBuffer> = new Int32Array(0);
-  private edgeEntryCell: Int32Array<ArrayBuffer> = new Int32Array(0);
+  private edgeEntryKey: Float64Array<ArrayBuffer> = new Float64Array(0);
+  /** Per entry, along which axes its cell is the first of its beam's range (bits x, y, z). */
+  private edgeEntryFirst: Uint8Array<ArrayBuffer> = new Uint8Array(0);
+  /** Per beam, its box at the build (lo xyz, hi xyz). */
+  private readonly edgeBox: Float64Array;
+  /** Per bucket slot (bucketItems order): the node's cell key and position, read in order by the triangle pass. */
+  private readonly slotKey: Float64Array;
+  private readonly slotPos: Float64Array;
+  /** Rest lengths of the beams and the longest side of each triangle, for the rest-neighbour pre-test. */
+  private readonly beamLen: Float64Array;
+  private readonly faceDiam: Float64Array;
+  private readonly exclude: number;
+  private readonly exclude2: number;
   private readonly tableSize: number;
   private h = 1;
   private needBuild = true;
@@ -110,7 +125,8 @@ export class ContactTerm {
     this.skin = skin;
     this.kappa = (stiffness * EA) / mean;
     this.h = Math.max(this.thickness + this.skin, CELL_BARS * mean);
-    this.tableSize = Math.max(16, 2 * Math.max(this.n, model.beamCount));
+    // A power of two, so that a hash is a mask (integer arithmetic throughout).
+    this.tableSize = 2 ** Math.ceil(Math.log2(Math.max(16, 2 * Math.max(this.n, model.beamCount))));
     this.xBuild = new Float64Array(3 * this.n);
     this.moved = new Float64Array(this.n);
     this.stepLen = new Float64Array(this.n);
@@ -118,6 +134,18 @@ export class ContactTerm {
     this.bucketStart = new Int32Array(this.tableSize + 1);
     this.bucketItems = new Int32Array(this.n);
     this.edgeRange = new Int32Array(6 * model.beamCount);
+    this.edgeBox = new Float64Array(6 * model.beamCount);
+    this.slotKey = new Float64Array(this.n);
+    this.slotPos = new Float64Array(3 * this.n);
+    const rest = model.restPositions;
+    const dist = (p: number, q: number) => Math.hypot(rest[3 * p] - rest[3 * q], rest[3 * p + 1] - rest[3 * q + 1], rest[3 * p + 2] - rest[3 * q + 2]);
+    this.beamLen = Float64Array.from({ length: model.beamCount }, (_, e) => dist(model.beams[2 * e], model.beams[2 * e + 1]));
+    this.faceDiam = Float64Array.from({ length: model.faceCount }, (_, f) => {
+      const [a, b, c] = [model.faces[3 * f], model.faces[3 * f + 1], model.faces[3 * f + 2]];
+      return Math.max(dist(a, b), dist(b, c), dist(c, a));
+    });
+    this.exclude = REST_NEIGHBOUR_THICKNESSES * this.thickness;
+    this.exclude2 = this.exclude * this.exclude;
     this.edgeBucketStart = new Int32Array(this.tableSize + 1);
     this.scale = new Float64Array(this.n);
     this.fillCursor = new Int32Array(this.tableSize);
@@ -127,7 +155,8 @@ export class ContactTerm {
   /**
    * Barrier energy at x, its forces added into f (the exact negative gradient). Rebuilds the pair list if due, or if
    * a node has left the skin since the last build (x set from outside). A pair whose distance at the build, less
-   * how far its nodes have moved since, is still at least t contributes nothing and skips the closest-point test.
+   * how far its nodes have moved since relative to the common motion, is still at least t contributes nothing and
+   * skips the closest-point test.
    */
   addForces(x: Float64Array, f: Float64Array): number {
     if (!this.needBuild && this.updateMoved(x) > this.skin / 2) this.needBuild = true;
@@ -197,7 +226,8 @@ export class ContactTerm {
   /**
    * Scales the step `delta` (xyz per node, the displacement about to be applied at x) per node so that no listed pair
    * closes more than CLOSE_SHARE of its gap and no node leaves the skin: then no pair, listed or not, reaches zero
-   * distance (an unlisted pair was farther than t + skin at the build, and each node has moved at most skin/2 since).
+   * distance (an unlisted pair was farther than t + skin at the build, and each node has moved at most skin/2 since,
+   * less the common motion: a pair's relative motion is at most the sum of its nodes' residuals).
    * Call after addForces at the same x. Returns the per-node factors (1: unchanged), valid until the next call.
    */
   limit(x: Float64Array, delta: Float64Array): Float64Array {
@@ -229,8 +259,9 @@ export class ContactTerm {
     for (let i = 0; i < this.n; i++) {
       const l = len[i], m = moved[i];
       if (m + alpha[i] * l > half) alpha[i] = Math.min(alpha[i], Math.max(0, half - m) / l);
-      // Due for a rebuild once a node has used half its room: the next evaluation starts with a fresh list.
-      if (m + alpha[i] * l > half / 2) this.needBuild = true;
+      // Due for a rebuild once a node's room is less than REBUILD_STEPS more steps like this one: the next
+      // evaluation starts with a fresh list (before the cap above has to slow anything down).
+      if (m + (1 + REBUILD_STEPS) * alpha[i] * l > half) this.needBuild = true;
     }
     return alpha;
   }
@@ -248,13 +279,27 @@ export class ContactTerm {
     this.needBuild = true;
   }
 
-  /** Each node's distance from its position at the last build, into this.moved; returns the largest. */
+  /**
+   * Each node's displacement since the last build less the common one (the middle of the displacements' box), its
+   * length into this.moved; returns the largest. Two nodes' relative motion is at most the sum of their entries.
+   */
   private updateMoved(x: Float64Array): number {
-    const xb = this.xBuild, moved = this.moved;
-    let most = 0;
-    for (let i = 0; i < this.n; i++) {
-      const o = 3 * i;
+    const xb = this.xBuild, moved = this.moved, n = this.n;
+    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
+    for (let o = 0; o < 3 * n; o += 3) {
       const ex = x[o] - xb[o], ey = x[o + 1] - xb[o + 1], ez = x[o + 2] - xb[o + 2];
+      if (ex < lx) lx = ex;
+      if (ex > hx) hx = ex;
+      if (ey < ly) ly = ey;
+      if (ey > hy) hy = ey;
+      if (ez < lz) lz = ez;
+      if (ez > hz) hz = ez;
+    }
+    const cx = n > 0 ? (lx + hx) / 2 : 0, cy = n > 0 ? (ly + hy) / 2 : 0, cz = n > 0 ? (lz + hz) / 2 : 0;
+    let most = 0;
+    for (let i = 0; i < n; i++) {
+      const o = 3 * i;
+      const ex = x[o] - xb[o] - cx, ey = x[o + 1] - xb[o + 1] - cy, ez = x[o + 2] - xb[o + 2] - cz;
       const m = Math.sqrt(ex * ex + ey * ey + ez * ez);
       moved[i] = m;
       if (m > most) most = m;
@@ -267,7 +312,7 @@ export class ContactTerm {
   }
 
   private hash(ix: number, iy: number, iz: number): number {
-    return (((ix * 73856093) ^ (iy * 19349663) ^ (iz * 83492791)) >>> 0) % this.tableSize;
+    return (Math.imul(ix, 73856093) ^ Math.imul(iy, 19349663) ^ Math.imul(iz, 83492791)) & (this.tableSize - 1);
   }
 
   /** Pair list from scratch: node–triangle and edge–edge pairs within t + skin, neighbours excluded. */
@@ -283,7 +328,7 @@ export class ContactTerm {
       this.cell[o + 1] = this.cellOf(x[o + 1]);
       this.cell[o + 2] = this.cellOf(x[o + 2]);
     }
-    this.sortNodesIntoBuckets();
+    this.sortNodesIntoBuckets(x);
     this.nPt = 0;
     for (let tri = 0; tri < m.faceCount; tri++) {
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
@@ -291,7 +336,7 @@ export class ContactTerm {
       this.boundsOf(x, a, b, c, r);
       const box = this.box;
       for (let cx = box[0]; cx <= box[3]; cx++) {
-        for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.nodesNearTriangle(x, tri, cx, cy, cz, r);
+        for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.nodesNearTriangle(tri, cx, cy, cz, r);
       }
     }
     this.sortEdgesIntoCells(x);
@@ -303,7 +348,12 @@ export class ContactTerm {
       this.boundsOf(x, p0, p1, p1, r);
       const box = this.box;
       for (let cx = box[0]; cx <= box[3]; cx++) {
-        for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.edgesNearEdge(x, e1, cx, cy, cz, r);
+        for (let cy = box[1]; cy <= box[4]; cy++) {
+          for (let cz = box[2]; cz <= box[5]; cz++) {
+            const first = (cx === box[0] ? 1 : 0) | (cy === box[1] ? 2 : 0) | (cz === box[2] ? 4 : 0);
+            this.edgesNearEdge(x, e1, cx, cy, cz, first, r);
+          }
+        }
       }
     }
     this.stats.candidates = this.nPt + this.nEe;
@@ -312,68 +362,76 @@ export class ContactTerm {
   }
 
   /** Lists the nodes of cell (cx, cy, cz) within r of triangle `tri` (not its own corners, not rest neighbours). */
-  private nodesNearTriangle(x: Float64Array, tri: number, cx: number, cy: number, cz: number, r: number): void {
+  private nodesNearTriangle(tri: number, cx: number, cy: number, cz: number, r: number): void {
     const { faces, restPositions: rest } = this.model;
     const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-    const exclude = REST_NEIGHBOUR_THICKNESSES * this.thickness;
+    const key = cellKey(cx, cy, cz), lo = this.bounds, keys = this.slotKey, pos = this.slotPos;
     const bucket = this.hash(cx, cy, cz);
     for (let k = this.bucketStart[bucket]; k < this.bucketStart[bucket + 1]; k++) {
-      const p = this.bucketItems[k];
       // Hash collisions share a bucket: only the nodes of this very cell (each node is then seen once).
-      if (this.cell[3 * p] !== cx || this.cell[3 * p + 1] !== cy || this.cell[3 * p + 2] !== cz) continue;
-      if (p === a || p === b || p === c) continue;
-      const lo = this.bounds;
-      const px = x[3 * p], py = x[3 * p + 1], pz = x[3 * p + 2];
+      if (keys[k] !== key) continue;
+      const px = pos[3 * k], py = pos[3 * k + 1], pz = pos[3 * k + 2];
       if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) continue;
-      const d2 = pointTriangle(x, p, a, b, c, this.w);
+      const p = this.bucketItems[k];
+      if (p === a || p === b || p === c) continue;
+      const d2 = pointTriangle(this.xBuild, p, a, b, c, this.w);
       if (d2 > r * r) continue;
-      if (pointTriangle(rest, p, a, b, c, this.w) < exclude * exclude) continue;
+      if (this.restNear(p, a, this.faceDiam[tri]) && pointTriangle(rest, p, a, b, c, this.w) < this.exclude2) continue;
       this.pushPt(p, tri, Math.sqrt(d2));
     }
   }
 
   /**
    * Lists the beams after e1 in cell (cx, cy, cz) within r of it, sharing no node. Each beam sits in every cell its
-   * box overlaps, so a pair is taken only in the first cell its two cell ranges share (e1's grown by r).
+   * box overlaps, so a pair is taken only in the first cell its two cell ranges share (e1's grown by r): along each
+   * axis, the first of e1's (bit set in `first`) or the first of e2's (bit set in its entry).
    */
-  private edgesNearEdge(x: Float64Array, e1: number, cx: number, cy: number, cz: number, r: number): void {
+  private edgesNearEdge(x: Float64Array, e1: number, cx: number, cy: number, cz: number, first: number, r: number): void {
     const { beams, restPositions: rest } = this.model;
     const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
-    const exclude = REST_NEIGHBOUR_THICKNESSES * this.thickness;
-    const box = this.box, range = this.edgeRange, cells = this.edgeEntryCell;
+    const key = cellKey(cx, cy, cz), lo = this.bounds, keys = this.edgeEntryKey, firsts = this.edgeEntryFirst, eb = this.edgeBox;
     const bucket = this.hash(cx, cy, cz);
     // A bucket's entries are in beam order (a stable counting sort): walk down from the top to e1.
     for (let k = this.edgeBucketStart[bucket + 1] - 1; k >= this.edgeBucketStart[bucket]; k--) {
       const e2 = this.edgeEntry[k];
       if (e2 <= e1) break;
-      if (cells[3 * k] !== cx || cells[3 * k + 1] !== cy || cells[3 * k + 2] !== cz) continue;
+      if (keys[k] !== key || (first | firsts[k]) !== 7) continue;
+      // Boxes first: the other edge's box must meet this one's grown by r.
       const o = 6 * e2;
-      if (cx !== Math.max(box[0], range[o]) || cy !== Math.max(box[1], range[o + 1]) || cz !== Math.max(box[2], range[o + 2])) continue;
+      if (eb[o + 3] < lo[0] || eb[o + 4] < lo[1] || eb[o + 5] < lo[2] || eb[o] > lo[3] || eb[o + 1] > lo[4] || eb[o + 2] > lo[5]) continue;
       const q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
       if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) continue;
-      // Boxes first: the other edge's box must meet this one's grown by r.
-      const lo = this.bounds;
-      let apart = false;
-      for (let ax = 0; ax < 3 && !apart; ax++) {
-        const u = x[3 * q0 + ax], v = x[3 * q1 + ax];
-        apart = Math.max(u, v) < lo[ax] || Math.min(u, v) > lo[3 + ax];
-      }
-      if (apart) continue;
       const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
       if (d2 > r * r) continue;
-      if (segmentSegment(rest, p0, p1, q0, q1, this.w) < exclude * exclude) continue;
+      if (this.restNear(p0, q0, this.beamLen[e1] + this.beamLen[e2]) && segmentSegment(rest, p0, p1, q0, q1, this.w) < this.exclude2) continue;
       this.pushEe(e1, e2, Math.sqrt(d2));
     }
   }
 
-  /** Counting sort of the nodes into hashed buckets by their cells. */
-  private sortNodesIntoBuckets(): void {
+  /** Whether nodes p and q were within `reach` + the rest-neighbour distance at rest (else no exact rest test). */
+  private restNear(p: number, q: number, reach: number): boolean {
+    const rest = this.model.restPositions;
+    const dx = rest[3 * p] - rest[3 * q], dy = rest[3 * p + 1] - rest[3 * q + 1], dz = rest[3 * p + 2] - rest[3 * q + 2];
+    const near = reach + this.exclude;
+    return dx * dx + dy * dy + dz * dz <= near * near;
+  }
+
+  /** Counting sort of the nodes into hashed buckets by their cells, with each slot's cell key and position. */
+  private sortNodesIntoBuckets(x: Float64Array): void {
     const start = this.bucketStart, cell = this.cell, fill = this.fillCursor;
     start.fill(0);
     for (let i = 0; i < this.n; i++) start[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2]) + 1]++;
     for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
     fill.set(start.subarray(0, this.tableSize));
-    for (let i = 0; i < this.n; i++) this.bucketItems[fill[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2])]++] = i;
+    for (let i = 0; i < this.n; i++) {
+      const o = 3 * i;
+      const k = fill[this.hash(cell[o], cell[o + 1], cell[o + 2])]++;
+      this.bucketItems[k] = i;
+      this.slotKey[k] = cellKey(cell[o], cell[o + 1], cell[o + 2]);
+      this.slotPos[3 * k] = x[o];
+      this.slotPos[3 * k + 1] = x[o + 1];
+      this.slotPos[3 * k + 2] = x[o + 2];
+    }
   }
 
   /** Each beam into every cell its box overlaps, as (beam, cell) entries counting-sorted by bucket. */
@@ -383,13 +441,17 @@ export class ContactTerm {
     start.fill(0);
     let total = 0;
     for (let e = 0; e < beamCount; e++) {
-      this.boxOf(x, beams[2 * e], beams[2 * e + 1], beams[2 * e + 1], 0);
+      const p = beams[2 * e], q = beams[2 * e + 1];
+      this.boxOf(x, p, q, q, 0);
       range.set(this.box, 6 * e);
+      this.boundsOf(x, p, q, q, 0);
+      this.edgeBox.set(this.bounds, 6 * e);
       total += this.forEachCell(e, false);
     }
     if (total > this.edgeEntry.length) {
       this.edgeEntry = new Int32Array(2 * total);
-      this.edgeEntryCell = new Int32Array(6 * total);
+      this.edgeEntryKey = new Float64Array(2 * total);
+      this.edgeEntryFirst = new Uint8Array(2 * total);
     }
     for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
     fill.set(start.subarray(0, this.tableSize));
@@ -411,9 +473,8 @@ export class ContactTerm {
           }
           const k = this.fillCursor[b]++;
           this.edgeEntry[k] = e;
-          this.edgeEntryCell[3 * k] = cx;
-          this.edgeEntryCell[3 * k + 1] = cy;
-          this.edgeEntryCell[3 * k + 2] = cz;
+          this.edgeEntryKey[k] = cellKey(cx, cy, cz);
+          this.edgeEntryFirst[k] = (cx === r[o] ? 1 : 0) | (cy === r[o + 1] ? 2 : 0) | (cz === r[o + 2] ? 4 : 0);
         }
       }
     }
@@ -470,6 +531,14 @@ export class ContactTerm {
     return { pt: pt.sort(), ee: ee.sort() };
   }
 }
+
+/** One number per cell (exact in float64 for cells within ±2^17 of the origin; beyond, keys may alias, listing
+ * nothing wrong: a pair is still tested exactly, only a node may then be met in two aliased cells). */
+function cellKey(cx: number, cy: number, cz: number): number {
+  return ((cx + CELL_KEY_OFFSET) * CELL_KEY_SPAN + (cy + CELL_KEY_OFFSET)) * CELL_KEY_SPAN + (cz + CELL_KEY_OFFSET);
+}
+const CELL_KEY_SPAN = 2 ** 18;
+const CELL_KEY_OFFSET = 2 ** 17;
 
 function grow(a: Int32Array): Int32Array<ArrayBuffer> {
   const b = new Int32Array(2 * a.length);

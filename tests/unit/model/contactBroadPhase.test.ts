@@ -149,4 +149,52 @@ describe('between builds', () => {
     expect(term.stats.rebuilds).toBe(2);
     expect(term.stats.candidates).toBeGreaterThan(0);
   });
+
+  it('a rigid translation of the whole sheet never rebuilds: the list stays, forces as a fresh list', () => {
+    const x0 = folded(3, 0.2 * t);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    const r = rng(13);
+    // Several skins away (a rule on absolute motion rebuilds at once), plus a jitter of at most 0.1 t per node: at
+    // most 0.2 t from the common motion per node (< skin/2 = 0.5 t).
+    const x = Float64Array.from(x0, (v, k) => v + [3, -2, 5][k % 3] * t + 0.2 * t * (r() - 0.5));
+    const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
+    const e = term.addForces(x, f);
+    const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    const eFresh = fresh.addForces(x, fFresh);
+    expect(term.stats.rebuilds).toBe(1);
+    expect(fresh.stats.contacts).toBeGreaterThan(10);
+    expect(term.stats.contacts).toBe(fresh.stats.contacts);
+    expect(e).toBeCloseTo(eFresh, 9);
+    const scale = Math.max(...fFresh.map(Math.abs));
+    for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
+  });
+
+  it('the halves closing on each other by just over a skin rebuild, and the new contacts are there', () => {
+    // The upper half lies (t + skin)·1.02 above the lower one: nothing listed between them. It then comes down by
+    // 1.05 skin: each half moves 0.525 skin from the common motion (> skin/2), and the halves are 0.97 t apart.
+    const skin = t;
+    const lift = (z: number) => {
+      const x = Float64Array.from(model.restPositions);
+      for (let i = 0; i < model.nodeCount; i++) {
+        if (x[3 * i + 1] > 0) {
+          x[3 * i + 1] = -x[3 * i + 1];
+          x[3 * i + 2] = z;
+        }
+      }
+      return x;
+    };
+    const x0 = lift(1.02 * (t + skin)), x = lift(1.02 * (t + skin) - 1.05 * skin);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t, skin });
+    term.addForces(x0, new Float64Array(x0.length));
+    const before = term.stats.contacts; // only along the fold line, where the halves meet
+    term.addForces(x, new Float64Array(x.length));
+    const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t, skin });
+    fresh.addForces(x, new Float64Array(x.length));
+    expect(term.stats.rebuilds).toBe(2);
+    expect(fresh.stats.contacts).toBeGreaterThan(before + 100);
+    expect(term.stats.contacts).toBe(fresh.stats.contacts);
+    expect(term.listedPairs()).toEqual(bruteForce(model, x, t, t + skin));
+  });
 });
+

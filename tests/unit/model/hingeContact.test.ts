@@ -1,12 +1,16 @@
 // The hinge barrier of the contact term (app/model/hingeContact.ts): its forces against finite differences of its
 // energy, and a flap driven past 180° about its own hinge stopping short of passing through its neighbour.
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import { ContactTerm } from '../../../app/model/contact.ts';
+import { foldAngle } from '../../../app/model/creaseForces.ts';
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';
 import { FireSolver } from '../../../app/model/fireSolver.ts';
 import { HingeBarrier } from '../../../app/model/hingeContact.ts';
 import { DEFAULT_PARAMS, type Pin } from '../../../app/model/types.ts';
+import { APP_DEFAULT_PARAMS } from '../../../app/store.ts';
 import { singleCrease } from './patterns.ts';
 import { rng } from './rng.ts';
 
@@ -116,3 +120,45 @@ describe('a flap driven past 180° about its own hinge', () => {
     });
   }
 });
+
+describe('the hinge step bound skips only creases it may skip', () => {
+  it('a step far longer than the last one is still bounded at every crease (exact gradients judge)', () => {
+    const bird = compileModel(importPattern(readFileSync(new URL('../../../patterns/library/bird-base.fold', import.meta.url), 'utf8'), { format: 'fold' }).fold);
+    const s = new CpuSolver();
+    s.load(bird);
+    s.setParams({ ...APP_DEFAULT_PARAMS });
+    s.setFoldPercent(95);
+    s.step(2000);
+    const x = Float64Array.from(s.positions);
+    const h = new HingeBarrier(bird, 0.005, 1);
+    const r = rng(21);
+    const step = (size: number) => Float64Array.from(x, () => size * (2 * r() - 1));
+    const grad = new Float64Array(12);
+    /** The largest share of its remaining angle any crease's first-order change takes under α·δ. */
+    const worst = (delta: Float64Array, alpha: Float64Array) => {
+      let most = 0;
+      for (let c = 0; c < bird.creaseCount; c++) {
+        const v = [0, 1, 2, 3].map((q) => bird.creases[4 * c + q]);
+        const rho = foldAngle(x, v[0], v[1], v[2], v[3], grad);
+        let reach = 0;
+        v.forEach((n, q) => (reach += Math.hypot(grad[3 * q], grad[3 * q + 1], grad[3 * q + 2]) * alpha[n] * Math.hypot(delta[3 * n], delta[3 * n + 1], delta[3 * n + 2])));
+        most = Math.max(most, reach / (Math.PI - Math.abs(rho)));
+      }
+      return most;
+    };
+    // A tiny step first: the next evaluation's watch list covers only steps up to twice its length.
+    h.addForces(x, new Float64Array(x.length));
+    h.limit(x, step(1e-9), new Float64Array(bird.nodeCount).fill(1));
+    h.addForces(x, new Float64Array(x.length));
+    for (const size of [1e-2, 1e-9, 3e-2]) {
+      const delta = step(size), alpha = new Float64Array(bird.nodeCount).fill(1);
+      const unbounded = worst(delta, alpha);
+      h.limit(x, delta, alpha);
+      // 0.9 of the remaining angle, plus rounding; the large steps would take more than that unbounded.
+      expect(worst(delta, alpha)).toBeLessThanOrEqual(0.9 * (1 + 1e-12));
+      if (size > 1e-3) expect(unbounded).toBeGreaterThan(1);
+      h.addForces(x, new Float64Array(x.length));
+    }
+  });
+});
+

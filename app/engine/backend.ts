@@ -30,8 +30,6 @@ export interface BackendHealth {
 export interface SolverBackend {
   /** Where it runs (app/engine/solvers.ts). */
   readonly backend: Backend;
-  /** stats().solver. */
-  readonly name: string;
   /** float32 arithmetic: the rest thresholds are looser (app/engine/sleep.ts restThresholds). */
   readonly float32: boolean;
   /** The textures the display draws from when the backend has its own (GPU); null: the engine uploads positions. */

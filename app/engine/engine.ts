@@ -428,7 +428,7 @@ export class Engine {
       throw new Error(`setState: expected ${3 * model.nodeCount} coordinates (3 per node), got ${positions.length}`);
     }
     const b = this.backend!;
-    if (!b.setState) throw new Error(`setState: the ${b.name} solver cannot be set to a state`);
+    if (!b.setState) throw new Error(`setState: the ${this.backendChoice} solver cannot be set to a state`);
     this.flush();
     b.setState(positions);
     this.drawing.request();
@@ -452,16 +452,17 @@ export class Engine {
       settings: this.settings,
       model: this.model,
       backend: this.backend,
+      solverId: this.backend ? this.backendChoice : null,
       pins: this.pins.size,
       sleep: this.sleep,
       gpuMemory: this.display.memory(),
     });
   }
 
-  /** Applies the settings' solver choice now (instead of at the next frame); returns the running solver's name. */
+  /** Applies the settings' solver choice now (instead of at the next frame); returns the running solver's registry id. */
   syncSolver(): string {
     this.ensureBackend();
-    return this.backend?.name ?? 'none';
+    return (this.backend && this.backendChoice) ?? 'none';
   }
 
   private requireModel(what: string): OrigamiModel {

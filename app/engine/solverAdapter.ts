@@ -21,10 +21,6 @@ export class SolverAdapter implements SolverBackend {
     readonly backend: SolverBackend['backend'] = 'cpu',
   ) {}
 
-  get name(): string {
-    return this.solver.name;
-  }
-
   load(model: OrigamiModel): void {
     this.solver.load(model);
     this.model = model;

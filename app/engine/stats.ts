@@ -67,6 +67,8 @@ export interface StatsSources {
   settings: EngineSettings;
   model: OrigamiModel | null;
   backend: SolverBackend | null;
+  /** The registry id of the backend running (stats().solver), null when none. */
+  solverId: SolverId | null;
   pins: number;
   sleep: SleepController;
   gpuMemory: { textures: number; geometries: number };
@@ -140,7 +142,7 @@ export class StatsCollector {
       beams: m?.beamCount ?? 0,
       creases: m?.creaseCount ?? 0,
       faces: m?.faceCount ?? 0,
-      solver: b?.name ?? 'none',
+      solver: src.solverId ?? 'none',
       solverChoice: s.solver,
       foldPercent: s.foldPercent,
       paused: s.paused,

@@ -30,10 +30,6 @@ export class WorkerBackend implements SolverBackend {
     );
   }
 
-  get name(): string {
-    return this.worker.name;
-  }
-
   /** A frame arrived: count its steps, judge its rest sample, and have the engine draw it. No allocation. */
   private onFrame(f: WorkerFrame, current: boolean): void {
     if (f.steps > 0) this.hooks.stepped(f.steps, f.ms, !f.explicit);

@@ -78,8 +78,9 @@ class FakeBackend implements SolverBackend {
     readonly hooks: BackendHooks,
   ) {}
 
-  get name(): string {
-    return `fake-${this.backend}-${this.method}`;
+  /** Which factory made it, by method. */
+  get made(): string {
+    return `${this.backend}-${this.method}`;
   }
   load(model: OrigamiModel): void {
     this.loads.push(model);
@@ -342,12 +343,13 @@ describe('engine: switching and falling back', () => {
     r.settings.set({ foldPercent: 40 });
     const cpu = current(r);
     r.settings.set({ solver: 'gpu-fire' satisfies SolverId });
-    expect(r.engine.syncSolver()).toBe('fake-gpu-fire');
+    expect(r.engine.syncSolver()).toBe('gpu-fire');
     const gpu = current(r);
     expect(cpu.disposed).toBe(true);
     expect(gpu.loads).toEqual([m]);
     expect(gpu.folds).toEqual([40]);
-    expect(r.engine.stats().solver).toBe('fake-gpu-fire');
+    expect(r.engine.stats().solver).toBe('gpu-fire');
+    expect(gpu.made).toBe('gpu-fire');
     expect(r.engine.stats().rest.lastWake).toBe('solver');
   });
 
@@ -355,7 +357,8 @@ describe('engine: switching and falling back', () => {
     const m = r.engine.load(MIURA);
     r.failGpu.message = 'no float render targets';
     r.settings.set({ solver: 'gpu' });
-    expect(r.engine.syncSolver()).toBe('fake-cpu-explicit');
+    expect(r.engine.syncSolver()).toBe('cpu');
+    expect(current(r).made).toBe('cpu-explicit');
     expect(r.settings.getState().solver).toBe('cpu');
     expect(r.settings.getState().lastError).toBe('The GPU solver could not start (no float render targets); using the CPU solver.');
     expect(current(r).loads).toEqual([m]);
@@ -366,12 +369,13 @@ describe('engine: switching and falling back', () => {
     r.settings.set({ solver: 'cpu-fire-worker' });
     r.engine.frame();
     const worker = current(r);
-    expect(worker.name).toBe('fake-worker-fire');
+    expect(worker.made).toBe('worker-fire');
     worker.hooks.failed('it threw');
     expect(worker.disposed).toBe(true);
     expect(r.settings.getState().solver).toBe('cpu');
     expect(r.settings.getState().lastError).toBe('The worker solver failed (it threw); using the main-thread CPU solver.');
-    expect(current(r).name).toBe('fake-cpu-explicit');
+    expect(current(r).made).toBe('cpu-explicit');
+    expect(r.engine.stats().solver).toBe('cpu');
     expect(current(r).loads).toEqual([m]);
     // A replaced backend's calls are dropped.
     worker.hooks.failed('again');
@@ -406,7 +410,7 @@ describe('engine: stats', () => {
     expect(s.stepsLastSecond).toBe(67);
     expect(s.stepsPerSecond).toBe((60 * 1000) / 500);
     expect(s.nodes).toBe(m.nodeCount);
-    expect(s.solver).toBe('fake-cpu-explicit');
+    expect(s.solver).toBe('cpu');
     expect(s.workerStepMsLastSecond).toBeUndefined();
     // A second later the per-second counts are empty.
     r.clock.t += 1100;

@@ -6,18 +6,24 @@ export interface SettleRow {
   label: string;
   /** Steps and CPU / wall ms from the input's end (the last fold change) to rest (the app's rule); null: never. */
   steps: number | null;
+  /** Frames from the input's end to rest (≥ frames / 60 s in the app at 60 Hz). */
+  frames?: number | null;
   cpuMs: number | null;
   ms: number | null;
   /** Largest node distance from the Newton reference after rigid alignment, over the sheet's diagonal, at rest. */
   errorAtRest: number | null;
   /** Settle only: the largest per-frame node move over the diagonal in the polish's first 8 frames, and in the 3 before. */
   handOver?: { frame: number; before: number };
+  /** Settle with the Newton finish: whether it was kept, its ms and its largest move over the diagonal. */
+  finish?: { accepted: boolean; ms: number; move: number };
   loadAverage: number;
 }
 
 export interface SettleCase {
   name: string;
   nodes: number;
+  /** Fold percent of this case (older results: the result's). */
+  percent?: number;
   referenceIterations: number;
   rows: SettleRow[];
 }

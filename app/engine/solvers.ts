@@ -55,15 +55,15 @@ function entry<B extends Backend, M extends Method>(
 
 /** Every solver the app can run, in menu order. Adding one is one entry here. */
 export const SOLVERS = [
-  entry('gpu', 'explicit', 'GPU explicit (paper)', { contact: 'explicit', start: 'hardware' }),
+  entry('gpu', 'explicit', 'GPU explicit (paper)', { contact: 'explicit' }),
   entry('gpu', 'fire', 'GPU FIRE (static, fast)', { contact: 'fire' }),
   entry('gpu', 'heavyBall', 'GPU heavy ball (static)', { contact: 'fire' }),
-  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)', { contact: 'settle' }),
+  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)', { contact: 'settle', start: 'hardware' }),
   entry('cpu', 'explicit', 'CPU explicit (float64)'),
   entry('cpu', 'settle', 'CPU settle (float64)'),
-  entry('worker', 'explicit', 'CPU explicit, worker (float64)', { start: 'software' }),
+  entry('worker', 'explicit', 'CPU explicit, worker (float64)'),
   entry('worker', 'fire', 'CPU FIRE, worker (static, fast)'),
-  entry('worker', 'settle', 'CPU settle, worker (float64)'),
+  entry('worker', 'settle', 'CPU settle, worker (float64, Newton finish)', { start: 'software' }),
 ] as const;
 
 export type SolverEntry = (typeof SOLVERS)[number];

@@ -80,6 +80,8 @@ export class GpuFireSolver extends GpuSolver {
   protected fire: FireResources | null = null;
   /** 0: none; 1: restart FIRE on the next step; 2: that, and zero the restart count (load/reset). */
   protected restartPending: 0 | 1 | 2 = 2;
+  /** Largest node move per step, internal units (fireUpdate's uMaxMove; 1e30: none): GpuSettleSolver's frame cap. */
+  protected maxMove = 1e30;
   /** Pulls (node, |k|) the uploaded masses were computed with: moving a pull's target does not change them. */
   private massKey = '';
   private pinList: Pin[] = [];
@@ -137,7 +139,7 @@ export class GpuFireSolver extends GpuSolver {
     });
     const updateUniforms = () => ({
       uPos: u(), uVel: u(), uForce: u(), uMass: u(), uMix: u(), uInfo: u(), uPins: u(),
-      uCount: { value: 0 }, uBound: { value: 0 },
+      uCount: { value: 0 }, uBound: { value: 0 }, uMaxMove: { value: 1e30 },
     });
     this.updatePasses = [
       new FullScreenPass(fireUpdateShader, updateUniforms()),
@@ -296,6 +298,7 @@ export class GpuFireSolver extends GpuSolver {
     uu.uPins.value = l.pins.texture;
     uu.uCount.value = m.nodeCount;
     uu.uBound.value = l.bound;
+    uu.uMaxMove.value = this.maxMove;
     updatePass.run(this.renderer, l.state.write);
     l.state.swap();
     this.strainFresh = false;

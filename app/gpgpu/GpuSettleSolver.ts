@@ -1,10 +1,12 @@
 // The settle method on the GPU (app/model/settlePolicy.ts): GpuFireSolver's resources with a method switch. While
 // the fold percent or the pins move it takes the paper's explicit step (crease pass + node pass, GpuSolver); once
 // they have been still for the policy's quiet frames it takes FIRE steps from the current positions. Both schemes
-// share one state texture, so the hand-over is one velocity-zeroing copy pass on the GPU, no readback.
+// share one state texture, so the hand-over is one velocity-zeroing copy pass on the GPU, no readback. In the polish
+// no node moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (fireUpdate's uMaxMove, per step).
 import type { Pin } from '../model/types.ts';
 import { samePins } from '../model/samePins.ts';
-import { SettlePolicy, type SettleMethod } from '../model/settlePolicy.ts';
+import { SETTLE_MOVE_CAP, SettlePolicy, type SettleMethod } from '../model/settlePolicy.ts';
+import { sheetDiagonal } from '../model/metrics.ts';
 import { GpuFireSolver } from './GpuFireSolver.ts';
 import type { GpuSolverOptions, Loaded } from './GpuSolver.ts';
 
@@ -13,6 +15,7 @@ export class GpuSettleSolver extends GpuFireSolver {
   readonly policy: SettlePolicy;
   private inputPins: Pin[] = [];
   private inputFold = 0;
+  private diag = 1;
 
   constructor(renderer: ConstructorParameters<typeof GpuFireSolver>[0], options: GpuSolverOptions & { quietFrames?: number } = {}) {
     super(renderer, options);
@@ -25,6 +28,7 @@ export class GpuSettleSolver extends GpuFireSolver {
 
   override load(model: Parameters<GpuFireSolver['load']>[0]): void {
     super.load(model);
+    this.diag = sheetDiagonal(model.restPositions) || 1;
     this.inputPins = [];
     this.policy.restart();
   }
@@ -64,9 +68,12 @@ export class GpuSettleSolver extends GpuFireSolver {
       this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
     }
     if (this.policy.method === 'polish') {
-      super.step(this.policy.stepsThisFrame(n));
+      const steps = this.policy.stepsThisFrame(n);
+      this.maxMove = (SETTLE_MOVE_CAP * this.diag) / Math.max(1, steps);
+      super.step(steps);
       return;
     }
+    this.maxMove = 1e30;
     // Explicit: no rest checks (the metric's force texture is FIRE's, stale here); the polish is what comes to rest.
     const listener = this.restListener;
     this.restListener = null;

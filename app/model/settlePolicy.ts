@@ -15,6 +15,14 @@ export const DEFAULT_QUIET_FRAMES = 6;
  */
 export const RAMP_IN_DOUBLINGS = 4;
 
+/**
+ * The polish moves no node more than this fraction of the sheet diagonal in one frame (settleSolver.ts,
+ * GpuSettleSolver's uMaxMove). 1e-2: ~6 px a frame on a sheet whose diagonal spans 640 px, ~10 arcmin at 60 cm,
+ * inside the short-range apparent-motion limit (~15 arcmin), so the eye sees motion, not a jump; and about the
+ * explicit animation's own speed just before the switch (crane: 7.6e-3, docs/BENCHMARKS.md §Settle).
+ */
+export const SETTLE_MOVE_CAP = 1e-2;
+
 export class SettlePolicy {
   private current: SettleMethod = 'explicit';
   private quiet = 0;
@@ -22,9 +30,12 @@ export class SettlePolicy {
   /** Method changes since construction (both directions), for stats and tests. */
   switches = 0;
 
-  constructor(readonly quietFrames = DEFAULT_QUIET_FRAMES) {
+  constructor(readonly quietFrames = DEFAULT_QUIET_FRAMES, readonly rampDoublings = RAMP_IN_DOUBLINGS) {
     if (!(Number.isInteger(quietFrames) && quietFrames >= 0)) {
       throw new Error(`SettlePolicy: quietFrames must be an integer ≥ 0, got ${String(quietFrames)}`);
+    }
+    if (!(Number.isInteger(rampDoublings) && rampDoublings >= 0)) {
+      throw new Error(`SettlePolicy: rampDoublings must be an integer ≥ 0, got ${String(rampDoublings)}`);
     }
   }
 
@@ -59,8 +70,8 @@ export class SettlePolicy {
 
   /** Steps to take this frame of the `n` asked for: all while explicit, the ramp-in's share in the polish. */
   stepsThisFrame(n: number): number {
-    if (this.current === 'explicit' || this.polishFrames >= RAMP_IN_DOUBLINGS) return n;
-    const share = Math.max(1, Math.ceil(n / 2 ** (RAMP_IN_DOUBLINGS - this.polishFrames)));
+    if (this.current === 'explicit' || this.polishFrames >= this.rampDoublings) return n;
+    const share = Math.max(1, Math.ceil(n / 2 ** (this.rampDoublings - this.polishFrames)));
     this.polishFrames++;
     return Math.min(n, share);
   }

@@ -2,19 +2,89 @@
 // pins move, FireSolver once they have been still for the policy's quiet frames (one step() call is one frame: the
 // app's frame loop and the worker's chunks both call it once a frame period). Both solvers get every setting; the
 // hand-over copies positions, unwrapped crease angles and plastic rest angles θ_p into the other one, velocity zero.
+// In the polish no node moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (no visible snap), and, with
+// `finish`, a Newton (Newton–Krylov from 1,000 nodes) solve from FIRE's state replaces it once FIRE's residual is low,
+// if it stays on FIRE's branch, reached over as many frames as the move cap asks (docs/decisions/settle-policy.md).
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import type { ContactOptions, ContactStats } from './contact.ts';
 import type { PlasticityOptions } from './plasticity.ts';
 import { CpuSolver } from './cpuSolver.ts';
 import { FireSolver } from './fireSolver.ts';
 import { samePins } from './samePins.ts';
-import { SettlePolicy, type SettleMethod } from './settlePolicy.ts';
+import { RAMP_IN_DOUBLINGS, SETTLE_MOVE_CAP, SettlePolicy, type SettleMethod } from './settlePolicy.ts';
+import { maxNodeMove, sheetDiagonal } from './metrics.ts';
+import { solveStatic } from './staticSolver.ts';
 
 /** FireSolver with its force array readable (the rest sample's residual, as CpuSolver's `forces`). */
 export class FireSolverWithForces extends FireSolver {
+  /** Largest node move per step (internal units; Infinity: none): a speed limit, as the GPU's uMaxMove. */
+  maxMove = Infinity;
+  private x0 = new Float64Array(0);
+
   get forces(): Float64Array {
     return this.f;
   }
+
+  protected override stepOnce(m: OrigamiModel): void {
+    if (!(this.maxMove < Infinity)) {
+      super.stepOnce(m);
+      return;
+    }
+    if (this.x0.length !== this.x.length) this.x0 = new Float64Array(this.x.length);
+    this.x0.set(this.x);
+    super.stepOnce(m);
+    // Shorten each node's step to maxMove, its velocity with it (x ← x + dt v: the same factor on both).
+    const { x, v, x0 } = this, cap = this.maxMove;
+    for (let o = 0; o < x.length; o += 3) {
+      const dx = x[o] - x0[o], dy = x[o + 1] - x0[o + 1], dz = x[o + 2] - x0[o + 2];
+      const d2 = dx * dx + dy * dy + dz * dz;
+      if (!(d2 > cap * cap)) continue;
+      const s = cap / Math.sqrt(d2);
+      x[o] = x0[o] + s * dx; x[o + 1] = x0[o + 1] + s * dy; x[o + 2] = x0[o + 2] + s * dz;
+      v[o] *= s; v[o + 1] *= s; v[o + 2] *= s;
+    }
+  }
+
+  /** Elastic energy (pulls included) at the current positions. */
+  energyNow(): number {
+    const m = this.model;
+    if (!m) return NaN;
+    this.computeForces(m);
+    return this.lastEnergy;
+  }
+}
+
+export interface SettleOptions {
+  quietFrames?: number;
+  /** Polish frames ramped in (settlePolicy.ts RAMP_IN_DOUBLINGS; 0: none). */
+  rampDoublings?: number;
+  /** Largest node move per polish frame over the sheet diagonal (Infinity: none). */
+  moveCap?: number;
+  /** Newton finish after FIRE (the worker's settle solver; it blocks the thread for its solve). */
+  finish?: boolean;
+}
+
+/** FIRE's relative residual (metrics.ts `residual`) below which the Newton finish is tried. */
+export const FINISH_RESIDUAL = 1e-4;
+/**
+ * The branch check: a finish that moves a node more than this fraction of the diagonal from FIRE's state is refused
+ * (another equilibrium: a flap flipped moves by a flap's size; on the same branch the moves measured from a residual
+ * of 1e-4 are ≤ 6.7e-2, bench/experiments/settleFinishProbe.ts).
+ */
+export const FINISH_MAX_MOVE = 0.1;
+/** From this many nodes the finish's linear solve is CG (Newton–Krylov), below it envelope Cholesky. */
+export const FINISH_CG_NODES = 1000;
+
+/** What the last Newton finish did (for tests and the bench). */
+export interface FinishReport {
+  accepted: boolean;
+  /** Largest node move from FIRE's state over the sheet diagonal. */
+  move: number;
+  energyBefore: number;
+  energyAfter: number;
+  residual: number;
+  iterations: number;
+  ms: number;
 }
 
 export class SettleSolver implements Solver {
@@ -24,9 +94,33 @@ export class SettleSolver implements Solver {
   readonly fire = new FireSolverWithForces();
   private pins: Pin[] = [];
   private fold = 0;
+  private diag = 1;
+  private model: OrigamiModel | null = null;
+  private readonly moveCap: number;
+  private readonly finish: boolean;
+  private plastic = false;
+  private contactOn = false;
+  /** The finish is tried once per polish: set at the switch to it, cleared when tried. */
+  private finishPending = false;
+  private forceScale = NaN;
+  /** The last finish (null before one). */
+  lastFinish: FinishReport | null = null;
+  /** Worker ms the last step() spent in the finish (the worker's chunk sizer leaves it out). */
+  finishMs = 0;
+  /** An accepted finish is reached over `blendFrames` frames: FIRE's state → the Newton result, straight. */
+  private blendFrom: Float64Array = new Float64Array(0);
+  private blendTo: Float64Array = new Float64Array(0);
+  private blendAngles: Float64Array = new Float64Array(0);
+  private blendX = new Float64Array(0);
+  private blendFrames = 0;
+  private blendAt = 0;
 
-  constructor(quietFrames?: number) {
-    this.policy = new SettlePolicy(quietFrames);
+  constructor(quietFrames?: number | SettleOptions, options: SettleOptions = {}) {
+    const o = typeof quietFrames === 'object' ? quietFrames : { ...options, quietFrames };
+    this.policy = new SettlePolicy(o.quietFrames, o.rampDoublings ?? RAMP_IN_DOUBLINGS);
+    this.moveCap = o.moveCap ?? SETTLE_MOVE_CAP;
+    this.finish = o.finish ?? false;
+    if (!(this.moveCap > 0)) throw new Error(`SettleSolver: moveCap must be > 0, got ${String(this.moveCap)}`);
   }
 
   get method(): SettleMethod {
@@ -54,8 +148,12 @@ export class SettleSolver implements Solver {
   load(model: OrigamiModel): void {
     this.explicit.load(model);
     this.fire.load(model);
+    this.model = model;
+    this.diag = sheetDiagonal(model.restPositions) || 1;
     this.pins = [];
     this.policy.restart();
+    this.finishPending = false;
+    this.blendFrames = this.blendAt = 0;
   }
   setParams(params: Partial<SolverParams>): void {
     this.explicit.setParams(params);
@@ -80,19 +178,88 @@ export class SettleSolver implements Solver {
   setPlasticity(options: PlasticityOptions | null): void {
     this.explicit.setPlasticity(options);
     this.fire.setPlasticity(options);
+    this.plastic = this.fire.plasticAngles !== null;
   }
   setContact(options: ContactOptions | null): void {
     this.explicit.setContact(options);
     this.fire.setContact(options);
+    this.contactOn = options !== null;
   }
 
   step(n: number): void {
+    this.finishMs = 0;
     if (n <= 0) return;
     if (this.policy.frame()) {
       this.fire.setState(this.explicit.positions, this.explicit.creaseAngles);
       copyPlastic(this.explicit, this.fire);
+      this.finishPending = this.finish && !this.plastic && !this.contactOn;
+      this.forceScale = NaN;
     }
-    this.active.step(this.policy.stepsThisFrame(n));
+    const steps = this.policy.stepsThisFrame(n);
+    if (this.policy.method === 'explicit') {
+      this.explicit.step(steps);
+      return;
+    }
+    if (this.blendAt < this.blendFrames) {
+      this.blendFrame();
+      return;
+    }
+    // The speed limit: at most moveCap of the diagonal this frame, whatever the steps a frame.
+    this.fire.maxMove = Number.isFinite(this.moveCap) ? (this.moveCap * this.diag) / steps : Infinity;
+    this.fire.step(steps);
+    if (this.finishPending) this.tryFinish();
+  }
+
+  /**
+   * Once FIRE's residual is under FINISH_RESIDUAL: a Newton solve from its state, kept only if it moves no node more
+   * than the frame's move cap (no snap, and the same branch) and does not raise the energy; tried once a polish.
+   */
+  private tryFinish(): void {
+    const m = this.model;
+    if (!m) return;
+    if (!Number.isFinite(this.forceScale)) this.forceScale = this.fire.residualNow().scale;
+    if (!(this.fire.lastForceNorm <= FINISH_RESIDUAL * this.forceScale)) return;
+    const rel = this.fire.residualNow();
+    this.forceScale = rel.scale;
+    if (!(rel.relative <= FINISH_RESIDUAL)) return;
+    this.finishPending = false;
+    const t0 = performance.now();
+    const start = Float64Array.from(this.fire.positions);
+    const energyBefore = this.fire.energyNow();
+    const r = solveStatic(m, this.explicit.currentParams, this.fold, {
+      initial: start,
+      initialAngles: Float64Array.from(this.fire.creaseAngles),
+      pins: this.pins,
+      linear: m.nodeCount >= FINISH_CG_NODES ? 'cg' : 'cholesky',
+      maxIter: 200,
+      maxStep: 0.25 * this.moveCap * this.diag,
+    });
+    const move = maxNodeMove(start, r.positions) / this.diag;
+    const accepted = r.positions.every(Number.isFinite) && move <= FINISH_MAX_MOVE && r.energy <= energyBefore && r.residual < rel.relative;
+    if (accepted) {
+      this.blendFrom = start;
+      this.blendTo = r.positions;
+      this.blendAngles = r.creaseAngles;
+      if (this.blendX.length !== start.length) this.blendX = new Float64Array(start.length);
+      this.blendFrames = Math.max(1, Math.ceil(move / this.moveCap));
+      this.blendAt = 0;
+    }
+    this.finishMs = performance.now() - t0;
+    this.lastFinish = { accepted, move, energyBefore, energyAfter: r.energy, residual: r.residual, iterations: r.iterations, ms: this.finishMs };
+  }
+
+  /** One frame of the straight path to the finish's result (no node moves more than the cap); its forces refreshed. */
+  private blendFrame(): void {
+    this.blendAt++;
+    if (this.blendAt >= this.blendFrames) {
+      this.fire.setState(this.blendTo, this.blendAngles);
+      this.blendFrames = this.blendAt = 0;
+    } else {
+      const t = this.blendAt / this.blendFrames, a = this.blendFrom, b = this.blendTo, x = this.blendX;
+      for (let d = 0; d < x.length; d++) x[d] = a[d] + t * (b[d] - a[d]);
+      this.fire.setState(x);
+    }
+    this.fire.energyNow(); // forces at the shown state: off equilibrium mid-path, so the rest rule waits for the end
   }
 
   async readPositions(): Promise<Float64Array> {
@@ -102,9 +269,13 @@ export class SettleSolver implements Solver {
     this.explicit.reset();
     this.fire.reset();
     this.policy.restart();
+    this.finishPending = false;
+    this.blendFrames = this.blendAt = 0;
   }
   setState(positions: Float64Array): void {
     this.policy.restart();
+    this.finishPending = false;
+    this.blendFrames = this.blendAt = 0;
     this.explicit.setState(positions);
   }
   dispose(): void {
@@ -114,6 +285,8 @@ export class SettleSolver implements Solver {
 
   /** Polish → explicit: the explicit solver starts where FIRE is, at rest. */
   private onInput(): void {
+    this.finishPending = false;
+    this.blendFrames = this.blendAt = 0;
     if (!this.policy.input()) return;
     this.explicit.setState(this.fire.positions);
     this.explicit.creaseAngles.set(this.fire.creaseAngles);

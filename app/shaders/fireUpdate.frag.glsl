@@ -19,6 +19,7 @@ uniform sampler2D uInfo;  // .w: pin slot
 uniform sampler2D uPins;  // target xyz, stiffness (< 0: hard pin)
 uniform int uCount;
 uniform float uBound;
+uniform float uMaxMove;   // largest node move this step (GpuSettleSolver's per-frame cap / steps); 1e30: none
 #ifdef COMPENSATED
 uniform sampler2D uLo;    // xyz: the low part of the position that x could not hold
 uniform float uOne;       // 1.0, opaque to the compiler: keeps (x1 − x) from being simplified to the update
@@ -63,6 +64,8 @@ void main() {
   float dt = mixing.w;
   v += (dt / m) * f4.xyz;
   v = mixing.y * v + (mixing.z / m) * f4.xyz;
+  float move = dt * length(v);
+  if (move > uMaxMove) v *= uMaxMove / move; // a speed limit: the step and the velocity shortened together
 #ifdef COMPENSATED
   vec3 y = dt * v + texelFetch(uLo, t, 0).xyz;
   vec3 x1 = (p4.xyz + y) * uOne;

@@ -22,7 +22,8 @@ type HostedSolver = CpuSolver | FireSolverWithForces | SettleSolver;
 const BUILD: Record<WorkerKind, () => HostedSolver> = {
   explicit: () => new CpuSolver(),
   fire: () => new FireSolverWithForces(),
-  settle: () => new SettleSolver(),
+  // The worker's settle solver finishes with Newton: it blocks only the worker (the main side keeps drawing).
+  settle: () => new SettleSolver({ finish: true }),
 };
 
 let solver: HostedSolver = new CpuSolver();
@@ -227,7 +228,7 @@ function chunk(cap: number, explicit: boolean): number {
   const t0 = performance.now();
   solver.step(n);
   const ms = performance.now() - t0;
-  sizer.record(n, ms);
+  sizer.record(n, solver instanceof SettleSolver ? ms - solver.finishMs : ms); // a finish is no step cost
   postFrame(n, explicit, ms);
   return n;
 }

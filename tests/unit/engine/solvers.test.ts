@@ -60,9 +60,9 @@ describe('solver registry', () => {
     });
   });
 
-  test('start choices and steps per frame are as before', () => {
-    expect(HARDWARE_DEFAULT).toBe('gpu');
-    expect(SOFTWARE_DEFAULT).toBe('cpu-worker');
+  test('start choices: the settle method on the GPU and in the worker (issue 19); steps per frame as before', () => {
+    expect(HARDWARE_DEFAULT).toBe('gpu-settle');
+    expect(SOFTWARE_DEFAULT).toBe('cpu-settle-worker');
     expect(DEFAULT_STEPS_PER_FRAME).toEqual({
       cpu: 50,
       gpu: 200,

@@ -4,7 +4,7 @@
 // rebuilds docs/BENCHMARKS.md. `npx tsx bench/settle.ts [--case <short name>] [--rows <id,id,…>]`.
 // The default path is `settle` (the worker's: ramp-in, move cap, Newton finish); `settle-ramp` and `settle-cap` are
 // the hand-over options measured (docs/decisions/settle-policy.md).
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadavg } from 'node:os';
@@ -22,7 +22,7 @@ const STEPS_PER_FRAME = 50; // the app's main-thread CPU default (store.ts DEFAU
 const RAMP_FRAMES = 30;
 const PERCENT = 50;
 const MAX_STEPS = 600_000;
-const MAX_CPU_MS = 90_000;
+const DEFAULT_MAX_CPU_MS = 90_000;
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
 type Steppable = Solver & { readonly positions: Float64Array; readonly velocities: Float64Array; readonly forces: Float64Array };
@@ -47,7 +47,7 @@ const SOLVERS: { id: string; label: string; damping: number; make: () => Steppab
   { id: 'fire', label: 'FIRE alone', damping: 0.1, make: () => new FireSolverWithForces() },
 ];
 
-function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, percent: number, spec: (typeof SOLVERS)[number]): SettleRow {
+function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, percent: number, spec: (typeof SOLVERS)[number], budgetMs: number): SettleRow {
   const s = spec.make();
   s.load(model);
   s.setParams({ ...params, damping: spec.damping });
@@ -88,40 +88,52 @@ function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, pe
       const finish = s instanceof SettleSolver && s.lastFinish ? { accepted: s.lastFinish.accepted, ms: s.lastFinish.ms, move: s.lastFinish.move } : undefined;
       return { solver: spec.id, label: spec.label, steps, frames: frame - RAMP_FRAMES, cpuMs, ms, errorAtRest: err, handOver, finish, loadAverage: load1() };
     }
-    if (steps >= MAX_STEPS || cpuMs >= MAX_CPU_MS) break;
+    if (steps >= MAX_STEPS || cpuMs >= budgetMs) break;
   }
-  return { solver: spec.id, label: spec.label, steps: null, frames: null, cpuMs: null, ms: null, errorAtRest: null, handOver, loadAverage: load1() };
+  return { solver: spec.id, label: spec.label, steps: null, frames: null, cpuMs: null, ms: null, errorAtRest: null, handOver, budgetMs, loadAverage: load1() };
 }
 
 const load1 = () => Math.round(loadavg()[0] * 100) / 100;
 
 function main(argv: string[]): void {
-  const only = argv.indexOf('--case') >= 0 ? argv[argv.indexOf('--case') + 1] : null;
-  if (only !== null && !CASES.some((c) => c.short === only)) {
-    throw new Error(`--case ${only}: not a case (known: ${CASES.map((c) => c.short).join(', ')})`);
+  const arg = (name: string) => (argv.indexOf(name) >= 0 ? argv[argv.indexOf(name) + 1] : null);
+  const only = arg('--case')?.split(',') ?? null;
+  for (const id of only ?? []) {
+    if (!CASES.some((c) => c.short === id)) throw new Error(`--case ${id}: not a case (known: ${CASES.map((c) => c.short).join(', ')})`);
   }
+  // --budget-ms: CPU ms per row before it stops (reads — and "≥" in the ratio); the big cases' original rows.
+  const budgetMs = Number(arg('--budget-ms') ?? DEFAULT_MAX_CPU_MS);
+  if (!(budgetMs > 0)) throw new Error(`--budget-ms must be a positive number, got ${arg('--budget-ms')}`);
   const rowsArg = argv.indexOf('--rows') >= 0 ? argv[argv.indexOf('--rows') + 1].split(',') : null;
   for (const id of rowsArg ?? []) {
     if (!SOLVERS.some((x) => x.id === id)) throw new Error(`--rows ${id}: not a row (known: ${SOLVERS.map((x) => x.id).join(', ')})`);
   }
   const cases: SettleCase[] = [];
   for (const c of CASES) {
-    if (only && c.short !== only) continue;
+    if (only && !only.includes(c.short)) continue;
     const ref = newtonReference(c);
     const rows: SettleRow[] = [];
     for (const spec of SOLVERS) {
       if (rowsArg && !rowsArg.includes(spec.id)) continue;
-      const row = runRow(ref.model, ref.positions, c.params, c.percent, spec);
+      const row = runRow(ref.model, ref.positions, c.params, c.percent, spec, budgetMs);
       console.error(`${c.name}: ${spec.label}: ${JSON.stringify(row)}`);
       rows.push(row);
     }
     cases.push({ name: c.name, nodes: ref.model.nodeCount, percent: c.percent, referenceIterations: ref.iterations, rows });
   }
+  const out = join(ROOT, 'bench', 'results', 'settle.json');
+  // A run of some cases replaces those cases in settle.json and keeps the others (each row has its load average).
+  let kept: SettleCase[] = [];
+  if (only && existsSync(out)) {
+    const old = JSON.parse(readFileSync(out, 'utf8')) as SettleResult;
+    if (old.kind === 'origami-xr-settle' && old.stepsPerFrame === STEPS_PER_FRAME) kept = old.cases.filter((c) => !cases.some((n) => n.name === c.name));
+  }
+  const order = (c: SettleCase) => CASES.findIndex((x) => x.name === c.name);
   const result: SettleResult = {
     kind: 'origami-xr-settle', date: new Date().toISOString(), machine: machineInfo(), stepsPerFrame: STEPS_PER_FRAME,
-    rampFrames: RAMP_FRAMES, quietFrames: DEFAULT_QUIET_FRAMES, percent: PERCENT, budget: { steps: MAX_STEPS, cpuMs: MAX_CPU_MS }, cases,
+    rampFrames: RAMP_FRAMES, quietFrames: DEFAULT_QUIET_FRAMES, percent: PERCENT, budget: { steps: MAX_STEPS, cpuMs: DEFAULT_MAX_CPU_MS },
+    cases: [...kept, ...cases].sort((a, b) => order(a) - order(b)),
   };
-  const out = join(ROOT, 'bench', 'results', only || rowsArg ? `settle-${only ?? 'all'}${rowsArg ? '-rows' : ''}.json` : 'settle.json');
   mkdirSync(dirname(out), { recursive: true });
   writeFileSync(out, JSON.stringify(result, null, 1) + '\n');
   writeReport();

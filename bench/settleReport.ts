@@ -16,6 +16,8 @@ export interface SettleRow {
   handOver?: { frame: number; before: number };
   /** Settle with the Newton finish: whether it was kept, its ms and its largest move over the diagonal. */
   finish?: { accepted: boolean; ms: number; move: number };
+  /** The CPU budget this row stopped at when it did not reach rest (default: the result's). */
+  budgetMs?: number;
   loadAverage: number;
 }
 
@@ -45,36 +47,46 @@ const int = (x: number | null) => (x === null ? '—' : Math.round(x).toLocaleSt
 const exp = (x: number | null) => (x === null ? '—' : x.toExponential(1));
 
 export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
-  const L: string[] = ['## Settle: time to rest (settle solvers, not the default)', ''];
+  const L: string[] = ['## Settle: time to rest of the default path', ''];
   L.push(
-    `\`npx tsx bench/settle.ts\` (bench/settle.ts, CPU float64 in node). The app's input as a user gives it: the fold ` +
-      `slider ramps from 0 to ${r.percent} % over ${r.rampFrames} frames of ${r.stepsPerFrame} steps, then stops. ` +
-      'Time to rest counts from that stop to the app\'s rest rule (app/engine/sleep.ts: max ½m|v|² and max |F| under ' +
-      'the model\'s thresholds at two frame checks in a row). Rows: the settle solver (app/model/settleSolver.ts: explicit ' +
-      `ζ 0.1 while the input moves, FIRE after ${r.quietFrames} still frames), the original's explicit scheme (ζ 0.45), ` +
-      "the app's explicit (ζ 0.1) and FIRE alone, in one run. Error: largest node distance from the Newton reference " +
+    `\`npx tsx bench/settle.ts [--case a,b] [--budget-ms N]\` (bench/settle.ts, CPU float64 in node, one process, cases ` +
+      'run one after another; a run of some cases replaces those in bench/results/settle.json). The app\'s input as a ' +
+      `user gives it: the fold slider ramps from 0 to the case's percent over ${r.rampFrames} frames of ${r.stepsPerFrame} ` +
+      'steps, then stops. Time to rest counts from that stop to the app\'s rest rule (app/engine/sleep.ts: max ½m|v|² and ' +
+      'max |F| under the model\'s thresholds at two frame checks in a row), in CPU ms of the stepping (the Newton finish ' +
+      'included); frames to rest bound the app\'s wall time from below at 60 Hz. Rows: the default path (the worker\'s ' +
+      `settle solver, app/model/settleSolver.ts: explicit ζ 0.1 while the input moves, FIRE after ${r.quietFrames} still ` +
+      'frames with its ramp-in and a per-frame move cap, then a Newton finish once FIRE\'s residual is under 1e-4), the ' +
+      'hand-over options alone (ramp-in only, as before; cap only), the original\'s explicit scheme (ζ 0.45, the same ' +
+      'model and material, app/model/cpuSolver.ts: the original app\'s own time is longer still, issue 19\'s table), the ' +
+      "app's explicit (ζ 0.1) and FIRE alone. Error: largest node distance from the Newton reference " +
       '(app/model/staticSolver.ts) after rigid alignment, over the sheet diagonal. Hand-over: the largest per-frame node ' +
-      'move in the polish\'s first 8 frames (its ramp-in of 1/16, 1/8, … of the steps, then full frames), and in the 3 ' +
-      'explicit frames before it, over the diagonal. Steps: frames × steps a frame, as asked.',
+      'move of any polish frame (ramp-in, capped frames, the finish\'s frames) and of the 3 explicit frames before it, over ' +
+      'the diagonal. Steps: frames × steps a frame, as asked. "—": not at rest within the row\'s CPU budget.',
     '',
   );
   L.push(`- ${r.date.slice(0, 10)}: ${machineLine}`, '');
-  L.push('| pattern | solver | steps to rest | CPU ms | wall ms | error at rest / diagonal | hand-over move / diagonal (before) | load avg |');
+  L.push('| pattern | original\'s explicit, CPU ms to rest | default path, CPU ms to rest | default path, frames to rest | ratio | error at rest / diagonal | largest polish frame move / diagonal | load avg |');
   L.push('|---|---|---|---|---|---|---|---|');
+  for (const c of r.cases) {
+    const d = c.rows.find((x) => x.solver === 'settle');
+    const o = c.rows.find((x) => x.solver === 'paper-zeta0.45');
+    if (!d || !o) continue;
+    const budget = o.budgetMs ?? r.budget.cpuMs;
+    const orig = o.cpuMs === null ? `> ${int(budget)}` : int(o.cpuMs);
+    const ratio = d.cpuMs ? `${o.cpuMs === null ? '> ' : ''}${((o.cpuMs ?? budget) / d.cpuMs).toFixed(0)}×` : '—';
+    L.push(`| ${c.name} (${c.nodes} nodes, ${c.percent ?? r.percent} %) | ${orig} | ${int(d.cpuMs)} | ${int(d.frames ?? null)} | ${ratio} | ${exp(d.errorAtRest)} | ${d.handOver ? exp(d.handOver.frame) : ''} | ${Math.max(d.loadAverage, o.loadAverage).toFixed(2)} |`);
+  }
+  L.push('');
+  L.push('Every row:', '');
+  L.push('| pattern | solver | steps to rest | frames | CPU ms | wall ms | error at rest / diagonal | hand-over move / diagonal (before) | Newton finish | load avg |');
+  L.push('|---|---|---|---|---|---|---|---|---|---|');
   for (const c of r.cases) {
     for (const row of c.rows) {
       const h = row.handOver ? `${exp(row.handOver.frame)} (${exp(row.handOver.before)})` : '';
-      L.push(`| ${c.name} (${c.nodes} nodes) | ${row.label} | ${int(row.steps)} | ${int(row.cpuMs)} | ${int(row.ms)} | ${exp(row.errorAtRest)} | ${h} | ${row.loadAverage.toFixed(2)} |`);
+      const f = row.finish ? `${row.finish.accepted ? 'kept' : 'refused'}, ${int(row.finish.ms)} ms, move ${exp(row.finish.move)}` : '';
+      L.push(`| ${c.name} (${c.nodes} nodes) | ${row.label} | ${int(row.steps)} | ${int(row.frames ?? null)} | ${int(row.cpuMs)} | ${int(row.ms)} | ${exp(row.errorAtRest)} | ${h} | ${f} | ${row.loadAverage.toFixed(2)} |`);
     }
-  }
-  L.push('');
-  for (const c of r.cases) {
-    const settle = c.rows.find((x) => x.solver === 'settle');
-    const original = c.rows.find((x) => x.solver === 'paper-zeta0.45');
-    if (!settle?.cpuMs || !original) continue;
-    const ratio = (original.cpuMs ?? r.budget.cpuMs) / settle.cpuMs;
-    const never = original.cpuMs === null ? ` (the original did not reach rest within ${r.budget.steps.toLocaleString('en-US')} steps / ${r.budget.cpuMs / 1000} s CPU)` : '';
-    L.push(`- ${c.name}: settle reaches rest ${never ? '≥ ' : ''}${ratio.toFixed(0)}× sooner than the original's explicit scheme (CPU ms)${never}.`);
   }
   L.push('');
   return L;

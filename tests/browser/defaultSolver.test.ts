@@ -1,6 +1,7 @@
 // The solver the app starts on (app/engine/defaultSolver.ts, applied in App.tsx): under SwiftShader — CI's renderer,
-// a software rasterizer — index.html with no query starts on the CPU worker, says why in the stats overlay, and
-// folds the default pattern; `?solver=` picks another; an unknown `?solver=` logs a warning and changes nothing.
+// a software rasterizer — index.html with no query starts on the settle method in the CPU worker (explicit while
+// the input moves, then FIRE and a Newton finish: issue 19), says why in the stats overlay, and folds the default
+// pattern to rest in the polish; `?solver=` picks another; an unknown `?solver=` logs a warning and changes nothing.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { appStats, untilStats } from './appStats';
@@ -32,7 +33,7 @@ async function open(path: string): Promise<{ page: Page; errors: string[]; warni
 const HINT = '[data-testid="solver-hint"]';
 
 describe('starting solver', () => {
-  test('no query under SwiftShader: the CPU worker, the hint, and the default pattern folds', async () => {
+  test('no query under SwiftShader: the settle CPU worker, the hint, and the default pattern folds to rest', async () => {
     const { page, errors } = await open('/index.html');
     try {
       const renderer = await page.evaluate(() => {
@@ -42,12 +43,12 @@ describe('starting solver', () => {
       });
       expect(renderer).toMatch(/swiftshader/i); // the premise
       const s0 = await appStats(page);
-      expect(s0.solverChoice).toBe('cpu-worker');
-      expect(s0.solver).toBe('cpu-explicit-f64-worker');
+      expect(s0.solverChoice).toBe('cpu-settle-worker');
+      expect(s0.solver).toBe('cpu-settle-f64-worker');
       expect(s0.health).toBeUndefined(); // no GPU solver runs
       // The panel shows the choice, and it started as setSolver does it: with the worker's steps-per-frame default.
       const menu = page.locator('#leva__root select[id="solver.solver"]');
-      expect(await menu.evaluate((el) => (el as HTMLSelectElement).selectedOptions[0]?.textContent)).toBe('CPU explicit, worker (float64)');
+      expect(await menu.evaluate((el) => (el as HTMLSelectElement).selectedOptions[0]?.textContent)).toBe('CPU settle, worker (float64, Newton finish)');
       expect(Number(await page.locator('#leva__root input[id="solver.stepsPerFrame"]').inputValue())).toBe(1000);
       await expect.poll(() => page.locator(HINT).textContent(), { timeout: 10_000 }).toBe('software WebGL (SwiftShader): CPU worker is faster');
 
@@ -65,6 +66,9 @@ describe('starting solver', () => {
         zMax = Math.max(zMax, Math.abs(q[2]));
       }
       expect(zMax).toBeGreaterThan(0.02 * extent);
+      // With the input still, the default path polishes and the app sleeps.
+      const rested = await untilStats(page, (s) => s.asleep, 'rest after the load', 150_000);
+      expect(rested.settle).toBe('polish');
 
       // The hint says why the app chose this solver: once the user picks another it goes.
       await page.evaluate(() => window.origami!.setSolver('gpu'));
@@ -78,6 +82,7 @@ describe('starting solver', () => {
   for (const [id, name] of [
     ['gpu', 'gpu-webgl2-f32'],
     ['cpu', 'cpu-explicit-f64'],
+    ['cpu-worker', 'cpu-explicit-f64-worker'],
     ['gpu-settle', 'gpu-settle-f32'],
     ['cpu-settle', 'cpu-settle-f64'],
   ] as const) {
@@ -101,9 +106,9 @@ describe('starting solver', () => {
     const { page, errors, warnings } = await open('/index.html?solver=bogus');
     try {
       const s = await appStats(page);
-      expect(s.solverChoice).toBe('cpu-worker');
-      expect(s.solver).toBe('cpu-explicit-f64-worker');
-      expect(warnings.some((w) => w.includes('?solver=bogus') && w.includes('cpu-worker'))).toBe(true);
+      expect(s.solverChoice).toBe('cpu-settle-worker');
+      expect(s.solver).toBe('cpu-settle-f64-worker');
+      expect(warnings.some((w) => w.includes('?solver=bogus') && w.includes('cpu-settle-worker'))).toBe(true);
       expect(errors).toEqual([]);
     } finally {
       await page.close();

@@ -331,7 +331,7 @@ describe('embedding policy', () => {
         w.violations = [];
         document.addEventListener('securitypolicyviolation', (e) => w.violations.push(`${e.effectiveDirective} ${e.blockedURI}`));
       });
-      // The default start: the CPU worker under SwiftShader (a module worker), then the GPU solver.
+      // The default start: the settle CPU worker under SwiftShader (a module worker), then the GPU solver.
       await page.goto(`${h.baseUrl}/index.html`, { waitUntil: 'load' });
       const r = await page.evaluate(async () => {
         const o = window.origami!;
@@ -350,7 +350,7 @@ describe('embedding policy', () => {
         await refused;
         return { worker, clean, injected: w.injected === true, violations: w.violations, lastError: (await o.stats()).lastError };
       });
-      expect(r.worker).toBe('cpu-worker');
+      expect(r.worker).toBe('cpu-settle-worker');
       expect(r.clean).toEqual([]);
       expect(r.lastError).toBeNull();
       expect(r.injected).toBe(false);

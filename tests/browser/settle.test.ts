@@ -15,6 +15,7 @@ import { useAppPage } from './appPage';
 import { untilStats } from './appStats';
 import type { TestPage } from './harness';
 import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
+import { SETTLE_MOVE_CAP } from '../../app/model/settlePolicy';
 
 const MIURA_SVG = readFileSync(resolve(ORIGAMI_SIMULATOR_DIR, 'Tessellations/miura-ori.svg'), 'utf8');
 
@@ -84,6 +85,51 @@ describe('settle: explicit while the fold moves, the polish once it is still', (
       expect(pulled.pins).toBe(1);
       expect(pulled.settle).toBe('explicit');
       await t.page.evaluate(() => window.origami!.pause());
+    });
+  }
+});
+
+describe('settle: the hand-over does not snap', () => {
+  // The crane snapped before the cap: its first full polish frames moved 6.4e-2 of the diagonal (docs/BENCHMARKS.md).
+  // One o.step(200) is one solver frame on the GPU and on the main thread (the worker splits a step into chunks, so it
+  // is checked in node: tests/unit/model/settlePolicy.test.ts).
+  for (const solver of ['gpu-settle', 'cpu-settle'] as const) {
+    test(`${solver}: crane 0 → 50 %, no polish frame moves a node more than SETTLE_MOVE_CAP of the diagonal`, { timeout: 180_000 }, async () => {
+      const r = await t.page.evaluate(async ({ solver }) => {
+        const o = window.origami!;
+        await o.setSolver(solver);
+        await o.loadExample('crane');
+        await o.pause();
+        await o.setFoldPercent(0);
+        await o.reset();
+        let prev = await o.positions();
+        const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+        for (const q of prev) for (let d = 0; d < 3; d++) { lo[d] = Math.min(lo[d], q[d]); hi[d] = Math.max(hi[d], q[d]); }
+        const diag = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+        const moves: number[] = [], methods: (string | null)[] = [];
+        for (let f = 0; f < 400; f++) {
+          if (f < 30) await o.setFoldPercent((50 * (f + 1)) / 30);
+          await o.step(200);
+          const p = await o.positions();
+          let m = 0;
+          for (let i = 0; i < p.length; i++) m = Math.max(m, Math.hypot(p[i][0] - prev[i][0], p[i][1] - prev[i][1], p[i][2] - prev[i][2]));
+          moves.push(m / diag);
+          methods.push((await o.stats()).settle);
+          prev = p;
+          if (methods.length > 60 && methods[f] === 'polish' && moves.slice(-5).every((x) => x < 1e-7)) break;
+        }
+        return { moves, methods, lastError: (await o.stats()).lastError };
+      }, { solver });
+      const first = r.methods.indexOf('polish');
+      expect(first, JSON.stringify(r.methods)).toBeGreaterThanOrEqual(30);
+      expect(r.methods.slice(first).every((m) => m === 'polish')).toBe(true);
+      const explicit = Math.max(...r.moves.slice(0, first));
+      expect(explicit).toBeGreaterThan(1e-3); // the fold animated before the polish
+      // The cap is a per-step speed limit of cap/steps; the realized frame move differs from the sum of the steps by
+      // the compensated remainders (≤ an ulp of a coordinate, ~1e-7 of the diagonal in float32): 1e-3 relative slack.
+      expect(Math.max(...r.moves.slice(first))).toBeLessThanOrEqual(SETTLE_MOVE_CAP * (1 + 1e-3));
+      expect(r.moves[r.moves.length - 1]).toBeLessThan(1e-5); // and it came to rest
+      expect(r.lastError).toBeNull();
     });
   }
 });

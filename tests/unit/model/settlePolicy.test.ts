@@ -2,8 +2,11 @@
 // (app/model/settleSolver.ts): explicit while the fold or the pins move, FIRE after the quiet frames, explicit again
 // on the next input; its rest shape against the Newton reference (staticSolver.ts), and the hand-over without a jump.
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_QUIET_FRAMES, RAMP_IN_DOUBLINGS, SettlePolicy } from '../../../app/model/settlePolicy.ts';
-import { SettleSolver } from '../../../app/model/settleSolver.ts';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { DEFAULT_QUIET_FRAMES, RAMP_IN_DOUBLINGS, SETTLE_MOVE_CAP, SettlePolicy } from '../../../app/model/settlePolicy.ts';
+import { FINISH_MAX_MOVE, SettleSolver } from '../../../app/model/settleSolver.ts';
+import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';
 import { alignedError, maxNodeMove, residual, sheetDiagonal } from '../../../app/model/metrics.ts';
@@ -138,5 +141,57 @@ describe('SettleSolver', () => {
     expect(s.method).toBe('polish');
     s.setPins([{ ...pin, z: 0.4 }]);
     expect(s.method).toBe('explicit');
+  });
+});
+
+describe('SettleSolver on the crane: the move cap and the Newton finish', () => {
+  // The crane is where the polish snapped: uncapped, its first full frames moved 6.4e-2 of the diagonal
+  // (docs/BENCHMARKS.md §Settle), 8× the explicit frames before.
+  const crane = compileModel(importPattern(readFileSync(resolve('patterns/library/crane.fold'), 'utf8'), { filename: 'crane.fold' }).fold);
+  const diag = sheetDiagonal(crane.restPositions);
+
+  /** The bench's input (slider 0 → 50 % over 30 frames of 50 steps), then still frames; per-frame moves / diagonal. */
+  function run(s: SettleSolver, frames: number) {
+    s.load(crane);
+    s.setParams(params);
+    let prev = Float64Array.from(s.positions);
+    const moves: number[] = [];
+    const methods: string[] = [];
+    for (let frame = 0; frame < frames; frame++) {
+      if (frame < 30) s.setFoldPercent((50 * (frame + 1)) / 30);
+      s.step(50);
+      methods.push(s.method);
+      moves.push(maxNodeMove(prev, s.positions) / diag);
+      prev.set(s.positions);
+    }
+    const first = methods.indexOf('polish');
+    return { first, polish: moves.slice(first), explicit: moves.slice(first - 3, first) };
+  }
+
+  it('no polish frame moves a node more than SETTLE_MOVE_CAP of the diagonal, finish included', () => {
+    const capped = run(new SettleSolver({ finish: true }), 200);
+    const free = run(new SettleSolver({ moveCap: Infinity }), 200);
+    expect(capped.first).toBe(30 + DEFAULT_QUIET_FRAMES);
+    // The premise: without the cap a polish frame moves more than the bound (else this test could not fail).
+    expect(Math.max(...free.polish)).toBeGreaterThan(2 * SETTLE_MOVE_CAP);
+    // The cap is a per-step speed limit of cap/steps: n steps move at most the cap, up to float64 rounding.
+    expect(Math.max(...capped.polish)).toBeLessThanOrEqual(SETTLE_MOVE_CAP * (1 + 1e-9));
+  });
+
+  it('the finish is taken, stays on FIRE\'s branch and lands within 1e-3 of the Newton reference', () => {
+    const s = new SettleSolver({ finish: true });
+    run(s, 200);
+    const f = s.lastFinish;
+    expect(f).not.toBeNull();
+    expect(f!.accepted).toBe(true);
+    expect(f!.move).toBeLessThanOrEqual(FINISH_MAX_MOVE);
+    expect(f!.energyAfter).toBeLessThanOrEqual(f!.energyBefore);
+    // The reference: Newton from flat (the crane at 50 % has one equilibrium the dynamics and Newton both reach).
+    const ref = solveStatic(crane, params, 50);
+    expect(ref.converged).toBe(true);
+    expect(alignedError(crane.restPositions, ref.positions).max / diag).toBeGreaterThan(0.05); // far from flat
+    // Newton to a relative residual of 1e-9 from the finish's start: its end is the reference to round-off, far
+    // inside 1e-3; FIRE alone rests at ~1e-5 (bench/settle.ts), so the bound tells a finish from none only loosely.
+    expect(alignedError(s.positions, ref.positions).max / diag).toBeLessThan(1e-6);
   });
 });

@@ -9,7 +9,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadavg } from 'node:os';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
-import { FireSolverWithForces, SettleSolver } from '../app/model/settleSolver.ts';
+import { FINISH_MIN_NODES, FireSolverWithForces, SettleSolver } from '../app/model/settleSolver.ts';
 import { DEFAULT_QUIET_FRAMES, SETTLE_MOVE_CAP } from '../app/model/settlePolicy.ts';
 import { alignedError, maxNodeMove, sheetDiagonal } from '../app/model/metrics.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Solver, type SolverParams } from '../app/model/types.ts';
@@ -31,7 +31,8 @@ const base = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: PERCENT, maxSte
 const CASES: (CpuCase & { short: string })[] = [
   { ...base, short: 'miura10', name: 'Miura-ori 10×10', description: '', cells: 10 },
   { ...base, short: 'crane', name: 'crane', description: '', file: 'patterns/library/crane.fold' },
-  { ...base, short: 'crane100', name: 'crane at 100 %', description: '', file: 'patterns/library/crane.fold', percent: 100 },
+  // Newton from flat does not reach the folded crane: from FIRE's state, as the box pleat.
+  { ...base, short: 'crane100', name: 'crane at 100 %', description: '', file: 'patterns/library/crane.fold', percent: 100, referenceFromFireSteps: 12_000 },
   { ...base, short: 'huffmanWaterbomb', name: 'huffmanWaterbomb', description: '', file: 'patterns/library/origamisimulator/Tessellations/huffmanWaterbomb.svg' },
   // Multistable at 50 %: Newton from FIRE's state, as bench/run.ts's boxpleat-default does.
   { ...base, short: 'boxpleat', name: 'BoxPleatPyramid', description: '', file: BOX_PLEAT, referenceFromFireSteps: 12_000 },
@@ -39,7 +40,7 @@ const CASES: (CpuCase & { short: string })[] = [
 ];
 
 const SOLVERS: { id: string; label: string; damping: number; make: () => Steppable }[] = [
-  { id: 'settle', label: `settle (default: ramp-in, cap ${SETTLE_MOVE_CAP}, Newton finish)`, damping: 0.1, make: () => new SettleSolver({ finish: true }) },
+  { id: 'settle', label: `settle (default: ramp-in, cap ${SETTLE_MOVE_CAP}, Newton finish from ${FINISH_MIN_NODES} nodes)`, damping: 0.1, make: () => new SettleSolver({ finish: true }) },
   { id: 'settle-ramp', label: 'settle, ramp-in only', damping: 0.1, make: () => new SettleSolver({ moveCap: Infinity }) },
   { id: 'settle-cap', label: `settle, cap ${SETTLE_MOVE_CAP} only`, damping: 0.1, make: () => new SettleSolver({ rampDoublings: 0 }) },
   { id: 'paper-zeta0.45', label: "original's explicit, ζ 0.45", damping: 0.45, make: () => new CpuSolver() },

@@ -1,7 +1,8 @@
 // The solver the app starts on, as a pure decision (App.tsx applies it once, before the first solver is built).
 // On a software rasterizer (SwiftShader, llvmpipe: no GPU driver, a VM, a headless browser) the GPU solver is a CPU
 // emulating a GPU, and the float64 CPU solver beats it at every size measured (app/worker/README.md); in a worker it
-// also leaves the page responsive. On a real GPU the GPU solver stays the default (the store's own, HARDWARE_DEFAULT).
+// also leaves the page responsive. On a real GPU the GPU solver is the default (the store's own, HARDWARE_DEFAULT).
+// Both start choices are the settle method (docs/decisions/settle-policy.md).
 import { HARDWARE_DEFAULT, SOFTWARE_DEFAULT, type SolverId } from './solvers';
 import { isSoftwareRenderer } from './softwareRenderer';
 

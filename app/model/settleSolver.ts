@@ -62,7 +62,15 @@ export interface SettleOptions {
   moveCap?: number;
   /** Newton finish after FIRE (the worker's settle solver; it blocks the thread for its solve). */
   finish?: boolean;
+  /** The finish only from this many nodes (default FINISH_MIN_NODES). */
+  finishMinNodes?: number;
 }
+
+/**
+ * Below this many nodes FIRE alone reaches rest in well under a second and the finish's fixed cost loses: Miura
+ * 10×10 (441 nodes) 488 vs 186 CPU ms, crane 70 vs 21 (docs/BENCHMARKS.md §Settle, bench/settle.ts).
+ */
+export const FINISH_MIN_NODES = 1000;
 
 /** FIRE's relative residual (metrics.ts `residual`) below which the Newton finish is tried. */
 export const FINISH_RESIDUAL = 1e-4;
@@ -98,6 +106,7 @@ export class SettleSolver implements Solver {
   private model: OrigamiModel | null = null;
   private readonly moveCap: number;
   private readonly finish: boolean;
+  private readonly finishMinNodes: number;
   private plastic = false;
   private contactOn = false;
   /** The finish is tried once per polish: set at the switch to it, cleared when tried. */
@@ -120,6 +129,7 @@ export class SettleSolver implements Solver {
     this.policy = new SettlePolicy(o.quietFrames, o.rampDoublings ?? RAMP_IN_DOUBLINGS);
     this.moveCap = o.moveCap ?? SETTLE_MOVE_CAP;
     this.finish = o.finish ?? false;
+    this.finishMinNodes = o.finishMinNodes ?? FINISH_MIN_NODES;
     if (!(this.moveCap > 0)) throw new Error(`SettleSolver: moveCap must be > 0, got ${String(this.moveCap)}`);
   }
 
@@ -192,7 +202,7 @@ export class SettleSolver implements Solver {
     if (this.policy.frame()) {
       this.fire.setState(this.explicit.positions, this.explicit.creaseAngles);
       copyPlastic(this.explicit, this.fire);
-      this.finishPending = this.finish && !this.plastic && !this.contactOn;
+      this.finishPending = this.finish && !this.plastic && !this.contactOn && (this.model?.nodeCount ?? 0) >= this.finishMinNodes;
       this.forceScale = NaN;
     }
     const steps = this.policy.stepsThisFrame(n);

@@ -169,7 +169,7 @@ describe('SettleSolver on the crane: the move cap and the Newton finish', () => 
   }
 
   it('no polish frame moves a node more than SETTLE_MOVE_CAP of the diagonal, finish included', () => {
-    const capped = run(new SettleSolver({ finish: true }), 200);
+    const capped = run(new SettleSolver({ finish: true, finishMinNodes: 0 }), 200);
     const free = run(new SettleSolver({ moveCap: Infinity }), 200);
     expect(capped.first).toBe(30 + DEFAULT_QUIET_FRAMES);
     // The premise: without the cap a polish frame moves more than the bound (else this test could not fail).
@@ -179,7 +179,7 @@ describe('SettleSolver on the crane: the move cap and the Newton finish', () => 
   });
 
   it('the finish is taken, stays on FIRE\'s branch and lands within 1e-3 of the Newton reference', () => {
-    const s = new SettleSolver({ finish: true });
+    const s = new SettleSolver({ finish: true, finishMinNodes: 0 }); // the crane is below the app's finish size
     run(s, 200);
     const f = s.lastFinish;
     expect(f).not.toBeNull();

@@ -31,8 +31,7 @@ const base = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: PERCENT, maxSte
 const CASES: (CpuCase & { short: string })[] = [
   { ...base, short: 'miura10', name: 'Miura-ori 10×10', description: '', cells: 10 },
   { ...base, short: 'crane', name: 'crane', description: '', file: 'patterns/library/crane.fold' },
-  // Newton from flat does not reach the folded crane: from FIRE's state, as the box pleat.
-  { ...base, short: 'crane100', name: 'crane at 100 %', description: '', file: 'patterns/library/crane.fold', percent: 100, referenceFromFireSteps: 12_000 },
+  // Not the crane at 100 %: its Newton reference stalls at a relative residual of 1e-4, from flat and from FIRE's state.
   { ...base, short: 'huffmanWaterbomb', name: 'huffmanWaterbomb', description: '', file: 'patterns/library/origamisimulator/Tessellations/huffmanWaterbomb.svg' },
   // Multistable at 50 %: Newton from FIRE's state, as bench/run.ts's boxpleat-default does.
   { ...base, short: 'boxpleat', name: 'BoxPleatPyramid', description: '', file: BOX_PLEAT, referenceFromFireSteps: 12_000 },
@@ -127,7 +126,14 @@ function main(argv: string[]): void {
   let kept: SettleCase[] = [];
   if (only && existsSync(out)) {
     const old = JSON.parse(readFileSync(out, 'utf8')) as SettleResult;
-    if (old.kind === 'origami-xr-settle' && old.stepsPerFrame === STEPS_PER_FRAME) kept = old.cases.filter((c) => !cases.some((n) => n.name === c.name));
+    if (old.kind === 'origami-xr-settle' && old.stepsPerFrame === STEPS_PER_FRAME) {
+      kept = old.cases.filter((c) => !cases.some((n) => n.name === c.name));
+      // With --rows, a case's other rows stay from the earlier run (each with its own load average).
+      for (const c of rowsArg ? cases : []) {
+        const prior = old.cases.find((o) => o.name === c.name);
+        if (prior) c.rows = SOLVERS.map((x) => c.rows.find((r) => r.solver === x.id) ?? prior.rows.find((r) => r.solver === x.id)).filter((r) => r !== undefined);
+      }
+    }
   }
   const order = (c: SettleCase) => CASES.findIndex((x) => x.name === c.name);
   const result: SettleResult = {

@@ -3,7 +3,7 @@
 // app's frame loop and the worker's chunks both call it once a frame period). Both solvers get every setting; the
 // hand-over copies positions, unwrapped crease angles and plastic rest angles θ_p into the other one, velocity zero.
 // In the polish no node moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (no visible snap), and, with
-// `finish`, a Newton (Newton–Krylov from 1,000 nodes) solve from FIRE's state replaces it once FIRE's residual is low,
+// `finish`, a Newton (Newton–Krylov from 4,000 nodes) solve from FIRE's state replaces it once FIRE's residual is low,
 // if it stays on FIRE's branch, reached over as many frames as the move cap asks (docs/decisions/settle-policy.md).
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import type { ContactOptions, ContactStats } from './contact.ts';
@@ -81,7 +81,7 @@ export const FINISH_RESIDUAL = 1e-4;
  */
 export const FINISH_MAX_MOVE = 0.1;
 /** From this many nodes the finish's linear solve is CG (Newton–Krylov), below it envelope Cholesky. */
-export const FINISH_CG_NODES = 1000;
+export const FINISH_CG_NODES = 4000;
 
 /** What the last Newton finish did (for tests and the bench). */
 export interface FinishReport {
@@ -241,8 +241,7 @@ export class SettleSolver implements Solver {
       initialAngles: Float64Array.from(this.fire.creaseAngles),
       pins: this.pins,
       linear: m.nodeCount >= FINISH_CG_NODES ? 'cg' : 'cholesky',
-      maxIter: 200,
-      maxStep: 0.25 * this.moveCap * this.diag,
+      maxIter: 60,
     });
     const move = maxNodeMove(start, r.positions) / this.diag;
     const accepted = r.positions.every(Number.isFinite) && move <= FINISH_MAX_MOVE && r.energy <= energyBefore && r.residual < rel.relative;

@@ -50,7 +50,8 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
   const L: string[] = ['## Settle: time to rest of the default path', ''];
   L.push(
     `\`npx tsx bench/settle.ts [--case a,b] [--budget-ms N]\` (bench/settle.ts, CPU float64 in node, one process, cases ` +
-      'run one after another; a run of some cases replaces those in bench/results/settle.json). The app\'s input as a ' +
+      'run one after another; a run of some cases replaces those in bench/results/settle.json, one with --rows only those ' +
+      'rows: the others keep their earlier run and load average, as the box pleat\'s non-default rows here). The app\'s input as a ' +
       `user gives it: the fold slider ramps from 0 to the case's percent over ${r.rampFrames} frames of ${r.stepsPerFrame} ` +
       'steps, then stops. Time to rest counts from that stop to the app\'s rest rule (app/engine/sleep.ts: max ½m|v|² and ' +
       'max |F| under the model\'s thresholds at two frame checks in a row), in CPU ms of the stepping (the Newton finish ' +

@@ -9,7 +9,8 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadavg } from 'node:os';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
-import { FINISH_MIN_NODES, FireSolverWithForces, SettleSolver } from '../app/model/settleSolver.ts';
+import { FireSolver } from '../app/model/fireSolver.ts';
+import { FINISH_MIN_NODES, SettleSolver } from '../app/model/settleSolver.ts';
 import { DEFAULT_QUIET_FRAMES, SETTLE_MOVE_CAP } from '../app/model/settlePolicy.ts';
 import { alignedError, maxNodeMove, sheetDiagonal } from '../app/model/metrics.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Solver, type SolverParams } from '../app/model/types.ts';
@@ -27,7 +28,7 @@ const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
 type Steppable = Solver & { readonly positions: Float64Array; readonly velocities: Float64Array; readonly forces: Float64Array };
 
-const base = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: PERCENT, maxSteps: 0, maxCpuMs: 0, solvers: [] };
+const base = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: PERCENT, maxSteps: 0, gpuSteps: { paper: 0, fire: 0, heavyBall: 0 }, solvers: [] };
 const CASES: (CpuCase & { short: string })[] = [
   { ...base, short: 'miura10', name: 'Miura-ori 10×10', description: '', cells: 10 },
   { ...base, short: 'crane', name: 'crane', description: '', file: 'patterns/library/crane.fold' },
@@ -44,7 +45,7 @@ const SOLVERS: { id: string; label: string; damping: number; make: () => Steppab
   { id: 'settle-cap', label: `settle, cap ${SETTLE_MOVE_CAP} only`, damping: 0.1, make: () => new SettleSolver({ rampDoublings: 0 }) },
   { id: 'paper-zeta0.45', label: "original's explicit, ζ 0.45", damping: 0.45, make: () => new CpuSolver() },
   { id: 'paper-zeta0.1', label: 'explicit, ζ 0.1', damping: 0.1, make: () => new CpuSolver() },
-  { id: 'fire', label: 'FIRE alone', damping: 0.1, make: () => new FireSolverWithForces() },
+  { id: 'fire', label: 'FIRE alone', damping: 0.1, make: () => new FireSolver() },
 ];
 
 function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, percent: number, spec: (typeof SOLVERS)[number], budgetMs: number): SettleRow {

@@ -15,45 +15,6 @@ import { RAMP_IN_DOUBLINGS, SETTLE_MOVE_CAP, SettlePolicy, type SettleMethod } f
 import { maxNodeMove, sheetDiagonal } from './metrics.ts';
 import { solveStatic } from './staticSolver.ts';
 
-/** FireSolver with its force array readable (the rest sample's residual, as CpuSolver's `forces`). */
-export class FireSolverWithForces extends FireSolver {
-  /** Largest node move per step (internal units; Infinity: none): a speed limit, as the GPU's uMaxMove. */
-  maxMove = Infinity;
-  private x0 = new Float64Array(0);
-
-  get forces(): Float64Array {
-    return this.f;
-  }
-
-  protected override stepOnce(m: OrigamiModel): void {
-    if (!(this.maxMove < Infinity)) {
-      super.stepOnce(m);
-      return;
-    }
-    if (this.x0.length !== this.x.length) this.x0 = new Float64Array(this.x.length);
-    this.x0.set(this.x);
-    super.stepOnce(m);
-    // Shorten each node's step to maxMove, its velocity with it (x ← x + dt v: the same factor on both).
-    const { x, v, x0 } = this, cap = this.maxMove;
-    for (let o = 0; o < x.length; o += 3) {
-      const dx = x[o] - x0[o], dy = x[o + 1] - x0[o + 1], dz = x[o + 2] - x0[o + 2];
-      const d2 = dx * dx + dy * dy + dz * dz;
-      if (!(d2 > cap * cap)) continue;
-      const s = cap / Math.sqrt(d2);
-      x[o] = x0[o] + s * dx; x[o + 1] = x0[o + 1] + s * dy; x[o + 2] = x0[o + 2] + s * dz;
-      v[o] *= s; v[o + 1] *= s; v[o + 2] *= s;
-    }
-  }
-
-  /** Elastic energy (pulls included) at the current positions. */
-  energyNow(): number {
-    const m = this.model;
-    if (!m) return NaN;
-    this.computeForces(m);
-    return this.lastEnergy;
-  }
-}
-
 export interface SettleOptions {
   quietFrames?: number;
   /** Polish frames ramped in (settlePolicy.ts RAMP_IN_DOUBLINGS; 0: none). */
@@ -96,10 +57,9 @@ export interface FinishReport {
 }
 
 export class SettleSolver implements Solver {
-  readonly name = 'cpu-settle-f64';
   readonly policy: SettlePolicy;
   readonly explicit = new CpuSolver();
-  readonly fire = new FireSolverWithForces();
+  readonly fire = new FireSolver();
   private pins: Pin[] = [];
   private fold = 0;
   private diag = 1;
@@ -122,6 +82,7 @@ export class SettleSolver implements Solver {
   private blendAngles: Float64Array = new Float64Array(0);
   private blendX = new Float64Array(0);
   private blendFrames = 0;
+  private x0 = new Float64Array(0);
   private blendAt = 0;
 
   constructor(quietFrames?: number | SettleOptions, options: SettleOptions = {}) {
@@ -136,7 +97,7 @@ export class SettleSolver implements Solver {
   get method(): SettleMethod {
     return this.policy.method;
   }
-  private get active(): CpuSolver | FireSolverWithForces {
+  private get active(): CpuSolver | FireSolver {
     return this.policy.method === 'polish' ? this.fire : this.explicit;
   }
   get positions(): Float64Array {
@@ -215,9 +176,32 @@ export class SettleSolver implements Solver {
       return;
     }
     // The speed limit: at most moveCap of the diagonal this frame, whatever the steps a frame.
-    this.fire.maxMove = Number.isFinite(this.moveCap) ? (this.moveCap * this.diag) / steps : Infinity;
-    this.fire.step(steps);
+    this.fireSteps(steps, (this.moveCap * this.diag) / steps);
     if (this.finishPending) this.tryFinish();
+  }
+
+  /** FIRE steps, each node's step shortened to `maxMove` with its velocity (x ← x + dt v: the same factor on both). */
+  private fireSteps(n: number, maxMove: number): void {
+    if (!Number.isFinite(maxMove)) {
+      this.fire.step(n);
+      return;
+    }
+    const x = this.fire.positions;
+    if (this.x0.length !== x.length) this.x0 = new Float64Array(x.length);
+    const x0 = this.x0;
+    for (let k = 0; k < n; k++) {
+      x0.set(this.fire.positions);
+      this.fire.step(1);
+      const p = this.fire.positions, v = this.fire.velocities;
+      for (let o = 0; o < p.length; o += 3) {
+        const dx = p[o] - x0[o], dy = p[o + 1] - x0[o + 1], dz = p[o + 2] - x0[o + 2];
+        const d2 = dx * dx + dy * dy + dz * dz;
+        if (!(d2 > maxMove * maxMove)) continue;
+        const s = maxMove / Math.sqrt(d2);
+        p[o] = x0[o] + s * dx; p[o + 1] = x0[o + 1] + s * dy; p[o + 2] = x0[o + 2] + s * dz;
+        v[o] *= s; v[o + 1] *= s; v[o + 2] *= s;
+      }
+    }
   }
 
   /**
@@ -235,7 +219,7 @@ export class SettleSolver implements Solver {
     this.finishPending = false;
     const t0 = performance.now();
     const start = Float64Array.from(this.fire.positions);
-    const energyBefore = this.fire.energyNow();
+    const energyBefore = this.fire.potentialEnergy; // at the start of FIRE's last step
     const r = solveStatic(m, this.explicit.currentParams, this.fold, {
       initial: start,
       initialAngles: Float64Array.from(this.fire.creaseAngles),
@@ -268,7 +252,7 @@ export class SettleSolver implements Solver {
       for (let d = 0; d < x.length; d++) x[d] = a[d] + t * (b[d] - a[d]);
       this.fire.setState(x);
     }
-    this.fire.energyNow(); // forces at the shown state: off equilibrium mid-path, so the rest rule waits for the end
+    // The forces stay FIRE's at a residual ≥ FINISH_RESIDUAL's, above the rest threshold: rest waits for FIRE's next step.
   }
 
   async readPositions(): Promise<Float64Array> {
@@ -304,7 +288,7 @@ export class SettleSolver implements Solver {
 }
 
 /** θ_p goes with the hand-over: each solver's return map moved only its own copy while it ran. */
-function copyPlastic(from: CpuSolver | FireSolverWithForces, to: CpuSolver | FireSolverWithForces): void {
+function copyPlastic(from: CpuSolver | FireSolver, to: CpuSolver | FireSolver): void {
   const src = from.plasticAngles;
   if (src) to.plasticAngles?.set(src);
 }

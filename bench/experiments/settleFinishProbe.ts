@@ -2,7 +2,7 @@
 // levels: its time, iterations, move from FIRE's state and distance from the reference (docs/decisions/settle-policy.md).
 // `npx tsx bench/experiments/settleFinishProbe.ts [boxpleat|crane|boxpleatTess]`
 import { loadavg } from 'node:os';
-import { FireSolverWithForces } from '../../app/model/settleSolver.ts';
+import { FireSolver } from '../../app/model/fireSolver.ts';
 import { CpuSolver } from '../../app/model/cpuSolver.ts';
 import { solveStatic } from '../../app/model/staticSolver.ts';
 import { alignedError, maxNodeMove, sheetDiagonal } from '../../app/model/metrics.ts';
@@ -16,7 +16,7 @@ const FILES: Record<string, string> = {
   crane: 'patterns/library/crane.fold',
   boxpleatTess: 'tests/fixtures/reference/origamisimulator/Pleating/BoxPleatTessellation.fold',
 };
-const c: CpuCase = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 0, maxCpuMs: 0, solvers: [], name: which, description: '', file: FILES[which], referenceFromFireSteps: 12_000 };
+const c: CpuCase = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 0, gpuSteps: { paper: 0, fire: 0, heavyBall: 0 }, solvers: [], name: which, description: '', file: FILES[which], referenceFromFireSteps: 12_000 };
 const ref = newtonReference(c);
 const model = ref.model;
 const diag = sheetDiagonal(model.restPositions);
@@ -25,7 +25,7 @@ console.log(`${which}: ${model.nodeCount} nodes, reference ${ref.iterations} it 
 const e = new CpuSolver();
 e.load(model); e.setParams({ ...c.params, damping: 0.1 });
 for (let f = 0; f < 37; f++) { e.setFoldPercent(Math.min(50, (50 * (f + 1)) / 30)); e.step(50); }
-const fire = new FireSolverWithForces();
+const fire = new FireSolver();
 fire.load(model); fire.setParams(c.params); fire.setFoldPercent(50);
 fire.setState(e.positions, e.creaseAngles);
 let steps = 0;

@@ -44,7 +44,7 @@ describe('starting solver', () => {
       expect(renderer).toMatch(/swiftshader/i); // the premise
       const s0 = await appStats(page);
       expect(s0.solverChoice).toBe('cpu-settle-worker');
-      expect(s0.solver).toBe('cpu-settle-f64-worker');
+      expect(s0.solver).toBe('cpu-settle-worker');
       expect(s0.health).toBeUndefined(); // no GPU solver runs
       // The panel shows the choice, and it started as setSolver does it: with the worker's steps-per-frame default.
       const menu = page.locator('#leva__root select[id="solver.solver"]');
@@ -80,11 +80,11 @@ describe('starting solver', () => {
   });
 
   for (const [id, name] of [
-    ['gpu', 'gpu-webgl2-f32'],
-    ['cpu', 'cpu-explicit-f64'],
-    ['cpu-worker', 'cpu-explicit-f64-worker'],
-    ['gpu-settle', 'gpu-settle-f32'],
-    ['cpu-settle', 'cpu-settle-f64'],
+    ['gpu', 'gpu'],
+    ['cpu', 'cpu'],
+    ['cpu-worker', 'cpu-worker'],
+    ['gpu-settle', 'gpu-settle'],
+    ['cpu-settle', 'cpu-settle'],
   ] as const) {
     test(`?solver=${id} starts on ${id}, without the hint`, async () => {
       const { page, errors } = await open(`/index.html?solver=${id}`);
@@ -107,7 +107,7 @@ describe('starting solver', () => {
     try {
       const s = await appStats(page);
       expect(s.solverChoice).toBe('cpu-settle-worker');
-      expect(s.solver).toBe('cpu-settle-f64-worker');
+      expect(s.solver).toBe('cpu-settle-worker');
       expect(warnings.some((w) => w.includes('?solver=bogus') && w.includes('cpu-settle-worker'))).toBe(true);
       expect(errors).toEqual([]);
     } finally {

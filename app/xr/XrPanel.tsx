@@ -4,7 +4,7 @@
 // hover and press change its colour. Shown only in an immersive session. panelProbe reports its layout for stats.
 import { Container, Text } from '@react-three/uikit';
 import { useXR, useXRInputSourceState, XRSpace } from '@react-three/xr';
-import { useEffect, useRef, type ReactNode } from 'react';
+import { useEffect, useRef, useState, type ReactNode } from 'react';
 import { Euler, Vector3, type Object3D } from 'three';
 import { EXAMPLES } from '../scene/deps';
 import { useOrigami } from '../store';
@@ -41,11 +41,38 @@ const reg = (name: string) => (o: Object3D | null) => {
   } else delete names[name];
 };
 
+/**
+ * Hover and press feedback by pointer id: the colour a control shows. Set as a plain background colour rather than
+ * uikit's hover/active styles, which stayed on the pressed colour after a drag that re-rendered the control
+ * (the slider's knob moving) even once uikit's own pressed list was empty (docs/decisions/xr-poke.md).
+ */
+function useFeedback(idle: string) {
+  const [on, setOn] = useState<{ hover: readonly number[]; press: readonly number[] }>({ hover: [], press: [] });
+  const edit = (key: 'hover' | 'press', id: number, add: boolean) =>
+    setOn((s) => {
+      const has = s[key].includes(id);
+      if (has === add) return s;
+      return { ...s, [key]: add ? [...s[key], id] : s[key].filter((x) => x !== id) };
+    });
+  return {
+    color: on.press.length > 0 ? PRESS : on.hover.length > 0 ? HOVER : idle,
+    enter: (e: PointerLike) => edit('hover', e.pointerId, true),
+    leave: (e: PointerLike) => {
+      edit('hover', e.pointerId, false);
+      edit('press', e.pointerId, false);
+    },
+    down: (e: PointerLike) => edit('press', e.pointerId, true),
+    up: (e: PointerLike) => edit('press', e.pointerId, false),
+  };
+}
+
 /** A panel button acts on release over itself after a press on it, however long the press: pointer-events' click
  * needs the release within 300 ms, which a slow frame or a deliberate trigger pull overruns. */
 function Button({ action, label, active = false, width }: { action: PanelAction; label: string; active?: boolean; width?: number }) {
   const pressedBy = useRef<number | null>(null);
+  const fb = useFeedback(active ? ON : BUTTON);
   const forget = (e: PointerLike) => {
+    fb.leave(e);
     if (pressedBy.current === e.pointerId) pressedBy.current = null;
   };
   return (
@@ -57,16 +84,17 @@ function Button({ action, label, active = false, width }: { action: PanelAction;
       borderRadius={8}
       justifyContent="center"
       alignItems="center"
-      backgroundColor={active ? ON : BUTTON}
-      hover={{ backgroundColor: HOVER }}
-      active={{ backgroundColor: PRESS }}
+      backgroundColor={fb.color}
       cursor="pointer"
+      onPointerEnter={fb.enter}
       onPointerDown={(e) => {
         e.stopPropagation();
+        fb.down(e);
         pressedBy.current = e.pointerId;
       }}
       onPointerUp={(e) => {
         e.stopPropagation();
+        fb.up(e);
         if (pressedBy.current !== e.pointerId) return;
         pressedBy.current = null;
         runPanelAction(action);
@@ -112,7 +140,9 @@ function FoldSlider() {
     e.stopPropagation();
     setFoldFromSlider(trackFraction(track.current, e.point));
   };
+  const fb = useFeedback(BUTTON);
   const end = (e: PointerLike) => {
+    fb.up(e);
     if (dragging.current !== e.pointerId) return;
     dragging.current = null;
     endFoldSlider();
@@ -126,12 +156,13 @@ function FoldSlider() {
       width="100%"
       height={30}
       borderRadius={15}
-      backgroundColor={BUTTON}
-      hover={{ backgroundColor: HOVER }}
-      active={{ backgroundColor: PRESS }}
+      backgroundColor={fb.color}
       cursor="pointer"
+      onPointerEnter={fb.enter}
+      onPointerLeave={fb.leave}
       onPointerDown={(e) => {
         e.stopPropagation();
+        fb.down(e);
         dragging.current = e.pointerId;
         (e.object as Object3D & { setPointerCapture?(id: number): void }).setPointerCapture?.(e.pointerId);
         move(e);
@@ -158,7 +189,7 @@ function FoldSlider() {
 function PanelBody() {
   const fold = useOrigami((s) => s.foldPercent);
   const strain = useOrigami((s) => s.strain);
-  const mode = useOrigami((s) => s.foldMode);
+  const hand = useOrigami((s) => s.plasticity.mode === 'hand'); // what the solver does, set by the API or the Mode button
   const contact = useOrigami((s) => s.contact.enabled);
   const current = useOrigami((s) => s.current);
   const attach = usePanelSettings((s) => s.attach);
@@ -188,7 +219,7 @@ function PanelBody() {
       </Text>
       <FoldSlider />
       <Row>
-        <Button action="mode" label={mode === 'pattern' ? 'Mode: pattern' : 'Mode: hand'} />
+        <Button action="mode" label={hand ? 'Mode: hand' : 'Mode: pattern'} active={hand} />
       </Row>
       <Row>
         <Button action="contact" label={contact ? 'Contact on' : 'Contact off'} active={contact} />
@@ -213,11 +244,19 @@ function useLeftWristSpace(): XRSpace | undefined {
   return hand?.inputSource.hand.get('wrist') ?? controller?.inputSource.gripSpace;
 }
 
+/** The background colour uikit resolved for a control (its hover and active styles applied). */
+function shownColor(o: Object3D): string {
+  return String((o as unknown as { properties?: { value?: { backgroundColor?: unknown } } }).properties?.value?.backgroundColor ?? '');
+}
+
 function describe(attach: PanelStats['attach']): PanelStats {
   const labels: string[] = [];
   const buttons: Record<string, [number, number, number]> = {};
+  const colors: Record<string, string> = {};
   for (const [name, o] of Object.entries(names)) {
     if (!o) continue;
+    if (name === 'slider') colors.slider = shownColor(o);
+    else if (name.startsWith('button-')) colors[name.slice(7)] = shownColor(o);
     if (name.startsWith('label-')) {
       const t = (o as unknown as { properties?: { value?: { text?: unknown } } }).properties?.value?.text;
       labels.push(Array.isArray(t) ? t.join('') : String(t ?? ''));
@@ -237,7 +276,7 @@ function describe(attach: PanelStats['attach']): PanelStats {
     const n = d.set(0, 0, 1).transformDirection(s.matrixWorld);
     slider = { left, right: [r.x, r.y, r.z], normal: [n.x, n.y, n.z] };
   }
-  return { attach, labels, buttons, slider };
+  return { attach, labels, buttons, colors, slider };
 }
 
 export function XrPanel() {

@@ -16,6 +16,10 @@ export const xrStore = createXRStore({
   frameRate: 'high',
   // Only what folding and placing need: fewer features, fewer ways for a session request to fail on some runtime.
   handTracking: true,
+  // No grab pointer on a tracked hand: it sits on the index tip like the touch (poke) pointer, and pointer-events'
+  // CombinedPointer gives a distance tie to the first registered, the grab pointer, so within its 7 cm a fingertip
+  // could never press the panel. Grabbing the paper is ours (xrRuntime.ts), not a pointer's. docs/decisions/xr-poke.md.
+  hand: { grabPointer: false },
   anchors: false,
   layers: false,
   meshDetection: false,

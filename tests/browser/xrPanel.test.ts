@@ -1,12 +1,12 @@
 // The in-headset panel (uikit) under IWER, and undo/redo. One XR page, tests in order: the panel's labels, the fold
-// slider by controller ray, undo/redo restoring exact states, the frame budget at 72 and 90 Hz;
+// slider by controller ray and by a tracked hand's fingertip poke (with hover and press colours), undo/redo restoring exact states, the frame budget at 72 and 90 Hz;
 // then a desktop page: undo/redo from the keyboard and the 'history' folder. Where the panel's slider and buttons
 // are comes from stats().xr.panel (read from the uikit components); the fold percent a point on the track gives
 // is the slider's spec: −100 at its left end, +100 at its right, linear.
 import { describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import type { Harness } from './harness';
-import { add, dist, useXrPage, xrHelpers, type V3 } from './xrHelpers';
+import { add, dist, scale, useXrPage, xrHelpers, type V3 } from './xrHelpers';
 
 let h: Harness;
 let page: Page;
@@ -30,7 +30,9 @@ describe('in the headset', () => {
   test('the panel shows in the session with readable labels: the pattern title, the fold percent, the controls', async () => {
     await page.waitForSelector('[data-testid=enter-vr]', { timeout: 30_000 });
     await page.evaluate(() => window.origami!.loadExample('miura-ori'));
-    await page.click('[data-testid=enter-vr]');
+    // A DOM click in the page (as xrCreaseGrab.test.ts): a Playwright click can stall waiting for its input ack once
+    // the session takes over the frames on a loaded machine.
+    await page.evaluate(() => (document.querySelector('[data-testid=enter-vr]') as HTMLButtonElement).click());
     await until((s) => s.xr.presenting, 'a presenting session', 30_000);
     await page.evaluate(() => window.origami!.setFoldPercent(40));
     const p = await until((s) => (s.xr.panel?.labels ?? []).includes('Fold 40 %'), 'the fold label');
@@ -43,11 +45,15 @@ describe('in the headset', () => {
   });
 
   test('the fold slider follows a controller ray: trigger at 3/4 of the track gives 50 %, dragged to 1/4 −50 %', async () => {
-    const { slider } = await panel();
+    const { slider, colors } = await panel();
     const { left, right, normal } = slider!;
+    const idle = colors.slider;
     await aimRight(lerp(left, right, 0.75), normal);
+    const hover = (await until((s) => s.xr.panel?.colors.slider !== idle, 'hover feedback on the ray')).xr.panel!.colors.slider;
     await button('right', 'trigger', 1);
     await until((s) => s.foldPercent === 50, 'fold 50 % from the ray');
+    const pressed = (await panel()).colors.slider;
+    expect(new Set([idle, hover, pressed]).size).toBe(3); // idle, hovered and pressed look different
     await aimRight(lerp(left, right, 0.25), normal);
     await until((s) => s.foldPercent === -50, 'fold −50 % after the drag');
     await button('right', 'trigger', 0);
@@ -57,6 +63,88 @@ describe('in the headset', () => {
     await frames(5);
     expect(await fold()).toBe(-50);
     await aimRight([0, 2.5, 0.5], [0, 0, 1]); // away from the panel
+    await until((s) => s.xr.panel?.colors.slider === idle, 'the slider idle again');
+    expect(errors).toEqual([]);
+  });
+
+  test('a tracked hand pokes the panel: the index tip hovers, presses the slider at 0.6 (20 %), slides to 0.9 (80 %), taps Strain', async () => {
+    const { slider, buttons, colors } = await panel();
+    const { left, right, normal } = slider!;
+    const idle = colors.slider;
+    await page.evaluate(() => {
+      const d = window.__xrDevice!;
+      d.primaryInputMode = 'hand';
+      d.hands.right!.poseId = 'point'; // index finger out, as one pokes
+    });
+    await until((s) => s.xr.hands.right.mode === 'hand', 'tracked hands');
+    await frames(3);
+    // Where the runtime puts the right index tip relative to the hand's position, read from an XRFrame's joint pose
+    // (the hand's orientation stays as it is, so the offset holds wherever the hand goes).
+    const tipOffset = await page.evaluate(async () => {
+      const d = window.__xrDevice!;
+      const session = d.activeSession!;
+      const ref = await session.requestReferenceSpace('local-floor' as never);
+      const hp = d.hands.right!.position;
+      const tip = await new Promise<number[]>((res, rej) =>
+        session.requestAnimationFrame((_t, frame) => {
+          const src = Array.from(session.inputSources).find((x) => x.hand && x.handedness === 'right');
+          const j = src?.hand?.get('index-finger-tip' as never);
+          const pose = j && frame.getJointPose ? frame.getJointPose(j, ref) : undefined;
+          if (!pose) return rej(new Error('no index-tip pose'));
+          const p = pose.transform.position;
+          res([p.x, p.y, p.z]);
+        }),
+      );
+      return [tip[0] - hp.x, tip[1] - hp.y, tip[2] - hp.z];
+    });
+    const tipAt = async (p: readonly number[]) => {
+      await page.evaluate(([x, y, z]) => window.__xrDevice!.hands.right!.position.set(x, y, z), [p[0] - tipOffset[0], p[1] - tipOffset[1], p[2] - tipOffset[2]]);
+      await frames(3);
+    };
+    // Points at `depth` metres in front of the panel's plane (negative: behind it, the finger pressed in).
+    const onTrack = (t: number, depth: number) => add(lerp(left, right, t), scale(normal, depth));
+    const onButton = (name: string, depth: number) => add(buttons[name], scale(normal, depth));
+    await tipAt(onTrack(0.6, 0.2)); // beyond the touch pointer's 10 cm hover sphere
+    await frames(3);
+    const before = await fold();
+    expect((await panel()).colors.slider).toBe(idle);
+    await tipAt(onTrack(0.6, 0.06)); // hovering 6 cm in front: lit, not pressed
+    const hover = (await until((s) => s.xr.panel?.colors.slider !== idle, 'hover feedback on the poke')).xr.panel!.colors.slider;
+    expect(await fold()).toBe(before);
+    await tipAt(onTrack(0.6, -0.002)); // touching (2 mm in)
+    await until((s) => s.foldPercent === 20, 'fold 20 % from the poke');
+    expect(before).not.toBe(20);
+    const pressed = (await panel()).colors.slider;
+    expect(new Set([idle, hover, pressed]).size).toBe(3);
+    await tipAt(onTrack(0.9, -0.002));
+    await until((s) => s.foldPercent === 80, 'fold 80 % after sliding the finger');
+    await tipAt(onTrack(0.9, 0.08)); // lifted (released past 3 cm + the 2 mm pressed in: the capture keeps that offset)
+    await tipAt(onTrack(0.9, 0.2));
+    await until((s) => s.history.last === 'fold' && s.xr.panel?.colors.slider === idle, 'the poke released and recorded');
+    await frames(5);
+    expect(await fold()).toBe(80);
+
+    // A button: each tap (in and out again) on Strain toggles it once: off → on → off.
+    const tapStrain = async () => {
+      await tipAt(onButton('strain', 0.06));
+      await tipAt(onButton('strain', -0.002));
+      await tipAt(onButton('strain', 0.06)); // out of the 3 cm press distance, still over the button: released on it
+      await tipAt(onButton('strain', 0.2));
+    };
+    const labels = async () => (await panel()).labels;
+    expect(await labels()).toContain('Strain off');
+    await tapStrain();
+    await until((s) => (s.xr.panel?.labels ?? []).includes('Strain on'), 'strain on by a tap');
+    await frames(5);
+    expect(await labels()).toContain('Strain on');
+    await tapStrain();
+    await until((s) => (s.xr.panel?.labels ?? []).includes('Strain off'), 'strain off by a second tap');
+    await page.evaluate(() => {
+      const d = window.__xrDevice!;
+      d.hands.right!.poseId = 'default';
+      d.primaryInputMode = 'controller';
+    });
+    await until((s) => s.xr.hands.right.mode === 'controller', 'controllers back');
     expect(errors).toEqual([]);
   });
 

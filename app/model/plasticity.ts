@@ -13,7 +13,11 @@ export interface PlasticityOptions {
   yieldDeg: number;
 }
 
-export const PLASTICITY_OFF: Readonly<PlasticityOptions> = Object.freeze({ mode: 'off', yieldDeg: 10 });
+/** The default yield: a hand fold springs back by at most this on release (half of it the assigned way), within
+ * the 2° a user should see kept; docs/decisions/plastic-creases.md §Default yield. */
+export const DEFAULT_YIELD_DEG = 2;
+
+export const PLASTICITY_OFF: Readonly<PlasticityOptions> = Object.freeze({ mode: 'off', yieldDeg: DEFAULT_YIELD_DEG });
 
 /**
  * Per-crease plastic state, carried in EvalState next to the unwrapped angle. `rest` is θ_p (starts at

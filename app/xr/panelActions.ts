@@ -57,9 +57,14 @@ export function runPanelAction(a: PanelAction): void {
       loadExampleById(id).catch(() => undefined); // failures are on the error banner already
       break;
     }
-    case 'mode':
-      s.setFoldMode(s.foldMode === 'pattern' ? 'hand' : 'pattern');
+    case 'mode': {
+      // Hand folding is plastic hand mode (creases free, keeping what the hands make past the yield); pattern is the
+      // elastic fold-percent drive. The yield is the store's (the default unless the API changed it).
+      const hand = s.plasticity.mode !== 'hand';
+      s.setPlasticity({ mode: hand ? 'hand' : 'off', yieldDeg: s.plasticity.yieldDeg });
+      s.setFoldMode(hand ? 'hand' : 'pattern');
       break;
+    }
     case 'contact':
       s.setContact({ enabled: !s.contact.enabled });
       break;

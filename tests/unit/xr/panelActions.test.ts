@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { nextExampleId, sliderFraction, sliderPercent } from '../../../app/xr/panelActions';
+import { DEFAULT_YIELD_DEG } from '../../../app/model/plasticity';
+import { useOrigami } from '../../../app/store';
+import { nextExampleId, runPanelAction, sliderFraction, sliderPercent } from '../../../app/xr/panelActions';
 
 describe('nextExampleId', () => {
   it('steps through the catalogue and wraps; an unknown or missing current starts at the first', () => {
@@ -33,5 +35,21 @@ describe('fold slider', () => {
   });
   it('refuses a non-finite fraction, naming it', () => {
     expect(() => sliderPercent(NaN)).toThrow(/fold slider: fraction must be a finite number, got NaN/);
+  });
+});
+
+describe('the Mode button', () => {
+  it('turns plastic hand folding on at the store\'s yield (the default), and back to the elastic pattern drive', () => {
+    expect(useOrigami.getState().plasticity).toEqual({ mode: 'off', yieldDeg: DEFAULT_YIELD_DEG });
+    runPanelAction('mode');
+    expect(useOrigami.getState().plasticity).toEqual({ mode: 'hand', yieldDeg: DEFAULT_YIELD_DEG });
+    expect(useOrigami.getState().foldMode).toBe('hand');
+    runPanelAction('mode');
+    expect(useOrigami.getState().plasticity).toEqual({ mode: 'off', yieldDeg: DEFAULT_YIELD_DEG });
+    expect(useOrigami.getState().foldMode).toBe('pattern');
+    // A yield the API set is kept.
+    useOrigami.getState().setPlasticity({ mode: 'pattern', yieldDeg: 7 });
+    runPanelAction('mode');
+    expect(useOrigami.getState().plasticity).toEqual({ mode: 'hand', yieldDeg: 7 });
   });
 });

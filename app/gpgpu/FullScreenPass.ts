@@ -12,6 +12,7 @@ import {
   type WebGLRenderTarget,
 } from 'three';
 import vertexShader from '../shaders/fullscreen.vert.glsl?raw';
+import { withChunks } from './shaderChunks.ts';
 
 // One triangle that covers the viewport: every texel of the target runs the fragment shader once.
 let sharedGeometry: BufferGeometry | null = null;
@@ -45,7 +46,7 @@ export class FullScreenPass {
     this.material = new RawShaderMaterial({
       glslVersion: GLSL3,
       vertexShader,
-      fragmentShader,
+      fragmentShader: withChunks(fragmentShader),
       uniforms,
       defines,
       // Targets have no depth buffer (makeFloatTarget; run() refuses others), so GL's depth test passes and depth
@@ -71,7 +72,7 @@ export class FullScreenPass {
    * which only exists during render() and after compile() (three r187 leaves compile()'s state current); so after
    * any render() (the app's scene) the first pass re-creates it with compile() on an empty scene, a few µs. Hence
    * passes must not run from inside a render() (an onBeforeRender): that compile() would replace the outer one's
-   * state. Measured in bench/experiments/passCost.ts: JS per pass 4× less, the same gl calls less the depth toggles.
+   * state. Why: docs/decisions/gpu-direct-pass.md.
    */
   run(renderer: WebGLRenderer, target: WebGLRenderTarget): void {
     if (target.depthBuffer) throw new Error('FullScreenPass: targets must have no depth buffer (makeFloatTarget)');

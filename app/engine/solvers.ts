@@ -55,10 +55,11 @@ function entry<B extends Backend, M extends Method>(
 
 /** Every solver the app can run, in menu order. Adding one is one entry here. */
 export const SOLVERS = [
-  entry('gpu', 'explicit', 'GPU explicit (paper)', { contact: 'explicit', start: 'hardware' }),
-  entry('gpu', 'fire', 'GPU FIRE (static, fast)', { contact: 'fire' }),
-  entry('gpu', 'heavyBall', 'GPU heavy ball (static)', { contact: 'fire' }),
-  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)', { contact: 'settle' }),
+  // Every GPU choice has self-contact (app/gpgpu/GpuContact.ts): none needs a `contact` counterpart.
+  entry('gpu', 'explicit', 'GPU explicit (paper)', { start: 'hardware' }),
+  entry('gpu', 'fire', 'GPU FIRE (static, fast)'),
+  entry('gpu', 'heavyBall', 'GPU heavy ball (static)'),
+  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)'),
   entry('cpu', 'explicit', 'CPU explicit (float64)'),
   entry('cpu', 'settle', 'CPU settle (float64)'),
   entry('worker', 'explicit', 'CPU explicit, worker (float64)', { start: 'software' }),

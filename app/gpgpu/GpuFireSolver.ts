@@ -34,6 +34,8 @@ import { makeFloatTarget, PingPong } from './PingPong.ts';
 import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
 import { twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
+import { contactStepUniforms, withContactLimit } from './GpuContact.ts';
+import type { ContactOptions } from '../model/contact.ts';
 
 /** FIRE's scalar state as the GPU holds it (read back asynchronously, for tests and diagnostics). */
 export interface GpuFireState {
@@ -77,6 +79,9 @@ export class GpuFireSolver extends GpuSolver {
   private readonly statePass: FullScreenPass;
   /** [plain, compensated]: x += dt·v writing two outputs, or Kahan-compensated writing three. */
   private readonly updatePasses: [FullScreenPass, FullScreenPass];
+  /** The CONTACT variants of forcePasses and updatePasses (self-contact on: GpuContact.ts). */
+  private readonly contactForcePasses: [FullScreenPass, FullScreenPass];
+  private readonly contactUpdatePasses: [FullScreenPass, FullScreenPass];
   protected fire: FireResources | null = null;
   /** 0: none; 1: restart FIRE on the next step; 2: that, and zero the restart count (load/reset). */
   protected restartPending: 0 | 1 | 2 = 2;
@@ -142,6 +147,20 @@ export class GpuFireSolver extends GpuSolver {
     this.updatePasses = [
       new FullScreenPass(fireUpdateShader, updateUniforms()),
       new FullScreenPass(fireUpdateShader, { ...updateUniforms(), uLo: u(), uOne: { value: 1 } }, { COMPENSATED: 1 }),
+    ];
+    const c = contactStepUniforms;
+    const contactNode = withContactLimit(nodeShader);
+    this.contactForcePasses = [
+      new FullScreenPass(contactNode, { ...forceUniforms(), ...c() }, { FIRE_FORCES: 1, CONTACT: 1 }),
+      new FullScreenPass(
+        withTwoFloat(contactNode), { ...forceUniforms(), uLo: u(), ...twoFloatUniforms(), ...c() },
+        { FIRE_FORCES: 1, PRECISE: 1, CONTACT: 1 },
+      ),
+    ];
+    const contactUpdate = withContactLimit(fireUpdateShader);
+    this.contactUpdatePasses = [
+      new FullScreenPass(contactUpdate, { ...updateUniforms(), ...c() }, { CONTACT: 1 }),
+      new FullScreenPass(contactUpdate, { ...updateUniforms(), uLo: u(), uOne: { value: 1 }, ...c() }, { COMPENSATED: 1, CONTACT: 1 }),
     ];
   }
 
@@ -219,6 +238,13 @@ export class GpuFireSolver extends GpuSolver {
     this.restartPending = 2;
   }
 
+  /** As FireSolver: contact changes the pins as applied (fixed ones become pulls), hence the masses; restarts. */
+  override setContact(options: ContactOptions | null): void {
+    super.setContact(options);
+    this.updateMasses(true);
+    this.restartPending = Math.max(this.restartPending, 1) as 1 | 2;
+  }
+
   override setState(positions: Float64Array): void {
     super.setState(positions);
     this.restartPending = 2;
@@ -227,7 +253,9 @@ export class GpuFireSolver extends GpuSolver {
   override dispose(): void {
     this.disposeFire();
     super.dispose();
-    for (const p of [...this.forcePasses, this.statePass, ...this.updatePasses]) p.dispose();
+    for (const p of [...this.forcePasses, this.statePass, ...this.updatePasses, ...this.contactForcePasses, ...this.contactUpdatePasses]) {
+      p.dispose();
+    }
   }
 
   /** FIRE's scalar state and last sums, read back asynchronously (never needed per step). */
@@ -259,8 +287,10 @@ export class GpuFireSolver extends GpuSolver {
     this.runCreasePass(l);
     const m = l.model;
     const compensated = l.state.read.textures.length > 2;
-    const forcePass = this.forcePasses[compensated ? 1 : 0];
-    const updatePass = this.updatePasses[compensated ? 1 : 0];
+    const c = this.contact;
+    const forcePass = (c ? this.contactForcePasses : this.forcePasses)[compensated ? 1 : 0];
+    const updatePass = (c ? this.contactUpdatePasses : this.updatePasses)[compensated ? 1 : 0];
+    const contactTexture = c ? c.runForces(l.state.read.textures[0]) : null;
 
     const fu = forcePass.uniforms;
     fu.uPos.value = l.state.read.textures[0];
@@ -280,6 +310,7 @@ export class GpuFireSolver extends GpuSolver {
     fu.uKFace.value = faceStiffness(m, this.params);
     fu.uBound.value = l.bound;
     fu.uAxialDamping.value = this.axialDamping;
+    if (c && contactTexture) c.bindStep(fu, contactTexture, l.crease.read.textures[0]);
     forcePass.run(this.renderer, f.forces);
 
     const mix = this.mixTexture(l, f);
@@ -296,6 +327,7 @@ export class GpuFireSolver extends GpuSolver {
     uu.uPins.value = l.pins.texture;
     uu.uCount.value = m.nodeCount;
     uu.uBound.value = l.bound;
+    if (c && contactTexture) c.bindStep(uu, contactTexture, null);
     updatePass.run(this.renderer, l.state.write);
     l.state.swap();
     this.strainFresh = false;
@@ -331,7 +363,7 @@ export class GpuFireSolver extends GpuSolver {
     if (!force && key === this.massKey) return;
     this.massKey = key;
     const m = f.loaded.model;
-    const mass = gershgorinMasses(m, this.params, m.restPositions, this.pinList);
+    const mass = gershgorinMasses(m, this.params, m.restPositions, this.effectivePins(this.pinList));
     for (let v = 0; v < m.nodeCount; v++) f.massData[4 * v] = mass[v];
     f.mass.needsUpdate = true;
   }

@@ -24,6 +24,8 @@ import { dataTexture } from './dataTexture.ts';
 import { needsTwoFloatHinge, twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 import type { PositionSource } from './types.ts';
 import { ReadbackCounter } from './readback.ts';
+import { contactStepUniforms, GpuContact, withContactLimit } from './GpuContact.ts';
+import type { ContactOptions, ContactStats } from '../model/contact.ts';
 
 export interface GpuSolverOptions {
   /** Steps between health checks (NaN / blow-up reduction + snapshot). */
@@ -114,6 +116,14 @@ export class GpuSolver implements Solver, PositionSource {
   private readonly strainPass: FullScreenPass;
   private readonly pinSnapPass: FullScreenPass;
   private readonly pinSnapPassPlain: FullScreenPass;
+  /** The CONTACT variants of the crease passes and the node passes, in the same order (self-contact on). */
+  private readonly contactCreasePasses: [FullScreenPass, FullScreenPass, FullScreenPass];
+  private readonly contactNodePasses: [FullScreenPass, FullScreenPass];
+  /** Self-contact (GpuContact.ts), or null: off, and no pass of it runs (the step is exactly the one without). */
+  protected contact: GpuContact | null = null;
+  private contactOptions: ContactOptions | null = null;
+  /** The pins as given (with contact on, fixed ones are applied as stiff pulls: effectivePins). */
+  private givenPins: readonly Pin[] = [];
   /**
    * Kahan-compensated position update (default): float32 x += dt·v drops any update below half an ulp of x, and
    * the paper's over-damped creep toward rest gets that small long before it is converged (app/gpgpu/README.md).
@@ -188,6 +198,19 @@ export class GpuSolver implements Solver, PositionSource {
     const pinUniforms = () => ({ uPos: u(), uVel: u(), uLo: u(), uInfo: u(), uPins: u(), uCount: { value: 0 } });
     this.pinSnapPass = new FullScreenPass(pinSnapShader, pinUniforms(), { COMPENSATED: 1 });
     this.pinSnapPassPlain = new FullScreenPass(pinSnapShader, pinUniforms());
+    const hinge = () => ({ uHinge: u(), uT: { value: 0 }, uKappa: { value: 0 } });
+    this.contactCreasePasses = [
+      new FullScreenPass(creaseShader, { ...creaseUniforms(), ...hinge() }, { CONTACT: 1 }),
+      new FullScreenPass(withTwoFloat(creaseShader), { ...preciseUniforms(), ...hinge() }, { PRECISE: 1, CONTACT: 1 }),
+      new FullScreenPass(
+        withTwoFloat(creaseShader), { ...preciseUniforms(), ...hinge() }, { PRECISE: 1, FLOAT32_HINGE: 1, CONTACT: 1 },
+      ),
+    ];
+    const contactNode = () => ({ ...nodeUniforms(), ...contactStepUniforms() });
+    this.contactNodePasses = [
+      new FullScreenPass(withContactLimit(nodeShader), contactNode(), { COMPENSATED: 1, CONTACT: 1 }),
+      new FullScreenPass(withContactLimit(nodeShader), contactNode(), { CONTACT: 1 }),
+    ];
   }
 
   // ---- PositionSource ----
@@ -264,13 +287,69 @@ export class GpuSolver implements Solver, PositionSource {
     this.dtPins = [];
     this.pullKeyLength = 0;
     if (this.strainEnabled) this.loaded.strain = makeFloatTarget(nodeLayout.width, nodeLayout.height);
+    this.givenPins = [];
+    this.rebuildContact();
     this.setParams({});
     this.reset();
+  }
+
+  /**
+   * Self-contact on with these options (app/model/contact.ts's, float32 on the GPU: GpuContact.ts), or off (null).
+   * Turned on mid-run the nodes are held until the first pair list, built from positions read back, arrives.
+   */
+  setContact(options: ContactOptions | null): void {
+    this.contactOptions = options ? { ...options } : null;
+    this.rebuildContact();
+    this.contact?.invalidate();
+    if (this.loaded) this.applyPins(this.givenPins); // fixed pins become pulls, or back
+  }
+
+  /** Contact counts (GPU: as of the last 1×1 check, a few steps old); null while contact is off. */
+  get contactStats(): Readonly<ContactStats> | null {
+    return this.contact?.stats ?? null;
+  }
+
+  /** Contact pair forces at the current positions (async; tests, diagnostics); null while contact is off. */
+  async readContactForces(): Promise<Float64Array | null> {
+    const l = this.need();
+    const c = this.contact;
+    if (!c) return null;
+    return c.readForces(l.state.read.textures[0]);
+  }
+
+  /** Pair-list rebuilds read back and uploaded since contact was turned on or the model loaded (tests). */
+  get contactRebuilds(): number {
+    return this.contact?.asyncRebuilds ?? 0;
+  }
+
+  private rebuildContact(): void {
+    this.contact?.dispose();
+    this.contact = null;
+    const l = this.loaded, o = this.contactOptions;
+    if (!l || !o) return;
+    this.contact = new GpuContact(
+      this.renderer, this.readback, l.model, this.params.EA, o, l.packed.restPositions.layout, l.packed.creaseNodes.layout,
+      (fn) => this.compute(fn), () => l.state.read.textures[0],
+    );
+    this.contact.buildFrom(l.model.restPositions);
+  }
+
+  /**
+   * The pins as applied: as given, or with contact on, each fixed pin as a pull as stiff as the stiffest bar (as
+   * the CPU solvers do): a fixed pin would move its node through whatever is in the way.
+   */
+  protected effectivePins(pins: readonly Pin[]): readonly Pin[] {
+    const l = this.loaded;
+    if (!this.contact || !l || pins.every((p) => Number.isFinite(p.stiffness ?? Infinity))) return pins;
+    let k = 0;
+    for (let b = 0; b < l.model.beamCount; b++) k = Math.max(k, this.params.EA / l.model.beamRestLength[b]);
+    return pins.map((p) => (Number.isFinite(p.stiffness ?? Infinity) ? p : { ...p, stiffness: k }));
   }
 
   setParams(params: Partial<SolverParams>): void {
     this.params = { ...this.params, ...params };
     if (!this.loaded) return;
+    this.contact?.setEA(this.params.EA);
     this.dtRule = dtRule(this.loaded.model, this.params);
     this.dt = pullTimeStep(this.dtRule, this.loaded.model, this.dtPins);
     this.loaded.health.clearAdaptation();
@@ -299,8 +378,15 @@ export class GpuSolver implements Solver, PositionSource {
     return this.readCreaseChannel(2);
   }
 
-  setPins(pins: readonly Pin[]): void {
+  setPins(given: readonly Pin[]): void {
+    this.applyPins(given);
+  }
+
+  /** setPins' work, not overridden (setContact re-applies the same pins, which a subclass would skip as unchanged). */
+  private applyPins(given: readonly Pin[]): void {
     const l = this.need();
+    this.givenPins = given;
+    const pins = this.effectivePins(given);
     for (const p of pins) {
       if (!Number.isInteger(p.node) || p.node < 0 || p.node >= l.model.nodeCount) {
         throw new Error(`setPins: node ${p.node} is not a node of the model (0…${l.model.nodeCount - 1})`);
@@ -365,6 +451,7 @@ export class GpuSolver implements Solver, PositionSource {
       for (let s = 0; s < n; s++) {
         this.runStep(l);
         this.steps++;
+        this.contact?.afterStep(l.state.read.textures[0], this.steps);
         if (this.steps % this.healthInterval === 0) {
           l.health.check(l.state, l.crease, this.steps, this.onHealthBad);
         }
@@ -470,6 +557,7 @@ export class GpuSolver implements Solver, PositionSource {
     });
     this.pinsToSnap = false;
     this.steps = 0;
+    this.contact?.buildFrom(l.model.restPositions);
   }
 
   /**
@@ -503,6 +591,7 @@ export class GpuSolver implements Solver, PositionSource {
       this.strainFresh = false;
     });
     this.pinsToSnap = false;
+    this.contact?.buildFrom(positions);
   }
 
   dispose(): void {
@@ -510,6 +599,7 @@ export class GpuSolver implements Solver, PositionSource {
     for (const p of [
       this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge, this.nodePass, this.nodePassPlain,
       this.copy1, this.copy2, this.copy3, this.strainPass, this.pinSnapPass, this.pinSnapPassPlain,
+      ...this.contactCreasePasses, ...this.contactNodePasses,
     ]) {
       p.dispose();
     }
@@ -595,8 +685,17 @@ export class GpuSolver implements Solver, PositionSource {
       const fold = needsTwoFloatHinge(this.params.kFold, this.params.kFacet);
       const facet = needsTwoFloatHinge(this.params.kFacet, this.params.kFold);
       // A shader variant, not the uniforms alone: a per-lane branch does not skip the block (crease.frag.glsl).
-      const pass = !precise ? this.creasePass : fold || facet ? this.creasePassPrecise : this.creasePassPreciseF32Hinge;
+      const variant = !precise ? 0 : fold || facet ? 1 : 2;
+      const c = this.contact;
+      const pass = c
+        ? this.contactCreasePasses[variant]
+        : [this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge][variant];
       const cu = pass.uniforms;
+      if (c) {
+        cu.uHinge.value = c.hingeHeight;
+        cu.uT.value = c.thickness;
+        cu.uKappa.value = c.barrierStiffness;
+      }
       cu.uPos.value = l.state.read.textures[0];
       if (precise) {
         cu.uLo.value = l.state.read.textures[2];
@@ -625,8 +724,10 @@ export class GpuSolver implements Solver, PositionSource {
     const h = l.health.state;
     const m = l.model;
     const compensated = l.state.read.textures.length > 2;
-    const pass = compensated ? this.nodePass : this.nodePassPlain;
+    const c = this.contact;
+    const pass = c ? this.contactNodePasses[compensated ? 0 : 1] : compensated ? this.nodePass : this.nodePassPlain;
     const nu = pass.uniforms;
+    if (c) c.bindStep(nu, c.runForces(l.state.read.textures[0]), l.crease.read.textures[0]);
     nu.uPos.value = l.state.read.textures[0];
     nu.uVel.value = l.state.read.textures[1];
     nu.uLo.value = compensated ? l.state.read.textures[2] : null;
@@ -698,6 +799,7 @@ export class GpuSolver implements Solver, PositionSource {
       l.health.restoreInto(l.state, l.crease, this.stateCopy(l), this.copy3);
       if (l.pins.hasFixed) this.runPinSnap(l);
     });
+    this.contact?.invalidate();
   }
 
   /** Unstable even at the floor scale: back to rest, and no steps until reset() (the host pauses and says so). */
@@ -763,6 +865,8 @@ export class GpuSolver implements Solver, PositionSource {
     l.strain?.dispose();
     l.health.dispose();
     l.pins.dispose();
+    this.contact?.dispose();
+    this.contact = null;
     if (this.rest) {
       this.rest.perNode.dispose();
       this.rest.max.dispose();

@@ -57,7 +57,8 @@ export function defaultThickness(model: OrigamiModel): number {
 export class ContactTerm {
   readonly thickness: number;
   readonly kappa: number;
-  private readonly skin: number;
+  /** Skin of the pair list: pairs within t + skin are listed (see SKIN_THICKNESSES). */
+  readonly skin: number;
   private readonly model: OrigamiModel;
   private readonly n: number;
   // Pair lists: node–triangle (p, face) and edge–edge (beam, beam), with the exact distance at the build and a
@@ -236,6 +237,16 @@ export class ContactTerm {
     if (s < alpha[b]) alpha[b] = s;
     if (s < alpha[c]) alpha[c] = s;
     if (s < alpha[d]) alpha[d] = s;
+  }
+
+  /**
+   * Rebuilds the pair list at x now and returns it (views into the term's arrays, valid until the next build): the
+   * GPU solvers build from positions read back asynchronously and upload the list (app/gpgpu/GpuContact.ts).
+   * pt: (node, face) per pair; ee: (beam, beam) per pair.
+   */
+  buildAt(x: Float64Array): { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number } {
+    this.build(x);
+    return { pt: this.pt, nPt: this.nPt, ee: this.ee, nEe: this.nEe };
   }
 
   /** The list is rebuilt at the next evaluation (after positions were set from outside: reset, setState, pins). */

@@ -17,7 +17,7 @@ export class HingeBarrier {
   private readonly t: number;
   private readonly kappa: number;
   /** Far-edge height h per crease (rest, floored at 1.5 t). */
-  private readonly height: Float64Array;
+  readonly height: Float64Array;
   /** Remaining angle π − |ρ| per crease at the last evaluation. */
   private readonly psi: Float64Array;
   private readonly grad = new Float64Array(12);

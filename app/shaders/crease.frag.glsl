@@ -12,6 +12,8 @@
 // only, a third of the creases. The per-kind `if` does not skip the block for the others (SwiftShader runs both
 // sides of a per-lane branch under a mask), so when no kind needs it GpuSolver runs the FLOAT32_HINGE variant,
 // compiled without it (box pleat, precise pass 1.70 → 0.92 ms; the float32 pass 0.81).
+// With CONTACT: the hinge barrier of app/model/hingeContact.ts on the same angle (its torque joins τ) and, in
+// outAngle.w, the longest step any of the four nodes may take so that |ρ| grows by at most 0.9 of π − |ρ|.
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -35,6 +37,12 @@ uniform sampler2D uLo;          // position compensation: the node is at uPos + 
 uniform bool uTwoFloatFold;     // two-float sin/cos for M/V creases
 uniform bool uTwoFloatFacet;    // … for F/J creases
 // @two-float
+#endif
+
+#ifdef CONTACT
+uniform sampler2D uHinge;       // .x: barrier height h per crease (HingeBarrier, rest, at least 1.5 t)
+uniform float uT;               // thickness
+uniform float uKappa;           // barrier stiffness
 #endif
 
 layout(location = 0) out vec4 outAngle; // θ (unwrapped), target, θ_p, 0
@@ -144,7 +152,23 @@ void main() {
   float a = e2 > 0.0 ? dot(rij, e) / e2 : 0.0;
   float b = e2 > 0.0 ? dot(rkl, e) / e2 : 0.0;
 
+#ifdef CONTACT
+  // Gap g = h (π − |ρ|); the barrier's force −b'(g) ∂g/∂x = −b'(g)·(−h sign ρ) ∇ρ adds to τ (τ multiplies ∇θ = ∇ρ).
+  float hh = texelFetch(uHinge, t, 0).x;
+  float psi = PI - abs(rho);
+  float gap = hh * psi;
+  if (gap > 0.0 && gap < uT) {
+    float gg = gap - uT;
+    tau -= uKappa * (2.0 * gg * log(gap / uT) + gg * gg / gap) * hh * sign(rho);
+  }
+  vec3 gj = (a - 1.0) * gi - b * gl;
+  vec3 gk = (b - 1.0) * gl - a * gi;
+  float reach = length(gi) + length(gj) + length(gk) + length(gl);
+  float hingeRoom = reach > 0.0 ? 0.9 * max(psi, 0.0) / reach : 1e30;
+  outAngle = vec4(theta, target, plasticRest, hingeRoom);
+#else
   outAngle = vec4(theta, target, plasticRest, 0.0);
+#endif
   outFlapI = vec4(tau * gi, a);
   outFlapL = vec4(tau * gl, b);
 }

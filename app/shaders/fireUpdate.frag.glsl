@@ -4,6 +4,7 @@
 // With COMPENSATED (the default state, three attachments) x ← x + dt v is Kahan-compensated as in the explicit
 // node pass: float32 x drops updates below half an ulp, and FIRE's slow approach along the folding mechanism
 // is made of such updates; the part x could not take is kept in the third output and carried to the next step.
+// With CONTACT the step is bounded as in the explicit node pass (contactLimit.glsl; the room from uVel.w).
 // Hard pins sit on their targets; a node whose force or result is not finite, or that would leave the blow-up
 // bound, is held and marked (pos.w = 1) for the health check, as in the explicit node pass.
 precision highp float;
@@ -22,6 +23,10 @@ uniform float uBound;
 #ifdef COMPENSATED
 uniform sampler2D uLo;    // xyz: the low part of the position that x could not hold
 uniform float uOne;       // 1.0, opaque to the compiler: keeps (x1 − x) from being simplified to the update
+#endif
+
+#ifdef CONTACT
+// @contact-limit
 #endif
 
 layout(location = 0) out vec4 outPos;
@@ -63,6 +68,9 @@ void main() {
   float dt = mixing.w;
   v += (dt / m) * f4.xyz;
   v = mixing.y * v + (mixing.z / m) * f4.xyz;
+#ifdef CONTACT
+  v *= contactShare(t, p4.xyz, dt * v, texelFetch(uVel, t, 0).w);
+#endif
 #ifdef COMPENSATED
   vec3 y = dt * v + texelFetch(uLo, t, 0).xyz;
   vec3 x1 = (p4.xyz + y) * uOne;

@@ -10,6 +10,9 @@
 // third state attachment) and each bar's stretch |d| − L0 in two-float arithmetic (twoFloat.glsl). In plain
 // float32 the stretch carries ~ulp(|d|) of rounding, × EA/L0 ~1e-2 of force noise per bar at EA 1e5: far above
 // the folding forces near equilibrium, so P = F·v turned to noise and FIRE stalled (bench/experiments/f32Fire.ts).
+// With CONTACT (self-contact on, app/gpgpu/GpuContact.ts) the node also adds its contact force (gathered by
+// contactGather.frag.glsl) and bounds its step (contactLimit.glsl): explicit, here; FIRE, in fireUpdate.frag.glsl,
+// to which FIRE_FORCES hands the node's room in outVelF.w.
 // Velocity and position come out of one pass because both need only this node's force: a separate position pass
 // would only re-read what this one already has.
 precision highp float;
@@ -53,6 +56,10 @@ layout(location = 2) out vec4 outLo;
 #else
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outVel;
+#endif
+#ifdef CONTACT
+uniform sampler2D uCreaseAngle;   // crease state 0: w the hinge barrier's room (crease.frag.glsl, CONTACT)
+// @contact-limit
 #endif
 #if !defined(FIRE_FORCES) && defined(COMPENSATED)
 #define WRITE_LO(value) outLo = value
@@ -181,6 +188,9 @@ void main() {
 #endif
   }
   // Creases: τ ∇θ with ∇_j = (a−1)∇_i − b∇_l, ∇_k = (b−1)∇_l − a∇_i.
+#ifdef CONTACT
+  float room = 1e30; // the longest step contact allows this node: its hinges' rooms, half its pairs' share
+#endif
   int cw = textureSize(uCreaseEntries, 0).x;
   int cEnd = int(adj.w);
   cur = cursorAt(int(adj.z), cw);
@@ -191,6 +201,9 @@ void main() {
     int role = int(ce.z);
     vec4 fi = texelFetch(uCreaseFlapI, ct, 0);
     vec4 fl = texelFetch(uCreaseFlapL, ct, 0);
+#ifdef CONTACT
+    room = min(room, texelFetch(uCreaseAngle, ct, 0).w);
+#endif
     if (role == 0) f += fi.xyz;
     else if (role == 1) f += (fi.w - 1.0) * fi.xyz - fl.w * fl.xyz;
     else if (role == 2) f += (fl.w - 1.0) * fl.xyz - fi.w * fi.xyz;
@@ -238,6 +251,11 @@ void main() {
     }
   }
   if (slot >= 0) f += pin.w * (pin.xyz - x); // a pull: spring toward the target
+#ifdef CONTACT
+  vec4 contact = texelFetch(uContact, t, 0);
+  f += contact.xyz;
+  room = min(room, 0.45 * contact.w); // CLOSE_SHARE / 2: a pair's two sides together close at most 0.9 of its gap
+#endif
 
 #ifdef FIRE_FORCES
   // A non-finite force is dropped (and flagged, so the update holds the node and the health check recovers):
@@ -248,9 +266,18 @@ void main() {
   float f2 = dot(f, f);
   outForce = vec4(f, bad);
   outTerms = vec4(dot(f, v), mSelf * dot(v, v), f2 / mSelf, f2);
+#ifdef CONTACT
+  outVelF = vec4(v, room);
+#else
   outVelF = vec4(v, 0.0);
+#endif
 #else
   vec3 v1 = v + (uDt / info.z) * f;
+#ifdef CONTACT
+  // The step dt·v1 as far as contact allows; the velocity of a node held back scaled alike (as ContactTerm.limit).
+  float share = contactShare(t, x, uDt * v1, room);
+  v1 *= share;
+#endif
   // Compensated x += dt·v: y is the update plus what earlier updates left over; x1 − x is what x actually took.
 #ifdef COMPENSATED
   vec3 y = uDt * v1 + texelFetch(uLo, t, 0).xyz;

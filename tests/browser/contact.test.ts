@@ -1,5 +1,5 @@
-// Self-contact in the app: window.origami.setContact turns it on (a GPU choice becomes its CPU counterpart, and
-// the overlay says why), the bird base folded 0 → 100 % through the worker has no intersecting triangles, judged in
+// Self-contact in the app: window.origami.setContact turns it on (a GPU choice keeps the GPU, which has it too:
+// tests/browser/gpuContact.test.ts), the bird base folded 0 → 100 % through the worker has no intersecting triangles, judged in
 // node by the exact test on the positions the page returns; without contact it passes through itself. Bad settings
 // reject by name, and the panel's 'contact' folder follows the API.
 import { readFileSync } from 'node:fs';
@@ -40,16 +40,17 @@ async function ramp(): Promise<number[]> {
 }
 
 describe('self-contact in the app', () => {
-  test('on: the GPU choice moves to the CPU worker, and the bird base folds to 100 % without passing through itself', async () => {
+  test('on: the GPU choice keeps the GPU, and through the worker the bird base folds to 100 % without passing through itself', async () => {
     const s = await t.page.evaluate(async () => {
       const o = window.origami!;
       await o.setSolver('gpu');
       const setting = await o.setContact({ enabled: true, thickness: 0.01 });
-      return { setting, stats: await o.stats() };
+      const stats = await o.stats();
+      await o.setSolver('cpu-worker');
+      return { setting, stats };
     });
     expect(s.setting).toEqual({ enabled: true, thickness: 0.01 });
-    expect(s.stats.solverChoice).toBe('cpu-worker');
-    await expect.poll(() => t.page.getByTestId('solver-hint').innerText(), { timeout: 10_000 }).toContain('self-contact runs on the CPU solvers');
+    expect(s.stats.solverChoice).toBe('gpu');
     expect(await ramp()).toEqual(Array(10).fill(0));
     const c = (await t.page.evaluate(() => window.origami!.stats())).contact;
     expect(c.enabled).toBe(true);

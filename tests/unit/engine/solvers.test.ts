@@ -45,13 +45,13 @@ describe('solver registry', () => {
     expect(solverId('worker', 'heavyBall')).toBe('cpu-heavy-ball-worker');
   });
 
-  test('with contact on, each GPU choice runs its worker counterpart; CPU choices run themselves', () => {
+  test('with contact on, every choice runs itself (the GPU ones have contact too)', () => {
     const via = Object.fromEntries(SOLVER_IDS.map((id) => [id, contactSolverFor(id)]));
     expect(via).toEqual({
-      gpu: 'cpu-worker',
-      'gpu-fire': 'cpu-fire-worker',
-      'gpu-heavy-ball': 'cpu-fire-worker',
-      'gpu-settle': 'cpu-settle-worker',
+      gpu: 'gpu',
+      'gpu-fire': 'gpu-fire',
+      'gpu-heavy-ball': 'gpu-heavy-ball',
+      'gpu-settle': 'gpu-settle',
       cpu: 'cpu',
       'cpu-settle': 'cpu-settle',
       'cpu-worker': 'cpu-worker',

@@ -1,0 +1,439 @@
+// Self-contact on the GPU: the float64 term's energy (app/model/contact.ts, hingeContact.ts) in float32 passes.
+// The pair list is built on the CPU by ContactTerm's own broad phase, from positions read back ASYNCHRONOUSLY, and
+// uploaded as a texture; per step a pair pass (contactPair.frag.glsl) gives each pair's four node forces and its
+// distance, a gather pass (contactGather.frag.glsl) sums them per node, and the integrating pass adds them and bounds
+// the node's step (contactLimit.glsl). The hinge barrier joins the crease pass. docs/CONTACT.md §On the GPU.
+//
+// Why nothing tunnels while a list is on its way: a list built at x_b holds every pair within t + skin of x_b, so it
+// stays complete while each node is within skin/2 of x_b. The integrating pass keeps every node within LEASH·skin of
+// the active list's build positions AND, while a rebuild is in flight, of the positions that rebuild reads (so the
+// new list is complete when it arrives), and no node steps further than CLOSE_SHARE/2 of its smallest listed pair
+// distance (so no listed pair closes by more than CLOSE_SHARE of its gap in one step). A 1×1 check every
+// CHECK_INTERVAL steps (max distance moved, min pair distance; pairs in contact) says when to rebuild.
+import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
+import { ContactTerm, type ContactOptions, type ContactStats } from '../model/contact.ts';
+import type { OrigamiModel } from '../model/types.ts';
+import pairShader from '../shaders/contactPair.frag.glsl?raw';
+import gatherShader from '../shaders/contactGather.frag.glsl?raw';
+import movedShader from '../shaders/contactMoved.frag.glsl?raw';
+import copyShader from '../shaders/copy.frag.glsl?raw';
+import limitGlsl from '../shaders/contactLimit.glsl?raw';
+import { FullScreenPass } from './FullScreenPass.ts';
+import { makeFloatTarget } from './PingPong.ts';
+import { Reduction } from './Reduction.ts';
+import { dataTexture } from './dataTexture.ts';
+import { layoutFor, type TextureLayout } from './textureLayout.ts';
+import type { ReadbackCounter } from './readback.ts';
+
+/** Nodes stay within this many skins of the positions a list was built from (< ½: the list stays complete). */
+export const LEASH = 0.45;
+/** A step may close at most this share of a pair's distance (as ContactTerm's); each node gets half of it. */
+export const CLOSE_SHARE = 0.9;
+/** Steps between list checks (a 2-pass max pyramid and a 1×1 async read, skipped while one is in flight). */
+export const CHECK_INTERVAL = 16;
+/** A rebuild is asked for once some node has moved this many skins from the build (half its leash room). */
+const REBUILD_AT = LEASH / 2;
+/**
+ * The GPU list's skin, in thicknesses (the CPU term's is 1): a node may move LEASH skins per rebuild, and a rebuild
+ * takes a check and a read, a frame or two; a wider skin lets the paper move faster for more listed pairs, which
+ * the pair pass evaluates in parallel. docs/CONTACT.md §On the GPU.
+ */
+export const GPU_SKIN_THICKNESSES = 2;
+
+const MARKER = '// @contact-limit';
+
+/** `source` with the step-limit functions (contactLimit.glsl) at its `// @contact-limit` line. */
+export function withContactLimit(source: string): string {
+  if (!source.includes(MARKER)) throw new Error('withContactLimit: the shader has no "// @contact-limit" line');
+  return source.replace(MARKER, limitGlsl);
+}
+
+/** The uniforms the CONTACT variant of an integrating pass reads (bound by GpuContact.bindStep). */
+export function contactStepUniforms(): Record<string, { value: unknown }> {
+  return { uContact: { value: null }, uBuild: { value: null }, uSnap: { value: null }, uLeash: { value: 0 }, uCreaseAngle: { value: null } };
+}
+
+interface PairResources {
+  layout: TextureLayout;
+  data: Float32Array;
+  pairs: DataTexture;
+  forces: WebGLRenderTarget;
+  /** Sum over pairs of the force target's attachment 1 (w: pairs in contact). */
+  count: Reduction;
+}
+
+interface EntryResources {
+  layout: TextureLayout;
+  data: Float32Array;
+  entries: DataTexture;
+}
+
+export class GpuContact {
+  readonly term: ContactTerm;
+  readonly stats: ContactStats = { contacts: 0, minGap: Infinity, candidates: 0, rebuilds: 0 };
+  private readonly model: OrigamiModel;
+  private readonly renderer: WebGLRenderer;
+  private readonly readback: ReadbackCounter;
+  private readonly nodeLayout: TextureLayout;
+  private readonly kappaPerEA: number;
+  private kappa: number;
+  private readonly pairPass: FullScreenPass;
+  private readonly gatherPass: FullScreenPass;
+  private readonly movedPass: FullScreenPass;
+  private readonly copyPass: FullScreenPass;
+  /** Per crease: the hinge barrier's height h (crease.frag.glsl, CONTACT). */
+  readonly hingeHeight: DataTexture;
+  /** Per node: entry range of its (pair, role) list. */
+  private readonly range: DataTexture;
+  private readonly rangeData: Float32Array;
+  private pairRes: PairResources | null = null;
+  private entryRes: EntryResources | null = null;
+  private readonly gather: WebGLRenderTarget;
+  /** Zero force, no pair (w 1e30): what the integrating pass reads while the list is empty (no pair passes run). */
+  private readonly idle: DataTexture;
+  private readonly moved: WebGLRenderTarget;
+  private readonly movedMax: Reduction;
+  /** Build positions given by the CPU (load, reset, setState). */
+  private readonly upload: DataTexture;
+  /** Snapshots read back for a rebuild; the active list's build positions are one of them, or `upload`. */
+  private readonly snaps: [WebGLRenderTarget, WebGLRenderTarget];
+  private center: Texture;
+  /** The snapshot a rebuild in flight reads, or null. */
+  private pending: WebGLRenderTarget | null = null;
+  private readonly snapBuffer: Float32Array;
+  private readonly x64: Float64Array;
+  private readonly checkBuffer = new Float32Array(4);
+  private readonly countBuffer = new Float32Array(4);
+  private checkInFlight = false;
+  private rebuildDue = false;
+  /** Positions unknown to the list (a health restore): nodes held until the rebuild of the current state arrives. */
+  private stale = false;
+  private nPt = 0;
+  private nPairs = 0;
+  private disposed = false;
+  private entryCount = new Int32Array(0);
+  /** Rebuilds read back and uploaded since load (the CPU-side builds at load/reset/setState not included). */
+  asyncRebuilds = 0;
+
+  /**
+   * `compute` runs passes with the renderer's state saved (GpuSolver.compute): a check that finds the list due issues
+   * the rebuild's copy and read from its callback, a frame earlier than the next step would.
+   */
+  constructor(
+    renderer: WebGLRenderer, readback: ReadbackCounter, model: OrigamiModel, EA: number, options: ContactOptions,
+    nodeLayout: TextureLayout, creaseLayout: TextureLayout, private readonly compute: (fn: () => void) => void,
+    private readonly positions: () => Texture,
+  ) {
+    this.term = new ContactTerm(model, EA, { ...options, skin: options.skin ?? GPU_SKIN_THICKNESSES * options.thickness });
+    this.model = model;
+    this.renderer = renderer;
+    this.readback = readback;
+    this.nodeLayout = nodeLayout;
+    this.kappaPerEA = this.term.kappa / EA;
+    this.kappa = this.term.kappa;
+    const u = () => ({ value: null as unknown });
+    this.pairPass = new FullScreenPass(pairShader, {
+      uPos: u(), uPairs: u(), uCountPt: { value: 0 }, uCount: { value: 0 }, uT: { value: 0 }, uKappa: { value: 0 },
+    });
+    this.gatherPass = new FullScreenPass(gatherShader, {
+      uForce0: u(), uForce1: u(), uForce2: u(), uForce3: u(), uRange: u(), uEntries: u(), uCount: { value: 0 },
+    });
+    this.movedPass = new FullScreenPass(movedShader, { uPos: u(), uBuild: u(), uContact: u(), uCount: { value: 0 } });
+    this.copyPass = new FullScreenPass(copyShader, { uSrc0: u(), uSrc1: u() }, { OUTPUTS: 1 });
+    const { width: w, height: h } = nodeLayout;
+    const hinge = new Float32Array(4 * creaseLayout.width * creaseLayout.height);
+    for (let c = 0; c < model.creaseCount; c++) hinge[4 * c] = this.term.hinges.height[c];
+    this.hingeHeight = dataTexture(hinge, creaseLayout.width, creaseLayout.height);
+    this.rangeData = new Float32Array(4 * w * h);
+    this.range = dataTexture(this.rangeData, w, h);
+    this.gather = makeFloatTarget(w, h);
+    const idle = new Float32Array(4 * w * h);
+    for (let i = 0; i < w * h; i++) idle[4 * i + 3] = 1e30;
+    this.idle = dataTexture(idle, w, h);
+    this.moved = makeFloatTarget(w, h);
+    this.movedMax = new Reduction(w, h, 'max');
+    this.upload = dataTexture(new Float32Array(4 * w * h), w, h);
+    this.snaps = [makeFloatTarget(w, h), makeFloatTarget(w, h)];
+    this.center = this.upload;
+    this.snapBuffer = new Float32Array(4 * w * h);
+    this.x64 = new Float64Array(3 * model.nodeCount);
+  }
+
+  get thickness(): number {
+    return this.term.thickness;
+  }
+  get skin(): number {
+    return this.term.skin;
+  }
+  get barrierStiffness(): number {
+    return this.kappa;
+  }
+  /** Pairs in the uploaded list. */
+  get pairCount(): number {
+    return this.nPairs;
+  }
+
+  /** The barrier's stiffness follows EA (κ = stiffness · EA / mean bar), as a rebuilt CPU term's does. */
+  setEA(EA: number): void {
+    this.kappa = this.kappaPerEA * EA;
+  }
+
+  /** Builds the list at positions the CPU knows (xyz per node): load, reset, setState. Drops a rebuild in flight. */
+  buildFrom(x: Float64Array): void {
+    const data = this.upload.image.data as Float32Array;
+    for (let v = 0; v < this.model.nodeCount; v++) {
+      data[4 * v] = x[3 * v];
+      data[4 * v + 1] = x[3 * v + 1];
+      data[4 * v + 2] = x[3 * v + 2];
+    }
+    this.upload.needsUpdate = true;
+    // The float32 positions the GPU holds: the list is built where the shaders will measure from.
+    for (let v = 0; v < this.model.nodeCount; v++) {
+      this.x64[3 * v] = data[4 * v];
+      this.x64[3 * v + 1] = data[4 * v + 1];
+      this.x64[3 * v + 2] = data[4 * v + 2];
+    }
+    this.pending = null;
+    this.stale = false;
+    this.rebuildDue = false;
+    this.center = this.upload;
+    this.uploadList(this.x64);
+  }
+
+  /** Positions changed in a way the CPU does not know (a health restore): hold every node until a rebuild lands. */
+  invalidate(): void {
+    this.stale = true;
+    this.rebuildDue = true;
+  }
+
+  /**
+   * Per step, before the integrating pass: the pair and gather passes at `pos` (none while the list is empty).
+   * Returns the per-node contact texture (force xyz, smallest pair distance w).
+   */
+  runForces(pos: Texture): Texture {
+    const p = this.pairRes;
+    if (!p || this.nPairs === 0) return this.idle;
+    const pu = this.pairPass.uniforms;
+    pu.uPos.value = pos;
+    pu.uPairs.value = p.pairs;
+    pu.uCountPt.value = this.nPt;
+    pu.uCount.value = this.nPairs;
+    pu.uT.value = this.term.thickness;
+    pu.uKappa.value = this.kappa;
+    this.pairPass.run(this.renderer, p.forces);
+    const e = this.entryRes as EntryResources;
+    const gu = this.gatherPass.uniforms;
+    gu.uForce0.value = p.forces.textures[0];
+    gu.uForce1.value = p.forces.textures[1];
+    gu.uForce2.value = p.forces.textures[2];
+    gu.uForce3.value = p.forces.textures[3];
+    gu.uRange.value = this.range;
+    gu.uEntries.value = e.entries;
+    gu.uCount.value = this.model.nodeCount;
+    this.gatherPass.run(this.renderer, this.gather);
+    return this.gather.texture;
+  }
+
+  /**
+   * The pair forces per node at `pos` (xyz per node; the hinge barrier, in the crease pass, not included), read back
+   * asynchronously: for tests and diagnostics, never on the step path. `compute` runs the passes (GpuSolver.compute).
+   */
+  async readForces(pos: Texture): Promise<Float64Array> {
+    let tex: Texture = this.idle;
+    this.compute(() => {
+      tex = this.runForces(pos);
+    });
+    const n = this.model.nodeCount;
+    const out = new Float64Array(3 * n);
+    if (tex === this.idle) return out;
+    const { width, height } = this.nodeLayout;
+    const buf = new Float32Array(4 * width * height);
+    await this.readback.read(this.gather, width, height, buf, 'contact');
+    for (let v = 0; v < n; v++) {
+      out[3 * v] = buf[4 * v];
+      out[3 * v + 1] = buf[4 * v + 1];
+      out[3 * v + 2] = buf[4 * v + 2];
+    }
+    return out;
+  }
+
+  /** The CONTACT uniforms of an integrating pass: the contact texture, the leash centres and radius, the crease rooms. */
+  bindStep(u: Record<string, { value: unknown }>, contact: Texture, creaseAngle: Texture | null): void {
+    u.uContact.value = contact;
+    u.uBuild.value = this.center;
+    u.uSnap.value = this.pending ? this.pending.texture : this.center;
+    u.uLeash.value = this.stale ? 0 : LEASH * this.term.skin;
+    u.uCreaseAngle.value = creaseAngle;
+  }
+
+  /** After a step: the list check every CHECK_INTERVAL steps, and a rebuild's snapshot and read when one is due. */
+  afterStep(pos: Texture, steps: number): void {
+    if (this.rebuildDue && !this.pending) this.issueRebuild(pos);
+    if (steps % CHECK_INTERVAL !== 0 || this.checkInFlight || this.pending) return;
+    const mu = this.movedPass.uniforms;
+    mu.uPos.value = pos;
+    mu.uBuild.value = this.center;
+    mu.uContact.value = this.nPairs > 0 ? this.gather.texture : this.idle;
+    mu.uCount.value = this.model.nodeCount;
+    this.movedPass.run(this.renderer, this.moved);
+    this.movedMax.run(this.renderer, this.moved.texture);
+    const p = this.pairRes;
+    const counting = p !== null && this.nPairs > 0;
+    if (counting) p.count.run(this.renderer, p.forces.textures[1]);
+    this.checkInFlight = true;
+    const center = this.center;
+    const reads: Promise<unknown>[] = [this.readback.read(this.movedMax.resultTarget, 1, 1, this.checkBuffer, 'contact')];
+    if (counting) reads.push(this.readback.read(p.count.resultTarget, 1, 1, this.countBuffer, 'contact'));
+    Promise.all(reads)
+      .then(() => {
+        this.checkInFlight = false;
+        if (this.disposed || this.center !== center) return; // a newer list since: this check measured the old one
+        this.stats.minGap = this.nPairs > 0 ? -this.checkBuffer[1] : Infinity;
+        this.stats.contacts = counting ? Math.round(this.countBuffer[3]) : 0;
+        if (this.checkBuffer[0] > REBUILD_AT * this.term.skin && !this.pending) {
+          this.compute(() => this.issueRebuild(this.positions()));
+        }
+      })
+      .catch(() => {
+        this.checkInFlight = false;
+      });
+  }
+
+  /** Copies the positions into a free snapshot and reads it back; the list built from it replaces the active one. */
+  private issueRebuild(pos: Texture): void {
+    const snap = this.center === this.snaps[0].texture ? this.snaps[1] : this.snaps[0];
+    this.copyPass.uniforms.uSrc0.value = pos;
+    this.copyPass.uniforms.uSrc1.value = pos;
+    this.copyPass.run(this.renderer, snap);
+    this.pending = snap;
+    this.rebuildDue = false;
+    const { width, height } = this.nodeLayout;
+    this.readback
+      .read(snap, width, height, this.snapBuffer, 'contact')
+      .then(() => {
+        if (this.disposed || this.pending !== snap) return; // a CPU-side build since (reset, setState)
+        const b = this.snapBuffer;
+        for (let v = 0; v < this.model.nodeCount; v++) {
+          this.x64[3 * v] = b[4 * v];
+          this.x64[3 * v + 1] = b[4 * v + 1];
+          this.x64[3 * v + 2] = b[4 * v + 2];
+        }
+        this.uploadList(this.x64);
+        this.center = snap.texture;
+        this.pending = null;
+        this.stale = false;
+        this.asyncRebuilds++;
+      })
+      .catch(() => {
+        if (this.pending === snap) {
+          this.pending = null;
+          this.rebuildDue = true;
+        }
+      });
+  }
+
+  /** ContactTerm's broad phase at x, then the pair texture and each node's (pair, role) list, uploaded. */
+  private uploadList(x: Float64Array): void {
+    const { pt, nPt, ee, nEe } = this.term.buildAt(x);
+    const { faces, beams, nodeCount } = this.model;
+    const n = nPt + nEe;
+    this.nPt = nPt;
+    this.nPairs = n;
+    this.stats.candidates = n;
+    this.stats.rebuilds = this.term.stats.rebuilds;
+    if (n === 0) {
+      this.stats.contacts = 0;
+      this.stats.minGap = Infinity;
+      return;
+    }
+    const p = this.pairsFor(n);
+    const d = p.data;
+    for (let k = 0; k < nPt; k++) {
+      const tri = pt[2 * k + 1];
+      d[4 * k] = pt[2 * k];
+      d[4 * k + 1] = faces[3 * tri];
+      d[4 * k + 2] = faces[3 * tri + 1];
+      d[4 * k + 3] = faces[3 * tri + 2];
+    }
+    for (let k = 0; k < nEe; k++) {
+      const e1 = ee[2 * k], e2 = ee[2 * k + 1], o = 4 * (nPt + k);
+      d[o] = beams[2 * e1];
+      d[o + 1] = beams[2 * e1 + 1];
+      d[o + 2] = beams[2 * e2];
+      d[o + 3] = beams[2 * e2 + 1];
+    }
+    p.pairs.needsUpdate = true;
+    // Counting sort of the 4n (pair, role) entries by node.
+    if (this.entryCount.length < nodeCount + 1) this.entryCount = new Int32Array(nodeCount + 1);
+    const count = this.entryCount;
+    count.fill(0);
+    for (let i = 0; i < 4 * n; i++) count[d[i] + 1]++;
+    for (let v = 0; v < nodeCount; v++) count[v + 1] += count[v];
+    const r = this.rangeData;
+    for (let v = 0; v < nodeCount; v++) {
+      r[4 * v] = count[v];
+      r[4 * v + 1] = count[v + 1];
+    }
+    this.range.needsUpdate = true;
+    const e = this.entriesFor(4 * n);
+    for (let i = 0; i < 4 * n; i++) {
+      const at = count[d[i]]++;
+      e.data[4 * at] = i >> 2;
+      e.data[4 * at + 1] = i & 3;
+    }
+    e.entries.needsUpdate = true;
+  }
+
+  /** Pair texture and force target holding at least n pairs (grown by doubling; never per step). */
+  private pairsFor(n: number): PairResources {
+    const have = this.pairRes;
+    if (have && have.layout.count >= n) return have;
+    this.disposePairs();
+    const layout = layoutFor(capacity(n));
+    const data = new Float32Array(4 * layout.width * layout.height);
+    this.pairRes = {
+      layout, data,
+      pairs: dataTexture(data, layout.width, layout.height),
+      forces: makeFloatTarget(layout.width, layout.height, 4),
+      count: new Reduction(layout.width, layout.height, 'sum'),
+    };
+    return this.pairRes;
+  }
+
+  private entriesFor(n: number): EntryResources {
+    const have = this.entryRes;
+    if (have && have.layout.count >= n) return have;
+    have?.entries.dispose();
+    const layout = layoutFor(capacity(n));
+    const data = new Float32Array(4 * layout.width * layout.height);
+    this.entryRes = { layout, data, entries: dataTexture(data, layout.width, layout.height) };
+    return this.entryRes;
+  }
+
+  private disposePairs(): void {
+    const p = this.pairRes;
+    if (!p) return;
+    p.pairs.dispose();
+    p.forces.dispose();
+    p.count.dispose();
+    this.pairRes = null;
+  }
+
+  dispose(): void {
+    this.disposed = true;
+    this.disposePairs();
+    this.entryRes?.entries.dispose();
+    this.entryRes = null;
+    for (const p of [this.pairPass, this.gatherPass, this.movedPass, this.copyPass]) p.dispose();
+    for (const t of [this.hingeHeight, this.range, this.idle, this.upload]) t.dispose();
+    for (const t of [this.gather, this.moved, ...this.snaps]) t.dispose();
+    this.movedMax.dispose();
+  }
+}
+
+/** The next power of two at or above n (at least 256): list sizes change by doubling, not on every rebuild. */
+function capacity(n: number): number {
+  let c = 256;
+  while (c < n) c *= 2;
+  return c;
+}

@@ -1,0 +1,229 @@
+// Self-contact on the GPU (app/gpgpu/GpuContact.ts), in the solver lab page under SwiftShader: the pair forces
+// against the float64 CPU term (app/model/contact.ts) at the very positions the GPU holds, and a single crease
+// folded to 180° judged by the exact triangle–triangle test (app/model/selfIntersection.ts) on read-back positions.
+import { expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { useLabPage } from './labPage';
+import { compileModel } from '../../app/model/compile';
+import { ContactTerm } from '../../app/model/contact';
+import { barrier } from '../../app/model/contactBarrier';
+import { pointTriangle } from '../../app/model/contactGeometry';
+import { foldAngle } from '../../app/model/creaseForces';
+import { intersectingPairs } from '../../app/model/selfIntersection';
+import { DEFAULT_PARAMS } from '../../app/model/types';
+import type { CreasePattern } from '../../app/fold/types';
+import { fromTriangles } from '../unit/model/patterns';
+
+let page: Page;
+let errors: string[];
+useLabPage((p, e) => {
+  page = p;
+  errors = e;
+});
+
+/** An nx × ny grid on [0,1]², one diagonal per cell; the row line y = 0.5 is a valley of `angle` (as contact.test.ts). */
+function creasedSheet(nx: number, ny: number, angle: number): CreasePattern {
+  const coords: number[][] = [];
+  for (let j = 0; j <= ny; j++) for (let i = 0; i <= nx; i++) coords.push([i / nx, j / ny]);
+  const id = (i: number, j: number) => j * (nx + 1) + i;
+  const faces: number[][] = [];
+  for (let j = 0; j < ny; j++) {
+    for (let i = 0; i < nx; i++) faces.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)], [id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+  }
+  const creases: Record<string, { assignment: 'V' | 'F'; angle: number }> = {};
+  const key = (a: number, b: number) => `${Math.min(a, b)}-${Math.max(a, b)}`;
+  for (const f of faces) {
+    for (let c = 0; c < 3; c++) {
+      const a = f[c], b = f[(c + 1) % 3];
+      const [ia, ja] = [a % (nx + 1), Math.floor(a / (nx + 1))], [ib, jb] = [b % (nx + 1), Math.floor(b / (nx + 1))];
+      if ((ia === ib && (ia === 0 || ia === nx)) || (ja === jb && (ja === 0 || ja === ny))) continue;
+      creases[key(a, b)] = ja === jb && ja === ny / 2 ? { assignment: 'V', angle } : { assignment: 'F', angle: 0 };
+    }
+  }
+  return fromTriangles(coords, faces, creases);
+}
+
+const T = 0.02;
+const SHEET = creasedSheet(4, 4, 180);
+const model = compileModel(SHEET);
+const DEG = Math.PI / 180;
+/** float32 unit roundoff. */
+const EPS32 = 2 ** -24;
+
+interface Folded {
+  positions: number[];
+  forces: number[] | null;
+  rebuilds: number;
+  reads: { positions: number; contact: number };
+  finite: boolean;
+}
+
+const folds = new Map<string, Promise<Folded>>();
+/** Loads the sheet, folds it to 100 % on a GPU solver (contact on or off) in chunks of 200 steps (an app frame's). */
+function fold(solver: 'gpu' | 'gpuFire', steps: number, contact: boolean): Promise<Folded> {
+  const key = `${solver} ${steps} ${contact}`;
+  let f = folds.get(key);
+  if (!f) folds.set(key, (f = foldNow(solver, steps, contact)));
+  return f;
+}
+async function foldNow(solver: 'gpu' | 'gpuFire', steps: number, contact: boolean): Promise<Folded> {
+  return page.evaluate(async ({ sheet, solver, steps, contact, t }) => {
+    const lab = window.lab;
+    lab.loadPattern(sheet);
+    const s = lab[solver];
+    s.setContact(contact ? { thickness: t } : null);
+    s.setFoldPercent(100);
+    const before = s.readback.snapshot();
+    for (let k = 0; k < steps; k += 200) {
+      s.step(200);
+      await s.fence(); // lets the asynchronous list reads land, as frames do in the app
+    }
+    const after = s.readback.snapshot();
+    const positions = Array.from(await s.readPositions());
+    const forces = await s.readContactForces();
+    s.setContact(null);
+    return {
+      positions, forces: forces ? Array.from(forces) : null, rebuilds: s.contactRebuilds,
+      reads: {
+        positions: after.byPurpose.positions - before.byPurpose.positions,
+        contact: after.byPurpose.contact - before.byPurpose.contact,
+      },
+      finite: positions.every(Number.isFinite),
+    };
+  }, { sheet: SHEET, solver, steps, contact, t: T });
+}
+
+const restY = (i: number) => model.restPositions[3 * i + 1];
+/** Smallest distance from a node at least 2 t from the crease (rest) to a triangle of the other half. */
+function halvesGap(x: Float64Array): number {
+  const w = new Float64Array(3);
+  let gap = Infinity;
+  for (let p = 0; p < model.nodeCount; p++) {
+    if (Math.abs(restY(p)) < 2 * T) continue;
+    for (let tri = 0; tri < model.faceCount; tri++) {
+      const c = [0, 1, 2].map((k) => model.faces[3 * tri + k]);
+      if (!c.every((v) => restY(v) * restY(p) <= 0)) continue;
+      gap = Math.min(gap, Math.sqrt(pointTriangle(x, p, c[0], c[1], c[2], w)));
+    }
+  }
+  return gap;
+}
+function creaseAngleDeg(x: Float64Array): number {
+  const k = Array.from(model.creaseKind).indexOf(0);
+  const c = model.creases;
+  return Math.abs(foldAngle(x, c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3])) / DEG;
+}
+
+/** The sheet folded rigidly about its crease to `deg`, every coordinate then moved by up to ±`noise` (seeded). */
+function foldedState(deg: number, noise: number): Float64Array {
+  const x = Float64Array.from(model.restPositions);
+  const phi = deg * DEG;
+  let seed = 7;
+  const r = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 2 - 1;
+  for (let v = 0; v < model.nodeCount; v++) {
+    const y = x[3 * v + 1];
+    if (y > 0) {
+      x[3 * v + 1] = y * Math.cos(phi);
+      x[3 * v + 2] = y * Math.sin(phi);
+    }
+    for (let k = 0; k < 3; k++) x[3 * v + k] += noise * r();
+  }
+  return x;
+}
+
+test('the GPU pair forces match the float64 term at the same positions, with pairs in contact', async () => {
+  // 176°: the nodes a quarter from the crease sit ≈ 0.017 < t from the other half; the noise makes the closest
+  // features generic (faces, edges, corners; crossing diagonals give edge–edge pairs).
+  const x32 = Float64Array.from(Float32Array.from(foldedState(176, 0.002)));
+  const gpu = await page.evaluate(async ({ sheet, x, t }) => {
+    const lab = window.lab;
+    lab.loadPattern(sheet);
+    lab.gpu.setContact({ thickness: t });
+    lab.gpu.setState(Float64Array.from(x));
+    const f = await lab.gpu.readContactForces();
+    lab.gpu.setContact(null);
+    return Array.from(f as Float64Array);
+  }, { sheet: SHEET, x: Array.from(x32), t: T });
+  // The oracle: the CPU term at the same (float32-valued) positions, its hinge part (the GPU's is in the crease pass)
+  // taken out.
+  const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: T });
+  const all = new Float64Array(x32.length), hinge = new Float64Array(x32.length);
+  term.addForces(x32, all);
+  term.hinges.addForces(x32, hinge);
+  expect(term.stats.contacts - term.hinges.active).toBeGreaterThanOrEqual(8);
+  let fmax = 0, err = 0;
+  for (let i = 0; i < x32.length; i++) {
+    const want = all[i] - hinge[i];
+    fmax = Math.max(fmax, Math.abs(want));
+    err = Math.max(err, Math.abs(gpu[i] - want));
+  }
+  expect(fmax).toBeGreaterThan(0);
+  // float32 bound, from the oracle's own numbers. Coordinates ≤ 1 carry ε32 each, so a pair's distance d
+  // (differences of coordinates, weights from ratios of dot products) carries ≲ 16 ε32 absolute, and its force
+  // −b'(d) then errs by |b''(d)|·16 ε32, plus ~8 ε32 relative for the force's own products; a node sums at most
+  // `perNode` pairs. A wrong weight, sign or role errs by the order of |F|, far above this.
+  const perNode = new Map<number, number>();
+  const { pt, ee } = term.listedPairs();
+  const bump = (v: number) => perNode.set(v, (perNode.get(v) ?? 0) + 1);
+  for (const k of pt) {
+    const [p, tri] = k.split(':').map(Number);
+    [p, ...[0, 1, 2].map((c) => model.faces[3 * tri + c])].forEach(bump);
+  }
+  for (const k of ee) for (const e of k.split(':').map(Number)) [model.beams[2 * e], model.beams[2 * e + 1]].forEach(bump);
+  const most = Math.max(...perNode.values());
+  const out = new Float64Array(1);
+  const rep = (d: number) => (barrier(d, T, term.kappa, out), out[0]);
+  let curvature = 0;
+  const dMin = term.stats.minGap;
+  expect(dMin).toBeGreaterThan(0);
+  for (let k = 0; k <= 1000; k++) {
+    const d = dMin + ((T - dMin) * k) / 1000, h = 1e-4 * dMin;
+    curvature = Math.max(curvature, Math.abs(rep(d + h) - rep(Math.max(d - h, dMin / 2))) / (d + h - Math.max(d - h, dMin / 2)));
+  }
+  const bound = most * (curvature * 16 * EPS32 + 8 * EPS32 * fmax);
+  expect(bound).toBeLessThan(0.05 * fmax); // the bound is tight enough to tell a wrong force
+  expect(err).toBeLessThanOrEqual(bound);
+  expect(errors).toEqual([]);
+}, 120_000);
+
+for (const solver of ['gpu', 'gpuFire'] as const) {
+  test(`${solver}: a single crease folded to 180° keeps its halves ≥ 0.9 t apart, no triangles intersecting; without contact they close`, async () => {
+    const on = await fold(solver, 30_000, true);
+    expect(on.finite).toBe(true);
+    const x = Float64Array.from(on.positions);
+    expect(intersectingPairs(x, model.faces)).toEqual([]);
+    expect(halvesGap(x)).toBeGreaterThanOrEqual(0.9 * T);
+    // It did fold (contact.test.ts: rigid flaps t apart are ≈ 4.6° short of flat): contact stops it there, not before.
+    expect(creaseAngleDeg(x)).toBeGreaterThan(170);
+    // No synchronous position reads on the step path: the lists came from 'contact' reads, and there were rebuilds.
+    expect(on.reads.positions).toBe(0);
+    expect(on.reads.contact).toBeGreaterThan(0);
+    expect(on.rebuilds).toBeGreaterThan(0);
+    const off = await fold(solver, 30_000, false);
+    expect(halvesGap(Float64Array.from(off.positions))).toBeLessThan(0.1 * T);
+    expect(errors).toEqual([]);
+  }, 280_000);
+}
+
+test('contact turned on and off again leaves the trajectory bit for bit as never having had it', async () => {
+  const r = await page.evaluate(async ({ sheet, t }) => {
+    const lab = window.lab;
+    lab.loadPattern(sheet);
+    const s = lab.gpuFire;
+    const run = async () => {
+      s.reset();
+      s.setFoldPercent(100);
+      s.step(300);
+      return Array.from(await s.readPositions());
+    };
+    const never = await run();
+    s.setContact({ thickness: t });
+    const on = await run();
+    s.setContact(null);
+    const after = await run();
+    return { never, on, after };
+  }, { sheet: SHEET, t: T });
+  expect(r.after).toEqual(r.never);
+  // …and contact did change it while on (the comparison can tell a difference).
+  expect(r.on).not.toEqual(r.never);
+}, 60_000);

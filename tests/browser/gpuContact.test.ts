@@ -81,9 +81,10 @@ async function foldNow(solver: 'gpu' | 'gpuFire', steps: number, contact: boolea
     const after = s.readback.snapshot();
     const positions = Array.from(await s.readPositions());
     const forces = await s.readContactForces();
+    const rebuilds = s.contactRebuilds;
     s.setContact(null);
     return {
-      positions, forces: forces ? Array.from(forces) : null, rebuilds: s.contactRebuilds,
+      positions, forces: forces ? Array.from(forces) : null, rebuilds,
       reads: {
         positions: after.byPurpose.positions - before.byPurpose.positions,
         contact: after.byPurpose.contact - before.byPurpose.contact,

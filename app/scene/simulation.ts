@@ -180,7 +180,7 @@ export class Simulation {
   constructor() {
     // Every settings change wakes the solver or at least asks for a frame, even while the loop is stopped.
     useOrigami.subscribe((next, prev) => {
-      // Self-contact runs on the CPU solvers only: with it on, a GPU choice becomes its CPU counterpart.
+      // With contact on, a choice without it would become its registry counterpart (today every choice has it).
       const via = next.contact.enabled ? contactSolverFor(next.solver) : next.solver;
       if (via !== next.solver) {
         next.setSolver(via);

@@ -53,20 +53,21 @@ for (const c of cases) {
       s.setFoldPercent(50);
     }
     on.setContact({ thickness });
-    const frame = async (s: typeof on) => {
+    // No named functions in here: tsx would wrap them in a helper the page does not have.
+    for (let k = 0; k < 2 * warmFrames; k++) {
+      const s = k % 2 === 0 ? off : on;
       s.step(200);
       await s.fence();
-    };
-    for (let k = 0; k < warmFrames; k++) {
-      await frame(off);
-      await frame(on);
     }
     const rebuilds0 = on.contactRebuilds;
     let bestOff = Infinity, bestOn = Infinity;
     for (let r = 0; r < 3; r++) {
       for (const s of [off, on]) {
         const t0 = performance.now();
-        for (let k = 0; k < frames; k++) await frame(s);
+        for (let k = 0; k < frames; k++) {
+          s.step(200);
+          await s.fence();
+        }
         const ms = (performance.now() - t0) / (200 * frames);
         if (s === on) bestOn = Math.min(bestOn, ms);
         else bestOff = Math.min(bestOff, ms);

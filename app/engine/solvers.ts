@@ -56,15 +56,15 @@ function entry<B extends Backend, M extends Method>(
 /** Every solver the app can run, in menu order. Adding one is one entry here. */
 export const SOLVERS = [
   // Every GPU choice has self-contact (app/gpgpu/GpuContact.ts): none needs a `contact` counterpart.
-  entry('gpu', 'explicit', 'GPU explicit (paper)', { start: 'hardware' }),
+  entry('gpu', 'explicit', 'GPU explicit (paper)'),
   entry('gpu', 'fire', 'GPU FIRE (static, fast)'),
   entry('gpu', 'heavyBall', 'GPU heavy ball (static)'),
-  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)'),
+  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)', { start: 'hardware' }),
   entry('cpu', 'explicit', 'CPU explicit (float64)'),
   entry('cpu', 'settle', 'CPU settle (float64)'),
-  entry('worker', 'explicit', 'CPU explicit, worker (float64)', { start: 'software' }),
+  entry('worker', 'explicit', 'CPU explicit, worker (float64)'),
   entry('worker', 'fire', 'CPU FIRE, worker (static, fast)'),
-  entry('worker', 'settle', 'CPU settle, worker (float64)'),
+  entry('worker', 'settle', 'CPU settle, worker (float64, Newton finish)', { start: 'software' }),
 ] as const;
 
 export type SolverEntry = (typeof SOLVERS)[number];

@@ -193,7 +193,6 @@ export function createOrigamiApi(sim: Engine, loadExample: (id: string) => Promi
       } catch (e) {
         throw new Error(`setContact: ${(e as Error).message}`);
       }
-      sim.syncSolver(); // a GPU choice has become its CPU counterpart: the next call talks to it
       return { ...useOrigami.getState().contact };
     },
     async setStepsPerFrame(n) {

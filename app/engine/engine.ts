@@ -15,7 +15,7 @@ import { checkImportSettings, checkText, describeError, ImportQueue, loadName, t
 import { checkVertex, PinSet } from './pins';
 import type { ContactSetting, EngineSettings, SettingsStore } from './settings';
 import { restThresholds, settingsChange, SleepController, type RestSample, type WakeReason } from './sleep';
-import { contactSolverFor, SOLVERS, type Backend, type SolverId } from './solvers';
+import { SOLVERS, type Backend, type SolverId } from './solvers';
 import { StatsCollector, type SimStats } from './stats';
 
 /** Where the engine's CPU positions are drawn, and the renderer's counters (app/scene/engineDisplay.ts). */
@@ -133,12 +133,6 @@ export class Engine {
     this.imports = new ImportQueue(options.importer ?? createImportClient(), this.store);
     // Every settings change wakes the solver or at least asks for a frame, even while the loop is stopped.
     this.unsubscribe = this.store.subscribe((next, prev) => {
-      // Self-contact runs on the CPU solvers only: with it on, a GPU choice becomes its CPU counterpart.
-      const via = next.contact.enabled ? contactSolverFor(next.solver) : next.solver;
-      if (via !== next.solver) {
-        next.setSolver(via);
-        return;
-      }
       const change = settingsChange(prev, next);
       if (change === 'render') this.requestRender();
       else if (change) this.wake(change);

@@ -38,8 +38,6 @@ interface EntryOf<B extends Backend, M extends Method> {
   readonly method: M;
   /** What the panel's menu shows. */
   readonly label: string;
-  /** No self-contact term here: with contact on, the app runs the worker solver of this method instead. */
-  readonly contact?: Method;
   /** The start rule (defaultSolver.ts): the choice on a real GPU ('hardware') or on a software rasterizer. */
   readonly start?: 'hardware' | 'software';
 }
@@ -48,17 +46,17 @@ function entry<B extends Backend, M extends Method>(
   backend: B,
   method: M,
   label: string,
-  more: Pick<EntryOf<B, M>, 'contact' | 'start'> = {},
+  more: Pick<EntryOf<B, M>, 'start'> = {},
 ): EntryOf<B, M> {
   return { id: solverId(backend, method), backend, method, label, ...more };
 }
 
 /** Every solver the app can run, in menu order. Adding one is one entry here. */
 export const SOLVERS = [
-  entry('gpu', 'explicit', 'GPU explicit (paper)', { contact: 'explicit' }),
-  entry('gpu', 'fire', 'GPU FIRE (static, fast)', { contact: 'fire' }),
-  entry('gpu', 'heavyBall', 'GPU heavy ball (static)', { contact: 'fire' }),
-  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)', { contact: 'settle', start: 'hardware' }),
+  entry('gpu', 'explicit', 'GPU explicit (paper)'),
+  entry('gpu', 'fire', 'GPU FIRE (static, fast)'),
+  entry('gpu', 'heavyBall', 'GPU heavy ball (static)'),
+  entry('gpu', 'settle', 'GPU settle (explicit, then FIRE)', { start: 'hardware' }),
   entry('cpu', 'explicit', 'CPU explicit (float64)'),
   entry('cpu', 'settle', 'CPU settle (float64)'),
   entry('worker', 'explicit', 'CPU explicit, worker (float64)'),
@@ -97,14 +95,6 @@ function startChoice(rule: 'hardware' | 'software'): SolverId {
 /** The choice on a machine with a real GPU (also the store's initial one) and on a software rasterizer. */
 export const HARDWARE_DEFAULT: SolverId = startChoice('hardware');
 export const SOFTWARE_DEFAULT: SolverId = startChoice('software');
-
-/** The solver to run for `id` when self-contact is on: itself, or the worker solver of its contact method. */
-export function contactSolverFor(id: SolverId): SolverId {
-  const m = solverEntry(id).contact;
-  return m === undefined ? id : solverEntry(solverId('worker', m)).id;
-}
-// Every contact counterpart must be in the registry: a missing one fails at load, not when contact is switched on.
-for (const e of SOLVERS) contactSolverFor(e.id);
 
 /** Default steps per frame of each choice: its backend's. */
 export const DEFAULT_STEPS_PER_FRAME = Object.fromEntries(

@@ -17,7 +17,7 @@ export class HingeBarrier {
   private readonly t: number;
   private readonly kappa: number;
   /** Far-edge height h per crease (rest, floored at 1.5 t). */
-  private readonly height: Float64Array;
+  readonly height: Float64Array;
   /** Remaining angle π − |ρ| per crease at the last evaluation. */
   private readonly psi: Float64Array;
   /** Per crease, bounds on |∇ρ| at nodes i, j, k, l at the last evaluation (the step bound's weights). */

@@ -4,6 +4,7 @@
 // With COMPENSATED (the default state, three attachments) x ← x + dt v is Kahan-compensated as in the explicit
 // node pass: float32 x drops updates below half an ulp, and FIRE's slow approach along the folding mechanism
 // is made of such updates; the part x could not take is kept in the third output and carried to the next step.
+// With CONTACT the step is bounded as in the explicit node pass (contactLimit.glsl; the room from uVel.w).
 // Hard pins sit on their targets; a node whose force or result is not finite, or that would leave the blow-up
 // bound, is held and marked (pos.w = 1) for the health check, as in the explicit node pass.
 precision highp float;
@@ -23,6 +24,10 @@ uniform float uMaxMove;   // largest node move this step (GpuSettleSolver's per-
 #ifdef COMPENSATED
 uniform sampler2D uLo;    // xyz: the low part of the position that x could not hold
 uniform float uOne;       // 1.0, opaque to the compiler: keeps (x1 − x) from being simplified to the update
+#endif
+
+#ifdef CONTACT
+// @contact-limit
 #endif
 
 layout(location = 0) out vec4 outPos;
@@ -64,6 +69,9 @@ void main() {
   float dt = mixing.w;
   v += (dt / m) * f4.xyz;
   v = mixing.y * v + (mixing.z / m) * f4.xyz;
+#ifdef CONTACT
+  v *= contactShare(t, p4.xyz, dt * v, texelFetch(uVel, t, 0).w);
+#endif
   float move = dt * length(v);
   if (move > uMaxMove) v *= uMaxMove / move; // a speed limit: the step and the velocity shortened together
 #ifdef COMPENSATED

@@ -1,11 +1,9 @@
 // The panel's 'contact' folder (its own leva hook): self-contact on/off and the paper thickness in % of the sheet's
-// largest side (each load starts it at the model's default: store.ts setCurrent). Turning it on while a GPU solver runs moves the app to that solver's CPU counterpart (the GPU has no
-// contact term yet), and the stats overlay says why. Store changes made elsewhere (the API) are pushed back.
+// largest side (each load starts it at the model's default: store.ts setCurrent); every solver has the contact term.
+// Store changes made elsewhere (the API) are pushed back.
 import { useControls } from 'leva';
 import { useEffect } from 'react';
-import { contactSolverFor } from '../engine/solvers';
 import { THICKNESS_RANGE, useOrigami } from '../store';
-import { useView } from './viewStore';
 
 export function ContactPanel() {
   const c = useOrigami.getState().contact;
@@ -35,10 +33,6 @@ export function ContactPanel() {
     () =>
       useOrigami.subscribe((st, prev) => {
         if (st.contact !== prev.contact) set({ contactOn: st.contact.enabled, thickness: st.contact.thickness * 100 });
-        // The switch the simulation made for contact (a GPU choice became its CPU counterpart): say so.
-        if (st.contact.enabled && st.solver !== prev.solver && contactSolverFor(prev.solver) === st.solver) {
-          useView.getState().setSolverHint({ solver: st.solver, text: 'self-contact runs on the CPU solvers: switched from the GPU' });
-        }
       }),
     [set],
   );

@@ -7,6 +7,7 @@ import type { BackendFactories, BackendHooks, SolverBackend } from '../../../app
 import { createEngine, type Engine } from '../../../app/engine/engine.ts';
 import type { EngineSettings, SettingsStore } from '../../../app/engine/settings.ts';
 import type { Backend, Method, SolverId } from '../../../app/engine/solvers.ts';
+import type { ContactOptions } from '../../../app/model/contact.ts';
 import { PLASTICITY_OFF } from '../../../app/model/plasticity.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin } from '../../../app/model/types.ts';
 import { ImportClient } from '../../../app/worker/importClient.ts';
@@ -96,7 +97,11 @@ class FakeBackend implements SolverBackend {
   setPins(pins: readonly Pin[]): void {
     this.pins = pins;
   }
-  setContact(): void {}
+  /** Every contact setting the engine passed on, in order. */
+  contacts: (ContactOptions | null)[] = [];
+  setContact(options: ContactOptions | null): void {
+    this.contacts.push(options);
+  }
   setPlasticity(): void {}
   setStrain(): void {}
   step(n: number): void {
@@ -382,11 +387,21 @@ describe('engine: switching and falling back', () => {
     expect(r.settings.getState().lastError).toMatch(/it threw/);
   });
 
-  it('self-contact on a GPU choice runs its worker counterpart', () => {
+  it('self-contact on a GPU choice keeps the GPU backend and hands it the thickness, once per change', () => {
     r.engine.load(MIURA);
     r.settings.set({ solver: 'gpu' });
+    r.engine.frame();
+    const gpu = current(r);
+    expect(gpu.made).toBe('gpu-explicit');
     r.settings.set({ contact: { enabled: true, thickness: 0.005 } });
-    expect(r.settings.getState().solver).toBe('cpu-worker');
+    r.engine.frame();
+    r.engine.frame();
+    r.settings.set({ contact: { enabled: false, thickness: 0.005 } });
+    r.engine.frame();
+    expect(r.settings.getState().solver).toBe('gpu');
+    expect(current(r)).toBe(gpu);
+    expect(gpu.contacts.slice(-2)).toEqual([{ thickness: 0.005 }, null]);
+    expect(gpu.contacts.filter((c) => c !== null)).toHaveLength(1);
   });
 });
 

@@ -1,9 +1,8 @@
 // The solver registry (app/engine/solvers.ts): the app's choices and their rules as they were before the registry
-// (ids, menu order, contact counterparts, start choices, steps per frame), the id naming rule, and clear errors.
+// (ids, menu order, start choices, steps per frame), the id naming rule, and clear errors.
 import { describe, expect, test } from 'vitest';
 import {
   CLI_SOLVERS,
-  contactSolverFor,
   DEFAULT_STEPS_PER_FRAME,
   HARDWARE_DEFAULT,
   isCliSolver,
@@ -43,21 +42,6 @@ describe('solver registry', () => {
     expect(solverId('gpu', 'heavyBall')).toBe('gpu-heavy-ball');
     expect(solverId('worker', 'fire')).toBe('cpu-fire-worker');
     expect(solverId('worker', 'heavyBall')).toBe('cpu-heavy-ball-worker');
-  });
-
-  test('with contact on, each GPU choice runs its worker counterpart; CPU choices run themselves', () => {
-    const via = Object.fromEntries(SOLVER_IDS.map((id) => [id, contactSolverFor(id)]));
-    expect(via).toEqual({
-      gpu: 'cpu-worker',
-      'gpu-fire': 'cpu-fire-worker',
-      'gpu-heavy-ball': 'cpu-fire-worker',
-      'gpu-settle': 'cpu-settle-worker',
-      cpu: 'cpu',
-      'cpu-settle': 'cpu-settle',
-      'cpu-worker': 'cpu-worker',
-      'cpu-fire-worker': 'cpu-fire-worker',
-      'cpu-settle-worker': 'cpu-settle-worker',
-    });
   });
 
   test('start choices: the settle method on the GPU and in the worker (issue 19); steps per frame as before', () => {

@@ -1,7 +1,7 @@
 // The canvas's MSAA follows app/scene/antialias.ts: off on a software rasterizer (CI's SwiftShader is one), on when
 // `?aa=1` asks for it. Read from the live context's attributes, which are what the browser actually granted.
 import { afterAll, beforeAll, expect, test } from 'vitest';
-import { startHarness, type Harness } from './harness';
+import { startHarness, type Harness } from './harness.ts';
 
 let h: Harness;
 beforeAll(async () => {

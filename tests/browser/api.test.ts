@@ -1,9 +1,9 @@
 // window.origami against the production build: frames and vertex order, bad files, pins, and the
 // postMessage bridge from a parent page. One app page plus one parent page holding the app in an iframe.
 import { describe, expect, test } from 'vitest';
-import { useAppPage } from './appPage';
-import type { Harness, TestPage } from './harness';
-import { SQUARE } from './squareFold';
+import { useAppPage } from './appPage.ts';
+import type { Harness, TestPage } from './harness.ts';
+import { SQUARE } from './squareFold.ts';
 
 let h: Harness;
 let t: TestPage;

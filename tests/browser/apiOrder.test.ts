@@ -4,10 +4,10 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { DEFAULT_STEPS_PER_FRAME, type SolverChoice } from '../../app/store';
-import { useAppPage } from './appPage';
-import type { TestPage } from './harness';
-import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
+import { DEFAULT_STEPS_PER_FRAME, type SolverChoice } from '../../app/store.ts';
+import { useAppPage } from './appPage.ts';
+import type { TestPage } from './harness.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference.ts';
 
 const MIURA_SVG = readFileSync(join(ORIGAMI_SIMULATOR_DIR, 'Tessellations/miura-ori.svg'), 'utf8');
 /** Every solver choice (the store's Record over SolverChoice names each one). */

@@ -2,9 +2,9 @@
 // bent 60° by a pin and released keeps 60° − 10° (half the 20° yield, its assigned direction) in hand mode, and
 // springs back flat with plasticity off. The angle is measured from positions() (the two triangles' normals).
 import { expect, test } from 'vitest';
-import { useAppPage } from './appPage';
-import type { TestPage } from './harness';
-import { DIAGONAL_CREASE } from './squareFold';
+import { useAppPage } from './appPage.ts';
+import type { TestPage } from './harness.ts';
+import { DIAGONAL_CREASE } from './squareFold.ts';
 
 let t: TestPage;
 useAppPage((page) => {

@@ -1,8 +1,8 @@
 // The app as users get it (production build, default pattern): it loads without console errors, draws the
 // paper, and folds it out of the plane. One page load for the whole file (Chromium + SwiftShader is CPU-heavy).
 import { describe, expect, test } from 'vitest';
-import { useAppPage } from './appPage';
-import { decodePng, startHarness, type Harness, type TestPage } from './harness';
+import { useAppPage } from './appPage.ts';
+import { decodePng, startHarness, type Harness, type TestPage } from './harness.ts';
 
 // The paper colours of app/scene/paperMaterial.ts, restated as the test's own expectation.
 const FRONT = [0xf4, 0xef, 0xe4];

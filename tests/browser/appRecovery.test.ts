@@ -4,9 +4,9 @@
 // catch the same pull with the GPU's blow-up bound (positions far outside the sheet, still finite): pause, banner,
 // rest. The waits below are hang guards on outcomes that do not depend on timing, not timing assertions.
 import { expect, test } from 'vitest';
-import type { TestPage } from './harness';
-import { useAppPage } from './appPage';
-import { DT_SCALE_FLOOR, MAX_STRIKES, RESTORE_AFTER } from '../../app/gpgpu/dtAdaptation';
+import type { TestPage } from './harness.ts';
+import { useAppPage } from './appPage.ts';
+import { DT_SCALE_FLOOR, MAX_STRIKES, RESTORE_AFTER } from '../../app/gpgpu/dtAdaptation.ts';
 
 let t: TestPage;
 useAppPage((p) => {

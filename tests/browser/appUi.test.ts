@@ -2,8 +2,8 @@
 // file picker), good input from both loads, the strain view with its legend and clip, crease-type toggles,
 // shift-drag moving the camera instead of the paper, re-centre, and the live figures. One page for the file.
 import { describe, expect, test } from 'vitest';
-import { useAppPage } from './appPage';
-import { decodePng, type Harness, type TestPage } from './harness';
+import { useAppPage } from './appPage.ts';
+import { decodePng, type Harness, type TestPage } from './harness.ts';
 
 let h: Harness;
 let t: TestPage;

@@ -5,11 +5,11 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { importPattern } from '../../app/fold/import';
-import { compileModel } from '../../app/model/compile';
-import { intersectingPairs } from '../../app/model/selfIntersection';
-import { useAppPage } from './appPage';
-import type { TestPage } from './harness';
+import { importPattern } from '../../app/fold/import.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import { intersectingPairs } from '../../app/model/selfIntersection.ts';
+import { useAppPage } from './appPage.ts';
+import type { TestPage } from './harness.ts';
 
 const BIRD = readFileSync(join(import.meta.dirname, '../../patterns/library/bird-base.fold'), 'utf8');
 // The same import and compile as the page: faces index the FOLD's vertices, the order positions() answers in.

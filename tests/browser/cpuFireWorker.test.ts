@@ -5,15 +5,15 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { importPattern } from '../../app/fold/import';
-import { compileModel } from '../../app/model/compile';
-import { FireSolver } from '../../app/model/fireSolver';
-import type { OrigamiModel } from '../../app/model/types';
-import { APP_DEFAULT_PARAMS } from '../../app/store';
-import { useAppPage } from './appPage';
-import { appStats, untilStats, type AppStats } from './appStats';
-import type { TestPage } from './harness';
-import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
+import { importPattern } from '../../app/fold/import.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import { FireSolver } from '../../app/model/fireSolver.ts';
+import type { OrigamiModel } from '../../app/model/types.ts';
+import { APP_DEFAULT_PARAMS } from '../../app/store.ts';
+import { useAppPage } from './appPage.ts';
+import { appStats, untilStats, type AppStats } from './appStats.ts';
+import type { TestPage } from './harness.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference.ts';
 
 const reference = ORIGAMI_SIMULATOR_DIR;
 const MIURA_SVG = readFileSync(resolve(reference, 'Tessellations/miura-ori.svg'), 'utf8');

@@ -4,10 +4,10 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { useAppPage } from './appPage';
-import { appStats, untilStats, type AppStats } from './appStats';
-import type { Harness, TestPage } from './harness';
-import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
+import { useAppPage } from './appPage.ts';
+import { appStats, untilStats, type AppStats } from './appStats.ts';
+import type { Harness, TestPage } from './harness.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference.ts';
 
 const reference = ORIGAMI_SIMULATOR_DIR;
 const BOX_PLEAT = readFileSync(resolve(reference, 'Pleating/BoxPleatPyramid.fold'), 'utf8');

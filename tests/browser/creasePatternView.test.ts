@@ -5,8 +5,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { useAppPage } from './appPage';
-import { decodePng, type Harness, type TestPage } from './harness';
+import { useAppPage } from './appPage.ts';
+import { decodePng, type Harness, type TestPage } from './harness.ts';
 
 let t: TestPage;
 let h: Harness;

@@ -4,8 +4,8 @@
 // pattern to rest in the polish; `?solver=` picks another; an unknown `?solver=` logs a warning and changes nothing.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { appStats, untilStats } from './appStats';
-import { startHarness, type Harness } from './harness';
+import { appStats, untilStats } from './appStats.ts';
+import { startHarness, type Harness } from './harness.ts';
 
 let h: Harness;
 beforeAll(async () => {

@@ -5,9 +5,9 @@
 // from the app side: Playwright evaluates in the app's frame or window, where window.origami is same-origin.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
-import { appFrame as appFrameOf, startSecondOrigin, type SecondOrigin } from './secondOrigin';
-import { SQUARE } from './squareFold';
+import { startHarness, type Harness } from './harness.ts';
+import { appFrame as appFrameOf, startSecondOrigin, type SecondOrigin } from './secondOrigin.ts';
+import { SQUARE } from './squareFold.ts';
 
 /**
  * The embedding page: frames or opens the app and calls it with `{ id, method, args }`. Every call gives up after

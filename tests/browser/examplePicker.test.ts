@@ -1,9 +1,9 @@
 // The example picker and the credit line: the loaded example's designer shows in the UI, the picker shows every
 // example by category with a thumbnail that renders, and picking one loads it and credits its designer.
 import { describe, expect, test } from 'vitest';
-import { CATEGORIES, EXAMPLES } from '../../patterns/index';
-import { useAppPage } from './appPage';
-import type { Harness, TestPage } from './harness';
+import { CATEGORIES, EXAMPLES } from '../../patterns/index.ts';
+import { useAppPage } from './appPage.ts';
+import type { Harness, TestPage } from './harness.ts';
 
 let t: TestPage;
 let h: Harness;

@@ -5,10 +5,10 @@
 // times, not 400. A SwiftShader step costs about its node count, so at 400 they took half the loop's time; 150 steps
 // still run past the GPU health checks (every 64 steps), which is where a float32 blow-up shows first.
 import { describe, expect, test } from 'vitest';
-import { DEFAULT_PARAMS } from '../../app/model/types';
-import { EXAMPLES } from '../../patterns/index';
-import { useAppPage } from './appPage';
-import type { TestPage } from './harness';
+import { DEFAULT_PARAMS } from '../../app/model/types.ts';
+import { EXAMPLES } from '../../patterns/index.ts';
+import { useAppPage } from './appPage.ts';
+import type { TestPage } from './harness.ts';
 
 let t: TestPage;
 

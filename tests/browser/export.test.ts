@@ -3,17 +3,17 @@
 // screenshot, and the export options (scale, filename) on GLB/OBJ. One page for the file. Recording: record.test.ts.
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { parseFold } from '../../app/fold/parseFold';
-import { svgToFold } from '../../app/fold/svg';
-import { importPattern } from '../../app/fold/import';
-import { compileModel } from '../../app/model/compile';
-import { intersectingPairs } from '../../app/model/selfIntersection';
-import { strainVertexColors } from '../../app/export/strainColors';
-import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../../app/model/paperColors';
-import { DEFAULT_STRAIN_CLIP } from '../../app/ui/viewStore';
+import { parseFold } from '../../app/fold/parseFold.ts';
+import { svgToFold } from '../../app/fold/svg.ts';
+import { importPattern } from '../../app/fold/import.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import { intersectingPairs } from '../../app/model/selfIntersection.ts';
+import { strainVertexColors } from '../../app/export/strainColors.ts';
+import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../../app/model/paperColors.ts';
+import { DEFAULT_STRAIN_CLIP } from '../../app/ui/viewStore.ts';
 import { Color } from 'three';
-import { setPaperColours } from './appPage';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { setPaperColours } from './appPage.ts';
+import { startHarness, type Harness, type TestPage } from './harness.ts';
 
 let h: Harness;
 let t: TestPage;

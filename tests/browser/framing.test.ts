@@ -8,8 +8,8 @@
 //    input is known exactly: it must keep raising the steps across the wake.
 import { describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { useAppPage } from './appPage';
-import { decodePng, type Harness, type TestPage } from './harness';
+import { useAppPage } from './appPage.ts';
+import { decodePng, type Harness, type TestPage } from './harness.ts';
 
 let h: Harness;
 let t: TestPage;

@@ -2,24 +2,18 @@
 // against the float64 CPU term (app/model/contact.ts) at the very positions the GPU holds, and a single crease
 // folded to 180° judged by the exact triangle–triangle test (app/model/selfIntersection.ts) on read-back positions.
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
-import { compileModel } from '../../app/model/compile';
-import { ContactTerm } from '../../app/model/contact';
-import { barrier } from '../../app/model/contactBarrier';
-import { pointTriangle } from '../../app/model/contactGeometry';
-import { foldAngle } from '../../app/model/creaseForces';
-import { intersectingPairs } from '../../app/model/selfIntersection';
-import { DEFAULT_PARAMS } from '../../app/model/types';
-import type { CreasePattern } from '../../app/fold/types';
-import { fromTriangles } from '../unit/model/patterns';
+import { useLabPage } from './labPage.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import { ContactTerm } from '../../app/model/contact.ts';
+import { barrier } from '../../app/model/contactBarrier.ts';
+import { pointTriangle } from '../../app/model/contactGeometry.ts';
+import { foldAngle } from '../../app/model/creaseForces.ts';
+import { intersectingPairs } from '../../app/model/selfIntersection.ts';
+import { DEFAULT_PARAMS } from '../../app/model/types.ts';
+import type { CreasePattern } from '../../app/fold/types.ts';
+import { fromTriangles } from '../unit/model/patterns.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 /** An nx × ny grid on [0,1]², one diagonal per cell; the row line y = 0.5 is a valley of `angle` (as contact.test.ts). */
 function creasedSheet(nx: number, ny: number, angle: number): CreasePattern {
@@ -67,7 +61,7 @@ function fold(solver: 'gpu' | 'gpuFire', steps: number, contact: boolean): Promi
   return f;
 }
 async function foldNow(solver: 'gpu' | 'gpuFire', steps: number, contact: boolean): Promise<Folded> {
-  return page.evaluate(async ({ sheet, solver, steps, contact, t }) => {
+  return t.page.evaluate(async ({ sheet, solver, steps, contact, t }) => {
     const lab = window.lab;
     lab.loadPattern(sheet);
     const s = lab[solver];
@@ -136,7 +130,7 @@ test('the GPU pair forces match the float64 term at the same positions, with pai
   // 176°: the nodes a quarter from the crease sit ≈ 0.017 < t from the other half; the noise makes the closest
   // features generic (faces, edges, corners; crossing diagonals give edge–edge pairs).
   const x32 = Float64Array.from(Float32Array.from(foldedState(176, 0.002)));
-  const gpu = await page.evaluate(async ({ sheet, x, t }) => {
+  const gpu = await t.page.evaluate(async ({ sheet, x, t }) => {
     const lab = window.lab;
     lab.loadPattern(sheet);
     lab.gpu.setContact({ thickness: t });
@@ -184,7 +178,7 @@ test('the GPU pair forces match the float64 term at the same positions, with pai
   const bound = most * (curvature * 16 * EPS32 + 8 * EPS32 * fmax);
   expect(bound).toBeLessThan(0.05 * fmax); // the bound is tight enough to tell a wrong force
   expect(err).toBeLessThanOrEqual(bound);
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 }, 120_000);
 
 for (const solver of ['gpu', 'gpuFire'] as const) {
@@ -202,12 +196,12 @@ for (const solver of ['gpu', 'gpuFire'] as const) {
     expect(on.rebuilds).toBeGreaterThan(0);
     const off = await fold(solver, 30_000, false);
     expect(halvesGap(Float64Array.from(off.positions))).toBeLessThan(0.1 * T);
-    expect(errors).toEqual([]);
+    expect(t.errors).toEqual([]);
   }, 280_000);
 }
 
 test('contact turned on and off again leaves the trajectory bit for bit as never having had it', async () => {
-  const r = await page.evaluate(async ({ sheet, t }) => {
+  const r = await t.page.evaluate(async ({ sheet, t }) => {
     const lab = window.lab;
     lab.loadPattern(sheet);
     const s = lab.gpuFire;

@@ -3,19 +3,13 @@
 // Newton reference (every |dt·v| below half an ulp of |x|: bench/experiments/f32Creep.ts reproduces it in node, 3.996e-4 from
 // step ~13,000 on, 100 % of updates lost), while the compensated one keeps converging as float64 does.
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
+import { useLabPage } from './labPage.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 /** Error (panel lengths) of the GPU explicit solver vs the Newton reference after `steps`, from flat. */
 async function errorAfter(compensated: boolean, steps: number) {
-  return page.evaluate(async ({ compensated, steps }) => {
+  return t.page.evaluate(async ({ compensated, steps }) => {
     const lab = window.lab;
     lab.gpu.compensatedPositions = compensated;
     lab.loadMiura({ cellsX: 4, cellsY: 4 });
@@ -38,5 +32,5 @@ test('4×4 Miura, 50 %: the compensated update gets within 1e-4 of the static re
   expect(fixed.errors[3]).toBeLessThan(1e-4);
   // The contrast that makes the case worth testing: without compensation the same run stays above 2e-4.
   expect(plain.errors[3]).toBeGreaterThan(2e-4);
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

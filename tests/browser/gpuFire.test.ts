@@ -1,15 +1,9 @@
 // GPU FIRE (app/gpgpu/GpuFireSolver.ts, float32, WebGL2 under SwiftShader) against H's CPU FIRE (float64,
 // app/model/fireSolver.ts) and D's Newton reference (app/model/staticSolver.ts), in the solver lab page.
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
+import { useLabPage } from './labPage.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 /** float32 unit roundoff. */
 const EPS32 = 2 ** -24;
@@ -17,7 +11,7 @@ const DEFAULT = { EA: 20, kFold: 0.7, kFacet: 0.7, kFace: 0.2, damping: 0.45, dt
 const STIFF = { ...DEFAULT, EA: 1e5, kFold: 0.1, kFacet: 1e4 };
 
 test('masses: the GPU uses nodeMasses.ts Gershgorin masses (float32 of the CPU FIRE ones), pulls included', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const diff = () => {
@@ -52,7 +46,7 @@ async function lockstep(opts: {
   /** Pins as offsets from the node's rest position. */
   pins?: { node: number; dx: number; dy: number; dz: number; stiffness?: number }[];
 }) {
-  return page.evaluate(async (o) => {
+  return t.page.evaluate(async (o) => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: o.cells, cellsY: o.cells });
     const g = lab.gpuFire, c = lab.cpuFire;
@@ -132,7 +126,7 @@ test('…with a fixed pin and a pull (boundary conditions, restart on setPins)',
 });
 
 test('restart rule: a changed fold percent restarts FIRE (dt, α back to their start values), a repeated one does not', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const g = lab.gpuFire;
@@ -160,7 +154,7 @@ test('restart rule: a changed fold percent restarts FIRE (dt, α back to their s
 
 /** GPU FIRE from flat; the step count at the first sample from which the error stays below each tol. */
 async function converge(o: { cells: number; solver: 'gpu-fire' | 'gpu'; params: object; maxSteps: number; sampleEvery: number; tols: number[]; axialDamping?: number; stopAtLast?: boolean }) {
-  return page.evaluate(async (o) => {
+  return t.page.evaluate(async (o) => {
     window.lab.loadMiura({ cellsX: o.cells, cellsY: o.cells });
     return window.lab.convergence({ ...o, foldPercent: 50 } as never);
   }, o);
@@ -176,7 +170,7 @@ test('converged state matches the Newton reference within float32 conditioning (
 });
 
 test('stiff 4×4, ζ 0: the precise state (compensated x, two-float stretch and hinge) reaches 1e-3 as the float64 CPU FIRE does; float32 state and geometry stall', async () => {
-  const run = (solver: 'gpu-fire' | 'cpu-fire', compensated: boolean, maxSteps: number) => page.evaluate(async (o) => {
+  const run = (solver: 'gpu-fire' | 'cpu-fire', compensated: boolean, maxSteps: number) => t.page.evaluate(async (o) => {
     const lab = window.lab;
     lab.gpuFire.compensatedPositions = o.compensated; // takes effect at the load below
     lab.loadMiura({ cellsX: 4, cellsY: 4 });
@@ -223,7 +217,7 @@ test('stiff material (EA 1e5, kFold 0.1, kFacet 1e4), Miura 4×4: reaches the re
 });
 
 test('absurd parameters and fold ±100 % jumps: never a NaN in the positions texture', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 4, cellsY: 4 });
     const g = lab.gpuFire;
@@ -246,5 +240,5 @@ test('absurd parameters and fold ±100 % jumps: never a NaN in the positions tex
 });
 
 test('no page errors', () => {
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

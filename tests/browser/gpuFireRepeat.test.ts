@@ -3,20 +3,14 @@
 // decisions, the health monitor's and the positions. (A bench row once froze at the flat state; this pins down
 // that nothing carried between runs or timing of the async health reads changes the result.)
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
+import { useLabPage } from './labPage.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 const STIFF = { EA: 1e5, kFold: 0.1, kFacet: 1e4 };
 
 test('stiff 4×4 Miura, GPU FIRE: two runs, a reload and a run between give identical trajectories', async () => {
-  const r = await page.evaluate(async (stiff) => {
+  const r = await t.page.evaluate(async (stiff) => {
     const lab = window.lab;
     const opts = {
       solver: 'gpu-fire' as const, params: stiff, foldPercent: 50, maxSteps: 1500, sampleEvery: 100,
@@ -41,5 +35,5 @@ test('stiff 4×4 Miura, GPU FIRE: two runs, a reload and a run between give iden
   expect(r.a.recoveries).toBe(0);
   expect(r.b).toEqual(r.a);
   expect(r.c).toEqual(r.a);
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

@@ -1,15 +1,9 @@
 // GPU heavy ball (app/gpgpu/GpuHeavyBallSolver.ts, float32 under WebGL2) against H's CPU heavy ball (float64,
 // app/model/heavyBall.ts) step for step, and against the Newton reference (app/model/staticSolver.ts).
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
+import { useLabPage } from './labPage.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 /** float32 unit roundoff. */
 const EPS32 = 2 ** -24;
@@ -17,7 +11,7 @@ const DEFAULT = { EA: 20, kFold: 0.7, kFacet: 0.7, kFace: 0.2, damping: 0.45, dt
 
 /** Both heavy balls from flat, chunk by chunk: the largest node distance between them and how far the CPU moved. */
 async function lockstep(o: { cells: number; percent: number; beta: number; betaGpu?: number; chunk: number; steps: number }) {
-  return page.evaluate(async (o) => {
+  return t.page.evaluate(async (o) => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: o.cells, cellsY: o.cells });
     const rest = lab.model!.restPositions;
@@ -73,7 +67,7 @@ test('GPU heavy ball follows the CPU heavy ball step for step (Miura 3×3, 50 %,
     expect(p.diff, `after ${p.steps} steps`).toBeLessThan(tolAt(p.steps));
   }
   expect(r[r.length - 1].moved).toBeGreaterThan(100 * tolAt(N)); // the sheet really folded (~0.19 model units)
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });
 
 test('the lockstep bound has power: β 0.985 on the GPU against 0.99 on the CPU breaks it', async () => {
@@ -83,7 +77,7 @@ test('the lockstep bound has power: β 0.985 on the GPU against 0.99 on the CPU 
 });
 
 test('GPU heavy ball converges to the Newton reference on the default material, as fast as the CPU (Miura 4×4)', async () => {
-  const r = await page.evaluate(async (params) => {
+  const r = await t.page.evaluate(async (params) => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 4, cellsY: 4 });
     const o = { params, foldPercent: 50, maxSteps: 6000, sampleEvery: 50, tols: [1e-2, 1e-3, 1e-4], beta: 0.99 };
@@ -100,5 +94,5 @@ test('GPU heavy ball converges to the Newton reference on the default material, 
     expect(r.g[k]).not.toBeNull();
     expect(Math.abs(r.g[k]! - r.c[k]!)).toBeLessThanOrEqual(50);
   }
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

@@ -2,9 +2,9 @@
 // window.origami.stats().gpuMemory, counts every live texture (render-target attachments included) and geometry.
 // Counts are integers, so the oracle is exact equality with the state after the first load — no tolerance.
 import { describe, expect, test } from 'vitest';
-import { EXAMPLES } from '../../patterns/index';
-import { useAppPage } from './appPage';
-import type { TestPage } from './harness';
+import { EXAMPLES } from '../../patterns/index.ts';
+import { useAppPage } from './appPage.ts';
+import type { TestPage } from './harness.ts';
 
 let t: TestPage;
 

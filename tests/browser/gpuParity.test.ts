@@ -3,17 +3,11 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
-import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
-import { DIAGONAL_CREASE } from './squareFold';
+import { useLabPage } from './labPage.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference.ts';
+import { DIAGONAL_CREASE } from './squareFold.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 /** float32 unit roundoff: |fl(x) − x| ≤ ε|x|. */
 const EPS32 = 2 ** -24;
@@ -28,7 +22,7 @@ interface Case {
 
 /** Runs the same case on both solvers in the page; returns the max node distance and the CPU's motion. */
 async function compare(c: Case) {
-  return page.evaluate(async ({ c }) => {
+  return t.page.evaluate(async ({ c }) => {
     const lab = window.lab;
     const info = (0, eval)(`(lab) => ${c.load}`)(lab) as { nodeCount: number };
     const run = { steps: c.steps, foldPercent: c.foldPercent, params: c.params };
@@ -115,7 +109,7 @@ test('layouts past 65,536 nodes: GPU matches CPU on a 130×130-cell Miura (68,12
 });
 
 test('strain texture: null while off; per-node mean |l − l0|/l0 when on', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     lab.gpu.setStrainEnabled(false);
@@ -150,7 +144,7 @@ test('strain texture: null while off; per-node mean |l − l0|/l0 when on', asyn
 });
 
 test('readMaxStrain: the max beam strain |l − l0|/l0 from a reduction, one texel read, strain shown or not', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const g = await lab.run({ solver: 'gpu', steps: 200, foldPercent: 100, strain: false });
@@ -177,5 +171,5 @@ test('readMaxStrain: the max beam strain |l − l0|/l0 from a reduction, one tex
 });
 
 test('no page errors', () => {
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

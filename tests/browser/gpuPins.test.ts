@@ -1,20 +1,14 @@
 // Pins and pulls on the GPU solver: a fixed pin sits exactly at its target; moving the target each frame drags
 // the sheet, the same way the float64 CPU solver does.
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
+import { useLabPage } from './labPage.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 const EPS32 = 2 ** -24;
 
 test('a fixed pin sits exactly at its target (float32 of it), before and after stepping', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const m = lab.model!;
@@ -44,7 +38,7 @@ test('a fixed pin sits exactly at its target (float32 of it), before and after s
 });
 
 test('moving a pin each frame drags the sheet, as on the CPU; a pull (finite stiffness) too', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const m = lab.model!;
@@ -88,7 +82,7 @@ test('moving a pin each frame drags the sheet, as on the CPU; a pull (finite sti
 });
 
 test('bad pins are refused with the node named', async () => {
-  const msg = await page.evaluate(() => {
+  const msg = await t.page.evaluate(() => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 1, cellsY: 1 });
     try {
@@ -102,5 +96,5 @@ test('bad pins are refused with the node named', async () => {
 });
 
 test('no page errors', () => {
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

@@ -1,16 +1,10 @@
 // Plastic creases on the GPU (crease.frag.glsl: θ_p in the crease state's .z) against the CPU reference
 // (app/model/plasticity.ts), the same pin-bend-release sequences on the same compiled model in the solver lab page.
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
-import { DIAGONAL_CREASE } from './squareFold';
+import { useLabPage } from './labPage.ts';
+import { DIAGONAL_CREASE } from './squareFold.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 /** float32 unit roundoff. */
 const EPS32 = 2 ** -24;
@@ -24,7 +18,7 @@ const SQUARE = DIAGONAL_CREASE;
  * hinge, ramped to `bendDeg` (20 moves × 50 steps), then released for 6000 steps. Returns θ_p and θ of each.
  */
 async function hingeBend(bendDeg: number) {
-  return page.evaluate(async ({ square, bendDeg }) => {
+  return t.page.evaluate(async ({ square, bendDeg }) => {
     const lab = window.lab;
     lab.load(square);
     const m = lab.model!;
@@ -88,7 +82,7 @@ test('a hinge bent ±60° by a pin and released keeps the same plastic angle on 
 });
 
 test('Miura 3×3 in hand mode: a corner pinned, lifted and released keeps the same plastic angles on GPU and CPU', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const m = lab.model!;
@@ -142,7 +136,7 @@ test('Miura 3×3 in hand mode: a corner pinned, lifted and released keeps the sa
 });
 
 test('GPU: plasticity off, and on with a yield never reached, step exactly as the elastic solver', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const runOnce = async (plastic: { mode: 'off' | 'pattern' | 'hand'; yieldDeg: number } | null) => {
@@ -172,5 +166,5 @@ test('GPU: plasticity off, and on with a yield never reached, step exactly as th
 });
 
 test('no page errors', () => {
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

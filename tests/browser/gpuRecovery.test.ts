@@ -3,20 +3,14 @@
 // of looping; once the pull is gone the scale climbs back to 1 after clean runs. Each chunk is one health interval
 // (64 steps) followed by settleHealth(), so exactly one check is read per chunk: the counts are exact.
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
-import { DT_SCALE_FLOOR, RESTORE_AFTER } from '../../app/gpgpu/dtAdaptation';
+import { useLabPage } from './labPage.ts';
+import { DT_SCALE_FLOOR, RESTORE_AFTER } from '../../app/gpgpu/dtAdaptation.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 for (const which of ['gpu', 'gpuFire', 'gpuHeavyBall'] as const) {
   test(`${which}: the stiff far pull ends in a halt at rest after 10 recoveries; released, dt climbs back to 1`, async () => {
-    const r = await page.evaluate(async (which) => {
+    const r = await t.page.evaluate(async (which) => {
       const lab = window.lab;
       lab.loadMiura({ cellsX: 2, cellsY: 2 });
       const s = lab[which];
@@ -68,7 +62,7 @@ for (const which of ['gpu', 'gpuFire', 'gpuHeavyBall'] as const) {
 }
 
 test('gpu: a stiff pull enters the dt rule as on the CPU (ω = √(k/m)); a fixed pin does not', async () => {
-  const r = await page.evaluate(() => {
+  const r = await t.page.evaluate(() => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 2, cellsY: 2 });
     const { gpu, cpu } = lab;
@@ -94,7 +88,7 @@ test('gpu: a stiff pull enters the dt rule as on the CPU (ω = √(k/m)); a fixe
 });
 
 test('gpu: a NaN crease angle alone (node state finite) fails the health check and is rolled back', async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 2, cellsY: 2 });
     const gpu = lab.gpu;
@@ -126,5 +120,5 @@ test('gpu: a NaN crease angle alone (node state finite) fails the health check a
 });
 
 test('no page errors', () => {
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

@@ -1,19 +1,13 @@
 // Robustness of the GPU solver: stiff material with the default dt rule, no damping, fold percent jumping to
 // ±100 % — never a NaN in the positions texture that is rendered; an unstable dt is caught on the GPU and recovered.
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
+import { useLabPage } from './labPage.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 /** Steps in chunks, reading the rendered position texture back after each: returns the count of non-finite reads. */
 async function stress(params: Record<string, number>, percents: number[], chunks: number, perChunk: number) {
-  return page.evaluate(async ({ params, percents, chunks, perChunk }) => {
+  return t.page.evaluate(async ({ params, percents, chunks, perChunk }) => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 4, cellsY: 4 });
     const gpu = lab.gpu;
@@ -58,5 +52,5 @@ test('a healthy run reports clean checks and no recoveries', async () => {
 });
 
 test('no page errors', () => {
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

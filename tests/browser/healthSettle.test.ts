@@ -2,19 +2,13 @@
 // the wait must still end. (It once awaited the same settled promise forever, in microtasks only, so the page never
 // ran another task: the app-level wedge of loadWhileBusy.test.ts, here at the solver's own API.)
 import { expect, test } from 'vitest';
-import type { Page } from 'playwright-core';
-import { useLabPage } from './labPage';
+import { useLabPage } from './labPage.ts';
 
-let page: Page;
-let errors: string[];
-useLabPage((p, e) => {
-  page = p;
-  errors = e;
-});
+const t = useLabPage();
 
 // A wedged page never answers, so the failure shows as this test's timeout.
 test('GPU explicit: settleHealth() begun before a load resolves after it', { timeout: 60_000 }, async () => {
-  const r = await page.evaluate(async () => {
+  const r = await t.page.evaluate(async () => {
     const lab = window.lab;
     lab.loadMiura({ cellsX: 4, cellsY: 4 });
     lab.gpu.step(128); // health checks every 64 steps: a flag read is in flight now
@@ -26,5 +20,5 @@ test('GPU explicit: settleHealth() begun before a load resolves after it', { tim
     return lab.gpu.readPositions().then((p) => p.length);
   });
   expect(r).toBe(3 * 121); // 5×5 Miura: 11 × 11 nodes
-  expect(errors).toEqual([]);
+  expect(t.errors).toEqual([]);
 });

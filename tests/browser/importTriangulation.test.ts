@@ -2,8 +2,8 @@
 // one quad whose rules disagree. Its shorter diagonal is 1–3 (√17 against √18), which the original's rule takes;
 // 0–2 gives the larger smallest angle (18.4° against 14.0°), which the default (conditioned) rule takes.
 import { expect, test } from 'vitest';
-import { useAppPage } from './appPage';
-import type { TestPage } from './harness';
+import { useAppPage } from './appPage.ts';
+import type { TestPage } from './harness.ts';
 
 let t: TestPage;
 useAppPage((page) => {

@@ -2,8 +2,8 @@
 // with progress on screen and a Cancel that keeps the pattern shown; text over the size limit is refused with a
 // message that says how past it, and the panel asks before a large file starts.
 import { describe, expect, test } from 'vitest';
-import { useAppPage } from './appPage';
-import type { TestPage } from './harness';
+import { useAppPage } from './appPage.ts';
+import type { TestPage } from './harness.ts';
 
 let t: TestPage;
 useAppPage((page) => (t = page));

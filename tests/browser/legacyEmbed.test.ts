@@ -2,9 +2,9 @@
 // app, waits for its { from: 'OrigamiSimulator', status: 'ready' }, pushes { op: 'importFold' } and { op: 'importSVG' }
 // and a broken one; what the app shows is read in the app's frame (same origin as window.origami).
 import { afterAll, beforeAll, expect, test } from 'vitest';
-import { startHarness, type Harness } from './harness';
-import { appFrame, startSecondOrigin, type SecondOrigin } from './secondOrigin';
-import { SQUARE } from './squareFold';
+import { startHarness, type Harness } from './harness.ts';
+import { appFrame, startSecondOrigin, type SecondOrigin } from './secondOrigin.ts';
+import { SQUARE } from './squareFold.ts';
 
 /** Frames the app and keeps every message its frame posts; `ready()` resolves at the first ready message. */
 const EMBEDDER = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,"><title>legacy embedder</title><body><script>

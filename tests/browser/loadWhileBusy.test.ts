@@ -4,7 +4,7 @@
 // and spun in microtasks, so the page's main thread never yielded again (a full-suite run hit its 300 s limit in
 // examples.test.ts). Here the load follows step() in the same task, so a read is always in flight: deterministic.
 import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, test } from 'vitest';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { startHarness, type Harness, type TestPage } from './harness.ts';
 
 let h: Harness;
 let t: TestPage;

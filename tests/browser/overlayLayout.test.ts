@@ -2,7 +2,7 @@
 // (the panel then fills the right side's full height), its box lies inside the viewport and meets neither the
 // panel's nor, while an error shows, the error banner's.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { startHarness, type Harness, type TestPage } from './harness.ts';
 
 let h: Harness;
 let t: TestPage;

@@ -1,10 +1,10 @@
 // The panel's material rows show every value the API accepts unchanged (one range: app/model/paramSpec.ts), the API
 // rejects values outside it, the import settings re-import the pattern shown, and the size row reads the pattern.
 import { describe, expect, test } from 'vitest';
-import { PARAM_SPECS } from '../../app/model/paramSpec';
-import { GAP_FOLD } from '../fixtures/gapFold';
-import { useAppPage } from './appPage';
-import type { TestPage } from './harness';
+import { PARAM_SPECS } from '../../app/model/paramSpec.ts';
+import { GAP_FOLD } from '../fixtures/gapFold.ts';
+import { useAppPage } from './appPage.ts';
+import type { TestPage } from './harness.ts';
 
 let t: TestPage;
 useAppPage((page) => {

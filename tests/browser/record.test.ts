@@ -3,8 +3,8 @@
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { parseGif, parseWebm } from '../unit/export/mediaParse';
-import { artifactsDir, startHarness, type Harness, type TestPage } from './harness';
+import { parseGif, parseWebm } from '../unit/export/mediaParse.ts';
+import { artifactsDir, startHarness, type Harness, type TestPage } from './harness.ts';
 
 let h: Harness;
 let t: TestPage;

@@ -5,17 +5,17 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { importPattern } from '../../app/fold/import';
-import { compileModel } from '../../app/model/compile';
-import { solveStatic } from '../../app/model/staticSolver';
-import { alignedError, sheetDiagonal } from '../../app/model/metrics';
-import type { OrigamiModel } from '../../app/model/types';
-import { APP_DEFAULT_PARAMS } from '../../app/store';
-import { useAppPage } from './appPage';
-import { untilStats } from './appStats';
-import type { TestPage } from './harness';
-import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference';
-import { SETTLE_MOVE_CAP } from '../../app/model/settlePolicy';
+import { importPattern } from '../../app/fold/import.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import { solveStatic } from '../../app/model/staticSolver.ts';
+import { alignedError, sheetDiagonal } from '../../app/model/metrics.ts';
+import type { OrigamiModel } from '../../app/model/types.ts';
+import { APP_DEFAULT_PARAMS } from '../../app/store.ts';
+import { useAppPage } from './appPage.ts';
+import { untilStats } from './appStats.ts';
+import type { TestPage } from './harness.ts';
+import { ORIGAMI_SIMULATOR_DIR } from '../fixtures/reference.ts';
+import { SETTLE_MOVE_CAP } from '../../app/model/settlePolicy.ts';
 
 const MIURA_SVG = readFileSync(resolve(ORIGAMI_SIMULATOR_DIR, 'Tessellations/miura-ori.svg'), 'utf8');
 

@@ -4,7 +4,7 @@
 // steps and main-thread time per second asleep vs awake.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { CDPSession } from 'playwright-core';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { startHarness, type Harness, type TestPage } from './harness.ts';
 
 let h: Harness;
 let t: TestPage;

@@ -5,8 +5,8 @@
 // is read; awake only 1×1 texels (health flag, rest metric, the overlay's max strain).
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { probeScript, type Probe } from '../../bench/savingsProbe';
-import { startHarness, type Harness } from './harness';
+import { probeScript, type Probe } from '../../bench/savingsProbe.ts';
+import { startHarness, type Harness } from './harness.ts';
 
 let h: Harness;
 let page: Page;

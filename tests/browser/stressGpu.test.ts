@@ -5,7 +5,7 @@
 // is allowed nowhere (the dt rule accounts for the explicit damping since the ζ > 0.7 finding, app/model/dt.ts).
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness';
+import { startHarness, type Harness } from './harness.ts';
 import { buildSweep, runCpu } from '../../bench/stressCases.ts';
 import { gpuQuickCases, runGpuCases } from '../../bench/stressGpu.ts';
 import type { RunStats } from '../../bench/stressCases.ts';

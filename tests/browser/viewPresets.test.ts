@@ -6,9 +6,9 @@
 //  - the front colour is what 'top' shows and the back colour what 'bottom' shows (pure hues: see hueDeg);
 //  - auto-rotate moves the camera from frame to frame when on and leaves it still over as many frames when off.
 import { beforeAll, describe, expect, test } from 'vitest';
-import { setPaperColours, useAppPage } from './appPage';
-import { decodePng, type Harness, type TestPage } from './harness';
-import { SQUARE } from './squareFold';
+import { setPaperColours, useAppPage } from './appPage.ts';
+import { decodePng, type Harness, type TestPage } from './harness.ts';
+import { SQUARE } from './squareFold.ts';
 
 let h: Harness;
 let t: TestPage;

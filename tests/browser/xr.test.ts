@@ -7,8 +7,8 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import type { Harness } from './harness';
-import { add, dist, useXrPage, xrHelpers } from './xrHelpers';
+import type { Harness } from './harness.ts';
+import { add, dist, useXrPage, xrHelpers } from './xrHelpers.ts';
 
 let h: Harness;
 let page: Page;

@@ -7,9 +7,9 @@
 // the API (pins), the right controller's trigger pulls top vertex 0; the solver is paused and stepped by the test.
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { KRESLING_TOWER_PARAMS } from '../../patterns/generators/kreslingTower';
-import { startHarness, type Harness } from './harness';
-import { dist, toWorld, xrHelpers, type V3 } from './xrHelpers';
+import { KRESLING_TOWER_PARAMS } from '../../patterns/generators/kreslingTower.ts';
+import { startHarness, type Harness } from './harness.ts';
+import { dist, toWorld, xrHelpers, type V3 } from './xrHelpers.ts';
 
 let h: Harness;
 let page: Page;

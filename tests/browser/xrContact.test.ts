@@ -5,10 +5,10 @@
 // distance to the lower triangle under it, and the exact self-intersection test.
 import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { importPattern } from '../../app/fold/import';
-import { compileModel } from '../../app/model/compile';
-import { intersectingPairs } from '../../app/model/selfIntersection';
-import { add, dist, toWorld, useXrPage, xrHelpers } from './xrHelpers';
+import { importPattern } from '../../app/fold/import.ts';
+import { compileModel } from '../../app/model/compile.ts';
+import { intersectingPairs } from '../../app/model/selfIntersection.ts';
+import { add, dist, toWorld, useXrPage, xrHelpers } from './xrHelpers.ts';
 
 let page: Page;
 let errors: string[];

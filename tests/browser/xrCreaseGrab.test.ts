@@ -7,8 +7,8 @@
 import { Quaternion, Vector3 } from 'three';
 import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { add, dist, useXrPage, xrHelpers, type V3 } from './xrHelpers';
-import { CREASE_STRIP, STRIP_CREASE_EDGES } from './squareFold';
+import { add, dist, useXrPage, xrHelpers, type V3 } from './xrHelpers.ts';
+import { CREASE_STRIP, STRIP_CREASE_EDGES } from './squareFold.ts';
 
 let page: Page;
 let errors: string[];

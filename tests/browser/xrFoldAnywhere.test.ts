@@ -6,8 +6,8 @@
 import { Quaternion, Vector3 } from 'three';
 import { expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { blankSquare, blankVertex } from '../../patterns/generators/blankSquare';
-import { useXrPage, xrHelpers } from './xrHelpers';
+import { blankSquare, blankVertex } from '../../patterns/generators/blankSquare.ts';
+import { useXrPage, xrHelpers } from './xrHelpers.ts';
 
 let page: Page;
 let errors: string[];

@@ -5,8 +5,8 @@
 // is the slider's spec: −100 at its left end, +100 at its right, linear.
 import { describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import type { Harness } from './harness';
-import { add, dist, scale, useXrPage, xrHelpers, type V3 } from './xrHelpers';
+import type { Harness } from './harness.ts';
+import { add, dist, scale, useXrPage, xrHelpers, type V3 } from './xrHelpers.ts';
 
 let h: Harness;
 let page: Page;

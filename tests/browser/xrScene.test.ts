@@ -5,8 +5,8 @@
 // behind the app canvas is painted magenta, so a pixel the app leaves transparent reads magenta.
 import { beforeAll, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
-import { decodePng, type Harness, type RgbaImage } from './harness';
-import { add, dist, useXrPage, xrHelpers, type V3 } from './xrHelpers';
+import { decodePng, type Harness, type RgbaImage } from './harness.ts';
+import { add, dist, useXrPage, xrHelpers, type V3 } from './xrHelpers.ts';
 
 let h: Harness;
 let page: Page;

@@ -2,8 +2,8 @@ import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 import react from '@vitejs/plugin-react';
-import { cspPlugin } from './app/api/csp';
-import { xrProfilesPlugin } from './app/xr/profilesPlugin';
+import { cspPlugin } from './app/api/csp.ts';
+import { xrProfilesPlugin } from './app/xr/profilesPlugin.ts';
 
 // Pages: the app (index.html) and a bare solver lab (bench.html) that the benchmark and GPU tests drive.
 const pages = ['index.html', 'bench.html'].filter((p) => existsSync(resolve(__dirname, p)));

@@ -1,11 +1,11 @@
 // Entry point: render the app, install window.origami (and its postMessage bridge), load the start pattern.
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
-import { createOrigamiApi, installOrigamiApi } from './api/origamiApi';
-import { App } from './App';
-import { loadExampleById, loadStartPattern } from './scene/loadExample';
-import { startAppEngine } from './scene/engineContext';
-import { maybeInstallEmulator } from './xr/emulate';
+import { createOrigamiApi, installOrigamiApi } from './api/origamiApi.ts';
+import { App } from './App.tsx';
+import { loadExampleById, loadStartPattern } from './scene/loadExample.ts';
+import { startAppEngine } from './scene/engineContext.tsx';
+import { maybeInstallEmulator } from './xr/emulate.ts';
 
 const root = document.getElementById('root');
 if (!root) throw new Error('index.html has no #root element');

@@ -2,12 +2,12 @@
 // React or this store (they live in the solver and its position texture); the per-frame loop reads this
 // with getState() and never subscribes.
 import { create } from 'zustand';
-import { MAX_STEPS_PER_FRAME } from './model/paramSpec';
-import { defaultThickness } from './model/contact';
-import { checkPlasticity, PLASTICITY_OFF, type PlasticityOptions } from './model/plasticity';
-import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types';
-import type { ContactSetting, ImportStatus, LoadedPattern } from './engine/settings';
-import { DEFAULT_STEPS_PER_FRAME, HARDWARE_DEFAULT, type SolverId } from './engine/solvers';
+import { MAX_STEPS_PER_FRAME } from './model/paramSpec.ts';
+import { defaultThickness } from './model/contact.ts';
+import { checkPlasticity, PLASTICITY_OFF, type PlasticityOptions } from './model/plasticity.ts';
+import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from './model/types.ts';
+import type { ContactSetting, ImportStatus, LoadedPattern } from './engine/settings.ts';
+import { DEFAULT_STEPS_PER_FRAME, HARDWARE_DEFAULT, type SolverId } from './engine/solvers.ts';
 
 export type { ContactSetting, ImportStatus, LoadedPattern };
 

@@ -1,8 +1,8 @@
 // The original Origami Simulator's embed messages, for pages written against it: `{ op: 'importFold', fold }` (a FOLD
 // object) and `{ op: 'importSVG', svg, filename? }` push a pattern; the app announces itself with READY_MESSAGE.
 // There is no reply channel: problems go to the error banner. Pure, DOM-free (app/api/README.md).
-import type { PatternFormat } from '../fold/types';
-import { MAX_MESSAGE_TEXT } from './embedPolicy';
+import type { PatternFormat } from '../fold/types.ts';
+import { MAX_MESSAGE_TEXT } from './embedPolicy.ts';
 
 /** What the original posts to its parent (or opener) once it listens; embedders wait for it before sending. */
 export const READY_MESSAGE = Object.freeze({ from: 'OrigamiSimulator', status: 'ready' });

@@ -3,18 +3,18 @@
 // Vertices and coordinates are FOLD vertex indices and pattern coordinates (the file's own units and
 // frame); conversion to the solver's internal frame happens in the engine. Documented in app/api/README.md.
 import { Matrix4 } from 'three';
-import type { ImportSettings } from '../fold/import';
-import type { PatternFormat } from '../fold/types';
-import { MAX_STEPS_PER_FRAME, paramProblem } from '../model/paramSpec';
-import type { SolverParams } from '../model/types';
-import type { PlasticityOptions } from '../model/plasticity';
-import type { Engine } from '../engine/engine';
-import type { SimStats } from '../engine/stats';
-import { sheetWorldMatrix } from '../xr/modelTransform';
-import { xrRuntime, type XrStats } from '../xr/xrRuntime';
-import { useUndo, type UndoState } from '../ui/undo';
-import { SOLVERS } from '../engine/solvers';
-import { useOrigami, type ContactSetting, type SolverChoice } from '../store';
+import type { ImportSettings } from '../fold/import.ts';
+import type { PatternFormat } from '../fold/types.ts';
+import { MAX_STEPS_PER_FRAME, paramProblem } from '../model/paramSpec.ts';
+import type { SolverParams } from '../model/types.ts';
+import type { PlasticityOptions } from '../model/plasticity.ts';
+import type { Engine } from '../engine/engine.ts';
+import type { SimStats } from '../engine/stats.ts';
+import { sheetWorldMatrix } from '../xr/modelTransform.ts';
+import { xrRuntime, type XrStats } from '../xr/xrRuntime.ts';
+import { useUndo, type UndoState } from '../ui/undo.ts';
+import { SOLVERS } from '../engine/solvers.ts';
+import { useOrigami, type ContactSetting, type SolverChoice } from '../store.ts';
 import {
   ALLOW_META_NAME,
   ALLOW_URL_PARAM,
@@ -26,8 +26,8 @@ import {
   refusal,
   resolveOriginPolicy,
   type OriginPolicy,
-} from './embedPolicy';
-import { LEGACY_METHOD, parseLegacyMessage, READY_MESSAGE } from './legacyProtocol';
+} from './embedPolicy.ts';
+import { LEGACY_METHOD, parseLegacyMessage, READY_MESSAGE } from './legacyProtocol.ts';
 
 export interface LoadSummary {
   nodes: number;

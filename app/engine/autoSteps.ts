@@ -1,6 +1,6 @@
 // Frame-time measurement and the automatic steps-per-frame controller, as pure functions (ViewSettings calls them
 // per frame; unit tests drive them with made-up frame times). No three.js, React or DOM.
-import { BACKENDS, solverEntry, type SolverId } from './solvers';
+import { BACKENDS, solverEntry, type SolverId } from './solvers.ts';
 
 /** Back off above this frame interval (ms), grow below the lower one; 60 Hz frames are ~16.7 ms. */
 export const AUTO_SLOW_MS = 21;

@@ -1,11 +1,11 @@
 // The one interface between the engine and where a solver runs. The GPU (app/gpgpu/gpuBackend.ts), main-thread
 // CPU (cpuBackend.ts) and worker (app/worker/workerBackend.ts) adapters implement it; node tests use a fake one.
-import type { ContactOptions, ContactStats } from '../model/contact';
-import type { PlasticityOptions } from '../model/plasticity';
-import type { SettleMethod } from '../model/settlePolicy';
-import type { OrigamiModel, Pin, SolverParams } from '../model/types';
-import type { RestSample } from './sleep';
-import type { Backend, Method } from './solvers';
+import type { ContactOptions, ContactStats } from '../model/contact.ts';
+import type { PlasticityOptions } from '../model/plasticity.ts';
+import type { SettleMethod } from '../model/settlePolicy.ts';
+import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
+import type { RestSample } from './sleep.ts';
+import type { Backend, Method } from './solvers.ts';
 
 /** What a backend tells the engine, as it happens (the engine drops calls from a backend it has replaced). */
 export interface BackendHooks {

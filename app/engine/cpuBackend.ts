@@ -1,11 +1,11 @@
 // The main-thread float64 backend: a CPU solver (app/model) by method, as an engine backend. Methods without a
 // main-thread implementation run the explicit one (the registry's fallback for a GPU or worker that cannot start).
-import { CpuSolver } from '../model/cpuSolver';
-import { SettleSolver } from '../model/settleSolver';
-import type { Solver } from '../model/types';
-import type { BackendFactory } from './backend';
-import { SolverAdapter } from './solverAdapter';
-import type { CpuMethod } from './solvers';
+import { CpuSolver } from '../model/cpuSolver.ts';
+import { SettleSolver } from '../model/settleSolver.ts';
+import type { Solver } from '../model/types.ts';
+import type { BackendFactory } from './backend.ts';
+import { SolverAdapter } from './solverAdapter.ts';
+import type { CpuMethod } from './solvers.ts';
 
 /** The main-thread float64 implementation of each method the registry runs on the CPU. */
 const CPU_SOLVERS: Record<CpuMethod, () => Solver> = {

@@ -1,12 +1,12 @@
 // Drawing a backend's CPU positions (main thread, worker; the GPU draws from its own textures): read them without
 // waiting where the backend can, never draw a blown-up state (non-finite or far-flung: pause, back to rest, say
 // so), and compute the per-node strain colouring. Scratch sized on load; no allocation per frame.
-import { blowUpBound, extentOf, firstOutOfBound } from '../model/blowUp';
-import { beamStrain } from '../model/metrics';
-import type { OrigamiModel } from '../model/types';
-import type { SolverBackend } from './backend';
-import type { EngineDisplay } from './engine';
-import type { EngineSettings } from './settings';
+import { blowUpBound, extentOf, firstOutOfBound } from '../model/blowUp.ts';
+import { beamStrain } from '../model/metrics.ts';
+import type { OrigamiModel } from '../model/types.ts';
+import type { SolverBackend } from './backend.ts';
+import type { EngineDisplay } from './engine.ts';
+import type { EngineSettings } from './settings.ts';
 
 /** What the drawing reaches of the engine. */
 export interface DrawHost {

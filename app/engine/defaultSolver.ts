@@ -3,8 +3,8 @@
 // emulating a GPU, and the float64 CPU solver beats it at every size measured (app/worker/README.md); in a worker it
 // also leaves the page responsive. On a real GPU the GPU solver is the default (the store's own, HARDWARE_DEFAULT).
 // Both start choices are the settle method (docs/decisions/settle-policy.md).
-import { HARDWARE_DEFAULT, SOFTWARE_DEFAULT, type SolverId } from './solvers';
-import { isSoftwareRenderer } from './softwareRenderer';
+import { HARDWARE_DEFAULT, SOFTWARE_DEFAULT, type SolverId } from './solvers.ts';
+import { isSoftwareRenderer } from './softwareRenderer.ts';
 
 export interface SolverDecision {
   solver: SolverId;

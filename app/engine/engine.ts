@@ -1,22 +1,22 @@
 // The engine: the current model, the backend that steps it, pins, sleep and the frame loop's policy, with the
 // backend injected (app/engine/backend.ts) and settings read from a store port (settings.ts). Framework-free:
 // the app builds one with createEngine at start-up (app/main.tsx); node tests build one on a fake backend.
-import { detectFormat } from '../fold/format';
-import type { ImportSettings } from '../fold/import';
-import type { CreasePattern } from '../fold/types';
-import type { OrigamiModel, SolverParams } from '../model/types';
-import type { PlasticityOptions } from '../model/plasticity';
-import { createImportClient, ImportCancelled, type ImportClient } from '../worker/importClient';
-import { importAndCompile } from '../worker/importProtocol';
-import type { BackendFactories, BackendHooks, SolverBackend } from './backend';
-import { CpuDrawing } from './cpuDrawing';
-import { HealthReports } from './health';
-import { checkImportSettings, checkText, describeError, ImportQueue, loadName, type LoadOptions } from './loading';
-import { checkVertex, PinSet } from './pins';
-import type { ContactSetting, EngineSettings, SettingsStore } from './settings';
-import { restThresholds, settingsChange, SleepController, type RestSample, type WakeReason } from './sleep';
-import { SOLVERS, type Backend, type SolverId } from './solvers';
-import { StatsCollector, type SimStats } from './stats';
+import { detectFormat } from '../fold/format.ts';
+import type { ImportSettings } from '../fold/import.ts';
+import type { CreasePattern } from '../fold/types.ts';
+import type { OrigamiModel, SolverParams } from '../model/types.ts';
+import type { PlasticityOptions } from '../model/plasticity.ts';
+import { createImportClient, ImportCancelled, type ImportClient } from '../worker/importClient.ts';
+import { importAndCompile } from '../worker/importProtocol.ts';
+import type { BackendFactories, BackendHooks, SolverBackend } from './backend.ts';
+import { CpuDrawing } from './cpuDrawing.ts';
+import { HealthReports } from './health.ts';
+import { checkImportSettings, checkText, describeError, ImportQueue, loadName, type LoadOptions } from './loading.ts';
+import { checkVertex, PinSet } from './pins.ts';
+import type { ContactSetting, EngineSettings, SettingsStore } from './settings.ts';
+import { restThresholds, settingsChange, SleepController, type RestSample, type WakeReason } from './sleep.ts';
+import { SOLVERS, type Backend, type SolverId } from './solvers.ts';
+import { StatsCollector, type SimStats } from './stats.ts';
 
 /** Where the engine's CPU positions are drawn, and the renderer's counters (app/scene/engineDisplay.ts). */
 export interface EngineDisplay {

@@ -1,8 +1,8 @@
 // Health reports of a backend that rolls back blow-ups itself (the GPU's HealthMonitor): each recovery or halt
 // told once on the banner, a halt paused and reset to rest, and a check still in flight when the loop stops drawn.
-import type { SolverBackend } from './backend';
-import type { EngineSettings } from './settings';
-import type { WakeReason } from './sleep';
+import type { SolverBackend } from './backend.ts';
+import type { EngineSettings } from './settings.ts';
+import type { WakeReason } from './sleep.ts';
 
 /** What the reports reach of the engine. */
 export interface HealthHost {

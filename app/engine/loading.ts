@@ -1,11 +1,11 @@
 // Loading rules: the size limit, the import settings' checks, the names in messages, and the queue of imports
 // running off the main thread (progress into the settings' `importing`). Installing a model is the engine's.
-import type { ImportSettings } from '../fold/import';
-import { triangulationProblem } from '../fold/triangulate';
-import type { PatternFormat } from '../fold/types';
-import type { ImportClient, ImportJob } from '../worker/importClient';
-import type { ImportedPattern } from '../worker/importProtocol';
-import type { SettingsStore } from './settings';
+import type { ImportSettings } from '../fold/import.ts';
+import { triangulationProblem } from '../fold/triangulate.ts';
+import type { PatternFormat } from '../fold/types.ts';
+import type { ImportClient, ImportJob } from '../worker/importClient.ts';
+import type { ImportedPattern } from '../worker/importProtocol.ts';
+import type { SettingsStore } from './settings.ts';
 
 /** Options of Engine.load: the name in messages, the format (detected when absent), the example id. */
 export interface LoadOptions {

@@ -1,6 +1,6 @@
 // Pins and pulls: checked input (named errors), converted from the pattern frame to the solver's internal frame,
 // and the list and fixed-node mask forwarded to the backend when they change.
-import type { OrigamiModel, Pin } from '../model/types';
+import type { OrigamiModel, Pin } from '../model/types.ts';
 
 export function checkVertex(model: OrigamiModel, v: number, what: string): void {
   if (!Number.isInteger(v) || v < 0 || v >= model.nodeCount) {

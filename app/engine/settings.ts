@@ -1,9 +1,9 @@
 // The engine's port to the app's settings: the fields it reads and the setters it calls. The zustand store
 // (app/store.ts) satisfies it as it is; node tests pass a plain object. Read with get(), never per-frame subscribed.
-import type { CreasePattern, PatternFormat } from '../fold/types';
-import type { PlasticityOptions } from '../model/plasticity';
-import type { OrigamiModel, SolverParams } from '../model/types';
-import type { SolverId } from './solvers';
+import type { CreasePattern, PatternFormat } from '../fold/types.ts';
+import type { PlasticityOptions } from '../model/plasticity.ts';
+import type { OrigamiModel, SolverParams } from '../model/types.ts';
+import type { SolverId } from './solvers.ts';
 
 /** Self-contact (app/model/contact.ts): the paper never passes through itself. */
 export interface ContactSetting {

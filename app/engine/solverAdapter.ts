@@ -1,9 +1,9 @@
 // Any main-thread Solver (app/model/types.ts) behind the engine's backend interface: the CPU backend as it is, and
 // the base of the GPU one (app/gpgpu/gpuBackend.ts). Positions are drawn from the solver's own array when it has one.
-import type { SettleMethod } from '../model/settlePolicy';
-import type { OrigamiModel, Solver } from '../model/types';
-import type { SolverBackend } from './backend';
-import { cpuRestSample, type RestSample } from './sleep';
+import type { SettleMethod } from '../model/settlePolicy.ts';
+import type { OrigamiModel, Solver } from '../model/types.ts';
+import type { SolverBackend } from './backend.ts';
+import { cpuRestSample, type RestSample } from './sleep.ts';
 
 /** What the CPU solvers expose beyond Solver: their state arrays (read in place, never copied). */
 type SolverArrays = { positions?: unknown; velocities?: unknown; forces?: unknown; method?: SettleMethod };

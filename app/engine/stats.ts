@@ -1,12 +1,12 @@
 // Stats, kept apart from stepping: the engine reports steps, frames and render calls here as they happen, and
 // stats() is built from these counters plus what the engine and its backend expose. No allocation per report.
-import type { ReadbackCounts } from '../gpgpu/readback';
-import type { SettleMethod } from '../model/settlePolicy';
-import type { OrigamiModel } from '../model/types';
-import type { SolverBackend } from './backend';
-import type { ContactSetting, EngineSettings } from './settings';
-import { PerSecondCounter, type RestSample, type RestThresholds, type SleepController, type WakeReason } from './sleep';
-import type { SolverId } from './solvers';
+import type { ReadbackCounts } from '../gpgpu/readback.ts';
+import type { SettleMethod } from '../model/settlePolicy.ts';
+import type { OrigamiModel } from '../model/types.ts';
+import type { SolverBackend } from './backend.ts';
+import type { ContactSetting, EngineSettings } from './settings.ts';
+import { PerSecondCounter, type RestSample, type RestThresholds, type SleepController, type WakeReason } from './sleep.ts';
+import type { SolverId } from './solvers.ts';
 
 export interface SimStats {
   stepsPerSecond: number;

@@ -1,7 +1,7 @@
 // The crease pattern as SVG in the conventions the importer (app/fold/svg.ts) reads: stroke colour is the
 // assignment (black B, red M, blue V, green C, yellow F and J, magenta U) and stroke opacity is |fold angle|/180
 // for M and V. SVG's y axis points down, the FOLD frame's up: we write (x, −y), as the importer reads it back.
-import type { Assignment, CreasePattern } from '../fold/types';
+import type { Assignment, CreasePattern } from '../fold/types.ts';
 
 export const SVG_STROKE: Record<Assignment, string> = {
   B: '#000000',

@@ -1,18 +1,18 @@
 // One entry point for the UI's export buttons: the loaded pattern, its compiled model and the positions read
 // back (asynchronously) from the solver → a named file. Pure: the download itself is the UI's job.
-import { foldedStatesToFold, stringifyFold } from '../fold/exportFold';
-import type { CreasePattern } from '../fold/types';
-import type { OrigamiModel } from '../model/types';
-import { creasePatternToSvg } from './creasePatternSvg';
-import { exportScaleFactor, sanitiseFileBase, type ExportOptions } from './exportOptions';
-import { meshToGlb } from './glb';
-import { flattenPositions, type MeshData } from './meshData';
-import { meshToObj } from './obj';
-import { strainVertexColors } from './strainColors';
-import { meshToStl } from './stl';
-import { creaseAngles, edgeFoldAnglesDeg } from '../model/metrics';
-import { selfIntersects } from '../model/selfIntersection';
-import type { PaperColors } from '../model/paperColors';
+import { foldedStatesToFold, stringifyFold } from '../fold/exportFold.ts';
+import type { CreasePattern } from '../fold/types.ts';
+import type { OrigamiModel } from '../model/types.ts';
+import { creasePatternToSvg } from './creasePatternSvg.ts';
+import { exportScaleFactor, sanitiseFileBase, type ExportOptions } from './exportOptions.ts';
+import { meshToGlb } from './glb.ts';
+import { flattenPositions, type MeshData } from './meshData.ts';
+import { meshToObj } from './obj.ts';
+import { strainVertexColors } from './strainColors.ts';
+import { meshToStl } from './stl.ts';
+import { creaseAngles, edgeFoldAnglesDeg } from '../model/metrics.ts';
+import { selfIntersects } from '../model/selfIntersection.ts';
+import type { PaperColors } from '../model/paperColors.ts';
 
 export type ExportKind = 'fold' | 'obj' | 'stl' | 'glb' | 'svg';
 export const EXPORT_KINDS: readonly ExportKind[] = ['fold', 'obj', 'stl', 'glb', 'svg'];

@@ -3,7 +3,7 @@
 //   'pattern' — the FOLD file's own coordinates (whatever unit its author drew in), times `scale`;
 //   'mm', 'm' — the real sheet: the rest sheet's largest side (axis-aligned, as drawn) is `sheetSizeMm`
 //               millimetres, and one unit in the file is 1 mm or 1 m; times `scale`.
-import type { CreasePattern } from '../fold/types';
+import type { CreasePattern } from '../fold/types.ts';
 
 export type ExportUnits = 'pattern' | 'mm' | 'm';
 export const EXPORT_UNITS: readonly ExportUnits[] = ['pattern', 'mm', 'm'];

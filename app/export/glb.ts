@@ -9,8 +9,8 @@
 // (COLOR_0 per vertex) both sides show the strain, as in the app: one double-sided, white, vertex-coloured primitive.
 import { BufferAttribute, BufferGeometry, Color, DoubleSide, FrontSide, Mesh, MeshStandardMaterial, type Side } from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
-import { checkHexColor, DEFAULT_PAPER_COLORS, type PaperColors } from '../model/paperColors';
-import { checkMesh, type MeshData } from './meshData';
+import { checkHexColor, DEFAULT_PAPER_COLORS, type PaperColors } from '../model/paperColors.ts';
+import { checkMesh, type MeshData } from './meshData.ts';
 
 export interface GlbOptions {
   /** Linear RGB per vertex (strainVertexColors): exported as COLOR_0 instead of the two paper colours. */

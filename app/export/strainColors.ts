@@ -3,8 +3,8 @@
 // (app/scene/paperMaterial.ts: sRGB (0.85, 0.88, 0.95) at 0 to (0.85, 0.1, 0.1) at the clip value). glTF's COLOR_0
 // is linear, so the ramp's sRGB values are converted.
 import { Color, SRGBColorSpace } from 'three';
-import { nodeStrain } from '../model/metrics';
-import type { OrigamiModel } from '../model/types';
+import { nodeStrain } from '../model/metrics.ts';
+import type { OrigamiModel } from '../model/types.ts';
 
 const LOW: readonly [number, number, number] = [0.85, 0.88, 0.95];
 const HIGH: readonly [number, number, number] = [0.85, 0.1, 0.1];

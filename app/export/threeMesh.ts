@@ -3,8 +3,8 @@
 // positions in FOLD vertex order as float32 (what the solver holds), the model's triangle index, and a
 // double-sided paper material. The mesh data is checked first so bad input fails with a named element.
 import { BufferAttribute, BufferGeometry, Color, DoubleSide, Mesh, MeshStandardMaterial } from 'three';
-import { PAPER_FRONT_HEX } from '../model/paperColors';
-import { checkMesh, type MeshData } from './meshData';
+import { PAPER_FRONT_HEX } from '../model/paperColors.ts';
+import { checkMesh, type MeshData } from './meshData.ts';
 
 export function meshToThree(mesh: MeshData, what: string, name = 'origami'): Mesh {
   checkMesh(mesh, what);

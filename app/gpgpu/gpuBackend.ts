@@ -1,14 +1,14 @@
 // The GPU backend: a WebGL2 solver of each method behind the engine's backend interface. It draws from its own
 // textures, samples rest asynchronously (its rest listener) and rolls back blow-ups itself (its health monitor).
 import type { WebGLRenderer } from 'three';
-import type { BackendFactory, BackendHealth, BackendHooks } from '../engine/backend';
-import { SolverAdapter } from '../engine/solverAdapter';
-import type { GpuMethod } from '../engine/solvers';
-import type { OrigamiModel } from '../model/types';
-import { GpuFireSolver } from './GpuFireSolver';
-import { GpuHeavyBallSolver } from './GpuHeavyBallSolver';
-import { GpuSettleSolver } from './GpuSettleSolver';
-import { GpuSolver } from './GpuSolver';
+import type { BackendFactory, BackendHealth, BackendHooks } from '../engine/backend.ts';
+import { SolverAdapter } from '../engine/solverAdapter.ts';
+import type { GpuMethod } from '../engine/solvers.ts';
+import type { OrigamiModel } from '../model/types.ts';
+import { GpuFireSolver } from './GpuFireSolver.ts';
+import { GpuHeavyBallSolver } from './GpuHeavyBallSolver.ts';
+import { GpuSettleSolver } from './GpuSettleSolver.ts';
+import { GpuSolver } from './GpuSolver.ts';
 
 /** The GPU implementation of each method the registry runs on the GPU (app/engine/solvers.ts SOLVERS). */
 const GPU_SOLVERS: Record<GpuMethod, new (renderer: WebGLRenderer) => GpuSolver> = {

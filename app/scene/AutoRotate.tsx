@@ -2,8 +2,8 @@
 // update and announce the change, which asks for the next frame, so one frame starts a loop that runs while it is on.
 import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
-import { useView } from '../ui/viewStore';
-import { useEngine } from './engineContext';
+import { useView } from '../ui/viewStore.ts';
+import { useEngine } from './engineContext.tsx';
 
 type RotatingControls = { autoRotate: boolean; autoRotateSpeed: number };
 

@@ -8,12 +8,12 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useRef } from 'react';
 import { Matrix4, PerspectiveCamera, Vector3 } from 'three';
-import type { OrigamiModel } from '../model/types';
-import { useView } from '../ui/viewStore';
-import { frameBox, VIEW_PRESETS, worldBounds, type Box3Like } from '../engine/framing';
-import { panelCover } from './panelCover';
-import { useEngine } from './engineContext';
-import { internalToWorld, patternToWorld } from './worldFrame';
+import type { OrigamiModel } from '../model/types.ts';
+import { useView } from '../ui/viewStore.ts';
+import { frameBox, VIEW_PRESETS, worldBounds, type Box3Like } from '../engine/framing.ts';
+import { panelCover } from './panelCover.ts';
+import { useEngine } from './engineContext.tsx';
+import { internalToWorld, patternToWorld } from './worldFrame.ts';
 
 type ControlsLike = {
   target: Vector3;

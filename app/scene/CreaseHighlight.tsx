@@ -4,11 +4,11 @@
 import { useThree } from '@react-three/fiber';
 import { useEffect, useLayoutEffect, useMemo, useRef } from 'react';
 import { BufferAttribute, BufferGeometry, Color, GLSL3, ShaderMaterial } from 'three';
-import type { CreasePattern } from '../fold/types';
-import { useHighlight } from '../ui/highlightStore';
-import { useView } from '../ui/viewStore';
-import { useEngine, usePositionUniforms } from './engineContext';
-import type { PositionUniforms } from './engineDisplay';
+import type { CreasePattern } from '../fold/types.ts';
+import { useHighlight } from '../ui/highlightStore.ts';
+import { useView } from '../ui/viewStore.ts';
+import { useEngine, usePositionUniforms } from './engineContext.tsx';
+import type { PositionUniforms } from './engineDisplay.ts';
 
 /** The highlight colour of both views: far from the paper (cream, kami orange), the crease colours and the background. */
 export const HIGHLIGHT_COLOR = '#00d5ff';

@@ -2,11 +2,11 @@
 // cut, undriven, facet/join). Geometry per layer from CreaseLines' builder; F and J are drawn faint.
 import { useEffect, useMemo } from 'react';
 import type { BufferGeometry, ShaderMaterial } from 'three';
-import type { Assignment, CreasePattern } from '../fold/types';
-import { useView } from '../ui/viewStore';
-import { buildLineGeometry } from './CreaseLines';
-import { createLineMaterial } from './paperMaterial';
-import { usePositionUniforms } from './engineContext';
+import type { Assignment, CreasePattern } from '../fold/types.ts';
+import { useView } from '../ui/viewStore.ts';
+import { buildLineGeometry } from './CreaseLines.tsx';
+import { createLineMaterial } from './paperMaterial.ts';
+import { usePositionUniforms } from './engineContext.tsx';
 
 const TYPES: readonly Assignment[] = ['F', 'J', 'U', 'C', 'V', 'M', 'B'];
 const FAINT_OPACITY = 0.25;

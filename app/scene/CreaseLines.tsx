@@ -2,9 +2,9 @@
 // triangulation (J) edges are faint so the designed creases read first.
 import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry, Color } from 'three';
-import type { Assignment, CreasePattern } from '../fold/types';
-import { createLineMaterial } from './paperMaterial';
-import { usePositionUniforms } from './engineContext';
+import type { Assignment, CreasePattern } from '../fold/types.ts';
+import { createLineMaterial } from './paperMaterial.ts';
+import { usePositionUniforms } from './engineContext.tsx';
 
 export const CREASE_COLORS: Record<Assignment, Color> = {
   M: new Color('#d62828'),

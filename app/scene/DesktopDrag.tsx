@@ -6,13 +6,13 @@
 import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import { Matrix4, Plane, Raycaster, Vector2, Vector3 } from 'three';
-import { useOrigami } from '../store';
-import { useHighlight } from '../ui/highlightStore';
-import { recordUndo } from '../ui/undo';
-import { useView } from '../ui/viewStore';
-import { pickNearest } from '../engine/hoverPick';
-import { useEngine } from './engineContext';
-import { patternToWorld } from './worldFrame';
+import { useOrigami } from '../store.ts';
+import { useHighlight } from '../ui/highlightStore.ts';
+import { recordUndo } from '../ui/undo.ts';
+import { useView } from '../ui/viewStore.ts';
+import { pickNearest } from '../engine/hoverPick.ts';
+import { useEngine } from './engineContext.tsx';
+import { patternToWorld } from './worldFrame.ts';
 
 /** How close (CSS px) a press must be to a vertex to grab it. */
 export const PICK_RADIUS_PX = 18;

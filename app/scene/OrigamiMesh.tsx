@@ -2,10 +2,10 @@
 // from the position texture, so the geometry never changes while the sheet folds.
 import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry } from 'three';
-import type { OrigamiModel } from '../model/types';
-import { useView } from '../ui/viewStore';
-import { createPaperMaterial } from './paperMaterial';
-import { useEngine, usePositionUniforms } from './engineContext';
+import type { OrigamiModel } from '../model/types.ts';
+import { useView } from '../ui/viewStore.ts';
+import { createPaperMaterial } from './paperMaterial.ts';
+import { useEngine, usePositionUniforms } from './engineContext.tsx';
 
 export function buildPaperGeometry(model: OrigamiModel): BufferGeometry {
   const g = new BufferGeometry();

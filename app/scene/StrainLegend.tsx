@@ -2,8 +2,8 @@
 // (pale blue-white at 0 to red at the clip value), with numeric ticks in per cent. Bottom left because the leva panel
 // fills the right side's full height once its folders are open (it hid the legend at 800×600), and the middle of the
 // bottom edge is the Enter VR button's; the error banner stacks above the legend (LEGEND_CLEARANCE).
-import { useOrigami } from '../store';
-import { useView } from '../ui/viewStore';
+import { useOrigami } from '../store.ts';
+import { useView } from '../ui/viewStore.ts';
 
 /** Ramp ends of the paper shader's strain colouring (app/scene/paperMaterial.ts), as CSS. */
 const LOW = 'rgb(217, 224, 242)';

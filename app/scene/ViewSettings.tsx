@@ -4,13 +4,13 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import { PerspectiveCamera, type Object3D, type ShaderMaterial } from 'three';
-import { useOrigami } from '../store';
-import { setCanvasHandle } from '../ui/canvasHandle';
-import { liveFigures } from '../ui/liveFigures';
-import { useView } from '../ui/viewStore';
-import { FrameClock, nextAutoSteps, stepsFollowFrameTime } from '../engine/autoSteps';
-import { panelCover } from './panelCover';
-import { useEngine } from './engineContext';
+import { useOrigami } from '../store.ts';
+import { setCanvasHandle } from '../ui/canvasHandle.ts';
+import { liveFigures } from '../ui/liveFigures.ts';
+import { useView } from '../ui/viewStore.ts';
+import { FrameClock, nextAutoSteps, stepsFollowFrameTime } from '../engine/autoSteps.ts';
+import { panelCover } from './panelCover.ts';
+import { useEngine } from './engineContext.tsx';
 
 export function ViewSettings() {
   const simulation = useEngine();

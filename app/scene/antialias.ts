@@ -1,7 +1,7 @@
 // Whether the canvas asks for MSAA. On a software rasterizer (SwiftShader, llvmpipe: headless browsers, machines
 // without a GPU driver) 4× MSAA is a large share of every frame — measured under SwiftShader on the 2,704-node box
 // pleat at 800×600: ~30–45 ms of an ~85 ms frame — so the app draws without it there. `?aa=1` / `?aa=0` override.
-import { isSoftwareRenderer } from '../engine/softwareRenderer';
+import { isSoftwareRenderer } from '../engine/softwareRenderer.ts';
 
 /** The decision, pure: an explicit `aa` query parameter wins, else MSAA except on a software rasterizer. */
 export function wantAntialias(search: string, rendererName: string): boolean {

@@ -1,7 +1,7 @@
 // The CPU solver's side of PositionSource: its float64 positions UPLOADED into a float texture with the same
 // layout the GPU solver uses (node n at texel (n % width, floor(n / width))), so the mesh has one shader.
 import { DataTexture, FloatType, NearestFilter, RGBAFormat } from 'three';
-import type { PositionSource } from '../gpgpu/types';
+import type { PositionSource } from '../gpgpu/types.ts';
 
 export class CpuPositionSource implements PositionSource {
   positionTexture: DataTexture;

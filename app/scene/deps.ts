@@ -1,8 +1,8 @@
 // The example library (patterns/: the catalogue, and the files bundled as text, loaded on demand). The built-in
 // fixture stands in for an empty library. (The solvers by backend are app/engine/cpuBackend.ts,
 // app/gpgpu/gpuBackend.ts and app/worker/workerBackend.ts.)
-import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index';
-import { FIXTURE_FOLD } from './fixture';
+import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index.ts';
+import { FIXTURE_FOLD } from './fixture.ts';
 
 export type ExampleEntry = Example;
 

@@ -3,13 +3,13 @@
 // Modules outside React (file open, export, undo, XR runtime) read the same instance through appEngine().
 import type { WebGLRenderer } from 'three';
 import { createContext, useContext, type ReactNode } from 'react';
-import { cpuBackend } from '../engine/cpuBackend';
-import { createEngine, type Engine } from '../engine/engine';
-import type { SettingsStore } from '../engine/settings';
-import { gpuBackend } from '../gpgpu/gpuBackend';
-import { useOrigami } from '../store';
-import { workerBackend } from '../worker/workerBackend';
-import { SceneDisplay, type PositionUniforms } from './engineDisplay';
+import { cpuBackend } from '../engine/cpuBackend.ts';
+import { createEngine, type Engine } from '../engine/engine.ts';
+import type { SettingsStore } from '../engine/settings.ts';
+import { gpuBackend } from '../gpgpu/gpuBackend.ts';
+import { useOrigami } from '../store.ts';
+import { workerBackend } from '../worker/workerBackend.ts';
+import { SceneDisplay, type PositionUniforms } from './engineDisplay.ts';
 
 export interface AppEngine {
   readonly engine: Engine;

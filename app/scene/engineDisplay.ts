@@ -2,9 +2,9 @@
 // upload textures (cpuPositionSource.ts), and the renderer's counters for stats(). The engine drives it through
 // app/engine/engine.ts EngineDisplay; a GPU backend's own textures are bound instead of the uploads.
 import type { WebGLRenderer } from 'three';
-import type { EngineDisplay } from '../engine/engine';
-import type { PositionSource } from '../gpgpu/types';
-import { CpuPositionSource } from './cpuPositionSource';
+import type { EngineDisplay } from '../engine/engine.ts';
+import type { PositionSource } from '../gpgpu/types.ts';
+import { CpuPositionSource } from './cpuPositionSource.ts';
 
 /** Uniforms shared (same objects) by every material that draws from the solver's position texture. */
 export interface PositionUniforms {

@@ -1,7 +1,7 @@
 // Loading an example of the library by id: at start (?pattern=<id> or the default) and from the panel.
-import { APP_DEFAULT_PARAMS, useOrigami } from '../store';
-import { DEFAULT_EXAMPLE_ID, EXAMPLES, loadExampleText } from './deps';
-import { appEngine } from './engineContext';
+import { APP_DEFAULT_PARAMS, useOrigami } from '../store.ts';
+import { DEFAULT_EXAMPLE_ID, EXAMPLES, loadExampleText } from './deps.ts';
+import { appEngine } from './engineContext.tsx';
 
 /** Fold percent an example opens at when its catalogue entry does not say: visibly folding, not flat. */
 export const OPENING_FOLD_PERCENT = 60;

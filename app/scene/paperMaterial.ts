@@ -1,8 +1,8 @@
 // Materials that draw straight from the solver's position texture: the vertex shader fetches node
 // `nodeIndex` at texel (n % width, n / width), so positions never pass through the CPU on the GPU path.
 import { Color, DoubleSide, GLSL3, ShaderMaterial } from 'three';
-import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../model/paperColors';
-import type { PositionUniforms } from './engineDisplay';
+import { PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../model/paperColors.ts';
+import type { PositionUniforms } from './engineDisplay.ts';
 
 const FETCH = /* glsl */ `
 uniform highp sampler2D uPositions;

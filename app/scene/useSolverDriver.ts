@@ -5,8 +5,8 @@
 // that a useFrame applies (the strain clip) ask for a frame here; camera orbit and resize invalidate in R3F itself.
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
-import { useView } from '../ui/viewStore';
-import { useEngine } from './engineContext';
+import { useView } from '../ui/viewStore.ts';
+import { useEngine } from './engineContext.tsx';
 
 export function useSolverDriver(): void {
   const simulation = useEngine();

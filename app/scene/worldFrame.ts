@@ -3,7 +3,7 @@
 // the scene is y-up with the flat sheet in the x–z plane, so: world = T · Rx(−90°) · S(k) · internal,
 // with k chosen so the rest sheet is SHEET_SIZE_M across whatever the pattern's units.
 import { Matrix4 } from 'three';
-import type { OrigamiModel } from '../model/types';
+import type { OrigamiModel } from '../model/types.ts';
 
 /** Largest rest extent of the sheet in the world, metres (hand-sized in XR, fills the desktop view). */
 export const SHEET_SIZE_M = 0.4;

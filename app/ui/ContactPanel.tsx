@@ -3,7 +3,7 @@
 // Store changes made elsewhere (the API) are pushed back.
 import { useControls } from 'leva';
 import { useEffect } from 'react';
-import { THICKNESS_RANGE, useOrigami } from '../store';
+import { THICKNESS_RANGE, useOrigami } from '../store.ts';
 
 export function ContactPanel() {
   const c = useOrigami.getState().contact;

@@ -4,21 +4,21 @@
 // (API, XR) are pushed back into the panel.
 import { button, folder, useControls } from 'leva';
 import { useEffect } from 'react';
-import { dimensionsText, patternDimensions } from '../fold/dimensions';
-import type { ImportSettings } from '../fold/import';
-import type { Assignment } from '../fold/types';
-import { labelWithUnit, MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, UNIT_SYMBOLS, type ParamSpec } from '../model/paramSpec';
-import { CATEGORIES } from '../../patterns/index';
-import { EXAMPLES } from '../scene/deps';
-import { appEngine } from '../scene/engineContext';
-import { APP_DEFAULT_PARAMS, useOrigami, type LoadedPattern } from '../store';
-import { usePicker } from './ExamplePicker';
-import { CURVE_TOLERANCE_PERCENT, TRIANGULATION_OPTIONS, curveToleranceFraction, parseMergeTolerance } from './importSettings';
-import type { TriangulationRule } from '../fold/triangulate';
-import { exportCurrent, exportScreenshot } from './exportActions';
-import { openPatternFile } from './openFile';
-import { solverOptions } from './solverOptions';
-import { useView } from './viewStore';
+import { dimensionsText, patternDimensions } from '../fold/dimensions.ts';
+import type { ImportSettings } from '../fold/import.ts';
+import type { Assignment } from '../fold/types.ts';
+import { labelWithUnit, MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, UNIT_SYMBOLS, type ParamSpec } from '../model/paramSpec.ts';
+import { CATEGORIES } from '../../patterns/index.ts';
+import { EXAMPLES } from '../scene/deps.ts';
+import { appEngine } from '../scene/engineContext.tsx';
+import { APP_DEFAULT_PARAMS, useOrigami, type LoadedPattern } from '../store.ts';
+import { usePicker } from './ExamplePicker.tsx';
+import { CURVE_TOLERANCE_PERCENT, TRIANGULATION_OPTIONS, curveToleranceFraction, parseMergeTolerance } from './importSettings.ts';
+import type { TriangulationRule } from '../fold/triangulate.ts';
+import { exportCurrent, exportScreenshot } from './exportActions.ts';
+import { openPatternFile } from './openFile.ts';
+import { solverOptions } from './solverOptions.ts';
+import { useView } from './viewStore.ts';
 
 /** Panel label per crease type, in the order shown. */
 export const LINE_LABELS: readonly [Assignment, string][] = [

@@ -4,18 +4,18 @@
 // "crease pattern" folder and from a tab on the pane's edge.
 import { useControls } from 'leva';
 import { useEffect, useMemo, useRef, useState, type CSSProperties, type PointerEvent as ReactPointerEvent } from 'react';
-import { creasePatternViewBox, SVG_DRAW_ORDER } from '../export/creasePatternSvg';
-import type { Assignment, CreasePattern } from '../fold/types';
-import { creaseInfo, edgeCreaseIndex, type CreaseInfo } from '../model/creaseInfo';
-import type { OrigamiModel } from '../model/types';
-import { HIGHLIGHT_COLOR } from '../scene/CreaseHighlight';
-import { CREASE_COLORS } from '../scene/CreaseLines';
-import { pickNearest } from '../engine/hoverPick';
-import { useEngine } from '../scene/engineContext';
-import { useOrigami } from '../store';
-import { LINE_LABELS } from './ControlPanel';
-import { useHighlight } from './highlightStore';
-import { useView } from './viewStore';
+import { creasePatternViewBox, SVG_DRAW_ORDER } from '../export/creasePatternSvg.ts';
+import type { Assignment, CreasePattern } from '../fold/types.ts';
+import { creaseInfo, edgeCreaseIndex, type CreaseInfo } from '../model/creaseInfo.ts';
+import type { OrigamiModel } from '../model/types.ts';
+import { HIGHLIGHT_COLOR } from '../scene/CreaseHighlight.tsx';
+import { CREASE_COLORS } from '../scene/CreaseLines.tsx';
+import { pickNearest } from '../engine/hoverPick.ts';
+import { useEngine } from '../scene/engineContext.tsx';
+import { useOrigami } from '../store.ts';
+import { LINE_LABELS } from './ControlPanel.tsx';
+import { useHighlight } from './highlightStore.ts';
+import { useView } from './viewStore.ts';
 
 /** The pane's width; the canvas starts where it ends. */
 export const CP_PANE_WIDTH = 'min(36vw, 520px)';

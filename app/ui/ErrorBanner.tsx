@@ -1,7 +1,7 @@
 // Shows the last import or solver error in plain words, over the canvas, until dismissed or a good load.
-import { LEGEND_CLEARANCE } from '../scene/StrainLegend';
-import { useOrigami } from '../store';
-import { CloseButton } from './CloseButton';
+import { LEGEND_CLEARANCE } from '../scene/StrainLegend.tsx';
+import { useOrigami } from '../store.ts';
+import { CloseButton } from './CloseButton.tsx';
 
 export function ErrorBanner() {
   const error = useOrigami((s) => s.lastError);

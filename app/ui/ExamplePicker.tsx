@@ -3,11 +3,11 @@
 // loaded example. Thumbnails are patterns/thumbnails/<id>.svg (made by patterns/tools/catalogue.ts).
 import { useEffect, useMemo, useRef, useState } from 'react';
 import { create } from 'zustand';
-import { CATEGORIES } from '../../patterns/index';
-import { EXAMPLES, type ExampleEntry } from '../scene/deps';
-import { LEGEND_CLEARANCE } from '../scene/StrainLegend';
-import { useOrigami } from '../store';
-import { PANEL_CARD } from './panelStyle';
+import { CATEGORIES } from '../../patterns/index.ts';
+import { EXAMPLES, type ExampleEntry } from '../scene/deps.ts';
+import { LEGEND_CLEARANCE } from '../scene/StrainLegend.tsx';
+import { useOrigami } from '../store.ts';
+import { PANEL_CARD } from './panelStyle.ts';
 
 /** Thumbnail URLs by example id (vite inlines the small ones as data URLs, emits the rest as files). */
 const thumbFiles = import.meta.glob<string>('../../patterns/thumbnails/*.svg', { query: '?url', import: 'default', eager: true });

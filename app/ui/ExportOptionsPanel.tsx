@@ -3,7 +3,7 @@
 import { useControls } from 'leva';
 import { useEffect } from 'react';
 import { create } from 'zustand';
-import { DEFAULT_SHEET_SIZE_MM, type ExportOptions, type ExportUnits } from '../export/exportOptions';
+import { DEFAULT_SHEET_SIZE_MM, type ExportOptions, type ExportUnits } from '../export/exportOptions.ts';
 
 export const useExportOptions = create<{ options: ExportOptions; set(o: ExportOptions): void }>((set) => ({
   options: {},

@@ -1,8 +1,8 @@
 // Drop a crease pattern file (.fold .svg .cp .opx) anywhere on the window to load it (importUserText: off the main
 // thread, with progress). Errors go to the banner; the previous model stays.
 import { useEffect, useState } from 'react';
-import { useEngine } from '../scene/engineContext';
-import { importUserText } from './importUserText';
+import { useEngine } from '../scene/engineContext.tsx';
+import { importUserText } from './importUserText.ts';
 
 export function FileDrop() {
   const simulation = useEngine();

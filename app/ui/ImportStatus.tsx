@@ -1,11 +1,11 @@
 // While a pattern imports off the main thread: its name, stage and progress, and a Cancel. Before a file over the
 // size limit starts: how large it is, "Import anyway" or Cancel.
 import type { CSSProperties } from 'react';
-import { MAX_IMPORT_CHARS } from '../engine/loading';
-import { useEngine } from '../scene/engineContext';
-import { useOrigami } from '../store';
-import { confirmLargeImport, dismissLargeImport, useLargeImport } from './importUserText';
-import { PANEL_CARD } from './panelStyle';
+import { MAX_IMPORT_CHARS } from '../engine/loading.ts';
+import { useEngine } from '../scene/engineContext.tsx';
+import { useOrigami } from '../store.ts';
+import { confirmLargeImport, dismissLargeImport, useLargeImport } from './importUserText.ts';
+import { PANEL_CARD } from './panelStyle.ts';
 
 const STAGE_WORDS: Record<string, string> = { parse: 'reading', clean: 'cleaning and triangulating', compile: 'building the model' };
 

@@ -1,8 +1,8 @@
 // Non-fatal import problems (skipped elements, merged vertices, …) of the loaded pattern, in plain words, until
 // dismissed or another pattern loads. Errors proper are on the error banner.
 import { useEffect, useState } from 'react';
-import { useOrigami } from '../store';
-import { CloseButton } from './CloseButton';
+import { useOrigami } from '../store.ts';
+import { CloseButton } from './CloseButton.tsx';
 
 const SHOWN = 4;
 

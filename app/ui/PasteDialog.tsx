@@ -1,9 +1,9 @@
 // A small dialog to paste crease pattern text (SVG, FOLD, .cp, .opx); the format is detected unless chosen.
 // A bad paste shows its error on the banner and the dialog stays open with the text, the model stays.
 import { useState } from 'react';
-import type { PatternFormat } from '../fold/types';
-import { importUserText } from './importUserText';
-import { PANEL_CARD } from './panelStyle';
+import type { PatternFormat } from '../fold/types.ts';
+import { importUserText } from './importUserText.ts';
+import { PANEL_CARD } from './panelStyle.ts';
 
 export function PasteDialog({ open, onClose }: { open: boolean; onClose: () => void }) {
   const [text, setText] = useState('');

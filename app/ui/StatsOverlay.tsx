@@ -4,10 +4,10 @@
 // wake count as the last read (asleep, paused, nothing changed) keeps the last value and reads nothing. Convergence
 // is the rest detector's verdict (app/scene/sleep.ts): settled once the model sleeps.
 import { useEffect, useRef, useState } from 'react';
-import { useEngine } from '../scene/engineContext';
-import { useOrigami } from '../store';
-import { liveFigures, StrainProbe, type Convergence } from './liveFigures';
-import { useView } from './viewStore';
+import { useEngine } from '../scene/engineContext.tsx';
+import { useOrigami } from '../store.ts';
+import { liveFigures, StrainProbe, type Convergence } from './liveFigures.ts';
+import { useView } from './viewStore.ts';
 
 interface Figures {
   nodes: number;

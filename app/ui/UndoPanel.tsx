@@ -2,7 +2,7 @@
 // the keyboard (Ctrl+Z, Ctrl+Shift+Z / Ctrl+Y; ⌘ on a Mac). Keys typed into a text field are left alone.
 import { button, useControls } from 'leva';
 import { useEffect } from 'react';
-import { redo, undo, undoKey, useUndo } from './undo';
+import { redo, undo, undoKey, useUndo } from './undo.ts';
 
 export function UndoPanel() {
   const index = useUndo((s) => s.index);

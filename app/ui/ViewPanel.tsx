@@ -4,7 +4,7 @@
 // made elsewhere are pushed back.
 import { button, useControls } from 'leva';
 import { useEffect } from 'react';
-import { useView } from './viewStore';
+import { useView } from './viewStore.ts';
 
 export function ViewPanel() {
   const v = useView.getState();

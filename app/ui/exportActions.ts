@@ -1,12 +1,12 @@
 // What the export buttons do: read positions back ASYNCHRONOUSLY from the running solver, turn them into a
 // file (app/export) and download it. Failures go to the error banner in plain words.
-import { exportFile, type ExportKind } from '../export/exportFile';
-import { appEngine } from '../scene/engineContext';
-import { useOrigami } from '../store';
-import { captureCanvasPng } from './canvasHandle';
-import { downloadFile } from './download';
-import { useExportOptions } from './ExportOptionsPanel';
-import { useView } from './viewStore';
+import { exportFile, type ExportKind } from '../export/exportFile.ts';
+import { appEngine } from '../scene/engineContext.tsx';
+import { useOrigami } from '../store.ts';
+import { captureCanvasPng } from './canvasHandle.ts';
+import { downloadFile } from './download.ts';
+import { useExportOptions } from './ExportOptionsPanel.tsx';
+import { useView } from './viewStore.ts';
 
 /** The loaded pattern's name without extension: the base of every exported file's name. */
 export function baseName(): string {

@@ -1,7 +1,7 @@
 // The panel's import settings as text and numbers: the merge tolerance ("auto" or a distance in file units) and the
 // SVG curve tolerance (percent of the drawing's size). Pure, so unit tests read it without React.
-import { DEFAULT_CURVE_TOLERANCE } from '../fold/svg';
-import { TRIANGULATION_RULES } from '../fold/triangulate';
+import { DEFAULT_CURVE_TOLERANCE } from '../fold/svg.ts';
+import { TRIANGULATION_RULES } from '../fold/triangulate.ts';
 
 /** Triangulation row: the rules by name (app/fold/triangulate.ts), the default first. */
 export const TRIANGULATION_OPTIONS: readonly string[] = TRIANGULATION_RULES;

@@ -1,9 +1,9 @@
 // Loading a pattern the person gave (drop, open, paste): through the import worker, with progress and a cancel
 // (ImportStatus.tsx); a text over the size limit waits for their "Import anyway" instead of starting.
 import { create } from 'zustand';
-import type { PatternFormat } from '../fold/types';
-import { MAX_IMPORT_CHARS } from '../engine/loading';
-import { appEngine } from '../scene/engineContext';
+import type { PatternFormat } from '../fold/types.ts';
+import { MAX_IMPORT_CHARS } from '../engine/loading.ts';
+import { appEngine } from '../scene/engineContext.tsx';
 
 interface LargeImport {
   /** The file waiting for a yes, or null. */

@@ -1,7 +1,7 @@
 // Figures the panel shows that are not in the store: frame time (measured in the render loop), and the max strain
 // (on the GPU paths a 1×1 reduction read a few times a second; on the CPU paths from positions already on the CPU).
-import { beamStrain } from '../model/metrics';
-import type { OrigamiModel } from '../model/types';
+import { beamStrain } from '../model/metrics.ts';
+import type { OrigamiModel } from '../model/types.ts';
 
 export const liveFigures = {
   /** Exponential moving average of the frame interval, ms. */

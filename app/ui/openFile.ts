@@ -1,6 +1,6 @@
 // The "open file" button: a file picker for every supported format; the file is loaded like a dropped one.
-import { appEngine } from '../scene/engineContext';
-import { importUserText } from './importUserText';
+import { appEngine } from '../scene/engineContext.tsx';
+import { importUserText } from './importUserText.ts';
 
 export const PATTERN_ACCEPT = '.fold,.svg,.cp,.opx,application/json,image/svg+xml';
 

@@ -3,12 +3,12 @@
 // from anywhere else), and a model carry ends. Undo/redo put the solver in the snapshot's exact state
 // (Engine.setState: positions bit-identical, zero velocity). A new pattern starts a new history at its rest state.
 import { create } from 'zustand';
-import type { OrigamiModel } from '../model/types';
-import { appEngine } from '../scene/engineContext';
-import { useOrigami } from '../store';
-import { modelTransform } from '../xr/modelTransform';
-import { xrRuntime } from '../xr/xrRuntime';
-import { History } from './history';
+import type { OrigamiModel } from '../model/types.ts';
+import { appEngine } from '../scene/engineContext.tsx';
+import { useOrigami } from '../store.ts';
+import { modelTransform } from '../xr/modelTransform.ts';
+import { xrRuntime } from '../xr/xrRuntime.ts';
+import { History } from './history.ts';
 
 export type UndoKind = 'load' | 'grab' | 'fold' | 'placement';
 

@@ -2,10 +2,10 @@
 // types are drawn, the strain colour scale, automatic steps per frame, a re-centre request counter, the camera's
 // direction preset and auto-rotation, the paper's two colours, and why the app started on the solver it did.
 import { create } from 'zustand';
-import type { Assignment } from '../fold/types';
-import { checkHexColor, PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../model/paperColors';
-import { VIEW_PRESETS, type ViewPreset } from '../engine/framing';
-import type { SolverChoice } from '../store';
+import type { Assignment } from '../fold/types.ts';
+import { checkHexColor, PAPER_BACK_HEX, PAPER_FRONT_HEX } from '../model/paperColors.ts';
+import { VIEW_PRESETS, type ViewPreset } from '../engine/framing.ts';
+import type { SolverChoice } from '../store.ts';
 
 /** Full red at this strain (|Δl|/l0) unless the user sets another clip; the paper's display saturates at ~1 %. */
 export const DEFAULT_STRAIN_CLIP = 0.01;

@@ -2,14 +2,14 @@
 // message says so, a FireSolver ('cpu-fire-worker') or a SettleSolver ('cpu-settle-worker'), and steps it off the main thread. Commands are handled strictly in the order sent; between chunks of steps the worker yields, so new
 // commands (pins from a drag, fold %, params) get in within about one time slice. See app/worker/README.md.
 /// <reference lib="webworker" />
-import { CpuSolver } from '../model/cpuSolver';
-import { FireSolver } from '../model/fireSolver';
-import { SettleSolver } from '../model/settleSolver';
-import type { ContactOptions } from '../model/contact';
-import type { Pin } from '../model/types';
-import { cpuRestSample, type RestSample } from '../engine/sleep';
-import { ChunkSizer, pauseBeforeNext } from './chunkSizer';
-import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame, type WorkerKind } from './protocol';
+import { CpuSolver } from '../model/cpuSolver.ts';
+import { FireSolver } from '../model/fireSolver.ts';
+import { SettleSolver } from '../model/settleSolver.ts';
+import type { ContactOptions } from '../model/contact.ts';
+import type { Pin } from '../model/types.ts';
+import { cpuRestSample, type RestSample } from '../engine/sleep.ts';
+import { ChunkSizer, pauseBeforeNext } from './chunkSizer.ts';
+import { enqueue, isToWorker, type FromWorker, type ToWorker, type WorkerFrame, type WorkerKind } from './protocol.ts';
 
 /** Position buffers in circulation: one the main thread holds, one in flight, one free to fill. */
 const POOL_SIZE = 3;

@@ -1,7 +1,7 @@
 // The import worker: pattern text in, clean pattern and compiled model out, so a huge or hostile file never blocks
 // the page. One request at a time; the main thread cancels by terminating the worker (importClient.ts).
 /// <reference lib="webworker" />
-import { importAndCompile, STAGE_PERCENT, type FromImportWorker, type ImportRequest } from './importProtocol';
+import { importAndCompile, STAGE_PERCENT, type FromImportWorker, type ImportRequest } from './importProtocol.ts';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
 const post = (m: FromImportWorker): void => scope.postMessage(m);

@@ -1,7 +1,7 @@
 // The main thread's side of the import worker: imports run there one at a time, in the order asked, each with
 // progress and a cancel. A cancel terminates the worker (an importer cannot be interrupted from outside); the next
 // import starts a fresh one. Without a Worker (node, or one that fails to start) the import runs on this thread.
-import { importAndCompile, type FromImportWorker, type ImportAsk, type ImportedPattern, type ImportProgressStage } from './importProtocol';
+import { importAndCompile, type FromImportWorker, type ImportAsk, type ImportedPattern, type ImportProgressStage } from './importProtocol.ts';
 
 export interface ImportProgress {
   stage: ImportProgressStage;

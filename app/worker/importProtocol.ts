@@ -1,9 +1,9 @@
 // Messages between the main thread (importClient.ts) and the import worker (import.worker.ts), and the one place that
 // turns pattern text into a model, so the worker and the main-thread fallback run the same code. Pure: node tests it.
-import { importPattern, type ImportSettings, type ImportStage } from '../fold/import';
-import type { CreasePattern, PatternFormat } from '../fold/types';
-import { compileModel } from '../model/compile';
-import type { OrigamiModel } from '../model/types';
+import { importPattern, type ImportSettings, type ImportStage } from '../fold/import.ts';
+import type { CreasePattern, PatternFormat } from '../fold/types.ts';
+import { compileModel } from '../model/compile.ts';
+import type { OrigamiModel } from '../model/types.ts';
 
 /** What an import is asked with: the name in messages, the format (detected when absent), the user's settings. */
 export interface ImportAsk {

@@ -1,11 +1,11 @@
 // The typed messages between the main thread (WorkerSolver) and the solver worker (cpuSolver.worker.ts). Pure types
 // and guards: no three.js, React or DOM, so node tests check them. Messages are handled strictly in the order sent,
 // which is what makes positions() "the state after every command sent before it".
-import type { ContactOptions } from '../model/contact';
-import type { OrigamiModel, Pin, SolverParams } from '../model/types';
-import type { PlasticityOptions } from '../model/plasticity';
-import type { WorkerMethod } from '../engine/solvers';
-import type { SettleMethod } from '../model/settlePolicy';
+import type { ContactOptions } from '../model/contact.ts';
+import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
+import type { PlasticityOptions } from '../model/plasticity.ts';
+import type { WorkerMethod } from '../engine/solvers.ts';
+import type { SettleMethod } from '../model/settlePolicy.ts';
 
 /** Which float64 solver the worker hosts: the methods of the registry's worker entries (app/engine/solvers.ts). */
 export type WorkerKind = WorkerMethod;

@@ -1,13 +1,13 @@
 // The worker backend: the float64 CPU solver in a Web Worker (workerSolver.ts) behind the engine's backend
 // interface. It steps on its own core; its frames report steps and rest samples through the hooks, and the newest
 // positions are kept as a copy, so strain and re-uploads need no worker round trip.
-import type { BackendFactory, BackendHooks, SolverBackend } from '../engine/backend';
-import type { ContactOptions } from '../model/contact';
-import type { PlasticityOptions } from '../model/plasticity';
-import type { SettleMethod } from '../model/settlePolicy';
-import type { OrigamiModel, Pin, SolverParams } from '../model/types';
-import type { WorkerFrame, WorkerKind } from './protocol';
-import { WorkerSolver } from './workerSolver';
+import type { BackendFactory, BackendHooks, SolverBackend } from '../engine/backend.ts';
+import type { ContactOptions } from '../model/contact.ts';
+import type { PlasticityOptions } from '../model/plasticity.ts';
+import type { SettleMethod } from '../model/settlePolicy.ts';
+import type { OrigamiModel, Pin, SolverParams } from '../model/types.ts';
+import type { WorkerFrame, WorkerKind } from './protocol.ts';
+import { WorkerSolver } from './workerSolver.ts';
 
 export class WorkerBackend implements SolverBackend {
   readonly backend = 'worker' as const;

@@ -2,11 +2,11 @@
 // page renders and takes input while the other core steps. Commands are posted in order and never awaited; the
 // worker answers with frames (newest positions, steps taken, a rest sample), which this class filters (a stale load
 // or reset is dropped) and keeps only the newest of, handing older buffers straight back for reuse.
-import type { ContactOptions, ContactStats } from '../model/contact';
-import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types';
-import type { FromWorker, ToWorker, WorkerFrame, WorkerKind } from './protocol';
-import { checkPlasticity, type PlasticityOptions } from '../model/plasticity';
-import type { SettleMethod } from '../model/settlePolicy';
+import type { ContactOptions, ContactStats } from '../model/contact.ts';
+import type { OrigamiModel, Pin, Solver, SolverParams } from '../model/types.ts';
+import type { FromWorker, ToWorker, WorkerFrame, WorkerKind } from './protocol.ts';
+import { checkPlasticity, type PlasticityOptions } from '../model/plasticity.ts';
+import type { SettleMethod } from '../model/settlePolicy.ts';
 
 export interface WorkerSolverHooks {
   /**

@@ -6,9 +6,9 @@ import { useXR, useXRHitTest, useXRInputSourceEvent, useXRInputSourceState } fro
 import { useEffect, useMemo, useRef } from 'react';
 import type { Group } from 'three';
 import { Matrix4 } from 'three';
-import { arPlacement } from './arPlacement';
-import { HAND_IDS, type HandId } from './grabLogic';
-import { xrRuntime } from './xrRuntime';
+import { arPlacement } from './arPlacement.ts';
+import { HAND_IDS, type HandId } from './grabLogic.ts';
+import { xrRuntime } from './xrRuntime.ts';
 
 const RETICLE_COLOR = '#7fe3ff';
 

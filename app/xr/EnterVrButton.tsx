@@ -3,9 +3,9 @@
 // (the XR store needs a connected renderer).
 import { useEffect, useState } from 'react';
 import { useStore } from 'zustand';
-import { useEngine } from '../scene/engineContext';
-import { useOrigami } from '../store';
-import { xrStore } from './xrStore';
+import { useEngine } from '../scene/engineContext.tsx';
+import { useOrigami } from '../store.ts';
+import { xrStore } from './xrStore.ts';
 
 type Mode = 'immersive-vr' | 'immersive-ar';
 const MODES: readonly Mode[] = ['immersive-vr', 'immersive-ar'];

@@ -2,7 +2,7 @@
 import { useFrame } from '@react-three/fiber';
 import { useRef, type ReactNode } from 'react';
 import type { Group } from 'three';
-import { modelTransform } from './modelTransform';
+import { modelTransform } from './modelTransform.ts';
 
 export function ModelTransformGroup({ children }: { children: ReactNode }) {
   const ref = useRef<Group>(null);

@@ -8,8 +8,8 @@ import { useXR } from '@react-three/xr';
 import { useEffect, useMemo, useRef } from 'react';
 import { BackSide, BufferAttribute, CanvasTexture, Color, type Mesh, PMREMGenerator, SphereGeometry, Vector3 } from 'three';
 import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
-import { useOrigami } from '../store';
-import { modelTransform } from './modelTransform';
+import { useOrigami } from '../store.ts';
+import { modelTransform } from './modelTransform.ts';
 
 const SKY_ZENITH = '#6f9fd8';
 const SKY_HORIZON = '#dfe8f0';

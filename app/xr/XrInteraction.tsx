@@ -5,8 +5,8 @@ import { useFrame } from '@react-three/fiber';
 import { useXR } from '@react-three/xr';
 import { useEffect, useRef } from 'react';
 import type { Mesh } from 'three';
-import { HAND_IDS, type HandId } from './grabLogic';
-import { xrRuntime } from './xrRuntime';
+import { HAND_IDS, type HandId } from './grabLogic.ts';
+import { xrRuntime } from './xrRuntime.ts';
 
 const MARKER_RADIUS_M = 0.008;
 const HOVER_COLOR = '#ffd54a';

@@ -6,11 +6,11 @@ import { Container, Text } from '@react-three/uikit';
 import { useXR, useXRInputSourceState, XRSpace } from '@react-three/xr';
 import { useEffect, useRef, useState, type ReactNode } from 'react';
 import { Euler, Vector3, type Object3D } from 'three';
-import { EXAMPLES } from '../scene/deps';
-import { useOrigami } from '../store';
-import { endFoldSlider, runPanelAction, setFoldFromSlider, sliderFraction, usePanelSettings, type PanelAction } from './panelActions';
-import { panelProbe, type PanelStats } from './panelProbe';
-import { XR_PLACEMENT } from './xrRuntime';
+import { EXAMPLES } from '../scene/deps.ts';
+import { useOrigami } from '../store.ts';
+import { endFoldSlider, runPanelAction, setFoldFromSlider, sliderFraction, usePanelSettings, type PanelAction } from './panelActions.ts';
+import { panelProbe, type PanelStats } from './panelProbe.ts';
+import { XR_PLACEMENT } from './xrRuntime.ts';
 
 /**
  * Left of the sheet and a little behind it, turned toward the user and tilted back: out of the way of rays aimed

@@ -1,9 +1,9 @@
 // Placing the sheet on a real surface in immersive-ar, outside React: the last hit-test point of each
 // controller's ray (the reticle) and the place decision on select. ArPlacement.tsx feeds it per frame.
 import { Matrix4, Vector3 } from 'three';
-import { useOrigami } from '../store';
-import { HAND_IDS, type HandId } from './grabLogic';
-import { resetModelTransform } from './modelTransform';
+import { useOrigami } from '../store.ts';
+import { HAND_IDS, type HandId } from './grabLogic.ts';
+import { resetModelTransform } from './modelTransform.ts';
 
 export interface ArHit {
   valid: boolean;

@@ -1,7 +1,7 @@
 // The crease grab, pure (model arrays only): when the two hands hold nodes on either side of a crease, which
 // crease that is, and which nodes each hand's grip holds so that turning the hands folds it (docs/decisions/crease-grab.md).
 // Geometry is the model's rest state (internal frame, x–y: the flat crease pattern).
-import { CREASE_FOLD, type OrigamiModel } from '../model/types';
+import { CREASE_FOLD, type OrigamiModel } from '../model/types.ts';
 
 /** Relative tolerance (of the crease's length) for "on the crease line" and "within the crease segment". */
 const ON_LINE = 1e-6;

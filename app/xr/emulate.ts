@@ -19,7 +19,7 @@ export async function installEmulatedQuest3(): Promise<XRDevice> {
   const [{ XRDevice, metaQuest3 }, { SyntheticEnvironmentModule }, { emulatedRoomJson }] = await Promise.all([
     import('iwer'),
     import('@iwer/sem'),
-    import('./emulatedRoom'),
+    import('./emulatedRoom.ts'),
   ]);
   const device = new XRDevice(metaQuest3);
   // IWER renders mono by default (the right eye gets a zero-width viewport); a headset is stereo.

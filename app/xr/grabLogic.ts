@@ -8,8 +8,8 @@
 // pattern frame (FOLD units) the simulation's pin() takes; `patternToWorld` (the sheet's world matrix
 // WITHOUT the model transform) links them: world = modelTransform · patternToWorld · pattern.
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import type { OrigamiModel } from '../model/types';
-import { gripPatch, separatingCrease } from './creaseGrab';
+import type { OrigamiModel } from '../model/types.ts';
+import { gripPatch, separatingCrease } from './creaseGrab.ts';
 
 /** How far (world metres) from a node a hand may be to grab it: about a fingertip's reach. */
 export const REACH_RADIUS_M = 0.05;

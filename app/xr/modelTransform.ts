@@ -3,8 +3,8 @@
 // in place while the hands carry the model, and leaving XR resets it. Kept outside React (changed per frame);
 // ModelTransformGroup copies it into the scene graph, sheetWorldMatrix gives the full pattern → world.
 import { Matrix4 } from 'three';
-import type { OrigamiModel } from '../model/types';
-import { patternToWorld } from '../scene/worldFrame';
+import type { OrigamiModel } from '../model/types.ts';
+import { patternToWorld } from '../scene/worldFrame.ts';
 
 export const modelTransform = new Matrix4();
 

@@ -1,11 +1,11 @@
 // What the in-headset panel's controls do, as plain functions (XrPanel.tsx is only uikit components calling these),
 // and the panel's own setting: attached to the left wrist or standing in the world.
 import { create } from 'zustand';
-import { EXAMPLES } from '../scene/deps';
-import { loadExampleById } from '../scene/loadExample';
-import { appEngine } from '../scene/engineContext';
-import { useOrigami } from '../store';
-import { recordUndo, redo, undo } from '../ui/undo';
+import { EXAMPLES } from '../scene/deps.ts';
+import { loadExampleById } from '../scene/loadExample.ts';
+import { appEngine } from '../scene/engineContext.tsx';
+import { useOrigami } from '../store.ts';
+import { recordUndo, redo, undo } from '../ui/undo.ts';
 
 export type PanelAction = 'prev' | 'next' | 'mode' | 'contact' | 'strain' | 'reset' | 'undo' | 'redo' | 'attach';
 export type PanelAttach = 'world' | 'wrist';

@@ -7,8 +7,8 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import type { Plugin } from 'vite';
 
-export { PROFILES_URL_DIR } from './profilesConstants';
-import { PROFILES_URL_DIR } from './profilesConstants';
+export { PROFILES_URL_DIR } from './profilesConstants.ts';
+import { PROFILES_URL_DIR } from './profilesConstants.ts';
 /** Profiles whose 3D models ship: generic hands, Quest 3 (touch plus) and Quest 2 (touch v3) controllers. */
 const MODEL_PROFILES = new Set(['generic-hand', 'meta-quest-touch-plus', 'oculus-touch-v3']);
 

@@ -3,17 +3,17 @@
 // sizes the solver's steps per frame to the session's frame budget. Session start/end move the sheet to
 // table height and back, and restore the desktop settings, so leaving XR returns to the view as it was.
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import type { OrigamiModel } from '../model/types';
-import { stepsFollowFrameTime } from '../engine/autoSteps';
-import { appEngine } from '../scene/engineContext';
-import { patternToWorld } from '../scene/worldFrame';
-import { useOrigami } from '../store';
-import { useHighlight } from '../ui/highlightStore';
-import { arPlacement } from './arPlacement';
-import { GrabLogic, HAND_IDS, type GrabEffects, type GrabKind, type HandId, type HandInput } from './grabLogic';
-import { modelTransform, resetModelTransform } from './modelTransform';
-import { panelProbe, type PanelStats } from './panelProbe';
-import { StepBudget } from './stepBudget';
+import type { OrigamiModel } from '../model/types.ts';
+import { stepsFollowFrameTime } from '../engine/autoSteps.ts';
+import { appEngine } from '../scene/engineContext.tsx';
+import { patternToWorld } from '../scene/worldFrame.ts';
+import { useOrigami } from '../store.ts';
+import { useHighlight } from '../ui/highlightStore.ts';
+import { arPlacement } from './arPlacement.ts';
+import { GrabLogic, HAND_IDS, type GrabEffects, type GrabKind, type HandId, type HandInput } from './grabLogic.ts';
+import { modelTransform, resetModelTransform } from './modelTransform.ts';
+import { panelProbe, type PanelStats } from './panelProbe.ts';
+import { StepBudget } from './stepBudget.ts';
 
 /** Where the sheet's centre sits in XR (local-floor metres): table height, 40 cm in front of a standing user. */
 export const XR_PLACEMENT: readonly [number, number, number] = [0, 1.1, -0.4];

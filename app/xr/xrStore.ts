@@ -3,7 +3,7 @@
 // localhost would otherwise make IWER stand down. Input profiles come from the app's own xr-profiles/
 // folder (profilesPlugin.ts) via an absolute URL, since the default CDN is unreachable offline.
 import { createXRStore } from '@react-three/xr';
-import { PROFILES_URL_DIR } from './profilesConstants';
+import { PROFILES_URL_DIR } from './profilesConstants.ts';
 
 function profilesBase(): string {
   const base = typeof document !== 'undefined' ? document.baseURI : 'http://localhost/';

@@ -4,7 +4,7 @@
 // starts on the CPU worker (app/engine/defaultSolver.ts), and these tests are what keeps the GPU solver tested in CI.
 import { afterAll, beforeAll } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness, type TestPage } from './harness';
+import { startHarness, type Harness, type TestPage } from './harness.ts';
 
 /** The path the app tests open: the GPU solver, whatever the renderer. */
 export const GPU_APP_PATH = '/index.html?solver=gpu';

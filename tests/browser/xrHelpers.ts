@@ -2,8 +2,8 @@
 // controllers through window.__xrDevice and read the app back through window.origami only.
 import { afterAll, beforeAll } from 'vitest';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness, type TestPage } from './harness';
-import type { OrigamiApi } from '../../app/api/origamiApi';
+import { startHarness, type Harness, type TestPage } from './harness.ts';
+import type { OrigamiApi } from '../../app/api/origamiApi.ts';
 
 export type V3 = [number, number, number];
 type Stats = Awaited<ReturnType<OrigamiApi['stats']>>;

@@ -5,6 +5,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join, posix } from 'node:path';
 import ts from 'typescript';
 import { describe, expect, test } from 'vitest';
+import { specifiers } from './sourceScan.ts';
 
 const ROOT = join(import.meta.dirname, '../..');
 
@@ -20,23 +21,6 @@ const DOM_GLOBALS = new Set(['document', 'window', 'navigator', 'localStorage', 
 function layerOf(path: string): string {
   const m = /^app\/([^/]+)\//.exec(path);
   return m ? m[1] : '';
-}
-
-/** Every module specifier of the file: static and type imports, re-exports, `import()` calls and `import('x').T` types. */
-function specifiers(src: ts.SourceFile): string[] {
-  const out: string[] = [];
-  const visit = (n: ts.Node): void => {
-    if ((ts.isImportDeclaration(n) || ts.isExportDeclaration(n)) && n.moduleSpecifier && ts.isStringLiteral(n.moduleSpecifier)) {
-      out.push(n.moduleSpecifier.text);
-    } else if (ts.isCallExpression(n) && n.expression.kind === ts.SyntaxKind.ImportKeyword && n.arguments[0] && ts.isStringLiteral(n.arguments[0])) {
-      out.push(n.arguments[0].text);
-    } else if (ts.isImportTypeNode(n) && ts.isLiteralTypeNode(n.argument) && ts.isStringLiteral(n.argument.literal)) {
-      out.push(n.argument.literal.text);
-    }
-    ts.forEachChild(n, visit);
-  };
-  visit(src);
-  return out;
 }
 
 /** Browser globals the file reads (an identifier used as itself, not a property name like `x.window`). */

@@ -2,12 +2,12 @@
 // and, while a recording runs, an indicator with its progress (frame i/N) and a Cancel button.
 import { button, useControls } from 'leva';
 import { useRef } from 'react';
-import { framesForSeconds, type RecordFormat, type RecordSettings } from '../../export/recordPlan';
-import { appEngine } from '../../scene/engineContext';
-import { baseName } from '../exportActions';
-import { PANEL_CARD } from '../panelStyle';
-import { recordFold } from './recorder';
-import { useRecord } from './recordStore';
+import { framesForSeconds, type RecordFormat, type RecordSettings } from '../../export/recordPlan.ts';
+import { appEngine } from '../../scene/engineContext.tsx';
+import { baseName } from '../exportActions.ts';
+import { PANEL_CARD } from '../panelStyle.ts';
+import { recordFold } from './recorder.ts';
+import { useRecord } from './recordStore.ts';
 
 interface RecordControls {
   format: RecordFormat;

@@ -1,6 +1,6 @@
 // Whether a recording runs, how far it is (frame i of N), and the Cancel request the recorder checks between frames.
 import { create } from 'zustand';
-import type { RecordFormat } from '../../export/recordPlan';
+import type { RecordFormat } from '../../export/recordPlan.ts';
 
 interface RecordState {
   active: boolean;

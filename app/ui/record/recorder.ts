@@ -5,14 +5,14 @@
 // or on cancel, and a cancelled recording downloads nothing.
 import { advance } from '@react-three/fiber';
 import { PerspectiveCamera, Vector2 } from 'three';
-import { createGifWriter } from '../../export/gif';
-import { framePlan, type RecordSettings } from '../../export/recordPlan';
-import { appEngine } from '../../scene/engineContext';
-import { useOrigami } from '../../store';
-import { canvasHandle } from '../canvasHandle';
-import { downloadFile } from '../download';
-import { useRecord } from './recordStore';
-import { createWebmWriter } from './webm';
+import { createGifWriter } from '../../export/gif.ts';
+import { framePlan, type RecordSettings } from '../../export/recordPlan.ts';
+import { appEngine } from '../../scene/engineContext.tsx';
+import { useOrigami } from '../../store.ts';
+import { canvasHandle } from '../canvasHandle.ts';
+import { downloadFile } from '../download.ts';
+import { useRecord } from './recordStore.ts';
+import { createWebmWriter } from './webm.ts';
 
 export type RecordResult = 'done' | 'cancelled';
 

@@ -1,7 +1,7 @@
 // The origin rules of the postMessage bridge (app/api/embedPolicy.ts) and the CSP strings (app/api/csp.ts).
 import { describe, expect, test } from 'vitest';
-import { devPolicy, headerPolicy, metaPolicy } from '../../../app/api/csp';
-import { OPEN_METHODS, mayCallAll, parseOriginList, refusal, resolveOriginPolicy } from '../../../app/api/embedPolicy';
+import { devPolicy, headerPolicy, metaPolicy } from '../../../app/api/csp.ts';
+import { OPEN_METHODS, mayCallAll, parseOriginList, refusal, resolveOriginPolicy } from '../../../app/api/embedPolicy.ts';
 
 const SELF = 'https://app.example';
 

@@ -1,8 +1,8 @@
 // The original Origami Simulator's embed messages (app/api/legacyProtocol.ts).
 import { describe, expect, it } from 'vitest';
-import { MAX_MESSAGE_TEXT, OPEN_METHODS } from '../../../app/api/embedPolicy';
-import { LEGACY_METHOD, parseLegacyMessage, READY_MESSAGE } from '../../../app/api/legacyProtocol';
-import { importPattern } from '../../../app/fold/import';
+import { MAX_MESSAGE_TEXT, OPEN_METHODS } from '../../../app/api/embedPolicy.ts';
+import { LEGACY_METHOD, parseLegacyMessage, READY_MESSAGE } from '../../../app/api/legacyProtocol.ts';
+import { importPattern } from '../../../app/fold/import.ts';
 
 const FOLD = { file_title: 'tri', vertices_coords: [[0, 0], [1, 0], [0, 1]], edges_vertices: [[0, 1], [1, 2], [2, 0]], edges_assignment: ['B', 'B', 'B'] };
 

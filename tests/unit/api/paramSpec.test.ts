@@ -1,10 +1,10 @@
 // The one parameter table (app/model/paramSpec.ts) and the API's setParams validation that reads it.
 import { describe, expect, it } from 'vitest';
-import { createOrigamiApi } from '../../../app/api/origamiApi';
-import { labelWithUnit, PARAM_SPEC, PARAM_SPECS, paramProblem } from '../../../app/model/paramSpec';
-import { DEFAULT_PARAMS, type SolverParams } from '../../../app/model/types';
-import type { Engine } from '../../../app/engine/engine';
-import { APP_DEFAULT_PARAMS, useOrigami } from '../../../app/store';
+import { createOrigamiApi } from '../../../app/api/origamiApi.ts';
+import { labelWithUnit, PARAM_SPEC, PARAM_SPECS, paramProblem } from '../../../app/model/paramSpec.ts';
+import { DEFAULT_PARAMS, type SolverParams } from '../../../app/model/types.ts';
+import type { Engine } from '../../../app/engine/engine.ts';
+import { APP_DEFAULT_PARAMS, useOrigami } from '../../../app/store.ts';
 
 describe('PARAM_SPECS', () => {
   it('has one row per solver parameter, each with words, a valid range and its default inside', () => {

@@ -1,8 +1,8 @@
 // window.origami.setPlasticity: checked and stored (the store is what the engine's sync forwards to the solver).
 import { describe, expect, it } from 'vitest';
-import { createOrigamiApi } from '../../../app/api/origamiApi';
-import type { Engine } from '../../../app/engine/engine';
-import { useOrigami } from '../../../app/store';
+import { createOrigamiApi } from '../../../app/api/origamiApi.ts';
+import type { Engine } from '../../../app/engine/engine.ts';
+import { useOrigami } from '../../../app/store.ts';
 
 describe('API setPlasticity', () => {
   // setPlasticity talks only to the store; the simulation is never reached.

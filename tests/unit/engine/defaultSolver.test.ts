@@ -1,8 +1,8 @@
 // The starting solver (app/engine/defaultSolver.ts): `?solver=` wins, else the settle CPU worker on a software
 // rasterizer, else GPU settle; an unknown query value is ignored with a warning.
 import { describe, expect, test } from 'vitest';
-import { decideSolver } from '../../../app/engine/defaultSolver';
-import type { SolverChoice } from '../../../app/store';
+import { decideSolver } from '../../../app/engine/defaultSolver.ts';
+import type { SolverChoice } from '../../../app/store.ts';
 
 const SWIFTSHADER = 'ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver)';
 const NVIDIA = 'ANGLE (NVIDIA, NVIDIA GeForce RTX 3080 (0x00002206) Direct3D11 vs_5_0 ps_5_0, D3D11)';

@@ -12,8 +12,8 @@ import {
   SOLVERS,
   solverEntry,
   solverId,
-} from '../../../app/engine/solvers';
-import { solverOptions } from '../../../app/ui/solverOptions';
+} from '../../../app/engine/solvers.ts';
+import { solverOptions } from '../../../app/ui/solverOptions.ts';
 
 describe('solver registry', () => {
   test('the app runs the six earlier choices plus the three settle ones, each a backend × method', () => {

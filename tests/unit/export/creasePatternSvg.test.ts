@@ -2,10 +2,10 @@
 // (same segments, assignment and fold angle) as the pattern we started from.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { creasePatternToSvg } from '../../../app/export/creasePatternSvg';
-import { importPattern } from '../../../app/fold/import';
-import { svgToFold } from '../../../app/fold/svg';
-import type { Assignment, CreasePattern } from '../../../app/fold/types';
+import { creasePatternToSvg } from '../../../app/export/creasePatternSvg.ts';
+import { importPattern } from '../../../app/fold/import.ts';
+import { svgToFold } from '../../../app/fold/svg.ts';
+import type { Assignment, CreasePattern } from '../../../app/fold/types.ts';
 
 const lib = (f: string) => readFileSync(new URL(`../../../patterns/library/${f}`, import.meta.url), 'utf8');
 const load = (f: string): CreasePattern => importPattern(lib(f), { filename: f }).fold;

@@ -1,9 +1,9 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { exportFile } from '../../../app/export/exportFile';
-import { importPattern } from '../../../app/fold/import';
-import { parseFold } from '../../../app/fold/parseFold';
-import { compileModel } from '../../../app/model/compile';
+import { exportFile } from '../../../app/export/exportFile.ts';
+import { importPattern } from '../../../app/fold/import.ts';
+import { parseFold } from '../../../app/fold/parseFold.ts';
+import { compileModel } from '../../../app/model/compile.ts';
 
 const text = readFileSync(new URL('../../../patterns/library/waterbomb-base.fold', import.meta.url), 'utf8');
 const cp = importPattern(text, { filename: 'waterbomb-base.fold' }).fold;

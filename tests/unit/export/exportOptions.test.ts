@@ -2,11 +2,11 @@
 // against the input positions × the factor computed here from the sheet's size; the filename rule.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { exportFile } from '../../../app/export/exportFile';
-import { exportScaleFactor, sanitiseFileBase, type ExportOptions } from '../../../app/export/exportOptions';
-import { importPattern } from '../../../app/fold/import';
-import { compileModel } from '../../../app/model/compile';
-import type { CreasePattern } from '../../../app/fold/types';
+import { exportFile } from '../../../app/export/exportFile.ts';
+import { exportScaleFactor, sanitiseFileBase, type ExportOptions } from '../../../app/export/exportOptions.ts';
+import { importPattern } from '../../../app/fold/import.ts';
+import { compileModel } from '../../../app/model/compile.ts';
+import type { CreasePattern } from '../../../app/fold/types.ts';
 
 const text = readFileSync(new URL('../../../patterns/library/waterbomb-base.fold', import.meta.url), 'utf8');
 const cp = importPattern(text, { filename: 'waterbomb-base.fold' }).fold;

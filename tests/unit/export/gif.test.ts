@@ -1,8 +1,8 @@
 // The GIF writer (gifenc) read back by an independent GIF89a reader: size, frame count, delays, and pixels equal to
 // the input where the frame has at most 256 colours (quantisation then loses nothing).
 import { describe, expect, it } from 'vitest';
-import { createGifWriter } from '../../../app/export/gif';
-import { parseGif } from './mediaParse';
+import { createGifWriter } from '../../../app/export/gif.ts';
+import { parseGif } from './mediaParse.ts';
 
 /** A w×h RGBA frame: a `fg` square of side s at (x0, y0) on a `bg` background. */
 function squareFrame(w: number, h: number, x0: number, y0: number, s: number, fg: number[], bg: number[]): Uint8Array {

@@ -1,5 +1,5 @@
 // Small meshes for the exporter tests, with geometry known in closed form.
-import type { MeshData } from '../../../app/export/meshData';
+import type { MeshData } from '../../../app/export/meshData.ts';
 
 /** A unit square in the z = 0 plane, two CCW triangles: both normals are +z exactly. */
 export const SQUARE: MeshData = {

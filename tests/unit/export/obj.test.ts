@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { meshToObj } from '../../../app/export/obj';
-import { randomMesh, SQUARE } from './meshFixtures';
+import { meshToObj } from '../../../app/export/obj.ts';
+import { randomMesh, SQUARE } from './meshFixtures.ts';
 
 /** A minimal OBJ reader written for the test: v and f lines only, f indices 1-based (plain or v/vt/vn). */
 function readObj(text: string): { v: number[][]; f: number[][] } {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { framePlan, framesForSeconds, type RecordSettings } from '../../../app/export/recordPlan';
+import { framePlan, framesForSeconds, type RecordSettings } from '../../../app/export/recordPlan.ts';
 
 const base: RecordSettings = { format: 'gif', fps: 25, frames: 5, width: 64, height: 48, fromPercent: -20, toPercent: 80, stepsPerFrame: 10 };
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { meshToStl } from '../../../app/export/stl';
-import type { MeshData } from '../../../app/export/meshData';
-import { foldedSquare, randomMesh, SQUARE } from './meshFixtures';
+import { meshToStl } from '../../../app/export/stl.ts';
+import type { MeshData } from '../../../app/export/meshData.ts';
+import { foldedSquare, randomMesh, SQUARE } from './meshFixtures.ts';
 
 // Binary STL layout (little-endian): 80-byte header, uint32 triangle count, then 50 bytes per triangle.
 const STL_HEADER_BYTES = 80;

@@ -4,9 +4,9 @@
 import { readFileSync } from 'node:fs';
 import { Color, SRGBColorSpace } from 'three';
 import { describe, expect, it } from 'vitest';
-import { strainVertexColors } from '../../../app/export/strainColors';
-import { importPattern } from '../../../app/fold/import';
-import { compileModel } from '../../../app/model/compile';
+import { strainVertexColors } from '../../../app/export/strainColors.ts';
+import { importPattern } from '../../../app/fold/import.ts';
+import { compileModel } from '../../../app/model/compile.ts';
 
 const text = readFileSync(new URL('../../../patterns/library/waterbomb-base.fold', import.meta.url), 'utf8');
 const cp = importPattern(text, { filename: 'waterbomb-base.fold' }).fold;

@@ -2,11 +2,11 @@
 // entry point, and the pattern size line (app/fold/dimensions.ts). Oracles from each fixture's own geometry.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { dimensionsText, patternDimensions } from '../../../app/fold/dimensions';
-import { importPattern } from '../../../app/fold/import';
-import { curveToleranceFraction, parseMergeTolerance } from '../../../app/ui/importSettings';
-import { importAndCompile } from '../../../app/worker/importProtocol';
-import { GAP_FOLD } from '../../fixtures/gapFold';
+import { dimensionsText, patternDimensions } from '../../../app/fold/dimensions.ts';
+import { importPattern } from '../../../app/fold/import.ts';
+import { curveToleranceFraction, parseMergeTolerance } from '../../../app/ui/importSettings.ts';
+import { importAndCompile } from '../../../app/worker/importProtocol.ts';
+import { GAP_FOLD } from '../../fixtures/gapFold.ts';
 
 describe('merge tolerance', () => {
   const vertices = (epsilon?: number) => importPattern(GAP_FOLD, { filename: 'gap.fold', epsilon }).fold.vertices_coords.length;

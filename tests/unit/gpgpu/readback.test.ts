@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import type { WebGLRenderer, WebGLRenderTarget } from 'three';
-import { ReadbackCounter, READ_PURPOSES } from '../../../app/gpgpu/readback';
+import { ReadbackCounter, READ_PURPOSES } from '../../../app/gpgpu/readback.ts';
 
 /** A renderer stand-in that records the reads it is asked for. */
 function fakeRenderer() {

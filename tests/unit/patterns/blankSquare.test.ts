@@ -4,11 +4,11 @@
 // plasticity off the same fold springs back flat. Two point pins do not choose the fold line: the sheet bends
 // across x = ½ … ¾ and crumples into a cone at each pin (a real hand holds a patch, not a point).
 import { describe, expect, it } from 'vitest';
-import type { CreasePattern } from '../../../app/fold/types';
-import { compileModel } from '../../../app/model/compile';
-import { CpuSolver } from '../../../app/model/cpuSolver';
-import { CREASE_FOLD } from '../../../app/model/types';
-import { blankSquare, blankVertex } from '../../../patterns/generators/blankSquare';
+import type { CreasePattern } from '../../../app/fold/types.ts';
+import { compileModel } from '../../../app/model/compile.ts';
+import { CpuSolver } from '../../../app/model/cpuSolver.ts';
+import { CREASE_FOLD } from '../../../app/model/types.ts';
+import { blankSquare, blankVertex } from '../../../patterns/generators/blankSquare.ts';
 
 const DEG = Math.PI / 180;
 const N = 8;

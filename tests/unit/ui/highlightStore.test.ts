@@ -1,6 +1,6 @@
 // The highlight store's crease-grab entry: set and cleared on its own (the 2D view closing leaves it), bad edges named.
 import { describe, expect, it } from 'vitest';
-import { useHighlight } from '../../../app/ui/highlightStore';
+import { useHighlight } from '../../../app/ui/highlightStore.ts';
 
 describe('highlight store: active (XR crease grab)', () => {
   it('holds the grabbed edge independently of the 2D view', () => {

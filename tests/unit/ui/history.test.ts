@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { History } from '../../../app/ui/history';
+import { History } from '../../../app/ui/history.ts';
 
 describe('History', () => {
   test('undo walks back through pushed states, redo forward again, both stop at the ends', () => {

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { undoKey } from '../../../app/ui/undo';
+import { undoKey } from '../../../app/ui/undo.ts';
 
 const key = (key: string, mods: { ctrl?: boolean; meta?: boolean; shift?: boolean } = {}) =>
   undoKey({ key, ctrlKey: !!mods.ctrl, metaKey: !!mods.meta, shiftKey: !!mods.shift });

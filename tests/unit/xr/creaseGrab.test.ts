@@ -4,13 +4,13 @@
 // in plastic hand mode the fold stays after release.
 import { Matrix4, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
-import type { CreasePattern } from '../../../app/fold/types';
-import { compileModel } from '../../../app/model/compile';
-import { CpuSolver } from '../../../app/model/cpuSolver';
-import type { Pin } from '../../../app/model/types';
-import { gripPatch, separatingCrease } from '../../../app/xr/creaseGrab';
-import { GrabLogic, type GrabEffects, type HandId, type HandInput } from '../../../app/xr/grabLogic';
-import { CREASE_STRIP, STRIP_CREASE_EDGES } from '../../browser/squareFold';
+import type { CreasePattern } from '../../../app/fold/types.ts';
+import { compileModel } from '../../../app/model/compile.ts';
+import { CpuSolver } from '../../../app/model/cpuSolver.ts';
+import type { Pin } from '../../../app/model/types.ts';
+import { gripPatch, separatingCrease } from '../../../app/xr/creaseGrab.ts';
+import { GrabLogic, type GrabEffects, type HandId, type HandInput } from '../../../app/xr/grabLogic.ts';
+import { CREASE_STRIP, STRIP_CREASE_EDGES } from '../../browser/squareFold.ts';
 
 const DEG = Math.PI / 180;
 const model = compileModel(CREASE_STRIP as unknown as CreasePattern);

@@ -13,7 +13,7 @@ import {
   type GrabEffects,
   type HandId,
   type HandInput,
-} from '../../../app/xr/grabLogic';
+} from '../../../app/xr/grabLogic.ts';
 import { rng } from '../model/rng.ts'; // seeded, so failures reproduce
 
 function similarity(r: () => number): Matrix4 {

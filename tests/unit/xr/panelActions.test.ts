@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_YIELD_DEG } from '../../../app/model/plasticity';
-import { useOrigami } from '../../../app/store';
-import { nextExampleId, runPanelAction, sliderFraction, sliderPercent } from '../../../app/xr/panelActions';
+import { DEFAULT_YIELD_DEG } from '../../../app/model/plasticity.ts';
+import { useOrigami } from '../../../app/store.ts';
+import { nextExampleId, runPanelAction, sliderFraction, sliderPercent } from '../../../app/xr/panelActions.ts';
 
 describe('nextExampleId', () => {
   it('steps through the catalogue and wraps; an unknown or missing current starts at the first', () => {

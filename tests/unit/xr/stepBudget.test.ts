@@ -1,7 +1,7 @@
 // The frame-budget controller against a synthetic cost model: frame time = max(budget, overhead + c·steps)
 // (a display that waits for vsync when the work fits). It must settle where the work just fits.
 import { describe, expect, it } from 'vitest';
-import { StepBudget } from '../../../app/xr/stepBudget';
+import { StepBudget } from '../../../app/xr/stepBudget.ts';
 
 describe('StepBudget', () => {
   it('settles where the steps just fit the frame budget', () => {

@@ -92,11 +92,11 @@ async function pinchOffsets(): Promise<Record<'left' | 'right', V3>> {
 
 /**
  * Loads the strip flat, grips nodes 3 (1.5, 0) and 5 (2.5, 0) — either side of the middle crease — and turns each
- * controller (or hand) rigidly by 45° about the crease line, toward the sheet's +z side (a valley), in 2.5° steps.
+ * controller (or hand) rigidly by `degrees` (45°) about the crease line, toward the sheet's +z side (a valley), in 18 steps.
  * `offsets`: for hands, each hand's pinch point relative to its position (pinchOffsets); the hand is put so that
  * the pinch point lands on the node.
  */
-async function gripAndTurn(input: Input = 'controller', offsets?: Record<'left' | 'right', V3>): Promise<void> {
+async function gripAndTurn(input: Input = 'controller', offsets?: Record<'left' | 'right', V3>, degrees = 45): Promise<void> {
   await page.evaluate(async (text) => {
     const o = window.origami!;
     await o.load(text);
@@ -133,7 +133,7 @@ async function gripAndTurn(input: Input = 'controller', offsets?: Record<'left' 
     const poses: number[] = [];
     for (const hand of ['left', 'right'] as const) {
       const s = start[hand];
-      const r = new Quaternion().setFromAxisAngle(axis, (s.sign * 45 * k) / 18 / DEG);
+      const r = new Quaternion().setFromAxisAngle(axis, (s.sign * degrees * k) / 18 / DEG);
       const p = s.p.clone().sub(hinge).applyQuaternion(r).add(hinge);
       const q = r.clone().multiply(s.q);
       poses.push(p.x, p.y, p.z, q.x, q.y, q.z, q.w);
@@ -196,6 +196,23 @@ test('the panel\'s Mode button turns on hand folding (default yield): the crease
   console.log(`[crease grab] plastic (controllers): held ${held.toFixed(2)}°, after release ${after.toFixed(2)}°`);
   // The default yield springs back at most half of itself (the valley way, as the middle crease is assigned): 1°.
   expect(Math.abs(after - held)).toBeLessThan(2);
+  expect(errors).toEqual([]);
+});
+
+test('hand folding, a small bend: turned 0.3° a side, under the valley yield (1°), the crease springs back flat', async () => {
+  expect((await stats()).xr.panel?.labels ?? []).toContain('Mode: hand'); // left on by the test above
+  await gripAndTurn('controller', undefined, 0.3);
+  const held = (await angles()).middle;
+  await release();
+  await settle(6000);
+  const after = (await angles()).middle;
+  console.log(`[crease grab] small bend (hand mode): held ${held.toFixed(3)}°, after release ${after.toFixed(3)}°`);
+  // Held, the crease takes part of the 0.6° turn (the held patches give a little: 0.2° measured), far above the
+  // float32 angle noise of the positions (≪ 0.01°); a plastic set would keep it (the 45° fold above kept all but 1°).
+  // Released, elastic: back to its rest angle 0.
+  expect(held).toBeGreaterThan(0.1);
+  expect(held).toBeLessThan(1);
+  expect(after).toBeLessThan(0.1 * held);
   expect(errors).toEqual([]);
 });
 

@@ -34,11 +34,27 @@ export function ViewSettings() {
       camera.updateProjectionMatrix();
     };
     apply();
-    const root = document.getElementById('leva__root')?.firstElementChild;
-    const ro = root ? new ResizeObserver(apply) : null;
-    if (root && ro) ro.observe(root);
-    return () => ro?.disconnect();
-  }, [camera, size]);
+    // On a fast start leva mounts its panel after this runs: look for it each animation frame until it is there.
+    let ro: ResizeObserver | null = null;
+    let raf = 0;
+    const watch = () => {
+      const root = document.getElementById('leva__root')?.firstElementChild;
+      if (!root) {
+        raf = requestAnimationFrame(watch);
+        return;
+      }
+      ro = new ResizeObserver(() => {
+        apply();
+        simulation.requestRender();
+      });
+      ro.observe(root);
+    };
+    watch();
+    return () => {
+      cancelAnimationFrame(raf);
+      ro?.disconnect();
+    };
+  }, [camera, size, simulation]);
 
   let paper: Object3D | undefined;
   const clock = new FrameClock();

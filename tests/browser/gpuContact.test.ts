@@ -6,36 +6,11 @@ import { useLabPage } from './labPage.ts';
 import { compileModel } from '../../app/model/compile.ts';
 import { ContactTerm } from '../../app/model/contact.ts';
 import { barrier } from '../../app/model/contactBarrier.ts';
-import { pointTriangle } from '../../app/model/contactGeometry.ts';
-import { foldAngle } from '../../app/model/creaseForces.ts';
 import { intersectingPairs } from '../../app/model/selfIntersection.ts';
 import { DEFAULT_PARAMS } from '../../app/model/types.ts';
-import type { CreasePattern } from '../../app/fold/types.ts';
-import { fromTriangles } from '../unit/model/patterns.ts';
+import { creasedSheet, halvesGap as sheetHalvesGap, valleyAngleDeg } from '../unit/model/creasedSheet.ts';
 
 const t = useLabPage();
-
-/** An nx × ny grid on [0,1]², one diagonal per cell; the row line y = 0.5 is a valley of `angle` (as contact.test.ts). */
-function creasedSheet(nx: number, ny: number, angle: number): CreasePattern {
-  const coords: number[][] = [];
-  for (let j = 0; j <= ny; j++) for (let i = 0; i <= nx; i++) coords.push([i / nx, j / ny]);
-  const id = (i: number, j: number) => j * (nx + 1) + i;
-  const faces: number[][] = [];
-  for (let j = 0; j < ny; j++) {
-    for (let i = 0; i < nx; i++) faces.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)], [id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
-  }
-  const creases: Record<string, { assignment: 'V' | 'F'; angle: number }> = {};
-  const key = (a: number, b: number) => `${Math.min(a, b)}-${Math.max(a, b)}`;
-  for (const f of faces) {
-    for (let c = 0; c < 3; c++) {
-      const a = f[c], b = f[(c + 1) % 3];
-      const [ia, ja] = [a % (nx + 1), Math.floor(a / (nx + 1))], [ib, jb] = [b % (nx + 1), Math.floor(b / (nx + 1))];
-      if ((ia === ib && (ia === 0 || ia === nx)) || (ja === jb && (ja === 0 || ja === ny))) continue;
-      creases[key(a, b)] = ja === jb && ja === ny / 2 ? { assignment: 'V', angle } : { assignment: 'F', angle: 0 };
-    }
-  }
-  return fromTriangles(coords, faces, creases);
-}
 
 const T = 0.02;
 const SHEET = creasedSheet(4, 4, 180);
@@ -88,26 +63,8 @@ async function foldNow(solver: 'gpu' | 'gpuFire', steps: number, contact: boolea
   }, { sheet: SHEET, solver, steps, contact, t: T });
 }
 
-const restY = (i: number) => model.restPositions[3 * i + 1];
-/** Smallest distance from a node at least 2 t from the crease (rest) to a triangle of the other half. */
-function halvesGap(x: Float64Array): number {
-  const w = new Float64Array(3);
-  let gap = Infinity;
-  for (let p = 0; p < model.nodeCount; p++) {
-    if (Math.abs(restY(p)) < 2 * T) continue;
-    for (let tri = 0; tri < model.faceCount; tri++) {
-      const c = [0, 1, 2].map((k) => model.faces[3 * tri + k]);
-      if (!c.every((v) => restY(v) * restY(p) <= 0)) continue;
-      gap = Math.min(gap, Math.sqrt(pointTriangle(x, p, c[0], c[1], c[2], w)));
-    }
-  }
-  return gap;
-}
-function creaseAngleDeg(x: Float64Array): number {
-  const k = Array.from(model.creaseKind).indexOf(0);
-  const c = model.creases;
-  return Math.abs(foldAngle(x, c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3])) / DEG;
-}
+const halvesGap = (x: Float64Array) => sheetHalvesGap(model, x, T);
+const creaseAngleDeg = (x: Float64Array) => valleyAngleDeg(model, x);
 
 /** The sheet folded rigidly about its crease to `deg`, every coordinate then moved by up to ±`noise` (seeded). */
 function foldedState(deg: number, noise: number): Float64Array {

@@ -9,38 +9,12 @@ import { pointTriangle, segmentSegment } from '../../../app/model/contactGeometr
 import { CpuSolver } from '../../../app/model/cpuSolver.ts';
 import { FireSolver } from '../../../app/model/fireSolver.ts';
 import { intersectingPairs, orient3d } from '../../../app/model/selfIntersection.ts';
-import { foldAngle } from '../../../app/model/creaseForces.ts';
 import { DEFAULT_PARAMS, type OrigamiModel } from '../../../app/model/types.ts';
+import { creasedSheet, halvesGap as sheetHalvesGap, valleyAngleDeg } from './creasedSheet.ts';
 import { fromTriangles } from './patterns.ts';
 import { rng } from './rng.ts';
 
 const DEG = Math.PI / 180;
-
-/** An nx × ny grid on [0,1]², split along one diagonal per cell; the row line y = 0.5 is a valley of `angle`. */
-function creasedSheet(nx: number, ny: number, angle: number) {
-  const coords: number[][] = [];
-  for (let j = 0; j <= ny; j++) for (let i = 0; i <= nx; i++) coords.push([i / nx, j / ny]);
-  const id = (i: number, j: number) => j * (nx + 1) + i;
-  const faces: number[][] = [];
-  for (let j = 0; j < ny; j++) {
-    for (let i = 0; i < nx; i++) {
-      faces.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)], [id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
-    }
-  }
-  const creases: Record<string, { assignment: 'V' | 'F'; angle: number }> = {};
-  const key = (a: number, b: number) => `${Math.min(a, b)}-${Math.max(a, b)}`;
-  for (const f of faces) {
-    for (let c = 0; c < 3; c++) {
-      const a = f[c], b = f[(c + 1) % 3];
-      const [ia, ja] = [a % (nx + 1), Math.floor(a / (nx + 1))], [ib, jb] = [b % (nx + 1), Math.floor(b / (nx + 1))];
-      const onBorder = (ia === ib && (ia === 0 || ia === nx)) || (ja === jb && (ja === 0 || ja === ny));
-      if (onBorder) continue;
-      const onCrease = ja === jb && ja === ny / 2;
-      creases[key(a, b)] = onCrease ? { assignment: 'V', angle } : { assignment: 'F', angle: 0 };
-    }
-  }
-  return fromTriangles(coords, faces, creases);
-}
 
 const randomPoints = (n: number, seed: number) => {
   const r = rng(seed);
@@ -192,26 +166,8 @@ describe('no tunnelling', () => {
 describe('a single crease folded to 180°', () => {
   const t = 0.02;
   const model = compileModel(creasedSheet(4, 4, 180));
-  const restY = (i: number) => model.restPositions[3 * i + 1];
-  /** Smallest distance from a node at least 2 t from the crease (rest) to a triangle of the other half. */
-  const halvesGap = (x: Float64Array) => {
-    const w = new Float64Array(3);
-    let gap = Infinity;
-    for (let p = 0; p < model.nodeCount; p++) {
-      if (Math.abs(restY(p)) < 2 * t) continue;
-      for (let tri = 0; tri < model.faceCount; tri++) {
-        const c = [0, 1, 2].map((k) => model.faces[3 * tri + k]);
-        if (!c.every((v) => restY(v) * restY(p) <= 0)) continue;
-        gap = Math.min(gap, Math.sqrt(pointTriangle(x, p, c[0], c[1], c[2], w)));
-      }
-    }
-    return gap;
-  };
-  const creaseAngleDeg = (x: Float64Array) => {
-    const k = Array.from(model.creaseKind).indexOf(0);
-    const c = model.creases;
-    return Math.abs(foldAngle(x, c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3])) / DEG;
-  };
+  const halvesGap = (x: Float64Array) => sheetHalvesGap(model, x, t);
+  const creaseAngleDeg = (x: Float64Array) => valleyAngleDeg(model, x);
   for (const [name, make] of [['cpu', () => new CpuSolver()], ['cpu-fire', () => new FireSolver()]] as const) {
     it(`${name}: with contact the halves stay ≥ 0.9 t apart with no triangles intersecting; without, they close`, () => {
       const foldedState = (contact: boolean) => {

@@ -72,6 +72,8 @@ export class CpuIntegrator<M extends CpuMethod = CpuMethod> {
   private pullNode = new Int32Array(0);
   private pullTarget = new Float64Array(0);
   private pullK = new Float64Array(0);
+  /** Pulls in force: the first pullCount entries of pullNode / pullTarget / pullK. */
+  private pullCount = 0;
   private fixedPins: Pin[] = [];
   /** The pins as they applied at the last setPins/setContact (the pulls and fixed pins now in force). */
   private inForce: readonly Pin[] = [];
@@ -254,7 +256,7 @@ export class CpuIntegrator<M extends CpuMethod = CpuMethod> {
   /** Adds each pull's spring force k (target − x) to f. */
   addPullForces(): void {
     const { x, f, pullNode, pullTarget, pullK } = this;
-    for (let t = 0; t < pullNode.length; t++) {
+    for (let t = 0; t < this.pullCount; t++) {
       const o = 3 * pullNode[t], k = pullK[t];
       f[o] += k * (pullTarget[3 * t] - x[o]);
       f[o + 1] += k * (pullTarget[3 * t + 1] - x[o + 1]);
@@ -389,10 +391,25 @@ export class CpuIntegrator<M extends CpuMethod = CpuMethod> {
       : pins;
     const applied = this.effectivePins(ok);
     this.inForce = applied;
-    const pulls = applied.filter((p) => Number.isFinite(p.stiffness ?? Infinity));
-    this.pullNode = Int32Array.from(pulls, (p) => p.node);
-    this.pullTarget = Float64Array.from(pulls.flatMap((p) => [p.x, p.y, p.z]));
-    this.pullK = Float64Array.from(pulls, (p) => p.stiffness as number);
+    // The pull arrays are reused across calls (a drag sets pins every frame); they grow, never shrink.
+    let n = 0;
+    for (const p of applied) if (Number.isFinite(p.stiffness ?? Infinity)) n++;
+    if (n > this.pullNode.length) {
+      const size = Math.max(n, 2 * this.pullNode.length);
+      this.pullNode = new Int32Array(size);
+      this.pullTarget = new Float64Array(3 * size);
+      this.pullK = new Float64Array(size);
+    }
+    this.pullCount = 0;
+    for (const p of applied) {
+      if (!Number.isFinite(p.stiffness ?? Infinity)) continue;
+      const t = this.pullCount++;
+      this.pullNode[t] = p.node;
+      this.pullTarget[3 * t] = p.x;
+      this.pullTarget[3 * t + 1] = p.y;
+      this.pullTarget[3 * t + 2] = p.z;
+      this.pullK[t] = p.stiffness as number;
+    }
     this.fixed.fill(0);
     this.fixedPins = applied.filter((p) => !Number.isFinite(p.stiffness ?? Infinity));
     for (const p of this.fixedPins) this.fixed[p.node] = 1;

@@ -178,3 +178,27 @@ describe('restart rule (restartRule.ts)', () => {
     });
   }
 });
+
+describe('pulls (cpuIntegrator.ts)', () => {
+  it('a pull list that shrinks acts as the shorter list: the dropped pull leaves no force behind', () => {
+    const at = (node: number, dz: number, stiffness: number): Pin => ({
+      node, x: model.restPositions[3 * node], y: model.restPositions[3 * node + 1], z: model.restPositions[3 * node + 2] + dz, stiffness,
+    });
+    const run = (second: Pin[]) => {
+      const s = new CpuSolver();
+      s.load(model);
+      s.setParams({ ...DEFAULT_PARAMS });
+      s.setPins([at(4, 0.2, 5), at(10, -0.3, 7)]);
+      s.step(20);
+      s.setPins(second);
+      s.step(20);
+      return Array.from(s.positions);
+    };
+    // The second list drops the pull on node 10; a zero-stiffness pull there adds exactly no force, so both runs must
+    // agree bit for bit. A stale pull left in the reused arrays would keep pulling node 10 in the first run only.
+    const dropped = run([at(4, 0.2, 5)]);
+    const zeroed = run([at(4, 0.2, 5), at(10, -0.3, 0)]);
+    expect(dropped).toEqual(zeroed);
+    expect(dropped).not.toEqual(run([at(4, 0.2, 5), at(10, -0.3, 7)])); // node 10's pull does move the sheet
+  });
+});

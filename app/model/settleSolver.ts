@@ -2,9 +2,12 @@
 // pins move, FireSolver once they have been still for the policy's quiet frames (one step() call is one frame: the
 // app's frame loop and the worker's chunks both call it once a frame period). Both solvers get every setting; the
 // hand-over copies positions, unwrapped crease angles and plastic rest angles θ_p into the other one, velocity zero.
-// In the polish no node moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (no visible snap), and, with
-// `finish`, a Newton (Newton–Krylov from 4,000 nodes) solve from FIRE's state replaces it once FIRE's residual is low,
-// if it stays on FIRE's branch, reached over as many frames as the move cap asks (docs/decisions/settle-policy.md).
+// In the polish no node moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (no visible snap). With
+// `finish`, from FINISH_MIN_NODES nodes: L-BFGS (lbfgs.ts) replaces FIRE, run in slices of a frame's steps (one
+// iteration per step asked), the shown state chasing its iterate under the move cap, and FIRE takes over its
+// result (docs/decisions/lbfgs-polish.md); or, with finishMethod 'newton', a Newton solve from FIRE's state once
+// FIRE's residual is low, if it stays on FIRE's branch, reached over as many frames as the move cap asks
+// (docs/decisions/settle-policy.md). Both leave contact and plasticity to FIRE (not in their energy).
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import type { ContactOptions, ContactStats } from './contact.ts';
 import type { PlasticityOptions } from './plasticity.ts';
@@ -14,6 +17,7 @@ import { samePins } from './samePins.ts';
 import { RAMP_IN_DOUBLINGS, SETTLE_MOVE_CAP, SettlePolicy, type SettleMethod } from './settlePolicy.ts';
 import { maxNodeMove, sheetDiagonal } from './metrics.ts';
 import { solveStatic } from './staticSolver.ts';
+import { LbfgsSolver } from './lbfgs.ts';
 
 export interface SettleOptions {
   quietFrames?: number;
@@ -25,6 +29,30 @@ export interface SettleOptions {
   finish?: boolean;
   /** The finish only from this many nodes (default FINISH_MIN_NODES). */
   finishMinNodes?: number;
+  /** 'lbfgs' (default): L-BFGS in frame slices instead of FIRE; 'newton': FIRE, then one blocking Newton solve. */
+  finishMethod?: 'lbfgs' | 'newton';
+  /** The L-BFGS polish's relative residual to hand over to FIRE at (default LBFGS_SETTLE_TOL). */
+  lbfgsTol?: number;
+}
+
+/**
+ * The settle's L-BFGS stops at this relative residual and hands over to FIRE, which reaches the rest rule in a few
+ * steps from there (box pleat: error 1e-5 of the diagonal from the Newton reference at ~3e-7, lbfgsProbe.ts).
+ */
+export const LBFGS_SETTLE_TOL = 1e-7;
+/** An L-BFGS polish that has not converged after this many iterations hands over to FIRE where it is. */
+export const LBFGS_SETTLE_MAX_ITERATIONS = 30_000;
+
+/** What the last L-BFGS polish did (for tests and the bench). */
+export interface LbfgsReport {
+  converged: boolean;
+  iterations: number;
+  evaluations: number;
+  residual: number;
+  /** Largest node move from the hand-over state over the sheet diagonal. */
+  move: number;
+  /** Worker ms spent in L-BFGS iterations. */
+  ms: number;
 }
 
 /**
@@ -67,6 +95,14 @@ export class SettleSolver implements Solver {
   private readonly moveCap: number;
   private readonly finish: boolean;
   private readonly finishMinNodes: number;
+  private readonly finishMethod: 'lbfgs' | 'newton';
+  private readonly lbfgsTol: number;
+  /** The L-BFGS polish under way (null: none); the shown state chases its iterate. */
+  private lbfgs: LbfgsSolver | null = null;
+  private lbfgsFrom: Float64Array = new Float64Array(0);
+  private lbfgsMs = 0;
+  /** The last L-BFGS polish (null before one). */
+  lastLbfgs: LbfgsReport | null = null;
   private plastic = false;
   private contactOn = false;
   /** The finish is tried once per polish: set at the switch to it, cleared when tried. */
@@ -91,6 +127,10 @@ export class SettleSolver implements Solver {
     this.moveCap = o.moveCap ?? SETTLE_MOVE_CAP;
     this.finish = o.finish ?? false;
     this.finishMinNodes = o.finishMinNodes ?? FINISH_MIN_NODES;
+    this.finishMethod = o.finishMethod ?? 'lbfgs';
+    this.lbfgsTol = o.lbfgsTol ?? LBFGS_SETTLE_TOL;
+    if (!(this.lbfgsTol > 0)) throw new Error(`SettleSolver: lbfgsTol must be > 0, got ${String(o.lbfgsTol)}`);
+    if (this.finishMethod !== 'lbfgs' && this.finishMethod !== 'newton') throw new Error(`SettleSolver: finishMethod must be 'lbfgs' or 'newton', got "${String(o.finishMethod)}"`);
     if (!(this.moveCap > 0)) throw new Error(`SettleSolver: moveCap must be > 0, got ${String(this.moveCap)}`);
   }
 
@@ -125,10 +165,12 @@ export class SettleSolver implements Solver {
     this.policy.restart();
     this.finishPending = false;
     this.blendFrames = this.blendAt = 0;
+    this.lbfgs = null;
   }
   setParams(params: Partial<SolverParams>): void {
     this.explicit.setParams(params);
     this.fire.setParams(params);
+    this.lbfgs = null; // its energy had the old material: FIRE goes on from the shown state
   }
   setFoldPercent(percent: number): void {
     if (Number.isFinite(percent) && percent !== this.fold) {
@@ -150,11 +192,13 @@ export class SettleSolver implements Solver {
     this.explicit.setPlasticity(options);
     this.fire.setPlasticity(options);
     this.plastic = this.fire.plasticAngles !== null;
+    if (this.plastic) this.lbfgs = null;
   }
   setContact(options: ContactOptions | null): void {
     this.explicit.setContact(options);
     this.fire.setContact(options);
     this.contactOn = options !== null;
+    if (this.contactOn) this.lbfgs = null;
   }
 
   step(n: number): void {
@@ -163,8 +207,10 @@ export class SettleSolver implements Solver {
     if (this.policy.frame()) {
       this.fire.setState(this.explicit.positions, this.explicit.creaseAngles);
       copyPlastic(this.explicit, this.fire);
-      this.finishPending = this.finish && !this.plastic && !this.contactOn && (this.model?.nodeCount ?? 0) >= this.finishMinNodes;
+      const eligible = this.finish && !this.plastic && !this.contactOn && (this.model?.nodeCount ?? 0) >= this.finishMinNodes;
+      this.finishPending = eligible && this.finishMethod === 'newton';
       this.forceScale = NaN;
+      if (eligible && this.finishMethod === 'lbfgs') this.startLbfgs();
     }
     const steps = this.policy.stepsThisFrame(n);
     if (this.policy.method === 'explicit') {
@@ -173,6 +219,10 @@ export class SettleSolver implements Solver {
     }
     if (this.blendAt < this.blendFrames) {
       this.blendFrame();
+      return;
+    }
+    if (this.lbfgs) {
+      this.lbfgsFrame(steps);
       return;
     }
     // The speed limit: at most moveCap of the diagonal this frame, whatever the steps a frame.
@@ -241,6 +291,63 @@ export class SettleSolver implements Solver {
     this.lastFinish = { accepted, move, energyBefore, energyAfter: r.energy, residual: r.residual, iterations: r.iterations, ms: this.finishMs };
   }
 
+  /** L-BFGS from the hand-over state (FIRE's, just set), pins and pulls as FIRE has them. */
+  private startLbfgs(): void {
+    const m = this.model;
+    if (!m) return;
+    const t0 = performance.now();
+    this.lbfgsFrom = Float64Array.from(this.fire.positions);
+    this.lbfgs = new LbfgsSolver(m, this.explicit.currentParams, this.fold, {
+      initial: this.lbfgsFrom,
+      initialAngles: this.fire.creaseAngles,
+      pins: this.pins,
+      tol: this.lbfgsTol,
+    });
+    if (this.blendX.length !== this.lbfgsFrom.length) this.blendX = new Float64Array(this.lbfgsFrom.length);
+    this.blendX.set(this.lbfgsFrom);
+    this.lbfgsMs = performance.now() - t0;
+  }
+
+  /**
+   * One polish frame of L-BFGS: `steps` iterations (each about one force evaluation, as a FIRE step), then the shown
+   * state moves toward the iterate by at most the move cap per node; once L-BFGS is done and the shown state has
+   * reached it, FIRE starts from its result (at rest there in a few steps, or going on if L-BFGS stalled).
+   */
+  private lbfgsFrame(steps: number): void {
+    const l = this.lbfgs as LbfgsSolver;
+    const t0 = performance.now();
+    if (!l.done && l.progress.iterations < LBFGS_SETTLE_MAX_ITERATIONS) l.iterate({ iterations: steps });
+    this.lbfgsMs += performance.now() - t0;
+    const cap = this.moveCap * this.diag, shown = this.blendX, target = l.positions;
+    if (this.x0.length !== shown.length) this.x0 = new Float64Array(shown.length);
+    const v = this.x0; // this frame's move of the shown state
+    let behind = false;
+    for (let o = 0; o < shown.length; o += 3) {
+      const dx = target[o] - shown[o], dy = target[o + 1] - shown[o + 1], dz = target[o + 2] - shown[o + 2];
+      const d2 = dx * dx + dy * dy + dz * dz;
+      const s = d2 > cap * cap ? cap / Math.sqrt(d2) : 1;
+      if (s < 1) behind = true;
+      v[o] = s * dx; v[o + 1] = s * dy; v[o + 2] = s * dz;
+      shown[o] += v[o]; shown[o + 1] += v[o + 1]; shown[o + 2] += v[o + 2];
+    }
+    const finished = l.done || l.progress.iterations >= LBFGS_SETTLE_MAX_ITERATIONS;
+    if (finished && !behind && target.every(Number.isFinite)) {
+      const p = l.progress;
+      this.lastLbfgs = { converged: p.converged, iterations: p.iterations, evaluations: p.evaluations, residual: p.residual, move: maxNodeMove(this.lbfgsFrom, target) / this.diag, ms: this.lbfgsMs };
+      this.fire.setState(target, l.creaseAngles);
+      this.fire.forces.set(l.forces);
+      this.lbfgs = null;
+      return;
+    }
+    if (!target.every(Number.isFinite)) { this.lbfgs = null; return; } // FIRE goes on from the shown state
+    this.fire.setState(shown);
+    // The rest sample reads these: L-BFGS's forces at its iterate, and as velocity this frame's move of the shown
+    // state, so rest waits both for convergence and for the shown state to stop (it is not FIRE's v: setState
+    // zeroes that again before FIRE steps).
+    this.fire.forces.set(l.forces);
+    this.fire.velocities.set(v);
+  }
+
   /** One frame of the straight path to the finish's result (no node moves more than the cap); its forces refreshed. */
   private blendFrame(): void {
     this.blendAt++;
@@ -264,11 +371,13 @@ export class SettleSolver implements Solver {
     this.policy.restart();
     this.finishPending = false;
     this.blendFrames = this.blendAt = 0;
+    this.lbfgs = null;
   }
   setState(positions: Float64Array): void {
     this.policy.restart();
     this.finishPending = false;
     this.blendFrames = this.blendAt = 0;
+    this.lbfgs = null;
     this.explicit.setState(positions);
   }
   dispose(): void {
@@ -280,6 +389,7 @@ export class SettleSolver implements Solver {
   private onInput(): void {
     this.finishPending = false;
     this.blendFrames = this.blendAt = 0;
+    this.lbfgs = null; // explicit starts from the shown state (FIRE's positions)
     if (!this.policy.input()) return;
     this.explicit.setState(this.fire.positions);
     this.explicit.creaseAngles.set(this.fire.creaseAngles);

@@ -23,7 +23,7 @@ type HostedSolver = CpuSolver | FireSolver | SettleSolver;
 const BUILD: Record<WorkerKind, () => HostedSolver> = {
   explicit: () => new CpuSolver(),
   fire: () => new FireSolver(),
-  // The worker's settle solver finishes with Newton: it blocks only the worker (the main side keeps drawing).
+  // The worker's settle solver: from 1,000 nodes an L-BFGS polish, a chunk's steps as its iterations (no long block).
   settle: () => new SettleSolver({ finish: true }),
 };
 

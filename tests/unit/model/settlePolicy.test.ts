@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { DEFAULT_QUIET_FRAMES, RAMP_IN_DOUBLINGS, SETTLE_MOVE_CAP, SettlePolicy } from '../../../app/model/settlePolicy.ts';
-import { FINISH_MAX_MOVE, SettleSolver } from '../../../app/model/settleSolver.ts';
+import { FINISH_MAX_MOVE, LBFGS_SETTLE_TOL, SettleSolver } from '../../../app/model/settleSolver.ts';
 import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';
@@ -144,7 +144,7 @@ describe('SettleSolver', () => {
   });
 });
 
-describe('SettleSolver on the crane: the move cap and the Newton finish', () => {
+describe('SettleSolver on the crane: the move cap, the L-BFGS polish and the Newton finish', () => {
   // The crane is where the polish snapped: uncapped, its first full frames moved 6.4e-2 of the diagonal
   // (docs/BENCHMARKS.md §Settle), 8× the explicit frames before.
   const crane = compileModel(importPattern(readFileSync(resolve('patterns/library/crane.fold'), 'utf8'), { filename: 'crane.fold' }).fold);
@@ -168,18 +168,56 @@ describe('SettleSolver on the crane: the move cap and the Newton finish', () => 
     return { first, polish: moves.slice(first), explicit: moves.slice(first - 3, first) };
   }
 
-  it('no polish frame moves a node more than SETTLE_MOVE_CAP of the diagonal, finish included', () => {
-    const capped = run(new SettleSolver({ finish: true, finishMinNodes: 0 }), 200);
+  it('no polish frame moves a node more than SETTLE_MOVE_CAP of the diagonal, L-BFGS or Newton finish included', () => {
     const free = run(new SettleSolver({ moveCap: Infinity }), 200);
-    expect(capped.first).toBe(30 + DEFAULT_QUIET_FRAMES);
     // The premise: without the cap a polish frame moves more than the bound (else this test could not fail).
     expect(Math.max(...free.polish)).toBeGreaterThan(2 * SETTLE_MOVE_CAP);
-    // The cap is a per-step speed limit of cap/steps: n steps move at most the cap, up to float64 rounding.
-    expect(Math.max(...capped.polish)).toBeLessThanOrEqual(SETTLE_MOVE_CAP * (1 + 1e-9));
+    for (const finishMethod of ['lbfgs', 'newton'] as const) {
+      const s = new SettleSolver({ finish: true, finishMinNodes: 0, finishMethod });
+      const capped = run(s, 200);
+      expect(capped.first).toBe(30 + DEFAULT_QUIET_FRAMES);
+      expect(finishMethod === 'lbfgs' ? s.lastLbfgs : s.lastFinish).not.toBeNull(); // the path under test was taken
+      // The cap is a per-step speed limit of cap/steps (FIRE) or per frame (the chase of L-BFGS's iterate): a frame
+      // moves at most the cap, up to float64 rounding.
+      expect(Math.max(...capped.polish)).toBeLessThanOrEqual(SETTLE_MOVE_CAP * (1 + 1e-9));
+    }
   });
 
-  it('the finish is taken, stays on FIRE\'s branch and lands within 1e-3 of the Newton reference', () => {
-    const s = new SettleSolver({ finish: true, finishMinNodes: 0 }); // the crane is below the app's finish size
+  it('the L-BFGS polish runs in frame slices, converges and hands a shape within 1e-6 of the Newton reference to FIRE', () => {
+    const s = new SettleSolver({ finish: true, finishMinNodes: 0 }); // the crane is below the app's L-BFGS size
+    const { first } = run(s, 200);
+    const l = s.lastLbfgs;
+    expect(l).not.toBeNull();
+    expect(l!.converged).toBe(true);
+    expect(l!.residual).toBeLessThanOrEqual(LBFGS_SETTLE_TOL);
+    expect(s.lastFinish).toBeNull(); // no Newton solve
+    // Sliced: a frame of 50 steps runs at most 50 iterations (the first polish frames fewer: the ramp-in).
+    expect(l!.iterations).toBeGreaterThan(50);
+    const ref = solveStatic(crane, params, 50);
+    expect(ref.converged).toBe(true);
+    expect(alignedError(crane.restPositions, ref.positions).max / diag).toBeGreaterThan(0.05); // far from flat
+    // L-BFGS stops at a relative residual of 1e-7 and FIRE goes on to the rest rule: measured ~1e-8 of the diagonal
+    // from Newton's 1e-9 solve; FIRE alone stops at the rest rule ~1e-5 away (bench/settle.ts), so 1e-6 tells them apart.
+    expect(alignedError(s.positions, ref.positions).max / diag).toBeLessThan(1e-6);
+    expect(first).toBe(30 + DEFAULT_QUIET_FRAMES);
+  });
+
+  it('an input during the L-BFGS polish goes back to explicit from the shown state, and L-BFGS is dropped', () => {
+    const s = new SettleSolver({ finish: true, finishMinNodes: 0 });
+    run(s, 30 + DEFAULT_QUIET_FRAMES + 3); // a few polish frames: L-BFGS under way, not done
+    expect(s.method).toBe('polish');
+    expect(s.lastLbfgs).toBeNull();
+    const shown = Float64Array.from(s.positions);
+    s.setFoldPercent(60);
+    expect(s.method).toBe('explicit');
+    expect(Array.from(s.positions)).toEqual(Array.from(shown)); // no jump at the switch
+    for (let f = 0; f < 3; f++) s.step(50);
+    expect(s.method).toBe('explicit');
+    expect(s.lastLbfgs).toBeNull(); // the dropped polish never handed over
+  });
+
+  it('the Newton finish (finishMethod newton) is taken, stays on FIRE\'s branch and lands within 1e-3 of the reference', () => {
+    const s = new SettleSolver({ finish: true, finishMinNodes: 0, finishMethod: 'newton' }); // the crane is below the app's finish size
     run(s, 200);
     const f = s.lastFinish;
     expect(f).not.toBeNull();

@@ -2,8 +2,9 @@
 // the fold slider ramps 0 → 50 % over RAMP_FRAMES frames, then each solver steps frames until the app's rest rule
 // holds; measured from the ramp's end, error against the Newton reference. Writes bench/results/settle.json and
 // rebuilds docs/BENCHMARKS.md. `npx tsx bench/settle.ts [--case <short name>] [--rows <id,id,…>]`.
-// The default path is `settle` (the worker's: ramp-in, move cap, Newton finish); `settle-ramp` and `settle-cap` are
-// the hand-over options measured (docs/decisions/settle-policy.md).
+// The default path is `settle` (the worker's: ramp-in, move cap, L-BFGS polish from FINISH_MIN_NODES nodes);
+// `settle-newton` is the same with the blocking Newton finish it replaced (docs/decisions/lbfgs-polish.md);
+// `settle-ramp` and `settle-cap` are the hand-over options measured (docs/decisions/settle-policy.md).
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -40,7 +41,8 @@ const CASES: (CpuCase & { short: string })[] = [
 ];
 
 const SOLVERS: { id: string; label: string; damping: number; make: () => Steppable }[] = [
-  { id: 'settle', label: `settle (default: ramp-in, cap ${SETTLE_MOVE_CAP}, Newton finish from ${FINISH_MIN_NODES} nodes)`, damping: 0.1, make: () => new SettleSolver({ finish: true }) },
+  { id: 'settle', label: `settle (default: ramp-in, cap ${SETTLE_MOVE_CAP}, L-BFGS polish from ${FINISH_MIN_NODES} nodes)`, damping: 0.1, make: () => new SettleSolver({ finish: true }) },
+  { id: 'settle-newton', label: `settle, FIRE + Newton finish from ${FINISH_MIN_NODES} nodes (before L-BFGS)`, damping: 0.1, make: () => new SettleSolver({ finish: true, finishMethod: 'newton' }) },
   { id: 'settle-ramp', label: 'settle, ramp-in only', damping: 0.1, make: () => new SettleSolver({ moveCap: Infinity }) },
   { id: 'settle-cap', label: `settle, cap ${SETTLE_MOVE_CAP} only`, damping: 0.1, make: () => new SettleSolver({ rampDoublings: 0 }) },
   { id: 'paper-zeta0.45', label: "original's explicit, ζ 0.45", damping: 0.45, make: () => new CpuSolver() },
@@ -87,7 +89,9 @@ function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, pe
     if (counted && streak >= 2) {
       const err = alignedError(s.positions, ref).max / diag;
       const finish = s instanceof SettleSolver && s.lastFinish ? { accepted: s.lastFinish.accepted, ms: s.lastFinish.ms, move: s.lastFinish.move } : undefined;
-      return { solver: spec.id, label: spec.label, steps, frames: frame - RAMP_FRAMES, cpuMs, ms, errorAtRest: err, handOver, finish, loadAverage: load1() };
+      const l = s instanceof SettleSolver ? s.lastLbfgs : null;
+      const lbfgs = l ? { converged: l.converged, iterations: l.iterations, ms: l.ms, move: l.move } : undefined;
+      return { solver: spec.id, label: spec.label, steps, frames: frame - RAMP_FRAMES, cpuMs, ms, errorAtRest: err, handOver, finish, lbfgs, loadAverage: load1() };
     }
     if (steps >= MAX_STEPS || cpuMs >= budgetMs) break;
   }

@@ -16,6 +16,8 @@ export interface SettleRow {
   handOver?: { frame: number; before: number };
   /** Settle with the Newton finish: whether it was kept, its ms and its largest move over the diagonal. */
   finish?: { accepted: boolean; ms: number; move: number };
+  /** Settle with the L-BFGS polish: converged or not, its iterations, ms and largest move over the diagonal. */
+  lbfgs?: { converged: boolean; iterations: number; ms: number; move: number };
   /** The CPU budget this row stopped at when it did not reach rest (default: the result's). */
   budgetMs?: number;
   loadAverage: number;
@@ -54,15 +56,16 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
       'rows: the others keep their earlier run and load average, as the box pleat\'s non-default rows here). The app\'s input as a ' +
       `user gives it: the fold slider ramps from 0 to the case's percent over ${r.rampFrames} frames of ${r.stepsPerFrame} ` +
       'steps, then stops. Time to rest counts from that stop to the app\'s rest rule (app/engine/sleep.ts: max ½m|v|² and ' +
-      'max |F| under the model\'s thresholds at two frame checks in a row), in CPU ms of the stepping (the Newton finish ' +
+      'max |F| under the model\'s thresholds at two frame checks in a row), in CPU ms of the stepping (a Newton finish ' +
       'included); frames to rest bound the app\'s wall time from below at 60 Hz. Rows: the default path (the worker\'s ' +
       `settle solver, app/model/settleSolver.ts: explicit ζ 0.1 while the input moves, FIRE after ${r.quietFrames} still ` +
-      'frames with its ramp-in and a per-frame move cap, then a Newton finish once FIRE\'s residual is under 1e-4), the ' +
-      'hand-over options alone (ramp-in only, as before; cap only), the original\'s explicit scheme (ζ 0.45, the same ' +
+      'frames with its ramp-in and a per-frame move cap; from 1,000 nodes L-BFGS instead of FIRE, a frame\'s steps as ' +
+      'iterations, the shown state chasing its iterate under the cap, then FIRE from its result), the same with FIRE and ' +
+      'the blocking Newton finish once FIRE\'s residual is under 1e-4 (before L-BFGS; box pleat only), the hand-over options alone (ramp-in only, as before; cap only), the original\'s explicit scheme (ζ 0.45, the same ' +
       'model and material, app/model/cpuSolver.ts: the original app\'s own time is longer still, issue 19\'s table), the ' +
       "app's explicit (ζ 0.1) and FIRE alone. Error: largest node distance from the Newton reference " +
       '(app/model/staticSolver.ts) after rigid alignment, over the sheet diagonal. Hand-over: the largest per-frame node ' +
-      'move of any polish frame (ramp-in, capped frames, the finish\'s frames) and of the 3 explicit frames before it, over ' +
+      'move of any polish frame (ramp-in, capped frames, the finish\'s or the chase\'s frames) and of the 3 explicit frames before it, over ' +
       'the diagonal. Steps: frames × steps a frame, as asked. "—": not at rest within the row\'s CPU budget.',
     '',
   );
@@ -80,12 +83,13 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
   }
   L.push('');
   L.push('Every row:', '');
-  L.push('| pattern | solver | steps to rest | frames | CPU ms | wall ms | error at rest / diagonal | hand-over move / diagonal (before) | Newton finish | load avg |');
+  L.push('| pattern | solver | steps to rest | frames | CPU ms | wall ms | error at rest / diagonal | hand-over move / diagonal (before) | finish | load avg |');
   L.push('|---|---|---|---|---|---|---|---|---|---|');
   for (const c of r.cases) {
     for (const row of c.rows) {
       const h = row.handOver ? `${exp(row.handOver.frame)} (${exp(row.handOver.before)})` : '';
-      const f = row.finish ? `${row.finish.accepted ? 'kept' : 'refused'}, ${int(row.finish.ms)} ms, move ${exp(row.finish.move)}` : '';
+      const f = row.finish ? `Newton ${row.finish.accepted ? 'kept' : 'refused'}, ${int(row.finish.ms)} ms, move ${exp(row.finish.move)}`
+        : row.lbfgs ? `L-BFGS ${int(row.lbfgs.iterations)} it${row.lbfgs.converged ? '' : ' (not converged)'}, ${int(row.lbfgs.ms)} ms, move ${exp(row.lbfgs.move)}` : '';
       L.push(`| ${c.name} (${c.nodes} nodes) | ${row.label} | ${int(row.steps)} | ${int(row.frames ?? null)} | ${int(row.cpuMs)} | ${int(row.ms)} | ${exp(row.errorAtRest)} | ${h} | ${f} | ${row.loadAverage.toFixed(2)} |`);
     }
   }

@@ -3,7 +3,7 @@ import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { createOrigamiApi, installOrigamiApi } from './api/origamiApi.ts';
 import { App } from './App.tsx';
-import { loadExampleById, loadStartPattern } from './scene/loadExample.ts';
+import { loadExampleById, loadStartPattern } from './ui/loadExample.ts';
 import { startAppEngine } from './scene/engineContext.tsx';
 import { maybeInstallEmulator } from './xr/emulate.ts';
 

@@ -18,7 +18,7 @@ import { restThresholds, settingsChange, SleepController, type RestSample, type 
 import { SOLVERS, type Backend, type SolverId } from './solvers.ts';
 import { StatsCollector, type SimStats } from './stats.ts';
 
-/** Where the engine's CPU positions are drawn, and the renderer's counters (app/scene/engineDisplay.ts). */
+/** Where the engine's CPU positions are drawn, and the renderer's counters (app/display/engineDisplay.ts). */
 export interface EngineDisplay {
   /** A model of `nodeCount` nodes: the upload textures sized for it. */
   resize(nodeCount: number): void;

@@ -1,6 +1,6 @@
 // Strain as vertex colours for the glTF export, the colours the app shows with strain on: the paper's per-node strain
 // (mean |Δl|/l0 of the node's beams, app/model/metrics.ts) through the ramp of the paper shader
-// (app/scene/paperMaterial.ts: sRGB (0.85, 0.88, 0.95) at 0 to (0.85, 0.1, 0.1) at the clip value). glTF's COLOR_0
+// (app/display/paperMaterial.ts: sRGB (0.85, 0.88, 0.95) at 0 to (0.85, 0.1, 0.1) at the clip value). glTF's COLOR_0
 // is linear, so the ramp's sRGB values are converted.
 import { Color, SRGBColorSpace } from 'three';
 import { nodeStrain } from '../model/metrics.ts';

@@ -1,4 +1,4 @@
-// The paper's default colours as sRGB hex strings, shared by the view (app/scene/paperMaterial.ts) and the
+// The paper's default colours as sRGB hex strings, shared by the view (app/display/paperMaterial.ts) and the
 // exporters (app/export): a pure module, so the export layer does not reach up into the scene for them.
 
 /** Cream front: the CCW side, +z of the pattern, world +y at rest. */

@@ -11,9 +11,9 @@ import { Matrix4, PerspectiveCamera, Vector3 } from 'three';
 import type { OrigamiModel } from '../model/types.ts';
 import { useView } from '../ui/viewStore.ts';
 import { frameBox, VIEW_PRESETS, worldBounds, type Box3Like } from '../engine/framing.ts';
-import { panelCover } from './panelCover.ts';
+import { panelCover } from '../ui/panelCover.ts';
 import { useEngine } from './engineContext.tsx';
-import { internalToWorld, patternToWorld } from './worldFrame.ts';
+import { internalToWorld, patternToWorld } from '../display/worldFrame.ts';
 
 type ControlsLike = {
   target: Vector3;

@@ -8,7 +8,7 @@ import type { CreasePattern } from '../fold/types.ts';
 import { useHighlight } from '../ui/highlightStore.ts';
 import { useView } from '../ui/viewStore.ts';
 import { useEngine, usePositionUniforms } from './engineContext.tsx';
-import type { PositionUniforms } from './engineDisplay.ts';
+import type { PositionUniforms } from '../display/engineDisplay.ts';
 
 /** The highlight colour of both views: far from the paper (cream, kami orange), the crease colours and the background. */
 export const HIGHLIGHT_COLOR = '#00d5ff';

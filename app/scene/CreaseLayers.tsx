@@ -5,7 +5,7 @@ import type { BufferGeometry, ShaderMaterial } from 'three';
 import type { Assignment, CreasePattern } from '../fold/types.ts';
 import { useView } from '../ui/viewStore.ts';
 import { buildLineGeometry } from './CreaseLines.tsx';
-import { createLineMaterial } from './paperMaterial.ts';
+import { createLineMaterial } from '../display/paperMaterial.ts';
 import { usePositionUniforms } from './engineContext.tsx';
 
 const TYPES: readonly Assignment[] = ['F', 'J', 'U', 'C', 'V', 'M', 'B'];

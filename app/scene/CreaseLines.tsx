@@ -3,7 +3,7 @@
 import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry, Color } from 'three';
 import type { Assignment, CreasePattern } from '../fold/types.ts';
-import { createLineMaterial } from './paperMaterial.ts';
+import { createLineMaterial } from '../display/paperMaterial.ts';
 import { usePositionUniforms } from './engineContext.tsx';
 
 export const CREASE_COLORS: Record<Assignment, Color> = {

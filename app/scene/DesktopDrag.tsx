@@ -12,7 +12,7 @@ import { recordUndo } from '../ui/undo.ts';
 import { useView } from '../ui/viewStore.ts';
 import { pickNearest } from '../engine/hoverPick.ts';
 import { useEngine } from './engineContext.tsx';
-import { patternToWorld } from './worldFrame.ts';
+import { patternToWorld } from '../display/worldFrame.ts';
 
 /** How close (CSS px) a press must be to a vertex to grab it. */
 export const PICK_RADIUS_PX = 18;

@@ -4,7 +4,7 @@ import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry } from 'three';
 import type { OrigamiModel } from '../model/types.ts';
 import { useView } from '../ui/viewStore.ts';
-import { createPaperMaterial } from './paperMaterial.ts';
+import { createPaperMaterial } from '../display/paperMaterial.ts';
 import { useEngine, usePositionUniforms } from './engineContext.tsx';
 
 export function buildPaperGeometry(model: OrigamiModel): BufferGeometry {

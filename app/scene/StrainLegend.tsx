@@ -5,7 +5,7 @@
 import { useOrigami } from '../store.ts';
 import { useView } from '../ui/viewStore.ts';
 
-/** Ramp ends of the paper shader's strain colouring (app/scene/paperMaterial.ts), as CSS. */
+/** Ramp ends of the paper shader's strain colouring (app/display/paperMaterial.ts), as CSS. */
 const LOW = 'rgb(217, 224, 242)';
 const HIGH = 'rgb(217, 26, 26)';
 

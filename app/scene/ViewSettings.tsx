@@ -9,7 +9,7 @@ import { setCanvasHandle } from '../ui/canvasHandle.ts';
 import { liveFigures } from '../ui/liveFigures.ts';
 import { useView } from '../ui/viewStore.ts';
 import { FrameClock, nextAutoSteps, stepsFollowFrameTime } from '../engine/autoSteps.ts';
-import { panelCover } from './panelCover.ts';
+import { panelCover } from '../ui/panelCover.ts';
 import { useEngine } from './engineContext.tsx';
 
 export function ViewSettings() {

@@ -9,7 +9,7 @@ import type { SettingsStore } from '../engine/settings.ts';
 import { gpuBackend } from '../gpgpu/gpuBackend.ts';
 import { useOrigami } from '../store.ts';
 import { workerBackend } from '../worker/workerBackend.ts';
-import { SceneDisplay, type PositionUniforms } from './engineDisplay.ts';
+import { SceneDisplay, type PositionUniforms } from '../display/engineDisplay.ts';
 
 export interface AppEngine {
   readonly engine: Engine;

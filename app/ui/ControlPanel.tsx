@@ -9,7 +9,7 @@ import type { ImportSettings } from '../fold/import.ts';
 import type { Assignment } from '../fold/types.ts';
 import { labelWithUnit, MAX_STEPS_PER_FRAME, PARAM_SPECS, rangeText, UNIT_SYMBOLS, type ParamSpec } from '../model/paramSpec.ts';
 import { CATEGORIES } from '../../patterns/index.ts';
-import { EXAMPLES } from '../scene/exampleLibrary.ts';
+import { EXAMPLES } from '../../patterns/exampleLibrary.ts';
 import { appEngine } from '../scene/engineContext.tsx';
 import { APP_DEFAULT_PARAMS, useOrigami, type LoadedPattern } from '../store.ts';
 import { usePicker } from './ExamplePicker.tsx';

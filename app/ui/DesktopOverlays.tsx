@@ -1,7 +1,7 @@
 // The desktop's DOM overlays over the canvas: live figures, the strain legend, import progress and warnings, the
 // loaded example's credit, the paste dialog and example picker, the export-options and record panels, and the
 // panel's 'view', 'contact' and 'history' folders (ViewPanel, ContactPanel, UndoPanel).
-import { loadExampleById } from '../scene/loadExample.ts';
+import { loadExampleById } from './loadExample.ts';
 import { StrainLegend } from '../scene/StrainLegend.tsx';
 import { ExampleCredit, ExamplePicker } from './ExamplePicker.tsx';
 import { ExportOptionsPanel } from './ExportOptionsPanel.tsx';

@@ -4,7 +4,7 @@
 import { useEffect, useMemo, useRef, useState } from 'react';
 import { create } from 'zustand';
 import { CATEGORIES } from '../../patterns/index.ts';
-import { EXAMPLES, type ExampleEntry } from '../scene/exampleLibrary.ts';
+import { EXAMPLES, type ExampleEntry } from '../../patterns/exampleLibrary.ts';
 import { LEGEND_CLEARANCE } from '../scene/StrainLegend.tsx';
 import { useOrigami } from '../store.ts';
 import { PANEL_CARD } from './panelStyle.ts';

@@ -2,7 +2,7 @@
 // is a GPU reduction read back as one texel (simulation.gpuMaxStrain; on the CPU paths it comes from positions
 // already on the CPU), and only when it can have changed: a poll that finds the same model, solver, step count and
 // wake count as the last read (asleep, paused, nothing changed) keeps the last value and reads nothing. Convergence
-// is the rest detector's verdict (app/scene/sleep.ts): settled once the model sleeps.
+// is the rest detector's verdict (app/engine/sleep.ts): settled once the model sleeps.
 import { useEffect, useRef, useState } from 'react';
 import { useEngine } from '../scene/engineContext.tsx';
 import { useOrigami } from '../store.ts';

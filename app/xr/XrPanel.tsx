@@ -6,7 +6,7 @@ import { Container, Text } from '@react-three/uikit';
 import { useXR, useXRInputSourceState, XRSpace } from '@react-three/xr';
 import { useEffect, useRef, useState, type ReactNode } from 'react';
 import { Euler, Vector3, type Object3D } from 'three';
-import { EXAMPLES } from '../scene/exampleLibrary.ts';
+import { EXAMPLES } from '../../patterns/exampleLibrary.ts';
 import { useOrigami } from '../store.ts';
 import { endFoldSlider, runPanelAction, setFoldFromSlider, sliderFraction, usePanelSettings, type PanelAction } from './panelActions.ts';
 import { panelProbe, type PanelStats } from './panelProbe.ts';

@@ -4,7 +4,7 @@
 // ModelTransformGroup copies it into the scene graph, sheetWorldMatrix gives the full pattern → world.
 import { Matrix4 } from 'three';
 import type { OrigamiModel } from '../model/types.ts';
-import { patternToWorld } from '../scene/worldFrame.ts';
+import { patternToWorld } from '../display/worldFrame.ts';
 
 export const modelTransform = new Matrix4();
 

@@ -1,8 +1,8 @@
 // What the in-headset panel's controls do, as plain functions (XrPanel.tsx is only uikit components calling these),
 // and the panel's own setting: attached to the left wrist or standing in the world.
 import { create } from 'zustand';
-import { EXAMPLES } from '../scene/exampleLibrary.ts';
-import { loadExampleById } from '../scene/loadExample.ts';
+import { EXAMPLES } from '../../patterns/exampleLibrary.ts';
+import { loadExampleById } from '../ui/loadExample.ts';
 import { appEngine } from '../scene/engineContext.tsx';
 import { useOrigami } from '../store.ts';
 import { recordUndo, redo, undo } from '../ui/undo.ts';

@@ -6,7 +6,7 @@ import { Matrix4, Quaternion, Vector3 } from 'three';
 import type { OrigamiModel } from '../model/types.ts';
 import { stepsFollowFrameTime } from '../engine/autoSteps.ts';
 import { appEngine } from '../scene/engineContext.tsx';
-import { patternToWorld } from '../scene/worldFrame.ts';
+import { patternToWorld } from '../display/worldFrame.ts';
 import { useOrigami } from '../store.ts';
 import { useHighlight } from '../ui/highlightStore.ts';
 import { arPlacement } from './arPlacement.ts';

@@ -1,6 +1,6 @@
 // A/B of the canvas's MSAA in the app as it runs (index.html?aa=0 vs ?aa=1, alternated, 3 rounds): frames/s and
 // steps/s of GPU explicit at 1 and 100 steps a frame on the original app's box pleat and Miura-ori. One-off
-// measurement behind app/scene/antialias.ts; rows marked SLEPT reached rest inside the window (not comparable).
+// measurement behind app/display/antialias.ts; rows marked SLEPT reached rest inside the window (not comparable).
 //   npx tsx bench/experiments/antialiasAb.ts
 import { readFileSync } from 'node:fs';
 import { startHarness } from '../../tests/browser/harness.ts';

@@ -1,4 +1,4 @@
-// The canvas's MSAA follows app/scene/antialias.ts: off on a software rasterizer (CI's SwiftShader is one), on when
+// The canvas's MSAA follows app/display/antialias.ts: off on a software rasterizer (CI's SwiftShader is one), on when
 // `?aa=1` asks for it. Read from the live context's attributes, which are what the browser actually granted.
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import { startHarness, type Harness } from './harness.ts';

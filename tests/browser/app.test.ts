@@ -4,7 +4,7 @@ import { describe, expect, test } from 'vitest';
 import { useAppPage } from './appPage.ts';
 import { decodePng, startHarness, type Harness, type TestPage } from './harness.ts';
 
-// The paper colours of app/scene/paperMaterial.ts, restated as the test's own expectation.
+// The paper colours of app/display/paperMaterial.ts, restated as the test's own expectation.
 const FRONT = [0xf4, 0xef, 0xe4];
 const BACK = [0xe3, 0x9a, 0x2d];
 

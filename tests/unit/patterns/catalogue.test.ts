@@ -39,10 +39,10 @@ describe('catalogue', () => {
   it('every entry has its file in patterns/library (what the app build bundles), and every file there is listed', () => {
     const shipped = walk(LIB).map((p) => relative(LIB, p)).filter((f) => /\.(fold|svg)$/.test(f)).sort();
     expect(EXAMPLES.map((e) => e.file).sort()).toEqual(shipped);
-    // The build's glob (app/scene/exampleLibrary.ts) takes top-level .fold files and origamisimulator/**/*.{svg,fold}.
+    // The build's glob (patterns/exampleLibrary.ts) takes top-level .fold files and origamisimulator/**/*.{svg,fold}.
     for (const f of shipped) expect(/^[^/]+\.fold$|^origamisimulator\/.+\.(svg|fold)$/.test(f), f).toBe(true);
-    const deps = readFileSync(join(PATTERNS, '../app/scene/exampleLibrary.ts'), 'utf8');
-    expect(deps).toContain("'../../patterns/library/*.fold', '../../patterns/library/origamisimulator/**/*.{svg,fold}'");
+    const deps = readFileSync(join(PATTERNS, 'exampleLibrary.ts'), 'utf8');
+    expect(deps).toContain("'./library/*.fold', './library/origamisimulator/**/*.{svg,fold}'");
   });
 
   it('the original Origami Simulator files are byte-for-byte copies of the reference files, with the licence', () => {

@@ -1,16 +1,16 @@
 // The example library (patterns/: the catalogue, and the files bundled as text, loaded on demand). The built-in
 // fixture stands in for an empty library. (The solvers by backend are app/engine/cpuBackend.ts,
 // app/gpgpu/gpuBackend.ts and app/worker/workerBackend.ts.)
-import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from '../../patterns/index.ts';
+import { DEFAULT_EXAMPLE_ID as DEFAULT_ID, EXAMPLES as CATALOGUE, type Example } from './index.ts';
 import { FIXTURE_FOLD } from './fixture.ts';
 
 export type ExampleEntry = Example;
 
 /**
  * Library files, loaded on demand as text: the generated FOLD files and the original Origami Simulator's SVG and
- * FOLD files below origamisimulator/. Keys are like '../../patterns/library/miura-ori.fold'.
+ * FOLD files below origamisimulator/. Keys are like './library/miura-ori.fold'.
  */
-const libraryFiles = import.meta.glob<string>(['../../patterns/library/*.fold', '../../patterns/library/origamisimulator/**/*.{svg,fold}'], {
+const libraryFiles = import.meta.glob<string>(['./library/*.fold', './library/origamisimulator/**/*.{svg,fold}'], {
   query: '?raw',
   import: 'default',
 });
@@ -27,7 +27,7 @@ export async function loadExampleText(id: string | undefined): Promise<{ id: str
   if (!entry) {
     throw new Error(`unknown example "${id}"; known: ${EXAMPLES.map((e) => e.id).join(', ')}`);
   }
-  const loader = libraryFiles[`../../patterns/library/${entry.file}`];
+  const loader = libraryFiles[`./library/${entry.file}`];
   if (!loader) throw new Error(`example "${id}" names patterns/library/${entry.file}, which is not in the build`);
   // The file's own name (not its folder) is what the stats and import warnings show.
   return { id: entry.id, name: entry.file.slice(entry.file.lastIndexOf('/') + 1), text: await loader() };

@@ -1,7 +1,7 @@
 // Loading an example of the library by id: at start (?pattern=<id> or the default) and from the panel.
 import { APP_DEFAULT_PARAMS, useOrigami } from '../store.ts';
-import { DEFAULT_EXAMPLE_ID, EXAMPLES, loadExampleText } from './exampleLibrary.ts';
-import { appEngine } from './engineContext.tsx';
+import { DEFAULT_EXAMPLE_ID, EXAMPLES, loadExampleText } from '../../patterns/exampleLibrary.ts';
+import { appEngine } from '../scene/engineContext.tsx';
 
 /** Fold percent an example opens at when its catalogue entry does not say: visibly folding, not flat. */
 export const OPENING_FOLD_PERCENT = 60;

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { isSoftwareRenderer } from '../../../app/engine/softwareRenderer.ts';
-import { wantAntialias } from '../../../app/scene/antialias.ts';
+import { wantAntialias } from '../../../app/display/antialias.ts';
 
 const SWIFTSHADER = 'ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver)';
 const NVIDIA = 'ANGLE (NVIDIA, NVIDIA GeForce RTX 3080 (0x00002206) Direct3D11 vs_5_0 ps_5_0, D3D11)';

@@ -2,7 +2,7 @@
 // read ('-' is standard input), output paths checked before anything is written, outputs written atomically,
 // and any failure turned into one stderr line that starts with the command's name, with its exit status
 // (2 bad input or arguments unless said otherwise; 1 for an internal error, whose stack only --debug prints).
-import { ArgError, parseArgs, type CliIo, type FlagSpec, type ParsedArgs } from './args.ts';
+import { ArgError, parseArgs, processIo, type CliIo, type FlagSpec, type ParsedArgs } from './args.ts';
 
 export class CliFailure extends Error {
   constructor(message: string, readonly code = 2) {
@@ -63,6 +63,23 @@ export function parseCommandArgs<S extends FlagSpec & { help: 'boolean' }>(
   if (!parsed.flags.help) return parsed;
   io.stdout(help + '\n');
   return null;
+}
+
+/**
+ * A command that reads one input file: its `run(args, io)` parses argv against `spec` (--help prints `help`; exactly
+ * one positional, the input) and runs `body` under runCommand.
+ */
+export function inputCommand<S extends FlagSpec & { help: 'boolean' }>(
+  name: string, spec: S, help: string,
+  body: (flags: ParsedArgs<S>['flags'], input: string, io: CliIo, ctx: RunContext) => Promise<number>,
+): (args: string[], io?: CliIo) => Promise<number> {
+  return (args, io = processIo) => runCommand(name, io, args, async (ctx) => {
+    const parsed = parseCommandArgs(name, args, spec, help, io);
+    if (!parsed) return 0;
+    const { flags, positional } = parsed;
+    if (positional.length !== 1) fail(`expected one input file, got ${positional.length} (see ${name} --help)`);
+    return body(flags, positional[0], io, ctx);
+  });
 }
 
 /** Reads the input file; `filename` is what messages call it ('stdin' for '-'). */

@@ -5,8 +5,8 @@ import type { PatternFormat } from '../fold/types.ts';
 import { importPattern } from '../fold/import.ts';
 import { triangulationProblem, type TriangulationRule } from '../fold/triangulate.ts';
 import { creasePatternToFold, stringifyFold } from '../fold/exportFold.ts';
-import { processIo, type CliIo } from './args.ts';
-import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
+import type { CliIo, ParsedArgs } from './args.ts';
+import { checkOutputs, fail, inputCommand, readInput, writeOutput, type RunContext } from './command.ts';
 
 const HELP = `usage: npm run cli -- convert IN [--out OUT.fold] [--format fold|svg|cp|opx] [--epsilon E]
                               [--curve-tolerance T] [--triangulation conditioned|original]
@@ -29,15 +29,9 @@ Exit status: 0 ok, 2 bad input or arguments (one line on stderr naming the file 
 const SPEC = { out: 'string', format: 'string', epsilon: 'number', 'curve-tolerance': 'number', triangulation: 'string', debug: 'boolean', help: 'boolean' } as const;
 const FORMATS: readonly PatternFormat[] = ['fold', 'svg', 'cp', 'opx'];
 
-export function run(args: string[], io: CliIo = processIo): Promise<number> {
-  return runCommand('convert', io, args, (ctx) => convert(args, io, ctx));
-}
+export const run = inputCommand('convert', SPEC, HELP, convert);
 
-async function convert(args: string[], io: CliIo, ctx: RunContext): Promise<number> {
-  const parsed = parseCommandArgs('convert', args, SPEC, HELP, io);
-  if (!parsed) return 0;
-  const { flags, positional } = parsed;
-  if (positional.length !== 1) fail(`expected one input file, got ${positional.length} (see convert --help)`);
+async function convert(flags: ParsedArgs<typeof SPEC>['flags'], input: string, io: CliIo, ctx: RunContext): Promise<number> {
   const format = flags.format as PatternFormat | undefined;
   if (format !== undefined && !FORMATS.includes(format)) fail(`--format must be one of ${FORMATS.join(', ')}, got "${format}"`);
   if (flags.epsilon !== undefined && !(flags.epsilon >= 0)) fail(`--epsilon must be ≥ 0, got ${flags.epsilon}`);
@@ -47,7 +41,7 @@ async function convert(args: string[], io: CliIo, ctx: RunContext): Promise<numb
   const triangulation = cliTriangulation(flags.triangulation);
   await checkOutputs(io, [['--out', flags.out]]);
 
-  const { filename, text } = await readInput(io, positional[0], ctx);
+  const { filename, text } = await readInput(io, input, ctx);
   let result;
   try {
     result = importPattern(text, { filename, format, epsilon: flags.epsilon, curveTolerance, triangulation });

@@ -14,9 +14,9 @@ import { DEFAULT_PARAMS, type OrigamiModel, type SolverParams } from '../model/t
 import { defaultThickness, type ContactOptions } from '../model/contact.ts';
 import { intersectingPairs } from '../model/selfIntersection.ts';
 import { CLI_SOLVERS, isCliSolver } from '../engine/solvers.ts';
-import { processIo, type CliIo } from './args.ts';
+import type { CliIo, ParsedArgs } from './args.ts';
 import { cliTriangulation } from './convert.ts';
-import { checkOutputs, fail, parseCommandArgs, readInput, runCommand, writeOutput, type RunContext } from './command.ts';
+import { checkOutputs, fail, inputCommand, readInput, writeOutput, type RunContext } from './command.ts';
 
 /**
  * --linear default: Newton–Krylov from this many nodes. docs/BENCHMARKS.md §Static solvers at scale: Cholesky is
@@ -85,15 +85,9 @@ const SPEC = {
 /** Residual is checked every this many explicit steps (a residual costs about two steps). */
 const CHECK_EVERY = 100;
 
-export function run(args: string[], io: CliIo = processIo): Promise<number> {
-  return runCommand('simulate', io, args, (ctx) => simulate(args, io, ctx));
-}
+export const run = inputCommand('simulate', SPEC, HELP, simulate);
 
-async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<number> {
-  const parsed = parseCommandArgs('simulate', args, SPEC, HELP, io);
-  if (!parsed) return 0;
-  const { flags, positional } = parsed;
-  if (positional.length !== 1) fail(`expected one input file, got ${positional.length} (see simulate --help)`);
+async function simulate(flags: ParsedArgs<typeof SPEC>['flags'], input: string, io: CliIo, ctx: RunContext): Promise<number> {
   const percents = foldPercents(flags['fold-percent'], flags.frames);
   if (flags.out === undefined) fail('--out OUT.fold is required');
   const solverName = flags.solver ?? 'explicit';
@@ -128,7 +122,7 @@ async function simulate(args: string[], io: CliIo, ctx: RunContext): Promise<num
   const triangulation = cliTriangulation(flags.triangulation);
   await checkOutputs(io, [['--out', flags.out], ['--report', flags.report]]);
 
-  const { filename, text } = await readInput(io, positional[0], ctx);
+  const { filename, text } = await readInput(io, input, ctx);
   let cp, model;
   try {
     cp = importPattern(text, { filename, triangulation }).fold;

@@ -8,6 +8,7 @@ import { useEffect } from 'react';
 import { Matrix4, Plane, Raycaster, Vector2, Vector3 } from 'three';
 import { useOrigami } from '../store.ts';
 import { useHighlight } from '../ui/highlightStore.ts';
+import { listenAll } from '../ui/listenAll.ts';
 import { recordUndo } from '../ui/undo.ts';
 import { useView } from '../ui/viewStore.ts';
 import { pickNearest } from '../engine/hoverPick.ts';
@@ -167,19 +168,16 @@ export function DesktopDrag() {
     };
     const onLeave = () => useHighlight.getState().clearHover('3d');
 
-    window.addEventListener('pointerdown', onDown, { capture: true });
-    el.addEventListener('pointermove', onMove);
-    el.addEventListener('click', onClick);
-    el.addEventListener('pointerleave', onLeave);
-    window.addEventListener('pointerup', onUp);
-    window.addEventListener('pointercancel', onUp);
+    const unlisten = listenAll([
+      [window, 'pointerdown', onDown, { capture: true }],
+      [el, 'pointermove', onMove],
+      [el, 'click', onClick],
+      [el, 'pointerleave', onLeave],
+      [window, 'pointerup', onUp],
+      [window, 'pointercancel', onUp],
+    ]);
     return () => {
-      window.removeEventListener('pointerdown', onDown, { capture: true });
-      el.removeEventListener('pointermove', onMove);
-      el.removeEventListener('click', onClick);
-      el.removeEventListener('pointerleave', onLeave);
-      window.removeEventListener('pointerup', onUp);
-      window.removeEventListener('pointercancel', onUp);
+      unlisten();
       simulation.setProjector(null);
     };
   }, [gl, camera, controls]);

@@ -10,25 +10,13 @@ uniform int uBlock;
 
 out vec4 outValue;
 
+// @reduce-tile
+
 void main() {
-  ivec2 t = ivec2(gl_FragCoord.xy);
-  ivec2 size = textureSize(uSrc, 0);
-  ivec2 lo = t * uBlock;
-  ivec2 hi = min(lo + uBlock, size);
 #ifdef OP_MAX
-  vec4 acc = vec4(-3.4e38);
+  vec4 init = vec4(-3.4e38);
 #else
-  vec4 acc = vec4(0.0);
+  vec4 init = vec4(0.0);
 #endif
-  for (int y = lo.y; y < hi.y; y++) {
-    for (int x = lo.x; x < hi.x; x++) {
-      vec4 s = texelFetch(uSrc, ivec2(x, y), 0);
-#ifdef OP_MAX
-      acc = max(acc, s);
-#else
-      acc += s;
-#endif
-    }
-  }
-  outValue = acc;
+  outValue = reduceTile(uSrc, ivec2(gl_FragCoord.xy), uBlock, init);
 }

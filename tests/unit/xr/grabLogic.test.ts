@@ -92,14 +92,16 @@ function hands(): Record<HandId, HandInput> {
   };
 }
 
+/** A fresh grab: the grid scene, a GrabLogic, its recorded effects and two idle hands far from the sheet. */
+function setup() {
+  return { scene: gridScene(), g: new GrabLogic(), ...recorder(), inp: hands() };
+}
+
 const at = (x: number, y: number, z: number, q = new Quaternion()) => new Matrix4().compose(new Vector3(x, y, z), q, new Vector3(1, 1, 1));
 
 describe('GrabLogic: nodes', () => {
   it('grip near a node pins it; the target keeps the grab-time offset through a rigid hand motion; release unpins', () => {
-    const scene = gridScene();
-    const g = new GrabLogic();
-    const { pins, log, fx } = recorder();
-    const inp = hands();
+    const { scene, g, pins, log, fx, inp } = setup();
     // Hand 2 cm from node 4 (0.1, 0, 0.1), rotated: the offset lives in the hand's rotated frame.
     const q0 = new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), 0.7);
     inp.right.pose = at(0.1, 0.02, 0.1, q0);
@@ -144,10 +146,7 @@ describe('GrabLogic: nodes', () => {
   });
 
   it('trigger near a node pulls it with the finite stiffness; trigger on empty space does nothing', () => {
-    const scene = gridScene();
-    const g = new GrabLogic();
-    const { pins, log, fx } = recorder();
-    const inp = hands();
+    const { scene, g, pins, log, fx, inp } = setup();
     inp.left.trigger = true;
     g.update(inp, scene, fx); // far from the paper
     expect(g.describe('left').kind).toBeNull();
@@ -166,10 +165,7 @@ describe('GrabLogic: nodes', () => {
   });
 
   it('holding the grip while arriving at a node does not grab (edge-triggered); reach radius is honoured', () => {
-    const scene = gridScene();
-    const g = new GrabLogic();
-    const { fx } = recorder();
-    const inp = hands();
+    const { scene, g, fx, inp } = setup();
     inp.right.pose = at(0.1, REACH_RADIUS_M * 1.01, 0);
     g.update(inp, scene, fx);
     expect(g.describe('right').hover).toBe(-1); // just outside reach
@@ -179,10 +175,7 @@ describe('GrabLogic: nodes', () => {
   });
 
   it('two hands hold two nodes at once; the second hand never takes the first hand’s node', () => {
-    const scene = gridScene();
-    const g = new GrabLogic();
-    const { pins, fx } = recorder();
-    const inp = hands();
+    const { scene, g, pins, fx, inp } = setup();
     g.reach = 0.08;
     inp.left.pose = at(0, 0, 0);
     inp.right.pose = at(0.03, 0, 0); // nearest is node 0 (3 cm), which the left hand holds; node 1 is 7 cm
@@ -202,10 +195,7 @@ describe('GrabLogic: nodes', () => {
 
 describe('GrabLogic: the model', () => {
   it('grip on empty space carries the model rigidly with the hand', () => {
-    const scene = gridScene();
-    const g = new GrabLogic();
-    const { pins, log, fx } = recorder();
-    const inp = hands();
+    const { scene, g, pins, log, fx, inp } = setup();
     const H0 = at(0.5, 0.2, 0);
     inp.right.pose = H0.clone();
     inp.right.grip = true;
@@ -227,10 +217,7 @@ describe('GrabLogic: the model', () => {
   });
 
   it('both grips on empty space scale about the midpoint by the ratio of hand distances, and rotate with them', () => {
-    const scene = gridScene();
-    const g = new GrabLogic();
-    const { fx } = recorder();
-    const inp = hands();
+    const { scene, g, fx, inp } = setup();
     inp.left.pose = at(0.4, 0.5, 0);
     inp.right.pose = at(0.6, 0.5, 0);
     inp.left.grip = true;

@@ -59,6 +59,13 @@ function changeImport(patch: () => ImportSettings): void {
   appEngine().setImportSettings(next).catch(() => undefined); // an import failure is on the banner already
 }
 
+/** An import-settings control's leva onChange: each change by the user (not leva's initial call) re-imports. */
+function onImportChange<T>(patch: (x: T) => ImportSettings) {
+  return (x: T, _path: string, ctx: { initial: boolean }) => {
+    if (!ctx.initial) changeImport(() => patch(x));
+  };
+}
+
 /** Examples menu: grouped by category in the catalogue's order (leva selects are flat, so the category leads the label). */
 export function exampleOptions(): Record<string, string> {
   const out: Record<string, string> = {};
@@ -99,9 +106,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
           hint:
             'Vertices closer than this (file units) become one when a file is imported. auto: 0.35 % of the size, at most 3 px, ' +
             'for SVG; one millionth of the size otherwise. Changing it imports the pattern again.',
-          onChange: (x: string, _path: string, ctx: { initial: boolean }) => {
-            if (!ctx.initial) changeImport(() => ({ epsilon: parseMergeTolerance(x) }));
-          },
+          onChange: onImportChange((x: string) => ({ epsilon: parseMergeTolerance(x) })),
         },
         curveTolerance: {
           label: 'curve tolerance %',
@@ -113,9 +118,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
           hint:
             "SVG curves and arcs become straight segments within this distance, in percent of the drawing's size (detail " +
             'below the merge tolerance is merged again). Changing it imports the pattern again.',
-          onChange: (x: number, _path: string, ctx: { initial: boolean }) => {
-            if (!ctx.initial) changeImport(() => ({ curveTolerance: curveToleranceFraction(x) }));
-          },
+          onChange: onImportChange((x: number) => ({ curveTolerance: curveToleranceFraction(x) })),
         },
         triangulation: {
           label: 'triangulation',
@@ -124,9 +127,7 @@ export function ControlPanel({ onPickExample }: { onPickExample: (id: string) =>
           hint:
             "How faces of 4+ corners become triangles: conditioned (best-conditioned facets) or original (Origami Simulator's " +
             'rule, to reproduce its results). Facet lines the file draws are always kept. Changing it imports the pattern again.',
-          onChange: (x: string, _path: string, ctx: { initial: boolean }) => {
-            if (!ctx.initial) changeImport(() => ({ triangulation: x as TriangulationRule }));
-          },
+          onChange: onImportChange((x: string) => ({ triangulation: x as TriangulationRule })),
         },
       },
       { collapsed: true },

@@ -75,15 +75,7 @@ export function evaluateReference(
     const target = plastic && model.creaseKind[c] === CREASE_FOLD
       ? plasticTarget(plastic, c, elastic, model.creaseRestAngle[c])
       : elastic;
-    const d = theta - target;
-    energy += 0.5 * k * d * d;
-    if (f) {
-      const s = -k * d;
-      addScaled(f, i, s, g12, 0);
-      addScaled(f, j, s, g12, 3);
-      addScaled(f, kk, s, g12, 6);
-      addScaled(f, l, s, g12, 9);
-    }
+    energy += angleSpring(f, k, theta - target, g12, i, j, kk, l);
   }
 
   const kFace = faceStiffness(model, params);
@@ -93,14 +85,7 @@ export function evaluateReference(
       for (let corner = 0; corner < 3; corner++) {
         const a = faces[3 * t + corner], b = faces[3 * t + ((corner + 1) % 3)], c = faces[3 * t + ((corner + 2) % 3)];
         const alpha = cornerAngle(positions, a, b, c, f ? g9 : undefined);
-        const d = alpha - faceRestAngles[3 * t + corner];
-        energy += 0.5 * kFace * d * d;
-        if (f) {
-          const s = -kFace * d;
-          addScaled(f, a, s, g9, 0);
-          addScaled(f, b, s, g9, 3);
-          addScaled(f, c, s, g9, 6);
-        }
+        energy += angleSpring(f, kFace, alpha - faceRestAngles[3 * t + corner], g9, a, b, c);
       }
     }
   }
@@ -109,6 +94,21 @@ export function evaluateReference(
 
 /** The signature both forms share, for solvers and benches that take either. */
 export type ForceEvaluator = typeof evaluateReference;
+
+/**
+ * A crease's or a face corner's spring, ½k·d² for the angle's excess d over its target: its energy; with `f`, its
+ * forces −k·d·∇φ added at nodes a, b, c (and e for a crease), ∇φ read from `g` three entries per node in that order.
+ */
+function angleSpring(f: Float64Array | null, k: number, d: number, g: Float64Array, a: number, b: number, c: number, e = -1): number {
+  if (f) {
+    const s = -k * d;
+    addScaled(f, a, s, g, 0);
+    addScaled(f, b, s, g, 3);
+    addScaled(f, c, s, g, 6);
+    if (e >= 0) addScaled(f, e, s, g, 9);
+  }
+  return 0.5 * k * d * d;
+}
 
 function addScaled(f: Float64Array, node: number, s: number, g: Float64Array, off: number): void {
   const o = 3 * node;

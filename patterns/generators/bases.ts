@@ -10,6 +10,11 @@ const A: Point = [0, 0], B: Point = [1, 0], C: Point = [1, 1], D: Point = [0, 1]
 /** tan 22.5°: the bird base's kite creases meet the midlines this far (× ½) from the edge. */
 const T = Math.SQRT2 - 1;
 
+/** A traditional base: its crease lines as a FOLD file, credited to the tradition and to this generator. */
+function traditionalBase(lines: Line[], title: string, description: string): FoldFile {
+  return linesToFold(lines, { title, author: `traditional; ${GEN}`, description });
+}
+
 /** Rotates a point by k quarter turns about the centre. */
 function rot(p: Point, k: number): Point {
   let [x, y] = [p[0] - 0.5, p[1] - 0.5];
@@ -19,28 +24,20 @@ function rot(p: Point, k: number): Point {
 
 /** Square (preliminary) base: both book folds mountain, one diagonal valley (the other stays flat). */
 export function squareBase(): FoldFile {
-  return linesToFold(
-    [
-      ...rectBoundary(0, 0, 1, 1),
-      line([0.5, 0], [0.5, 1], 'M'),
-      line([0, 0.5], [1, 0.5], 'M'),
-      line(A, C, 'V'),
-    ],
-    {
-      title: 'Square base (preliminary base)',
-      author: `traditional; ${GEN}`,
-      description: 'Book folds mountain, one diagonal valley: collapses to the square (preliminary) base. Degree-6 centre, 4 M / 2 V.',
-    },
+  return traditionalBase(
+    [...rectBoundary(0, 0, 1, 1), line([0.5, 0], [0.5, 1], 'M'), line([0, 0.5], [1, 0.5], 'M'), line(A, C, 'V')],
+    'Square base (preliminary base)',
+    'Book folds mountain, one diagonal valley: collapses to the square (preliminary) base. Degree-6 centre, 4 M / 2 V.',
   );
 }
 
 /** Waterbomb base: both diagonals valley, one book fold mountain. */
 export function waterbombBase(): FoldFile {
-  return linesToFold([...rectBoundary(0, 0, 1, 1), line(A, C, 'V'), line(B, D, 'V'), line([0, 0.5], [1, 0.5], 'M')], {
-    title: 'Waterbomb base',
-    author: `traditional; ${GEN}`,
-    description: 'Diagonals valley, one book fold mountain: collapses to the waterbomb base. Degree-6 centre, 4 V / 2 M.',
-  });
+  return traditionalBase(
+    [...rectBoundary(0, 0, 1, 1), line(A, C, 'V'), line(B, D, 'V'), line([0, 0.5], [1, 0.5], 'M')],
+    'Waterbomb base',
+    'Diagonals valley, one book fold mountain: collapses to the waterbomb base. Degree-6 centre, 4 V / 2 M.',
+  );
 }
 
 /**
@@ -69,12 +66,11 @@ export function birdBaseLines(): Line[] {
 }
 
 export function birdBase(): FoldFile {
-  return linesToFold(birdBaseLines(), {
-    title: 'Bird base',
-    author: `traditional; ${GEN}`,
-    description:
-      'Square base with front and back flaps petal-folded (wings D and B, legs A and C). Kite creases at 22.5° (mountain: the edge flaps lie outside, raw edges on the centre line), petal hinges through the kite points.',
-  });
+  return traditionalBase(
+    birdBaseLines(),
+    'Bird base',
+    'Square base with front and back flaps petal-folded (wings D and B, legs A and C). Kite creases at 22.5° (mountain: the edge flaps lie outside, raw edges on the centre line), petal hinges through the kite points.',
+  );
 }
 
 /**
@@ -115,10 +111,9 @@ export function frogBaseLines(asg: Record<keyof typeof FROG_ASSIGNMENT, Assignme
 }
 
 export function frogBase(): FoldFile {
-  return linesToFold(frogBaseLines(), {
-    title: 'Frog base',
-    author: `traditional; ${GEN}`,
-    description:
-      'Square base with all four flaps squash-folded and petal-folded. Assignment by hand from that sequence: squash creases and kite creases mountain, midlines and diagonal AC valley, BD flat (centre 8 M / 6 V); every vertex flat-foldable on its own (the global layer order is not verified).',
-  });
+  return traditionalBase(
+    frogBaseLines(),
+    'Frog base',
+    'Square base with all four flaps squash-folded and petal-folded. Assignment by hand from that sequence: squash creases and kite creases mountain, midlines and diagonal AC valley, BD flat (centre 8 M / 6 V); every vertex flat-foldable on its own (the global layer order is not verified).',
+  );
 }

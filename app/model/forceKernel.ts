@@ -10,7 +10,7 @@
 // Beam and hinge forces and the unwrapped angles are bit-identical to the reference (same operations, same order);
 // faces differ from it by rounding only, and the energy by summation order (each kind is summed on its own).
 import type { OrigamiModel, SolverParams } from './types.ts';
-import type { EvalState } from './forces.ts';
+import type { EvalState, ForceEvaluator } from './forces.ts';
 import { MIN_FLAP_HEIGHT } from './creaseForces.ts';
 import { faceStiffness } from './creaseConstants.ts';
 import { cornerAngle } from './faceForces.ts';
@@ -34,15 +34,8 @@ const SMALL_ATAN = 0.1;
  */
 const REST_ROUNDING = 1e-12;
 
-/** Same contract as evaluateReference (forces.ts): energy; forces (−∇E) into `outForces` when given. */
-export function evaluateFast(
-  model: OrigamiModel,
-  params: SolverParams,
-  foldFraction: number,
-  positions: Float64Array,
-  outForces: Float64Array | null,
-  state?: EvalState,
-): number {
+/** Same contract as evaluateReference (forces.ts' ForceEvaluator): energy; forces (−∇E) into `outForces` when given. */
+export const evaluateFast: ForceEvaluator = (model, params, foldFraction, positions, outForces, state) => {
   const tables = forceTables(model, params);
   const f = outForces;
   if (f) f.fill(0);
@@ -60,7 +53,7 @@ export function evaluateFast(
     );
   }
   return energy;
-}
+};
 
 function beamTerms(
   count: number, beams: Uint32Array, restLength: Float64Array, beamK: Float64Array,

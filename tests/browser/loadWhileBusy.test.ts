@@ -4,6 +4,7 @@
 // and spun in microtasks, so the page's main thread never yielded again (a full-suite run hit its 300 s limit in
 // examples.test.ts). Here the load follows step() in the same task, so a read is always in flight: deterministic.
 import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, test } from 'vitest';
+import type { SolverChoice } from '../../app/store.ts';
 import { startHarness, type Harness, type TestPage } from './harness.ts';
 
 let h: Harness;
@@ -40,38 +41,35 @@ afterAll(async () => {
   await h?.close();
 });
 
+/**
+ * Loads `example` on `solver`, then calls step(400) and at once, with no await between, loads `next.example` or
+ * switches to `next.solver`: the reads step() issued are still in flight. The page must still answer.
+ */
+async function stepThen(solver: SolverChoice, example: string, next: { example: string } | { solver: SolverChoice }): Promise<void> {
+  await t.page.evaluate(async ({ s, e }) => {
+    const o = window.origami!;
+    await o.setSolver(s);
+    await o.loadExample(e);
+  }, { s: solver, e: example });
+  await t.page.evaluate((n) => {
+    const o = window.origami!;
+    void o.step(400);
+    if ('example' in n) void o.loadExample(n.example);
+    else void o.setSolver(n.solver);
+  }, next);
+  expect(await responsive()).toBe(true);
+  expect(t.errors).toEqual([]);
+}
+
 describe('load, solver switch and step while GPU reads are in flight', () => {
   for (const solver of ['gpu', 'gpu-fire', 'gpu-heavy-ball'] as const) {
     test(`${solver}: step(400) then at once another example: the page still answers`, async () => {
-      await t.page.evaluate(async (s) => {
-        const o = window.origami!;
-        await o.setSolver(s);
-        await o.loadExample('waterbomb-base');
-      }, solver);
-      // No await between step() and the load: the health read issued by step() is still in flight.
-      await t.page.evaluate(() => {
-        const o = window.origami!;
-        void o.step(400);
-        void o.loadExample('miura-ori');
-      });
-      expect(await responsive()).toBe(true);
-      expect(t.errors).toEqual([]);
+      await stepThen(solver, 'waterbomb-base', { example: 'miura-ori' });
     });
   }
 
   test('step(400) then a solver switch at once: the page still answers', async () => {
-    await t.page.evaluate(async () => {
-      const o = window.origami!;
-      await o.setSolver('gpu');
-      await o.loadExample('square-base');
-    });
-    await t.page.evaluate(() => {
-      const o = window.origami!;
-      void o.step(400);
-      void o.setSolver('cpu');
-    });
-    expect(await responsive()).toBe(true);
-    expect(t.errors).toEqual([]);
+    await stepThen('gpu', 'square-base', { solver: 'cpu' });
   });
 
   test('step() resolves while asleep, paused, and right after a load', async () => {

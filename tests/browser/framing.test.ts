@@ -65,6 +65,24 @@ async function modelBox(page: Page, name: string): Promise<Box & { fraction: num
   return { x0, y0, x1, y1, fraction: ((x1 - x0 + 1) * (y1 - y0 + 1)) / (img.width * img.height), width: img.width, height: img.height };
 }
 
+/**
+ * The Miura-ori loaded paused (after `stepsPerFrame`, when given), folded to `percent` with step(`steps`) and still
+ * paused, then its model box once the frame is drawn (300 ms).
+ */
+async function foldedMiuraBox(page: Page, name: string, fold: { percent: number; steps: number; stepsPerFrame?: number }) {
+  await page.evaluate(async ({ percent, steps, stepsPerFrame }) => {
+    const o = window.origami!;
+    await o.pause();
+    if (stepsPerFrame !== undefined) await o.setStepsPerFrame(stepsPerFrame);
+    await o.loadExample('miura-ori');
+    await o.pause();
+    await o.setFoldPercent(percent);
+    await o.step(steps);
+  }, fold);
+  await page.waitForTimeout(300);
+  return modelBox(page, name);
+}
+
 async function expectOnScreen(page: Page, b: Box & { width: number; height: number }) {
   const { panel } = await overlays(page);
   // Fully on screen: 2 px clear of every canvas edge, and left of the panel (the framing keeps clear of it).
@@ -77,17 +95,8 @@ async function expectOnScreen(page: Page, b: Box & { width: number; height: numb
 describe('framing', () => {
   test('re-centre frames the folded shape: a Miura-ori at 90 % fills more of the view than the flat-sheet framing', async () => {
     const page = t.page;
-    await page.evaluate(async () => {
-      const o = window.origami!;
-      // Paused: the model never falls asleep, so only the load framing (rest bounds) and re-centre move the camera.
-      await o.pause();
-      await o.loadExample('miura-ori');
-      await o.pause();
-      await o.setFoldPercent(90);
-      await o.step(3000);
-    });
-    await page.waitForTimeout(300);
-    const before = await modelBox(page, 'framing-before-recentre');
+    // Paused: the model never falls asleep, so only the load framing (rest bounds) and re-centre move the camera.
+    const before = await foldedMiuraBox(page, 'framing-before-recentre', { percent: 90, steps: 3000 });
     await page.locator('#leva__root').getByRole('button', { name: 're-centre view', exact: true }).click();
     // Re-centre reads the positions asynchronously, then frames them: on a loaded machine that takes a few frames,
     // so wait (up to 10 s) for the new framing rather than a fixed delay.
@@ -109,17 +118,7 @@ describe('framing', () => {
     // depending on how fast the model settles (at ζ 0.1 and 1000 steps a frame the Miura rests in ~8 frames, before
     // a screenshot could be taken): load paused, fold it with step() (a step wakes the model, so it never counts as
     // the first rest), and only then let it run and come to rest. Pausing and stepping leave the re-frame armed.
-    await page.evaluate(async () => {
-      const o = window.origami!;
-      await o.pause();
-      await o.setStepsPerFrame(1000);
-      await o.loadExample('miura-ori');
-      await o.pause();
-      await o.setFoldPercent(80);
-      await o.step(4000);
-    });
-    await page.waitForTimeout(300);
-    const loadFramed = await modelBox(page, 'framing-on-load');
+    const loadFramed = await foldedMiuraBox(page, 'framing-on-load', { percent: 80, steps: 4000, stepsPerFrame: 1000 });
     expect((await page.evaluate(() => window.origami!.stats())).asleep).toBe(false);
     await page.evaluate(() => window.origami!.resume());
     const t0 = Date.now();

@@ -1,13 +1,13 @@
-// The bar-and-hinge solver on the GPU: WebGL2 float textures through three's renderer, two passes per step
-// (crease, node), no CPU readback per step. Same physics as app/model/cpuSolver.ts (float32 instead of float64),
-// the position update compensated (Kahan) so that the slow creep near rest is not lost to rounding.
+// The GPU solver host: WebGL2 float textures through three's renderer, no CPU readback per step. It owns the model
+// textures, the state ping-pong, the crease pass, pins, health, strain, contact, readback and the rest metric, and
+// runs a method's table of passes (methods/: explicit, FIRE, heavy ball, settle). Same physics as the CPU host
+// (app/model/cpuIntegrator.ts) in float32, the position update compensated (Kahan) so slow creep is not lost.
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type Solver, type SolverParams } from '../model/types.ts';
 import { dtRule, pullTimeStep, type DtRule } from '../model/dt.ts';
 import { blowUpBound } from '../model/blowUp.ts';
 import { checkPlasticity, type PlasticityOptions } from '../model/plasticity.ts';
 import creaseShader from '../shaders/crease.frag.glsl?raw';
-import nodeShader from '../shaders/node.frag.glsl?raw';
 import copyShader from '../shaders/copy.frag.glsl?raw';
 import strainShader from '../shaders/strain.frag.glsl?raw';
 import pinSnapShader from '../shaders/pinSnap.frag.glsl?raw';
@@ -23,20 +23,20 @@ import { dataTexture } from './dataTexture.ts';
 import { needsTwoFloatHinge, twoFloatUniforms, withTwoFloat } from './twoFloat.ts';
 import type { PositionSource } from './types.ts';
 import { ReadbackCounter } from './readback.ts';
-import { contactStepUniforms, GpuContact, withContactLimit } from './GpuContact.ts';
+import { GpuContact } from './GpuContact.ts';
 import type { ContactOptions, ContactStats } from '../model/contact.ts';
-import { bindNodeInputs, nodeInputUniforms } from './nodeInputs.ts';
+import { faceStiffness } from '../model/creaseConstants.ts';
+import { paramsChanged } from '../model/restartRule.ts';
+import type { Binding } from './passTable.ts';
+import type { GpuMethod } from './methods/method.ts';
+import { ExplicitMethod } from './methods/explicit.ts';
+import { CREASE_INPUTS } from './methods/hostPasses.ts';
 
 export interface GpuSolverOptions {
   /** Steps between health checks (NaN / blow-up reduction + snapshot). */
   healthInterval?: number;
   /** Steps between rest-metric checks while a restListener is set (app/engine/sleep.ts). */
   restInterval?: number;
-  /**
-   * Crease pass from positions hi + lo with two-float sin/cos parts (crease.frag.glsl, PRECISE) on a compensated
-   * state: what the relaxations need; the explicit scheme keeps the float32 crease pass (its damping hides the noise).
-   */
-  preciseGeometry?: boolean;
 }
 
 /**
@@ -86,17 +86,20 @@ export interface Loaded {
   stateUpload: DataTexture | null;
 }
 
-export class GpuSolver implements Solver, PositionSource {
-  protected readonly renderer: WebGLRenderer;
+export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, PositionSource {
+  readonly renderer: WebGLRenderer;
+  /** How a step moves the state: a pass table and its rules (methods/). */
+  readonly method: M;
   private readonly healthInterval: number;
-  protected params: SolverParams = { ...DEFAULT_PARAMS };
-  protected foldFraction = 0;
+  params: SolverParams = { ...DEFAULT_PARAMS };
+  foldFraction = 0;
   /** Plastic creases, or null: off (crease.frag.glsl uPlastic 0, the elastic pass). */
   private plasticity: PlasticityOptions | null = null;
   /** The next crease pass starts θ_p from the rest angles (plasticity just turned on). */
   private plasticFresh = false;
-  protected loaded: Loaded | null = null;
-  private dt = 0;
+  loaded: Loaded | null = null;
+  /** The paper's dt for the model, params and pulls (the method's timeStep starts from it). */
+  dt = 0;
   /** The dt rule's model/params part (setParams); the pulls join it on setPins (app/model/dt.ts). */
   private dtRule: DtRule | null = null;
   private dtPins: readonly Pin[] = [];
@@ -106,25 +109,25 @@ export class GpuSolver implements Solver, PositionSource {
   /** A health check came back bad at the floor scale: the state is at rest and step() does nothing until reset(). */
   private halted = false;
   private strainEnabled = false;
-  protected strainFresh = false;
+  /** The strain target holds the current state's strain (a state-writing pass clears it). */
+  strainFresh = false;
   private pinsToSnap = false;
   private readonly creasePass: FullScreenPass;
   private readonly creasePassPrecise: FullScreenPass;
   /** PRECISE without the two-float hinge block, for when no crease kind needs it (crease.frag.glsl). */
   private readonly creasePassPreciseF32Hinge: FullScreenPass;
-  private readonly nodePass: FullScreenPass;
-  private readonly nodePassPlain: FullScreenPass;
   private readonly copy1: FullScreenPass;
   private readonly copy2: FullScreenPass;
   private readonly copy3: FullScreenPass;
   private readonly strainPass: FullScreenPass;
   private readonly pinSnapPass: FullScreenPass;
   private readonly pinSnapPassPlain: FullScreenPass;
-  /** The CONTACT variants of the crease passes and the node passes, in the same order (self-contact on). */
+  /** The CONTACT variants of the crease passes, in the same order (self-contact on). */
   private readonly contactCreasePasses: [FullScreenPass, FullScreenPass, FullScreenPass];
-  private readonly contactNodePasses: [FullScreenPass, FullScreenPass];
   /** Self-contact (GpuContact.ts), or null: off, and no pass of it runs (the step is exactly the one without). */
-  protected contact: GpuContact | null = null;
+  contact: GpuContact | null = null;
+  /** This step's contact pair forces (CONTACT_PASS), or null. */
+  contactForces: Texture | null = null;
   private contactOptions: ContactOptions | null = null;
   /** The pins as given (with contact on, fixed ones are applied as stiff pulls: effectivePins). */
   private givenPins: readonly Pin[] = [];
@@ -132,11 +135,9 @@ export class GpuSolver implements Solver, PositionSource {
    * Kahan-compensated position update (default): float32 x += dt·v drops any update below half an ulp of x, and
    * the paper's over-damped creep toward rest gets that small long before it is converged (app/gpgpu/README.md).
    * false: the plain update with two state attachments, kept for comparisons. Takes effect at the next load().
-   * Every integrating pass honours it; with preciseGeometry, true also gives the precise force geometry.
+   * Every integrating pass honours it; with the method's preciseGeometry, true also gives the precise geometry.
    */
   compensatedPositions = true;
-  /** GpuSolverOptions.preciseGeometry. */
-  protected readonly preciseGeometry: boolean;
   private readonly probe = new Float32Array(4);
   /** Set by the solver host to get rest samples; null: no rest metric passes at all. */
   restListener: RestListener | null = null;
@@ -154,7 +155,8 @@ export class GpuSolver implements Solver, PositionSource {
   /** Steps since load/reset. */
   steps = 0;
 
-  constructor(renderer: WebGLRenderer, options: GpuSolverOptions = {}) {
+  /** `method` defaults to the paper's explicit scheme (methods/explicit.ts). */
+  constructor(renderer: WebGLRenderer, options: GpuSolverOptions = {}, method?: M) {
     const gl = renderer.getContext();
     if (!(typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext)) {
       throw new Error('GpuSolver needs a WebGL2 context');
@@ -166,7 +168,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.readback = new ReadbackCounter(renderer);
     this.healthInterval = Math.max(1, Math.floor(options.healthInterval ?? 64));
     this.restInterval = Math.max(1, Math.floor(options.restInterval ?? 32));
-    this.preciseGeometry = options.preciseGeometry ?? false;
+    this.method = method ?? (new ExplicitMethod() as GpuMethod as M);
     const u = () => ({ value: null as unknown });
     const creaseUniforms = () => ({
       uPos: u(), uCreaseNodes: u(), uCreaseInfo: u(), uAnglePrev: u(),
@@ -181,12 +183,6 @@ export class GpuSolver implements Solver, PositionSource {
     this.creasePassPreciseF32Hinge = new FullScreenPass(
       withTwoFloat(creaseShader), preciseUniforms(), { PRECISE: 1, FLOAT32_HINGE: 1 },
     );
-    const nodeUniforms = () => ({
-      ...nodeInputUniforms(), uDt: { value: 0 }, uZeta: { value: 0 }, uOne: { value: 1 },
-    });
-    // Materials compile on first use, so the variant never run costs nothing.
-    this.nodePass = new FullScreenPass(nodeShader, nodeUniforms(), { COMPENSATED: 1 });
-    this.nodePassPlain = new FullScreenPass(nodeShader, nodeUniforms());
     const copyUniforms = () => ({ uSrc0: u(), uSrc1: u() });
     this.copy1 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 1 });
     this.copy2 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 2 });
@@ -204,11 +200,6 @@ export class GpuSolver implements Solver, PositionSource {
       new FullScreenPass(
         withTwoFloat(creaseShader), { ...preciseUniforms(), ...hinge() }, { PRECISE: 1, FLOAT32_HINGE: 1, CONTACT: 1 },
       ),
-    ];
-    const contactNode = () => ({ ...nodeUniforms(), ...contactStepUniforms() });
-    this.contactNodePasses = [
-      new FullScreenPass(withContactLimit(nodeShader), contactNode(), { COMPENSATED: 1, CONTACT: 1 }),
-      new FullScreenPass(withContactLimit(nodeShader), contactNode(), { CONTACT: 1 }),
     ];
   }
 
@@ -235,7 +226,7 @@ export class GpuSolver implements Solver, PositionSource {
   }
   /** The time step one step() advances by (the paper's rule, times the health monitor's dt scale). */
   get timeStep(): number {
-    return this.dt * (this.loaded?.health.state.dtScale ?? 1);
+    return this.method.timeStep(this.dt) * (this.loaded?.health.state.dtScale ?? 1);
   }
   get currentParams(): Readonly<SolverParams> {
     return this.params;
@@ -290,6 +281,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.rebuildContact();
     this.setParams({});
     this.reset();
+    this.method.load(this, this.loaded);
   }
 
   /**
@@ -301,6 +293,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.rebuildContact();
     this.contact?.invalidate();
     if (this.loaded) this.applyPins(this.givenPins); // fixed pins become pulls, or back
+    this.method.changed(this, 'contact');
   }
 
   /** Contact counts (GPU: as of the last 1×1 check, a few steps old); null while contact is off. */
@@ -337,7 +330,7 @@ export class GpuSolver implements Solver, PositionSource {
    * The pins as applied: as given, or with contact on, each fixed pin as a pull as stiff as the stiffest bar (as
    * the CPU solvers do): a fixed pin would move its node through whatever is in the way.
    */
-  protected effectivePins(pins: readonly Pin[]): readonly Pin[] {
+  effectivePins(pins: readonly Pin[]): readonly Pin[] {
     const l = this.loaded;
     if (!this.contact || !l || pins.every((p) => Number.isFinite(p.stiffness ?? Infinity))) return pins;
     let k = 0;
@@ -346,16 +339,21 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   setParams(params: Partial<SolverParams>): void {
+    const before = this.params;
     this.params = { ...this.params, ...params };
-    if (!this.loaded) return;
-    this.contact?.setEA(this.params.EA);
-    this.dtRule = dtRule(this.loaded.model, this.params);
-    this.dt = pullTimeStep(this.dtRule, this.loaded.model, this.dtPins);
-    this.loaded.health.clearAdaptation();
+    if (this.loaded) {
+      this.contact?.setEA(this.params.EA);
+      this.dtRule = dtRule(this.loaded.model, this.params);
+      this.dt = pullTimeStep(this.dtRule, this.loaded.model, this.dtPins);
+      this.loaded.health.clearAdaptation();
+    }
+    if (paramsChanged(before, this.params)) this.method.changed(this, 'params');
   }
 
   setFoldPercent(percent: number): void {
+    if (this.method.acceptFold && !this.method.acceptFold(this, percent)) return;
     this.foldFraction = percent / 100;
+    this.method.changed(this, 'fold');
   }
 
   /** Plastic creases (app/model/plasticity.ts; θ_p in the crease state's .z); bad options throw. */
@@ -365,11 +363,8 @@ export class GpuSolver implements Solver, PositionSource {
     if (old === next || (old && next && old.mode === next.mode && old.yieldDeg === next.yieldDeg)) return;
     if (next && !old) this.plasticFresh = true;
     this.plasticity = next;
-    this.onPlasticityChange();
+    this.method.changed(this, 'plasticity');
   }
-
-  /** Hook: the plastic landscape changed (a relaxation restarts on it, app/model/restartRule.ts). */
-  protected onPlasticityChange(): void {}
 
   /** Plastic rest angle θ_p per crease (async, as readPositions); null while plasticity is off. */
   async readPlasticAngles(): Promise<Float64Array | null> {
@@ -378,10 +373,12 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   setPins(given: readonly Pin[]): void {
-    this.applyPins(given);
+    if (this.method.acceptPins && !this.method.acceptPins(this, given)) return;
+    this.applyPins(given); // validates (throws on bad pins) before the method hears of them
+    this.method.changed(this, 'pins', given);
   }
 
-  /** setPins' work, not overridden (setContact re-applies the same pins, which a subclass would skip as unchanged). */
+  /** setPins' work without the method's filter (setContact re-applies the same pins, which it would drop). */
   private applyPins(given: readonly Pin[]): void {
     const l = this.need();
     this.givenPins = given;
@@ -439,7 +436,8 @@ export class GpuSolver implements Solver, PositionSource {
     }
   }
 
-  step(n: number): void {
+  step(steps: number): void {
+    const n = this.method.frame ? this.method.frame(this, steps) : steps;
     const l = this.loaded;
     if (!l || n <= 0 || this.halted) return;
     this.compute(() => {
@@ -454,7 +452,7 @@ export class GpuSolver implements Solver, PositionSource {
         if (this.steps % this.healthInterval === 0) {
           l.health.check(l.state, l.crease, this.steps, this.onHealthBad);
         }
-        if (this.restListener && this.steps % this.restInterval === 0) this.runRestCheck(l);
+        if (this.restListener && this.method.restChecks && this.steps % this.restInterval === 0) this.runRestCheck(l);
       }
       if (this.strainEnabled && l.strain) this.runStrain(l);
     });
@@ -557,6 +555,7 @@ export class GpuSolver implements Solver, PositionSource {
     this.pinsToSnap = false;
     this.steps = 0;
     this.contact?.buildFrom(l.model.restPositions);
+    this.method.changed(this, 'reset');
   }
 
   /**
@@ -591,27 +590,21 @@ export class GpuSolver implements Solver, PositionSource {
     });
     this.pinsToSnap = false;
     this.contact?.buildFrom(positions);
+    this.method.changed(this, 'state');
   }
 
   dispose(): void {
     this.disposeModel();
     for (const p of [
-      this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge, this.nodePass, this.nodePassPlain,
+      this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge,
       this.copy1, this.copy2, this.copy3, this.strainPass, this.pinSnapPass, this.pinSnapPassPlain,
-      ...this.contactCreasePasses, ...this.contactNodePasses,
+      ...this.contactCreasePasses,
     ]) {
       p.dispose();
     }
+    this.method.dispose();
     this.restPass?.dispose();
     this.restListener = null;
-  }
-
-  /**
-   * The force texture of the step just taken, where the method keeps one (the relaxations); null: the rest metric
-   * recovers F from the velocity change of the last step (the explicit scheme's v₁ = v₀ + dt F / m).
-   */
-  protected restForceTexture(): Texture | null {
-    return null;
   }
 
   /** The rest metric's per-node target and max pyramid for `l`, made on first use (also readMaxStrain's). */
@@ -635,7 +628,7 @@ export class GpuSolver implements Solver, PositionSource {
     if (!listener) return;
     const r = this.restTargets(l);
     if (r.pending) return;
-    const force = this.restForceTexture();
+    const force = this.method.restForceTexture();
     if (!this.restPass) {
       const u = () => ({ value: null as unknown });
       this.restPass = new FullScreenPass(
@@ -671,70 +664,101 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   // ---- passes ----
-  protected runStep(l: Loaded): void {
-    this.runCreasePass(l);
-    this.runNodePass(l);
-  }
-
-  /** Pass 1: fold angles (unwrapped), torques and flap gradients per crease; every method's first pass. */
-  protected runCreasePass(l: Loaded): void {
-    const m = l.model;
-    if (m.creaseCount > 0) {
-      const precise = this.preciseGeometry && l.state.read.textures.length > 2;
-      const fold = needsTwoFloatHinge(this.params.kFold, this.params.kFacet);
-      const facet = needsTwoFloatHinge(this.params.kFacet, this.params.kFold);
-      // A shader variant, not the uniforms alone: a per-lane branch does not skip the block (crease.frag.glsl).
-      const variant = !precise ? 0 : fold || facet ? 1 : 2;
-      const c = this.contact;
-      const pass = c
-        ? this.contactCreasePasses[variant]
-        : [this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge][variant];
-      const cu = pass.uniforms;
-      if (c) {
-        cu.uHinge.value = c.hingeHeight;
-        cu.uT.value = c.thickness;
-        cu.uKappa.value = c.barrierStiffness;
-      }
-      cu.uPos.value = l.state.read.textures[0];
-      if (precise) {
-        cu.uLo.value = l.state.read.textures[2];
-        cu.uTwoFloatFold.value = fold;
-        cu.uTwoFloatFacet.value = facet;
-      }
-      cu.uCreaseNodes.value = l.textures.creaseNodes;
-      cu.uCreaseInfo.value = l.textures.creaseInfo;
-      cu.uAnglePrev.value = l.crease.read.textures[0];
-      cu.uCount.value = m.creaseCount;
-      cu.uKFold.value = this.params.kFold;
-      cu.uKFacet.value = this.params.kFacet;
-      cu.uFoldFraction.value = this.foldFraction;
-      const plastic = this.plasticity;
-      cu.uPlastic.value = plastic === null ? 0 : plastic.mode === 'hand' ? 2 : 1;
-      cu.uYield.value = plastic === null ? 0 : (plastic.yieldDeg * Math.PI) / 180;
-      cu.uPlasticFresh.value = this.plasticFresh;
-      this.plasticFresh = false;
-      pass.run(this.renderer, l.crease.write);
-      l.crease.swap();
+  /** One step: the method's table in order, each pass skipped when there is nothing for it to do. */
+  private runStep(l: Loaded): void {
+    const passes = this.method.passes;
+    for (let i = 0; i < passes.length; i++) {
+      const p = passes[i];
+      if (p.when === 'creases' && l.model.creaseCount === 0) continue;
+      if (p.when === 'contact' && !this.contact) continue;
+      p.run(this, l);
     }
   }
 
-  /** Pass 2: the paper's explicit update per node (also settle's step while the input moves). */
-  protected runNodePass(l: Loaded): void {
-    const h = l.health.state;
-    const compensated = l.state.read.textures.length > 2;
-    const c = this.contact;
-    const pass = c ? this.contactNodePasses[compensated ? 0 : 1] : compensated ? this.nodePass : this.nodePassPlain;
-    const nu = pass.uniforms;
-    if (c) c.bindStep(nu, c.runForces(l.state.read.textures[0]), l.crease.read.textures[0]);
-    bindNodeInputs(nu, l, this.params, l.state.read.textures[1]);
-    nu.uDt.value = this.dt * h.dtScale;
-    nu.uZeta.value = this.params.damping;
+  /**
+   * A source of a pass table (passTable.ts) by name: the state's read side, the model's textures and values, this
+   * step's contact forces, or the method's resources.
+   */
+  source(name: string, l: Loaded): Texture | number | null {
+    const t = l.state.read.textures;
+    switch (name) {
+      case 'pos': return t[0];
+      case 'vel': return t[1];
+      case 'lo': return t.length > 2 ? t[2] : null;
+      case 'creaseAngle': return l.crease.read.textures[0];
+      case 'creaseFlapI': return l.crease.read.textures[1];
+      case 'creaseFlapL': return l.crease.read.textures[2];
+      case 'pins': return l.pins.texture;
+      case 'contactForces': return this.contactForces;
+      case 'nodeCount': return l.model.nodeCount;
+      case 'creaseCount': return l.model.creaseCount;
+      case 'EA': return this.params.EA;
+      case 'kFace': return faceStiffness(l.model, this.params);
+      case 'kFold': return this.params.kFold;
+      case 'kFacet': return this.params.kFacet;
+      case 'foldFraction': return this.foldFraction;
+      case 'bound': return l.bound;
+      case 'dt': return this.dt * l.health.state.dtScale;
+      case 'damping': return this.params.damping;
+    }
+    const model = (l.textures as Record<string, Texture | undefined>)[name];
+    return model ?? this.method.source(name);
+  }
+
+  /** Binds a pass's table inputs (uniform ← source) before its draw. */
+  bind(uniforms: Record<string, { value: unknown }>, inputs: readonly Binding[], l: Loaded): void {
+    for (let i = 0; i < inputs.length; i++) {
+      const u = uniforms[inputs[i][0]];
+      if (!u) throw new Error(`GpuSolver: the pass has no uniform ${inputs[i][0]} (bound from "${inputs[i][1]}")`);
+      u.value = this.source(inputs[i][1], l);
+    }
+  }
+
+  /** Draws `pass` into the node state and swaps it: the current state is the one just written. */
+  drawState(pass: FullScreenPass, l: Loaded): void {
     pass.run(this.renderer, l.state.write);
     l.state.swap();
     this.strainFresh = false;
   }
 
-  protected runStrain(l: Loaded): void {
+  /** CREASE_PASS: the variant for the method's geometry, the material and self-contact. */
+  runCreasePass(l: Loaded): void {
+    const precise = this.method.preciseGeometry && l.state.read.textures.length > 2;
+    const fold = needsTwoFloatHinge(this.params.kFold, this.params.kFacet);
+    const facet = needsTwoFloatHinge(this.params.kFacet, this.params.kFold);
+    // A shader variant, not the uniforms alone: a per-lane branch does not skip the block (crease.frag.glsl).
+    const variant = !precise ? 0 : fold || facet ? 1 : 2;
+    const c = this.contact;
+    const pass = c
+      ? this.contactCreasePasses[variant]
+      : [this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge][variant];
+    const cu = pass.uniforms;
+    if (c) {
+      cu.uHinge.value = c.hingeHeight;
+      cu.uT.value = c.thickness;
+      cu.uKappa.value = c.barrierStiffness;
+    }
+    this.bind(cu, CREASE_INPUTS, l);
+    if (precise) {
+      cu.uLo.value = l.state.read.textures[2];
+      cu.uTwoFloatFold.value = fold;
+      cu.uTwoFloatFacet.value = facet;
+    }
+    const plastic = this.plasticity;
+    cu.uPlastic.value = plastic === null ? 0 : plastic.mode === 'hand' ? 2 : 1;
+    cu.uYield.value = plastic === null ? 0 : (plastic.yieldDeg * Math.PI) / 180;
+    cu.uPlasticFresh.value = this.plasticFresh;
+    this.plasticFresh = false;
+    pass.run(this.renderer, l.crease.write);
+    l.crease.swap();
+  }
+
+  /** CONTACT_PASS. */
+  runContactForces(l: Loaded): void {
+    this.contactForces = this.contact ? this.contact.runForces(l.state.read.textures[0]) : null;
+  }
+
+  private runStrain(l: Loaded): void {
     if (!l.strain) return;
     this.strainInto(l, l.strain);
     this.strainFresh = true;
@@ -777,24 +801,25 @@ export class GpuSolver implements Solver, PositionSource {
   };
 
   /** Last good snapshot back into the state; called by the health monitor when a check comes back bad. */
-  protected restore(l: Loaded): void {
+  private restore(l: Loaded): void {
     if (this.loaded !== l) return;
     this.compute(() => {
       l.health.restoreInto(l.state, l.crease, this.stateCopy(l), this.copy3);
       if (l.pins.hasFixed) this.runPinSnap(l);
     });
     this.contact?.invalidate();
+    this.method.changed(this, 'restore'); // the snapshot has no method state: a relaxation starts afresh
   }
 
   /** Unstable even at the floor scale: back to rest, and no steps until reset() (the host pauses and says so). */
-  protected halt(l: Loaded): void {
+  private halt(l: Loaded): void {
     if (this.loaded !== l) return;
     this.reset();
     this.halted = true;
   }
 
   /** Velocities to zero, positions kept (a settle method switch: the other scheme's velocity means something else). */
-  protected zeroVelocity(): void {
+  zeroVelocity(): void {
     const l = this.loaded;
     if (!l) return;
     this.compute(() => {
@@ -815,7 +840,7 @@ export class GpuSolver implements Solver, PositionSource {
   }
 
   /** Runs passes with the renderer's own state saved and restored (as three's GPUComputationRenderer does). */
-  protected compute(fn: () => void): void {
+  compute(fn: () => void): void {
     const r = this.renderer;
     const target = r.getRenderTarget();
     const xr = r.xr.enabled;
@@ -834,7 +859,7 @@ export class GpuSolver implements Solver, PositionSource {
     }
   }
 
-  protected need(): Loaded {
+  need(): Loaded {
     if (!this.loaded) throw new Error('GpuSolver: load(model) first');
     return this.loaded;
   }
@@ -851,6 +876,8 @@ export class GpuSolver implements Solver, PositionSource {
     l.pins.dispose();
     this.contact?.dispose();
     this.contact = null;
+    this.contactForces = null;
+    this.method.unload();
     if (this.rest) {
       this.rest.perNode.dispose();
       this.rest.max.dispose();

@@ -1,26 +1,29 @@
-// The GPU backend: a WebGL2 solver of each method behind the engine's backend interface. It draws from its own
-// textures, samples rest asynchronously (its rest listener) and rolls back blow-ups itself (its health monitor).
+// The GPU backend: the WebGL2 host (GpuSolver) running a method object behind the engine's backend interface. It
+// draws from its own textures, samples rest asynchronously (its rest listener) and rolls back blow-ups itself.
 import type { WebGLRenderer } from 'three';
 import type { BackendFactory, BackendHealth, BackendHooks } from '../engine/backend.ts';
 import { SolverAdapter } from '../engine/solverAdapter.ts';
-import type { GpuMethod } from '../engine/solvers.ts';
+import type { GpuMethod as GpuMethodId } from '../engine/solvers.ts';
+import type { SettleMethod as SettlePhase } from '../model/settlePolicy.ts';
 import type { OrigamiModel } from '../model/types.ts';
-import { GpuFireSolver } from './GpuFireSolver.ts';
-import { GpuHeavyBallSolver } from './GpuHeavyBallSolver.ts';
-import { GpuSettleSolver } from './GpuSettleSolver.ts';
 import { GpuSolver } from './GpuSolver.ts';
+import type { GpuMethod } from './methods/method.ts';
+import { ExplicitMethod } from './methods/explicit.ts';
+import { FireMethod } from './methods/fire.ts';
+import { HeavyBallMethod } from './methods/heavyBall.ts';
+import { SettleMethod } from './methods/settle.ts';
 
-/** The GPU implementation of each method the registry runs on the GPU (app/engine/solvers.ts SOLVERS). */
-const GPU_SOLVERS: Record<GpuMethod, new (renderer: WebGLRenderer) => GpuSolver> = {
-  explicit: GpuSolver,
-  fire: GpuFireSolver,
-  heavyBall: GpuHeavyBallSolver,
-  settle: GpuSettleSolver,
+/** The GPU method object of each method the registry runs on the GPU (app/engine/solvers.ts SOLVERS). */
+const GPU_METHODS: Record<GpuMethodId, () => GpuMethod> = {
+  explicit: () => new ExplicitMethod(),
+  fire: () => new FireMethod(),
+  heavyBall: () => new HeavyBallMethod(),
+  settle: () => new SettleMethod(),
 };
 
-/** A GPU solver of `method`; throws where the GPU lacks what it needs (float render targets). */
-export function createGpuSolver(method: GpuMethod, renderer: WebGLRenderer): GpuSolver {
-  return new GPU_SOLVERS[method](renderer);
+/** The GPU host running `method`; throws where the GPU lacks what it needs (float render targets). */
+export function createGpuSolver(method: GpuMethodId, renderer: WebGLRenderer): GpuSolver {
+  return new GpuSolver(renderer, {}, GPU_METHODS[method]());
 }
 
 export class GpuBackend extends SolverAdapter {
@@ -61,6 +64,11 @@ export class GpuBackend extends SolverAdapter {
   override restSample(): boolean {
     return false;
   }
+  /** The settle method's phase (the host's `method` is an object, not SolverAdapter's phase string). */
+  override get settleMethod(): SettlePhase | null {
+    const m = this.solver.method;
+    return m instanceof SettleMethod ? m.phase : null;
+  }
   get health(): BackendHealth {
     return this.solver.health;
   }
@@ -77,5 +85,5 @@ export class GpuBackend extends SolverAdapter {
 
 /** The engine's `gpu` backend factory, on the renderer `renderer()` gives when a backend is built. */
 export function gpuBackend(renderer: () => WebGLRenderer): BackendFactory {
-  return (method, hooks) => new GpuBackend(createGpuSolver(method as GpuMethod, renderer()), hooks);
+  return (method, hooks) => new GpuBackend(createGpuSolver(method as GpuMethodId, renderer()), hooks);
 }

@@ -164,7 +164,7 @@ export class FireSolver extends CpuIntegrator<FireMethod> implements Solver {
     return this.method.alpha;
   }
 
-  /** Steps with P > 0 in a row (a diagnostic: GPU–CPU lockstep tests compare it with GpuFireSolver's). */
+  /** Steps with P > 0 in a row (a diagnostic: GPU–CPU lockstep tests compare it with the GPU FIRE's). */
   get positiveSteps(): number {
     return this.method.positiveSteps;
   }

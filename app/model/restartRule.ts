@@ -1,4 +1,4 @@
-// FIRE's restart rule, for the CPU host (cpuIntegrator.ts) and the GPU's (app/gpgpu/GpuFireSolver.ts): any change of
+// FIRE's restart rule, for the CPU host (cpuIntegrator.ts) and the GPU relaxations' (app/gpgpu/methods/relaxation.ts): any change of
 // fold percent, pins or params (a changed value, not a repeated one) restarts the relaxation; params and pulls also
 // recompute the masses. The old momentum belongs to the old energy landscape; keeping it overshoots the new minimum.
 import type { SolverParams } from './types.ts';

@@ -1,7 +1,7 @@
 // The "settle" policy (docs/decisions/settle-policy.md): explicit dynamics while the input moves (fold percent,
 // pins and pulls: a mouse drag, an XR grab), then, once the input has been still for `quietFrames` frames, FIRE from
 // the current positions with zero velocity (the polish, which reaches rest tens of times sooner); the next input
-// switches back to explicit. Pure state machine: the settle solvers (settleSolver.ts, GpuSettleSolver) drive it.
+// switches back to explicit. Pure state machine: the settle solvers (settleSolver.ts, app/gpgpu/methods/settle.ts) drive it.
 
 export type SettleMethod = 'explicit' | 'polish';
 
@@ -17,7 +17,7 @@ export const RAMP_IN_DOUBLINGS = 4;
 
 /**
  * The polish moves no node more than this fraction of the sheet diagonal in one frame (settleSolver.ts,
- * GpuSettleSolver's uMaxMove). 1e-2: ~6 px a frame on a sheet whose diagonal spans 640 px, ~10 arcmin at 60 cm,
+ * the GPU settle method's uMaxMove). 1e-2: ~6 px a frame on a sheet whose diagonal spans 640 px, ~10 arcmin at 60 cm,
  * inside the short-range apparent-motion limit (~15 arcmin), so the eye sees motion, not a jump; and about the
  * explicit animation's own speed just before the switch (crane: 7.6e-3, docs/BENCHMARKS.md §Settle).
  */

@@ -3,7 +3,7 @@
 // the flap gradients once per crease lets the node pass gather them instead of recomputing per node.
 // Formulas: docs/NUMERICS.md §Fold angle and app/model/creaseForces.ts (atan2 form; the flap height floored, never
 // switched off).
-// With PRECISE (GpuFireSolver on a compensated state) the edge vectors come from positions hi + lo and the sin and
+// With PRECISE (the relaxations and settle on a compensated state) the edge vectors come from positions hi + lo and the sin and
 // cos parts of the angle are formed in two-float arithmetic (twoFloat.glsl), so θ has float32 RELATIVE precision:
 // a flat facet's θ ≈ 0 no longer carries ~1e-7 rad of rounding, which × kFacet 1e4 was ~10× the folding forces
 // at 1e-3 of equilibrium (bench/experiments/f32Fire.ts). The gradient needs only relative precision: float32 as before.

@@ -1,4 +1,4 @@
-// FIRE's global decisions, one texel (GpuFireSolver): reads the summed F·v, m|v|², |F|²/m of this step and the
+// FIRE's global decisions, one texel (app/gpgpu/methods/fire.ts): reads the summed F·v, m|v|², |F|²/m of this step and the
 // scalar state of the last one, applies Bitzek et al.'s rule exactly as app/model/fireSolver.ts does, and writes
 // the new state and the mixing coefficients every node's update reads. It exists so that the P > 0 decision is
 // made on the GPU: no readback per step.

@@ -1,4 +1,4 @@
-// FIRE's node update, one texel per node (GpuFireSolver): with the force of this step (node.frag.glsl under
+// FIRE's node update, one texel per node (app/gpgpu/methods/relaxation.ts): with the force of this step (node.frag.glsl under
 // FIRE_FORCES) and the mixing decided by fireState.frag.glsl, exactly the CPU's semi-implicit step:
 //   v ← 0 if restarting;  v ← v + dt F/m;  v ← keep·v + (s/m) F;  x ← x + dt v.
 // With COMPENSATED (the default state, three attachments) x ← x + dt v is Kahan-compensated as in the explicit
@@ -20,7 +20,7 @@ uniform sampler2D uInfo;  // .w: pin slot
 uniform sampler2D uPins;  // target xyz, stiffness (< 0: hard pin)
 uniform int uCount;
 uniform float uBound;
-uniform float uMaxMove;   // largest node move this step (GpuSettleSolver's per-frame cap / steps); 1e30: none
+uniform float uMaxMove;   // largest node move this step (the settle method's per-frame cap / steps); 1e30: none
 #ifdef COMPENSATED
 uniform sampler2D uLo;    // xyz: the low part of the position that x could not hold
 uniform float uOne;       // 1.0, opaque to the compiler: keeps (x1 − x) from being simplified to the update

@@ -4,9 +4,9 @@
 // float32 x += dt·v drops it, so the solver stalls (bench/experiments/f32Creep.ts); the part x could not take is kept in a
 // third output and added to the next update. Without COMPENSATED (GpuSolver.compensatedPositions = false, for
 // comparisons) the update is the plain one and there are two outputs.
-// With FIRE_FORCES defined (GpuFireSolver) the same gather runs without damping and writes the force and this
+// With FIRE_FORCES defined (the relaxations' force pass) the same gather runs without damping and writes the force and this
 // node's share of FIRE's global sums instead of integrating: FIRE's update needs those sums first.
-// FIRE_FORCES with PRECISE (GpuFireSolver on its compensated state): edge vectors from positions hi + lo (the
+// FIRE_FORCES with PRECISE (on a compensated state): edge vectors from positions hi + lo (the
 // third state attachment) and each bar's stretch |d| − L0 in two-float arithmetic (twoFloat.glsl). In plain
 // float32 the stretch carries ~ulp(|d|) of rounding, × EA/L0 ~1e-2 of force noise per bar at EA 1e5: far above
 // the folding forces near equilibrium, so P = F·v turned to noise and FIRE stalled (bench/experiments/f32Fire.ts).

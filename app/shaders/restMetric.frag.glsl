@@ -1,7 +1,7 @@
 // Rest metric, per node (app/gpgpu/GpuSolver.ts, reduced to 1×1 by Reduction's max and read back asynchronously):
 // .x = ½ m |v|², .y = |F|, for free nodes; 0 for hard-pinned nodes (their force is a reaction) and padding.
 // The explicit solver keeps no force texture, so F is recovered from the step just taken, F = m (v − v_prev) / dt:
-// the whole force the integrator applied (elastic, damping, pulls). With FORCE_TEXTURE (GpuFireSolver) F is read
+// the whole force the integrator applied (elastic, damping, pulls). With FORCE_TEXTURE (the relaxations) F is read
 // directly, because FIRE's velocity mixing breaks that identity. A non-finite value reads as huge: never at rest.
 precision highp float;
 precision highp int;

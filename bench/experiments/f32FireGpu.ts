@@ -1,6 +1,6 @@
 // Before/after of GPU FIRE's precise state on stiff material (the lab page in Chromium, SwiftShader via the test
 // harness; needs a fresh `npx vite build`): error vs steps against the Newton reference on an n×n Miura (γ 60°,
-// 50 %, EA 1e5, kFold 0.1, kFacet 1e4) with GpuFireSolver.compensatedPositions false (float32 state and geometry)
+// 50 %, EA 1e5, kFold 0.1, kFacet 1e4) with the FIRE host's compensatedPositions false (float32 state and geometry)
 // and true (compensated state, two-float stretch and hinge), for each axial dashpot ζ asked for.
 // bench/experiments/f32Fire.ts is the float32 emulation of the same comparison in node. Then the cost per step of each
 // (alternating timed runs of `timing` steps, median; 0 skips it).

@@ -1,4 +1,4 @@
-// GPU FIRE (app/gpgpu/GpuFireSolver.ts, float32, WebGL2 under SwiftShader) against H's CPU FIRE (float64,
+// GPU FIRE (app/gpgpu/methods/fire.ts, float32, WebGL2 under SwiftShader) against H's CPU FIRE (float64,
 // app/model/fireSolver.ts) and D's Newton reference (app/model/staticSolver.ts), in the solver lab page.
 import { expect, test } from 'vitest';
 import { useLabPage } from './labPage.ts';
@@ -15,16 +15,16 @@ test('masses: the GPU uses nodeMasses.ts Gershgorin masses (float32 of the CPU F
     const lab = window.lab;
     lab.loadMiura({ cellsX: 3, cellsY: 3 });
     const diff = () => {
-      const g = lab.gpuFire.masses, c = lab.cpuFire.masses;
+      const g = lab.gpuFire.method.masses, c = lab.cpuFire.masses;
       let d = 0;
       for (let v = 0; v < c.length; v++) d = Math.max(d, Math.abs(g[v] - Math.fround(c[v])));
       return d;
     };
-    const before = lab.gpuFire.masses[5];
+    const before = lab.gpuFire.method.masses[5];
     const pins = [{ node: 5, x: 0, y: 1, z: 0, stiffness: 1e3 }];
     lab.gpuFire.setPins(pins);
     lab.cpuFire.setPins(pins);
-    const pulled = lab.gpuFire.masses[5];
+    const pulled = lab.gpuFire.method.masses[5];
     const d1 = diff();
     lab.gpuFire.setParams({ EA: 1e5 });
     lab.cpuFire.setParams({ EA: 1e5 });
@@ -50,7 +50,7 @@ async function lockstep(opts: {
     const lab = window.lab;
     lab.loadMiura({ cellsX: o.cells, cellsY: o.cells });
     const g = lab.gpuFire, c = lab.cpuFire;
-    g.axialDamping = 0; // exactly the CPU rule
+    g.method.axialDamping = 0; // exactly the CPU rule
     const rest = lab.model!.restPositions;
     const pins = (o.pins ?? []).map((p) => ({
       node: p.node, x: rest[3 * p.node] + p.dx, y: rest[3 * p.node + 1] + p.dy, z: rest[3 * p.node + 2] + p.dz, stiffness: p.stiffness,
@@ -65,7 +65,7 @@ async function lockstep(opts: {
     for (let steps = o.chunk; steps <= o.maxSteps; steps += o.chunk) {
       g.step(o.chunk);
       c.step(o.chunk);
-      const st = await g.readFireState();
+      const st = await g.method.readFireState();
       const cp = (c as unknown as { positiveSteps: number }).positiveSteps;
       // Same decisions: same restart count and P > 0 run, and the same dt (float32 of the same products).
       if (st.restarts !== c.restarts || st.positiveSteps !== cp || Math.abs(st.dt - c.timeStep) > 1e-5) break;
@@ -135,13 +135,13 @@ test('restart rule: a changed fold percent restarts FIRE (dt, α back to their s
     g.setPins([]);
     g.setFoldPercent(50);
     g.step(400);
-    const a = await g.readFireState();
+    const a = await g.method.readFireState();
     g.setFoldPercent(50); // same value: no restart
     g.step(1);
-    const b = await g.readFireState();
+    const b = await g.method.readFireState();
     g.setFoldPercent(60);
     g.step(1);
-    const c = await g.readFireState();
+    const c = await g.method.readFireState();
     return { a, b, c };
   });
   // On a restart step v = 0: P = 0 and |v| = 0, so neither branch fires: dt = dtStart, α = α_start, run 0.
@@ -179,7 +179,7 @@ test('stiff 4×4, ζ 0: the precise state (compensated x, two-float stretch and 
       axialDamping: 0, // exactly the CPU rule: nothing but precision differs
     });
     lab.gpuFire.compensatedPositions = true;
-    lab.gpuFire.axialDamping = 0.3;
+    lab.gpuFire.method.axialDamping = 0.3;
     return { steps: s.thresholds[0].steps, error: s.final!.error, restarts: s.fireState?.restarts ?? null };
   }, { solver, compensated, maxSteps, params: STIFF });
   const cpu = await run('cpu-fire', true, 12000);

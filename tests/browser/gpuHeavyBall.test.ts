@@ -1,4 +1,4 @@
-// GPU heavy ball (app/gpgpu/GpuHeavyBallSolver.ts, float32 under WebGL2) against H's CPU heavy ball (float64,
+// GPU heavy ball (app/gpgpu/methods/heavyBall.ts, float32 under WebGL2) against H's CPU heavy ball (float64,
 // app/model/heavyBall.ts) step for step, and against the Newton reference (app/model/staticSolver.ts).
 import { expect, test } from 'vitest';
 import { useLabPage } from './labPage.ts';

@@ -11,8 +11,8 @@ import { solveStatic } from '../../../app/model/staticSolver.ts';
 import { alignedError } from '../../../app/model/kabsch.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../../../app/model/types.ts';
 import { GpuSolver } from '../../../app/gpgpu/GpuSolver.ts';
-import { GpuFireSolver, type GpuFireState } from '../../../app/gpgpu/GpuFireSolver.ts';
-import { DEFAULT_HEAVY_BALL_BETA, GpuHeavyBallSolver } from '../../../app/gpgpu/GpuHeavyBallSolver.ts';
+import { FireMethod, type GpuFireState } from '../../../app/gpgpu/methods/fire.ts';
+import { DEFAULT_HEAVY_BALL_BETA, HeavyBallMethod } from '../../../app/gpgpu/methods/heavyBall.ts';
 import type { SolverHealth } from '../../../app/gpgpu/HealthMonitor.ts';
 import type { LabSolverId } from '../../../app/engine/solvers.ts';
 import { miuraOri, type MiuraOptions } from '../../../patterns/generators/miura.ts';
@@ -61,9 +61,9 @@ const vendorString = String(gl.getParameter(info ? info.UNMASKED_VENDOR_WEBGL : 
 
 const gpu = new GpuSolver(renderer);
 const cpu = new CpuSolver();
-const gpuFire = new GpuFireSolver(renderer);
+const gpuFire = new GpuSolver(renderer, {}, new FireMethod());
 const cpuFire = new FireSolver();
-const gpuHeavyBall = new GpuHeavyBallSolver(renderer);
+const gpuHeavyBall = new GpuSolver(renderer, {}, new HeavyBallMethod());
 // HeavyBallSolver's β is fixed at construction: one instance per β asked for, loaded on first use.
 const cpuHeavyBalls = new Map<number, { solver: HeavyBallSolver; model: OrigamiModel | null }>();
 function cpuHeavyBall(beta: number): HeavyBallSolver {
@@ -76,7 +76,7 @@ const solvers = { gpu, cpu, 'gpu-fire': gpuFire, 'cpu-fire': cpuFire, 'gpu-heavy
 /** The solver a run asks for; heavy ball gets its β here (GPU: set, restarting only when it changed). */
 function solverFor(name: RunOptions['solver'], beta: number | undefined) {
   if (name === 'cpu-heavy-ball') return cpuHeavyBall(beta ?? DEFAULT_HEAVY_BALL_BETA);
-  if (name === 'gpu-heavy-ball') gpuHeavyBall.beta = beta ?? DEFAULT_HEAVY_BALL_BETA;
+  if (name === 'gpu-heavy-ball') gpuHeavyBall.method.beta = beta ?? DEFAULT_HEAVY_BALL_BETA;
   return solvers[name];
 }
 let model: OrigamiModel | null = null;
@@ -176,7 +176,7 @@ export interface ConvergenceOptions {
   tols: number[];
   /** Stop once the error is below the smallest tol (default true). */
   stopAtLast?: boolean;
-  /** gpu-fire only: ζ of its axial dashpot (GpuFireSolver.axialDamping; default: as it is). */
+  /** gpu-fire only: ζ of its axial dashpot (FireMethod.axialDamping; default: as it is). */
   axialDamping?: number;
   /** Also stop once this much (timed) stepping wall time is spent, ms. */
   maxMs?: number;
@@ -212,8 +212,8 @@ async function convergence(opts: ConvergenceOptions) {
   const ref = reference(params, opts.foldPercent);
   const solver = solverFor(opts.solver, opts.beta);
   if (opts.axialDamping !== undefined) {
-    if (solver === gpuFire) gpuFire.axialDamping = opts.axialDamping;
-    if (solver === gpuHeavyBall) gpuHeavyBall.axialDamping = opts.axialDamping;
+    if (solver === gpuFire) gpuFire.method.axialDamping = opts.axialDamping;
+    if (solver === gpuHeavyBall) gpuHeavyBall.method.axialDamping = opts.axialDamping;
   }
   solver.reset();
   solver.setPins([]);
@@ -257,12 +257,12 @@ async function convergence(opts: ConvergenceOptions) {
     solver: opts.solver === 'gpu' ? `gpu-paper-zeta${params.damping}` : opts.solver,
     label: opts.solver === 'gpu' || opts.solver === 'cpu' ? `paper explicit, ζ ${params.damping}`
       : solver instanceof HeavyBallSolver ? `heavy ball β ${solver.beta}, Gershgorin masses, dt 1`
-      : solver === gpuHeavyBall ? `heavy ball β ${gpuHeavyBall.beta}, Gershgorin masses, dt 1`
-      : `FIRE, Gershgorin masses, dt_max 1${solver === gpuFire ? `, axial ζ ${gpuFire.axialDamping}` : ''}`,
+      : solver === gpuHeavyBall ? `heavy ball β ${gpuHeavyBall.method.beta}, Gershgorin masses, dt 1`
+      : `FIRE, Gershgorin masses, dt_max 1${solver === gpuFire ? `, axial ζ ${gpuFire.method.axialDamping}` : ''}`,
     source: solver instanceof GpuSolver ? `gpu-f32 (${rendererString})` : 'cpu-f64 (browser)',
-    settings: solver === gpuHeavyBall ? { beta: gpuHeavyBall.beta, dt: 1, axialDamping: gpuHeavyBall.axialDamping }
+    settings: solver === gpuHeavyBall ? { beta: gpuHeavyBall.method.beta, dt: 1, axialDamping: gpuHeavyBall.method.axialDamping }
       : solver instanceof HeavyBallSolver ? { beta: solver.beta, dt: 1 }
-      : solver === gpuFire ? { dtStart: 1, dtMax: 1, axialDamping: gpuFire.axialDamping }
+      : solver === gpuFire ? { dtStart: 1, dtMax: 1, axialDamping: gpuFire.method.axialDamping }
       : opts.solver === 'cpu-fire' ? { dtStart: 1, dtMax: 1 } : { damping: params.damping, dtFactor: params.dtFactor },
     sampleEvery: opts.sampleEvery,
     diverged,
@@ -277,7 +277,7 @@ async function convergence(opts: ConvergenceOptions) {
     finalPositions: positions && !diverged ? Array.from(positions) : null,
     /** GPU: the health monitor at the end (checks read, recoveries, dt scale); FIRE: its state at the end. */
     health: gpuSolver ? { ...gpuSolver.health } : null,
-    fireState: solver === gpuFire ? fireSummary(await gpuFire.readFireState()) : null,
+    fireState: solver === gpuFire ? fireSummary(await gpuFire.method.readFireState()) : null,
     trace: opts.trace ? trace : null,
   };
 }
@@ -291,8 +291,8 @@ async function tracePoint(solver: GpuSolver, steps: number, error: number): Prom
   const p: TracePoint = {
     steps, error, recoveries: h.recoveries, checks: h.checks, lastBadStep: h.lastBadStep, dtScale: h.dtScale,
   };
-  // Heavy ball extends GpuFireSolver but keeps no FIRE state of its own.
-  if (solver === gpuFire) p.fire = fireSummary(await gpuFire.readFireState());
+  // Heavy ball has no FIRE state (its mixing texel is a constant).
+  if (solver === gpuFire) p.fire = fireSummary(await gpuFire.method.readFireState());
   return p;
 }
 

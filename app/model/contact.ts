@@ -66,14 +66,10 @@ export class ContactTerm {
   private readonly n: number;
   // Pair lists: node–triangle (p, face) and edge–edge (beam, beam), with the exact distance at the build and a
   // lower bound on the gap at the last evaluation (exact where it was below t).
-  private pt: Int32Array<ArrayBuffer> = new Int32Array(1024);
-  private ptBuilt = new Float64Array(512);
-  private ptGap = new Float64Array(512);
-  private nPt = 0;
-  private ee: Int32Array<ArrayBuffer> = new Int32Array(1024);
-  private eeBuilt = new Float64Array(512);
-  private eeGap = new Float64Array(512);
-  private nEe = 0;
+  private readonly pt = new PairList();
+  private readonly ee = new PairList();
+  /** The largest entry of `moved` at the last evaluation (0 just after a build). */
+  private most = 0;
   // Broad phase: positions at the last build and each node's distance from them, per-node cell, hashed buckets.
   private readonly xBuild: Float64Array;
   private readonly moved: Float64Array;
@@ -160,67 +156,75 @@ export class ContactTerm {
    * skips the closest-point test.
    */
   addForces(x: Float64Array, f: Float64Array): number {
-    if (!this.needBuild && this.updateMoved(x) > this.skin / 2) this.needBuild = true;
-    if (this.needBuild) this.build(x);
+    let most = 0;
+    if (!this.needBuild) most = this.updateMoved(x);
+    if (most > this.skin / 2) this.needBuild = true;
+    if (this.needBuild) {
+      this.build(x);
+      most = 0;
+    }
+    this.most = most;
     const { faces, beams } = this.model;
-    const moved = this.moved;
-    const t = this.thickness, kappa = this.kappa, w = this.w, rep = this.rep;
-    let energy = 0, contacts = 0, minGap = Infinity;
-    for (let k = 0; k < this.nPt; k++) {
-      const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
+    const moved = this.moved, w = this.w, t = this.thickness;
+    // Past its cut, a list's pairs were at least t + 2·most apart at the build: none can be within t now.
+    const pt = this.pt, ee = this.ee, ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
+    let energy = 0, contacts = 0;
+    let minGap = Math.min(pt.tail, ee.tail) - 2 * most;
+    for (let k = 0; k < ptEnd; k++) {
+      const p = pt.ids[2 * k], tri = pt.ids[2 * k + 1];
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-      const bound = this.ptBuilt[k] - moved[p] - Math.max(moved[a], moved[b], moved[c]);
+      const bound = pt.built[k] - moved[p] - Math.max(moved[a], moved[b], moved[c]);
       if (bound >= t) {
-        this.ptGap[k] = bound;
+        pt.gap[k] = bound;
         if (bound < minGap) minGap = bound;
         continue;
       }
       const d = Math.sqrt(pointTriangle(x, p, a, b, c, w));
-      this.ptGap[k] = d;
+      pt.gap[k] = d;
       if (d < minGap) minGap = d;
       if (d >= t || d <= 0) continue;
       contacts++;
-      energy += barrier(d, t, kappa, rep);
-      // n̂ = (p − q)/d; F_p = rep·n̂, vertex i gets −w_i·F_p.
-      const s = rep[0] / d;
-      for (let ax = 0; ax < 3; ax++) {
-        const q = w[0] * x[3 * a + ax] + w[1] * x[3 * b + ax] + w[2] * x[3 * c + ax];
-        const fc = s * (x[3 * p + ax] - q);
-        f[3 * p + ax] += fc;
-        f[3 * a + ax] -= w[0] * fc;
-        f[3 * b + ax] -= w[1] * fc;
-        f[3 * c + ax] -= w[2] * fc;
-      }
+      // The closest points' difference is p − (w_a a + w_b b + w_c c).
+      energy += this.repel(x, f, d, p, a, b, c, 1, -w[0], -w[1], -w[2]);
     }
-    for (let k = 0; k < this.nEe; k++) {
-      const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
+    for (let k = 0; k < eeEnd; k++) {
+      const e1 = ee.ids[2 * k], e2 = ee.ids[2 * k + 1];
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      const bound = this.eeBuilt[k] - Math.max(moved[p0], moved[p1]) - Math.max(moved[q0], moved[q1]);
+      const bound = ee.built[k] - Math.max(moved[p0], moved[p1]) - Math.max(moved[q0], moved[q1]);
       if (bound >= t) {
-        this.eeGap[k] = bound;
+        ee.gap[k] = bound;
         if (bound < minGap) minGap = bound;
         continue;
       }
       const d = Math.sqrt(segmentSegment(x, p0, p1, q0, q1, w));
-      this.eeGap[k] = d;
+      ee.gap[k] = d;
       if (d < minGap) minGap = d;
       if (d >= t || d <= 0) continue;
       contacts++;
-      energy += barrier(d, t, kappa, rep);
-      const s = rep[0] / d, u = w[0], v = w[1];
-      for (let ax = 0; ax < 3; ax++) {
-        const c1 = x[3 * p0 + ax] + u * (x[3 * p1 + ax] - x[3 * p0 + ax]);
-        const c2 = x[3 * q0 + ax] + v * (x[3 * q1 + ax] - x[3 * q0 + ax]);
-        const fc = s * (c1 - c2);
-        f[3 * p0 + ax] += (1 - u) * fc;
-        f[3 * p1 + ax] += u * fc;
-        f[3 * q0 + ax] -= (1 - v) * fc;
-        f[3 * q1 + ax] -= v * fc;
-      }
+      const u = w[0], v = w[1];
+      energy += this.repel(x, f, d, p0, p1, q0, q1, 1 - u, u, v - 1, -v);
     }
     energy += this.hinges.addForces(x, f);
     this.stats.contacts = contacts + this.hinges.active;
     this.stats.minGap = minGap;
+    return energy;
+  }
+
+  /**
+   * One pair's barrier at distance d: returns its energy and adds its forces into f. The closest points' difference
+   * is Σ c_i x_i over the pair's nodes i0..i3, so node i gets c_i times the repulsion along it (its exact gradient).
+   */
+  private repel(x: Float64Array, f: Float64Array, d: number, i0: number, i1: number, i2: number, i3: number, c0: number, c1: number, c2: number, c3: number): number {
+    const energy = barrier(d, this.thickness, this.kappa, this.rep);
+    const s = this.rep[0] / d;
+    for (let ax = 0; ax < 3; ax++) {
+      const o0 = 3 * i0 + ax, o1 = 3 * i1 + ax, o2 = 3 * i2 + ax, o3 = 3 * i3 + ax;
+      const fc = s * (c0 * x[o0] + c1 * x[o1] + c2 * x[o2] + c3 * x[o3]);
+      f[o0] += c0 * fc;
+      f[o1] += c1 * fc;
+      f[o2] += c2 * fc;
+      f[o3] += c3 * fc;
+    }
     return energy;
   }
 
@@ -241,18 +245,27 @@ export class ContactTerm {
       len[i] = l;
       if (l > longest) longest = l;
     }
-    for (let k = 0; k < this.nPt; k++) {
-      const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
+    // Pairs past a list's cut have a gap of at least tail − 2·most and a reach of at most 2·longest: none of them can
+    // need a cap while 2·longest is within half their room (the half covers the rounding of their own bounds).
+    const pt = this.pt, ee = this.ee, t = this.thickness, most = this.most;
+    const ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
+    const ptAll = 2 * longest > 0.5 * CLOSE_SHARE * (pt.tail - 2 * most) ? pt.count : ptEnd;
+    const eeAll = 2 * longest > 0.5 * CLOSE_SHARE * (ee.tail - 2 * most) ? ee.count : eeEnd;
+    for (let k = 0; k < ptAll; k++) {
+      const p = pt.ids[2 * k], tri = pt.ids[2 * k + 1];
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
       const reach = len[p] + Math.max(len[a], len[b], len[c]);
-      const room = CLOSE_SHARE * this.ptGap[k];
+      // Past the cut addForces wrote no gap: its bound, as addForces would have.
+      const gap = k < ptEnd ? pt.gap[k] : pt.built[k] - moved[p] - Math.max(moved[a], moved[b], moved[c]);
+      const room = CLOSE_SHARE * gap;
       if (reach > room) this.capAll(room / reach, p, a, b, c);
     }
-    for (let k = 0; k < this.nEe; k++) {
-      const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
+    for (let k = 0; k < eeAll; k++) {
+      const e1 = ee.ids[2 * k], e2 = ee.ids[2 * k + 1];
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
       const reach = Math.max(len[p0], len[p1]) + Math.max(len[q0], len[q1]);
-      const room = CLOSE_SHARE * this.eeGap[k];
+      const gap = k < eeEnd ? ee.gap[k] : ee.built[k] - Math.max(moved[p0], moved[p1]) - Math.max(moved[q0], moved[q1]);
+      const room = CLOSE_SHARE * gap;
       if (reach > room) this.capAll(room / reach, p0, p1, q0, q1);
     }
     this.hinges.limit(x, delta, alpha, len, longest);
@@ -282,7 +295,8 @@ export class ContactTerm {
    */
   buildAt(x: Float64Array): { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number } {
     this.build(x);
-    return { pt: this.pt, nPt: this.nPt, ee: this.ee, nEe: this.nEe };
+    this.most = 0;
+    return { pt: this.pt.ids, nPt: this.pt.count, ee: this.ee.ids, nEe: this.ee.count };
   }
 
   /** The list is rebuilt at the next evaluation (after positions were set from outside: reset, setState, pins). */
@@ -340,7 +354,7 @@ export class ContactTerm {
       this.cell[o + 2] = this.cellOf(x[o + 2]);
     }
     this.sortNodesIntoBuckets(x);
-    this.nPt = 0;
+    this.pt.count = 0;
     for (let tri = 0; tri < m.faceCount; tri++) {
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
       this.boxOf(x, a, b, c, r);
@@ -351,7 +365,7 @@ export class ContactTerm {
       }
     }
     this.sortEdgesIntoCells(x);
-    this.nEe = 0;
+    this.ee.count = 0;
     const { beams } = m;
     for (let e1 = 0; e1 < m.beamCount; e1++) {
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
@@ -367,7 +381,9 @@ export class ContactTerm {
         }
       }
     }
-    this.stats.candidates = this.nPt + this.nEe;
+    this.pt.sortByBuilt(r);
+    this.ee.sortByBuilt(r);
+    this.stats.candidates = this.pt.count + this.ee.count;
     this.stats.rebuilds++;
     this.needBuild = false;
   }
@@ -388,7 +404,7 @@ export class ContactTerm {
       const d2 = pointTriangle(this.xBuild, p, a, b, c, this.w);
       if (d2 > r * r) continue;
       if (this.restNear(p, a, this.faceDiam[tri]) && pointTriangle(rest, p, a, b, c, this.w) < this.exclude2) continue;
-      this.pushPt(p, tri, Math.sqrt(d2));
+      this.pt.push(p, tri, Math.sqrt(d2));
     }
   }
 
@@ -415,7 +431,7 @@ export class ContactTerm {
       const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
       if (d2 > r * r) continue;
       if (this.restNear(p0, q0, this.beamLen[e1] + this.beamLen[e2]) && segmentSegment(rest, p0, p1, q0, q1, this.w) < this.exclude2) continue;
-      this.pushEe(e1, e2, Math.sqrt(d2));
+      this.ee.push(e1, e2, Math.sqrt(d2));
     }
   }
 
@@ -510,35 +526,11 @@ export class ContactTerm {
     }
   }
 
-  private pushPt(p: number, tri: number, d: number): void {
-    if (2 * this.nPt + 2 > this.pt.length) {
-      this.pt = grow(this.pt);
-      this.ptBuilt = growF(this.ptBuilt);
-      this.ptGap = new Float64Array(this.pt.length / 2);
-    }
-    this.pt[2 * this.nPt] = p;
-    this.pt[2 * this.nPt + 1] = tri;
-    this.ptBuilt[this.nPt] = d;
-    this.nPt++;
-  }
-
-  private pushEe(e1: number, e2: number, d: number): void {
-    if (2 * this.nEe + 2 > this.ee.length) {
-      this.ee = grow(this.ee);
-      this.eeBuilt = growF(this.eeBuilt);
-      this.eeGap = new Float64Array(this.ee.length / 2);
-    }
-    this.ee[2 * this.nEe] = e1;
-    this.ee[2 * this.nEe + 1] = e2;
-    this.eeBuilt[this.nEe] = d;
-    this.nEe++;
-  }
-
   /** The listed pairs as sorted keys ('p:tri' and 'e1:e2'), for tests against a brute-force list. */
   listedPairs(): { pt: string[]; ee: string[] } {
     const pt: string[] = [], ee: string[] = [];
-    for (let k = 0; k < this.nPt; k++) pt.push(`${this.pt[2 * k]}:${this.pt[2 * k + 1]}`);
-    for (let k = 0; k < this.nEe; k++) ee.push(`${this.ee[2 * k]}:${this.ee[2 * k + 1]}`);
+    for (let k = 0; k < this.pt.count; k++) pt.push(`${this.pt.ids[2 * k]}:${this.pt.ids[2 * k + 1]}`);
+    for (let k = 0; k < this.ee.count; k++) ee.push(`${this.ee.ids[2 * k]}:${this.ee.ids[2 * k + 1]}`);
     return { pt: pt.sort(), ee: ee.sort() };
   }
 }
@@ -551,14 +543,78 @@ function cellKey(cx: number, cy: number, cz: number): number {
 const CELL_KEY_SPAN = 2 ** 18;
 const CELL_KEY_OFFSET = 2 ** 17;
 
-function grow(a: Int32Array): Int32Array<ArrayBuffer> {
-  const b = new Int32Array(2 * a.length);
-  b.set(a);
-  return b;
-}
+/** Bins of a pair list's build distance over [0, t + skin]: the pairs beyond t + 2·(largest motion) are skipped. */
+const BINS = 16;
 
-function growF(a: Float64Array): Float64Array<ArrayBuffer> {
-  const b = new Float64Array(2 * a.length);
-  b.set(a);
-  return b;
+/**
+ * One pair list: two ids per pair, its distance at the build and its gap at the last evaluation (a lower bound, exact
+ * below t). After a build its pairs are counting-sorted by build distance into BINS bins.
+ */
+class PairList {
+  ids: Int32Array<ArrayBuffer> = new Int32Array(1024);
+  built: Float64Array<ArrayBuffer> = new Float64Array(512);
+  gap: Float64Array<ArrayBuffer> = new Float64Array(512);
+  count = 0;
+  /** The least build distance of the pairs from the last cutAt on (Infinity: none). */
+  tail = Infinity;
+  private sortedIds: Int32Array<ArrayBuffer> = new Int32Array(0);
+  private sortedBuilt: Float64Array<ArrayBuffer> = new Float64Array(0);
+  /** Per bin: its first pair, and the least build distance of it and the bins after it (Infinity: none). */
+  private readonly binStart = new Int32Array(BINS + 1);
+  private readonly tailMin = new Float64Array(BINS + 1);
+
+  push(i: number, j: number, d: number): void {
+    if (this.count === this.built.length) {
+      const ids = new Int32Array(2 * this.ids.length), built = new Float64Array(2 * this.built.length);
+      ids.set(this.ids);
+      built.set(this.built);
+      this.ids = ids;
+      this.built = built;
+      this.gap = new Float64Array(built.length);
+    }
+    this.ids[2 * this.count] = i;
+    this.ids[2 * this.count + 1] = j;
+    this.built[this.count] = d;
+    this.count++;
+  }
+
+  /** Counting sort by build distance (all within r), stable within a bin. */
+  sortByBuilt(r: number): void {
+    const n = this.count, start = this.binStart, built = this.built, ids = this.ids;
+    if (this.sortedBuilt.length < built.length) {
+      this.sortedIds = new Int32Array(ids.length);
+      this.sortedBuilt = new Float64Array(built.length);
+    }
+    const toIds = this.sortedIds, toBuilt = this.sortedBuilt, perBin = BINS / r;
+    start.fill(0);
+    for (let k = 0; k < n; k++) start[Math.min(BINS - 1, Math.floor(built[k] * perBin)) + 1]++;
+    for (let b = 0; b < BINS; b++) start[b + 1] += start[b];
+    const tailMin = this.tailMin;
+    tailMin.fill(Infinity);
+    for (let k = 0; k < n; k++) {
+      const d = built[k], b = Math.min(BINS - 1, Math.floor(d * perBin));
+      const to = start[b]++;
+      toIds[2 * to] = ids[2 * k];
+      toIds[2 * to + 1] = ids[2 * k + 1];
+      toBuilt[to] = d;
+      if (d < tailMin[b]) tailMin[b] = d;
+    }
+    // start[b] is now the end of bin b: shift back to starts.
+    for (let b = BINS; b > 0; b--) start[b] = start[b - 1];
+    start[0] = 0;
+    for (let b = BINS - 1; b >= 0; b--) tailMin[b] = Math.min(tailMin[b], tailMin[b + 1]);
+    this.sortedIds = ids;
+    this.sortedBuilt = built;
+    this.ids = toIds;
+    this.built = toBuilt;
+    if (this.gap.length < toBuilt.length) this.gap = new Float64Array(toBuilt.length);
+  }
+
+  /** Number of leading pairs to visit: all pairs after them were at least `d` apart at the build (sets tail). */
+  cutAt(d: number): number {
+    let b = 0;
+    while (b < BINS && this.tailMin[b] < d) b++;
+    this.tail = this.tailMin[b];
+    return b < BINS ? this.binStart[b] : this.count;
+  }
 }

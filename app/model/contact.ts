@@ -77,7 +77,20 @@ export class ContactTerm {
   private readonly cell: Int32Array;
   private readonly bucketStart: Int32Array;
   private readonly bucketItems: Int32Array;
-  // Edges sit in every cell their box overlaps: cell ranges per edge, and (edge, cell) entries sorted by bucket.
+  // Short beams (box at most 2 cells wide on every axis: 2 h) sit in the cell of their box's middle, sorted by bucket:
+  // per slot, the beam, its cell key and its box. Long beams sit in every cell their box overlaps: cell ranges per
+  // beam, and (beam, cell) entries sorted by bucket.
+  private readonly midStart: Int32Array;
+  private readonly midItems: Int32Array;
+  private readonly midKey: Float64Array;
+  private readonly midBox: Float64Array;
+  /** Per axis, the largest half-width of a short beam's box at the build. */
+  private readonly midHalf = new Float64Array(3);
+  /** The cell ranges (lo xyz, hi xyz) holding nodes, and holding short beams' middles, at the build. */
+  private readonly occupied = new Int32Array(6);
+  private readonly midOccupied = new Int32Array(6);
+  private nShort = 0;
+  private nLong = 0;
   private readonly edgeRange: Int32Array;
   private readonly edgeBucketStart: Int32Array;
   private edgeEntry: Int32Array<ArrayBuffer> = new Int32Array(0);
@@ -95,6 +108,7 @@ export class ContactTerm {
   private readonly exclude: number;
   private readonly exclude2: number;
   private readonly tableSize: number;
+  private readonly hashShift: number;
   private h = 1;
   private needBuild = true;
   private readonly scale: Float64Array;
@@ -122,8 +136,10 @@ export class ContactTerm {
     this.skin = skin;
     this.kappa = (stiffness * EA) / mean;
     this.h = Math.max(this.thickness + this.skin, CELL_BARS * mean);
-    // A power of two, so that a hash is a mask (integer arithmetic throughout).
-    this.tableSize = 2 ** Math.ceil(Math.log2(Math.max(16, 2 * Math.max(this.n, model.beamCount))));
+    // A power of two, so that a hash is the top bits of a 32-bit product (integer arithmetic throughout).
+    const bits = Math.ceil(Math.log2(Math.max(16, 2 * Math.max(this.n, model.beamCount))));
+    this.tableSize = 2 ** bits;
+    this.hashShift = 32 - bits;
     this.xBuild = new Float64Array(3 * this.n);
     this.moved = new Float64Array(this.n);
     this.stepLen = new Float64Array(this.n);
@@ -132,6 +148,10 @@ export class ContactTerm {
     this.bucketItems = new Int32Array(this.n);
     this.edgeRange = new Int32Array(6 * model.beamCount);
     this.edgeBox = new Float64Array(6 * model.beamCount);
+    this.midStart = new Int32Array(this.tableSize + 1);
+    this.midItems = new Int32Array(model.beamCount);
+    this.midKey = new Float64Array(model.beamCount);
+    this.midBox = new Float64Array(6 * model.beamCount);
     this.slotKey = new Float64Array(this.n);
     this.slotPos = new Float64Array(3 * this.n);
     const rest = model.restPositions;
@@ -336,8 +356,9 @@ export class ContactTerm {
     return Math.floor(v / this.h);
   }
 
+  /** Multiplicative hashing, the top bits of the product: neighbouring cells spread over the whole table. */
   private hash(ix: number, iy: number, iz: number): number {
-    return (Math.imul(ix, 73856093) ^ Math.imul(iy, 19349663) ^ Math.imul(iz, 83492791)) & (this.tableSize - 1);
+    return Math.imul(Math.imul(Math.imul(ix, 0x9e3779b1) + iy, 0x85ebca77) + iz, 0xc2b2ae3d) >>> this.hashShift;
   }
 
   /** Pair list from scratch: node–triangle and edge–edge pairs within t + skin, neighbours excluded. */
@@ -347,11 +368,19 @@ export class ContactTerm {
     const r = this.thickness + this.skin;
     this.xBuild.set(x);
     this.moved.fill(0);
+    // Cell ranges are clamped to the occupied range (`occupied`: lo xyz, hi xyz), which skips the empty cells above
+    // and below a flat stack.
+    const occ = this.occupied;
+    occ.fill(2 ** 30, 0, 3);
+    occ.fill(-(2 ** 30), 3, 6);
     for (let i = 0; i < this.n; i++) {
       const o = 3 * i;
-      this.cell[o] = this.cellOf(x[o]);
-      this.cell[o + 1] = this.cellOf(x[o + 1]);
-      this.cell[o + 2] = this.cellOf(x[o + 2]);
+      for (let k = 0; k < 3; k++) {
+        const c = this.cellOf(x[o + k]);
+        this.cell[o + k] = c;
+        if (c < occ[k]) occ[k] = c;
+        if (c > occ[3 + k]) occ[3 + k] = c;
+      }
     }
     this.sortNodesIntoBuckets(x);
     this.pt.count = 0;
@@ -360,17 +389,31 @@ export class ContactTerm {
       this.boxOf(x, a, b, c, r);
       this.boundsOf(x, a, b, c, r);
       const box = this.box;
-      for (let cx = box[0]; cx <= box[3]; cx++) {
-        for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.nodesNearTriangle(tri, cx, cy, cz, r);
+      const x1 = Math.min(box[3], occ[3]), y0 = Math.max(box[1], occ[1]), y1 = Math.min(box[4], occ[4]);
+      const z0 = Math.max(box[2], occ[2]), z1 = Math.min(box[5], occ[5]);
+      for (let cx = Math.max(box[0], occ[0]); cx <= x1; cx++) {
+        for (let cy = y0; cy <= y1; cy++) for (let cz = z0; cz <= z1; cz++) this.nodesNearTriangle(tri, cx, cy, cz, r);
       }
     }
     this.sortEdgesIntoCells(x);
     this.ee.count = 0;
     const { beams } = m;
+    const lo = this.bounds, half = this.midHalf;
     for (let e1 = 0; e1 < m.beamCount; e1++) {
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
-      this.boxOf(x, p0, p1, p1, r);
       this.boundsOf(x, p0, p1, p1, r);
+      // A short beam whose box meets e1's grown by r has its middle within that box grown by its half-width.
+      if (this.nShort > 0) {
+        const mo = this.midOccupied;
+        const x1 = Math.min(mo[3], this.cellOf(lo[3] + half[0])), y0 = Math.max(mo[1], this.cellOf(lo[1] - half[1]));
+        const y1 = Math.min(mo[4], this.cellOf(lo[4] + half[1])), z0 = Math.max(mo[2], this.cellOf(lo[2] - half[2]));
+        const z1 = Math.min(mo[5], this.cellOf(lo[5] + half[2]));
+        for (let cx = Math.max(mo[0], this.cellOf(lo[0] - half[0])); cx <= x1; cx++) {
+          for (let cy = y0; cy <= y1; cy++) for (let cz = z0; cz <= z1; cz++) this.shortEdgesNear(x, e1, cx, cy, cz, r);
+        }
+      }
+      if (this.nLong === 0) continue;
+      this.boxOf(x, p0, p1, p1, r);
       const box = this.box;
       for (let cx = box[0]; cx <= box[3]; cx++) {
         for (let cy = box[1]; cy <= box[4]; cy++) {
@@ -408,14 +451,27 @@ export class ContactTerm {
     }
   }
 
+  /** Lists the short beams after e1 with their middle in cell (cx, cy, cz), within r of it, sharing no node. */
+  private shortEdgesNear(x: Float64Array, e1: number, cx: number, cy: number, cz: number, r: number): void {
+    const key = cellKey(cx, cy, cz), lo = this.bounds, keys = this.midKey, mb = this.midBox, items = this.midItems;
+    const bucket = this.hash(cx, cy, cz);
+    // A bucket's slots are in beam order (a stable counting sort): walk down from the top to e1.
+    for (let k = this.midStart[bucket + 1] - 1; k >= this.midStart[bucket]; k--) {
+      const e2 = items[k];
+      if (e2 <= e1) break;
+      if (keys[k] !== key) continue;
+      const o = 6 * k;
+      if (mb[o + 3] < lo[0] || mb[o + 4] < lo[1] || mb[o + 5] < lo[2] || mb[o] > lo[3] || mb[o + 1] > lo[4] || mb[o + 2] > lo[5]) continue;
+      this.edgePair(x, e1, e2, r);
+    }
+  }
+
   /**
-   * Lists the beams after e1 in cell (cx, cy, cz) within r of it, sharing no node. Each beam sits in every cell its
+   * Lists the long beams after e1 in cell (cx, cy, cz) within r of it, sharing no node. Each sits in every cell its
    * box overlaps, so a pair is taken only in the first cell its two cell ranges share (e1's grown by r): along each
    * axis, the first of e1's (bit set in `first`) or the first of e2's (bit set in its entry).
    */
   private edgesNearEdge(x: Float64Array, e1: number, cx: number, cy: number, cz: number, first: number, r: number): void {
-    const { beams, restPositions: rest } = this.model;
-    const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
     const key = cellKey(cx, cy, cz), lo = this.bounds, keys = this.edgeEntryKey, firsts = this.edgeEntryFirst, eb = this.edgeBox;
     const bucket = this.hash(cx, cy, cz);
     // A bucket's entries are in beam order (a stable counting sort): walk down from the top to e1.
@@ -426,13 +482,19 @@ export class ContactTerm {
       // Boxes first: the other edge's box must meet this one's grown by r.
       const o = 6 * e2;
       if (eb[o + 3] < lo[0] || eb[o + 4] < lo[1] || eb[o + 5] < lo[2] || eb[o] > lo[3] || eb[o + 1] > lo[4] || eb[o + 2] > lo[5]) continue;
-      const q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) continue;
-      const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
-      if (d2 > r * r) continue;
-      if (this.restNear(p0, q0, this.beamLen[e1] + this.beamLen[e2]) && segmentSegment(rest, p0, p1, q0, q1, this.w) < this.exclude2) continue;
-      this.ee.push(e1, e2, Math.sqrt(d2));
+      this.edgePair(x, e1, e2, r);
     }
+  }
+
+  /** Lists beams e1 and e2 if they share no node, are within r, and are not rest neighbours. */
+  private edgePair(x: Float64Array, e1: number, e2: number, r: number): void {
+    const { beams, restPositions: rest } = this.model;
+    const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
+    if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) return;
+    const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
+    if (d2 > r * r) return;
+    if (this.restNear(p0, q0, this.beamLen[e1] + this.beamLen[e2]) && segmentSegment(rest, p0, p1, q0, q1, this.w) < this.exclude2) return;
+    this.ee.push(e1, e2, Math.sqrt(d2));
   }
 
   /** Whether nodes p and q were within `reach` + the rest-neighbour distance at rest (else no exact rest test). */
@@ -461,20 +523,39 @@ export class ContactTerm {
     }
   }
 
-  /** Each beam into every cell its box overlaps, as (beam, cell) entries counting-sorted by bucket. */
+  /**
+   * Each short beam into the cell of its box's middle, each long one into every cell its box overlaps (as (beam, cell)
+   * entries), both counting-sorted by bucket.
+   */
   private sortEdgesIntoCells(x: Float64Array): void {
     const { beams, beamCount } = this.model;
-    const start = this.edgeBucketStart, range = this.edgeRange, fill = this.fillCursor;
+    const start = this.edgeBucketStart, range = this.edgeRange, fill = this.fillCursor, mid = this.midStart;
+    const box = this.edgeBox, half = this.midHalf, wide = 2 * this.h;
     start.fill(0);
-    let total = 0;
+    mid.fill(0);
+    half.fill(0);
+    let total = 0, nShort = 0;
     for (let e = 0; e < beamCount; e++) {
-      const p = beams[2 * e], q = beams[2 * e + 1];
-      this.boxOf(x, p, q, q, 0);
-      range.set(this.box, 6 * e);
+      const p = beams[2 * e], q = beams[2 * e + 1], o = 6 * e;
       this.boundsOf(x, p, q, q, 0);
-      this.edgeBox.set(this.bounds, 6 * e);
+      box.set(this.bounds, o);
+      const hx = (box[o + 3] - box[o]) / 2, hy = (box[o + 4] - box[o + 1]) / 2, hz = (box[o + 5] - box[o + 2]) / 2;
+      if (hx <= wide / 2 && hy <= wide / 2 && hz <= wide / 2) {
+        nShort++;
+        if (hx > half[0]) half[0] = hx;
+        if (hy > half[1]) half[1] = hy;
+        if (hz > half[2]) half[2] = hz;
+        mid[this.midBucket(e) + 1]++;
+        range[o] = 1; // empty range: not in the long beams' entries
+        range[o + 3] = 0;
+        continue;
+      }
+      this.boxOf(x, p, q, q, 0);
+      range.set(this.box, o);
       total += this.forEachCell(e, false);
     }
+    this.nShort = nShort;
+    this.nLong = beamCount - nShort;
     if (total > this.edgeEntry.length) {
       this.edgeEntry = new Int32Array(2 * total);
       this.edgeEntryKey = new Float64Array(2 * total);
@@ -483,6 +564,28 @@ export class ContactTerm {
     for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
     fill.set(start.subarray(0, this.tableSize));
     for (let e = 0; e < beamCount; e++) this.forEachCell(e, true);
+    for (let b = 0; b < this.tableSize; b++) mid[b + 1] += mid[b];
+    fill.set(mid.subarray(0, this.tableSize));
+    const mo = this.midOccupied;
+    mo.fill(2 ** 30, 0, 3);
+    mo.fill(-(2 ** 30), 3, 6);
+    for (let e = 0; e < beamCount; e++) {
+      const o = 6 * e;
+      if (range[o] <= range[o + 3]) continue;
+      const k = fill[this.midBucket(e)]++;
+      const cx = this.cellOf((box[o] + box[o + 3]) / 2), cy = this.cellOf((box[o + 1] + box[o + 4]) / 2), cz = this.cellOf((box[o + 2] + box[o + 5]) / 2);
+      mo[0] = Math.min(mo[0], cx); mo[1] = Math.min(mo[1], cy); mo[2] = Math.min(mo[2], cz);
+      mo[3] = Math.max(mo[3], cx); mo[4] = Math.max(mo[4], cy); mo[5] = Math.max(mo[5], cz);
+      this.midItems[k] = e;
+      this.midKey[k] = cellKey(cx, cy, cz);
+      for (let i = 0; i < 6; i++) this.midBox[6 * k + i] = box[o + i];
+    }
+  }
+
+  /** The bucket of the cell of beam e's box middle (edgeBox set). */
+  private midBucket(e: number): number {
+    const b = this.edgeBox, o = 6 * e;
+    return this.hash(this.cellOf((b[o] + b[o + 3]) / 2), this.cellOf((b[o + 1] + b[o + 4]) / 2), this.cellOf((b[o + 2] + b[o + 5]) / 2));
   }
 
   /** Visits the cells of beam e's range: counts them into their buckets, or (place) writes its entries. */

@@ -82,6 +82,40 @@ describe('broad phase against brute force', () => {
     }
   });
 
+  it('fine and long beams together (a fine grid under a coarse fan folded onto it): the same pairs', () => {
+    // Fine cells (1/12) on y ≤ 0.5, fans to three nodes at y = 1 above them: the fans' beams are several cells long,
+    // so the broad phase meets both of its beam kinds (box within two cells, and longer).
+    const n = 12, coords: number[][] = [], faces: number[][] = [];
+    for (let j = 0; j <= n / 2; j++) for (let i = 0; i <= n; i++) coords.push([i / n, j / n]);
+    const id = (i: number, j: number) => j * (n + 1) + i, top = coords.length;
+    coords.push([0, 1], [0.5, 1], [1, 1]);
+    for (let j = 0; j < n / 2; j++) for (let i = 0; i < n; i++) faces.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)], [id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+    for (let i = 0; i < n; i++) faces.push([id(i, n / 2), id(i + 1, n / 2), top + Math.floor((3 * i) / n)]);
+    faces.push([id(n / 3, n / 2), top + 1, top], [id((2 * n) / 3, n / 2), top + 2, top + 1]);
+    const model = compileModel(fromTriangles(coords, faces));
+    const long = new Set<number>();
+    for (let e = 0; e < model.beamCount; e++) if (model.beamRestLength[e] > 0.4) long.add(e);
+    expect(long.size).toBeGreaterThan(5);
+    const r = rng(11);
+    const t = 0.02;
+    for (const skin of [0.5 * t, 2 * t]) {
+      const x = Float64Array.from(model.restPositions);
+      for (let i = 0; i < model.nodeCount; i++) {
+        // The model is centred: the fans are y > 0.
+        if (x[3 * i + 1] > 0) {
+          x[3 * i + 1] = -x[3 * i + 1];
+          x[3 * i + 2] = 1.5 * t;
+        }
+        for (let k = 0; k < 3; k++) x[3 * i + k] += 2 * t * (r() - 0.5);
+      }
+      const want = bruteForce(model, x, t, t + skin);
+      // Pairs of a long beam with a short one: each kind is found from the other's side.
+      const mixed = want.ee.filter((k) => k.split(':').filter((e) => long.has(Number(e))).length === 1);
+      expect(mixed.length).toBeGreaterThan(20);
+      expect(listed(model, x, t, skin)).toEqual(want);
+    }
+  });
+
   for (const id of ['bird-base', 'frog-base']) {
     it(`${id} folded to 100 % without contact (layers through each other): the same pairs`, () => {
       const model = compileModel(importPattern(readFileSync(join(LIBRARY, `${id}.fold`), 'utf8'), { format: 'fold' }).fold);

@@ -3,8 +3,11 @@
 // (2,704 nodes) and a 50 × 50 Miura, each folded to 50 % first. Effect: intersecting triangle pairs (the exact test)
 // against fold percent, folded from flat to 100 %, with and without contact. Writes bench/results/contact.json,
 // bench/results/contact-pairs.svg and docs/CONTACT.md.
+// `--before DIR` (a checkout of an earlier commit, e.g. a git worktree) also times that tree's CpuSolver with contact
+// on, from the same state as this tree's, in the same interleaved rounds: a before/after in one run.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
+import { resolve } from 'node:path';
 import { importPattern } from '../app/fold/import.ts';
 import { compileModel } from '../app/model/compile.ts';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
@@ -16,6 +19,11 @@ import { miuraOri } from '../patterns/generators/miura.ts';
 import { lineChart } from './chart.ts';
 
 const quick = process.argv.includes('--quick');
+const beforeAt = process.argv.indexOf('--before');
+const beforeDir = beforeAt >= 0 ? process.argv[beforeAt + 1] : null;
+if (beforeAt >= 0 && !beforeDir) throw new Error('--before needs a directory (a checkout of the earlier commit)');
+type SolverCtor = new () => CpuSolver;
+const BeforeSolver: SolverCtor | null = beforeDir ? ((await import(`${resolve(beforeDir)}/app/model/cpuSolver.ts`)) as { CpuSolver: SolverCtor }).CpuSolver : null;
 
 function fromFile(path: string): OrigamiModel {
   return compileModel(importPattern(readFileSync(path, 'utf8'), { filename: path }).fold);
@@ -32,13 +40,16 @@ interface CostRow {
   candidates: number;
   rebuilds: number;
   loadAverage: number;
+  /** With --before: the earlier tree's ms/step with contact on, and its rebuilds in the timed steps. */
+  msBefore?: number;
+  rebuildsBefore?: number;
 }
 
 /** Best of `rounds` interleaved timings of `steps` steps, contact off and on, each solver folded to 50 % first. */
 function cost(pattern: string, model: OrigamiModel, warm: number, steps: number, rounds: number): CostRow {
   const thickness = defaultThickness(model);
-  const make = (contact: boolean) => {
-    const s = new CpuSolver();
+  const make = (contact: boolean, Solver: SolverCtor = CpuSolver) => {
+    const s = new Solver();
     s.load(model);
     s.setParams({ ...APP_DEFAULT_PARAMS });
     if (contact) s.setContact({ thickness });
@@ -47,23 +58,38 @@ function cost(pattern: string, model: OrigamiModel, warm: number, steps: number,
     return s;
   };
   const off = make(false), on = make(true);
-  const rebuilds0 = on.contactStats!.rebuilds;
-  let bestOff = Infinity, bestOn = Infinity;
+  // The earlier tree continues from this tree's warmed state (setState rebuilds its list).
+  let before: CpuSolver | null = null;
+  if (BeforeSolver) {
+    const b = new BeforeSolver();
+    b.load(model);
+    b.setParams({ ...APP_DEFAULT_PARAMS });
+    b.setContact({ thickness });
+    b.setFoldPercent(50);
+    b.setState(on.positions.slice(), on.velocities.slice());
+    on.setState(on.positions.slice(), on.velocities.slice());
+    before = b;
+  }
+  const rebuilds0 = on.contactStats!.rebuilds, rebuildsBefore0 = before?.contactStats?.rebuilds ?? 0;
+  const best = { off: Infinity, on: Infinity, before: Infinity };
+  const runs: [CpuSolver, keyof typeof best][] = [[off, 'off'], [on, 'on']];
+  if (before) runs.push([before, 'before']);
   for (let r = 0; r < rounds; r++) {
-    for (const [s, isOn] of [[off, false], [on, true]] as const) {
+    for (const [s, which] of runs) {
       const t0 = performance.now();
       s.step(steps);
-      const ms = (performance.now() - t0) / steps;
-      if (isOn) bestOn = Math.min(bestOn, ms);
-      else bestOff = Math.min(bestOff, ms);
+      best[which] = Math.min(best[which], (performance.now() - t0) / steps);
     }
   }
+  const bestOff = best.off, bestOn = best.on;
   const c = on.contactStats!;
   const row = {
     pattern, nodes: model.nodeCount, thickness, msOff: bestOff, msOn: bestOn, ratio: bestOn / bestOff,
     contacts: c.contacts, candidates: c.candidates, rebuilds: c.rebuilds - rebuilds0, loadAverage: loadavg()[0],
+    ...(before ? { msBefore: best.before, rebuildsBefore: before.contactStats!.rebuilds - rebuildsBefore0 } : {}),
   };
-  console.error(`contact cost: ${pattern}: ${bestOff.toFixed(3)} → ${bestOn.toFixed(3)} ms/step (${row.ratio.toFixed(2)}×)`);
+  const was = before ? ` (before: ${best.before.toFixed(3)}, ${(best.before / bestOff).toFixed(2)}×)` : '';
+  console.error(`contact cost: ${pattern}: ${bestOff.toFixed(3)} → ${bestOn.toFixed(3)} ms/step (${row.ratio.toFixed(2)}×)${was}`);
   return row;
 }
 

@@ -190,39 +190,28 @@ export class ContactTerm {
     const pt = this.pt, ee = this.ee, ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
     let energy = 0, contacts = 0;
     let minGap = Math.min(pt.tail, ee.tail) - 2 * most;
-    for (let k = 0; k < ptEnd; k++) {
-      const p = pt.ids[2 * k], tri = pt.ids[2 * k + 1];
-      const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-      const bound = pt.built[k] - moved[p] - Math.max(moved[a], moved[b], moved[c]);
-      if (bound >= t) {
-        pt.gap[k] = bound;
-        if (bound < minGap) minGap = bound;
-        continue;
+    // Node–triangle pairs first (p; a, b, c), then edge–edge ones (p0, p1; q0, q1): nodes n0..n3 either way.
+    for (let kind = 0; kind < 2; kind++) {
+      const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, ids = list.ids, isPt = kind === 0;
+      for (let k = 0; k < end; k++) {
+        const i = ids[2 * k], j = ids[2 * k + 1];
+        const n0 = isPt ? i : beams[2 * i], n1 = isPt ? faces[3 * j] : beams[2 * i + 1];
+        const n2 = isPt ? faces[3 * j + 1] : beams[2 * j], n3 = isPt ? faces[3 * j + 2] : beams[2 * j + 1];
+        const bound = list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
+        if (bound >= t) {
+          list.gap[k] = bound;
+          if (bound < minGap) minGap = bound;
+          continue;
+        }
+        const d = Math.sqrt(isPt ? pointTriangle(x, n0, n1, n2, n3, w) : segmentSegment(x, n0, n1, n2, n3, w));
+        list.gap[k] = d;
+        if (d < minGap) minGap = d;
+        if (d >= t || d <= 0) continue;
+        contacts++;
+        // The closest points' difference: p − (w_a a + w_b b + w_c c), or (p0 + u (p1 − p0)) − (q0 + v (q1 − q0)).
+        const u = w[0], v = w[1];
+        energy += isPt ? this.repel(x, f, d, n0, n1, n2, n3, 1, -u, -v, -w[2]) : this.repel(x, f, d, n0, n1, n2, n3, 1 - u, u, v - 1, -v);
       }
-      const d = Math.sqrt(pointTriangle(x, p, a, b, c, w));
-      pt.gap[k] = d;
-      if (d < minGap) minGap = d;
-      if (d >= t || d <= 0) continue;
-      contacts++;
-      // The closest points' difference is p − (w_a a + w_b b + w_c c).
-      energy += this.repel(x, f, d, p, a, b, c, 1, -w[0], -w[1], -w[2]);
-    }
-    for (let k = 0; k < eeEnd; k++) {
-      const e1 = ee.ids[2 * k], e2 = ee.ids[2 * k + 1];
-      const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      const bound = ee.built[k] - Math.max(moved[p0], moved[p1]) - Math.max(moved[q0], moved[q1]);
-      if (bound >= t) {
-        ee.gap[k] = bound;
-        if (bound < minGap) minGap = bound;
-        continue;
-      }
-      const d = Math.sqrt(segmentSegment(x, p0, p1, q0, q1, w));
-      ee.gap[k] = d;
-      if (d < minGap) minGap = d;
-      if (d >= t || d <= 0) continue;
-      contacts++;
-      const u = w[0], v = w[1];
-      energy += this.repel(x, f, d, p0, p1, q0, q1, 1 - u, u, v - 1, -v);
     }
     energy += this.hinges.addForces(x, f);
     this.stats.contacts = contacts + this.hinges.active;
@@ -271,22 +260,19 @@ export class ContactTerm {
     const ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
     const ptAll = 2 * longest > 0.5 * CLOSE_SHARE * (pt.tail - 2 * most) ? pt.count : ptEnd;
     const eeAll = 2 * longest > 0.5 * CLOSE_SHARE * (ee.tail - 2 * most) ? ee.count : eeEnd;
-    for (let k = 0; k < ptAll; k++) {
-      const p = pt.ids[2 * k], tri = pt.ids[2 * k + 1];
-      const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-      const reach = len[p] + Math.max(len[a], len[b], len[c]);
-      // Past the cut addForces wrote no gap: its bound, as addForces would have.
-      const gap = k < ptEnd ? pt.gap[k] : pt.built[k] - moved[p] - Math.max(moved[a], moved[b], moved[c]);
-      const room = CLOSE_SHARE * gap;
-      if (reach > room) this.capAll(room / reach, p, a, b, c);
-    }
-    for (let k = 0; k < eeAll; k++) {
-      const e1 = ee.ids[2 * k], e2 = ee.ids[2 * k + 1];
-      const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      const reach = Math.max(len[p0], len[p1]) + Math.max(len[q0], len[q1]);
-      const gap = k < eeEnd ? ee.gap[k] : ee.built[k] - Math.max(moved[p0], moved[p1]) - Math.max(moved[q0], moved[q1]);
-      const room = CLOSE_SHARE * gap;
-      if (reach > room) this.capAll(room / reach, p0, p1, q0, q1);
+    for (let kind = 0; kind < 2; kind++) {
+      const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, all = kind === 0 ? ptAll : eeAll;
+      const ids = list.ids, isPt = kind === 0;
+      for (let k = 0; k < all; k++) {
+        const i = ids[2 * k], j = ids[2 * k + 1];
+        const n0 = isPt ? i : beams[2 * i], n1 = isPt ? faces[3 * j] : beams[2 * i + 1];
+        const n2 = isPt ? faces[3 * j + 1] : beams[2 * j], n3 = isPt ? faces[3 * j + 2] : beams[2 * j + 1];
+        const reach = relativeMotion(len, isPt, n0, n1, n2, n3);
+        // Past the cut addForces wrote no gap: its bound, as addForces would have.
+        const gap = k < end ? list.gap[k] : list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
+        const room = CLOSE_SHARE * gap;
+        if (reach > room) this.capAll(room / reach, n0, n1, n2, n3);
+      }
     }
     this.hinges.limit(x, delta, alpha, len, longest);
     const half = this.skin / 2;
@@ -645,6 +631,14 @@ function cellKey(cx: number, cy: number, cz: number): number {
 }
 const CELL_KEY_SPAN = 2 ** 18;
 const CELL_KEY_OFFSET = 2 ** 17;
+
+/**
+ * A bound on how far a pair's closest points can have moved towards each other, from per-node motions m: node n0
+ * against the triangle n1 n2 n3, or edge n0 n1 against edge n2 n3 (a closest point moves at most its nodes' most).
+ */
+function relativeMotion(m: Float64Array, isPt: boolean, n0: number, n1: number, n2: number, n3: number): number {
+  return isPt ? m[n0] + Math.max(m[n1], m[n2], m[n3]) : Math.max(m[n0], m[n1]) + Math.max(m[n2], m[n3]);
+}
 
 /** Bins of a pair list's build distance over [0, t + skin]: the pairs beyond t + 2·(largest motion) are skipped. */
 const BINS = 16;

@@ -138,14 +138,14 @@ describe('broad phase against brute force', () => {
 describe('between builds', () => {
   const model = grid(12);
   const t = 0.02;
-  /** The sheet folded onto itself 0.8 t above, so that pairs are in contact, jittered by `jitter`. */
-  const folded = (seed: number, jitter: number) => {
+  /** The sheet folded onto itself `height` above (0.8 t: pairs in contact), jittered by `jitter`. */
+  const folded = (seed: number, jitter: number, height = 0.8 * t) => {
     const r = rng(seed);
     const x = Float64Array.from(model.restPositions);
     for (let i = 0; i < model.nodeCount; i++) {
       if (x[3 * i + 1] > 0) {
         x[3 * i + 1] = -x[3 * i + 1];
-        x[3 * i + 2] = 0.8 * t;
+        x[3 * i + 2] = height;
       }
       for (let k = 0; k < 3; k++) x[3 * i + k] += jitter * (r() - 0.5);
     }
@@ -171,6 +171,68 @@ describe('between builds', () => {
       const scale = Math.max(...fFresh.map(Math.abs));
       for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
     }
+  });
+
+  it('pairs beyond t at the build and within it now are found (the far pairs are skipped only while they cannot reach t)', () => {
+    // 1.15 t apart: most pairs across the fold are listed beyond t, and some come within it.
+    const x0 = folded(5, 0.2 * t, 1.15 * t);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    const r = rng(13);
+    const w = new Float64Array(3);
+    const dist = (x: Float64Array, key: string, kind: 'pt' | 'ee') => {
+      const [i, j] = key.split(':').map(Number);
+      if (kind === 'pt') return Math.sqrt(pointTriangle(x, i, model.faces[3 * j], model.faces[3 * j + 1], model.faces[3 * j + 2], w));
+      return Math.sqrt(segmentSegment(x, model.beams[2 * i], model.beams[2 * i + 1], model.beams[2 * j], model.beams[2 * j + 1], w));
+    };
+    let crossed = 0;
+    for (let trial = 0; trial < 5; trial++) {
+      // ±0.15 t per axis: each node's motion less the common one is at most 0.26 t (< skin/2), so no rebuild.
+      const x = Float64Array.from(x0, (v) => v + 0.3 * t * (r() - 0.5));
+      const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
+      const e = term.addForces(x, f);
+      const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+      const eFresh = fresh.addForces(x, fFresh);
+      const now = fresh.listedPairs();
+      for (const kind of ['pt', 'ee'] as const) for (const k of now[kind]) if (dist(x, k, kind) < t && dist(x0, k, kind) >= t) crossed++;
+      expect(term.stats.rebuilds).toBe(1);
+      expect(term.stats.contacts).toBe(fresh.stats.contacts);
+      expect(e).toBeCloseTo(eFresh, 9);
+      const scale = Math.max(...fFresh.map(Math.abs));
+      for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
+    }
+    expect(crossed).toBeGreaterThan(10);
+  });
+
+  it('the step bound holds for pairs listed beyond t: none closes more than 90 % of its distance', () => {
+    const x0 = folded(5, 0.2 * t, 1.15 * t);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    // The two layers driven at each other by t each: the skin alone would let each node move skin/2 = t/2, and
+    // close the pairs listed at about t.
+    const delta = Float64Array.from({ length: x0.length }, (_, o) => (o % 3 === 2 ? (x0[o] > 0.5 * t ? -t : t) : 0));
+    const alpha = term.limit(x0, delta);
+    const moved = (a: (i: number) => number) => Float64Array.from(x0, (v, o) => v + a(Math.floor(o / 3)) * delta[o]);
+    const x1 = moved((i) => alpha[i]), xSkin = moved(() => 0.5);
+    const w = new Float64Array(3);
+    const pairs = bruteForce(model, x0, t, 2 * t);
+    const dist = (x: Float64Array, key: string, kind: 'pt' | 'ee') => {
+      const [i, j] = key.split(':').map(Number);
+      if (kind === 'pt') return Math.sqrt(pointTriangle(x, i, model.faces[3 * j], model.faces[3 * j + 1], model.faces[3 * j + 2], w));
+      return Math.sqrt(segmentSegment(x, model.beams[2 * i], model.beams[2 * i + 1], model.beams[2 * j], model.beams[2 * j + 1], w));
+    };
+    let skinOnly = 0, beyond = 0;
+    for (const kind of ['pt', 'ee'] as const) {
+      for (const k of pairs[kind]) {
+        const d0 = dist(x0, k, kind);
+        if (d0 >= t) beyond++;
+        // 0.1 d0 less a rounding margin (distances of order t, float64).
+        expect(dist(x1, k, kind)).toBeGreaterThanOrEqual(0.1 * d0 - 1e-12);
+        if (d0 >= t && dist(xSkin, k, kind) < 0.1 * d0) skinOnly++;
+      }
+    }
+    expect(beyond).toBeGreaterThan(50);
+    expect(skinOnly).toBeGreaterThan(5);
   });
 
   it('rebuilds when a node is set beyond skin/2 from outside, and lists nothing on a flat sheet', () => {

@@ -152,6 +152,27 @@ describe('between builds', () => {
     return x;
   };
 
+  /** Distance of listed pair `key` ('p:tri' or 'e1:e2') at x. */
+  const dist = (x: Float64Array, key: string, kind: 'pt' | 'ee') => {
+    const [i, j] = key.split(':').map(Number), w = new Float64Array(3);
+    if (kind === 'pt') return Math.sqrt(pointTriangle(x, i, model.faces[3 * j], model.faces[3 * j + 1], model.faces[3 * j + 2], w));
+    return Math.sqrt(segmentSegment(x, model.beams[2 * i], model.beams[2 * i + 1], model.beams[2 * j], model.beams[2 * j + 1], w));
+  };
+
+  /** The term's energy, forces and contacts at x equal a list's built afresh there, without a rebuild; returns that one. */
+  const expectAsFresh = (term: ContactTerm, x: Float64Array) => {
+    const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
+    const e = term.addForces(x, f);
+    const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    const eFresh = fresh.addForces(x, fFresh);
+    expect(term.stats.rebuilds).toBe(1);
+    expect(term.stats.contacts).toBe(fresh.stats.contacts);
+    expect(e).toBeCloseTo(eFresh, 9);
+    const scale = Math.max(...fFresh.map(Math.abs));
+    for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
+    return fresh;
+  };
+
   it('forces and energy equal those of a list built afresh, while nodes move within the skin', () => {
     const x0 = folded(3, 0.2 * t);
     const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
@@ -160,16 +181,7 @@ describe('between builds', () => {
     for (let trial = 0; trial < 5; trial++) {
       // Each node moves at most 0.2 t (≤ skin/2 with skin = t): the old list is kept.
       const x = Float64Array.from(x0, (v) => v + 0.2 * t * (r() - 0.5));
-      const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
-      const e = term.addForces(x, f);
-      const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
-      const eFresh = fresh.addForces(x, fFresh);
-      expect(term.stats.rebuilds).toBe(1);
-      expect(term.stats.contacts).toBe(fresh.stats.contacts);
-      expect(fresh.stats.contacts).toBeGreaterThan(10);
-      expect(e).toBeCloseTo(eFresh, 9);
-      const scale = Math.max(...fFresh.map(Math.abs));
-      for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
+      expect(expectAsFresh(term, x).stats.contacts).toBeGreaterThan(10);
     }
   });
 
@@ -179,27 +191,12 @@ describe('between builds', () => {
     const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
     term.addForces(x0, new Float64Array(x0.length));
     const r = rng(13);
-    const w = new Float64Array(3);
-    const dist = (x: Float64Array, key: string, kind: 'pt' | 'ee') => {
-      const [i, j] = key.split(':').map(Number);
-      if (kind === 'pt') return Math.sqrt(pointTriangle(x, i, model.faces[3 * j], model.faces[3 * j + 1], model.faces[3 * j + 2], w));
-      return Math.sqrt(segmentSegment(x, model.beams[2 * i], model.beams[2 * i + 1], model.beams[2 * j], model.beams[2 * j + 1], w));
-    };
     let crossed = 0;
     for (let trial = 0; trial < 5; trial++) {
       // ±0.15 t per axis: each node's motion less the common one is at most 0.26 t (< skin/2), so no rebuild.
       const x = Float64Array.from(x0, (v) => v + 0.3 * t * (r() - 0.5));
-      const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
-      const e = term.addForces(x, f);
-      const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
-      const eFresh = fresh.addForces(x, fFresh);
-      const now = fresh.listedPairs();
+      const now = expectAsFresh(term, x).listedPairs();
       for (const kind of ['pt', 'ee'] as const) for (const k of now[kind]) if (dist(x, k, kind) < t && dist(x0, k, kind) >= t) crossed++;
-      expect(term.stats.rebuilds).toBe(1);
-      expect(term.stats.contacts).toBe(fresh.stats.contacts);
-      expect(e).toBeCloseTo(eFresh, 9);
-      const scale = Math.max(...fFresh.map(Math.abs));
-      for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
     }
     expect(crossed).toBeGreaterThan(10);
   });
@@ -214,13 +211,7 @@ describe('between builds', () => {
     const alpha = term.limit(x0, delta);
     const moved = (a: (i: number) => number) => Float64Array.from(x0, (v, o) => v + a(Math.floor(o / 3)) * delta[o]);
     const x1 = moved((i) => alpha[i]), xSkin = moved(() => 0.5);
-    const w = new Float64Array(3);
     const pairs = bruteForce(model, x0, t, 2 * t);
-    const dist = (x: Float64Array, key: string, kind: 'pt' | 'ee') => {
-      const [i, j] = key.split(':').map(Number);
-      if (kind === 'pt') return Math.sqrt(pointTriangle(x, i, model.faces[3 * j], model.faces[3 * j + 1], model.faces[3 * j + 2], w));
-      return Math.sqrt(segmentSegment(x, model.beams[2 * i], model.beams[2 * i + 1], model.beams[2 * j], model.beams[2 * j + 1], w));
-    };
     let skinOnly = 0, beyond = 0;
     for (const kind of ['pt', 'ee'] as const) {
       for (const k of pairs[kind]) {

@@ -10,6 +10,7 @@ import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { FireSolver } from '../app/model/fireSolver.ts';
 import { HeavyBallSolver } from '../app/model/heavyBall.ts';
 import { solveStatic } from '../app/model/staticSolver.ts';
+import { LbfgsSolver } from '../app/model/lbfgs.ts';
 import { alignedError, beamStrain, creaseAngles, maxMean, residual } from '../app/model/metrics.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Solver, type SolverParams } from '../app/model/types.ts';
 import { miuraOri } from '../patterns/generators/miura.ts';
@@ -41,7 +42,17 @@ export interface CpuCase {
    * pattern whose Newton solve from flat lands on another equilibrium than the one every solver folds into.
    */
   referenceFromFireSteps?: number;
+  /**
+   * 'lbfgs': the reference is L-BFGS from flat (app/model/lbfgs.ts) to LBFGS_REFERENCE_TOL instead of Newton, for a
+   * case where Newton from flat stalls on another shape (the crane at 100 %: bench/experiments/crane100Reference.ts).
+   */
+  referenceMethod?: 'newton' | 'lbfgs';
 }
+
+/** The L-BFGS reference's relative residual: the Newton reference's (solveStatic's default). */
+export const LBFGS_REFERENCE_TOL = 1e-9;
+/** Iterations before an L-BFGS reference is refused (the crane at 100 % needs about 400). */
+const LBFGS_REFERENCE_MAX_ITERATIONS = 100_000;
 
 /** A CPU solver as the bench sees it: the shared interface plus synchronous state. */
 type CpuSteppable = Solver & { readonly positions: Float64Array; readonly creaseAngles: Float64Array };
@@ -83,6 +94,9 @@ export interface Reference {
   iterations: number;
   residual: number;
   ms: number;
+  /** How it was solved; energy at the solution (J in model units; 0 is the global minimum of a flat-foldable state). */
+  method?: 'newton' | 'lbfgs';
+  energy?: number;
 }
 
 export function miuraModel(cells: number): OrigamiModel {
@@ -100,6 +114,12 @@ export function caseModel(c: Pick<CpuCase, 'cells' | 'file'>): OrigamiModel {
 export function newtonReference(c: CpuCase): Reference {
   const model = caseModel(c);
   const t0 = performance.now();
+  if (c.referenceMethod === 'lbfgs') {
+    const l = new LbfgsSolver(model, c.params, c.percent, { tol: LBFGS_REFERENCE_TOL });
+    const p = l.iterate({ iterations: LBFGS_REFERENCE_MAX_ITERATIONS });
+    if (!p.converged) throw new Error(`${c.name}: L-BFGS reference did not converge (residual ${p.residual}, ${p.iterations} iterations${p.stalled ? ', stalled' : ''})`);
+    return { model, positions: Float64Array.from(l.positions), creaseAngles: Float64Array.from(l.creaseAngles), iterations: p.iterations, residual: p.residual, ms: performance.now() - t0, method: 'lbfgs', energy: p.energy };
+  }
   let start: { initial: Float64Array; initialAngles: Float64Array } | undefined;
   if (c.referenceFromFireSteps) {
     const f = new FireSolver({ dtMax: 1 });
@@ -112,7 +132,7 @@ export function newtonReference(c: CpuCase): Reference {
   const r = solveStatic(model, c.params, c.percent, start ?? {});
   const ms = performance.now() - t0;
   if (!r.converged) throw new Error(`${c.name}: Newton reference did not converge (residual ${r.residual})`);
-  return { model, positions: r.positions, creaseAngles: r.creaseAngles, iterations: r.iterations, residual: r.residual, ms };
+  return { model, positions: r.positions, creaseAngles: r.creaseAngles, iterations: r.iterations, residual: r.residual, ms, method: 'newton', energy: r.energy };
 }
 
 /**

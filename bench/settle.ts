@@ -33,7 +33,8 @@ const base = { cells: 0, params: { ...DEFAULT_PARAMS }, percent: PERCENT, maxSte
 const CASES: (CpuCase & { short: string })[] = [
   { ...base, short: 'miura10', name: 'Miura-ori 10×10', description: '', cells: 10 },
   { ...base, short: 'crane', name: 'crane', description: '', file: 'patterns/library/crane.fold' },
-  // Not the crane at 100 %: its Newton reference stalls at a relative residual of 1e-4, from flat and from FIRE's state.
+  // Folded flat: Newton from flat stalls near 1e-4 on another shape; L-BFGS from flat reaches 1e-9 at zero energy.
+  { ...base, short: 'crane100', name: 'crane, folded flat', description: '', file: 'patterns/library/crane.fold', percent: 100, referenceMethod: 'lbfgs' },
   { ...base, short: 'huffmanWaterbomb', name: 'huffmanWaterbomb', description: '', file: 'patterns/library/origamisimulator/Tessellations/huffmanWaterbomb.svg' },
   // Multistable at 50 %: Newton from FIRE's state, as bench/run.ts's boxpleat-default does.
   { ...base, short: 'boxpleat', name: 'BoxPleatPyramid', description: '', file: BOX_PLEAT, referenceFromFireSteps: 12_000 },
@@ -117,6 +118,7 @@ function main(argv: string[]): void {
   for (const c of CASES) {
     if (only && !only.includes(c.short)) continue;
     const ref = newtonReference(c);
+    console.error(`${c.name}: ${ref.method} reference, ${ref.iterations} it, residual ${ref.residual.toExponential(1)}, ${Math.round(ref.ms)} ms, load ${load1()}`);
     const rows: SettleRow[] = [];
     for (const spec of SOLVERS) {
       if (rowsArg && !rowsArg.includes(spec.id)) continue;
@@ -124,7 +126,7 @@ function main(argv: string[]): void {
       console.error(`${c.name}: ${spec.label}: ${JSON.stringify(row)}`);
       rows.push(row);
     }
-    cases.push({ name: c.name, nodes: ref.model.nodeCount, percent: c.percent, referenceIterations: ref.iterations, rows });
+    cases.push({ name: c.name, nodes: ref.model.nodeCount, percent: c.percent, referenceIterations: ref.iterations, reference: { method: ref.method ?? 'newton', residual: ref.residual, energy: ref.energy ?? null, ms: ref.ms }, rows });
   }
   const out = join(ROOT, 'bench', 'results', 'settle.json');
   // A run of some cases replaces those cases in settle.json and keeps the others (each row has its load average).

@@ -29,6 +29,8 @@ export interface SettleCase {
   /** Fold percent of this case (older results: the result's). */
   percent?: number;
   referenceIterations: number;
+  /** How the reference was solved (older results: Newton), its relative residual, energy and wall ms. */
+  reference?: { method: 'newton' | 'lbfgs'; residual: number; energy: number | null; ms: number };
   rows: SettleRow[];
 }
 
@@ -48,6 +50,65 @@ export interface SettleResult {
 const int = (x: number | null) => (x === null ? '—' : Math.round(x).toLocaleString('en-US'));
 const exp = (x: number | null) => (x === null ? '—' : x.toExponential(1));
 
+/** Issue 19's goals for the default path: ≥ 20× sooner at rest than the original's explicit, ≤ 2 s up to 6,000 nodes, error ≤ 1e-3. */
+export const SETTLE_GOALS = { ratio: 20, seconds: 2, maxNodes: 6000, error: 1e-3 } as const;
+/** The app steps one frame at a time at 60 Hz at most: its time to rest is at least this many ms a frame. */
+const FRAME_MS = 1000 / 60;
+
+export interface SettleGoalRow {
+  name: string;
+  /** Original's CPU ms over the default path's; a lower bound (`atLeast`) when the original was not at rest in its budget. */
+  ratio: number | null;
+  atLeast: boolean;
+  /** The app's time to rest, bounded from below: the larger of the CPU ms and frames at 60 Hz; null: not at rest. */
+  ms: number | null;
+  error: number | null;
+  meetsRatio: boolean;
+  /** Null: above SETTLE_GOALS.maxNodes, the 2 s goal does not apply. */
+  meetsTime: boolean | null;
+  meetsError: boolean;
+}
+
+/** Each case's default row against issue 19's goals (cases without both rows are left out). */
+export function settleGoals(r: SettleResult): SettleGoalRow[] {
+  const out: SettleGoalRow[] = [];
+  for (const c of r.cases) {
+    const d = c.rows.find((x) => x.solver === 'settle');
+    const o = c.rows.find((x) => x.solver === 'paper-zeta0.45');
+    if (!d || !o) continue;
+    const atRest = d.cpuMs !== null;
+    const atLeast = o.cpuMs === null;
+    const ratio = atRest && d.cpuMs! > 0 ? (o.cpuMs ?? o.budgetMs ?? r.budget.cpuMs) / d.cpuMs! : null;
+    const ms = atRest ? Math.max(d.cpuMs!, (d.frames ?? 0) * FRAME_MS) : null;
+    out.push({
+      name: `${c.name} (${c.nodes} nodes, ${c.percent ?? r.percent} %)`, ratio, atLeast, ms, error: d.errorAtRest,
+      meetsRatio: ratio !== null && ratio >= SETTLE_GOALS.ratio,
+      meetsTime: c.nodes > SETTLE_GOALS.maxNodes ? null : ms !== null && ms <= SETTLE_GOALS.seconds * 1000,
+      meetsError: d.errorAtRest !== null && d.errorAtRest <= SETTLE_GOALS.error,
+    });
+  }
+  return out;
+}
+
+/** The goals as prose: which rows meet each and which do not, with the figures. */
+export function settleGoalLines(goals: SettleGoalRow[]): string[] {
+  const ratio = (g: SettleGoalRow) => (g.ratio === null ? 'not at rest' : `${g.atLeast ? '≥ ' : ''}${g.ratio.toFixed(0)}×${g.atLeast ? ', the original not at rest within its budget' : ''}`);
+  const time = (g: SettleGoalRow) => (g.ms === null ? 'not at rest within its budget' : `${(g.ms / 1000).toFixed(2)} s`);
+  const list = (xs: SettleGoalRow[], f: (g: SettleGoalRow) => string) => (xs.length ? xs.map((g) => `${g.name} ${f(g)}`).join('; ') : 'none');
+  const timed = goals.filter((g) => g.meetsTime !== null);
+  return [
+    `Issue 19's goals for the default path, row by row (this table):`,
+    '',
+    `- At rest ${SETTLE_GOALS.ratio}× sooner than the original's explicit (CPU ms over CPU ms). Met: ${list(goals.filter((g) => g.meetsRatio), ratio)}. ` +
+      `Not met: ${list(goals.filter((g) => !g.meetsRatio), ratio)}.`,
+    `- At rest within ${SETTLE_GOALS.seconds} s up to ${SETTLE_GOALS.maxNodes.toLocaleString('en-US')} nodes (the larger of the CPU time and the frames at 60 Hz, a lower bound on the app's time). ` +
+      `Met: ${list(timed.filter((g) => g.meetsTime), time)}. Not met: ${list(timed.filter((g) => !g.meetsTime), time)}.`,
+    `- Within ${SETTLE_GOALS.error.toExponential(0)} of the reference at rest (over the diagonal). Met: ${list(goals.filter((g) => g.meetsError), (g) => exp(g.error))}. ` +
+      `Not met: ${list(goals.filter((g) => !g.meetsError), (g) => exp(g.error))}.`,
+    '',
+  ];
+}
+
 export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
   const L: string[] = ['## Settle: time to rest of the default path', ''];
   L.push(
@@ -63,8 +124,13 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
       'iterations, the shown state chasing its iterate under the cap, then FIRE from its result), the same with FIRE and ' +
       'the blocking Newton finish once FIRE\'s residual is under 1e-4 (before L-BFGS; box pleat only), the hand-over options alone (ramp-in only, as before; cap only), the original\'s explicit scheme (ζ 0.45, the same ' +
       'model and material, app/model/cpuSolver.ts: the original app\'s own time is longer still, issue 19\'s table), the ' +
-      "app's explicit (ζ 0.1) and FIRE alone. Error: largest node distance from the Newton reference " +
-      '(app/model/staticSolver.ts) after rigid alignment, over the sheet diagonal. Hand-over: the largest per-frame node ' +
+      "app's explicit (ζ 0.1) and FIRE alone. Contact is off in every row, as in the original's comparison: folded flat, " +
+      'the crane\'s layers pass through each other. Error: largest node distance from the reference after rigid ' +
+      'alignment, over the sheet diagonal. The reference is Newton (app/model/staticSolver.ts; from FIRE\'s state on the ' +
+      'multistable box pleats), except for the crane folded flat (100 %): there Newton from flat stalls near a relative ' +
+      'residual of 1e-4 on another shape, about half the diagonal away, so the reference is L-BFGS from flat ' +
+      '(app/model/lbfgs.ts) to 1e-9, at an energy of about zero: every bar, crease and face at rest, the global minimum ' +
+      '(bench/experiments/crane100Reference.ts compares the candidates). Hand-over: the largest per-frame node ' +
       'move of any polish frame (ramp-in, capped frames, the finish\'s or the chase\'s frames) and of the 3 explicit frames before it, over ' +
       'the diagonal. Steps: frames × steps a frame, as asked. "—": not at rest within the row\'s CPU budget.',
     '',
@@ -82,6 +148,13 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
     L.push(`| ${c.name} (${c.nodes} nodes, ${c.percent ?? r.percent} %) | ${orig} | ${int(d.cpuMs)} | ${int(d.frames ?? null)} | ${ratio} | ${exp(d.errorAtRest)} | ${d.handOver ? exp(d.handOver.frame) : ''} | ${Math.max(d.loadAverage, o.loadAverage).toFixed(2)} |`);
   }
   L.push('');
+  L.push(...settleGoalLines(settleGoals(r)));
+  const refs = r.cases.filter((c) => c.reference).map((c) => {
+    const f = c.reference!;
+    const how = f.method === 'lbfgs' ? 'L-BFGS from flat (app/model/lbfgs.ts)' : 'Newton (app/model/staticSolver.ts)';
+    return `${c.name}: ${how}, ${int(c.referenceIterations)} it, relative residual ${exp(f.residual)}${f.energy === null ? '' : `, energy ${exp(f.energy)}`}, ${int(f.ms)} ms`;
+  });
+  if (refs.length) L.push(`References: ${refs.join('; ')}.`, '');
   L.push('Every row:', '');
   L.push('| pattern | solver | steps to rest | frames | CPU ms | wall ms | error at rest / diagonal | hand-over move / diagonal (before) | finish | load avg |');
   L.push('|---|---|---|---|---|---|---|---|---|---|');

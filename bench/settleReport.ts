@@ -67,6 +67,8 @@ export interface SettleGoalRow {
   /** Null: above SETTLE_GOALS.maxNodes, the 2 s goal does not apply. */
   meetsTime: boolean | null;
   meetsError: boolean;
+  /** The default row's CPU budget (shown when it was not at rest). */
+  budgetMs: number;
 }
 
 /** Each case's default row against issue 19's goals (cases without both rows are left out). */
@@ -85,6 +87,7 @@ export function settleGoals(r: SettleResult): SettleGoalRow[] {
       meetsRatio: ratio !== null && ratio >= SETTLE_GOALS.ratio,
       meetsTime: c.nodes > SETTLE_GOALS.maxNodes ? null : ms !== null && ms <= SETTLE_GOALS.seconds * 1000,
       meetsError: d.errorAtRest !== null && d.errorAtRest <= SETTLE_GOALS.error,
+      budgetMs: d.budgetMs ?? r.budget.cpuMs,
     });
   }
   return out;
@@ -92,8 +95,9 @@ export function settleGoals(r: SettleResult): SettleGoalRow[] {
 
 /** The goals as prose: which rows meet each and which do not, with the figures. */
 export function settleGoalLines(goals: SettleGoalRow[]): string[] {
-  const ratio = (g: SettleGoalRow) => (g.ratio === null ? 'not at rest' : `${g.atLeast ? '≥ ' : ''}${g.ratio.toFixed(0)}×${g.atLeast ? ', the original not at rest within its budget' : ''}`);
-  const time = (g: SettleGoalRow) => (g.ms === null ? 'not at rest within its budget' : `${(g.ms / 1000).toFixed(2)} s`);
+  const notAtRest = (g: SettleGoalRow) => `not at rest within ${(g.budgetMs / 1000).toFixed(0)} s CPU`;
+  const ratio = (g: SettleGoalRow) => (g.ratio === null ? notAtRest(g) : `${g.atLeast ? '≥ ' : ''}${g.ratio.toFixed(0)}×${g.atLeast ? ', the original not at rest within its budget' : ''}`);
+  const time = (g: SettleGoalRow) => (g.ms === null ? notAtRest(g) : `${(g.ms / 1000).toFixed(2)} s`);
   const list = (xs: SettleGoalRow[], f: (g: SettleGoalRow) => string) => (xs.length ? xs.map((g) => `${g.name} ${f(g)}`).join('; ') : 'none');
   const timed = goals.filter((g) => g.meetsTime !== null);
   return [
@@ -104,7 +108,7 @@ export function settleGoalLines(goals: SettleGoalRow[]): string[] {
     `- At rest within ${SETTLE_GOALS.seconds} s up to ${SETTLE_GOALS.maxNodes.toLocaleString('en-US')} nodes (the larger of the CPU time and the frames at 60 Hz, a lower bound on the app's time). ` +
       `Met: ${list(timed.filter((g) => g.meetsTime), time)}. Not met: ${list(timed.filter((g) => !g.meetsTime), time)}.`,
     `- Within ${SETTLE_GOALS.error.toExponential(0)} of the reference at rest (over the diagonal). Met: ${list(goals.filter((g) => g.meetsError), (g) => exp(g.error))}. ` +
-      `Not met: ${list(goals.filter((g) => !g.meetsError), (g) => exp(g.error))}.`,
+      `Not met: ${list(goals.filter((g) => !g.meetsError), (g) => (g.error === null ? notAtRest(g) : exp(g.error)))}.`,
     '',
   ];
 }
@@ -114,7 +118,7 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
   L.push(
     `\`npx tsx bench/settle.ts [--case a,b] [--budget-ms N]\` (bench/settle.ts, CPU float64 in node, one process, cases ` +
       'run one after another; a run of some cases replaces those in bench/results/settle.json, one with --rows only those ' +
-      'rows: the others keep their earlier run and load average, as the box pleat\'s non-default rows here). The app\'s input as a ' +
+      'rows: the others keep their earlier run and load average; a case with fewer rows had only those run, within its CPU budget). The app\'s input as a ' +
       `user gives it: the fold slider ramps from 0 to the case's percent over ${r.rampFrames} frames of ${r.stepsPerFrame} ` +
       'steps, then stops. Time to rest counts from that stop to the app\'s rest rule (app/engine/sleep.ts: max ½m|v|² and ' +
       'max |F| under the model\'s thresholds at two frame checks in a row), in CPU ms of the stepping (a Newton finish ' +

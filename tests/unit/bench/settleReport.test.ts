@@ -41,7 +41,7 @@ describe('settleGoals', () => {
     expect(goals[0]).toMatchObject({ ratio: null, ms: null, meetsRatio: false, meetsTime: false, meetsError: false });
     const text = settleGoalLines(goals).join('\n');
     expect(text).toContain('Met: none');
-    expect(text).toContain('slow (5000 nodes, 50 %) not at rest within its budget');
+    expect(text).toContain('slow (5000 nodes, 50 %) not at rest within 60 s CPU');
   });
 });
 

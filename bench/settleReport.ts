@@ -156,7 +156,7 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
   const refs = r.cases.filter((c) => c.reference).map((c) => {
     const f = c.reference!;
     const how = f.method === 'lbfgs' ? 'L-BFGS from flat (app/model/lbfgs.ts)' : 'Newton (app/model/staticSolver.ts)';
-    return `${c.name}: ${how}, ${int(c.referenceIterations)} it, relative residual ${exp(f.residual)}${f.energy === null ? '' : `, energy ${exp(f.energy)}`}, ${int(f.ms)} ms`;
+    return `${c.name}: ${how}, ${int(c.referenceIterations)} it, relative residual ${exp(f.residual)}${f.energy === null ? '' : `, energy ${exp(f.energy)}`}, ${int(f.ms)} ms wall`;
   });
   if (refs.length) L.push(`References: ${refs.join('; ')}.`, '');
   L.push('Every row:', '');

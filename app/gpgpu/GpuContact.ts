@@ -12,6 +12,7 @@
 // CHECK_INTERVAL steps (max distance moved, min pair distance; pairs in contact) says when to rebuild.
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { ContactTerm, type ContactOptions, type ContactStats } from '../model/contact.ts';
+import { pointTriangle, segmentSegment } from '../model/contactGeometry.ts';
 import type { OrigamiModel } from '../model/types.ts';
 import pairShader from '../shaders/contactPair.frag.glsl?raw';
 import gatherShader from '../shaders/contactGather.frag.glsl?raw';
@@ -34,11 +35,17 @@ export const CHECK_INTERVAL = 16;
 /** A rebuild is asked for once some node has moved this many skins from the build (half its leash room). */
 const REBUILD_AT = LEASH / 2;
 /**
- * The GPU list's skin, in thicknesses (the CPU term's is 1): a node may move LEASH skins per rebuild, and a rebuild
- * takes a check and a read, a frame or two; a wider skin lets the paper move faster for more listed pairs, which
- * the pair pass evaluates in parallel. docs/CONTACT.md §On the GPU.
+ * The GPU list's skin, in thicknesses (as the CPU term's): a node may move LEASH skins per rebuild (a check and a
+ * read, a frame or two). The pair and gather passes cost per listed pair, and the list grows about with the
+ * reach's square: docs/decisions/gpu-contact-list.md.
  */
-export const GPU_SKIN_THICKNESSES = 2;
+export const GPU_SKIN_THICKNESSES = 1;
+/**
+ * Listed pairs farther than t + CULL_AT·skin at the build are not uploaded: the leash keeps both nodes within
+ * LEASH·skin of the build, so such a pair stays beyond t (no force) until the next list (5 % of skin spare for
+ * float32 rounding of the leash). With none left, no pair pass runs.
+ */
+const CULL_AT = 2 * LEASH + 0.05;
 
 const MARKER = '// @contact-limit';
 
@@ -114,6 +121,13 @@ export class GpuContact {
   private entryCount = new Int32Array(0);
   /** Rebuilds read back and uploaded since load (the CPU-side builds at load/reset/setState not included). */
   asyncRebuilds = 0;
+  /** Pairs the broad phase listed at the last build, before the cull (CULL_AT). */
+  listedAtBuild = 0;
+  /** Whether pairs beyond CULL_AT are dropped (bench/gpuContact.ts turns it off to time the list as built). */
+  cull = true;
+  private readonly w3 = new Float64Array(3);
+  private keptPt = new Int32Array(0);
+  private keptEe = new Int32Array(0);
 
   /**
    * `compute` runs passes with the renderer's state saved (GpuSolver.compute): a check that finds the list due issues
@@ -334,7 +348,9 @@ export class GpuContact {
 
   /** ContactTerm's broad phase at x, then the pair texture and each node's (pair, role) list, uploaded. */
   private uploadList(x: Float64Array): void {
-    const { pt, nPt, ee, nEe } = this.term.buildAt(x);
+    const built = this.term.buildAt(x);
+    this.listedAtBuild = built.nPt + built.nEe;
+    const { pt, nPt, ee, nEe } = this.cull ? this.culled(x, built) : built;
     const { faces, beams, nodeCount } = this.model;
     const n = nPt + nEe;
     this.nPt = nPt;
@@ -382,6 +398,29 @@ export class GpuContact {
       e.data[4 * at + 1] = i & 3;
     }
     e.entries.needsUpdate = true;
+  }
+
+  /** The listed pairs within t + CULL_AT·skin at x (into this class's arrays: the term's stay as built). */
+  private culled(x: Float64Array, l: { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number }): typeof l {
+    const { faces, beams } = this.model;
+    const r = this.term.thickness + CULL_AT * this.term.skin, r2 = r * r, w = this.w3;
+    if (this.keptPt.length < 2 * l.nPt) this.keptPt = new Int32Array(2 * l.nPt);
+    if (this.keptEe.length < 2 * l.nEe) this.keptEe = new Int32Array(2 * l.nEe);
+    const pt = this.keptPt, ee = this.keptEe;
+    let nPt = 0, nEe = 0;
+    for (let k = 0; k < l.nPt; k++) {
+      const p = l.pt[2 * k], tri = l.pt[2 * k + 1];
+      if (pointTriangle(x, p, faces[3 * tri], faces[3 * tri + 1], faces[3 * tri + 2], w) >= r2) continue;
+      pt[2 * nPt] = p;
+      pt[2 * nPt++ + 1] = tri;
+    }
+    for (let k = 0; k < l.nEe; k++) {
+      const e1 = l.ee[2 * k], e2 = l.ee[2 * k + 1];
+      if (segmentSegment(x, beams[2 * e1], beams[2 * e1 + 1], beams[2 * e2], beams[2 * e2 + 1], w) >= r2) continue;
+      ee[2 * nEe] = e1;
+      ee[2 * nEe++ + 1] = e2;
+    }
+    return { pt, nPt, ee, nEe };
   }
 
   /** Pair texture and force target holding at least n pairs (grown by doubling; never per step). */

@@ -157,25 +157,27 @@ for (const solver of ['gpu', 'gpuFire'] as const) {
   }, 280_000);
 }
 
-test('contact turned on and off again leaves the trajectory bit for bit as never having had it', async () => {
-  const r = await t.page.evaluate(async ({ sheet, t }) => {
-    const lab = window.lab;
-    lab.loadPattern(sheet);
-    const s = lab.gpuFire;
-    const run = async () => {
-      s.reset();
-      s.setFoldPercent(100);
-      s.step(300);
-      return Array.from(await s.readPositions());
-    };
-    const never = await run();
-    s.setContact({ thickness: t });
-    const on = await run();
-    s.setContact(null);
-    const after = await run();
-    return { never, on, after };
-  }, { sheet: SHEET, t: T });
-  expect(r.after).toEqual(r.never);
-  // …and contact did change it while on (the comparison can tell a difference).
-  expect(r.on).not.toEqual(r.never);
-}, 60_000);
+for (const solver of ['gpu', 'gpuFire'] as const) {
+  test(`${solver}: contact turned on and off again leaves the trajectory bit for bit as never having had it`, async () => {
+    const r = await t.page.evaluate(async ({ sheet, t, solver }) => {
+      const lab = window.lab;
+      lab.loadPattern(sheet);
+      const s = lab[solver];
+      const run = async () => {
+        s.reset();
+        s.setFoldPercent(100);
+        s.step(300);
+        return Array.from(await s.readPositions());
+      };
+      const never = await run();
+      s.setContact({ thickness: t });
+      const on = await run();
+      s.setContact(null);
+      const after = await run();
+      return { never, on, after };
+    }, { sheet: SHEET, t: T, solver });
+    expect(r.after).toEqual(r.never);
+    // …and contact did change it while on (the comparison can tell a difference).
+    expect(r.on).not.toEqual(r.never);
+  }, 60_000);
+}

@@ -1,9 +1,12 @@
-// `npx vite build && npx tsx bench/gpuContact.ts [--quick]`: what self-contact costs on the GPU explicit solver
+// `npx vite build && BROWSER_EVALUATE_LIMIT_S=1200 npx tsx bench/gpuContact.ts [--quick] [--case box|miura]`: what self-contact costs on the GPU explicit solver
 // (app/gpgpu/GpuContact.ts), in the solver lab page (bench.html) under this machine's WebGL2 (SwiftShader here).
-// Two solvers on the same model, one with contact off and one on, each folded to 50 % first, then timed in
-// interleaved rounds of app-sized frames (200 steps, then a 1×1 fence, so the list's asynchronous reads land as
-// they do in the app). Writes bench/results/gpuContact.json; the table goes in docs/CONTACT.md by hand.
-import { readFileSync, writeFileSync } from 'node:fs';
+// Three solvers on one model and one state: contact off; on with the list as session 7 had it (skin 2 t, no cull:
+// "before"); on with the defaults ("after"). One solver is folded (box pleat: to 50 % and 90 %; Miura: 50 %) first (with contact on, or off where
+// that would take too long), the others start from its positions (setState). They are then timed in interleaved
+// rounds of frames (a fence after each, so the list's asynchronous reads land as they do in the app), and the pair
+// and gather passes alone are timed per contact solver. Writes bench/results/gpuContact.json; the tables go in
+// bench/results/notes.md and docs/CONTACT.md by hand.
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { importPattern } from '../app/fold/import.ts';
 import { compileModel } from '../app/model/compile.ts';
@@ -19,73 +22,147 @@ const REF = 'tests/fixtures/reference/origamisimulator';
 interface Case {
   name: string;
   pattern: CreasePattern;
-  warmFrames: number;
+  /** Fold percent, reached with contact on (at the defaults) or off. */
+  percent: number;
+  warmContact: boolean;
+  warmSteps: number;
+  /** Steps per timed frame, and frames per round. */
+  steps: number;
   frames: number;
 }
 
 const box = importPattern(readFileSync(`${REF}/Pleating/BoxPleatPyramid.fold`, 'utf8'), { filename: 'BoxPleatPyramid.fold' }).fold;
 const cells = quick ? 20 : 50;
 const cases: Case[] = [
-  { name: 'BoxPleatPyramid.fold', pattern: box, warmFrames: quick ? 5 : 15, frames: quick ? 2 : 5 },
-  { name: `Miura ${cells}×${cells}`, pattern: miuraOri({ cellsX: cells, cellsY: cells, a: 1, b: 1, gamma: Math.PI / 3 }).pattern, warmFrames: quick ? 3 : 5, frames: quick ? 1 : 2 },
+  { name: 'BoxPleatPyramid.fold', pattern: box, percent: 50, warmContact: true, warmSteps: quick ? 1000 : 3000, steps: 200, frames: quick ? 1 : 2 },
+  // Further folded, with pairs within the list's reach.
+  { name: 'BoxPleatPyramid.fold at 90 %', pattern: box, percent: 90, warmContact: true, warmSteps: quick ? 1000 : 3000, steps: 200, frames: quick ? 1 : 2 },
+  // Folding the 10,201-node Miura with contact on would take many minutes here: folded without, then timed.
+  { name: `Miura ${cells}×${cells}`, pattern: miuraOri({ cellsX: cells, cellsY: cells, a: 1, b: 1, gamma: Math.PI / 3 }).pattern, percent: 50, warmContact: false, warmSteps: 1000, steps: quick ? 100 : 20, frames: 1 },
 ];
+
+const only = process.argv.includes('--case') ? process.argv[process.argv.indexOf('--case') + 1] : null;
+const run = cases.filter((c) => !only || c.name.toLowerCase().startsWith(only));
+if (run.length === 0) throw new Error(`--case ${String(only)}: no such case (box, miura)`);
+
+/** One contact solver's figures (before: skin 2 t, nothing culled; after: the defaults). */
+interface Side {
+  msOn: number;
+  ratio: number;
+  /** The pair and gather passes alone, ms per step. */
+  msForces: number;
+  contacts: number;
+  minGap: number;
+  listedAtBuild: number;
+  uploaded: number;
+  rebuilds: number;
+}
+interface Row {
+  pattern: string;
+  date: string;
+  thickness: number;
+  percent: number;
+  warmContact: boolean;
+  timedSteps: number;
+  nodes: number;
+  msOff: number;
+  before: Side;
+  after: Side;
+  loadAverage: number;
+}
 
 const h = await startHarness();
 const { page } = await h.openPage('/bench.html');
 await page.waitForFunction(() => !!window.lab);
 const renderer = await page.evaluate(() => window.lab.glInfo());
-const rows = [];
-for (const c of cases) {
+const rows: Row[] = [];
+for (const c of run) {
   const model = compileModel(c.pattern);
   const thickness = defaultThickness(model);
-  const row = await page.evaluate(async ({ pattern, thickness, params, warmFrames, frames }) => {
+  const row = await page.evaluate(async ({ pattern, thickness, params, percent, warmContact, warmSteps, steps, frames }) => {
     const lab = window.lab;
     lab.loadPattern(pattern);
     const model = lab.model!;
-    // A second explicit GPU solver on the lab's renderer: one stays off, the other on, so neither is ever toggled.
+    // Three fresh explicit GPU solvers on the lab's renderer (none wired to the page), none ever toggled while timed.
     const Gpu = lab.gpu.constructor as new (r: unknown) => typeof lab.gpu;
-    const on = new Gpu((lab.gpu as unknown as { renderer: unknown }).renderer);
-    const off = lab.gpu;
-    on.load(model);
-    for (const s of [off, on]) {
+    const r = (lab.gpu as unknown as { renderer: unknown }).renderer;
+    const off = new Gpu(r), before = new Gpu(r), after = new Gpu(r);
+    for (const s of [off, before, after]) s.load(model);
+    for (const s of [off, before, after]) {
       s.reset();
       s.setParams(params);
-      s.setFoldPercent(50);
+      s.setFoldPercent(percent);
     }
-    on.setContact({ thickness });
-    // No named functions in here: tsx would wrap them in a helper the page does not have.
-    for (let k = 0; k < 2 * warmFrames; k++) {
-      const s = k % 2 === 0 ? off : on;
-      s.step(200);
+    const warm = warmContact ? after : off;
+    if (warmContact) after.setContact({ thickness });
+    for (let k = 0; k < warmSteps; k += 200) {
+      warm.step(200);
+      await warm.fence();
+    }
+    const x = await warm.readPositions();
+    type Inner = { cull: boolean; listedAtBuild: number; pairCount: number; compute: (fn: () => void) => void; runForces: (p: unknown) => unknown };
+    after.setContact({ thickness });
+    before.setContact({ thickness, skin: 2 * thickness });
+    (before as unknown as { contact: Inner }).contact.cull = false;
+    for (const s of [off, before, after]) s.setState(x);
+    // A frame each first: the lists of the rebuilds it asks for land before the timing.
+    for (const s of [off, before, after]) {
+      s.step(steps);
       await s.fence();
     }
-    const rebuilds0 = on.contactRebuilds;
-    let bestOff = Infinity, bestOn = Infinity;
-    for (let r = 0; r < 3; r++) {
-      for (const s of [off, on]) {
+    const rebuilds0 = [before.contactRebuilds, after.contactRebuilds];
+    const best = [Infinity, Infinity, Infinity];
+    for (let round = 0; round < 3; round++) {
+      for (const [i, s] of [off, before, after].entries()) {
         const t0 = performance.now();
         for (let k = 0; k < frames; k++) {
-          s.step(200);
+          s.step(steps);
           await s.fence();
         }
-        const ms = (performance.now() - t0) / (200 * frames);
-        if (s === on) bestOn = Math.min(bestOn, ms);
-        else bestOff = Math.min(bestOff, ms);
+        best[i] = Math.min(best[i], (performance.now() - t0) / (steps * frames));
       }
     }
-    await on.settleHealth();
-    const stats = { ...on.contactStats! };
-    const rebuilds = on.contactRebuilds - rebuilds0;
-    on.dispose();
-    return { nodes: model.nodeCount, msOff: bestOff, msOn: bestOn, ratio: bestOn / bestOff, contacts: stats.contacts, listed: stats.candidates, minGap: stats.minGap, rebuilds };
-  }, { pattern: c.pattern, thickness, params: { ...APP_DEFAULT_PARAMS }, warmFrames: c.warmFrames, frames: c.frames });
-  const full = { pattern: c.name, thickness, ...row, loadAverage: loadavg()[0] };
-  console.error(`gpu contact: ${c.name}: ${row.msOff.toFixed(3)} → ${row.msOn.toFixed(3)} ms/step (${row.ratio.toFixed(2)}×), ${row.listed} listed, ${row.contacts} in contact, ${row.rebuilds} rebuilds, load ${full.loadAverage.toFixed(1)}`);
+    // The pair and gather passes alone, at the current positions: 20 of them, then a fence.
+    const forcesMs = [0, 0];
+    for (const [i, s] of [before, after].entries()) {
+      const c = (s as unknown as { contact: Inner }).contact;
+      const pos = (s as unknown as { loaded: { state: { read: { textures: unknown[] } } } }).loaded.state.read.textures[0];
+      await s.fence();
+      let ms = Infinity;
+      for (let round = 0; round < 3; round++) {
+        const t0 = performance.now();
+        c.compute(() => {
+          for (let k = 0; k < 20; k++) c.runForces(pos);
+        });
+        await s.fence();
+        ms = Math.min(ms, (performance.now() - t0) / 20);
+      }
+      forcesMs[i] = ms;
+    }
+    const out = [before, after].map((s, i) => {
+      const st = s.contactStats!, c = (s as unknown as { contact: Inner }).contact;
+      return {
+        msOn: best[i + 1], ratio: best[i + 1] / best[0], msForces: forcesMs[i], contacts: st.contacts, minGap: st.minGap,
+        listedAtBuild: c.listedAtBuild, uploaded: c.pairCount, rebuilds: s.contactRebuilds - rebuilds0[i],
+      };
+    });
+    for (const s of [off, before, after]) s.dispose();
+    return { nodes: model.nodeCount, msOff: best[0], before: out[0], after: out[1] };
+  }, { pattern: c.pattern, thickness, params: { ...APP_DEFAULT_PARAMS }, percent: c.percent, warmContact: c.warmContact, warmSteps: c.warmSteps, steps: c.steps, frames: c.frames });
+  const full: Row = { pattern: c.name, date: new Date().toISOString(), thickness, percent: c.percent, warmContact: c.warmContact, timedSteps: 3 * c.steps * c.frames, ...row, loadAverage: loadavg()[0] };
+  for (const [k, v] of [['before', row.before], ['after', row.after]] as const) {
+    console.error(`gpu contact ${k}: ${c.name}: ${row.msOff.toFixed(3)} → ${v.msOn.toFixed(3)} ms/step (${v.ratio.toFixed(2)}×), pair+gather ${v.msForces.toFixed(3)} ms, ${v.listedAtBuild} listed, ${v.uploaded} uploaded, ${v.contacts} in contact, ${v.rebuilds} rebuilds, load ${full.loadAverage.toFixed(2)}`);
+  }
   rows.push(full);
 }
 await h.close();
-const out = { date: new Date().toISOString().slice(0, 10), cpu: cpus()[0]?.model, cores: cpus().length, renderer, quick, rows };
-writeFileSync('bench/results/gpuContact.json', JSON.stringify(out, null, 2) + '\n');
+// With --case, the other cases' rows of the last run are kept (each row says its own date and load).
+const RESULT = 'bench/results/gpuContact.json';
+const kept = only && existsSync(RESULT) ? (JSON.parse(readFileSync(RESULT, 'utf8')) as { rows: { pattern: string }[] }).rows.filter((r) => !rows.some((n) => n.pattern === r.pattern)) : [];
+const out = { cpu: cpus()[0]?.model, cores: cpus().length, renderer, quick, rows: [...kept, ...rows] };
+writeFileSync(RESULT, JSON.stringify(out, null, 2) + '\n');
 for (const r of rows) {
-  console.log(`| ${r.pattern} | ${r.nodes} | ${r.thickness.toFixed(4)} | ${r.msOff.toFixed(3)} | ${r.msOn.toFixed(3)} | ${r.ratio.toFixed(2)}× | ${r.contacts} | ${r.listed} | ${r.rebuilds} | ${r.loadAverage.toFixed(1)} |`);
+  for (const [k, v] of [['before', r.before], ['after', r.after]] as const) {
+    console.log(`| ${r.pattern} | ${r.nodes} | ${k} | ${r.msOff.toFixed(3)} | ${v.msOn.toFixed(3)} | ${v.ratio.toFixed(2)}× | ${v.msForces.toFixed(3)} | ${v.contacts} | ${v.listedAtBuild} | ${v.uploaded} | ${v.rebuilds} | ${r.loadAverage.toFixed(2)} |`);
+  }
 }

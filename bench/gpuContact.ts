@@ -1,10 +1,11 @@
-// `npx vite build && BROWSER_EVALUATE_LIMIT_S=1200 npx tsx bench/gpuContact.ts [--quick] [--case box|miura]`: what self-contact costs on the GPU explicit solver
-// (app/gpgpu/GpuContact.ts), in the solver lab page (bench.html) under this machine's WebGL2 (SwiftShader here).
-// Three solvers on one model and one state: contact off; on with the list as session 7 had it (skin 2 t, no cull:
-// "before"); on with the defaults ("after"). One solver is folded (box pleat: to 50 % and 90 %; Miura: 50 %) first (with contact on, or off where
-// that would take too long), the others start from its positions (setState). They are then timed in interleaved
-// rounds of frames (a fence after each, so the list's asynchronous reads land as they do in the app), and the pair
-// and gather passes alone are timed per contact solver. Writes bench/results/gpuContact.json; the tables go in
+// `npx vite build && BROWSER_EVALUATE_LIMIT_S=1200 npx tsx bench/gpuContact.ts [--quick] [--case box|miura]`:
+// what self-contact costs on the GPU explicit solver (app/gpgpu/GpuContact.ts), in the solver lab page (bench.html)
+// under this machine's WebGL2 (SwiftShader here). Three solvers on one model and one state: contact off; on with the
+// former list (skin 2 t, no cull: "before"); on with the defaults ("after"). One solver is folded first (box pleat:
+// to 50 % and 90 %; Miura: 50 %), with contact on, or off where that would take too long; the others start from its
+// positions (setState). They are then timed in interleaved rounds of frames (a fence after each, so the list's
+// asynchronous reads land as they do in the app), and the pair and gather passes alone are timed per contact
+// solver. Writes bench/results/gpuContact.json (with --case, the other cases' rows are kept); the tables go in
 // bench/results/notes.md and docs/CONTACT.md by hand.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';

@@ -83,60 +83,80 @@ function foldedState(deg: number, noise: number): Float64Array {
   return x;
 }
 
-test('the GPU pair forces match the float64 term at the same positions, with pairs in contact', async () => {
-  // 176°: the nodes a quarter from the crease sit ≈ 0.017 < t from the other half; the noise makes the closest
-  // features generic (faces, edges, corners; crossing diagonals give edge–edge pairs).
-  const x32 = Float64Array.from(Float32Array.from(foldedState(176, 0.002)));
-  const gpu = await t.page.evaluate(async ({ sheet, x, t }) => {
-    const lab = window.lab;
-    lab.loadPattern(sheet);
-    lab.gpu.setContact({ thickness: t });
-    lab.gpu.setState(Float64Array.from(x));
-    const f = await lab.gpu.readContactForces();
-    lab.gpu.setContact(null);
-    return Array.from(f as Float64Array);
-  }, { sheet: SHEET, x: Array.from(x32), t: T });
-  // The oracle: the CPU term at the same (float32-valued) positions, its hinge part (the GPU's is in the crease pass)
-  // taken out.
-  const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: T });
-  const all = new Float64Array(x32.length), hinge = new Float64Array(x32.length);
-  term.addForces(x32, all);
-  term.hinges.addForces(x32, hinge);
-  expect(term.stats.contacts - term.hinges.active).toBeGreaterThanOrEqual(8);
-  let fmax = 0, err = 0;
-  for (let i = 0; i < x32.length; i++) {
-    const want = all[i] - hinge[i];
-    fmax = Math.max(fmax, Math.abs(want));
-    err = Math.max(err, Math.abs(gpu[i] - want));
+/**
+ * The sheet at x with its two halves moved apart by `d` each along z (the upper, folded half up, the lower down):
+ * every node within d of x, so a list built there must still hold every pair within t at x.
+ */
+function parted(x: Float64Array, d: number): Float64Array {
+  const out = Float64Array.from(x);
+  for (let v = 0; v < model.nodeCount; v++) {
+    const y = model.restPositions[3 * v + 1];
+    if (y !== 0) out[3 * v + 2] += y > 0 ? d : -d;
   }
-  expect(fmax).toBeGreaterThan(0);
-  // float32 bound, from the oracle's own numbers. Coordinates ≤ 1 carry ε32 each, so a pair's distance d
-  // (differences of coordinates, weights from ratios of dot products) carries ≲ 16 ε32 absolute, and its force
-  // −b'(d) then errs by |b''(d)|·16 ε32, plus ~8 ε32 relative for the force's own products; a node sums at most
-  // `perNode` pairs. A wrong weight, sign or role errs by the order of |F|, far above this.
-  const perNode = new Map<number, number>();
-  const { pt, ee } = term.listedPairs();
-  const bump = (v: number) => perNode.set(v, (perNode.get(v) ?? 0) + 1);
-  for (const k of pt) {
-    const [p, tri] = k.split(':').map(Number);
-    [p, ...[0, 1, 2].map((c) => model.faces[3 * tri + c])].forEach(bump);
-  }
-  for (const k of ee) for (const e of k.split(':').map(Number)) [model.beams[2 * e], model.beams[2 * e + 1]].forEach(bump);
-  const most = Math.max(...perNode.values());
-  const out = new Float64Array(1);
-  const rep = (d: number) => (barrier(d, T, term.kappa, out), out[0]);
-  let curvature = 0;
-  const dMin = term.stats.minGap;
-  expect(dMin).toBeGreaterThan(0);
-  for (let k = 0; k <= 1000; k++) {
-    const d = dMin + ((T - dMin) * k) / 1000, h = 1e-4 * dMin;
-    curvature = Math.max(curvature, Math.abs(rep(d + h) - rep(Math.max(d - h, dMin / 2))) / (d + h - Math.max(d - h, dMin / 2)));
-  }
-  const bound = most * (curvature * 16 * EPS32 + 8 * EPS32 * fmax);
-  expect(bound).toBeLessThan(0.05 * fmax); // the bound is tight enough to tell a wrong force
-  expect(err).toBeLessThanOrEqual(bound);
-  expect(t.errors).toEqual([]);
-}, 120_000);
+  return out;
+}
+
+// The list either built at the very positions, or at positions as far off as the GPU's leash lets a node get from
+// its list's build (LEASH · skin = 0.45 t: 0.44 t here): then most pairs within t at x were beyond t at the build,
+// and a list that dropped them (a cull too tight, a reach too short) loses their force.
+for (const listAt of ['the same positions', 'positions a leash away'] as const) {
+  test(`the GPU pair forces match the float64 term, with pairs in contact, the list built at ${listAt}`, async () => {
+    // 176°: the nodes a quarter from the crease sit ≈ 0.017 < t from the other half; the noise makes the closest
+    // features generic (faces, edges, corners; crossing diagonals give edge–edge pairs).
+    const x32 = Float64Array.from(Float32Array.from(foldedState(176, 0.002)));
+    const build = listAt === 'the same positions' ? x32 : Float64Array.from(Float32Array.from(parted(x32, 0.44 * T)));
+    const gpu = await t.page.evaluate(async ({ sheet, x, build, t }) => {
+      const lab = window.lab;
+      lab.loadPattern(sheet);
+      lab.gpu.setContact({ thickness: t });
+      lab.gpu.setState(Float64Array.from(x));
+      lab.gpu.contact!.buildFrom(Float64Array.from(build));
+      const f = await lab.gpu.readContactForces();
+      lab.gpu.setContact(null);
+      return Array.from(f as Float64Array);
+    }, { sheet: SHEET, x: Array.from(x32), build: Array.from(build), t: T });
+    // The oracle: the CPU term at the same (float32-valued) positions, its hinge part (the GPU's is in the crease pass)
+    // taken out.
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: T });
+    const all = new Float64Array(x32.length), hinge = new Float64Array(x32.length);
+    term.addForces(x32, all);
+    term.hinges.addForces(x32, hinge);
+    expect(term.stats.contacts - term.hinges.active).toBeGreaterThanOrEqual(8);
+    let fmax = 0, err = 0;
+    for (let i = 0; i < x32.length; i++) {
+      const want = all[i] - hinge[i];
+      fmax = Math.max(fmax, Math.abs(want));
+      err = Math.max(err, Math.abs(gpu[i] - want));
+    }
+    expect(fmax).toBeGreaterThan(0);
+    // float32 bound, from the oracle's own numbers. Coordinates ≤ 1 carry ε32 each, so a pair's distance d
+    // (differences of coordinates, weights from ratios of dot products) carries ≲ 16 ε32 absolute, and its force
+    // −b'(d) then errs by |b''(d)|·16 ε32, plus ~8 ε32 relative for the force's own products; a node sums at most
+    // `perNode` pairs. A wrong weight, sign or role errs by the order of |F|, far above this.
+    const perNode = new Map<number, number>();
+    const { pt, ee } = term.listedPairs();
+    const bump = (v: number) => perNode.set(v, (perNode.get(v) ?? 0) + 1);
+    for (const k of pt) {
+      const [p, tri] = k.split(':').map(Number);
+      [p, ...[0, 1, 2].map((c) => model.faces[3 * tri + c])].forEach(bump);
+    }
+    for (const k of ee) for (const e of k.split(':').map(Number)) [model.beams[2 * e], model.beams[2 * e + 1]].forEach(bump);
+    const most = Math.max(...perNode.values());
+    const out = new Float64Array(1);
+    const rep = (d: number) => (barrier(d, T, term.kappa, out), out[0]);
+    let curvature = 0;
+    const dMin = term.stats.minGap;
+    expect(dMin).toBeGreaterThan(0);
+    for (let k = 0; k <= 1000; k++) {
+      const d = dMin + ((T - dMin) * k) / 1000, h = 1e-4 * dMin;
+      curvature = Math.max(curvature, Math.abs(rep(d + h) - rep(Math.max(d - h, dMin / 2))) / (d + h - Math.max(d - h, dMin / 2)));
+    }
+    const bound = most * (curvature * 16 * EPS32 + 8 * EPS32 * fmax);
+    expect(bound).toBeLessThan(0.05 * fmax); // the bound is tight enough to tell a wrong force
+    expect(err).toBeLessThanOrEqual(bound);
+    expect(t.errors).toEqual([]);
+  }, 120_000);
+}
 
 for (const solver of ['gpu', 'gpuFire'] as const) {
   test(`${solver}: a single crease folded to 180° keeps its halves ≥ 0.9 t apart, no triangles intersecting; without contact they close`, async () => {

@@ -66,14 +66,10 @@ export class ContactTerm {
   private readonly n: number;
   // Pair lists: node–triangle (p, face) and edge–edge (beam, beam), with the exact distance at the build and a
   // lower bound on the gap at the last evaluation (exact where it was below t).
-  private pt: Int32Array<ArrayBuffer> = new Int32Array(1024);
-  private ptBuilt = new Float64Array(512);
-  private ptGap = new Float64Array(512);
-  private nPt = 0;
-  private ee: Int32Array<ArrayBuffer> = new Int32Array(1024);
-  private eeBuilt = new Float64Array(512);
-  private eeGap = new Float64Array(512);
-  private nEe = 0;
+  private readonly pt = new PairList();
+  private readonly ee = new PairList();
+  /** The largest entry of `moved` at the last evaluation (0 just after a build). */
+  private most = 0;
   // Broad phase: positions at the last build and each node's distance from them, per-node cell, hashed buckets.
   private readonly xBuild: Float64Array;
   private readonly moved: Float64Array;
@@ -81,7 +77,20 @@ export class ContactTerm {
   private readonly cell: Int32Array;
   private readonly bucketStart: Int32Array;
   private readonly bucketItems: Int32Array;
-  // Edges sit in every cell their box overlaps: cell ranges per edge, and (edge, cell) entries sorted by bucket.
+  // Short beams (box at most 2 cells wide on every axis: 2 h) sit in the cell of their box's middle, sorted by bucket:
+  // per slot, the beam, its cell key and its box. Long beams sit in every cell their box overlaps: cell ranges per
+  // beam, and (beam, cell) entries sorted by bucket.
+  private readonly midStart: Int32Array;
+  private readonly midItems: Int32Array;
+  private readonly midKey: Float64Array;
+  private readonly midBox: Float64Array;
+  /** Per axis, the largest half-width of a short beam's box at the build. */
+  private readonly midHalf = new Float64Array(3);
+  /** The cell ranges (lo xyz, hi xyz) holding nodes, and holding short beams' middles, at the build. */
+  private readonly occupied = new Int32Array(6);
+  private readonly midOccupied = new Int32Array(6);
+  private nShort = 0;
+  private nLong = 0;
   private readonly edgeRange: Int32Array;
   private readonly edgeBucketStart: Int32Array;
   private edgeEntry: Int32Array<ArrayBuffer> = new Int32Array(0);
@@ -99,6 +108,7 @@ export class ContactTerm {
   private readonly exclude: number;
   private readonly exclude2: number;
   private readonly tableSize: number;
+  private readonly hashShift: number;
   private h = 1;
   private needBuild = true;
   private readonly scale: Float64Array;
@@ -126,8 +136,10 @@ export class ContactTerm {
     this.skin = skin;
     this.kappa = (stiffness * EA) / mean;
     this.h = Math.max(this.thickness + this.skin, CELL_BARS * mean);
-    // A power of two, so that a hash is a mask (integer arithmetic throughout).
-    this.tableSize = 2 ** Math.ceil(Math.log2(Math.max(16, 2 * Math.max(this.n, model.beamCount))));
+    // A power of two, so that a hash is the top bits of a 32-bit product (integer arithmetic throughout).
+    const bits = Math.ceil(Math.log2(Math.max(16, 2 * Math.max(this.n, model.beamCount))));
+    this.tableSize = 2 ** bits;
+    this.hashShift = 32 - bits;
     this.xBuild = new Float64Array(3 * this.n);
     this.moved = new Float64Array(this.n);
     this.stepLen = new Float64Array(this.n);
@@ -136,6 +148,10 @@ export class ContactTerm {
     this.bucketItems = new Int32Array(this.n);
     this.edgeRange = new Int32Array(6 * model.beamCount);
     this.edgeBox = new Float64Array(6 * model.beamCount);
+    this.midStart = new Int32Array(this.tableSize + 1);
+    this.midItems = new Int32Array(model.beamCount);
+    this.midKey = new Float64Array(model.beamCount);
+    this.midBox = new Float64Array(6 * model.beamCount);
     this.slotKey = new Float64Array(this.n);
     this.slotPos = new Float64Array(3 * this.n);
     const rest = model.restPositions;
@@ -160,67 +176,64 @@ export class ContactTerm {
    * skips the closest-point test.
    */
   addForces(x: Float64Array, f: Float64Array): number {
-    if (!this.needBuild && this.updateMoved(x) > this.skin / 2) this.needBuild = true;
-    if (this.needBuild) this.build(x);
-    const { faces, beams } = this.model;
-    const moved = this.moved;
-    const t = this.thickness, kappa = this.kappa, w = this.w, rep = this.rep;
-    let energy = 0, contacts = 0, minGap = Infinity;
-    for (let k = 0; k < this.nPt; k++) {
-      const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
-      const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-      const bound = this.ptBuilt[k] - moved[p] - Math.max(moved[a], moved[b], moved[c]);
-      if (bound >= t) {
-        this.ptGap[k] = bound;
-        if (bound < minGap) minGap = bound;
-        continue;
-      }
-      const d = Math.sqrt(pointTriangle(x, p, a, b, c, w));
-      this.ptGap[k] = d;
-      if (d < minGap) minGap = d;
-      if (d >= t || d <= 0) continue;
-      contacts++;
-      energy += barrier(d, t, kappa, rep);
-      // n̂ = (p − q)/d; F_p = rep·n̂, vertex i gets −w_i·F_p.
-      const s = rep[0] / d;
-      for (let ax = 0; ax < 3; ax++) {
-        const q = w[0] * x[3 * a + ax] + w[1] * x[3 * b + ax] + w[2] * x[3 * c + ax];
-        const fc = s * (x[3 * p + ax] - q);
-        f[3 * p + ax] += fc;
-        f[3 * a + ax] -= w[0] * fc;
-        f[3 * b + ax] -= w[1] * fc;
-        f[3 * c + ax] -= w[2] * fc;
-      }
+    let most = 0;
+    if (!this.needBuild) most = this.updateMoved(x);
+    if (most > this.skin / 2) this.needBuild = true;
+    if (this.needBuild) {
+      this.build(x);
+      most = 0;
     }
-    for (let k = 0; k < this.nEe; k++) {
-      const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
-      const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      const bound = this.eeBuilt[k] - Math.max(moved[p0], moved[p1]) - Math.max(moved[q0], moved[q1]);
-      if (bound >= t) {
-        this.eeGap[k] = bound;
-        if (bound < minGap) minGap = bound;
-        continue;
-      }
-      const d = Math.sqrt(segmentSegment(x, p0, p1, q0, q1, w));
-      this.eeGap[k] = d;
-      if (d < minGap) minGap = d;
-      if (d >= t || d <= 0) continue;
-      contacts++;
-      energy += barrier(d, t, kappa, rep);
-      const s = rep[0] / d, u = w[0], v = w[1];
-      for (let ax = 0; ax < 3; ax++) {
-        const c1 = x[3 * p0 + ax] + u * (x[3 * p1 + ax] - x[3 * p0 + ax]);
-        const c2 = x[3 * q0 + ax] + v * (x[3 * q1 + ax] - x[3 * q0 + ax]);
-        const fc = s * (c1 - c2);
-        f[3 * p0 + ax] += (1 - u) * fc;
-        f[3 * p1 + ax] += u * fc;
-        f[3 * q0 + ax] -= (1 - v) * fc;
-        f[3 * q1 + ax] -= v * fc;
+    this.most = most;
+    const { faces, beams } = this.model;
+    const moved = this.moved, w = this.w, t = this.thickness;
+    // Past its cut, a list's pairs were at least t + 2·most apart at the build: none can be within t now.
+    const pt = this.pt, ee = this.ee, ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
+    let energy = 0, contacts = 0;
+    let minGap = Math.min(pt.tail, ee.tail) - 2 * most;
+    // Node–triangle pairs first (p; a, b, c), then edge–edge ones (p0, p1; q0, q1): nodes n0..n3 either way.
+    for (let kind = 0; kind < 2; kind++) {
+      const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, ids = list.ids, isPt = kind === 0;
+      for (let k = 0; k < end; k++) {
+        const i = ids[2 * k], j = ids[2 * k + 1];
+        const n0 = isPt ? i : beams[2 * i], n1 = isPt ? faces[3 * j] : beams[2 * i + 1];
+        const n2 = isPt ? faces[3 * j + 1] : beams[2 * j], n3 = isPt ? faces[3 * j + 2] : beams[2 * j + 1];
+        const bound = list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
+        if (bound >= t) {
+          list.gap[k] = bound;
+          if (bound < minGap) minGap = bound;
+          continue;
+        }
+        const d = Math.sqrt(isPt ? pointTriangle(x, n0, n1, n2, n3, w) : segmentSegment(x, n0, n1, n2, n3, w));
+        list.gap[k] = d;
+        if (d < minGap) minGap = d;
+        if (d >= t || d <= 0) continue;
+        contacts++;
+        // The closest points' difference: p − (w_a a + w_b b + w_c c), or (p0 + u (p1 − p0)) − (q0 + v (q1 − q0)).
+        const u = w[0], v = w[1];
+        energy += isPt ? this.repel(x, f, d, n0, n1, n2, n3, 1, -u, -v, -w[2]) : this.repel(x, f, d, n0, n1, n2, n3, 1 - u, u, v - 1, -v);
       }
     }
     energy += this.hinges.addForces(x, f);
     this.stats.contacts = contacts + this.hinges.active;
     this.stats.minGap = minGap;
+    return energy;
+  }
+
+  /**
+   * One pair's barrier at distance d: returns its energy and adds its forces into f. The closest points' difference
+   * is Σ c_i x_i over the pair's nodes i0..i3, so node i gets c_i times the repulsion along it (its exact gradient).
+   */
+  private repel(x: Float64Array, f: Float64Array, d: number, i0: number, i1: number, i2: number, i3: number, c0: number, c1: number, c2: number, c3: number): number {
+    const energy = barrier(d, this.thickness, this.kappa, this.rep);
+    const s = this.rep[0] / d;
+    for (let ax = 0; ax < 3; ax++) {
+      const o0 = 3 * i0 + ax, o1 = 3 * i1 + ax, o2 = 3 * i2 + ax, o3 = 3 * i3 + ax;
+      const fc = s * (c0 * x[o0] + c1 * x[o1] + c2 * x[o2] + c3 * x[o3]);
+      f[o0] += c0 * fc;
+      f[o1] += c1 * fc;
+      f[o2] += c2 * fc;
+      f[o3] += c3 * fc;
+    }
     return energy;
   }
 
@@ -241,19 +254,25 @@ export class ContactTerm {
       len[i] = l;
       if (l > longest) longest = l;
     }
-    for (let k = 0; k < this.nPt; k++) {
-      const p = this.pt[2 * k], tri = this.pt[2 * k + 1];
-      const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-      const reach = len[p] + Math.max(len[a], len[b], len[c]);
-      const room = CLOSE_SHARE * this.ptGap[k];
-      if (reach > room) this.capAll(room / reach, p, a, b, c);
-    }
-    for (let k = 0; k < this.nEe; k++) {
-      const e1 = this.ee[2 * k], e2 = this.ee[2 * k + 1];
-      const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      const reach = Math.max(len[p0], len[p1]) + Math.max(len[q0], len[q1]);
-      const room = CLOSE_SHARE * this.eeGap[k];
-      if (reach > room) this.capAll(room / reach, p0, p1, q0, q1);
+    // Pairs past a list's cut have a gap of at least tail − 2·most and a reach of at most 2·longest: none of them can
+    // need a cap while 2·longest is within half their room (the half covers the rounding of their own bounds).
+    const pt = this.pt, ee = this.ee, t = this.thickness, most = this.most;
+    const ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
+    const ptAll = 2 * longest > 0.5 * CLOSE_SHARE * (pt.tail - 2 * most) ? pt.count : ptEnd;
+    const eeAll = 2 * longest > 0.5 * CLOSE_SHARE * (ee.tail - 2 * most) ? ee.count : eeEnd;
+    for (let kind = 0; kind < 2; kind++) {
+      const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, all = kind === 0 ? ptAll : eeAll;
+      const ids = list.ids, isPt = kind === 0;
+      for (let k = 0; k < all; k++) {
+        const i = ids[2 * k], j = ids[2 * k + 1];
+        const n0 = isPt ? i : beams[2 * i], n1 = isPt ? faces[3 * j] : beams[2 * i + 1];
+        const n2 = isPt ? faces[3 * j + 1] : beams[2 * j], n3 = isPt ? faces[3 * j + 2] : beams[2 * j + 1];
+        const reach = relativeMotion(len, isPt, n0, n1, n2, n3);
+        // Past the cut addForces wrote no gap: its bound, as addForces would have.
+        const gap = k < end ? list.gap[k] : list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
+        const room = CLOSE_SHARE * gap;
+        if (reach > room) this.capAll(room / reach, n0, n1, n2, n3);
+      }
     }
     this.hinges.limit(x, delta, alpha, len, longest);
     const half = this.skin / 2;
@@ -282,7 +301,8 @@ export class ContactTerm {
    */
   buildAt(x: Float64Array): { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number } {
     this.build(x);
-    return { pt: this.pt, nPt: this.nPt, ee: this.ee, nEe: this.nEe };
+    this.most = 0;
+    return { pt: this.pt.ids, nPt: this.pt.count, ee: this.ee.ids, nEe: this.ee.count };
   }
 
   /** The list is rebuilt at the next evaluation (after positions were set from outside: reset, setState, pins). */
@@ -322,8 +342,9 @@ export class ContactTerm {
     return Math.floor(v / this.h);
   }
 
+  /** Multiplicative hashing, the top bits of the product: neighbouring cells spread over the whole table. */
   private hash(ix: number, iy: number, iz: number): number {
-    return (Math.imul(ix, 73856093) ^ Math.imul(iy, 19349663) ^ Math.imul(iz, 83492791)) & (this.tableSize - 1);
+    return Math.imul(Math.imul(Math.imul(ix, 0x9e3779b1) + iy, 0x85ebca77) + iz, 0xc2b2ae3d) >>> this.hashShift;
   }
 
   /** Pair list from scratch: node–triangle and edge–edge pairs within t + skin, neighbours excluded. */
@@ -333,30 +354,52 @@ export class ContactTerm {
     const r = this.thickness + this.skin;
     this.xBuild.set(x);
     this.moved.fill(0);
+    // Cell ranges are clamped to the occupied range (`occupied`: lo xyz, hi xyz), which skips the empty cells above
+    // and below a flat stack.
+    const occ = this.occupied;
+    occ.fill(2 ** 30, 0, 3);
+    occ.fill(-(2 ** 30), 3, 6);
     for (let i = 0; i < this.n; i++) {
       const o = 3 * i;
-      this.cell[o] = this.cellOf(x[o]);
-      this.cell[o + 1] = this.cellOf(x[o + 1]);
-      this.cell[o + 2] = this.cellOf(x[o + 2]);
+      for (let k = 0; k < 3; k++) {
+        const c = this.cellOf(x[o + k]);
+        this.cell[o + k] = c;
+        if (c < occ[k]) occ[k] = c;
+        if (c > occ[3 + k]) occ[3 + k] = c;
+      }
     }
     this.sortNodesIntoBuckets(x);
-    this.nPt = 0;
+    this.pt.count = 0;
     for (let tri = 0; tri < m.faceCount; tri++) {
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
       this.boxOf(x, a, b, c, r);
       this.boundsOf(x, a, b, c, r);
       const box = this.box;
-      for (let cx = box[0]; cx <= box[3]; cx++) {
-        for (let cy = box[1]; cy <= box[4]; cy++) for (let cz = box[2]; cz <= box[5]; cz++) this.nodesNearTriangle(tri, cx, cy, cz, r);
+      const x1 = Math.min(box[3], occ[3]), y0 = Math.max(box[1], occ[1]), y1 = Math.min(box[4], occ[4]);
+      const z0 = Math.max(box[2], occ[2]), z1 = Math.min(box[5], occ[5]);
+      for (let cx = Math.max(box[0], occ[0]); cx <= x1; cx++) {
+        for (let cy = y0; cy <= y1; cy++) for (let cz = z0; cz <= z1; cz++) this.nodesNearTriangle(tri, cx, cy, cz, r);
       }
     }
     this.sortEdgesIntoCells(x);
-    this.nEe = 0;
+    this.ee.count = 0;
     const { beams } = m;
+    const lo = this.bounds, half = this.midHalf;
     for (let e1 = 0; e1 < m.beamCount; e1++) {
       const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
-      this.boxOf(x, p0, p1, p1, r);
       this.boundsOf(x, p0, p1, p1, r);
+      // A short beam whose box meets e1's grown by r has its middle within that box grown by its half-width.
+      if (this.nShort > 0) {
+        const mo = this.midOccupied;
+        const x1 = Math.min(mo[3], this.cellOf(lo[3] + half[0])), y0 = Math.max(mo[1], this.cellOf(lo[1] - half[1]));
+        const y1 = Math.min(mo[4], this.cellOf(lo[4] + half[1])), z0 = Math.max(mo[2], this.cellOf(lo[2] - half[2]));
+        const z1 = Math.min(mo[5], this.cellOf(lo[5] + half[2]));
+        for (let cx = Math.max(mo[0], this.cellOf(lo[0] - half[0])); cx <= x1; cx++) {
+          for (let cy = y0; cy <= y1; cy++) for (let cz = z0; cz <= z1; cz++) this.shortEdgesNear(x, e1, cx, cy, cz, r);
+        }
+      }
+      if (this.nLong === 0) continue;
+      this.boxOf(x, p0, p1, p1, r);
       const box = this.box;
       for (let cx = box[0]; cx <= box[3]; cx++) {
         for (let cy = box[1]; cy <= box[4]; cy++) {
@@ -367,7 +410,9 @@ export class ContactTerm {
         }
       }
     }
-    this.stats.candidates = this.nPt + this.nEe;
+    this.pt.sortByBuilt(r);
+    this.ee.sortByBuilt(r);
+    this.stats.candidates = this.pt.count + this.ee.count;
     this.stats.rebuilds++;
     this.needBuild = false;
   }
@@ -388,18 +433,31 @@ export class ContactTerm {
       const d2 = pointTriangle(this.xBuild, p, a, b, c, this.w);
       if (d2 > r * r) continue;
       if (this.restNear(p, a, this.faceDiam[tri]) && pointTriangle(rest, p, a, b, c, this.w) < this.exclude2) continue;
-      this.pushPt(p, tri, Math.sqrt(d2));
+      this.pt.push(p, tri, Math.sqrt(d2));
+    }
+  }
+
+  /** Lists the short beams after e1 with their middle in cell (cx, cy, cz), within r of it, sharing no node. */
+  private shortEdgesNear(x: Float64Array, e1: number, cx: number, cy: number, cz: number, r: number): void {
+    const key = cellKey(cx, cy, cz), lo = this.bounds, keys = this.midKey, mb = this.midBox, items = this.midItems;
+    const bucket = this.hash(cx, cy, cz);
+    // A bucket's slots are in beam order (a stable counting sort): walk down from the top to e1.
+    for (let k = this.midStart[bucket + 1] - 1; k >= this.midStart[bucket]; k--) {
+      const e2 = items[k];
+      if (e2 <= e1) break;
+      if (keys[k] !== key) continue;
+      const o = 6 * k;
+      if (mb[o + 3] < lo[0] || mb[o + 4] < lo[1] || mb[o + 5] < lo[2] || mb[o] > lo[3] || mb[o + 1] > lo[4] || mb[o + 2] > lo[5]) continue;
+      this.edgePair(x, e1, e2, r);
     }
   }
 
   /**
-   * Lists the beams after e1 in cell (cx, cy, cz) within r of it, sharing no node. Each beam sits in every cell its
+   * Lists the long beams after e1 in cell (cx, cy, cz) within r of it, sharing no node. Each sits in every cell its
    * box overlaps, so a pair is taken only in the first cell its two cell ranges share (e1's grown by r): along each
    * axis, the first of e1's (bit set in `first`) or the first of e2's (bit set in its entry).
    */
   private edgesNearEdge(x: Float64Array, e1: number, cx: number, cy: number, cz: number, first: number, r: number): void {
-    const { beams, restPositions: rest } = this.model;
-    const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
     const key = cellKey(cx, cy, cz), lo = this.bounds, keys = this.edgeEntryKey, firsts = this.edgeEntryFirst, eb = this.edgeBox;
     const bucket = this.hash(cx, cy, cz);
     // A bucket's entries are in beam order (a stable counting sort): walk down from the top to e1.
@@ -410,13 +468,19 @@ export class ContactTerm {
       // Boxes first: the other edge's box must meet this one's grown by r.
       const o = 6 * e2;
       if (eb[o + 3] < lo[0] || eb[o + 4] < lo[1] || eb[o + 5] < lo[2] || eb[o] > lo[3] || eb[o + 1] > lo[4] || eb[o + 2] > lo[5]) continue;
-      const q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
-      if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) continue;
-      const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
-      if (d2 > r * r) continue;
-      if (this.restNear(p0, q0, this.beamLen[e1] + this.beamLen[e2]) && segmentSegment(rest, p0, p1, q0, q1, this.w) < this.exclude2) continue;
-      this.pushEe(e1, e2, Math.sqrt(d2));
+      this.edgePair(x, e1, e2, r);
     }
+  }
+
+  /** Lists beams e1 and e2 if they share no node, are within r, and are not rest neighbours. */
+  private edgePair(x: Float64Array, e1: number, e2: number, r: number): void {
+    const { beams, restPositions: rest } = this.model;
+    const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
+    if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) return;
+    const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
+    if (d2 > r * r) return;
+    if (this.restNear(p0, q0, this.beamLen[e1] + this.beamLen[e2]) && segmentSegment(rest, p0, p1, q0, q1, this.w) < this.exclude2) return;
+    this.ee.push(e1, e2, Math.sqrt(d2));
   }
 
   /** Whether nodes p and q were within `reach` + the rest-neighbour distance at rest (else no exact rest test). */
@@ -445,20 +509,39 @@ export class ContactTerm {
     }
   }
 
-  /** Each beam into every cell its box overlaps, as (beam, cell) entries counting-sorted by bucket. */
+  /**
+   * Each short beam into the cell of its box's middle, each long one into every cell its box overlaps (as (beam, cell)
+   * entries), both counting-sorted by bucket.
+   */
   private sortEdgesIntoCells(x: Float64Array): void {
     const { beams, beamCount } = this.model;
-    const start = this.edgeBucketStart, range = this.edgeRange, fill = this.fillCursor;
+    const start = this.edgeBucketStart, range = this.edgeRange, fill = this.fillCursor, mid = this.midStart;
+    const box = this.edgeBox, half = this.midHalf, wide = 2 * this.h;
     start.fill(0);
-    let total = 0;
+    mid.fill(0);
+    half.fill(0);
+    let total = 0, nShort = 0;
     for (let e = 0; e < beamCount; e++) {
-      const p = beams[2 * e], q = beams[2 * e + 1];
-      this.boxOf(x, p, q, q, 0);
-      range.set(this.box, 6 * e);
+      const p = beams[2 * e], q = beams[2 * e + 1], o = 6 * e;
       this.boundsOf(x, p, q, q, 0);
-      this.edgeBox.set(this.bounds, 6 * e);
+      box.set(this.bounds, o);
+      const hx = (box[o + 3] - box[o]) / 2, hy = (box[o + 4] - box[o + 1]) / 2, hz = (box[o + 5] - box[o + 2]) / 2;
+      if (hx <= wide / 2 && hy <= wide / 2 && hz <= wide / 2) {
+        nShort++;
+        if (hx > half[0]) half[0] = hx;
+        if (hy > half[1]) half[1] = hy;
+        if (hz > half[2]) half[2] = hz;
+        mid[this.midBucket(e) + 1]++;
+        range[o] = 1; // empty range: not in the long beams' entries
+        range[o + 3] = 0;
+        continue;
+      }
+      this.boxOf(x, p, q, q, 0);
+      range.set(this.box, o);
       total += this.forEachCell(e, false);
     }
+    this.nShort = nShort;
+    this.nLong = beamCount - nShort;
     if (total > this.edgeEntry.length) {
       this.edgeEntry = new Int32Array(2 * total);
       this.edgeEntryKey = new Float64Array(2 * total);
@@ -467,6 +550,28 @@ export class ContactTerm {
     for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
     fill.set(start.subarray(0, this.tableSize));
     for (let e = 0; e < beamCount; e++) this.forEachCell(e, true);
+    for (let b = 0; b < this.tableSize; b++) mid[b + 1] += mid[b];
+    fill.set(mid.subarray(0, this.tableSize));
+    const mo = this.midOccupied;
+    mo.fill(2 ** 30, 0, 3);
+    mo.fill(-(2 ** 30), 3, 6);
+    for (let e = 0; e < beamCount; e++) {
+      const o = 6 * e;
+      if (range[o] <= range[o + 3]) continue;
+      const k = fill[this.midBucket(e)]++;
+      const cx = this.cellOf((box[o] + box[o + 3]) / 2), cy = this.cellOf((box[o + 1] + box[o + 4]) / 2), cz = this.cellOf((box[o + 2] + box[o + 5]) / 2);
+      mo[0] = Math.min(mo[0], cx); mo[1] = Math.min(mo[1], cy); mo[2] = Math.min(mo[2], cz);
+      mo[3] = Math.max(mo[3], cx); mo[4] = Math.max(mo[4], cy); mo[5] = Math.max(mo[5], cz);
+      this.midItems[k] = e;
+      this.midKey[k] = cellKey(cx, cy, cz);
+      for (let i = 0; i < 6; i++) this.midBox[6 * k + i] = box[o + i];
+    }
+  }
+
+  /** The bucket of the cell of beam e's box middle (edgeBox set). */
+  private midBucket(e: number): number {
+    const b = this.edgeBox, o = 6 * e;
+    return this.hash(this.cellOf((b[o] + b[o + 3]) / 2), this.cellOf((b[o + 1] + b[o + 4]) / 2), this.cellOf((b[o + 2] + b[o + 5]) / 2));
   }
 
   /** Visits the cells of beam e's range: counts them into their buckets, or (place) writes its entries. */
@@ -510,35 +615,11 @@ export class ContactTerm {
     }
   }
 
-  private pushPt(p: number, tri: number, d: number): void {
-    if (2 * this.nPt + 2 > this.pt.length) {
-      this.pt = grow(this.pt);
-      this.ptBuilt = growF(this.ptBuilt);
-      this.ptGap = new Float64Array(this.pt.length / 2);
-    }
-    this.pt[2 * this.nPt] = p;
-    this.pt[2 * this.nPt + 1] = tri;
-    this.ptBuilt[this.nPt] = d;
-    this.nPt++;
-  }
-
-  private pushEe(e1: number, e2: number, d: number): void {
-    if (2 * this.nEe + 2 > this.ee.length) {
-      this.ee = grow(this.ee);
-      this.eeBuilt = growF(this.eeBuilt);
-      this.eeGap = new Float64Array(this.ee.length / 2);
-    }
-    this.ee[2 * this.nEe] = e1;
-    this.ee[2 * this.nEe + 1] = e2;
-    this.eeBuilt[this.nEe] = d;
-    this.nEe++;
-  }
-
   /** The listed pairs as sorted keys ('p:tri' and 'e1:e2'), for tests against a brute-force list. */
   listedPairs(): { pt: string[]; ee: string[] } {
     const pt: string[] = [], ee: string[] = [];
-    for (let k = 0; k < this.nPt; k++) pt.push(`${this.pt[2 * k]}:${this.pt[2 * k + 1]}`);
-    for (let k = 0; k < this.nEe; k++) ee.push(`${this.ee[2 * k]}:${this.ee[2 * k + 1]}`);
+    for (let k = 0; k < this.pt.count; k++) pt.push(`${this.pt.ids[2 * k]}:${this.pt.ids[2 * k + 1]}`);
+    for (let k = 0; k < this.ee.count; k++) ee.push(`${this.ee.ids[2 * k]}:${this.ee.ids[2 * k + 1]}`);
     return { pt: pt.sort(), ee: ee.sort() };
   }
 }
@@ -551,14 +632,86 @@ function cellKey(cx: number, cy: number, cz: number): number {
 const CELL_KEY_SPAN = 2 ** 18;
 const CELL_KEY_OFFSET = 2 ** 17;
 
-function grow(a: Int32Array): Int32Array<ArrayBuffer> {
-  const b = new Int32Array(2 * a.length);
-  b.set(a);
-  return b;
+/**
+ * A bound on how far a pair's closest points can have moved towards each other, from per-node motions m: node n0
+ * against the triangle n1 n2 n3, or edge n0 n1 against edge n2 n3 (a closest point moves at most its nodes' most).
+ */
+function relativeMotion(m: Float64Array, isPt: boolean, n0: number, n1: number, n2: number, n3: number): number {
+  return isPt ? m[n0] + Math.max(m[n1], m[n2], m[n3]) : Math.max(m[n0], m[n1]) + Math.max(m[n2], m[n3]);
 }
 
-function growF(a: Float64Array): Float64Array<ArrayBuffer> {
-  const b = new Float64Array(2 * a.length);
-  b.set(a);
-  return b;
+/** Bins of a pair list's build distance over [0, t + skin]: the pairs beyond t + 2·(largest motion) are skipped. */
+const BINS = 16;
+
+/**
+ * One pair list: two ids per pair, its distance at the build and its gap at the last evaluation (a lower bound, exact
+ * below t). After a build its pairs are counting-sorted by build distance into BINS bins.
+ */
+class PairList {
+  ids: Int32Array<ArrayBuffer> = new Int32Array(1024);
+  built: Float64Array<ArrayBuffer> = new Float64Array(512);
+  gap: Float64Array<ArrayBuffer> = new Float64Array(512);
+  count = 0;
+  /** The least build distance of the pairs from the last cutAt on (Infinity: none). */
+  tail = Infinity;
+  private sortedIds: Int32Array<ArrayBuffer> = new Int32Array(0);
+  private sortedBuilt: Float64Array<ArrayBuffer> = new Float64Array(0);
+  /** Per bin: its first pair, and the least build distance of it and the bins after it (Infinity: none). */
+  private readonly binStart = new Int32Array(BINS + 1);
+  private readonly tailMin = new Float64Array(BINS + 1);
+
+  push(i: number, j: number, d: number): void {
+    if (this.count === this.built.length) {
+      const ids = new Int32Array(2 * this.ids.length), built = new Float64Array(2 * this.built.length);
+      ids.set(this.ids);
+      built.set(this.built);
+      this.ids = ids;
+      this.built = built;
+      this.gap = new Float64Array(built.length);
+    }
+    this.ids[2 * this.count] = i;
+    this.ids[2 * this.count + 1] = j;
+    this.built[this.count] = d;
+    this.count++;
+  }
+
+  /** Counting sort by build distance (all within r), stable within a bin. */
+  sortByBuilt(r: number): void {
+    const n = this.count, start = this.binStart, built = this.built, ids = this.ids;
+    if (this.sortedBuilt.length < built.length) {
+      this.sortedIds = new Int32Array(ids.length);
+      this.sortedBuilt = new Float64Array(built.length);
+    }
+    const toIds = this.sortedIds, toBuilt = this.sortedBuilt, perBin = BINS / r;
+    start.fill(0);
+    for (let k = 0; k < n; k++) start[Math.min(BINS - 1, Math.floor(built[k] * perBin)) + 1]++;
+    for (let b = 0; b < BINS; b++) start[b + 1] += start[b];
+    const tailMin = this.tailMin;
+    tailMin.fill(Infinity);
+    for (let k = 0; k < n; k++) {
+      const d = built[k], b = Math.min(BINS - 1, Math.floor(d * perBin));
+      const to = start[b]++;
+      toIds[2 * to] = ids[2 * k];
+      toIds[2 * to + 1] = ids[2 * k + 1];
+      toBuilt[to] = d;
+      if (d < tailMin[b]) tailMin[b] = d;
+    }
+    // start[b] is now the end of bin b: shift back to starts.
+    for (let b = BINS; b > 0; b--) start[b] = start[b - 1];
+    start[0] = 0;
+    for (let b = BINS - 1; b >= 0; b--) tailMin[b] = Math.min(tailMin[b], tailMin[b + 1]);
+    this.sortedIds = ids;
+    this.sortedBuilt = built;
+    this.ids = toIds;
+    this.built = toBuilt;
+    if (this.gap.length < toBuilt.length) this.gap = new Float64Array(toBuilt.length);
+  }
+
+  /** Number of leading pairs to visit: all pairs after them were at least `d` apart at the build (sets tail). */
+  cutAt(d: number): number {
+    let b = 0;
+    while (b < BINS && this.tailMin[b] < d) b++;
+    this.tail = this.tailMin[b];
+    return b < BINS ? this.binStart[b] : this.count;
+  }
 }

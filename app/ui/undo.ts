@@ -1,6 +1,6 @@
 // The app's undo/redo: snapshots of {fold percent, node positions, XR model placement} in a History, pushed when a
-// grab or pull is released, a fold change ends (the XR slider's release, or FOLD_SETTLE_MS after the last change
-// from anywhere else), and a model carry ends. Undo/redo put the solver in the snapshot's exact state
+// grab or pull is released, a fold change ends (the XR slider's release, or FOLD_SETTLE_MS and two frames after the
+// last change from anywhere else), and a model carry ends. Undo/redo put the solver in the snapshot's exact state
 // (Engine.setState: positions bit-identical, zero velocity). A new pattern starts a new history at its rest state.
 import { create } from 'zustand';
 import type { OrigamiModel } from '../model/types.ts';
@@ -28,6 +28,7 @@ export const FOLD_SETTLE_MS = 400;
 const history = new History<Snapshot>(64);
 let restoring = false;
 let foldTimer: ReturnType<typeof setTimeout> | null = null;
+let foldFrame: number | null = null;
 
 /** Where the history stands: the cursor, the entries held, the kind of the current entry. */
 export interface UndoState {
@@ -59,7 +60,23 @@ function publish(): void {
 
 function cancelFoldTimer(): void {
   if (foldTimer !== null) clearTimeout(foldTimer);
+  if (foldFrame !== null) cancelAnimationFrame(foldFrame);
   foldTimer = null;
+  foldFrame = null;
+}
+
+/**
+ * Runs `f` once two animation frames have begun (a change in either cancels it): a fold set every frame is a drag
+ * still moving, however slow the frames. Without window frames (node, an XR session's own loop) at once.
+ */
+function afterTwoFrames(f: () => void): void {
+  if (typeof requestAnimationFrame !== 'function' || xrRuntime.presenting) return f();
+  foldFrame = requestAnimationFrame(() => {
+    foldFrame = requestAnimationFrame(() => {
+      foldFrame = null;
+      f();
+    });
+  });
 }
 
 /**
@@ -150,9 +167,13 @@ useOrigami.subscribe((next, prev) => {
     });
   } else if (next.foldPercent !== prev.foldPercent && !restoring && !baselinePending) {
     cancelFoldTimer();
+    // The step ends after FOLD_SETTLE_MS and two frames without a change: on a page slower than FOLD_SETTLE_MS a
+    // frame, a timer alone would cut a drag into steps, each reading the positions back (issue 19).
     foldTimer = setTimeout(() => {
       foldTimer = null;
-      if (useOrigami.getState().foldPercent !== history.current?.foldPercent) void recordUndo('fold');
+      afterTwoFrames(() => {
+        if (useOrigami.getState().foldPercent !== history.current?.foldPercent) void recordUndo('fold');
+      });
     }, FOLD_SETTLE_MS);
   }
 });

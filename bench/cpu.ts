@@ -34,7 +34,7 @@ export interface CpuCase {
    */
   maxSteps: number;
   /** The GPU rows' step budgets (bench/gpu.ts gpuSpecs): the paper scheme, each FIRE row, heavy ball. */
-  gpuSteps: { paper: number; fire: number; heavyBall: number };
+  gpuSteps: { paper: number; fire: number; heavyBall: number; /** FIRE without its axial dashpot; default `fire`. */ fireAxial0?: number };
   solvers: readonly SolverSpec[];
   /**
    * Start Newton from CPU FIRE's state after this many steps from flat instead of from flat: for a multistable

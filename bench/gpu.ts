@@ -145,7 +145,7 @@ export function gpuSpecs(c: CpuCase): GpuSpec[] {
   return [
     { id: 'gpu-paper-zeta0.45', solver: 'gpu', params: { damping: 0.45 }, sampleEvery: stiff ? 1000 : 250, maxSteps: b.paper, stallSteps: stiff ? 1e9 : 30_000 },
     { id: 'gpu-fire', solver: 'gpu-fire', params: {}, axialDamping: 0.3, sampleEvery: fireEvery, maxSteps: b.fire, stallSteps: fireStall },
-    { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: fireEvery, maxSteps: b.fire, stallSteps: fireStall },
+    { id: 'gpu-fire-axial0', solver: 'gpu-fire', params: {}, axialDamping: 0, sampleEvery: fireEvery, maxSteps: b.fireAxial0 ?? b.fire, stallSteps: fireStall },
     { id: `gpu-heavy-ball-beta${beta}`, solver: 'gpu-heavy-ball', params: {}, beta, sampleEvery: stiff ? 250 : 25, maxSteps: b.heavyBall, stallSteps: fireStall },
   ];
 }

@@ -185,18 +185,20 @@ export function cases(quick: boolean): CpuCase[] {
   }
   return [
     // Default material: to 1e-6 paper ζ 0.45 takes 93,800 steps, ζ 0.1 18,250, heavy ball 4,900, FIRE 1,350.
-    { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 100_000, gpuSteps: { paper: 12_000, fire: 3_000, heavyBall: 6_000 }, solvers: solvers(0.99, { zeta01: 40_000, fire: 5_000, heavyBall: 15_000 }) },
-    // Stiff: FIRE needs 39,200 steps to 1e-6; the paper scheme and heavy ball never reach 1e-2, so their 40,000
-    // steps make the speedup a lower bound.
-    { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 40_000, gpuSteps: { paper: 15_000, fire: 20_000, heavyBall: 10_000 }, solvers: solvers(0.999) },
+    { name: 'miura10-default', description: `${base}; default material`, cells: 10, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 100_000, gpuSteps: { paper: 6_000, fire: 3_000, heavyBall: 6_000 }, solvers: solvers(0.99, { zeta01: 40_000, fire: 5_000, heavyBall: 15_000 }) },
+    // Stiff: FIRE needs 39,200 steps to 1e-6; the paper scheme and heavy ball never reach 1e-2, so the paper
+    // scheme's (ζ 0.45) 40,000 steps make the speedup a lower bound; ζ 0.1 and heavy ball, in no ratio, stop at 20,000.
+    // GPU FIRE reaches 1e-3 at 14,250 steps; without the axial dashpot (an ablation) 1e-2 at 11,000, so 12,000 there.
+    { name: 'miura10-stiff', description: `${base}; stiff material`, cells: 10, params: STIFF_PARAMS, percent: 50, maxSteps: 40_000, gpuSteps: { paper: 15_000, fire: 20_000, fireAxial0: 12_000, heavyBall: 5_000 }, solvers: solvers(0.999, { zeta01: 20_000, heavyBall: 20_000 }) },
     { name: 'waterbomb-default', description: `patterns/library/waterbomb-tessellation.fold (6 × 4 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/waterbomb-tessellation.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 50_000, gpuSteps: { paper: 25_000, fire: 5_000, heavyBall: 5_000 }, solvers: solvers(0.99, { fire: 5_000 }) },
     { name: 'crane-default', description: `patterns/library/crane.fold (1 × 1 sheet), ${fileBase}`, cells: 0, file: 'patterns/library/crane.fold', params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 200_000, gpuSteps: { paper: 20_000, fire: 5_000, heavyBall: 5_000 }, solvers: solvers(0.99, { zeta01: 50_000, fire: 5_000, heavyBall: 10_000 }) },
     // The original app's 2,704-node box pleat (the #4 comparison's pattern), from the reference copies in
     // tests/fixtures/reference. FIRE reaches 1e-6 in 24,850 steps (dt_max 1.5: 19,650); the explicit rows and heavy ball are capped at
-    // 5,000 (~1 ms a step here), the GPU rows at a few thousand (SwiftShader: ~5–20 ms a step). Multistable:
+    // 2,000 (~1 ms a step here), the GPU rows at 500–800 (SwiftShader: ~7 ms a step): none of them gets within 1e-2
+    // at 5,000 (CPU) or 2,000 (GPU) steps either, so the caps change only the final error shown. Multistable:
     // Newton from flat lands 0.58 (of a 1.41-wide sheet) from the equilibrium every solver folds into, so Newton
     // starts from FIRE's state.
-    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}. Multistable at 50 %: the reference is the equilibrium the CPU float64 solvers fold into; Newton from flat lands on another one 0.58 away (of a 1.41-wide sheet), and GPU float32 FIRE ends 0.58 away too (its rows here: apparently that other branch, not checked), so an error near 0.58 means another branch, not slow convergence`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 30_000, gpuSteps: { paper: 1_500, fire: 2_000, heavyBall: 1_500 }, solvers: solvers(0.99, { explicit: 5_000, heavyBall: 5_000, fire: 27_000, fire15: 22_000 }), referenceFromFireSteps: 12_000 },
+    { name: 'boxpleat-default', description: `Origami Simulator's Pleating/BoxPleatPyramid.fold (${BOX_PLEAT}), ${fileBase}. Multistable at 50 %: the reference is the equilibrium the CPU float64 solvers fold into; Newton from flat lands on another one 0.58 away (of a 1.41-wide sheet), and GPU float32 FIRE ends 0.58 away too (its rows here: apparently that other branch, not checked), so an error near 0.58 means another branch, not slow convergence`, cells: 0, file: BOX_PLEAT, params: { ...DEFAULT_PARAMS }, percent: 50, maxSteps: 30_000, gpuSteps: { paper: 500, fire: 800, heavyBall: 500 }, solvers: solvers(0.99, { explicit: 2_000, heavyBall: 2_000, fire: 27_000, fire15: 22_000 }), referenceFromFireSteps: 12_000 },
   ];
 }
 
@@ -211,23 +213,33 @@ export interface StepCost {
   savingsUnitMs: number;
 }
 
-/** What a step costs, ms, on 2 idle cores (SwiftShader for the GPU): planRows' estimates. */
+/**
+ * What a step costs, ms, on 2 idle cores (SwiftShader for the GPU): planRows' estimates. Calibrated on the CPU time
+ * of each unit of the full run, measured on the shared machine at load 7–16 (bench/experiments/benchCost.ts,
+ * 2026-12-18; bench/results/notes.md §Full bench time): on an idle machine a unit takes about its CPU time.
+ */
 export const STEP_COST: StepCost = {
-  /** CPU float64 step, per node (0.30–0.35 µs measured on Miura 10×10, crane and the box pleat at load ~1). */
-  cpuPerNodeMs: 0.33e-3,
+  /** CPU float64 step, per node, the error samples and warm-up included: 0.40–0.48 µs measured (Miura 10×10, crane, box pleat). */
+  cpuPerNodeMs: 0.45e-3,
   /**
-   * A case's Newton reference: a fixed part and one growing with nodes³ (a dense-band factorization). Calibrated
-   * on the box pleat, whose reference took about 48 s of CPU beyond its FIRE start at load ~20 on 2026-12-18.
+   * A case's Newton reference: a fixed part and one growing with nodes³. The box pleat's whole reference, its 12,000
+   * FIRE steps included, took 14 s of CPU; the stiff 10×10 Miura's 2.9 s.
    */
-  newtonMs: 2_000,
-  newtonPerNode3Ms: 2.4e-6,
-  /** GPU step under SwiftShader: a fixed part (passes, samples) and a per-node part. */
+  newtonMs: 3_000,
+  newtonPerNode3Ms: 0.1e-6,
+  /**
+   * GPU step under SwiftShader, CPU time of Chromium's processes: a fixed part and a per-node part (measured 0.33 ms
+   * on the 56-node crane, 1.1–1.9 ms on the 441-node Miura, 6.6–7.5 ms on the 2,704-node box pleat).
+   */
   gpuMs: 0.3,
-  gpuPerNodeMs: 1.5e-3,
-  /** Scaling: a sheet size, a legacy pattern (both time windows: rates, not steps); a savings pattern. */
+  gpuPerNodeMs: 2.5e-3,
+  /**
+   * Scaling: a sheet size (measured 10–15 s), a legacy pattern (20 and 38 s; both time windows); a savings pattern
+   * (the whole savings part, two patterns and the memory rows, took 127 s of wall time at load 14–18).
+   */
   scalingSizeMs: 15_000,
   legacyPatternMs: 45_000,
-  savingsUnitMs: 50_000,
+  savingsUnitMs: 60_000,
 };
 
 export interface PlannedRow {
@@ -263,7 +275,7 @@ export function planRows(
     for (const c of list) {
       if (!parts.cpu) rows.push(reference(c));
       const g = c.gpuSteps;
-      for (const [k, steps] of [['paper', g.paper], ['fire', g.fire], ['fire axial 0', g.fire], ['heavy ball', g.heavyBall]] as const) {
+      for (const [k, steps] of [['paper', g.paper], ['fire', g.fire], ['fire axial 0', g.fireAxial0 ?? g.fire], ['heavy ball', g.heavyBall]] as const) {
         rows.push({ what: `${c.name} ${k} [gpu]`, ms: steps * (cost.gpuMs + nodesOf(c) * cost.gpuPerNodeMs) });
       }
     }
@@ -513,6 +525,11 @@ function markdown(
   L.push('');
   L.push('Self-contact: what it costs per step against contact off (box pleat, 50×50 Miura) and the intersecting pairs it');
   L.push('removes while folding: [CONTACT.md](CONTACT.md) (`npx tsx bench/contact.ts`).');
+  L.push('');
+  L.push('On the GPU (explicit, SwiftShader on the same CPU: no GPU), `npx tsx bench/gpuContact.ts --quick`, 2026-12-18:');
+  L.push('box pleat 4.295 → 22.941 ms/step (5.34×; 19,931 pairs listed at the GPU\'s 2 t skin, none in contact; load 9.4),');
+  L.push('Miura 20×20 3.066 → 3.356 ms/step (1.09×, no pair listed; load 9.0). The 50×50 Miura was not run on the GPU.');
+  L.push('Design and table: [CONTACT.md](CONTACT.md) §On the GPU.');
   L.push('');
   L.push('The static solvers (Newton with envelope Cholesky or Newton–Krylov, against CPU FIRE) on the large patterns:');
   L.push('§Static solvers at scale at the end (`npx tsx bench/staticScaling.ts`).');

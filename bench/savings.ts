@@ -206,8 +206,8 @@ async function memoryRows(c: Ctx, box: { name: string; file: string }): Promise<
   const settle = async (step: string, pattern: string, nodes: number) => {
     await c.page.evaluate(() => window.origami!.step(130));
     await sleep(800);
-    // Async reads hold a pixel-pack buffer while in flight (the live figures poll positions twice a second): the
-    // least of three looks 150 ms apart is what stays.
+    // Async reads hold a pixel-pack buffer while in flight (the health flag, the rest metric, the overlay's max
+    // strain): the least of three looks 150 ms apart is what stays.
     const looks: ProbeCounts[] = [];
     for (let k = 0; k < 3; k++) {
       looks.push(await counts(c));

@@ -77,8 +77,12 @@ export interface ScalingResult {
   legacy: { rows: RateRow[]; issueFigures: readonly IssueFigure[]; note: string };
 }
 
+/**
+ * Miura cells a side. The full run stops at 100×100 (40,401 nodes, 7× the largest library pattern): 200×200 took a
+ * minute of CPU for 2 steps/s, a tenth of the 10-minute run (bench/results/notes.md §Full bench time).
+ */
 export function scalingSizes(quick: boolean): number[] {
-  return quick ? [5, 20, 50] : [5, 20, 50, 100, 200];
+  return quick ? [5, 20, 50] : [5, 20, 50, 100];
 }
 
 /** A row from one best timed run and all repeats (pure). */

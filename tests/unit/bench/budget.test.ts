@@ -8,17 +8,17 @@ import { LEGACY_PATTERNS, scalingSizes } from '../../../bench/scaling.ts';
 import { savingsPatterns } from '../../../bench/savings.ts';
 
 describe('planRows', () => {
-  const c = (name: string, maxSteps: number, solverCaps: (number | undefined)[], referenceFromFireSteps?: number): CpuCase =>
-    ({ name, maxSteps, referenceFromFireSteps, gpuSteps: { paper: 100, fire: 10, heavyBall: 20 }, solvers: solverCaps.map((m) => ({ ...paper(0.45), maxSteps: m })) }) as unknown as CpuCase;
+  const c = (name: string, maxSteps: number, solverCaps: (number | undefined)[], referenceFromFireSteps?: number, fireAxial0?: number): CpuCase =>
+    ({ name, maxSteps, referenceFromFireSteps, gpuSteps: { paper: 100, fire: 10, heavyBall: 20, fireAxial0 }, solvers: solverCaps.map((m) => ({ ...paper(0.45), maxSteps: m })) }) as unknown as CpuCase;
   const cost = { ...STEP_COST, cpuPerNodeMs: 0.001, newtonMs: 3, newtonPerNode3Ms: 1e-6, gpuMs: 1, gpuPerNodeMs: 0.01, scalingSizeMs: 7, legacyPatternMs: 9, savingsUnitMs: 5 };
 
   it('references; CPU rows: steps (a solver cap over the case one) × nodes × cost; GPU rows; scaling; savings once', () => {
-    const rows = planRows([c('a', 1000, [undefined, 300]), c('b', 50, [undefined], 1000)], (k) => (k.name === 'a' ? 10 : 100), { cpu: true, gpu: true, scaling: { sizes: 2, legacy: 1 }, savingsPatterns: 3 }, cost);
+    const rows = planRows([c('a', 1000, [undefined, 300]), c('b', 50, [undefined], 1000, 5)], (k) => (k.name === 'a' ? 10 : 100), { cpu: true, gpu: true, scaling: { sizes: 2, legacy: 1 }, savingsPatterns: 3 }, cost);
     expect(rows.map((r) => r.ms)).toEqual([
       3, 10, 3, // a's reference: Newton 3 + 10³·1e-6 (rounded); its rows 1000·10·0.001, 300·10·0.001
       104, 5, // b's reference: FIRE start 1000·100·0.001 + 3 + 100³·1e-6; its row 50·100·0.001
       110, 11, 11, 22, // case a on the GPU: steps · (1 + 10·0.01)
-      200, 20, 20, 40, // case b: steps · (1 + 100·0.01)
+      200, 20, 10, 40, // case b: steps · (1 + 100·0.01); its FIRE row without the axial dashpot has its own 5 steps
       7, 7, 9, 15, // two scaling sizes, a legacy pattern, one savings unit of 3 patterns
     ]);
   });

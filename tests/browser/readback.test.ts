@@ -19,23 +19,42 @@ declare global {
   }
 }
 
-/** Init script: animation frames on a timer when __frameMs is set (the app's, three's and the test's alike). */
+/**
+ * Init script: while __frameMs is set, animation frames come on a timer, __frameMs apart (the app's, three's and the
+ * test's callbacks alike). As with real frames, a callback asked for before a frame runs in it, in the order asked,
+ * one asked for during a frame runs in the next, and one cancelled before it ran does not run.
+ */
 const SLOW_FRAMES = `(() => {
   const raf = window.requestAnimationFrame.bind(window), caf = window.cancelAnimationFrame.bind(window);
-  const ids = new Map();
-  let next = 1;
+  const real = new Map();
+  let queue = new Map(), current = null, timer = null, last = 0, next = 1;
   window.__frameMs = 0;
+  const frame = () => {
+    timer = null;
+    last = performance.now();
+    current = queue;
+    queue = new Map();
+    // A callback cancelled by one that ran before it in this frame does not run (Map iteration skips deleted keys).
+    for (const [id, cb] of current) {
+      current.delete(id);
+      cb(last);
+    }
+    current = null;
+  };
   window.requestAnimationFrame = (cb) => {
     const id = next++, F = window.__frameMs;
-    if (!F) ids.set(id, { raf: raf((t) => { ids.delete(id); cb(t); }) });
-    else ids.set(id, { timer: setTimeout(() => { ids.delete(id); cb(performance.now()); }, F - (performance.now() % F)) });
+    if (!F) {
+      real.set(id, raf((t) => { real.delete(id); cb(t); }));
+      return id;
+    }
+    queue.set(id, cb);
+    if (timer === null) timer = setTimeout(frame, Math.max(0, last + F - performance.now()));
     return id;
   };
   window.cancelAnimationFrame = (id) => {
-    const e = ids.get(id);
-    if (!e) return;
-    ids.delete(id);
-    if (e.timer !== undefined) clearTimeout(e.timer); else caf(e.raf);
+    if (queue.delete(id) || (current !== null && current.delete(id))) return;
+    const r = real.get(id);
+    if (r !== undefined) { real.delete(id); caf(r); }
   };
 })();`;
 

@@ -82,6 +82,40 @@ describe('broad phase against brute force', () => {
     }
   });
 
+  it('fine and long beams together (a fine grid under a coarse fan folded onto it): the same pairs', () => {
+    // Fine cells (1/12) on y ≤ 0.5, fans to three nodes at y = 1 above them: the fans' beams are several cells long,
+    // so the broad phase meets both of its beam kinds (box within two cells, and longer).
+    const n = 12, coords: number[][] = [], faces: number[][] = [];
+    for (let j = 0; j <= n / 2; j++) for (let i = 0; i <= n; i++) coords.push([i / n, j / n]);
+    const id = (i: number, j: number) => j * (n + 1) + i, top = coords.length;
+    coords.push([0, 1], [0.5, 1], [1, 1]);
+    for (let j = 0; j < n / 2; j++) for (let i = 0; i < n; i++) faces.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)], [id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+    for (let i = 0; i < n; i++) faces.push([id(i, n / 2), id(i + 1, n / 2), top + Math.floor((3 * i) / n)]);
+    faces.push([id(n / 3, n / 2), top + 1, top], [id((2 * n) / 3, n / 2), top + 2, top + 1]);
+    const model = compileModel(fromTriangles(coords, faces));
+    const long = new Set<number>();
+    for (let e = 0; e < model.beamCount; e++) if (model.beamRestLength[e] > 0.4) long.add(e);
+    expect(long.size).toBeGreaterThan(5);
+    const r = rng(11);
+    const t = 0.02;
+    for (const skin of [0.5 * t, 2 * t]) {
+      const x = Float64Array.from(model.restPositions);
+      for (let i = 0; i < model.nodeCount; i++) {
+        // The model is centred: the fans are y > 0.
+        if (x[3 * i + 1] > 0) {
+          x[3 * i + 1] = -x[3 * i + 1];
+          x[3 * i + 2] = 1.5 * t;
+        }
+        for (let k = 0; k < 3; k++) x[3 * i + k] += 2 * t * (r() - 0.5);
+      }
+      const want = bruteForce(model, x, t, t + skin);
+      // Pairs of a long beam with a short one: each kind is found from the other's side.
+      const mixed = want.ee.filter((k) => k.split(':').filter((e) => long.has(Number(e))).length === 1);
+      expect(mixed.length).toBeGreaterThan(20);
+      expect(listed(model, x, t, skin)).toEqual(want);
+    }
+  });
+
   for (const id of ['bird-base', 'frog-base']) {
     it(`${id} folded to 100 % without contact (layers through each other): the same pairs`, () => {
       const model = compileModel(importPattern(readFileSync(join(LIBRARY, `${id}.fold`), 'utf8'), { format: 'fold' }).fold);
@@ -104,18 +138,39 @@ describe('broad phase against brute force', () => {
 describe('between builds', () => {
   const model = grid(12);
   const t = 0.02;
-  /** The sheet folded onto itself 0.8 t above, so that pairs are in contact, jittered by `jitter`. */
-  const folded = (seed: number, jitter: number) => {
+  /** The sheet folded onto itself `height` above (0.8 t: pairs in contact), jittered by `jitter`. */
+  const folded = (seed: number, jitter: number, height = 0.8 * t) => {
     const r = rng(seed);
     const x = Float64Array.from(model.restPositions);
     for (let i = 0; i < model.nodeCount; i++) {
       if (x[3 * i + 1] > 0) {
         x[3 * i + 1] = -x[3 * i + 1];
-        x[3 * i + 2] = 0.8 * t;
+        x[3 * i + 2] = height;
       }
       for (let k = 0; k < 3; k++) x[3 * i + k] += jitter * (r() - 0.5);
     }
     return x;
+  };
+
+  /** Distance of listed pair `key` ('p:tri' or 'e1:e2') at x. */
+  const dist = (x: Float64Array, key: string, kind: 'pt' | 'ee') => {
+    const [i, j] = key.split(':').map(Number), w = new Float64Array(3);
+    if (kind === 'pt') return Math.sqrt(pointTriangle(x, i, model.faces[3 * j], model.faces[3 * j + 1], model.faces[3 * j + 2], w));
+    return Math.sqrt(segmentSegment(x, model.beams[2 * i], model.beams[2 * i + 1], model.beams[2 * j], model.beams[2 * j + 1], w));
+  };
+
+  /** The term's energy, forces and contacts at x equal a list's built afresh there, without a rebuild; returns that one. */
+  const expectAsFresh = (term: ContactTerm, x: Float64Array) => {
+    const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
+    const e = term.addForces(x, f);
+    const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    const eFresh = fresh.addForces(x, fFresh);
+    expect(term.stats.rebuilds).toBe(1);
+    expect(term.stats.contacts).toBe(fresh.stats.contacts);
+    expect(e).toBeCloseTo(eFresh, 9);
+    const scale = Math.max(...fFresh.map(Math.abs));
+    for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
+    return fresh;
   };
 
   it('forces and energy equal those of a list built afresh, while nodes move within the skin', () => {
@@ -126,17 +181,49 @@ describe('between builds', () => {
     for (let trial = 0; trial < 5; trial++) {
       // Each node moves at most 0.2 t (≤ skin/2 with skin = t): the old list is kept.
       const x = Float64Array.from(x0, (v) => v + 0.2 * t * (r() - 0.5));
-      const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
-      const e = term.addForces(x, f);
-      const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
-      const eFresh = fresh.addForces(x, fFresh);
-      expect(term.stats.rebuilds).toBe(1);
-      expect(term.stats.contacts).toBe(fresh.stats.contacts);
-      expect(fresh.stats.contacts).toBeGreaterThan(10);
-      expect(e).toBeCloseTo(eFresh, 9);
-      const scale = Math.max(...fFresh.map(Math.abs));
-      for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
+      expect(expectAsFresh(term, x).stats.contacts).toBeGreaterThan(10);
     }
+  });
+
+  it('pairs beyond t at the build and within it now are found (the far pairs are skipped only while they cannot reach t)', () => {
+    // 1.15 t apart: most pairs across the fold are listed beyond t, and some come within it.
+    const x0 = folded(5, 0.2 * t, 1.15 * t);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    const r = rng(13);
+    let crossed = 0;
+    for (let trial = 0; trial < 5; trial++) {
+      // ±0.15 t per axis: each node's motion less the common one is at most 0.26 t (< skin/2), so no rebuild.
+      const x = Float64Array.from(x0, (v) => v + 0.3 * t * (r() - 0.5));
+      const now = expectAsFresh(term, x).listedPairs();
+      for (const kind of ['pt', 'ee'] as const) for (const k of now[kind]) if (dist(x, k, kind) < t && dist(x0, k, kind) >= t) crossed++;
+    }
+    expect(crossed).toBeGreaterThan(10);
+  });
+
+  it('the step bound holds for pairs listed beyond t: none closes more than 90 % of its distance', () => {
+    const x0 = folded(5, 0.2 * t, 1.15 * t);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    // The two layers driven at each other by t each: the skin alone would let each node move skin/2 = t/2, and
+    // close the pairs listed at about t.
+    const delta = Float64Array.from({ length: x0.length }, (_, o) => (o % 3 === 2 ? (x0[o] > 0.5 * t ? -t : t) : 0));
+    const alpha = term.limit(x0, delta);
+    const moved = (a: (i: number) => number) => Float64Array.from(x0, (v, o) => v + a(Math.floor(o / 3)) * delta[o]);
+    const x1 = moved((i) => alpha[i]), xSkin = moved(() => 0.5);
+    const pairs = bruteForce(model, x0, t, 2 * t);
+    let skinOnly = 0, beyond = 0;
+    for (const kind of ['pt', 'ee'] as const) {
+      for (const k of pairs[kind]) {
+        const d0 = dist(x0, k, kind);
+        if (d0 >= t) beyond++;
+        // 0.1 d0 less a rounding margin (distances of order t, float64).
+        expect(dist(x1, k, kind)).toBeGreaterThanOrEqual(0.1 * d0 - 1e-12);
+        if (d0 >= t && dist(xSkin, k, kind) < 0.1 * d0) skinOnly++;
+      }
+    }
+    expect(beyond).toBeGreaterThan(50);
+    expect(skinOnly).toBeGreaterThan(5);
   });
 
   it('rebuilds when a node is set beyond skin/2 from outside, and lists nothing on a flat sheet', () => {

@@ -526,10 +526,7 @@ function markdown(
   L.push('Self-contact: what it costs per step against contact off (box pleat, 50×50 Miura) and the intersecting pairs it');
   L.push('removes while folding: [CONTACT.md](CONTACT.md) (`npx tsx bench/contact.ts`).');
   L.push('');
-  L.push('On the GPU (explicit, SwiftShader on the same CPU: no GPU), `npx tsx bench/gpuContact.ts --quick`, 2026-12-18:');
-  L.push('box pleat 4.295 → 22.941 ms/step (5.34×; 19,931 pairs listed at the GPU\'s 2 t skin, none in contact; load 9.4),');
-  L.push('Miura 20×20 3.066 → 3.356 ms/step (1.09×, no pair listed; load 9.0). The 50×50 Miura was not run on the GPU.');
-  L.push('Design and table: [CONTACT.md](CONTACT.md) §On the GPU.');
+  L.push('Its GPU figures (SwiftShader) are in §Self-contact cost per step below.');
   L.push('');
   L.push('The static solvers (Newton with envelope Cholesky or Newton–Krylov, against CPU FIRE) on the large patterns:');
   L.push('§Static solvers at scale at the end (`npx tsx bench/staticScaling.ts`).');

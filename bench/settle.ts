@@ -1,7 +1,8 @@
 // Time to rest of the settle solver against the single methods (docs/BENCHMARKS.md §Settle), CPU float64 in node:
-// the fold slider ramps 0 → 50 % over RAMP_FRAMES frames, then each solver steps frames until the app's rest rule
-// holds; measured from the ramp's end, error against the Newton reference. Writes bench/results/settle.json and
-// rebuilds docs/BENCHMARKS.md. `npx tsx bench/settle.ts [--case <short name>] [--rows <id,id,…>]`.
+// the fold slider ramps 0 → the case's percent over RAMP_FRAMES frames, then each solver steps frames until the app's
+// rest rule holds; measured from the ramp's end, error against the reference (Newton; L-BFGS for the crane folded
+// flat). Contact off, as in the original's comparison. Writes bench/results/settle.json and rebuilds
+// docs/BENCHMARKS.md. `npx tsx bench/settle.ts [--case <short name>] [--rows <id,id,…>] [--budget-ms N]`.
 // The default path is `settle` (the worker's: ramp-in, move cap, L-BFGS polish from FINISH_MIN_NODES nodes);
 // `settle-newton` is the same with the blocking Newton finish it replaced (docs/decisions/lbfgs-polish.md);
 // `settle-ramp` and `settle-cap` are the hand-over options measured (docs/decisions/settle-policy.md).

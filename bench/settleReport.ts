@@ -126,7 +126,7 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
       `settle solver, app/model/settleSolver.ts: explicit ζ 0.1 while the input moves, FIRE after ${r.quietFrames} still ` +
       'frames with its ramp-in and a per-frame move cap; from 1,000 nodes L-BFGS instead of FIRE, a frame\'s steps as ' +
       'iterations, the shown state chasing its iterate under the cap, then FIRE from its result), the same with FIRE and ' +
-      'the blocking Newton finish once FIRE\'s residual is under 1e-4 (before L-BFGS; box pleat only), the hand-over options alone (ramp-in only, as before; cap only), the original\'s explicit scheme (ζ 0.45, the same ' +
+      'the blocking Newton finish once FIRE\'s residual is under 1e-4 (before L-BFGS; the default itself under 1,000 nodes), the hand-over options alone (ramp-in only, as before; cap only), the original\'s explicit scheme (ζ 0.45, the same ' +
       'model and material, app/model/cpuSolver.ts: the original app\'s own time is longer still, issue 19\'s table), the ' +
       "app's explicit (ζ 0.1) and FIRE alone. Contact is off in every row, as in the original's comparison: folded flat, " +
       'the crane\'s layers pass through each other. Error: largest node distance from the reference after rigid ' +

@@ -161,3 +161,75 @@ describe('the hinge step bound skips only creases it may skip', () => {
   });
 });
 
+
+describe('creases skipped between full passes', () => {
+  /** Energy, forces, active count and step caps of `h` at x, next step delta: what the skip must never change. */
+  function evaluate(h: HingeBarrier, m: typeof model, x: Float64Array, delta: Float64Array) {
+    const f = new Float64Array(x.length), alpha = new Float64Array(m.nodeCount).fill(1);
+    const energy = h.addForces(x, f);
+    const active = h.active, evaluated = h.evaluated;
+    h.limit(x, delta, alpha);
+    return { energy, f, active, alpha, evaluated };
+  }
+
+  it('a flap driven fast toward 180° is never skipped while its barrier is non-zero (fresh pass: exact equality)', () => {
+    // Flap height 0.5 = 25 t: far from ±180° it may be skipped; the barrier starts at π − |ρ| = t/h = 0.04.
+    const tall = compileModel(singleCrease('V', 180, 0.5), { scale: 1 });
+    const r0 = tall.restPositions, y0 = r0[1], z0 = r0[2], rad = r0[3 * 2 + 1] - y0;
+    const r = rng(31);
+    const at = (phi: number) => {
+      const x = Float64Array.from(r0);
+      x[3 * 2 + 1] = y0 + rad * Math.cos(phi);
+      x[3 * 2 + 2] = z0 + rad * Math.sin(phi);
+      for (let k = 0; k < x.length; k++) x[k] += 1e-3 * t * (2 * r() - 1);
+      return x;
+    };
+    // 0.3 t of flap-tip motion a step (several steps per budget of t), from flat to 0.01 rad short of 180°.
+    const dphi = (0.3 * t) / rad, end = Math.PI - 0.01;
+    const skipping = new HingeBarrier(tall, t, 50);
+    let skipped = 0, activeSteps = 0, x = at(0);
+    for (let phi = 0; phi < end; phi += dphi) {
+      const next = at(Math.min(phi + dphi, end));
+      const delta = Float64Array.from(next, (v, k) => v - x[k]);
+      const got = evaluate(skipping, tall, x, delta);
+      const want = evaluate(new HingeBarrier(tall, t, 50), tall, x, delta);
+      expect(got.energy).toBe(want.energy);
+      expect(got.f).toEqual(want.f);
+      expect(got.active).toBe(want.active);
+      expect(got.alpha).toEqual(want.alpha);
+      if (want.active > 0) expect(got.evaluated).toBe(1);
+      if (got.evaluated === 0) skipped++;
+      if (want.active > 0) activeSteps++;
+      x = next;
+    }
+    // The test means something only if both happened: skipped steps, and steps inside the barrier.
+    expect(skipped).toBeGreaterThan(50);
+    expect(activeSteps).toBeGreaterThan(0);
+  });
+
+  it('a random walk on the bird base gives the unskipped results at every step, step caps included', () => {
+    const bird = compileModel(importPattern(readFileSync(new URL('../../../patterns/library/bird-base.fold', import.meta.url), 'utf8'), { format: 'fold' }).fold);
+    const s = new CpuSolver();
+    s.load(bird);
+    s.setParams({ ...APP_DEFAULT_PARAMS });
+    s.setFoldPercent(60);
+    s.step(1500);
+    let x = Float64Array.from(s.positions);
+    const tb = 0.005, r = rng(32);
+    const skipping = new HingeBarrier(bird, tb, 1);
+    let skipped = 0;
+    for (let n = 0; n < 200; n++) {
+      // Mostly short steps (a fifth of t), now and then a long one that must measure the skipped creases.
+      const size = n % 17 === 16 ? 0.05 : 0.2 * tb;
+      const delta = Float64Array.from(x, () => size * (2 * r() - 1));
+      const got = evaluate(skipping, bird, x, delta);
+      const want = evaluate(new HingeBarrier(bird, tb, 1), bird, x, delta);
+      expect(got.energy).toBe(want.energy);
+      expect(got.f).toEqual(want.f);
+      expect(got.alpha).toEqual(want.alpha);
+      skipped += bird.creaseCount - got.evaluated;
+      x = Float64Array.from(x, (v, k) => v + got.alpha[Math.floor(k / 3)] * delta[k]);
+    }
+    expect(skipped).toBeGreaterThan(0);
+  });
+});

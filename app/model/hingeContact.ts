@@ -9,8 +9,8 @@ import type { OrigamiModel } from './types.ts';
 
 /** A step may close at most this share of a hinge's remaining angle (as the pairs' CLOSE_SHARE). */
 const CLOSE_SHARE = 0.9;
-/** Nodes may move this many thicknesses from the last full pass before the next: the skip list's budget. */
-const SKIP_BUDGET_THICKNESSES = 1;
+/** A skipped crease's budget spends this share of its margin to the barrier; the rest keeps limit's room wide. */
+const SKIP_SHARE = 0.5;
 /** Relative slack on the skip tests, far above the rounding of ψ (a few ulps of π) and of the bounds themselves. */
 const SLACK = 1e-6;
 
@@ -37,18 +37,17 @@ export class HingeBarrier {
   private watchMade = Infinity;
   private readonly grad = new Float64Array(12);
   private readonly rep = new Float64Array(1);
-  /** Positions at the last full pass; every node within `budget` of them keeps the skipped creases' barriers 0. */
-  private readonly x0: Float64Array;
-  private readonly budget: number;
-  private haveFull = false;
-  /** Creases evaluated between full passes (`near`) and those skipped (`far`), from the last full pass. */
-  private readonly near: Int32Array;
-  private nNear = 0;
-  private readonly far: Int32Array;
-  private nFar = 0;
-  /** A step no longer than this cannot cap a skipped crease while nodes stay within `budget` (see limit). */
+  /**
+   * Per crease, its edge vectors a = i − j, e = k − j, b = k − l when it was last classified, and the squared budget
+   * on how far each may have moved since with its barrier still provably 0 (0: never skipped). See classify.
+   */
+  private readonly snap: Float64Array;
+  private readonly budget2: Float64Array;
+  /** Per crease, a lower bound on its room while within its budget; whether it was skipped by the last addForces. */
+  private readonly farRoomOf: Float64Array;
+  private readonly stale: Uint8Array;
+  /** The smallest farRoomOf among the creases the last addForces skipped. */
   private farRoom = Infinity;
-  /** Whether the far creases' psi, weight and room are older than the last addForces. */
   private farStale = false;
   /** Creases evaluated by the last addForces (for tests: the skip must never change a result). */
   evaluated = 0;
@@ -63,10 +62,10 @@ export class HingeBarrier {
     this.weight = new Float64Array(4 * n);
     this.room = new Float64Array(n).fill(Infinity);
     this.watch = new Int32Array(n);
-    this.near = new Int32Array(n);
-    this.far = new Int32Array(n);
-    this.x0 = new Float64Array(3 * model.nodeCount);
-    this.budget = SKIP_BUDGET_THICKNESSES * thickness;
+    this.snap = new Float64Array(9 * n);
+    this.budget2 = new Float64Array(n);
+    this.farRoomOf = new Float64Array(n);
+    this.stale = new Uint8Array(n);
     const r = model.restPositions;
     for (let c = 0; c < n; c++) {
       const [i, j, k, l] = [0, 1, 2, 3].map((s) => model.creases[4 * c + s]);
@@ -78,27 +77,40 @@ export class HingeBarrier {
   /**
    * Barrier energy of all hinges at x, its forces (the exact negative gradient) added into f. One pass per crease:
    * the fold angle (as foldAngle) and bounds on its gradient's norms for limit; the gradient itself only where active.
-   * Between full passes only the `near` creases are visited: the others' barriers are provably 0 (skipBounds).
+   * A crease still within the budget of its last classify is skipped: its barrier is provably 0 (classify).
    */
   addForces(x: Float64Array, f: Float64Array): number {
-    const full = !this.haveFull || this.displacement(x) > this.budget;
-    const count = full ? this.model.creaseCount : this.nNear;
-    const watchStep = this.watchStep;
-    let energy = 0, active = 0, nWatch = 0;
-    if (full) { this.nNear = 0; this.nFar = 0; this.farRoom = Infinity; }
-    for (let q = 0; q < count; q++) {
-      const c = full ? q : this.near[q];
+    const { creases, creaseCount } = this.model;
+    const watchStep = this.watchStep, snap = this.snap, budget2 = this.budget2, stale = this.stale;
+    let energy = 0, active = 0, nWatch = 0, evaluated = 0, farRoom = Infinity;
+    for (let c = 0; c < creaseCount; c++) {
+      const b2 = budget2[c];
+      if (b2 > 0) {
+        // Skipped while its edge vectors are each within the budget of the ones it was classified at.
+        const i3 = 3 * creases[4 * c], j3 = 3 * creases[4 * c + 1], k3 = 3 * creases[4 * c + 2], l3 = 3 * creases[4 * c + 3];
+        const xk = x[k3], yk = x[k3 + 1], zk = x[k3 + 2], s = 9 * c;
+        const dax = x[i3] - x[j3] - snap[s], day = x[i3 + 1] - x[j3 + 1] - snap[s + 1], daz = x[i3 + 2] - x[j3 + 2] - snap[s + 2];
+        const dex = xk - x[j3] - snap[s + 3], dey = yk - x[j3 + 1] - snap[s + 4], dez = zk - x[j3 + 2] - snap[s + 5];
+        const dbx = xk - x[l3] - snap[s + 6], dby = yk - x[l3 + 1] - snap[s + 7], dbz = zk - x[l3 + 2] - snap[s + 8];
+        if (dax * dax + day * day + daz * daz <= b2 && dex * dex + dey * dey + dez * dez <= b2 && dbx * dbx + dby * dby + dbz * dbz <= b2) {
+          stale[c] = 1;
+          if (this.farRoomOf[c] < farRoom) farRoom = this.farRoomOf[c];
+          continue;
+        }
+      }
+      stale[c] = 0;
+      evaluated++;
       const rho = this.measure(x, c);
       if (this.room[c] < watchStep) this.watch[nWatch++] = c;
-      if (full) this.classify(x, c);
+      this.classify(x, c);
       const h = this.height[c], g = h * this.psi[c];
       if (g >= this.t || g <= 0) continue;
       active++;
       energy += this.force(x, f, c, rho);
     }
-    if (full) { this.x0.set(x); this.haveFull = true; }
-    this.farStale = !full;
-    this.evaluated = count;
+    this.farRoom = farRoom;
+    this.farStale = evaluated < creaseCount;
+    this.evaluated = evaluated;
     this.active = active;
     this.nWatch = nWatch;
     this.watchMade = watchStep;
@@ -151,40 +163,37 @@ export class HingeBarrier {
   }
 
   /**
-   * At a full pass, puts crease c on the far list when no node moving up to `budget` (D) from x can make its barrier
-   * non-zero, else on the near list. |ρ| is the angle between the faces' normals m = a×e and n = b×e (m×n ∥ e), so
-   * ψ changes by at most the angle each normal turns. With every node moved ≤ D, a, b and e change by ≤ 2D, so
-   * |m' − m| ≤ r_m = 2D(|a| + |e|) + 4D², and while r_m < |m| the normal turns by ≤ asin(r_m/|m|) ≤ (π/2) r_m/|m|.
-   * Far needs ψ − (π/2)(r_m/|m| + r_n/|n|) ≥ t/h (g ≥ t); it also bounds the room limit may rely on (farRoom).
+   * After measuring crease c at x, the budget D within which its barrier provably stays 0, and its edge vectors.
+   * |ρ| is the angle between the faces' normals m = a×e and n = b×e (m×n ∥ e), so ψ changes by at most the angle
+   * each normal turns. With a, e, b each changed by ≤ D, |m' − m| ≤ r_m = D(|a| + |e|) + D², and while r_m < |m| the
+   * normal turns by ≤ asin(r_m/|m|) ≤ (π/2) r_m/|m|. D spends SKIP_SHARE of the margin ψ − t/h (g = hψ ≥ t).
    */
   private classify(x: Float64Array, c: number): void {
-    const creases = this.model.creases, D = this.budget;
-    const i = creases[4 * c], j = creases[4 * c + 1], k = creases[4 * c + 2], l = creases[4 * c + 3];
-    const e = dist(x, k, j), a = dist(x, i, j), b = dist(x, k, l);
-    const m = e * distToLine(x, i, j, k), n = e * distToLine(x, l, j, k);
-    const rm = 2 * D * (a + e) + 4 * D * D, rn = 2 * D * (b + e) + 4 * D * D;
-    const psiLow = this.psi[c] - (Math.PI / 2) * (rm / m + rn / n);
-    const far = e > 2 * D && rm < m && rn < n && psiLow * this.height[c] >= this.t * (1 + SLACK);
-    if (!far) { this.near[this.nNear++] = c; return; }
-    this.far[this.nFar++] = c;
-    // At x' within D: |∇_i ρ| ≤ |e'|/|m'| ≤ (e + 2D)/(m − r_m), |a'| ≤ (a + 2D)/(e − 2D) (a' = a'·e'/e'²), and
-    // the four weights sum to at most (2 + 2|a'|)|∇_i ρ| + (2 + 2|b'|)|∇_l ρ|: no cap while that times L ≤ 0.9 ψ'.
-    const gi = (e + 2 * D) / (m - rm), gl = (e + 2 * D) / (n - rn);
-    const w = (2 + 2 * (a + 2 * D) / (e - 2 * D)) * gi + (2 + 2 * (b + 2 * D) / (e - 2 * D)) * gl;
-    const room = ((CLOSE_SHARE * psiLow) / w) * (1 - SLACK);
-    if (room < this.farRoom) this.farRoom = room;
-  }
-
-  /** The largest node displacement from the last full pass's positions. */
-  private displacement(x: Float64Array): number {
-    const x0 = this.x0;
-    let most = 0;
-    for (let v = 0; v < x0.length; v += 3) {
-      const dx = x[v] - x0[v], dy = x[v + 1] - x0[v + 1], dz = x[v + 2] - x0[v + 2];
-      const d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 > most) most = d2;
-    }
-    return Math.sqrt(most);
+    const creases = this.model.creases, sn = this.snap, s = 9 * c;
+    const i3 = 3 * creases[4 * c], j3 = 3 * creases[4 * c + 1], k3 = 3 * creases[4 * c + 2], l3 = 3 * creases[4 * c + 3];
+    const ax = x[i3] - x[j3], ay = x[i3 + 1] - x[j3 + 1], az = x[i3 + 2] - x[j3 + 2];
+    const ex = x[k3] - x[j3], ey = x[k3 + 1] - x[j3 + 1], ez = x[k3 + 2] - x[j3 + 2];
+    const bx = x[k3] - x[l3], by = x[k3 + 1] - x[l3 + 1], bz = x[k3 + 2] - x[l3 + 2];
+    const a = Math.hypot(ax, ay, az), e = Math.hypot(ex, ey, ez), b = Math.hypot(bx, by, bz);
+    const m = Math.hypot(ay * ez - az * ey, az * ex - ax * ez, ax * ey - ay * ex);
+    const n = Math.hypot(by * ez - bz * ey, bz * ex - bx * ez, bx * ey - by * ex);
+    const psi = this.psi[c], margin = psi - (this.t / this.height[c]) * (1 + SLACK);
+    this.budget2[c] = 0;
+    if (!(margin > 0 && m > 0 && n > 0 && e > 0)) return;
+    // (π/2)(A D + B D²) = SKIP_SHARE·margin, then D capped so that r_m ≤ |m|/2, r_n ≤ |n|/2 and D ≤ |e|/2.
+    const A = (a + e) / m + (b + e) / n, B = 1 / m + 1 / n, q = (2 / Math.PI) * SKIP_SHARE * margin;
+    let D = (2 * q) / (A + Math.sqrt(A * A + 4 * B * q));
+    D = Math.min(D, (0.25 * m) / (a + e), (0.25 * n) / (b + e), 0.5 * e);
+    const rm = D * (a + e) + D * D, rn = D * (b + e) + D * D;
+    const psiLow = psi - (Math.PI / 2) * (rm / m + rn / n);
+    // Within D: |∇_i ρ| ≤ |e'|/|m'| ≤ (|e| + D)/(|m| − r_m), |a'·e'|/|e'|² ≤ (|a| + D)/(|e| − D), and the four weights
+    // sum to at most (2 + 2|a'·e'|/|e'|²)|∇_i ρ| + (the same for l): no cap while that times the step ≤ 0.9 ψ'.
+    const gi = (e + D) / (m - rm), gl = (e + D) / (n - rn);
+    const w = (2 + (2 * (a + D)) / (e - D)) * gi + (2 + (2 * (b + D)) / (e - D)) * gl;
+    this.farRoomOf[c] = ((CLOSE_SHARE * psiLow) / w) * (1 - SLACK);
+    this.budget2[c] = D * D * (1 - SLACK);
+    sn[s] = ax; sn[s + 1] = ay; sn[s + 2] = az; sn[s + 3] = ex; sn[s + 4] = ey; sn[s + 5] = ez;
+    sn[s + 6] = bx; sn[s + 7] = by; sn[s + 8] = bz;
   }
 
   /**
@@ -199,18 +208,18 @@ export class HingeBarrier {
     if (longest === undefined) for (let v = 0; v < this.model.nodeCount; v++) L = Math.max(L, stepLength(delta, v));
     let all = L > this.watchMade;
     // A skipped crease can need a cap only for a step longer than farRoom: then measure them all at x first.
+    const stale = this.stale;
     if (this.farStale && L > this.farRoom) {
-      for (let q = 0; q < this.nFar; q++) this.measure(x, this.far[q]);
+      for (let c = 0; c < creaseCount; c++) if (stale[c]) { this.measure(x, c); stale[c] = 0; }
       this.farStale = false;
       all = true;
     }
-    // A long step visits every crease measured at x: all of them, or the near list while the far ones are stale.
-    const list = !all ? this.watch : this.farStale ? this.near : null;
-    const count = !all ? this.nWatch : this.farStale ? this.nNear : creaseCount;
-    const wt = this.weight;
+    // A long step visits every crease measured at x (the skipped ones cannot need a cap, see above).
+    const count = all ? creaseCount : this.nWatch;
+    const wt = this.weight, skipStale = this.farStale;
     for (let q = 0; q < count; q++) {
-      const c = list ? list[q] : q;
-      if (this.room[c] >= L) continue;
+      const c = all ? q : this.watch[q];
+      if (this.room[c] >= L || (skipStale && stale[c])) continue;
       const i = creases[4 * c], j = creases[4 * c + 1], k = creases[4 * c + 2], l = creases[4 * c + 3];
       const li = len ? len[i] : stepLength(delta, i), lj = len ? len[j] : stepLength(delta, j);
       const lk = len ? len[k] : stepLength(delta, k), ll = len ? len[l] : stepLength(delta, l);
@@ -234,10 +243,6 @@ function distToLine(x: ArrayLike<number>, p: number, a: number, b: number): numb
   const px = x[3 * p] - x[3 * a], py = x[3 * p + 1] - x[3 * a + 1], pz = x[3 * p + 2] - x[3 * a + 2];
   const cx = py * ez - pz * ey, cy = pz * ex - px * ez, cz = px * ey - py * ex;
   return Math.sqrt(cx * cx + cy * cy + cz * cz) / Math.sqrt(ex * ex + ey * ey + ez * ez);
-}
-
-function dist(x: ArrayLike<number>, p: number, q: number): number {
-  return Math.hypot(x[3 * p] - x[3 * q], x[3 * p + 1] - x[3 * q + 1], x[3 * p + 2] - x[3 * q + 2]);
 }
 
 function addScaled(f: Float64Array, v: number, g: Float64Array, off: number, s: number): void {

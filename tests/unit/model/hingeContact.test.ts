@@ -184,7 +184,7 @@ describe('creases skipped between full passes', () => {
       for (let k = 0; k < x.length; k++) x[k] += 1e-3 * t * (2 * r() - 1);
       return x;
     };
-    // 0.3 t of flap-tip motion a step (several steps per budget of t), from flat to 0.01 rad short of 180°.
+    // 0.3 t of flap-tip motion a step (far from 180° several fit in its budget), from flat to 0.01 rad short of 180°.
     const dphi = (0.3 * t) / rad, end = Math.PI - 0.01;
     const skipping = new HingeBarrier(tall, t, 50);
     let skipped = 0, activeSteps = 0, x = at(0);

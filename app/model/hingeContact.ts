@@ -169,17 +169,18 @@ export class HingeBarrier {
    * normal turns by ≤ asin(r_m/|m|) ≤ (π/2) r_m/|m|. D spends SKIP_SHARE of the margin ψ − t/h (g = hψ ≥ t).
    */
   private classify(x: Float64Array, c: number): void {
+    const psi = this.psi[c], margin = psi - (this.t / this.height[c]) * (1 + SLACK);
+    this.budget2[c] = 0;
+    if (!(margin > 0)) return;
     const creases = this.model.creases, sn = this.snap, s = 9 * c;
     const i3 = 3 * creases[4 * c], j3 = 3 * creases[4 * c + 1], k3 = 3 * creases[4 * c + 2], l3 = 3 * creases[4 * c + 3];
     const ax = x[i3] - x[j3], ay = x[i3 + 1] - x[j3 + 1], az = x[i3 + 2] - x[j3 + 2];
     const ex = x[k3] - x[j3], ey = x[k3 + 1] - x[j3 + 1], ez = x[k3 + 2] - x[j3 + 2];
     const bx = x[k3] - x[l3], by = x[k3 + 1] - x[l3 + 1], bz = x[k3 + 2] - x[l3 + 2];
-    const a = Math.hypot(ax, ay, az), e = Math.hypot(ex, ey, ez), b = Math.hypot(bx, by, bz);
-    const m = Math.hypot(ay * ez - az * ey, az * ex - ax * ez, ax * ey - ay * ex);
-    const n = Math.hypot(by * ez - bz * ey, bz * ex - bx * ez, bx * ey - by * ex);
-    const psi = this.psi[c], margin = psi - (this.t / this.height[c]) * (1 + SLACK);
-    this.budget2[c] = 0;
-    if (!(margin > 0 && m > 0 && n > 0 && e > 0)) return;
+    const a = norm(ax, ay, az), e = norm(ex, ey, ez), b = norm(bx, by, bz);
+    const m = norm(ay * ez - az * ey, az * ex - ax * ez, ax * ey - ay * ex);
+    const n = norm(by * ez - bz * ey, bz * ex - bx * ez, bx * ey - by * ex);
+    if (!(m > 0 && n > 0 && e > 0)) return;
     // (π/2)(A D + B D²) = SKIP_SHARE·margin, then D capped so that r_m ≤ |m|/2, r_n ≤ |n|/2 and D ≤ |e|/2.
     const A = (a + e) / m + (b + e) / n, B = 1 / m + 1 / n, q = (2 / Math.PI) * SKIP_SHARE * margin;
     let D = (2 * q) / (A + Math.sqrt(A * A + 4 * B * q));
@@ -243,6 +244,10 @@ function distToLine(x: ArrayLike<number>, p: number, a: number, b: number): numb
   const px = x[3 * p] - x[3 * a], py = x[3 * p + 1] - x[3 * a + 1], pz = x[3 * p + 2] - x[3 * a + 2];
   const cx = py * ez - pz * ey, cy = pz * ex - px * ez, cz = px * ey - py * ex;
   return Math.sqrt(cx * cx + cy * cy + cz * cz) / Math.sqrt(ex * ex + ey * ey + ez * ez);
+}
+
+function norm(x: number, y: number, z: number): number {
+  return Math.sqrt(x * x + y * y + z * z);
 }
 
 function addScaled(f: Float64Array, v: number, g: Float64Array, off: number, s: number): void {

@@ -183,6 +183,10 @@ export class GpuContact {
     return this.kappa;
   }
   /** Pairs in the uploaded list. */
+  /** A list check or a rebuild is on its way back from the GPU (its result lands on a later frame). */
+  get inFlight(): boolean {
+    return this.checkInFlight || this.pending !== null;
+  }
   get pairCount(): number {
     return this.nPairs;
   }

@@ -45,7 +45,13 @@ async function foldNow(solver: 'gpu' | 'gpuFire', steps: number, contact: boolea
     const before = s.readback.snapshot();
     for (let k = 0; k < steps; k += 200) {
       s.step(200);
-      await s.fence(); // lets the asynchronous list reads land, as frames do in the app
+      // Every chunk ends with its list check and any rebuild landed, so the fold made in a chunk does not depend on
+      // how fast this machine answers a read (under load a list came a chunk later, and the fold fell short).
+      let fences = 0;
+      do {
+        await s.fence();
+        if (++fences > 50) throw new Error(`contact list still in flight after ${fences} fences at step ${k + 200}`);
+      } while (s.contact?.inFlight);
     }
     const after = s.readback.snapshot();
     const positions = Array.from(await s.readPositions());

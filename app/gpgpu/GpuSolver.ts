@@ -116,6 +116,8 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
   private readonly creasePassPrecise: FullScreenPass;
   /** PRECISE without the two-float hinge block, for when no crease kind needs it (crease.frag.glsl). */
   private readonly creasePassPreciseF32Hinge: FullScreenPass;
+  /** The three above, indexed by runCreasePass's variant (made once: the step picks one without allocating). */
+  private readonly plainCreasePasses: readonly [FullScreenPass, FullScreenPass, FullScreenPass];
   private readonly copy1: FullScreenPass;
   private readonly copy2: FullScreenPass;
   private readonly copy3: FullScreenPass;
@@ -183,6 +185,7 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
     this.creasePassPreciseF32Hinge = new FullScreenPass(
       withTwoFloat(creaseShader), preciseUniforms(), { PRECISE: 1, FLOAT32_HINGE: 1 },
     );
+    this.plainCreasePasses = [this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge];
     const copyUniforms = () => ({ uSrc0: u(), uSrc1: u() });
     this.copy1 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 1 });
     this.copy2 = new FullScreenPass(copyShader, copyUniforms(), { OUTPUTS: 2 });
@@ -596,7 +599,7 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
   dispose(): void {
     this.disposeModel();
     for (const p of [
-      this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge,
+      ...this.plainCreasePasses,
       this.copy1, this.copy2, this.copy3, this.strainPass, this.pinSnapPass, this.pinSnapPassPlain,
       ...this.contactCreasePasses,
     ]) {
@@ -729,9 +732,7 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
     // A shader variant, not the uniforms alone: a per-lane branch does not skip the block (crease.frag.glsl).
     const variant = !precise ? 0 : fold || facet ? 1 : 2;
     const c = this.contact;
-    const pass = c
-      ? this.contactCreasePasses[variant]
-      : [this.creasePass, this.creasePassPrecise, this.creasePassPreciseF32Hinge][variant];
+    const pass = (c ? this.contactCreasePasses : this.plainCreasePasses)[variant];
     const cu = pass.uniforms;
     if (c) {
       cu.uHinge.value = c.hingeHeight;

@@ -29,6 +29,8 @@ export interface AppRateOptions {
    * period (its chunks are also cut to a time slice, app/worker/README.md), not a per-frame cost.
    */
   solver?: SolverChoice;
+  /** The app page's URL (its index.html); left out, the index.html beside the lab page. */
+  appUrl?: string;
 }
 
 /** The app's row from timed windows (pure): the fastest window that did not sleep. `solver` defaults to 'gpu-app'. */
@@ -64,7 +66,7 @@ export async function measureApp(lab: Page, text: string, filename: string, o: A
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   try {
     // Started on the solver measured (not the renderer's default, app/engine/defaultSolver.ts): none built and dropped.
-    await page.goto(new URL(`index.html?solver=${o.solver ?? 'gpu'}`, lab.url()).href);
+    await page.goto(new URL(`index.html?solver=${o.solver ?? 'gpu'}`, o.appUrl ?? lab.url()).href);
     // A second page of the browser can start hidden, and a hidden page's animation frames are throttled.
     await page.bringToFront();
     await page.waitForFunction(() => !!window.origami, undefined, { timeout: 60_000 });

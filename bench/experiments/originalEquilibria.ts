@@ -5,12 +5,11 @@
 // triangles to tests/fixtures/original-equilibria.json.
 //
 //   npx tsx bench/experiments/originalEquilibria.ts /path/to/OrigamiSimulator [--out FILE]
-import { createReadStream, existsSync, statSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:http';
-import type { AddressInfo } from 'node:net';
-import { extname, join, normalize, resolve } from 'node:path';
+import { existsSync, writeFileSync } from 'node:fs';
+import { join, resolve } from 'node:path';
 import { chromium } from 'playwright-core';
 import { CHROMIUM_FLAGS, chromiumPath } from '../../tests/browser/harness.ts';
+import { serveDir } from './serveDir.ts';
 
 /** The issue's settings (the original's own defaults but for the fold percent). */
 export const ORIGINAL_MATERIAL = { axialStiffness: 20, creaseStiffness: 0.7, panelStiffness: 0.7, faceStiffness: 0.2 };
@@ -24,11 +23,6 @@ const REST_MOVE = 2e-6;
 const CHUNK = 2000;
 const MAX_STEPS = 400_000;
 
-const MIME: Record<string, string> = {
-  '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.json': 'application/json',
-  '.png': 'image/png', '.ttf': 'font/ttf', '.ico': 'image/x-icon',
-};
-
 async function main(): Promise<void> {
   const args = process.argv.slice(2);
   const root = args[0];
@@ -37,19 +31,7 @@ async function main(): Promise<void> {
   }
   const oi = args.indexOf('--out');
   const out = oi >= 0 ? args[oi + 1] : resolve('tests/fixtures/original-equilibria.json');
-  const base = resolve(root);
-  const server = createServer((req, res) => {
-    const path = normalize(decodeURIComponent((req.url ?? '/').split('?')[0]));
-    const file = join(base, path === '/' ? 'index.html' : path);
-    if (!file.startsWith(base) || !existsSync(file) || !statSync(file).isFile()) {
-      res.writeHead(404).end();
-      return;
-    }
-    res.writeHead(200, { 'content-type': MIME[extname(file)] ?? 'application/octet-stream' });
-    createReadStream(file).pipe(res);
-  });
-  await new Promise<void>((ok) => server.listen(0, '127.0.0.1', ok));
-  const port = (server.address() as AddressInfo).port;
+  const { server, url } = await serveDir(root);
   const browser = await chromium.launch({ executablePath: chromiumPath(), args: [...CHROMIUM_FLAGS] });
   const cases = [];
   try {
@@ -57,7 +39,7 @@ async function main(): Promise<void> {
       const page = await browser.newPage({ viewport: { width: 640, height: 480 } });
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
-      await page.goto(`http://127.0.0.1:${port}/index.html?model=${c.file}`);
+      await page.goto(`${url}index.html?model=${c.file}`);
       await page.waitForFunction(() => {
         const g = (globalThis as { globals?: { model?: { getNodes(): unknown[] } } }).globals;
         return !!g?.model && g.model.getNodes().length > 0;

@@ -3,6 +3,7 @@
 // FullScreenPass.run as it is now, (c) through renderBufferDirect inside one render() (the floor of three's
 // per-draw path), (d) with raw gl calls on three's compiled program (the floor of ANGLE + SwiftShader per
 // draw with all state changes), (e) drawArrays alone. Times end in a 1×1 readback whose own cost is subtracted.
+// passShare.ts also times each pass of the explicit step alone (`passAlone`), through the method's own pass table.
 import { Mesh, OrthographicCamera, Scene, WebGLRenderer, type Texture, type WebGLRenderTarget } from 'three';
 import { importPattern } from '../../app/fold/import.ts';
 import { compileModel } from '../../app/model/compile.ts';
@@ -10,6 +11,7 @@ import type { OrigamiModel } from '../../app/model/types.ts';
 import { DEFAULT_PARAMS } from '../../app/model/types.ts';
 import { FullScreenPass } from '../../app/gpgpu/FullScreenPass.ts';
 import { GpuSolver } from '../../app/gpgpu/GpuSolver.ts';
+import { FireMethod } from '../../app/gpgpu/methods/fire.ts';
 import { miuraOri } from '../../patterns/generators/miura.ts';
 import { LegacyReadbackSolver } from '../../tests/browser/lab/legacy.ts';
 
@@ -90,10 +92,12 @@ async function timed(fn: () => void): Promise<{ ms: number; issueMs: number }> {
 }
 
 /** A Miura sheet of `cells`² cells, or a file's text through the import pipeline; into both solvers. */
+let lastModel: OrigamiModel | null = null;
 function load(spec: { cells: number } | { text: string; filename: string }): number {
   const model: OrigamiModel = 'cells' in spec
     ? compileModel(miuraOri({ cellsX: spec.cells, cellsY: spec.cells, a: 1, b: 1, gamma: Math.PI / 3 }).pattern)
     : compileModel(importPattern(spec.text, { filename: spec.filename }).fold);
+  lastModel = model;
   for (const s of [solver, legacySolver]) {
     s.load(model);
     s.reset();
@@ -269,9 +273,48 @@ function countCalls(fn: () => void): Record<string, number> {
   return counts;
 }
 
+/** The explicit method's pass `name` ('crease', 'node') run alone `n` times, as the step runs it (table entry's run). */
+type PassName = 'crease' | 'node';
+function passesAlone(name: PassName, n: number): void {
+  const l = solver.need();
+  const pass = solver.method.passes.find((p) => p.name === name);
+  if (!pass) throw new Error(`passAlone: the method has no pass "${name}" (${solver.method.passes.map((p) => p.name).join(', ')})`);
+  const saved = renderer.autoClear;
+  solver.compute(() => {
+    for (let i = 0; i < n; i++) pass.run(solver, l);
+  });
+  renderer.autoClear = saved;
+}
+
+/**
+ * The last loaded model stepped `steps` from rest at 50 % by a fresh solver of `method` (the default material, a
+ * pull on node 0 and a fixed pin on the last node), positions read back as float32 values: for bit-identity checks
+ * of two builds (passShare.ts --before).
+ */
+async function dump(method: 'explicit' | 'fire', steps: number): Promise<number[]> {
+  const m = lastModel;
+  if (!m) throw new Error('dump: load a model first');
+  const s = method === 'fire' ? new GpuSolver(renderer, {}, new FireMethod()) : new GpuSolver(renderer);
+  try {
+    s.load(m);
+    s.setParams({ ...DEFAULT_PARAMS });
+    s.setFoldPercent(50);
+    const r = m.restPositions, last = m.nodeCount - 1;
+    s.setPins([
+      { node: 0, x: r[0] + 0.05, y: r[1], z: r[2] + 0.1, stiffness: 5 },
+      { node: last, x: r[3 * last], y: r[3 * last + 1], z: r[3 * last + 2] },
+    ]);
+    for (let done = 0; done < steps; done += 100) s.step(Math.min(100, steps - done));
+    return Array.from(await s.readPositions());
+  } finally {
+    s.dispose();
+  }
+}
+
 const passCost = {
   renderer: String(gl.getParameter(gl.RENDERER)),
   load,
+  dump,
   async solverSteps(run: RunName, n: number) {
     stepWith(run, 20); // warm
     const t = await timed(() => stepWith(run, n));
@@ -317,6 +360,28 @@ const passCost = {
     fresh();
     stepWith(run, 5);
     const c = countCalls(() => stepWith(run, n));
+    return Object.fromEntries(Object.entries(c).map(([k, v]) => [k, v / n]));
+  },
+  /** One pass of the step alone, `n` in a row, to the GPU being done: ms per pass; and the JS time issuing them. */
+  async passAlone(name: PassName, n: number) {
+    fresh();
+    passesAlone(name, 10);
+    const t = await timed(() => passesAlone(name, n));
+    return { msPerPass: t.ms / n, issueMsPerPass: t.issueMs / n };
+  },
+  /** JS ms per pass issuing bursts of `n` of one pass (mean over `bursts`; see issueSteps). */
+  async issuePasses(name: PassName, n: number, bursts: number) {
+    fresh();
+    passesAlone(name, n);
+    let ms = 0;
+    for (let b = 0; b < bursts; b++) ms += (await timed(() => passesAlone(name, n))).issueMs;
+    return ms / (n * bursts);
+  },
+  /** gl calls per pass of one pass alone (over `n`). */
+  callsPerPass(name: PassName, n: number) {
+    fresh();
+    passesAlone(name, 4);
+    const c = countCalls(() => passesAlone(name, n));
     return Object.fromEntries(Object.entries(c).map(([k, v]) => [k, v / n]));
   },
   callsPerNodePass(kind: 'legacy' | 'current' | 'direct', n: number) {

@@ -120,17 +120,21 @@ void main() {
   float target = kind == 0 ? uFoldFraction * info.z : info.z;
   // θ_p: held at the rest angle while off, so that turning plasticity on starts from it (as the CPU solvers do).
   float plasticRest = uPlastic == 0 || uPlasticFresh ? info.w : prevState.z;
-  if (uPlastic != 0 && kind == 0) {
-    target = uPlastic == 2 ? plasticRest : target + (plasticRest - info.w);
+  // The uniform test outside, the per-lane one inside: a branch on a uniform is skipped, one on the crease kind
+  // runs its body for every lane (docs/decisions/gpu-shader-selects.md).
+  if (uPlastic != 0) {
+    if (kind == 0) target = uPlastic == 2 ? plasticRest : target + (plasticRest - info.w);
   }
   float tau = -k * (theta - target);
   // The return map after the forces (plasticity.ts plasticReturn): θ_p for the next step.
-  if (uPlastic != 0 && kind == 0) {
-    float excess = theta - target;
-    float up = uPlastic == 2 && info.z > 0.0 ? EASY_YIELD * uYield : uYield;
-    float down = uPlastic == 2 && info.z < 0.0 ? EASY_YIELD * uYield : uYield;
-    if (excess > up) plasticRest += excess - up;
-    else if (excess < -down) plasticRest += excess + down;
+  if (uPlastic != 0) {
+    if (kind == 0) {
+      float excess = theta - target;
+      float up = uPlastic == 2 && info.z > 0.0 ? EASY_YIELD * uYield : uYield;
+      float down = uPlastic == 2 && info.z < 0.0 ? EASY_YIELD * uYield : uYield;
+      if (excess > up) plasticRest += excess - up;
+      else if (excess < -down) plasticRest += excess + down;
+    }
   }
 
   float floorH = MIN_FLAP_HEIGHT * e2;

@@ -96,13 +96,6 @@ bool finite3(vec3 a) {
 
 // @atan2-safe
 
-// ∂α/∂p0 of the corner angle at p0 of triangle (p0, p1, p2), as cornerAngle() in app/model/faceForces.ts.
-vec3 cornerGradient(vec3 u, vec3 v, vec3 nrm, float nl) {
-  vec3 g1 = -cross(nrm, u) / (nl * dot(u, u));
-  vec3 g2 = cross(nrm, v) / (nl * dot(v, v));
-  return -(g1 + g2);
-}
-
 void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
   int w = textureSize(uPos, 0).x;
@@ -125,7 +118,8 @@ void main() {
   vec4 info = texelFetch(uInfo, t, 0);
 
   int slot = int(info.w);
-  vec4 pin = slot >= 0 ? fetch(uPins, slot) : vec4(0.0);
+  // The pin table is one row (PinTable.ts): the slot is the texel's x, no integer division.
+  vec4 pin = slot >= 0 ? texelFetch(uPins, ivec2(max(slot, 0), 0), 0) : vec4(0.0);
   if (slot >= 0 && pin.w < 0.0) {
 #ifdef FIRE_FORCES
     // Hard pin: no force, no velocity, nothing in the sums (the CPU FIRE zeroes pinned forces too).
@@ -194,10 +188,11 @@ void main() {
 #ifdef CONTACT
     room = min(room, texelFetch(uCreaseAngle, ct, 0).w);
 #endif
-    if (role == 0) f += fi.xyz;
-    else if (role == 1) f += (fi.w - 1.0) * fi.xyz - fl.w * fl.xyz;
-    else if (role == 2) f += (fl.w - 1.0) * fl.xyz - fi.w * fi.xyz;
-    else f += fl.xyz;
+    // The role's coefficients of τ∇_iθ and τ∇_lθ by selects, one multiply-add: an if-chain on the role (per lane)
+    // ran all four bodies under masks. Same sums: role 0 adds fi + 0·fl, role 3 0·fi + fl.
+    float ci = role == 0 ? 1.0 : (role == 1 ? fi.w - 1.0 : (role == 2 ? -fi.w : 0.0));
+    float cl = role == 0 ? 0.0 : (role == 1 ? -fl.w : (role == 2 ? fl.w - 1.0 : 1.0));
+    f += ci * fi.xyz + cl * fl.xyz;
   }
   // Face-angle springs, E = ½ kFace Σ (α − α0)² over the three corners of each face touching this node.
   if (uKFace != 0.0) {
@@ -231,12 +226,12 @@ void main() {
       float al0 = atan2Safe(nl, dot(u, vv));
       float al1 = atan2Safe(nl, dot(s, -u));
       float al2 = atan2Safe(nl, dot(-vv, -s));
-      // Corner at me: full gradient. Corner at p1 = (p1, p2, me): me is its "p2". Corner at p2 = (p2, me, p1): me is its "p1".
-      vec3 g0 = cornerGradient(u, vv, nrm, nl);
-      vec3 w1 = -u;  // me − p1
-      vec3 g1 = cross(nrm, w1) / (nl * dot(w1, w1));
-      vec3 w2 = -vv; // me − p2
-      vec3 g2 = -cross(nrm, w2) / (nl * dot(w2, w2));
+      // Corner at p1 = (p1, p2, me): me is its "p2", ∂α1/∂me = (N × (me − p1)) / (|N| |u|²) = −(N × u) / (|N| |u|²).
+      // Corner at p2 = (p2, me, p1): me is its "p1", ∂α2/∂me = (N × v) / (|N| |v|²). The corner at me: −(both), as
+      // cornerAngle() in app/model/faceForces.ts. Each cross product once (they were formed twice: same values).
+      vec3 g1 = -cross(nrm, u) / (nl * lu);
+      vec3 g2 = cross(nrm, vv) / (nl * lv);
+      vec3 g0 = -(g1 + g2);
       f -= uKFace * ((al0 - a0.x) * g0 + (al1 - a0.y) * g1 + (al2 - a0.z) * g2);
     }
   }

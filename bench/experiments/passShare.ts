@@ -101,6 +101,12 @@ async function openLab(browser: Browser, url: string, errors: string[]): Promise
 }
 
 const sleep = (ms: number) => new Promise((r) => setTimeout(r, ms));
+/** Progress on stderr: a run takes minutes. */
+const note = (what: string) => process.stderr.write(`${new Date().toISOString().slice(11, 19)} ${what} (load ${load1()})\n`);
+
+function bad(name: string): never {
+  throw new Error(`no pattern "${name}" (${PATTERNS.map((p) => p.name).join(', ')})`);
+}
 
 async function main(args: string[]): Promise<void> {
   const opt = (name: string) => {
@@ -113,7 +119,7 @@ async function main(args: string[]): Promise<void> {
   const repeats = quick ? 2 : 3;
   const windows = quick ? 2 : 3;
   const only = args.filter((a, i) => !a.startsWith('--') && !(i > 0 && args[i - 1].startsWith('--') && args[i - 1] !== '--quick'));
-  const patterns = only.length ? PATTERNS.filter((p) => only.includes(p.name)) : PATTERNS;
+  const patterns = only.length ? only.map((n) => PATTERNS.find((p) => p.name === n) ?? bad(n)) : PATTERNS;
   for (const d of [before, original]) if (d && !isAbsolute(d)) throw new Error(`not a path: ${d}`);
   console.log(`load average ${load1()} at start; building ${before ? 'before and after' : 'this tree'}…`);
   const builds = [{ label: 'after', ...(await buildTree(ROOT)) }];
@@ -129,7 +135,7 @@ async function main(args: string[]): Promise<void> {
       const text = readFileSync(join(ROOT, REF, pat.file), 'utf8');
       let nodes = 0;
       for (const t of trees) nodes = await t.page.evaluate((l) => window.passCost.load(l), { text, filename: pat.file });
-      const n = nodes > 1000 ? 200 : 1000;
+      const n = nodes > 1000 ? 100 : 500;
       const best: Record<string, Record<string, number>> = {};
       const keep = (who: string, k: string, v: number) => {
         const row = (best[who] ??= {});
@@ -151,9 +157,11 @@ async function main(args: string[]): Promise<void> {
         // takes no CPU from the other timings. Its own timings need none.
         await trees[0].page.bringToFront();
       }
+      note(`${pat.name}: timing passes`);
       for (let r = 0; r < repeats; r++) {
         for (const t of trees) {
           const p = t.page;
+          await p.bringToFront(); // a hidden page's timers (the readback polls) are throttled
           const s = await p.evaluate((n) => window.passCost.solverSteps('current', n), n);
           keep(t.label, 'step', 1000 * s.msPerStep);
           for (const name of ['crease', 'node'] as const) {
@@ -162,19 +170,22 @@ async function main(args: string[]): Promise<void> {
           }
         }
         if (origPage) {
+          await origPage.bringToFront();
           for (const prog of [...ORIGINAL_PROGRAMS, null]) {
             const ms = (await origPage.evaluate(`__share.timed(${prog ? `'${prog}'` : 'null'}, ${n})`)) as number;
             keep('original', prog ?? 'step', 1000 * ms);
           }
         }
       }
+      note(`${pat.name}: JS and gl calls`);
+      // JS issuing bursts of 25 (the mean of `bursts`; each burst waits for the GPU first, so a large model's take long).
+      const bursts = nodes > 1000 || quick ? 8 : 40;
       for (const t of trees) {
         const p = t.page;
-        for (let r = 0; r < repeats; r++) {
-          keep(t.label, 'jsStep', 1000 * (await p.evaluate(() => window.passCost.issueSteps('current', 25, 40))));
-          for (const name of ['crease', 'node'] as const) {
-            keep(t.label, `js ${name}`, 1000 * (await p.evaluate((name) => window.passCost.issuePasses(name, 25, 40), name)));
-          }
+        await p.bringToFront();
+        keep(t.label, 'jsStep', 1000 * (await p.evaluate((b) => window.passCost.issueSteps('current', 25, b), bursts)));
+        for (const name of ['crease', 'node'] as const) {
+          keep(t.label, `js ${name}`, 1000 * (await p.evaluate(({ name, b }) => window.passCost.issuePasses(name, 25, b), { name, b: bursts })));
         }
         const calls = await p.evaluate(() => window.passCost.callsPerStep('current', 64));
         keep(t.label, 'gl', Object.values(calls).reduce((a, b) => a + b, 0));
@@ -184,6 +195,7 @@ async function main(args: string[]): Promise<void> {
         }
         keep(t.label, 'load', Number(load1()));
       }
+      note(`${pat.name}: as run`);
       // As it runs: the app's page (index.html?solver=gpu, 100 steps a frame) and the original's, one after another.
       for (const t of trees) {
         const m = await measureApp(t.page, text, pat.file, { stepsPerFrame: 100, foldPercent: 50, windowMs: 2000, windows, warmMs: 1000, solver: 'gpu', appUrl: t.url });
@@ -212,8 +224,13 @@ async function main(args: string[]): Promise<void> {
       if (trees.length === 2) {
         // Bit-identity of the two builds' trajectories: the same steps from the same start, positions compared exactly.
         for (const method of ['explicit', 'fire'] as const) {
-          const steps = nodes > 1000 ? 500 : 2000;
-          const [a, b] = await Promise.all(trees.map((t) => t.page.evaluate(({ method, steps }) => window.passCost.dump(method, steps), { method, steps })));
+          const steps = (nodes > 1000 ? 500 : 2000) / (quick ? 2 : 1);
+          const runs: number[][] = [];
+          for (const t of trees) {
+            await t.page.bringToFront();
+            runs.push(await t.page.evaluate(({ method, steps }) => window.passCost.dump(method, steps), { method, steps }));
+          }
+          const [a, b] = runs;
           let differ = 0, worst = 0;
           for (let i = 0; i < a.length; i++) {
             if (!Object.is(a[i], b[i])) differ++;

@@ -91,6 +91,23 @@ async function timed(fn: () => void): Promise<{ ms: number; issueMs: number }> {
   return { ms: Math.max(1e-3, t2 - t0 - (t3 - t2)), issueMs: t1 - t0 };
 }
 
+/**
+ * As `timed`, but up to a synchronous 1×1 readPixels (as the original app syncs), less one such read alone: the async
+ * fences poll on timers, which a loaded machine delays by more than a small model's whole run.
+ */
+function timedSync(fn: () => void): { ms: number; issueMs: number } {
+  const read = () => renderer.readRenderTargetPixels(internals().loaded.state.read, 0, 0, 1, 1, probe);
+  read();
+  const t0 = performance.now();
+  fn();
+  const t1 = performance.now();
+  read();
+  const t2 = performance.now();
+  read();
+  const t3 = performance.now();
+  return { ms: Math.max(1e-3, t2 - t0 - (t3 - t2)), issueMs: t1 - t0 };
+}
+
 /** A Miura sheet of `cells`² cells, or a file's text through the import pipeline; into both solvers. */
 let lastModel: OrigamiModel | null = null;
 function load(spec: { cells: number } | { text: string; filename: string }): number {
@@ -366,8 +383,15 @@ const passCost = {
   async passAlone(name: PassName, n: number) {
     fresh();
     passesAlone(name, 10);
-    const t = await timed(() => passesAlone(name, n));
+    const t = timedSync(() => passesAlone(name, n));
     return { msPerPass: t.ms / n, issueMsPerPass: t.issueMs / n };
+  },
+  /** solver.step(n) as the app issues it, up to a synchronous 1×1 read: ms per step. */
+  stepsSync(n: number) {
+    fresh();
+    stepWith('current', 20);
+    const t = timedSync(() => stepWith('current', n));
+    return { msPerStep: t.ms / n, issueMsPerStep: t.issueMs / n };
   },
   /** JS ms per pass issuing bursts of `n` of one pass (mean over `bursts`; see issueSteps). */
   async issuePasses(name: PassName, n: number, bursts: number) {

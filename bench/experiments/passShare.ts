@@ -162,7 +162,7 @@ async function main(args: string[]): Promise<void> {
         for (const t of trees) {
           const p = t.page;
           await p.bringToFront(); // a hidden page's timers (the readback polls) are throttled
-          const s = await p.evaluate((n) => window.passCost.solverSteps('current', n), n);
+          const s = await p.evaluate((n) => window.passCost.stepsSync(n), n);
           keep(t.label, 'step', 1000 * s.msPerStep);
           for (const name of ['crease', 'node'] as const) {
             const x = await p.evaluate(({ name, n }) => window.passCost.passAlone(name, n), { name, n });

@@ -1,0 +1,52 @@
+// The float64 finish of a float32 relaxation (app/model/staticFinish.ts), on a Miura sheet at 50 %: from a state near
+// the Newton reference (rounded to float32 and perturbed, as FIRE near rest leaves it) it lands on the reference and
+// is accepted; from the flat sheet (another shape entirely) the move check refuses it. Newton path (< 1,000 nodes).
+//
+// Tolerance: the finish and the reference both stop at a relative residual ≤ 1e-9; the position error at that
+// residual was measured ~3e-9 of the sheet (lbfgs.test.ts), so 1e-7 of the diagonal after rigid alignment leaves
+// 30× margin, while the start is ≥ 1e-4 away (asserted), so returning the start fails the test.
+import { describe, expect, test } from 'vitest';
+import { compileModel } from '../../../app/model/compile.ts';
+import { staticFinish } from '../../../app/model/staticFinish.ts';
+import { solveStatic } from '../../../app/model/staticSolver.ts';
+import { alignedError, sheetDiagonal } from '../../../app/model/metrics.ts';
+import { FINISH_MAX_MOVE } from '../../../app/model/settleSolver.ts';
+import { DEFAULT_PARAMS } from '../../../app/model/types.ts';
+import { miuraOri } from '../../../patterns/generators/miura.ts';
+import { rng } from './rng.ts';
+
+const model = compileModel(miuraOri({ cellsX: 3, cellsY: 3, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
+const params = { ...DEFAULT_PARAMS };
+const diag = sheetDiagonal(model.restPositions);
+
+describe('staticFinish', () => {
+  const ref = solveStatic(model, params, 50);
+
+  test('from a float32 state near rest it lands on the Newton reference and is accepted', () => {
+    expect(ref.converged).toBe(true);
+    const rand = rng(3);
+    const start = Float64Array.from(ref.positions, (v) => Math.fround(v + (rand() - 0.5) * 2e-3 * diag));
+    expect(alignedError(start, ref.positions).max / diag).toBeGreaterThan(1e-4);
+    const o = staticFinish(model, { params, foldPercent: 50, pins: [], positions: start });
+    expect(o.reason).toBe('');
+    expect(o.accepted).toBe(true);
+    expect(o.method).toBe('newton');
+    expect(o.residualAfter).toBeLessThanOrEqual(1e-9);
+    expect(o.residualAfter).toBeLessThan(o.residualBefore);
+    expect(alignedError(o.positions, ref.positions).max / diag).toBeLessThan(1e-7);
+    expect(o.move).toBeLessThan(2e-3);
+  });
+
+  test('from the flat sheet the result is another shape: refused by the move check, with the move named', () => {
+    const o = staticFinish(model, { params, foldPercent: 50, pins: [], positions: Float64Array.from(model.restPositions) });
+    expect(o.move).toBeGreaterThan(FINISH_MAX_MOVE);
+    expect(o.accepted).toBe(false);
+    expect(o.reason).toMatch(/moved .* of the diagonal \(another branch\)/);
+  });
+
+  test('positions of the wrong length are refused by name', () => {
+    expect(() => staticFinish(model, { params, foldPercent: 50, pins: [], positions: new Float64Array(6) })).toThrow(
+      new RegExp(`expected ${3 * model.nodeCount} coordinates`),
+    );
+  });
+});

@@ -1,6 +1,7 @@
 // Stats, kept apart from stepping: the engine reports steps, frames and render calls here as they happen, and
 // stats() is built from these counters plus what the engine and its backend expose. No allocation per report.
 import type { ReadbackCounts } from '../gpgpu/readback.ts';
+import type { FinishReport } from '../gpgpu/methods/finishHandOver.ts';
 import type { SettleMethod } from '../model/settlePolicy.ts';
 import type { OrigamiModel } from '../model/types.ts';
 import type { SolverBackend } from './backend.ts';
@@ -28,6 +29,8 @@ export interface SimStats {
   health?: unknown;
   /** GPU solver only: texels it has read back so far, by purpose (app/gpgpu/readback.ts). */
   gpuReadback?: ReadbackCounts;
+  /** GPU settle with its float64 finish: the stage now and what the finishes did (app/gpgpu/methods/finishHandOver.ts). */
+  gpuFinish?: FinishReport;
   /**
    * Self-contact: the setting (thickness as a fraction of the sheet's largest side) and, while on, the pairs within
    * the thickness and the smallest gap among the listed pairs (pattern units) at the solver's newest state.

@@ -369,6 +369,11 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
     this.method.changed(this, 'plasticity');
   }
 
+  /** Whether plastic creases are on (settle's float64 finish has no plasticity: it keeps FIRE then). */
+  get plasticityOn(): boolean {
+    return this.plasticity !== null;
+  }
+
   /** Plastic rest angle θ_p per crease (async, as readPositions); null while plasticity is off. */
   async readPlasticAngles(): Promise<Float64Array | null> {
     if (!this.plasticity) return null;
@@ -566,10 +571,19 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
    * unwrap against the current ones): undo's restore. Positions read back from this solver come back bit-identical.
    */
   setState(positions: Float64Array): void {
+    this.writePositions(positions, 'setState');
+    this.method.changed(this, 'state');
+  }
+
+  /**
+   * setState's upload without telling the method (settle's finish writing its result back): positions in, v and the
+   * compensation zero, crease angles kept. One texture upload and one copy pass; the upload texture is made once.
+   */
+  writePositions(positions: Float64Array, caller = 'writePositions'): void {
     const l = this.need();
     const n = l.model.nodeCount;
     if (positions.length !== 3 * n) {
-      throw new Error(`setState: expected ${3 * n} coordinates (xyz for each of ${n} nodes), got ${positions.length}`);
+      throw new Error(`${caller}: expected ${3 * n} coordinates (xyz for each of ${n} nodes), got ${positions.length}`);
     }
     if (!l.stateUpload) {
       const lay = l.packed.restPositions.layout;
@@ -593,7 +607,6 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
     });
     this.pinsToSnap = false;
     this.contact?.buildFrom(positions);
-    this.method.changed(this, 'state');
   }
 
   dispose(): void {
@@ -659,7 +672,9 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
       .then(() => {
         res.pending = false;
         if (this.rest !== res || this.restListener !== listener) return; // reloaded or disposed meanwhile
-        listener.sample(this.restBuffer[0], this.restBuffer[1], tag);
+        const k = this.restBuffer[0], f = this.restBuffer[1];
+        const held = this.method.observeRest?.(this, k, f) ?? false;
+        listener.sample(held ? Infinity : k, f, tag);
       })
       .catch(() => {
         res.pending = false;

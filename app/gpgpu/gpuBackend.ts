@@ -12,13 +12,24 @@ import { ExplicitMethod } from './methods/explicit.ts';
 import { FireMethod } from './methods/fire.ts';
 import { HeavyBallMethod } from './methods/heavyBall.ts';
 import { SettleMethod } from './methods/settle.ts';
+import { WorkerFinisher } from '../worker/finishClient.ts';
+
+/**
+ * The settle method's float64 finish runs in a worker where there are workers; `?finish=0` turns it off (the polish
+ * is FIRE alone), for the benchmark's with-and-without rows and the tests' FIRE-only reference.
+ */
+function settleFinisher(): WorkerFinisher | null {
+  if (typeof Worker === 'undefined') return null;
+  const search = typeof location === 'undefined' ? '' : location.search;
+  return new URLSearchParams(search).get('finish') === '0' ? null : new WorkerFinisher();
+}
 
 /** The GPU method object of each method the registry runs on the GPU (app/engine/solvers.ts SOLVERS). */
 const GPU_METHODS: Record<GpuMethodId, () => GpuMethod> = {
   explicit: () => new ExplicitMethod(),
   fire: () => new FireMethod(),
   heavyBall: () => new HeavyBallMethod(),
-  settle: () => new SettleMethod(),
+  settle: () => new SettleMethod({ finisher: settleFinisher() }),
 };
 
 /** The GPU host running `method`; throws where the GPU lacks what it needs (float render targets). */
@@ -79,7 +90,12 @@ export class GpuBackend extends SolverAdapter {
     return this.solver.readMaxStrain();
   }
   diagnostics(): Record<string, unknown> {
-    return { health: { ...this.solver.health }, gpuReadback: this.solver.readback.snapshot() };
+    const m = this.solver.method;
+    return {
+      health: { ...this.solver.health },
+      gpuReadback: this.solver.readback.snapshot(),
+      ...(m instanceof SettleMethod && m.finisher ? { gpuFinish: { ...m.report } } : {}),
+    };
   }
 }
 

@@ -4,9 +4,9 @@
 import type { WebGLRenderer, WebGLRenderTarget } from 'three';
 
 /** Why a solver read texels back. */
-export type ReadPurpose = 'health' | 'rest' | 'figures' | 'positions' | 'creases' | 'strain' | 'fence' | 'fire' | 'contact';
+export type ReadPurpose = 'health' | 'rest' | 'figures' | 'positions' | 'creases' | 'strain' | 'fence' | 'fire' | 'contact' | 'finish';
 
-export const READ_PURPOSES: readonly ReadPurpose[] = ['health', 'rest', 'figures', 'positions', 'creases', 'strain', 'fence', 'fire', 'contact'];
+export const READ_PURPOSES: readonly ReadPurpose[] = ['health', 'rest', 'figures', 'positions', 'creases', 'strain', 'fence', 'fire', 'contact', 'finish'];
 
 export interface ReadbackCounts {
   /** Reads issued, all purposes. */

@@ -36,6 +36,11 @@ export interface GpuMethod {
   restForceTexture(): Texture | null;
   /** Whether rest checks run now (settle's explicit phase: no, its polish comes to rest). */
   readonly restChecks: boolean;
+  /**
+   * A rest sample has landed (max ½m|v|², max |F|); true holds it back from the rest rule (reported as not at rest):
+   * settle's finish is under way. Absent: every sample counts as it is.
+   */
+  observeRest?(host: GpuSolver, kinetic: number, residual: number): boolean;
   /** Per step() call, before stepping: the steps this frame runs (settle's policy); absent: n. */
   frame?(host: GpuSolver, n: number): number;
   dispose(): void;

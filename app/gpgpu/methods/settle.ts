@@ -2,7 +2,9 @@
 // method and FIRE, one object composing the two. While the fold percent or the pins move it runs the explicit
 // table; once they have been still for the policy's quiet frames, FIRE's from the current positions. Both share the
 // host's state, so the hand-over is one velocity-zeroing copy pass on the GPU, no readback. In the polish no node
-// moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (fireUpdate's uMaxMove, per step).
+// moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (fireUpdate's uMaxMove, per step). With a finisher,
+// once FIRE is near rest: one async read of positions, a float64 solve off the main thread, the result uploaded back
+// under the same cap, then forces only until the rest rule agrees (finishHandOver.ts, docs/decisions/gpu-settle-finish.md).
 import type { Texture } from 'three';
 import type { Pin } from '../../model/types.ts';
 import { SETTLE_MOVE_CAP, SettlePolicy, type SettleMethod as SettlePhase } from '../../model/settlePolicy.ts';
@@ -11,6 +13,13 @@ import type { GpuSolver, Loaded } from '../GpuSolver.ts';
 import { ExplicitMethod } from './explicit.ts';
 import { FireMethod } from './fire.ts';
 import type { GpuChange, GpuMethod, HostPass } from './method.ts';
+import { CONTACT_PASS, CREASE_PASS } from './hostPasses.ts';
+import { restThresholds } from '../../engine/sleep.ts';
+import {
+  BlendPath, emptyFinishReport, HOLD_MAX_STEPS, HOLD_STEPS_PER_FRAME, wantsFinish,
+  type Finisher, type FinishReport, type FinishStage,
+} from './finishHandOver.ts';
+import type { FinishOutcome } from '../../model/staticFinish.ts';
 
 export class SettleMethod implements GpuMethod {
   readonly id = 'settle';
@@ -22,10 +31,33 @@ export class SettleMethod implements GpuMethod {
   readonly resources: readonly string[];
   private inputFold = 0;
   private diag = 1;
+  /** The float64 finish's solver (a worker), or null: the polish is FIRE alone. */
+  readonly finisher: Finisher | null;
+  /** What the finish has done (stats().gpuFinish). */
+  readonly report: FinishReport = emptyFinishReport();
+  /** FIRE's passes without the update: forces at the held state for the rest metric, the state untouched. */
+  private readonly holdPasses: readonly HostPass[];
+  /** Numbers a finish; an input or a new polish moves it on, so an older read or result is dropped. */
+  private gen = 0;
+  private pins: readonly Pin[] = [];
+  private residualThreshold = Infinity;
+  private readBuffer = new Float32Array(0);
+  private readPositions = new Float64Array(0);
+  private blend: BlendPath | null = null;
+  private blendX = new Float64Array(0);
+  private heldSteps = 0;
+  private readAt = 0;
 
-  constructor(options: { quietFrames?: number } = {}) {
+  constructor(options: { quietFrames?: number; finisher?: Finisher | null } = {}) {
     this.policy = new SettlePolicy(options.quietFrames);
     this.resources = this.fire.resources;
+    this.finisher = options.finisher ?? null;
+    this.holdPasses = [CREASE_PASS, CONTACT_PASS, this.fire.relaxation.forcePass];
+  }
+
+  /** The finish's stage now ('off' in the explicit phase or without a finisher). */
+  get finishStage(): FinishStage {
+    return this.report.stage;
   }
 
   /** Which phase runs: 'explicit' while the input moves, 'polish' (FIRE) once it is still. */
@@ -33,7 +65,8 @@ export class SettleMethod implements GpuMethod {
     return this.policy.method;
   }
   get passes(): readonly HostPass[] {
-    return this.policy.method === 'polish' ? this.fire.passes : this.explicit.passes;
+    if (this.policy.method !== 'polish') return this.explicit.passes;
+    return this.report.stage === 'holding' ? this.holdPasses : this.fire.passes;
   }
   /** Explicit: no rest checks (the metric's force texture is FIRE's, stale then); the polish is what comes to rest. */
   get restChecks(): boolean {
@@ -47,6 +80,14 @@ export class SettleMethod implements GpuMethod {
     this.fire.load(h, l);
     this.diag = sheetDiagonal(l.model.restPositions) || 1;
     this.policy.restart();
+    this.endFinish('off');
+    this.pins = [];
+    this.finisher?.load(l.model);
+    const lay = l.packed.restPositions.layout;
+    this.readBuffer = new Float32Array(4 * lay.width * lay.height);
+    this.readPositions = new Float64Array(3 * l.model.nodeCount);
+    this.blendX = new Float64Array(3 * l.model.nodeCount);
+    this.residualThreshold = restThresholds(l.model, h.params, { float32: true }).residual;
   }
   unload(): void {
     this.fire.unload();
@@ -64,8 +105,15 @@ export class SettleMethod implements GpuMethod {
   }
   changed(h: GpuSolver, what: GpuChange, pins?: readonly Pin[]): void {
     this.fire.changed(h, what, pins);
-    if (what === 'pins') this.onInput(h); // after the host validated them: a refused pin set is no input
+    if (what === 'pins') {
+      this.pins = pins ?? [];
+      this.onInput(h); // after the host validated them: a refused pin set is no input
+    }
     if (what === 'reset' || what === 'state') this.policy.restart();
+    if (what === 'params' && h.loaded) this.residualThreshold = restThresholds(h.loaded.model, h.params, { float32: true }).residual;
+    // Any change ends a finish: its result was for the input before (a fold change ends it in acceptFold's onInput).
+    // A change that is no input (params, a health restore) leaves the polish on: FIRE from the state, finish re-armed.
+    if (what !== 'fold') this.endFinish(this.policy.method === 'polish' && this.finisher ? 'fire' : 'off');
   }
   timeStep(): number {
     return this.fire.timeStep();
@@ -80,6 +128,14 @@ export class SettleMethod implements GpuMethod {
       // Hand-over to the polish: FIRE starts afresh (v = 0, dt_start, α_start) from the explicit positions.
       h.zeroVelocity();
       relax.markRestart();
+      this.endFinish(this.finisher ? 'fire' : 'off');
+    }
+    if (this.policy.method === 'polish' && n > 0 && h.loaded) {
+      const stage = this.report.stage;
+      // While the read and the solve are out the state is kept as shown (FIRE was near rest): nothing steps.
+      if (stage === 'reading' || stage === 'solving') return 0;
+      if (stage === 'blending') return this.blendFrame(h);
+      if (stage === 'holding' && this.holdFrame()) return Math.min(n, HOLD_STEPS_PER_FRAME);
     }
     if (this.policy.method === 'polish') {
       const steps = this.policy.stepsThisFrame(n);
@@ -91,10 +147,117 @@ export class SettleMethod implements GpuMethod {
   }
 
   private onInput(h: GpuSolver): void {
+    this.endFinish('off');
     if (this.policy.input() && h.loaded) h.zeroVelocity();
   }
 
+  /**
+   * A polish sample near rest starts the finish (when it can run: no contact, no plasticity); the samples while it
+   * is under way are held back from the rest rule, so the app sleeps only once the result is shown and at rest.
+   */
+  observeRest(h: GpuSolver, _kinetic: number, residual: number): boolean {
+    const stage = this.report.stage;
+    if (this.policy.method !== 'polish') return false;
+    if (stage === 'reading' || stage === 'solving' || stage === 'blending') return true;
+    if (!wantsFinish(stage, residual, this.residualThreshold)) return false;
+    if (!this.finisher || h.contact || h.plasticityOn || !h.loaded) return false;
+    this.startFinish(h, h.loaded);
+    return true;
+  }
+
+  /** The one read of positions (counted as 'finish'), then the solve; each answer checked against `gen`. */
+  private startFinish(h: GpuSolver, l: Loaded): void {
+    const gen = ++this.gen;
+    const finisher = this.finisher as Finisher;
+    this.report.stage = 'reading';
+    this.report.started++;
+    this.readAt = performance.now();
+    const lay = l.packed.restPositions.layout;
+    const fold = h.foldFraction * 100, params = { ...h.params }, pins = this.pins;
+    h.readback
+      .read(l.state.read, lay.width, lay.height, this.readBuffer, 'finish')
+      .then(() => {
+        if (gen !== this.gen || h.loaded !== l) { this.report.dropped++; return null; }
+        const x = this.readPositions, b = this.readBuffer;
+        for (let v = 0; v < l.model.nodeCount; v++) {
+          x[3 * v] = b[4 * v]; x[3 * v + 1] = b[4 * v + 1]; x[3 * v + 2] = b[4 * v + 2];
+        }
+        this.report.stage = 'solving';
+        return finisher.solve({ params, foldPercent: fold, pins, positions: x });
+      })
+      .then((o) => {
+        if (o) this.landed(gen, l, h, o);
+      })
+      .catch((e: unknown) => {
+        if (gen !== this.gen) return;
+        this.report.error = e instanceof Error ? e.message : String(e);
+        this.report.stage = 'failed'; // FIRE goes on; the next polish tries again
+      });
+  }
+
+  /** The worker's answer: dropped when stale, refused or blended toward. */
+  private landed(gen: number, l: Loaded, h: GpuSolver, o: FinishOutcome): void {
+    if (gen !== this.gen || h.loaded !== l) { this.report.dropped++; return; }
+    const r = this.report;
+    r.move = o.move;
+    if (!o.accepted) {
+      r.refused++;
+      r.error = `finish refused: ${o.reason}`;
+      r.stage = 'refused';
+      return;
+    }
+    r.method = o.method;
+    r.iterations = o.iterations;
+    r.solveMs = o.ms;
+    r.residual = o.residualAfter;
+    this.blend = new BlendPath(this.readPositions, o.positions, SETTLE_MOVE_CAP * this.diag);
+    r.blendFrames = this.blend.frames;
+    r.maxFrameMove = o.move / this.blend.frames;
+    r.stage = 'blending';
+  }
+
+  /** One frame toward the result: an upload of positions (v = 0); the last one is the result itself. */
+  private blendFrame(h: GpuSolver): number {
+    const b = this.blend as BlendPath;
+    const last = b.next(this.blendX);
+    h.writePositions(this.blendX);
+    if (last) {
+      this.blend = null;
+      this.report.applied++;
+      this.report.handOverMs = performance.now() - this.readAt;
+      this.report.stage = 'holding';
+      this.heldSteps = 0;
+    }
+    return 0;
+  }
+
+  /**
+   * Whether this frame still holds (forces only at the shown result); after HOLD_MAX_STEPS without the rest rule
+   * agreeing, FIRE resumes from there ('done').
+   */
+  private holdFrame(): boolean {
+    if (this.heldSteps >= HOLD_MAX_STEPS) {
+      this.report.unheld++;
+      this.report.stage = 'done';
+      this.fire.relaxation.markRestart();
+      return false;
+    }
+    this.heldSteps += HOLD_STEPS_PER_FRAME;
+    return true;
+  }
+
+  /** Ends a finish under way (its read or result is dropped when it lands) and sets the stage. */
+  private endFinish(stage: FinishStage): void {
+    const s = this.report.stage;
+    if (s === 'reading' || s === 'solving' || s === 'blending') this.gen++;
+    if (s === 'blending') this.report.dropped++;
+    this.blend = null;
+    this.report.stage = stage;
+  }
+
   dispose(): void {
+    this.endFinish('off');
+    this.finisher?.dispose();
     this.explicit.dispose();
     this.fire.dispose();
   }

@@ -115,7 +115,7 @@ test('awake on a slow page, nothing asking: only 1×1 reads over 8 frames, 0 tex
   expect(b.asleep).toBe(false);
   expect(b.history.index).toBe(a.history.index); // no undo step in the middle of the drag
   expect(b.stepsTotal).toBeGreaterThan(a.stepsTotal);
-  expect({ ...by, health: 0, rest: 0, figures: 0 }).toEqual({ health: 0, rest: 0, figures: 0, positions: 0, creases: 0, strain: 0, fence: 0, fire: 0, contact: 0 });
+  expect({ ...by, health: 0, rest: 0, figures: 0 }).toEqual({ health: 0, rest: 0, figures: 0, positions: 0, creases: 0, strain: 0, fence: 0, fire: 0, contact: 0, finish: 0 });
   // One texel a read: no read of more than 1×1 under any purpose.
   expect(rb.texels - ra.texels).toBe(rb.reads - ra.reads);
   expect(rb.texels - ra.texels).toBe(by.health + by.rest + by.figures);

@@ -105,7 +105,7 @@ describe('stats overlay polling', () => {
     // Every texel the page read went through the solver's counter, one texel a read.
     expect(texels).toBe(b.solver.texels - a.solver.texels);
     expect(texels).toBe(b.n - a.n);
-    expect({ ...by, health: 0, rest: 0, figures: 0 }).toEqual({ health: 0, rest: 0, figures: 0, positions: 0, creases: 0, strain: 0, fence: 0, fire: 0, contact: 0 });
+    expect({ ...by, health: 0, rest: 0, figures: 0 }).toEqual({ health: 0, rest: 0, figures: 0, positions: 0, creases: 0, strain: 0, fence: 0, fire: 0, contact: 0, finish: 0 });
     // At most one flag per 64 steps, one rest sample per 32 (GpuSolver defaults), one strain read per 500 ms poll.
     expect(by.health).toBeLessThanOrEqual(Math.floor(steps / 64) + 1);
     expect(by.rest).toBeLessThanOrEqual(Math.floor(steps / 32) + 1);

@@ -33,6 +33,8 @@ export interface SettleOptions {
   finishMethod?: 'lbfgs' | 'newton';
   /** The L-BFGS polish's relative residual to hand over to FIRE at (default LBFGS_SETTLE_TOL). */
   lbfgsTol?: number;
+  /** With `finish`, below finishMinNodes: the small-model rule (SMALL_QUIET_FRAMES, no ramp-in, matched cap, Newton finish). Default true. */
+  small?: boolean;
 }
 
 /**
@@ -61,6 +63,13 @@ export interface LbfgsReport {
  */
 export const FINISH_MIN_NODES = 1000;
 
+/**
+ * The worker's settle below FINISH_MIN_NODES (docs/decisions/settle-policy.md §Small patterns): the polish after this
+ * many still frames, with no ramp-in, its cap raised to the last explicit frame's move when that was faster (the
+ * polish never outruns the animation just shown), and the Newton finish from FINISH_RESIDUAL (cheap at this size).
+ */
+export const SMALL_QUIET_FRAMES = 3;
+
 /** FIRE's relative residual (metrics.ts `residual`) below which the Newton finish is tried. */
 export const FINISH_RESIDUAL = 1e-4;
 /**
@@ -85,7 +94,16 @@ export interface FinishReport {
 }
 
 export class SettleSolver implements Solver {
-  readonly policy: SettlePolicy;
+  /** Made afresh at each load: the small-model rule has its own quiet frames and ramp-in. */
+  policy: SettlePolicy;
+  private readonly quietFrames: number | undefined;
+  private readonly rampDoublings: number;
+  private readonly smallRule: boolean;
+  /** The loaded model is under the small-model rule. */
+  private small = false;
+  /** This polish's move cap over the diagonal (moveCap, or the last explicit frame's move if larger: small rule). */
+  private polishCap = 0;
+  private lastExplicitMove = 0;
   readonly explicit = new CpuSolver();
   readonly fire = new FireSolver();
   private pins: Pin[] = [];
@@ -123,7 +141,10 @@ export class SettleSolver implements Solver {
 
   constructor(quietFrames?: number | SettleOptions, options: SettleOptions = {}) {
     const o = typeof quietFrames === 'object' ? quietFrames : { ...options, quietFrames };
-    this.policy = new SettlePolicy(o.quietFrames, o.rampDoublings ?? RAMP_IN_DOUBLINGS);
+    this.quietFrames = o.quietFrames;
+    this.rampDoublings = o.rampDoublings ?? RAMP_IN_DOUBLINGS;
+    this.policy = new SettlePolicy(this.quietFrames, this.rampDoublings);
+    this.smallRule = o.small ?? true;
     this.moveCap = o.moveCap ?? SETTLE_MOVE_CAP;
     this.finish = o.finish ?? false;
     this.finishMinNodes = o.finishMinNodes ?? FINISH_MIN_NODES;
@@ -162,7 +183,9 @@ export class SettleSolver implements Solver {
     this.model = model;
     this.diag = sheetDiagonal(model.restPositions) || 1;
     this.pins = [];
-    this.policy.restart();
+    this.small = this.finish && this.smallRule && model.nodeCount < this.finishMinNodes;
+    this.policy = this.small ? new SettlePolicy(SMALL_QUIET_FRAMES, 0) : new SettlePolicy(this.quietFrames, this.rampDoublings);
+    this.lastExplicitMove = 0;
     this.finishPending = false;
     this.blendFrames = this.blendAt = 0;
     this.lbfgs = null;
@@ -207,14 +230,17 @@ export class SettleSolver implements Solver {
     if (this.policy.frame()) {
       this.fire.setState(this.explicit.positions, this.explicit.creaseAngles);
       copyPlastic(this.explicit, this.fire);
-      const eligible = this.finish && !this.plastic && !this.contactOn && (this.model?.nodeCount ?? 0) >= this.finishMinNodes;
-      this.finishPending = eligible && this.finishMethod === 'newton';
+      const eligible = this.finish && !this.plastic && !this.contactOn && ((this.model?.nodeCount ?? 0) >= this.finishMinNodes || this.small);
+      this.finishPending = eligible && (this.finishMethod === 'newton' || this.small);
       this.forceScale = NaN;
-      if (eligible && this.finishMethod === 'lbfgs') this.startLbfgs();
+      this.polishCap = this.small ? Math.max(this.moveCap, this.lastExplicitMove / this.diag) : this.moveCap;
+      if (eligible && this.finishMethod === 'lbfgs' && !this.small) this.startLbfgs();
     }
     const steps = this.policy.stepsThisFrame(n);
     if (this.policy.method === 'explicit') {
+      if (this.small) this.copyX0(this.explicit.positions);
       this.explicit.step(steps);
+      if (this.small) this.lastExplicitMove = maxNodeMove(this.x0, this.explicit.positions);
       return;
     }
     if (this.blendAt < this.blendFrames) {
@@ -226,7 +252,7 @@ export class SettleSolver implements Solver {
       return;
     }
     // The speed limit: at most moveCap of the diagonal this frame, whatever the steps a frame.
-    this.fireSteps(steps, (this.moveCap * this.diag) / steps);
+    this.fireSteps(steps, (this.polishCap * this.diag) / steps);
     if (this.finishPending) this.tryFinish();
   }
 
@@ -252,6 +278,11 @@ export class SettleSolver implements Solver {
         v[o] *= s; v[o + 1] *= s; v[o + 2] *= s;
       }
     }
+  }
+
+  private copyX0(x: Float64Array): void {
+    if (this.x0.length !== x.length) this.x0 = new Float64Array(x.length);
+    this.x0.set(x);
   }
 
   /**
@@ -284,7 +315,7 @@ export class SettleSolver implements Solver {
       this.blendTo = r.positions;
       this.blendAngles = r.creaseAngles;
       if (this.blendX.length !== start.length) this.blendX = new Float64Array(start.length);
-      this.blendFrames = Math.max(1, Math.ceil(move / this.moveCap));
+      this.blendFrames = Math.max(1, Math.ceil(move / this.polishCap));
       this.blendAt = 0;
     }
     this.finishMs = performance.now() - t0;
@@ -318,7 +349,7 @@ export class SettleSolver implements Solver {
     const t0 = performance.now();
     if (!l.done && l.progress.iterations < LBFGS_SETTLE_MAX_ITERATIONS) l.iterate({ iterations: steps });
     this.lbfgsMs += performance.now() - t0;
-    const cap = this.moveCap * this.diag, shown = this.blendX, target = l.positions;
+    const cap = this.polishCap * this.diag, shown = this.blendX, target = l.positions;
     if (this.x0.length !== shown.length) this.x0 = new Float64Array(shown.length);
     const v = this.x0; // this frame's move of the shown state
     let behind = false;

@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { DEFAULT_QUIET_FRAMES, RAMP_IN_DOUBLINGS, SETTLE_MOVE_CAP, SettlePolicy } from '../../../app/model/settlePolicy.ts';
-import { FINISH_MAX_MOVE, LBFGS_SETTLE_TOL, SettleSolver } from '../../../app/model/settleSolver.ts';
+import { FINISH_MAX_MOVE, LBFGS_SETTLE_TOL, SMALL_QUIET_FRAMES, SettleSolver } from '../../../app/model/settleSolver.ts';
 import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';
@@ -231,5 +231,73 @@ describe('SettleSolver on the crane: the move cap, the L-BFGS polish and the New
     // Newton to a relative residual of 1e-9 from the finish's start: its end is the reference to round-off, far
     // inside 1e-3; FIRE alone rests at ~1e-5 (bench/settle.ts), so the bound tells a finish from none only loosely.
     expect(alignedError(s.positions, ref.positions).max / diag).toBeLessThan(1e-6);
+  });
+});
+
+describe('the worker settle below FINISH_MIN_NODES: the small-pattern rule', () => {
+  const crane = compileModel(importPattern(readFileSync(resolve('patterns/library/crane.fold'), 'utf8'), { filename: 'crane.fold' }).fold);
+  const diag = sheetDiagonal(crane.restPositions);
+
+  /** The bench's input (slider 0 → percent over 30 frames of 50 steps), then still frames until the rest rule. */
+  function run(s: SettleSolver, percent: number, frames = 300) {
+    s.load(crane);
+    s.setParams(params);
+    const prev = Float64Array.from(s.positions);
+    const moves: number[] = [];
+    const methods: string[] = [];
+    for (let frame = 0; frame < frames; frame++) {
+      if (frame < 30) s.setFoldPercent((percent * (frame + 1)) / 30);
+      s.step(50);
+      methods.push(s.method);
+      moves.push(maxNodeMove(prev, s.positions) / diag);
+      prev.set(s.positions);
+    }
+    return { first: methods.indexOf('polish'), moves, methods };
+  }
+
+  it('hands over after SMALL_QUIET_FRAMES, takes the Newton finish and lands on the reference (the old rule: 6 frames, FIRE alone)', () => {
+    const s = new SettleSolver({ finish: true }); // the worker's: the crane (56 nodes) is below FINISH_MIN_NODES
+    const { first } = run(s, 50);
+    expect(SMALL_QUIET_FRAMES).toBeLessThan(DEFAULT_QUIET_FRAMES);
+    expect(first).toBe(30 + SMALL_QUIET_FRAMES);
+    expect(s.lastFinish).not.toBeNull();
+    expect(s.lastFinish!.accepted).toBe(true);
+    expect(s.lastLbfgs).toBeNull();
+    const ref = solveStatic(crane, params, 50);
+    expect(ref.converged).toBe(true);
+    // Newton to a relative residual of 1e-9 from FIRE's state at 1e-4: the reference to round-off; FIRE alone rests
+    // ~1e-5 of the diagonal away (bench/settle.ts), so 1e-6 tells the finish from none.
+    expect(alignedError(s.positions, ref.positions).max / diag).toBeLessThan(1e-6);
+
+    // The old rule (small: false) on the same input: 6 quiet frames, no finish below FINISH_MIN_NODES.
+    const old = new SettleSolver({ finish: true, small: false });
+    expect(run(old, 50, 60).first).toBe(30 + DEFAULT_QUIET_FRAMES);
+    expect(old.lastFinish).toBeNull();
+  });
+
+  it('the polish moves no node faster than the cap or the last explicit frame, whichever is larger; no ramp-in', () => {
+    // Folded flat the crane's explicit animation is still moving faster than SETTLE_MOVE_CAP when the input stops.
+    const s = new SettleSolver({ finish: true });
+    const { first, moves } = run(s, 100, 120);
+    const lastExplicit = moves[first - 1];
+    expect(lastExplicit).toBeGreaterThan(SETTLE_MOVE_CAP); // the premise: the matched cap is above the fixed one
+    const polish = moves.slice(first);
+    // A frame moves at most the cap (per-step limit of cap/steps, or the finish's straight path), up to rounding.
+    expect(Math.max(...polish)).toBeLessThanOrEqual(lastExplicit * (1 + 1e-9));
+    // It does use the room: under the fixed cap no polish frame could move more than SETTLE_MOVE_CAP.
+    expect(Math.max(...polish)).toBeGreaterThan(SETTLE_MOVE_CAP * (1 + 1e-9));
+    // No ramp-in: the first polish frame already moves about as far as the explicit frame before it.
+    expect(polish[0]).toBeGreaterThan(0.5 * Math.min(lastExplicit, SETTLE_MOVE_CAP));
+  });
+
+  it('from FINISH_MIN_NODES nodes nothing changes: the same frames and positions as without the rule', () => {
+    // finishMinNodes 50 puts the 56-node crane on the large path: both solvers must then step identically.
+    const a = new SettleSolver({ finish: true, finishMinNodes: 50 });
+    const b = new SettleSolver({ finish: true, finishMinNodes: 50, small: false });
+    const ra = run(a, 50, 80), rb = run(b, 50, 80);
+    expect(ra.first).toBe(30 + DEFAULT_QUIET_FRAMES);
+    expect(ra.methods).toEqual(rb.methods);
+    expect(Array.from(a.positions)).toEqual(Array.from(b.positions));
+    expect(a.lastLbfgs).not.toBeNull(); // the large path's L-BFGS polish ran
   });
 });

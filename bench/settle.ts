@@ -12,7 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { loadavg } from 'node:os';
 import { CpuSolver } from '../app/model/cpuSolver.ts';
 import { FireSolver } from '../app/model/fireSolver.ts';
-import { FINISH_MIN_NODES, SettleSolver } from '../app/model/settleSolver.ts';
+import { FINISH_MIN_NODES, SMALL_QUIET_FRAMES, SettleSolver } from '../app/model/settleSolver.ts';
 import { DEFAULT_QUIET_FRAMES, SETTLE_MOVE_CAP } from '../app/model/settlePolicy.ts';
 import { alignedError, maxNodeMove, sheetDiagonal } from '../app/model/metrics.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Solver, type SolverParams } from '../app/model/types.ts';
@@ -43,8 +43,9 @@ const CASES: (CpuCase & { short: string })[] = [
 ];
 
 const SOLVERS: { id: string; label: string; damping: number; make: () => Steppable }[] = [
-  { id: 'settle', label: `settle (default: ramp-in, cap ${SETTLE_MOVE_CAP}, L-BFGS polish from ${FINISH_MIN_NODES} nodes)`, damping: 0.1, make: () => new SettleSolver({ finish: true }) },
+  { id: 'settle', label: `settle (default: below ${FINISH_MIN_NODES} nodes ${SMALL_QUIET_FRAMES} quiet frames, matched cap, Newton finish; from ${FINISH_MIN_NODES} ramp-in, cap ${SETTLE_MOVE_CAP}, L-BFGS polish)`, damping: 0.1, make: () => new SettleSolver({ finish: true }) },
   { id: 'settle-newton', label: `settle, FIRE + Newton finish from ${FINISH_MIN_NODES} nodes (before L-BFGS)`, damping: 0.1, make: () => new SettleSolver({ finish: true, finishMethod: 'newton' }) },
+  { id: 'settle-before', label: 'settle before the small-pattern rule (FIRE alone below 1000 nodes)', damping: 0.1, make: () => new SettleSolver({ finish: true, small: false }) },
   { id: 'settle-ramp', label: 'settle, ramp-in only', damping: 0.1, make: () => new SettleSolver({ moveCap: Infinity }) },
   { id: 'settle-cap', label: `settle, cap ${SETTLE_MOVE_CAP} only`, damping: 0.1, make: () => new SettleSolver({ rampDoublings: 0 }) },
   { id: 'paper-zeta0.45', label: "original's explicit, ζ 0.45", damping: 0.45, make: () => new CpuSolver() },
@@ -53,6 +54,11 @@ const SOLVERS: { id: string; label: string; damping: number; make: () => Steppab
 ];
 
 function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, percent: number, spec: (typeof SOLVERS)[number], budgetMs: number): SettleRow {
+  // Warm-up on a throwaway copy with the same input, so that JIT compilation is not charged to a case's first row.
+  const w = spec.make();
+  w.load(model);
+  w.setParams({ ...params, damping: spec.damping });
+  for (let f = 0; f < RAMP_FRAMES + 10; f++) { w.setFoldPercent((percent * Math.min(f + 1, RAMP_FRAMES)) / RAMP_FRAMES); w.step(STEPS_PER_FRAME); }
   const s = spec.make();
   s.load(model);
   s.setParams({ ...params, damping: spec.damping });

@@ -59,6 +59,9 @@ export interface SettleGoalRow {
   name: string;
   /** Original's CPU ms over the default path's; a lower bound (`atLeast`) when the original was not at rest in its budget. */
   ratio: number | null;
+  /** The same by steps to rest, and by time to rest (the larger of CPU ms and frames at 60 Hz, both rows). */
+  stepRatio: number | null;
+  timeRatio: number | null;
   atLeast: boolean;
   /** The app's time to rest, bounded from below: the larger of the CPU ms and frames at 60 Hz; null: not at rest. */
   ms: number | null;
@@ -82,8 +85,11 @@ export function settleGoals(r: SettleResult): SettleGoalRow[] {
     const atLeast = o.cpuMs === null;
     const ratio = atRest && d.cpuMs! > 0 ? (o.cpuMs ?? o.budgetMs ?? r.budget.cpuMs) / d.cpuMs! : null;
     const ms = atRest ? Math.max(d.cpuMs!, (d.frames ?? 0) * FRAME_MS) : null;
+    const stepRatio = atRest && d.steps && o.steps !== null ? o.steps / d.steps : null;
+    const oMs = o.cpuMs === null ? null : Math.max(o.cpuMs, (o.frames ?? 0) * FRAME_MS);
+    const timeRatio = ms && oMs !== null ? oMs / ms : null;
     out.push({
-      name: `${c.name} (${c.nodes} nodes, ${c.percent ?? r.percent} %)`, ratio, atLeast, ms, error: d.errorAtRest,
+      name: `${c.name} (${c.nodes} nodes, ${c.percent ?? r.percent} %)`, ratio, stepRatio, timeRatio, atLeast, ms, error: d.errorAtRest,
       meetsRatio: ratio !== null && ratio >= SETTLE_GOALS.ratio,
       meetsTime: c.nodes > SETTLE_GOALS.maxNodes ? null : ms !== null && ms <= SETTLE_GOALS.seconds * 1000,
       meetsError: d.errorAtRest !== null && d.errorAtRest <= SETTLE_GOALS.error,
@@ -105,6 +111,8 @@ export function settleGoalLines(goals: SettleGoalRow[]): string[] {
     '',
     `- At rest ${SETTLE_GOALS.ratio}× sooner than the original's explicit (CPU ms over CPU ms). Met: ${list(goals.filter((g) => g.meetsRatio), ratio)}. ` +
       `Not met: ${list(goals.filter((g) => !g.meetsRatio), ratio)}.`,
+    `- The same by steps to rest and by time to rest (the larger of CPU ms and frames at 60 Hz, on both paths), steps / time: ` +
+      `${goals.map((g) => `${g.name} ${g.stepRatio === null ? '—' : `${g.stepRatio.toFixed(0)}×`} / ${g.timeRatio === null ? '—' : `${g.timeRatio.toFixed(0)}×`}`).join('; ') || 'none'}.`,
     `- At rest within ${SETTLE_GOALS.seconds} s up to ${SETTLE_GOALS.maxNodes.toLocaleString('en-US')} nodes (the larger of the CPU time and the frames at 60 Hz, a lower bound on the app's time). ` +
       `Met: ${list(timed.filter((g) => g.meetsTime), time)}. Not met: ${list(timed.filter((g) => !g.meetsTime), time)}.`,
     `- Within ${SETTLE_GOALS.error.toExponential(0)} of the reference at rest (over the diagonal). Met: ${list(goals.filter((g) => g.meetsError), (g) => exp(g.error))}. ` +
@@ -123,10 +131,12 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
       'steps, then stops. Time to rest counts from that stop to the app\'s rest rule (app/engine/sleep.ts: max ½m|v|² and ' +
       'max |F| under the model\'s thresholds at two frame checks in a row), in CPU ms of the stepping (a Newton finish ' +
       'included); frames to rest bound the app\'s wall time from below at 60 Hz. Rows: the default path (the worker\'s ' +
-      `settle solver, app/model/settleSolver.ts: explicit ζ 0.1 while the input moves, FIRE after ${r.quietFrames} still ` +
-      'frames with its ramp-in and a per-frame move cap; from 1,000 nodes L-BFGS instead of FIRE, a frame\'s steps as ' +
+      `settle solver, app/model/settleSolver.ts: explicit ζ 0.1 while the input moves; below 1,000 nodes FIRE after 3 still ` +
+      'frames, no ramp-in, its per-frame move cap raised to the last explicit frame\'s move when that was larger, and the ' +
+      `Newton finish once FIRE's residual is under 1e-4; from 1,000 nodes after ${r.quietFrames} still frames with the ramp-in and the cap, ` +
+      'L-BFGS instead of FIRE, a frame\'s steps as ' +
       'iterations, the shown state chasing its iterate under the cap, then FIRE from its result), the same with FIRE and ' +
-      'the blocking Newton finish once FIRE\'s residual is under 1e-4 (before L-BFGS; the default itself under 1,000 nodes), the hand-over options alone (ramp-in only, as before; cap only), the original\'s explicit scheme (ζ 0.45, the same ' +
+      'the blocking Newton finish once FIRE\'s residual is under 1e-4 (before L-BFGS; the default itself under 1,000 nodes), the default before the small-pattern rule (FIRE alone under 1,000 nodes), the hand-over options alone (ramp-in only, as before; cap only), the original\'s explicit scheme (ζ 0.45, the same ' +
       'model and material, app/model/cpuSolver.ts: the original app\'s own time is longer still, issue 19\'s table), the ' +
       "app's explicit (ζ 0.1) and FIRE alone. Contact is off in every row, as in the original's comparison: folded flat, " +
       'the crane\'s layers pass through each other. Error: largest node distance from the reference after rigid ' +
@@ -140,7 +150,7 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
     '',
   );
   L.push(`- ${r.date.slice(0, 10)}: ${machineLine}`, '');
-  L.push('| pattern | original\'s explicit, CPU ms to rest | default path, CPU ms to rest | default path, frames to rest | ratio | error at rest / diagonal | largest polish frame move / diagonal | load avg |');
+  L.push('| pattern | original\'s explicit, CPU ms to rest | default path, CPU ms to rest | default path, frames to rest | ratio (CPU ms) | error at rest / diagonal | largest polish frame move / diagonal | load avg |');
   L.push('|---|---|---|---|---|---|---|---|');
   for (const c of r.cases) {
     const d = c.rows.find((x) => x.solver === 'settle');

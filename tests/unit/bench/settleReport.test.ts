@@ -26,6 +26,11 @@ describe('settleGoals', () => {
       [25, 2500, true, false, true],
       [10, 1200, false, true, false],
     ]);
+    // By steps: 45,000 / 7,500 = 6 and 45,000 / 1,500 = 30. By time, each row the larger of CPU ms and frames at
+    // 60 Hz: the original's 900 frames are 15 s; a: 15,000 / 2,500 = 6; b: 15,000 / 1,200 = 12.5.
+    // (frames × 1000/60 is not exact in binary: to 1e-9.)
+    const want = [[6, 6], [30, 12.5]];
+    g.forEach((x, i) => { expect(x.stepRatio).toBeCloseTo(want[i][0], 9); expect(x.timeRatio).toBeCloseTo(want[i][1], 9); });
   });
 
   it('an original not at rest gives a lower bound from its budget; above 6,000 nodes the 2 s goal does not apply', () => {

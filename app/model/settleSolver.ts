@@ -7,7 +7,8 @@
 // iteration per step asked), the shown state chasing its iterate under the move cap, and FIRE takes over its
 // result (docs/decisions/lbfgs-polish.md); or, with finishMethod 'newton', a Newton solve from FIRE's state once
 // FIRE's residual is low, if it stays on FIRE's branch, reached over as many frames as the move cap asks
-// (docs/decisions/settle-policy.md). Both leave contact and plasticity to FIRE (not in their energy).
+// (docs/decisions/settle-policy.md). Both leave contact and plasticity to FIRE (not in their energy). With `finish`
+// below FINISH_MIN_NODES: SMALL_QUIET_FRAMES, no ramp-in, the cap matched to the animation, the Newton finish.
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import type { ContactOptions, ContactStats } from './contact.ts';
 import type { PlasticityOptions } from './plasticity.ts';
@@ -58,8 +59,8 @@ export interface LbfgsReport {
 }
 
 /**
- * Below this many nodes FIRE alone reaches rest in well under a second and the finish's fixed cost loses: Miura
- * 10×10 (441 nodes) 488 vs 186 CPU ms, crane 70 vs 21 (docs/BENCHMARKS.md §Settle, bench/settle.ts).
+ * From this many nodes the worker's polish is L-BFGS (or, with finishMethod 'newton', FIRE and one Newton solve);
+ * below it the small-pattern rule (SMALL_QUIET_FRAMES; docs/decisions/settle-policy.md §Small patterns).
  */
 export const FINISH_MIN_NODES = 1000;
 

@@ -486,7 +486,7 @@ function loadScaling(name: string): ScalingResult | null {
   }
 }
 
-function markdown(
+export function markdown(
   groups: readonly (readonly [string, CaseResult[]])[],
   scaling: readonly [ScalingResult, string][],
   savings: SavingsResult | null = null,

@@ -4,8 +4,8 @@ import { describe, expect, it } from 'vitest';
 import { lineChart } from '../../../bench/chart.ts';
 import { THRESHOLDS, thresholdsOf } from '../../../bench/cpu.ts';
 import { buildIsFresh, isEmulatedRenderer } from '../../../bench/gpu.ts';
-import type { BenchPoint, BenchSeries, Machine } from '../../../bench/run.ts';
-import { speedup } from '../../../bench/run.ts';
+import type { BenchPoint, BenchSeries, CaseResult, Machine } from '../../../bench/run.ts';
+import { markdown, speedup } from '../../../bench/run.ts';
 import { ISSUE_FIGURES, type ScalingResult, rateRow, scalingChart, scalingMarkdown, stepsFor } from '../../../bench/scaling.ts';
 
 const sample = (steps: number, error: number, ms = steps / 10, cpuMs: number | null = steps / 20) => ({ steps, ms, cpuMs, error });
@@ -203,5 +203,39 @@ describe('scaling report', () => {
     expect(md).toContain('GPU explicit over CPU explicit, steps/s: Miura 5×5 2×, Miura 20×20 4×');
     // 1 → 1.25 ms/step: the readback costs 1 − 800/1000 = 20 % of the steps/s.
     expect(md).toContain('costs 20 %');
+  });
+});
+
+describe('the report\'s Speedup lines (the quick stiff Miura: one per source)', () => {
+  const machine: Machine = { cpu: 'test', cores: 2, memoryGiB: 1, os: 'linux', node: 'v20', loadAverage: 1 };
+  const result = (source: string, ids: { paper: string; fire: string }, fireT: { steps: number | null; ms: number | null; cpuMs: number | null }): CaseResult => {
+    const s = [
+      series(ids.paper, { steps: null, ms: null, cpuMs: null }, { steps: 300_000, ms: 10_000, cpuMs: source === 'cpu' ? 5000 : null }),
+      series(ids.fire, fireT, { steps: 7450, ms: 340, cpuMs: source === 'cpu' ? 120 : null }),
+    ];
+    return {
+      kind: 'origami-xr-bench', version: 1, case: 'miura3-stiff', source, description: 'stiff', errorUnit: 'panel lengths',
+      pattern: { generator: 'miura', cells: 3, foldPercent: 50, nodes: 16 }, reference: { solver: 'Newton', iterations: 5, residual: 1e-10, ms: 1 },
+      params: { EA: 1e5, kFold: 0.1, kFacet: 1e4, kFace: 0.2 }, machine, date: '2026-12-18T00:00:00Z', quick: true, series: s,
+      speedup: speedup(s, ids),
+    };
+  };
+
+  it('writes a Speedup line for the CPU and the GPU result, and "none" where FIRE never got to 1e-3', () => {
+    const cpu = result('cpu', { paper: 'paper-zeta0.45', fire: 'fire' }, { steps: 3850, ms: 180, cpuMs: 60 });
+    const gpu = result('gpu', { paper: 'gpu-paper-zeta0.45', fire: 'gpu-fire' }, { steps: 4500, ms: 4000, cpuMs: null });
+    const md = markdown([['miura3-stiff', [cpu, gpu]]], []).split('\n');
+    const lines = md.filter((l) => l.startsWith('**Speedup**'));
+    // 5,000 CPU ms of the paper scheme's whole run over FIRE's 60 to 1e-3; on the GPU 10,000 wall ms over 4,000.
+    expect(lines).toHaveLength(2);
+    expect(lines[0]).toContain('(`cpu`');
+    expect(lines[0]).toContain('**≥ 83.333×**');
+    expect(lines[1]).toContain('(`gpu`');
+    expect(lines[1]).toContain('**≥ 2.5×**');
+    const none = result('cpu', { paper: 'paper-zeta0.45', fire: 'fire' }, { steps: null, ms: null, cpuMs: null });
+    expect(none.speedup).toBeNull();
+    expect(markdown([['miura3-stiff', [none]]], []).split('\n').filter((l) => l.startsWith('**Speedup**'))).toEqual([
+      '**Speedup** (`cpu`): none — FIRE (dt_max 1) did not reach error 1e-3 within its budget, so there is no time to divide by.',
+    ]);
   });
 });

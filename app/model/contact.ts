@@ -13,6 +13,8 @@ export interface ContactOptions {
   stiffness?: number;
   /** Skin of the pair list, internal units (see SKIN_THICKNESSES); default SKIN_THICKNESSES × t. */
   skin?: number;
+  /** Whether the broad phase may use dense grids over the occupied cells (default true; false: hashed buckets only). */
+  denseGrids?: boolean;
 }
 
 export interface ContactStats {
@@ -38,6 +40,9 @@ export const SKIN_THICKNESSES = 1;
 export const REBUILD_STEPS = 2;
 /** Grid cell size, in mean bar lengths (at least t + skin): a triangle or bar then spans about two cells a side. */
 const CELL_BARS = 1;
+/** The dense grids (nodes, short beams) are used while they have at most this many cells per item (+ DENSE_CELLS_MIN). */
+const DENSE_CELLS_PER_ITEM = 32;
+const DENSE_CELLS_MIN = 4096;
 /** Default thickness, in mean bar lengths, capped at DEFAULT_THICKNESS_SHEET of the sheet: docs/CONTACT.md. */
 export const DEFAULT_THICKNESS_BARS = 0.25;
 export const DEFAULT_THICKNESS_SHEET = 0.005;
@@ -91,6 +96,16 @@ export class ContactTerm {
   private readonly midOccupied = new Int32Array(6);
   private nShort = 0;
   private nLong = 0;
+  /** Per beam, the cell of its box's middle (short beams); the dense grid's size per axis and its slot starts. */
+  private readonly midCell: Int32Array;
+  private readonly midDim = new Int32Array(3);
+  private denseStart: Int32Array<ArrayBuffer> = new Int32Array(0);
+  /** Whether the nodes sit in a dense grid over `occupied` (else in hashed buckets), and its slot starts. */
+  private nodesDense = false;
+  private nodeStart: Int32Array<ArrayBuffer> = new Int32Array(0);
+  /** Whether the short beams sit in the dense grid (else in hashed buckets) at the last build. */
+  private dense = false;
+  private readonly denseGrids: boolean;
   private readonly edgeRange: Int32Array;
   private readonly edgeBucketStart: Int32Array;
   private edgeEntry: Int32Array<ArrayBuffer> = new Int32Array(0);
@@ -134,6 +149,7 @@ export class ContactTerm {
     const skin = opts.skin ?? SKIN_THICKNESSES * opts.thickness;
     if (!(skin > 0) || !Number.isFinite(skin)) throw new Error(`contact skin must be a positive number, got ${String(skin)}`);
     this.skin = skin;
+    this.denseGrids = opts.denseGrids ?? true;
     this.kappa = (stiffness * EA) / mean;
     this.h = Math.max(this.thickness + this.skin, CELL_BARS * mean);
     // A power of two, so that a hash is the top bits of a 32-bit product (integer arithmetic throughout).
@@ -152,6 +168,7 @@ export class ContactTerm {
     this.midItems = new Int32Array(model.beamCount);
     this.midKey = new Float64Array(model.beamCount);
     this.midBox = new Float64Array(6 * model.beamCount);
+    this.midCell = new Int32Array(3 * model.beamCount);
     this.slotKey = new Float64Array(this.n);
     this.slotPos = new Float64Array(3 * this.n);
     const rest = model.restPositions;
@@ -184,7 +201,6 @@ export class ContactTerm {
       most = 0;
     }
     this.most = most;
-    const { faces, beams } = this.model;
     const moved = this.moved, w = this.w, t = this.thickness;
     // Past its cut, a list's pairs were at least t + 2·most apart at the build: none can be within t now.
     const pt = this.pt, ee = this.ee, ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
@@ -192,11 +208,9 @@ export class ContactTerm {
     let minGap = Math.min(pt.tail, ee.tail) - 2 * most;
     // Node–triangle pairs first (p; a, b, c), then edge–edge ones (p0, p1; q0, q1): nodes n0..n3 either way.
     for (let kind = 0; kind < 2; kind++) {
-      const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, ids = list.ids, isPt = kind === 0;
+      const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, nodes = list.nodes, isPt = kind === 0;
       for (let k = 0; k < end; k++) {
-        const i = ids[2 * k], j = ids[2 * k + 1];
-        const n0 = isPt ? i : beams[2 * i], n1 = isPt ? faces[3 * j] : beams[2 * i + 1];
-        const n2 = isPt ? faces[3 * j + 1] : beams[2 * j], n3 = isPt ? faces[3 * j + 2] : beams[2 * j + 1];
+        const n0 = nodes[4 * k], n1 = nodes[4 * k + 1], n2 = nodes[4 * k + 2], n3 = nodes[4 * k + 3];
         const bound = list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
         if (bound >= t) {
           list.gap[k] = bound;
@@ -245,7 +259,6 @@ export class ContactTerm {
    * Call after addForces at the same x. Returns the per-node factors (1: unchanged), valid until the next call.
    */
   limit(x: Float64Array, delta: Float64Array): Float64Array {
-    const { faces, beams } = this.model;
     const alpha = this.scale, len = this.stepLen, moved = this.moved;
     alpha.fill(1);
     let longest = 0;
@@ -262,11 +275,9 @@ export class ContactTerm {
     const eeAll = 2 * longest > 0.5 * CLOSE_SHARE * (ee.tail - 2 * most) ? ee.count : eeEnd;
     for (let kind = 0; kind < 2; kind++) {
       const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, all = kind === 0 ? ptAll : eeAll;
-      const ids = list.ids, isPt = kind === 0;
+      const nodes = list.nodes, isPt = kind === 0;
       for (let k = 0; k < all; k++) {
-        const i = ids[2 * k], j = ids[2 * k + 1];
-        const n0 = isPt ? i : beams[2 * i], n1 = isPt ? faces[3 * j] : beams[2 * i + 1];
-        const n2 = isPt ? faces[3 * j + 1] : beams[2 * j], n3 = isPt ? faces[3 * j + 2] : beams[2 * j + 1];
+        const n0 = nodes[4 * k], n1 = nodes[4 * k + 1], n2 = nodes[4 * k + 2], n3 = nodes[4 * k + 3];
         const reach = relativeMotion(len, isPt, n0, n1, n2, n3);
         // Past the cut addForces wrote no gap: its bound, as addForces would have.
         const gap = k < end ? list.gap[k] : list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
@@ -349,8 +360,6 @@ export class ContactTerm {
 
   /** Pair list from scratch: node–triangle and edge–edge pairs within t + skin, neighbours excluded. */
   private build(x: Float64Array): void {
-    const m = this.model;
-    const { faces } = m;
     const r = this.thickness + this.skin;
     this.xBuild.set(x);
     this.moved.fill(0);
@@ -369,20 +378,72 @@ export class ContactTerm {
       }
     }
     this.sortNodesIntoBuckets(x);
+    this.nodeTrianglePass(x, r);
+    this.sortEdgesIntoCells(x);
+    this.edgeEdgePass(x, r);
+    this.pt.sortByBuilt(r);
+    this.ee.sortByBuilt(r);
+    this.pt.expand(true, this.model.faces, this.model.beams);
+    this.ee.expand(false, this.model.faces, this.model.beams);
+    this.stats.candidates = this.pt.count + this.ee.count;
+    this.stats.rebuilds++;
+    this.needBuild = false;
+  }
+
+  /** Node–triangle pairs within r at x (the nodes sorted into buckets first). */
+  private nodeTrianglePass(x: Float64Array, r: number): void {
+    const { faces, faceCount } = this.model, occ = this.occupied;
     this.pt.count = 0;
-    for (let tri = 0; tri < m.faceCount; tri++) {
+    for (let tri = 0; tri < faceCount; tri++) {
       const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
       this.boxOf(x, a, b, c, r);
       this.boundsOf(x, a, b, c, r);
       const box = this.box;
       const x1 = Math.min(box[3], occ[3]), y0 = Math.max(box[1], occ[1]), y1 = Math.min(box[4], occ[4]);
       const z0 = Math.max(box[2], occ[2]), z1 = Math.min(box[5], occ[5]);
-      for (let cx = Math.max(box[0], occ[0]); cx <= x1; cx++) {
+      const x0 = Math.max(box[0], occ[0]);
+      if (this.nodesDense) {
+        if (z0 > z1) continue;
+        const ny = occ[4] - occ[1] + 1, nz = occ[5] - occ[2] + 1, ds = this.nodeStart;
+        for (let cx = x0; cx <= x1; cx++) {
+          for (let cy = y0; cy <= y1; cy++) {
+            const base = ((cx - occ[0]) * ny + (cy - occ[1])) * nz - occ[2];
+            this.nodesNearTriangleIn(tri, ds[base + z0], ds[base + z1 + 1], r);
+          }
+        }
+        continue;
+      }
+      for (let cx = x0; cx <= x1; cx++) {
         for (let cy = y0; cy <= y1; cy++) for (let cz = z0; cz <= z1; cz++) this.nodesNearTriangle(tri, cx, cy, cz, r);
       }
     }
-    this.sortEdgesIntoCells(x);
+  }
+
+  /** Lists the nodes of slots [from, to) (dense grid) within r of triangle `tri`, as nodesNearTriangle. */
+  private nodesNearTriangleIn(tri: number, from: number, to: number, r: number): void {
+    const { faces, restPositions: rest } = this.model;
+    const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
+    const lo = this.bounds, pos = this.slotPos;
+    for (let k = from; k < to; k++) {
+      const px = pos[3 * k], py = pos[3 * k + 1], pz = pos[3 * k + 2];
+      if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) continue;
+      const p = this.bucketItems[k];
+      if (p === a || p === b || p === c) continue;
+      const d2 = pointTriangle(this.xBuild, p, a, b, c, this.w);
+      if (d2 > r * r) continue;
+      if (this.restNear(p, a, this.faceDiam[tri]) && pointTriangle(rest, p, a, b, c, this.w) < this.exclude2) continue;
+      this.pt.push(p, tri, Math.sqrt(d2));
+    }
+  }
+
+  /** Edge–edge pairs within r at x (the beams sorted into cells first). */
+  private edgeEdgePass(x: Float64Array, r: number): void {
+    const m = this.model;
     this.ee.count = 0;
+    if (this.dense) {
+      this.denseEdgePass(x, r);
+      return;
+    }
     const { beams } = m;
     const lo = this.bounds, half = this.midHalf;
     for (let e1 = 0; e1 < m.beamCount; e1++) {
@@ -410,11 +471,64 @@ export class ContactTerm {
         }
       }
     }
-    this.pt.sortByBuilt(r);
-    this.ee.sortByBuilt(r);
-    this.stats.candidates = this.pt.count + this.ee.count;
-    this.stats.rebuilds++;
-    this.needBuild = false;
+  }
+
+  /**
+   * Edge–edge pairs with the short beams in the dense grid. A pair of short beams is found from its lower slot: the
+   * other's middle lies in that one's query cells, and a column's run is tested from the next slot on. A pair with a
+   * long beam is found from the long one (the short grid, then the long entries after it).
+   */
+  private denseEdgePass(x: Float64Array, r: number): void {
+    const { beams, beamCount } = this.model;
+    const mb = this.midBox, lo = this.bounds, range = this.edgeRange, items = this.midItems;
+    for (let s = 0; s < this.nShort; s++) {
+      const o = 6 * s;
+      lo[0] = mb[o] - r; lo[1] = mb[o + 1] - r; lo[2] = mb[o + 2] - r;
+      lo[3] = mb[o + 3] + r; lo[4] = mb[o + 4] + r; lo[5] = mb[o + 5] + r;
+      this.shortEdgesInGrid(x, items[s], s + 1, r);
+    }
+    if (this.nLong === 0) return;
+    for (let e1 = 0; e1 < beamCount; e1++) {
+      if (range[6 * e1] > range[6 * e1 + 3]) continue; // short
+      const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1];
+      this.boundsOf(x, p0, p1, p1, r);
+      this.shortEdgesInGrid(x, e1, 0, r);
+      this.boxOf(x, p0, p1, p1, r);
+      const box = this.box;
+      for (let cx = box[0]; cx <= box[3]; cx++) {
+        for (let cy = box[1]; cy <= box[4]; cy++) {
+          for (let cz = box[2]; cz <= box[5]; cz++) {
+            const first = (cx === box[0] ? 1 : 0) | (cy === box[1] ? 2 : 0) | (cz === box[2] ? 4 : 0);
+            this.edgesNearEdge(x, e1, cx, cy, cz, first, r);
+          }
+        }
+      }
+    }
+  }
+
+  /**
+   * Lists beam e1 with the short beams in dense-grid slots `from` on whose box meets this.bounds (e1's box grown by
+   * r). Their middles lie within those bounds grown by the largest half-width: per column, one run of slots.
+   */
+  private shortEdgesInGrid(x: Float64Array, e1: number, from: number, r: number): void {
+    const lo = this.bounds, half = this.midHalf, mo = this.midOccupied, dim = this.midDim;
+    const ds = this.denseStart, mb = this.midBox, items = this.midItems;
+    const x0 = Math.max(0, this.cellOf(lo[0] - half[0]) - mo[0]), x1 = Math.min(dim[0] - 1, this.cellOf(lo[3] + half[0]) - mo[0]);
+    const y0 = Math.max(0, this.cellOf(lo[1] - half[1]) - mo[1]), y1 = Math.min(dim[1] - 1, this.cellOf(lo[4] + half[1]) - mo[1]);
+    const z0 = Math.max(0, this.cellOf(lo[2] - half[2]) - mo[2]), z1 = Math.min(dim[2] - 1, this.cellOf(lo[5] + half[2]) - mo[2]);
+    if (z0 > z1) return;
+    for (let cx = x0; cx <= x1; cx++) {
+      for (let cy = y0; cy <= y1; cy++) {
+        const base = (cx * dim[1] + cy) * dim[2], end = ds[base + z1 + 1];
+        for (let k = Math.max(from, ds[base + z0]); k < end; k++) {
+          const o = 6 * k;
+          if (mb[o + 3] < lo[0] || mb[o + 4] < lo[1] || mb[o + 5] < lo[2] || mb[o] > lo[3] || mb[o + 1] > lo[4] || mb[o + 2] > lo[5]) continue;
+          const e2 = items[k];
+          if (e2 < e1) this.edgePair(x, e2, e1, r);
+          else this.edgePair(x, e1, e2, r);
+        }
+      }
+    }
   }
 
   /** Lists the nodes of cell (cx, cy, cz) within r of triangle `tri` (not its own corners, not rest neighbours). */
@@ -493,12 +607,34 @@ export class ContactTerm {
 
   /** Counting sort of the nodes into hashed buckets by their cells, with each slot's cell key and position. */
   private sortNodesIntoBuckets(x: Float64Array): void {
-    const start = this.bucketStart, cell = this.cell, fill = this.fillCursor;
+    const start = this.bucketStart, cell = this.cell, fill = this.fillCursor, occ = this.occupied, n = this.n;
+    // A dense grid over the occupied cells (z fastest) where it is small enough, as for the short beams.
+    const nx = n > 0 ? occ[3] - occ[0] + 1 : 0, ny = n > 0 ? occ[4] - occ[1] + 1 : 0, nz = n > 0 ? occ[5] - occ[2] + 1 : 0;
+    const cells = nx * ny * nz;
+    this.nodesDense = this.denseGrids && n > 0 && cells <= DENSE_CELLS_PER_ITEM * n + DENSE_CELLS_MIN;
+    if (this.nodesDense) {
+      if (this.nodeStart.length < cells + 1) this.nodeStart = new Int32Array(Math.ceil(1.5 * cells) + 1);
+      const ds = this.nodeStart;
+      ds.fill(0, 0, cells + 1);
+      const idx = (o: number) => ((cell[o] - occ[0]) * ny + (cell[o + 1] - occ[1])) * nz + (cell[o + 2] - occ[2]);
+      for (let i = 0; i < n; i++) ds[idx(3 * i) + 1]++;
+      for (let c = 0; c < cells; c++) ds[c + 1] += ds[c];
+      for (let i = 0; i < n; i++) {
+        const o = 3 * i, k = ds[idx(o)]++;
+        this.bucketItems[k] = i;
+        this.slotPos[3 * k] = x[o];
+        this.slotPos[3 * k + 1] = x[o + 1];
+        this.slotPos[3 * k + 2] = x[o + 2];
+      }
+      for (let c = cells; c > 0; c--) ds[c] = ds[c - 1];
+      ds[0] = 0;
+      return;
+    }
     start.fill(0);
-    for (let i = 0; i < this.n; i++) start[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2]) + 1]++;
+    for (let i = 0; i < n; i++) start[this.hash(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2]) + 1]++;
     for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
     fill.set(start.subarray(0, this.tableSize));
-    for (let i = 0; i < this.n; i++) {
+    for (let i = 0; i < n; i++) {
       const o = 3 * i;
       const k = fill[this.hash(cell[o], cell[o + 1], cell[o + 2])]++;
       this.bucketItems[k] = i;
@@ -511,15 +647,18 @@ export class ContactTerm {
 
   /**
    * Each short beam into the cell of its box's middle, each long one into every cell its box overlaps (as (beam, cell)
-   * entries), both counting-sorted by bucket.
+   * entries, counting-sorted by bucket). The short beams are counting-sorted by cell over a dense grid of their
+   * middles' cell range (z fastest, so a column's cells are one run of slots) where that grid has at most
+   * DENSE_CELLS_PER_ITEM cells per beam, else by hashed bucket (a sheet flung far apart).
    */
   private sortEdgesIntoCells(x: Float64Array): void {
     const { beams, beamCount } = this.model;
     const start = this.edgeBucketStart, range = this.edgeRange, fill = this.fillCursor, mid = this.midStart;
-    const box = this.edgeBox, half = this.midHalf, wide = 2 * this.h;
+    const box = this.edgeBox, half = this.midHalf, wide = 2 * this.h, midCell = this.midCell, mo = this.midOccupied;
     start.fill(0);
-    mid.fill(0);
     half.fill(0);
+    mo.fill(2 ** 30, 0, 3);
+    mo.fill(-(2 ** 30), 3, 6);
     let total = 0, nShort = 0;
     for (let e = 0; e < beamCount; e++) {
       const p = beams[2 * e], q = beams[2 * e + 1], o = 6 * e;
@@ -531,7 +670,12 @@ export class ContactTerm {
         if (hx > half[0]) half[0] = hx;
         if (hy > half[1]) half[1] = hy;
         if (hz > half[2]) half[2] = hz;
-        mid[this.midBucket(e) + 1]++;
+        for (let k = 0; k < 3; k++) {
+          const c = this.cellOf((box[o + k] + box[o + 3 + k]) / 2);
+          midCell[3 * e + k] = c;
+          if (c < mo[k]) mo[k] = c;
+          if (c > mo[3 + k]) mo[3 + k] = c;
+        }
         range[o] = 1; // empty range: not in the long beams' entries
         range[o + 3] = 0;
         continue;
@@ -550,28 +694,50 @@ export class ContactTerm {
     for (let b = 0; b < this.tableSize; b++) start[b + 1] += start[b];
     fill.set(start.subarray(0, this.tableSize));
     for (let e = 0; e < beamCount; e++) this.forEachCell(e, true);
+    const dim = this.midDim;
+    for (let k = 0; k < 3; k++) dim[k] = nShort > 0 ? mo[3 + k] - mo[k] + 1 : 0;
+    const cells = dim[0] * dim[1] * dim[2];
+    this.dense = this.denseGrids && nShort > 0 && cells <= DENSE_CELLS_PER_ITEM * nShort + DENSE_CELLS_MIN;
+    if (this.dense) {
+      if (this.denseStart.length < cells + 1) this.denseStart = new Int32Array(Math.ceil(1.5 * cells) + 1);
+      const ds = this.denseStart;
+      ds.fill(0, 0, cells + 1);
+      for (let e = 0; e < beamCount; e++) if (range[6 * e] > range[6 * e + 3]) ds[this.denseCell(e) + 1]++;
+      for (let c = 0; c < cells; c++) ds[c + 1] += ds[c];
+      for (let e = 0; e < beamCount; e++) {
+        const o = 6 * e;
+        if (range[o] <= range[o + 3]) continue;
+        const k = ds[this.denseCell(e)]++;
+        this.midItems[k] = e;
+        for (let i = 0; i < 6; i++) this.midBox[6 * k + i] = box[o + i];
+      }
+      // ds[c] is now the end of cell c: shift back to starts.
+      for (let c = cells; c > 0; c--) ds[c] = ds[c - 1];
+      ds[0] = 0;
+      return;
+    }
+    mid.fill(0);
+    for (let e = 0; e < beamCount; e++) {
+      const o = 3 * e;
+      if (range[6 * e] <= range[6 * e + 3]) continue;
+      mid[this.hash(midCell[o], midCell[o + 1], midCell[o + 2]) + 1]++;
+    }
     for (let b = 0; b < this.tableSize; b++) mid[b + 1] += mid[b];
     fill.set(mid.subarray(0, this.tableSize));
-    const mo = this.midOccupied;
-    mo.fill(2 ** 30, 0, 3);
-    mo.fill(-(2 ** 30), 3, 6);
     for (let e = 0; e < beamCount; e++) {
-      const o = 6 * e;
+      const o = 6 * e, c = 3 * e;
       if (range[o] <= range[o + 3]) continue;
-      const k = fill[this.midBucket(e)]++;
-      const cx = this.cellOf((box[o] + box[o + 3]) / 2), cy = this.cellOf((box[o + 1] + box[o + 4]) / 2), cz = this.cellOf((box[o + 2] + box[o + 5]) / 2);
-      mo[0] = Math.min(mo[0], cx); mo[1] = Math.min(mo[1], cy); mo[2] = Math.min(mo[2], cz);
-      mo[3] = Math.max(mo[3], cx); mo[4] = Math.max(mo[4], cy); mo[5] = Math.max(mo[5], cz);
+      const k = fill[this.hash(midCell[c], midCell[c + 1], midCell[c + 2])]++;
       this.midItems[k] = e;
-      this.midKey[k] = cellKey(cx, cy, cz);
+      this.midKey[k] = cellKey(midCell[c], midCell[c + 1], midCell[c + 2]);
       for (let i = 0; i < 6; i++) this.midBox[6 * k + i] = box[o + i];
     }
   }
 
-  /** The bucket of the cell of beam e's box middle (edgeBox set). */
-  private midBucket(e: number): number {
-    const b = this.edgeBox, o = 6 * e;
-    return this.hash(this.cellOf((b[o] + b[o + 3]) / 2), this.cellOf((b[o + 1] + b[o + 4]) / 2), this.cellOf((b[o + 2] + b[o + 5]) / 2));
+  /** Index of short beam e's middle cell in the dense grid (z fastest). */
+  private denseCell(e: number): number {
+    const mc = this.midCell, mo = this.midOccupied, dim = this.midDim, o = 3 * e;
+    return ((mc[o] - mo[0]) * dim[1] + (mc[o + 1] - mo[1])) * dim[2] + (mc[o + 2] - mo[2]);
   }
 
   /** Visits the cells of beam e's range: counts them into their buckets, or (place) writes its entries. */
@@ -613,6 +779,11 @@ export class ContactTerm {
       this.box[axis] = this.cellOf(Math.min(va, vb, vc) - pad);
       this.box[3 + axis] = this.cellOf(Math.max(va, vb, vc) + pad);
     }
+  }
+
+  /** Which grid each pass used at the last build: dense over the occupied cells, or hashed buckets (for tests). */
+  gridsUsed(): { nodes: 'dense' | 'hashed'; beams: 'dense' | 'hashed' } {
+    return { nodes: this.nodesDense ? 'dense' : 'hashed', beams: this.dense ? 'dense' : 'hashed' };
   }
 
   /** The listed pairs as sorted keys ('p:tri' and 'e1:e2'), for tests against a brute-force list. */
@@ -673,6 +844,23 @@ class PairList {
     this.ids[2 * this.count + 1] = j;
     this.built[this.count] = d;
     this.count++;
+  }
+
+  /** Per pair, its four nodes (node–triangle: p, a, b, c; edge–edge: p0, p1, q0, q1), read by every step's loops. */
+  nodes: Int32Array<ArrayBuffer> = new Int32Array(0);
+
+  /** Fills `nodes` from the ids: node–triangle pairs (isPt) through the faces, edge–edge pairs through the beams. */
+  expand(isPt: boolean, faces: ArrayLike<number>, beams: ArrayLike<number>): void {
+    if (this.nodes.length < 4 * this.count) this.nodes = new Int32Array(2 * this.ids.length);
+    const ids = this.ids, nodes = this.nodes;
+    for (let k = 0; k < this.count; k++) {
+      const i = ids[2 * k], j = ids[2 * k + 1], o = 4 * k;
+      if (isPt) {
+        nodes[o] = i; nodes[o + 1] = faces[3 * j]; nodes[o + 2] = faces[3 * j + 1]; nodes[o + 3] = faces[3 * j + 2];
+      } else {
+        nodes[o] = beams[2 * i]; nodes[o + 1] = beams[2 * i + 1]; nodes[o + 2] = beams[2 * j]; nodes[o + 3] = beams[2 * j + 1];
+      }
+    }
   }
 
   /** Counting sort by build distance (all within r), stable within a bin. */

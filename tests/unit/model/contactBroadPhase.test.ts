@@ -42,11 +42,20 @@ function bruteForce(model: OrigamiModel, x: Float64Array, t: number, reach: numb
   return { pt: pt.sort(), ee: ee.sort() };
 }
 
-/** The term's list at x (built by its first evaluation). */
+/**
+ * The term's list at x (built by its first evaluation), from dense grids over the occupied cells and from hashed
+ * buckets alone: both must equal the brute-force list, so it is returned only when they agree.
+ */
 function listed(model: OrigamiModel, x: Float64Array, t: number, skin: number) {
-  const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t, skin });
-  term.addForces(x, new Float64Array(x.length));
-  return term.listedPairs();
+  const lists = [true, false].map((denseGrids) => {
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t, skin, denseGrids });
+    term.addForces(x, new Float64Array(x.length));
+    const kind = denseGrids ? 'dense' : 'hashed';
+    expect(term.gridsUsed()).toEqual({ nodes: kind, beams: kind });
+    return term.listedPairs();
+  });
+  expect(lists[1]).toEqual(lists[0]);
+  return lists[0];
 }
 
 /** An n × n grid on [0,1]², one diagonal per cell, no creases. */

@@ -117,9 +117,16 @@ export class ContactTerm {
   /** Per bucket slot (bucketItems order): the node's cell key and position, read in order by the triangle pass. */
   private readonly slotKey: Float64Array;
   private readonly slotPos: Float64Array;
-  /** Rest lengths of the beams and the longest side of each triangle, for the rest-neighbour pre-test. */
-  private readonly beamLen: Float64Array;
-  private readonly faceDiam: Float64Array;
+  /**
+   * Rest neighbours (sharing no node, nearer than REST_NEIGHBOUR_THICKNESSES·t at rest), found once by the broad phase
+   * at rest: per node its triangles, per beam the later beams (CSR). A build then needs no exact test at rest.
+   */
+  private readonly restPtStart: Int32Array;
+  private readonly restPtTri: Int32Array;
+  private readonly restEeStart: Int32Array;
+  private readonly restEeOther: Int32Array;
+  /** While the constructor collects the rest neighbours (search lists pairs nearer than `exclude`, with d²). */
+  private collectingRest = false;
   private readonly exclude: number;
   private readonly exclude2: number;
   private readonly tableSize: number;
@@ -171,19 +178,20 @@ export class ContactTerm {
     this.midCell = new Int32Array(3 * model.beamCount);
     this.slotKey = new Float64Array(this.n);
     this.slotPos = new Float64Array(3 * this.n);
-    const rest = model.restPositions;
-    const dist = (p: number, q: number) => Math.hypot(rest[3 * p] - rest[3 * q], rest[3 * p + 1] - rest[3 * q + 1], rest[3 * p + 2] - rest[3 * q + 2]);
-    this.beamLen = Float64Array.from({ length: model.beamCount }, (_, e) => dist(model.beams[2 * e], model.beams[2 * e + 1]));
-    this.faceDiam = Float64Array.from({ length: model.faceCount }, (_, f) => {
-      const [a, b, c] = [model.faces[3 * f], model.faces[3 * f + 1], model.faces[3 * f + 2]];
-      return Math.max(dist(a, b), dist(b, c), dist(c, a));
-    });
     this.exclude = REST_NEIGHBOUR_THICKNESSES * this.thickness;
     this.exclude2 = this.exclude * this.exclude;
     this.edgeBucketStart = new Int32Array(this.tableSize + 1);
     this.scale = new Float64Array(this.n);
     this.fillCursor = new Int32Array(this.tableSize);
     this.hinges = new HingeBarrier(model, this.thickness, this.kappa);
+    // The search reaches a hair past `exclude`, so that no rounding of its boxes drops a pair nearer than it.
+    this.collectingRest = true;
+    this.search(model.restPositions, this.exclude * (1 + 1e-9));
+    this.collectingRest = false;
+    [this.restPtStart, this.restPtTri] = this.pt.byFirst(this.n);
+    [this.restEeStart, this.restEeOther] = this.ee.byFirst(model.beamCount);
+    this.pt.count = 0;
+    this.ee.count = 0;
   }
 
   /**
@@ -363,6 +371,21 @@ export class ContactTerm {
     const r = this.thickness + this.skin;
     this.xBuild.set(x);
     this.moved.fill(0);
+    this.search(x, r);
+    this.pt.sortByBuilt(r);
+    this.ee.sortByBuilt(r);
+    this.pt.expand(true, this.model.faces, this.model.beams);
+    this.ee.expand(false, this.model.faces, this.model.beams);
+    this.stats.candidates = this.pt.count + this.ee.count;
+    this.stats.rebuilds++;
+    this.needBuild = false;
+  }
+
+  /**
+   * Every node–triangle and edge–edge pair within r at x that shares no node, into pt and ee: those that are not
+   * rest neighbours with their distance, or (collectingRest) those nearer than the rest-neighbour distance with d².
+   */
+  private search(x: Float64Array, r: number): void {
     // Cell ranges are clamped to the occupied range (`occupied`: lo xyz, hi xyz), which skips the empty cells above
     // and below a flat stack.
     const occ = this.occupied;
@@ -381,13 +404,12 @@ export class ContactTerm {
     this.nodeTrianglePass(x, r);
     this.sortEdgesIntoCells(x);
     this.edgeEdgePass(x, r);
-    this.pt.sortByBuilt(r);
-    this.ee.sortByBuilt(r);
-    this.pt.expand(true, this.model.faces, this.model.beams);
-    this.ee.expand(false, this.model.faces, this.model.beams);
-    this.stats.candidates = this.pt.count + this.ee.count;
-    this.stats.rebuilds++;
-    this.needBuild = false;
+  }
+
+  /** Whether (i, j) is among i's rest neighbours (CSR lists, usually empty). */
+  private static restPair(start: Int32Array, other: Int32Array, i: number, j: number): boolean {
+    for (let k = start[i]; k < start[i + 1]; k++) if (other[k] === j) return true;
+    return false;
   }
 
   /** Node–triangle pairs within r at x (the nodes sorted into buckets first). */
@@ -408,20 +430,20 @@ export class ContactTerm {
         for (let cx = x0; cx <= x1; cx++) {
           for (let cy = y0; cy <= y1; cy++) {
             const base = ((cx - occ[0]) * ny + (cy - occ[1])) * nz - occ[2];
-            this.nodesNearTriangleIn(tri, ds[base + z0], ds[base + z1 + 1], r);
+            this.nodesNearTriangleIn(x, tri, ds[base + z0], ds[base + z1 + 1], r);
           }
         }
         continue;
       }
       for (let cx = x0; cx <= x1; cx++) {
-        for (let cy = y0; cy <= y1; cy++) for (let cz = z0; cz <= z1; cz++) this.nodesNearTriangle(tri, cx, cy, cz, r);
+        for (let cy = y0; cy <= y1; cy++) for (let cz = z0; cz <= z1; cz++) this.nodesNearTriangle(x, tri, cx, cy, cz, r);
       }
     }
   }
 
   /** Lists the nodes of slots [from, to) (dense grid) within r of triangle `tri`, as nodesNearTriangle. */
-  private nodesNearTriangleIn(tri: number, from: number, to: number, r: number): void {
-    const { faces, restPositions: rest } = this.model;
+  private nodesNearTriangleIn(x: Float64Array, tri: number, from: number, to: number, r: number): void {
+    const { faces } = this.model;
     const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
     const lo = this.bounds, pos = this.slotPos;
     for (let k = from; k < to; k++) {
@@ -429,9 +451,13 @@ export class ContactTerm {
       if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) continue;
       const p = this.bucketItems[k];
       if (p === a || p === b || p === c) continue;
-      const d2 = pointTriangle(this.xBuild, p, a, b, c, this.w);
+      const d2 = pointTriangle(x, p, a, b, c, this.w);
       if (d2 > r * r) continue;
-      if (this.restNear(p, a, this.faceDiam[tri]) && pointTriangle(rest, p, a, b, c, this.w) < this.exclude2) continue;
+      if (this.collectingRest) {
+        if (d2 < this.exclude2) this.pt.push(p, tri, d2);
+        continue;
+      }
+      if (ContactTerm.restPair(this.restPtStart, this.restPtTri, p, tri)) continue;
       this.pt.push(p, tri, Math.sqrt(d2));
     }
   }
@@ -532,8 +558,8 @@ export class ContactTerm {
   }
 
   /** Lists the nodes of cell (cx, cy, cz) within r of triangle `tri` (not its own corners, not rest neighbours). */
-  private nodesNearTriangle(tri: number, cx: number, cy: number, cz: number, r: number): void {
-    const { faces, restPositions: rest } = this.model;
+  private nodesNearTriangle(x: Float64Array, tri: number, cx: number, cy: number, cz: number, r: number): void {
+    const { faces } = this.model;
     const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
     const key = cellKey(cx, cy, cz), lo = this.bounds, keys = this.slotKey, pos = this.slotPos;
     const bucket = this.hash(cx, cy, cz);
@@ -544,9 +570,13 @@ export class ContactTerm {
       if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) continue;
       const p = this.bucketItems[k];
       if (p === a || p === b || p === c) continue;
-      const d2 = pointTriangle(this.xBuild, p, a, b, c, this.w);
+      const d2 = pointTriangle(x, p, a, b, c, this.w);
       if (d2 > r * r) continue;
-      if (this.restNear(p, a, this.faceDiam[tri]) && pointTriangle(rest, p, a, b, c, this.w) < this.exclude2) continue;
+      if (this.collectingRest) {
+        if (d2 < this.exclude2) this.pt.push(p, tri, d2);
+        continue;
+      }
+      if (ContactTerm.restPair(this.restPtStart, this.restPtTri, p, tri)) continue;
       this.pt.push(p, tri, Math.sqrt(d2));
     }
   }
@@ -588,21 +618,17 @@ export class ContactTerm {
 
   /** Lists beams e1 and e2 if they share no node, are within r, and are not rest neighbours. */
   private edgePair(x: Float64Array, e1: number, e2: number, r: number): void {
-    const { beams, restPositions: rest } = this.model;
+    const { beams } = this.model;
     const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
     if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) return;
     const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
     if (d2 > r * r) return;
-    if (this.restNear(p0, q0, this.beamLen[e1] + this.beamLen[e2]) && segmentSegment(rest, p0, p1, q0, q1, this.w) < this.exclude2) return;
+    if (this.collectingRest) {
+      if (d2 < this.exclude2) this.ee.push(e1, e2, d2);
+      return;
+    }
+    if (ContactTerm.restPair(this.restEeStart, this.restEeOther, e1, e2)) return;
     this.ee.push(e1, e2, Math.sqrt(d2));
-  }
-
-  /** Whether nodes p and q were within `reach` + the rest-neighbour distance at rest (else no exact rest test). */
-  private restNear(p: number, q: number, reach: number): boolean {
-    const rest = this.model.restPositions;
-    const dx = rest[3 * p] - rest[3 * q], dy = rest[3 * p + 1] - rest[3 * q + 1], dz = rest[3 * p + 2] - rest[3 * q + 2];
-    const near = reach + this.exclude;
-    return dx * dx + dy * dy + dz * dz <= near * near;
   }
 
   /** Counting sort of the nodes into hashed buckets by their cells, with each slot's cell key and position. */
@@ -844,6 +870,16 @@ class PairList {
     this.ids[2 * this.count + 1] = j;
     this.built[this.count] = d;
     this.count++;
+  }
+
+  /** The pairs grouped by their first id (0 ≤ id < n): CSR starts, and the second ids in that order. */
+  byFirst(n: number): [Int32Array, Int32Array] {
+    const start = new Int32Array(n + 1), other = new Int32Array(this.count), ids = this.ids;
+    for (let k = 0; k < this.count; k++) start[ids[2 * k] + 1]++;
+    for (let i = 0; i < n; i++) start[i + 1] += start[i];
+    const fill = start.slice(0, n);
+    for (let k = 0; k < this.count; k++) other[fill[ids[2 * k]]++] = ids[2 * k + 1];
+    return [start, other];
   }
 
   /** Per pair, its four nodes (node–triangle: p, a, b, c; edge–edge: p0, p1, q0, q1), read by every step's loops. */

@@ -91,6 +91,22 @@ describe('broad phase against brute force', () => {
     }
   });
 
+  it('thick paper on a coarse mesh (many pairs within 1.5 t at rest): the same pairs, no rest neighbour among them', () => {
+    // t = 0.05 on bars of 1/12: a node is 0.059 from the far side of its own star, so the next ring of triangles and
+    // of beams lies within 1.5 t at rest. A broad phase that kept any of them would differ from the brute force.
+    const model = grid(12);
+    const r = rng(5);
+    const t = 0.05, skin = 0.5 * t;
+    const x = Float64Array.from(model.restPositions);
+    for (let i = 0; i < model.nodeCount; i++) for (let k = 0; k < 3; k++) x[3 * i + k] += 0.3 * t * (r() - 0.5);
+    const want = bruteForce(model, x, t, t + skin);
+    // The same reach with no rest-neighbour exclusion (a vanishing t in the oracle's rule).
+    const all = bruteForce(model, x, 1e-12, t + skin);
+    expect(all.pt.length - want.pt.length).toBeGreaterThan(100);
+    expect(all.ee.length - want.ee.length).toBeGreaterThan(100);
+    expect(listed(model, x, t, skin)).toEqual(want);
+  });
+
   it('fine and long beams together (a fine grid under a coarse fan folded onto it): the same pairs', () => {
     // Fine cells (1/12) on y ≤ 0.5, fans to three nodes at y = 1 above them: the fans' beams are several cells long,
     // so the broad phase meets both of its beam kinds (box within two cells, and longer).

@@ -11,8 +11,6 @@ import type { OrigamiModel } from './types.ts';
 const CLOSE_SHARE = 0.9;
 /** A skipped crease's budget spends this share of its margin to the barrier; the rest keeps limit's room wide. */
 const SKIP_SHARE = 0.5;
-/** Absolute margin on the travelled bound (sheet units, extent 1): far above the rounding of positions and sums. */
-const TRAVEL_MARGIN = 1e-12;
 /** Relative slack on the skip tests, far above the rounding of ψ (a few ulps of π) and of the bounds themselves. */
 const SLACK = 1e-6;
 
@@ -53,15 +51,6 @@ export class HingeBarrier {
   private farStale = false;
   /** Creases evaluated by the last addForces (for tests: the skip must never change a result). */
   evaluated = 0;
-  /**
-   * Positions at the last addForces and `travelled`, the sum over calls of the largest node displacement between
-   * consecutive calls; per crease, `travelled` at its last classify. An edge vector has then changed by at most
-   * 2·(travelled − travelledAt): where that is within the budget, the crease is skipped without reading its nodes.
-   */
-  private readonly xPrev: Float64Array;
-  private travelled = 0;
-  private seen = false;
-  private readonly travelledAt: Float64Array;
 
   constructor(model: OrigamiModel, thickness: number, kappa: number) {
     this.model = model;
@@ -77,8 +66,6 @@ export class HingeBarrier {
     this.budget2 = new Float64Array(n);
     this.farRoomOf = new Float64Array(n);
     this.stale = new Uint8Array(n);
-    this.xPrev = new Float64Array(3 * model.nodeCount);
-    this.travelledAt = new Float64Array(n).fill(-Infinity);
     const r = model.restPositions;
     for (let c = 0; c < n; c++) {
       const [i, j, k, l] = [0, 1, 2, 3].map((s) => model.creases[4 * c + s]);
@@ -96,17 +83,9 @@ export class HingeBarrier {
     const { creases, creaseCount } = this.model;
     const watchStep = this.watchStep, snap = this.snap, budget2 = this.budget2, stale = this.stale;
     let energy = 0, active = 0, nWatch = 0, evaluated = 0, farRoom = Infinity;
-    const travelled = this.travel(x), at = this.travelledAt;
     for (let c = 0; c < creaseCount; c++) {
       const b2 = budget2[c];
       if (b2 > 0) {
-        // The edge vectors have moved at most 2·(travelled − at[c]) (with a margin far above its rounding).
-        const moved = 2 * (travelled - at[c]) + TRAVEL_MARGIN * (1 + travelled);
-        if (moved * moved <= b2) {
-          stale[c] = 1;
-          if (this.farRoomOf[c] < farRoom) farRoom = this.farRoomOf[c];
-          continue;
-        }
         // Skipped while its edge vectors are each within the budget of the ones it was classified at.
         const i3 = 3 * creases[4 * c], j3 = 3 * creases[4 * c + 1], k3 = 3 * creases[4 * c + 2], l3 = 3 * creases[4 * c + 3];
         const xk = x[k3], yk = x[k3 + 1], zk = x[k3 + 2], s = 9 * c;
@@ -136,30 +115,6 @@ export class HingeBarrier {
     this.nWatch = nWatch;
     this.watchMade = watchStep;
     return energy;
-  }
-
-  /** Adds the largest node displacement since the last call to `travelled` and returns it (restarts on non-finite x). */
-  private travel(x: Float64Array): number {
-    const prev = this.xPrev, n3 = prev.length;
-    let most = 0, finite = true;
-    if (this.seen) {
-      for (let o = 0; o < n3; o += 3) {
-        const dx = x[o] - prev[o], dy = x[o + 1] - prev[o + 1], dz = x[o + 2] - prev[o + 2];
-        const d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 > most) most = d2;
-        else if (!(d2 === d2)) finite = false;
-      }
-    }
-    const step = Math.sqrt(most);
-    if (finite && Number.isFinite(step)) {
-      this.travelled += step;
-    } else {
-      this.travelled = 0;
-      this.travelledAt.fill(-Infinity);
-    }
-    this.seen = true;
-    prev.set(x);
-    return this.travelled;
   }
 
   /** Crease c's barrier energy at x (active: 0 < g < t), its forces added into f. */
@@ -238,7 +193,6 @@ export class HingeBarrier {
     const w = (2 + (2 * (a + D)) / (e - D)) * gi + (2 + (2 * (b + D)) / (e - D)) * gl;
     this.farRoomOf[c] = ((CLOSE_SHARE * psiLow) / w) * (1 - SLACK);
     this.budget2[c] = D * D * (1 - SLACK);
-    this.travelledAt[c] = this.travelled;
     sn[s] = ax; sn[s + 1] = ay; sn[s + 2] = az; sn[s + 3] = ex; sn[s + 4] = ey; sn[s + 5] = ez;
     sn[s + 6] = bx; sn[s + 7] = by; sn[s + 8] = bz;
   }

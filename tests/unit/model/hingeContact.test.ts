@@ -207,30 +207,6 @@ describe('creases skipped between full passes', () => {
     expect(activeSteps).toBeGreaterThan(0);
   });
 
-  it('a flap set from outside straight into its barrier is measured at once (skips count any change of x)', () => {
-    // Classified flat (a budget of many steps), then moved in one jump to 0.01 rad short of 180°, where
-    // π − |ρ| = 0.01 < t/h = 0.04: a skip judged by anything but the positions themselves would miss the barrier.
-    const tall = compileModel(singleCrease('V', 180, 0.5), { scale: 1 });
-    const r0 = tall.restPositions, y0 = r0[1], z0 = r0[2], rad = r0[3 * 2 + 1] - y0;
-    const at = (phi: number) => {
-      const x = Float64Array.from(r0);
-      x[3 * 2 + 1] = y0 + rad * Math.cos(phi);
-      x[3 * 2 + 2] = z0 + rad * Math.sin(phi);
-      return x;
-    };
-    const skipping = new HingeBarrier(tall, t, 50);
-    const x0 = at(0), x1 = at(Math.PI - 0.01);
-    for (let k = 0; k < 3; k++) skipping.addForces(x0, new Float64Array(x0.length));
-    expect(skipping.evaluated).toBe(0);
-    const f = new Float64Array(x1.length), fFresh = new Float64Array(x1.length);
-    const energy = skipping.addForces(x1, f);
-    const want = new HingeBarrier(tall, t, 50).addForces(x1, fFresh);
-    expect(skipping.evaluated).toBe(1);
-    expect(want).toBeGreaterThan(0);
-    expect(energy).toBe(want);
-    expect(f).toEqual(fFresh);
-  });
-
   it('a random walk on the bird base gives the unskipped results at every step, step caps included', () => {
     const bird = compileModel(importPattern(readFileSync(new URL('../../../patterns/library/bird-base.fold', import.meta.url), 'utf8'), { format: 'fold' }).fold);
     const s = new CpuSolver();

@@ -110,10 +110,11 @@ for (const c of run) {
       skip: boolean; listedAtBuild: number; pairCount: number; listsBuilt: number; listMs: number;
       compute: (fn: () => void) => void; runForces: (p: unknown) => unknown;
     };
-    const inner = (s: typeof lab.gpu) => (s as unknown as { contact: Inner }).contact;
     after.setContact({ thickness });
     before.setContact({ thickness });
-    inner(before).skip = false;
+    (before as unknown as { contact: Inner }).contact.skip = false;
+    // Casts inline, not a helper: tsx names a function defined here (__name), which the page does not have.
+    const cb = (before as unknown as { contact: Inner }).contact, ca = (after as unknown as { contact: Inner }).contact;
     for (const s of [off, before, after]) s.setState(x);
     // A frame each first: the lists of the rebuilds it asks for land before the timing.
     for (const s of [off, before, after]) {
@@ -121,7 +122,7 @@ for (const c of run) {
       await s.fence();
     }
     const rebuilds0 = [before.contactRebuilds, after.contactRebuilds];
-    const lists0 = [inner(before).listsBuilt, inner(after).listsBuilt], listMs0 = [inner(before).listMs, inner(after).listMs];
+    const lists0 = [cb.listsBuilt, ca.listsBuilt], listMs0 = [cb.listMs, ca.listMs];
     const best = [Infinity, Infinity, Infinity];
     for (let round = 0; round < 3; round++) {
       for (const [i, s] of [off, before, after].entries()) {

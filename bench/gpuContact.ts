@@ -1,13 +1,11 @@
 // `npx vite build && BROWSER_EVALUATE_LIMIT_S=1200 npx tsx bench/gpuContact.ts [--quick] [--case box|miura]`:
 // what self-contact costs on the GPU explicit solver (app/gpgpu/GpuContact.ts), in the solver lab page (bench.html)
-// under this machine's WebGL2 (SwiftShader here). Three solvers on one model and one state: contact off; on with
-// every listed pair measured every step (no marks: "before", the list of session 8); on with the defaults ("after").
-// One solver is folded first (box pleat:
+// under this machine's WebGL2 (SwiftShader here). Three solvers on one model and one state: contact off; on with the
+// former list (skin 2 t, no cull: "before"); on with the defaults ("after"). One solver is folded first (box pleat:
 // to 50 % and 90 %; Miura: 50 %), with contact on, or off where that would take too long; the others start from its
 // positions (setState). They are then timed in interleaved rounds of frames (a fence after each, so the list's
 // asynchronous reads land as they do in the app), and the pair and gather passes alone are timed per contact
-// solver, and the lists each built in the timed rounds (count and main-thread ms: broad phase, cull, upload).
-// Writes bench/results/gpuContact.json (with --case, the other cases' rows are kept); the tables go in
+// solver. Writes bench/results/gpuContact.json (with --case, the other cases' rows are kept); the tables go in
 // bench/results/notes.md and docs/CONTACT.md by hand.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
@@ -48,7 +46,7 @@ const only = process.argv.includes('--case') ? process.argv[process.argv.indexOf
 const run = cases.filter((c) => !only || c.name.toLowerCase().startsWith(only));
 if (run.length === 0) throw new Error(`--case ${String(only)}: no such case (box, miura)`);
 
-/** One contact solver's figures (before: no marks, every pair measured every step; after: the defaults). */
+/** One contact solver's figures (before: skin 2 t, nothing culled; after: the defaults). */
 interface Side {
   msOn: number;
   ratio: number;
@@ -59,9 +57,6 @@ interface Side {
   listedAtBuild: number;
   uploaded: number;
   rebuilds: number;
-  /** Lists built in the timed rounds per 100 steps, and their main-thread ms per timed step. */
-  listsPer100: number;
-  listMsPerStep: number;
 }
 interface Row {
   pattern: string;
@@ -106,15 +101,10 @@ for (const c of run) {
       await warm.fence();
     }
     const x = await warm.readPositions();
-    type Inner = {
-      skip: boolean; listedAtBuild: number; pairCount: number; listsBuilt: number; listMs: number;
-      compute: (fn: () => void) => void; runForces: (p: unknown) => unknown;
-    };
+    type Inner = { cull: boolean; listedAtBuild: number; pairCount: number; compute: (fn: () => void) => void; runForces: (p: unknown) => unknown };
     after.setContact({ thickness });
-    before.setContact({ thickness });
-    (before as unknown as { contact: Inner }).contact.skip = false;
-    // Casts inline, not a helper: tsx names a function defined here (__name), which the page does not have.
-    const cb = (before as unknown as { contact: Inner }).contact, ca = (after as unknown as { contact: Inner }).contact;
+    before.setContact({ thickness, skin: 2 * thickness });
+    (before as unknown as { contact: Inner }).contact.cull = false;
     for (const s of [off, before, after]) s.setState(x);
     // A frame each first: the lists of the rebuilds it asks for land before the timing.
     for (const s of [off, before, after]) {
@@ -122,7 +112,6 @@ for (const c of run) {
       await s.fence();
     }
     const rebuilds0 = [before.contactRebuilds, after.contactRebuilds];
-    const lists0 = [cb.listsBuilt, ca.listsBuilt], listMs0 = [cb.listMs, ca.listMs];
     const best = [Infinity, Infinity, Infinity];
     for (let round = 0; round < 3; round++) {
       for (const [i, s] of [off, before, after].entries()) {
@@ -156,7 +145,6 @@ for (const c of run) {
       return {
         msOn: best[i + 1], ratio: best[i + 1] / best[0], msForces: forcesMs[i], contacts: st.contacts, minGap: st.minGap,
         listedAtBuild: c.listedAtBuild, uploaded: c.pairCount, rebuilds: s.contactRebuilds - rebuilds0[i],
-        listsPer100: ((c.listsBuilt - lists0[i]) * 100) / (3 * steps * frames), listMsPerStep: (c.listMs - listMs0[i]) / (3 * steps * frames),
       };
     });
     for (const s of [off, before, after]) s.dispose();
@@ -164,7 +152,7 @@ for (const c of run) {
   }, { pattern: c.pattern, thickness, params: { ...APP_DEFAULT_PARAMS }, percent: c.percent, warmContact: c.warmContact, warmSteps: c.warmSteps, steps: c.steps, frames: c.frames });
   const full: Row = { pattern: c.name, date: new Date().toISOString(), thickness, percent: c.percent, warmContact: c.warmContact, timedSteps: 3 * c.steps * c.frames, ...row, loadAverage: loadavg()[0] };
   for (const [k, v] of [['before', row.before], ['after', row.after]] as const) {
-    console.error(`gpu contact ${k}: ${c.name}: ${row.msOff.toFixed(3)} → ${v.msOn.toFixed(3)} ms/step (${v.ratio.toFixed(2)}×), pair+gather ${v.msForces.toFixed(3)} ms, ${v.listedAtBuild} listed, ${v.uploaded} uploaded, ${v.contacts} in contact, ${v.rebuilds} rebuilds, ${v.listsPer100.toFixed(2)} lists/100 steps at ${v.listMsPerStep.toFixed(3)} ms/step, load ${full.loadAverage.toFixed(2)}`);
+    console.error(`gpu contact ${k}: ${c.name}: ${row.msOff.toFixed(3)} → ${v.msOn.toFixed(3)} ms/step (${v.ratio.toFixed(2)}×), pair+gather ${v.msForces.toFixed(3)} ms, ${v.listedAtBuild} listed, ${v.uploaded} uploaded, ${v.contacts} in contact, ${v.rebuilds} rebuilds, load ${full.loadAverage.toFixed(2)}`);
   }
   rows.push(full);
 }
@@ -176,6 +164,6 @@ const out = { cpu: cpus()[0]?.model, cores: cpus().length, renderer, quick, rows
 writeFileSync(RESULT, JSON.stringify(out, null, 2) + '\n');
 for (const r of rows) {
   for (const [k, v] of [['before', r.before], ['after', r.after]] as const) {
-    console.log(`| ${r.pattern} | ${r.nodes} | ${k} | ${r.msOff.toFixed(3)} | ${v.msOn.toFixed(3)} | ${v.ratio.toFixed(2)}× | ${v.msForces.toFixed(3)} | ${v.contacts} | ${v.listedAtBuild} | ${v.uploaded} | ${v.rebuilds} | ${v.listsPer100.toFixed(2)} | ${v.listMsPerStep.toFixed(3)} | ${r.loadAverage.toFixed(2)} |`);
+    console.log(`| ${r.pattern} | ${r.nodes} | ${k} | ${r.msOff.toFixed(3)} | ${v.msOn.toFixed(3)} | ${v.ratio.toFixed(2)}× | ${v.msForces.toFixed(3)} | ${v.contacts} | ${v.listedAtBuild} | ${v.uploaded} | ${v.rebuilds} | ${r.loadAverage.toFixed(2)} |`);
   }
 }

@@ -10,11 +10,6 @@
 // new list is complete when it arrives), and no node steps further than CLOSE_SHARE/2 of its smallest listed pair
 // distance (so no listed pair closes by more than CLOSE_SHARE of its gap in one step). A 1×1 check every
 // CHECK_INTERVAL steps (max distance moved, min pair distance; pairs in contact) says when to rebuild.
-//
-// Marks (all on the GPU, no readback): every MARK_INTERVAL steps the pair pass leaves each pair a lower bound on its
-// distance until the next mark, and the integrating pass keeps every node within MARK_LEASH·skin of its position at
-// the mark; between marks the pairs whose bound is at least t are not drawn (they have no force), and at a mark a
-// pair still beyond t + MARK_REACH·skin is not measured. docs/decisions/gpu-contact-list.md §Marks.
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { ContactTerm, type ContactOptions, type ContactStats } from '../model/contact.ts';
 import { pointTriangle, segmentSegment } from '../model/contactGeometry.ts';
@@ -51,14 +46,6 @@ export const GPU_SKIN_THICKNESSES = 1;
  * float32 rounding of the leash). With none left, no pair pass runs.
  */
 const CULL_AT = 2 * LEASH + 0.05;
-/** Pair passes per mark (the first of them the mark). */
-export const MARK_INTERVAL = 8;
-/** Between marks, every node stays within this many skins of its position at the mark. */
-export const MARK_LEASH = 0.1;
-/** How far, in skins, a pair may close between marks: both nodes' leash, 5 % spare for float32 rounding. */
-const MARK_REACH = 2.1 * MARK_LEASH;
-/** The pair pass's modes (contactPair.frag.glsl uMode). */
-const STEP = 0, MARK = 1, MARK_ALL = 2;
 
 const MARKER = '// @contact-limit';
 
@@ -70,10 +57,7 @@ export function withContactLimit(source: string): string {
 
 /** The uniforms the CONTACT variant of an integrating pass reads (bound by GpuContact.bindStep). */
 export function contactStepUniforms(): Record<string, { value: unknown }> {
-  return {
-    uContact: { value: null }, uBuild: { value: null }, uSnap: { value: null }, uLeash: { value: 0 }, uCreaseAngle: { value: null },
-    uMarkPos: { value: null }, uMarkLeash: { value: 0 },
-  };
+  return { uContact: { value: null }, uBuild: { value: null }, uSnap: { value: null }, uLeash: { value: 0 }, uCreaseAngle: { value: null } };
 }
 
 interface PairResources {
@@ -83,8 +67,6 @@ interface PairResources {
   forces: WebGLRenderTarget;
   /** Sum over pairs of the force target's attachment 1 (w: pairs in contact). */
   count: Reduction;
-  /** Each pair's bound at the last mark (a copy of the force target's attachment 2). */
-  marks: WebGLRenderTarget;
 }
 
 interface EntryResources {
@@ -106,11 +88,6 @@ export class GpuContact {
   private readonly gatherPass: FullScreenPass;
   private readonly movedPass: FullScreenPass;
   private readonly copyPass: FullScreenPass;
-  /** Positions at the last mark (leash centre: contactLimit.glsl uMarkPos). */
-  private readonly markPos: WebGLRenderTarget;
-  /** Whether the marks hold for the list uploaded (false: the next pair pass measures every pair). */
-  private marked = false;
-  private sinceMark = 0;
   /** Per crease: the hinge barrier's height h (crease.frag.glsl, CONTACT). */
   readonly hingeHeight: DataTexture;
   /** Per node: entry range of its (pair, role) list. */
@@ -148,13 +125,6 @@ export class GpuContact {
   listedAtBuild = 0;
   /** Whether pairs beyond CULL_AT are dropped (bench/gpuContact.ts turns it off to time the list as built). */
   cull = true;
-  /** Whether marks skip the pairs beyond reach (off: every pair measured every step; bench/gpuContact.ts). */
-  skip = true;
-  /** The last pair pass's mode (tests): 'step' between marks, 'mark', or 'all' (a mark measuring every pair). */
-  lastMode: 'step' | 'mark' | 'all' | null = null;
-  /** Lists uploaded since load, and the main-thread ms their broad phase, cull and upload took (bench/gpuContact.ts). */
-  listsBuilt = 0;
-  listMs = 0;
   private readonly w3 = new Float64Array(3);
   private keptPt = new Int32Array(0);
   private keptEe = new Int32Array(0);
@@ -178,10 +148,9 @@ export class GpuContact {
     const u = () => ({ value: null as unknown });
     this.pairPass = new FullScreenPass(pairShader, {
       uPos: u(), uPairs: u(), uCountPt: { value: 0 }, uCount: { value: 0 }, uT: { value: 0 }, uKappa: { value: 0 },
-      uMarks: u(), uMode: { value: MARK_ALL }, uReach: { value: 0 },
     });
     this.gatherPass = new FullScreenPass(gatherShader, {
-      uForce0: u(), uForce1: u(), uForce2: u(), uForce3: u(), uRange: u(), uEntries: u(), uCount: { value: 0 }, uT: { value: 0 },
+      uForce0: u(), uForce1: u(), uForce2: u(), uForce3: u(), uRange: u(), uEntries: u(), uCount: { value: 0 },
     });
     this.movedPass = new FullScreenPass(movedShader, { uPos: u(), uBuild: u(), uContact: u(), uCount: { value: 0 } });
     this.copyPass = new FullScreenPass(copyShader, { uSrc0: u(), uSrc1: u() }, { OUTPUTS: 1 });
@@ -196,7 +165,6 @@ export class GpuContact {
     for (let i = 0; i < w * h; i++) idle[4 * i + 3] = 1e30;
     this.idle = dataTexture(idle, w, h);
     this.moved = makeFloatTarget(w, h);
-    this.markPos = makeFloatTarget(w, h);
     this.movedMax = new Reduction(w, h, 'max');
     this.upload = dataTexture(new Float32Array(4 * w * h), w, h);
     this.snaps = [makeFloatTarget(w, h), makeFloatTarget(w, h)];
@@ -254,7 +222,6 @@ export class GpuContact {
   invalidate(): void {
     this.stale = true;
     this.rebuildDue = true;
-    this.marked = false;
   }
 
   /**
@@ -264,7 +231,6 @@ export class GpuContact {
   runForces(pos: Texture): Texture {
     const p = this.pairRes;
     if (!p || this.nPairs === 0) return this.idle;
-    const mode = !this.skip || !this.marked ? MARK_ALL : this.sinceMark >= MARK_INTERVAL ? MARK : STEP;
     const pu = this.pairPass.uniforms;
     pu.uPos.value = pos;
     pu.uPairs.value = p.pairs;
@@ -272,23 +238,7 @@ export class GpuContact {
     pu.uCount.value = this.nPairs;
     pu.uT.value = this.term.thickness;
     pu.uKappa.value = this.kappa;
-    pu.uMarks.value = p.marks.texture;
-    pu.uMode.value = mode;
-    pu.uReach.value = this.skip ? MARK_REACH * this.term.skin : 0;
     this.pairPass.run(this.renderer, p.forces);
-    this.lastMode = mode === STEP ? 'step' : mode === MARK ? 'mark' : 'all';
-    this.sinceMark++;
-    if (mode !== STEP && this.skip) {
-      // The bounds and positions of this mark: the leash's centre and the next passes' skip test.
-      this.copyPass.uniforms.uSrc0.value = p.forces.textures[2];
-      this.copyPass.uniforms.uSrc1.value = p.forces.textures[2];
-      this.copyPass.run(this.renderer, p.marks);
-      this.copyPass.uniforms.uSrc0.value = pos;
-      this.copyPass.uniforms.uSrc1.value = pos;
-      this.copyPass.run(this.renderer, this.markPos);
-      this.marked = true;
-      this.sinceMark = 1;
-    }
     const e = this.entryRes as EntryResources;
     const gu = this.gatherPass.uniforms;
     gu.uForce0.value = p.forces.textures[0];
@@ -298,8 +248,6 @@ export class GpuContact {
     gu.uRange.value = this.range;
     gu.uEntries.value = e.entries;
     gu.uCount.value = this.model.nodeCount;
-    // Skipping off (bench: the list as measured before marks), every pair's force is read, as it was.
-    gu.uT.value = this.skip ? this.term.thickness : 1e30;
     this.gatherPass.run(this.renderer, this.gather);
     return this.gather.texture;
   }
@@ -334,10 +282,6 @@ export class GpuContact {
     u.uSnap.value = this.pending ? this.pending.texture : this.center;
     u.uLeash.value = this.stale ? 0 : LEASH * this.term.skin;
     u.uCreaseAngle.value = creaseAngle;
-    // Without marks (none yet, none needed: no pair listed, or skipping off) the mark's ball is the build's.
-    const marked = this.marked && this.nPairs > 0;
-    u.uMarkPos.value = marked ? this.markPos.texture : this.center;
-    u.uMarkLeash.value = marked ? MARK_LEASH * this.term.skin : u.uLeash.value;
   }
 
   /** After a step: the list check every CHECK_INTERVAL steps, and a rebuild's snapshot and read when one is due. */
@@ -408,14 +352,6 @@ export class GpuContact {
 
   /** ContactTerm's broad phase at x, then the pair texture and each node's (pair, role) list, uploaded. */
   private uploadList(x: Float64Array): void {
-    const t0 = performance.now();
-    this.uploadListNow(x);
-    this.listMs += performance.now() - t0;
-    this.listsBuilt++;
-    this.marked = false;
-  }
-
-  private uploadListNow(x: Float64Array): void {
     const built = this.term.buildAt(x);
     this.listedAtBuild = built.nPt + built.nEe;
     const { pt, nPt, ee, nEe } = this.cull ? this.culled(x, built) : built;
@@ -503,7 +439,6 @@ export class GpuContact {
       pairs: dataTexture(data, layout.width, layout.height),
       forces: makeFloatTarget(layout.width, layout.height, 4),
       count: new Reduction(layout.width, layout.height, 'sum'),
-      marks: makeFloatTarget(layout.width, layout.height),
     };
     return this.pairRes;
   }
@@ -524,7 +459,6 @@ export class GpuContact {
     p.pairs.dispose();
     p.forces.dispose();
     p.count.dispose();
-    p.marks.dispose();
     this.pairRes = null;
   }
 
@@ -535,7 +469,7 @@ export class GpuContact {
     this.entryRes = null;
     for (const p of [this.pairPass, this.gatherPass, this.movedPass, this.copyPass]) p.dispose();
     for (const t of [this.hingeHeight, this.range, this.idle, this.upload]) t.dispose();
-    for (const t of [this.gather, this.moved, this.markPos, ...this.snaps]) t.dispose();
+    for (const t of [this.gather, this.moved, ...this.snaps]) t.dispose();
     this.movedMax.dispose();
   }
 }

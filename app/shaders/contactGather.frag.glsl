@@ -1,7 +1,6 @@
 // Contact, pass 2 of 2 (app/gpgpu/GpuContact.ts): one texel per node, the sum of the forces of the listed pairs it
 // belongs to (its CSR list of (pair, role) entries, as beams and creases are gathered in node.frag.glsl), and the
-// smallest distance among those pairs (w; 1e30 when none), from which the node pass bounds the node's step. A pair
-// at or beyond t has no force: only its distance is read.
+// smallest distance among those pairs (w; 1e30 when none), from which the node pass bounds the node's step.
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -13,7 +12,6 @@ uniform sampler2D uForce3;
 uniform sampler2D uRange;   // per node: entry start, end
 uniform sampler2D uEntries; // pair index, role
 uniform int uCount;         // nodes
-uniform float uT;           // thickness
 
 out vec4 outContact;
 
@@ -33,7 +31,6 @@ void main() {
       int role = int(en.y);
       vec4 f0 = texelFetch(uForce0, pt, 0);
       gap = min(gap, f0.w);
-      if (f0.w >= uT) continue;
       if (role == 0) f += f0.xyz;
       else if (role == 1) f += texelFetch(uForce1, pt, 0).xyz;
       else if (role == 2) f += texelFetch(uForce2, pt, 0).xyz;

@@ -3,8 +3,6 @@ uniform sampler2D uContact;     // contactGather.frag.glsl: contact force xyz, s
 uniform sampler2D uBuild;       // positions the active pair list was built from
 uniform sampler2D uSnap;        // positions a rebuild in flight reads (= uBuild when none)
 uniform float uLeash;           // radius about both (LEASH · skin; 0 holds every node: the list is stale)
-uniform sampler2D uMarkPos;     // positions at the pair pass's last mark (= uBuild when none)
-uniform float uMarkLeash;       // radius about them (MARK_LEASH · skin; = uLeash when none)
 
 // Largest s in [0, 1] with |r + s·d| <= R, given |r| <= R (r: the node from the centre, d: its step); 0 outside.
 float ballShare(vec3 r, vec3 d, float R) {
@@ -16,12 +14,10 @@ float ballShare(vec3 r, vec3 d, float R) {
   return clamp((-rd + sqrt(max(rd * rd - dd * (rr - R2), 0.0))) / dd, 0.0, 1.0);
 }
 
-// The share of the step d that node (texel t, at x) may take: at most `room` long, within the leash of both centres
-// and within the mark's.
+// The share of the step d that node (texel t, at x) may take: at most `room` long, and within the leash of both centres.
 float contactShare(ivec2 t, vec3 x, vec3 d, float room) {
   float len = length(d);
   float s = len > room ? room / len : 1.0;
   s = min(s, ballShare(x - texelFetch(uBuild, t, 0).xyz, d, uLeash));
-  s = min(s, ballShare(x - texelFetch(uSnap, t, 0).xyz, d, uLeash));
-  return min(s, ballShare(x - texelFetch(uMarkPos, t, 0).xyz, d, uMarkLeash));
+  return min(s, ballShare(x - texelFetch(uSnap, t, 0).xyz, d, uLeash));
 }

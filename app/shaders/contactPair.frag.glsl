@@ -2,9 +2,6 @@
 // edge–edge. Closest points and barrier as app/model/contactGeometry.ts and contactBarrier.ts (float32): the force on
 // each of the pair's four nodes (the exact negative gradient of b(d)), one attachment per node role, and the pair's
 // distance d in out0.w (the step limit's gap). contactGather.frag.glsl adds them per node.
-// Marks (GpuContact.ts): out2.w is a lower bound on the pair's distance until the next mark (nodes stay within the
-// mark leash); between marks a pair whose bound is at least t is not drawn (discard: its texels keep the mark's zero
-// force and bound), and at a mark one still beyond t + uReach keeps its bound less uReach without being measured.
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -15,13 +12,10 @@ uniform int uCountPt;      // pairs [0, uCountPt) are node–triangle
 uniform int uCount;        // all pairs
 uniform float uT;          // thickness
 uniform float uKappa;      // barrier stiffness
-uniform sampler2D uMarks;  // w: each pair's bound from the last mark (out2.w then)
-uniform int uMode;         // 0 a step between marks, 1 a mark, 2 a mark measuring every pair
-uniform float uReach;      // how far a pair's distance may close between two marks
 
 layout(location = 0) out vec4 out0; // force on node 0 (p / p0), w: d
 layout(location = 1) out vec4 out1; // on node 1 (a / p1), w: 1 when d < t (in contact)
-layout(location = 2) out vec4 out2; // on node 2 (b / q0), w: the pair's bound until the next mark
+layout(location = 2) out vec4 out2; // on node 2 (b / q0)
 layout(location = 3) out vec4 out3; // on node 3 (c / q1)
 
 vec3 node(float i) {
@@ -79,13 +73,6 @@ void main() {
   int k = t.y * textureSize(uPairs, 0).x + t.x;
   out0 = vec4(0.0, 0.0, 0.0, 1e30); out1 = vec4(0.0); out2 = vec4(0.0); out3 = vec4(0.0);
   if (k >= uCount) return;
-  float bound = uMode == 2 ? -1.0 : texelFetch(uMarks, t, 0).w;
-  if (uMode == 0 && bound >= uT) discard;
-  if (uMode == 1 && bound >= uT + uReach) {
-    out0 = vec4(0.0, 0.0, 0.0, bound - uReach);
-    out2 = out0;
-    return;
-  }
   vec4 ids = texelFetch(uPairs, t, 0);
   vec3 x0 = node(ids.x), x1 = node(ids.y), x2 = node(ids.z), x3 = node(ids.w);
   if (k < uCountPt) {
@@ -109,8 +96,4 @@ void main() {
     out2 = vec4(-(1.0 - st.y) * fc, 0.0);
     out3 = vec4(-st.y * fc, 0.0);
   }
-  // Beyond t + uReach now, it stays beyond t until the next mark: its (zero) force and this bound stand until then.
-  float next = out0.w - uReach;
-  out2.w = next;
-  if (uMode != 0 && next >= uT) out0.w = next;
 }

@@ -102,60 +102,14 @@ function parted(x: Float64Array, d: number): Float64Array {
   return out;
 }
 
-/**
- * The GPU pair forces `gpu` at x32 (float32-valued) against the oracle: the CPU term at the same positions, its hinge
- * part (the GPU's is in the crease pass) taken out, within a float32 bound from the barrier's curvature.
- */
-function expectForcesMatch(x32: Float64Array, gpu: number[]): void {
-  const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: T });
-  const all = new Float64Array(x32.length), hinge = new Float64Array(x32.length);
-  term.addForces(x32, all);
-  term.hinges.addForces(x32, hinge);
-  expect(term.stats.contacts - term.hinges.active).toBeGreaterThanOrEqual(8);
-  let fmax = 0, err = 0;
-  for (let i = 0; i < x32.length; i++) {
-    const want = all[i] - hinge[i];
-    fmax = Math.max(fmax, Math.abs(want));
-    err = Math.max(err, Math.abs(gpu[i] - want));
-  }
-  expect(fmax).toBeGreaterThan(0);
-  // float32 bound, from the oracle's own numbers. Coordinates ≤ 1 carry ε32 each, so a pair's distance d
-  // (differences of coordinates, weights from ratios of dot products) carries ≲ 16 ε32 absolute, and its force
-  // −b'(d) then errs by |b''(d)|·16 ε32, plus ~8 ε32 relative for the force's own products; a node sums at most
-  // `perNode` pairs. A wrong weight, sign or role errs by the order of |F|, far above this.
-  const perNode = new Map<number, number>();
-  const { pt, ee } = term.listedPairs();
-  const bump = (v: number) => perNode.set(v, (perNode.get(v) ?? 0) + 1);
-  for (const k of pt) {
-    const [p, tri] = k.split(':').map(Number);
-    [p, ...[0, 1, 2].map((c) => model.faces[3 * tri + c])].forEach(bump);
-  }
-  for (const k of ee) for (const e of k.split(':').map(Number)) [model.beams[2 * e], model.beams[2 * e + 1]].forEach(bump);
-  const most = Math.max(...perNode.values());
-  const out = new Float64Array(1);
-  const rep = (d: number) => (barrier(d, T, term.kappa, out), out[0]);
-  let curvature = 0;
-  const dMin = term.stats.minGap;
-  expect(dMin).toBeGreaterThan(0);
-  for (let k = 0; k <= 1000; k++) {
-    const d = dMin + ((T - dMin) * k) / 1000, h = 1e-4 * dMin;
-    curvature = Math.max(curvature, Math.abs(rep(d + h) - rep(Math.max(d - h, dMin / 2))) / (d + h - Math.max(d - h, dMin / 2)));
-  }
-  const bound = most * (curvature * 16 * EPS32 + 8 * EPS32 * fmax);
-  expect(bound).toBeLessThan(0.05 * fmax); // the bound is tight enough to tell a wrong force
-  expect(err).toBeLessThanOrEqual(bound);
-}
-
-// 176°: the nodes a quarter from the crease sit ≈ 0.017 < t from the other half; the noise makes the closest
-// features generic (faces, edges, corners; crossing diagonals give edge–edge pairs).
-const x176 = () => Float64Array.from(Float32Array.from(foldedState(176, 0.002)));
-
 // The list either built at the very positions, or at positions as far off as the GPU's leash lets a node get from
 // its list's build (LEASH · skin = 0.45 t: 0.44 t here): then most pairs within t at x were beyond t at the build,
 // and a list that dropped them (a cull too tight, a reach too short) loses their force.
 for (const listAt of ['the same positions', 'positions a leash away'] as const) {
   test(`the GPU pair forces match the float64 term, with pairs in contact, the list built at ${listAt}`, async () => {
-    const x32 = x176();
+    // 176°: the nodes a quarter from the crease sit ≈ 0.017 < t from the other half; the noise makes the closest
+    // features generic (faces, edges, corners; crossing diagonals give edge–edge pairs).
+    const x32 = Float64Array.from(Float32Array.from(foldedState(176, 0.002)));
     const build = listAt === 'the same positions' ? x32 : Float64Array.from(Float32Array.from(parted(x32, 0.44 * T)));
     const gpu = await t.page.evaluate(async ({ sheet, x, build, t }) => {
       const lab = window.lab;
@@ -167,38 +121,48 @@ for (const listAt of ['the same positions', 'positions a leash away'] as const) 
       lab.gpu.setContact(null);
       return Array.from(f as Float64Array);
     }, { sheet: SHEET, x: Array.from(x32), build: Array.from(build), t: T });
-    expectForcesMatch(x32, gpu);
+    // The oracle: the CPU term at the same (float32-valued) positions, its hinge part (the GPU's is in the crease pass)
+    // taken out.
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: T });
+    const all = new Float64Array(x32.length), hinge = new Float64Array(x32.length);
+    term.addForces(x32, all);
+    term.hinges.addForces(x32, hinge);
+    expect(term.stats.contacts - term.hinges.active).toBeGreaterThanOrEqual(8);
+    let fmax = 0, err = 0;
+    for (let i = 0; i < x32.length; i++) {
+      const want = all[i] - hinge[i];
+      fmax = Math.max(fmax, Math.abs(want));
+      err = Math.max(err, Math.abs(gpu[i] - want));
+    }
+    expect(fmax).toBeGreaterThan(0);
+    // float32 bound, from the oracle's own numbers. Coordinates ≤ 1 carry ε32 each, so a pair's distance d
+    // (differences of coordinates, weights from ratios of dot products) carries ≲ 16 ε32 absolute, and its force
+    // −b'(d) then errs by |b''(d)|·16 ε32, plus ~8 ε32 relative for the force's own products; a node sums at most
+    // `perNode` pairs. A wrong weight, sign or role errs by the order of |F|, far above this.
+    const perNode = new Map<number, number>();
+    const { pt, ee } = term.listedPairs();
+    const bump = (v: number) => perNode.set(v, (perNode.get(v) ?? 0) + 1);
+    for (const k of pt) {
+      const [p, tri] = k.split(':').map(Number);
+      [p, ...[0, 1, 2].map((c) => model.faces[3 * tri + c])].forEach(bump);
+    }
+    for (const k of ee) for (const e of k.split(':').map(Number)) [model.beams[2 * e], model.beams[2 * e + 1]].forEach(bump);
+    const most = Math.max(...perNode.values());
+    const out = new Float64Array(1);
+    const rep = (d: number) => (barrier(d, T, term.kappa, out), out[0]);
+    let curvature = 0;
+    const dMin = term.stats.minGap;
+    expect(dMin).toBeGreaterThan(0);
+    for (let k = 0; k <= 1000; k++) {
+      const d = dMin + ((T - dMin) * k) / 1000, h = 1e-4 * dMin;
+      curvature = Math.max(curvature, Math.abs(rep(d + h) - rep(Math.max(d - h, dMin / 2))) / (d + h - Math.max(d - h, dMin / 2)));
+    }
+    const bound = most * (curvature * 16 * EPS32 + 8 * EPS32 * fmax);
+    expect(bound).toBeLessThan(0.05 * fmax); // the bound is tight enough to tell a wrong force
+    expect(err).toBeLessThanOrEqual(bound);
     expect(t.errors).toEqual([]);
   }, 120_000);
 }
-
-// Between marks the pair pass skips every pair whose bound from the mark is at least t. With the mark taken at the
-// halves parted by 0.95 of the mark leash (MARK_LEASH · skin = 0.1 t) and the forces read at the closer positions on
-// a pass between marks, pairs within t now were up to 0.19 t farther at the mark: a skip test that forgot the motion
-// the leash allows (or a bound without it) drops their force.
-test('between marks the GPU pair forces match the float64 term, the mark taken a mark leash away', async () => {
-  const x32 = x176();
-  const far = Float64Array.from(Float32Array.from(parted(x32, 0.095 * T)));
-  const r = await t.page.evaluate(async ({ sheet, x, far, t }) => {
-    const lab = window.lab;
-    lab.loadPattern(sheet);
-    lab.gpu.setContact({ thickness: t });
-    lab.gpu.setState(Float64Array.from(x));
-    const c = lab.gpu.contact!;
-    // The list and its mark at `far` (the upload texture holds those positions), then a pass at x between marks.
-    c.buildFrom(Float64Array.from(far));
-    await c.readForces((c as unknown as { upload: Parameters<typeof c.readForces>[0] }).upload);
-    const markMode = c.lastMode;
-    const f = await lab.gpu.readContactForces();
-    const stepMode = c.lastMode;
-    lab.gpu.setContact(null);
-    return { f: Array.from(f as Float64Array), markMode, stepMode };
-  }, { sheet: SHEET, x: Array.from(x32), far: Array.from(far), t: T });
-  expect(r.markMode).toBe('all');
-  expect(r.stepMode).toBe('step');
-  expectForcesMatch(x32, r.f);
-  expect(t.errors).toEqual([]);
-}, 120_000);
 
 for (const solver of ['gpu', 'gpuFire'] as const) {
   test(`${solver}: a single crease folded to 180° keeps its halves ≥ 0.9 t apart, no triangles intersecting; without contact they close`, async () => {

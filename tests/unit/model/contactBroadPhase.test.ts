@@ -42,11 +42,20 @@ function bruteForce(model: OrigamiModel, x: Float64Array, t: number, reach: numb
   return { pt: pt.sort(), ee: ee.sort() };
 }
 
-/** The term's list at x (built by its first evaluation). */
+/**
+ * The term's list at x (built by its first evaluation), from dense grids over the occupied cells and from hashed
+ * buckets alone: both must equal the brute-force list, so it is returned only when they agree.
+ */
 function listed(model: OrigamiModel, x: Float64Array, t: number, skin: number) {
-  const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t, skin });
-  term.addForces(x, new Float64Array(x.length));
-  return term.listedPairs();
+  const lists = [true, false].map((denseGrids) => {
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t, skin, denseGrids });
+    term.addForces(x, new Float64Array(x.length));
+    const kind = denseGrids ? 'dense' : 'hashed';
+    expect(term.gridsUsed()).toEqual({ nodes: kind, beams: kind });
+    return term.listedPairs();
+  });
+  expect(lists[1]).toEqual(lists[0]);
+  return lists[0];
 }
 
 /** An n × n grid on [0,1]², one diagonal per cell, no creases. */
@@ -80,6 +89,22 @@ describe('broad phase against brute force', () => {
       expect(want.ee.length).toBeGreaterThan(100);
       expect(listed(model, x, t, skin)).toEqual(want);
     }
+  });
+
+  it('thick paper on a coarse mesh (many pairs within 1.5 t at rest): the same pairs, no rest neighbour among them', () => {
+    // t = 0.05 on bars of 1/12: a node is 0.059 from the far side of its own star, so the next ring of triangles and
+    // of beams lies within 1.5 t at rest. A broad phase that kept any of them would differ from the brute force.
+    const model = grid(12);
+    const r = rng(5);
+    const t = 0.05, skin = 0.5 * t;
+    const x = Float64Array.from(model.restPositions);
+    for (let i = 0; i < model.nodeCount; i++) for (let k = 0; k < 3; k++) x[3 * i + k] += 0.3 * t * (r() - 0.5);
+    const want = bruteForce(model, x, t, t + skin);
+    // The same reach with no rest-neighbour exclusion (a vanishing t in the oracle's rule).
+    const all = bruteForce(model, x, 1e-12, t + skin);
+    expect(all.pt.length - want.pt.length).toBeGreaterThan(100);
+    expect(all.ee.length - want.ee.length).toBeGreaterThan(100);
+    expect(listed(model, x, t, skin)).toEqual(want);
   });
 
   it('fine and long beams together (a fine grid under a coarse fan folded onto it): the same pairs', () => {

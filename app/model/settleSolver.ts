@@ -7,7 +7,8 @@
 // iteration per step asked), the shown state chasing its iterate under the move cap, and FIRE takes over its
 // result (docs/decisions/lbfgs-polish.md); or, with finishMethod 'newton', a Newton solve from FIRE's state once
 // FIRE's residual is low, if it stays on FIRE's branch, reached over as many frames as the move cap asks
-// (docs/decisions/settle-policy.md). Both leave contact and plasticity to FIRE (not in their energy).
+// (docs/decisions/settle-policy.md). Both leave contact and plasticity to FIRE (not in their energy). With `finish`
+// below FINISH_MIN_NODES: SMALL_QUIET_FRAMES, no ramp-in, the cap matched to the animation, the Newton finish.
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
 import type { ContactOptions, ContactStats } from './contact.ts';
 import type { PlasticityOptions } from './plasticity.ts';
@@ -33,6 +34,8 @@ export interface SettleOptions {
   finishMethod?: 'lbfgs' | 'newton';
   /** The L-BFGS polish's relative residual to hand over to FIRE at (default LBFGS_SETTLE_TOL). */
   lbfgsTol?: number;
+  /** With `finish`, below finishMinNodes: the small-model rule (SMALL_QUIET_FRAMES, no ramp-in, matched cap, Newton finish). Default true. */
+  small?: boolean;
 }
 
 /**
@@ -56,10 +59,17 @@ export interface LbfgsReport {
 }
 
 /**
- * Below this many nodes FIRE alone reaches rest in well under a second and the finish's fixed cost loses: Miura
- * 10×10 (441 nodes) 488 vs 186 CPU ms, crane 70 vs 21 (docs/BENCHMARKS.md §Settle, bench/settle.ts).
+ * From this many nodes the worker's polish is L-BFGS (or, with finishMethod 'newton', FIRE and one Newton solve);
+ * below it the small-pattern rule (SMALL_QUIET_FRAMES; docs/decisions/settle-policy.md §Small patterns).
  */
 export const FINISH_MIN_NODES = 1000;
+
+/**
+ * The worker's settle below FINISH_MIN_NODES (docs/decisions/settle-policy.md §Small patterns): the polish after this
+ * many still frames, with no ramp-in, its cap raised to the last explicit frame's move when that was faster (the
+ * polish never outruns the animation just shown), and the Newton finish from FINISH_RESIDUAL (cheap at this size).
+ */
+export const SMALL_QUIET_FRAMES = 3;
 
 /** FIRE's relative residual (metrics.ts `residual`) below which the Newton finish is tried. */
 export const FINISH_RESIDUAL = 1e-4;
@@ -85,7 +95,16 @@ export interface FinishReport {
 }
 
 export class SettleSolver implements Solver {
-  readonly policy: SettlePolicy;
+  /** Made afresh at each load: the small-model rule has its own quiet frames and ramp-in. */
+  policy: SettlePolicy;
+  private readonly quietFrames: number | undefined;
+  private readonly rampDoublings: number;
+  private readonly smallRule: boolean;
+  /** The loaded model is under the small-model rule. */
+  private small = false;
+  /** This polish's move cap over the diagonal (moveCap, or the last explicit frame's move if larger: small rule). */
+  private polishCap = 0;
+  private lastExplicitMove = 0;
   readonly explicit = new CpuSolver();
   readonly fire = new FireSolver();
   private pins: Pin[] = [];
@@ -123,7 +142,10 @@ export class SettleSolver implements Solver {
 
   constructor(quietFrames?: number | SettleOptions, options: SettleOptions = {}) {
     const o = typeof quietFrames === 'object' ? quietFrames : { ...options, quietFrames };
-    this.policy = new SettlePolicy(o.quietFrames, o.rampDoublings ?? RAMP_IN_DOUBLINGS);
+    this.quietFrames = o.quietFrames;
+    this.rampDoublings = o.rampDoublings ?? RAMP_IN_DOUBLINGS;
+    this.policy = new SettlePolicy(this.quietFrames, this.rampDoublings);
+    this.smallRule = o.small ?? true;
     this.moveCap = o.moveCap ?? SETTLE_MOVE_CAP;
     this.finish = o.finish ?? false;
     this.finishMinNodes = o.finishMinNodes ?? FINISH_MIN_NODES;
@@ -162,7 +184,9 @@ export class SettleSolver implements Solver {
     this.model = model;
     this.diag = sheetDiagonal(model.restPositions) || 1;
     this.pins = [];
-    this.policy.restart();
+    this.small = this.finish && this.smallRule && model.nodeCount < this.finishMinNodes;
+    this.policy = this.small ? new SettlePolicy(SMALL_QUIET_FRAMES, 0) : new SettlePolicy(this.quietFrames, this.rampDoublings);
+    this.lastExplicitMove = 0;
     this.finishPending = false;
     this.blendFrames = this.blendAt = 0;
     this.lbfgs = null;
@@ -207,14 +231,17 @@ export class SettleSolver implements Solver {
     if (this.policy.frame()) {
       this.fire.setState(this.explicit.positions, this.explicit.creaseAngles);
       copyPlastic(this.explicit, this.fire);
-      const eligible = this.finish && !this.plastic && !this.contactOn && (this.model?.nodeCount ?? 0) >= this.finishMinNodes;
-      this.finishPending = eligible && this.finishMethod === 'newton';
+      const eligible = this.finish && !this.plastic && !this.contactOn && ((this.model?.nodeCount ?? 0) >= this.finishMinNodes || this.small);
+      this.finishPending = eligible && (this.finishMethod === 'newton' || this.small);
       this.forceScale = NaN;
-      if (eligible && this.finishMethod === 'lbfgs') this.startLbfgs();
+      this.polishCap = this.small ? Math.max(this.moveCap, this.lastExplicitMove / this.diag) : this.moveCap;
+      if (eligible && this.finishMethod === 'lbfgs' && !this.small) this.startLbfgs();
     }
     const steps = this.policy.stepsThisFrame(n);
     if (this.policy.method === 'explicit') {
+      if (this.small) this.copyX0(this.explicit.positions);
       this.explicit.step(steps);
+      if (this.small) this.lastExplicitMove = maxNodeMove(this.x0, this.explicit.positions);
       return;
     }
     if (this.blendAt < this.blendFrames) {
@@ -226,7 +253,7 @@ export class SettleSolver implements Solver {
       return;
     }
     // The speed limit: at most moveCap of the diagonal this frame, whatever the steps a frame.
-    this.fireSteps(steps, (this.moveCap * this.diag) / steps);
+    this.fireSteps(steps, (this.polishCap * this.diag) / steps);
     if (this.finishPending) this.tryFinish();
   }
 
@@ -252,6 +279,11 @@ export class SettleSolver implements Solver {
         v[o] *= s; v[o + 1] *= s; v[o + 2] *= s;
       }
     }
+  }
+
+  private copyX0(x: Float64Array): void {
+    if (this.x0.length !== x.length) this.x0 = new Float64Array(x.length);
+    this.x0.set(x);
   }
 
   /**
@@ -284,7 +316,7 @@ export class SettleSolver implements Solver {
       this.blendTo = r.positions;
       this.blendAngles = r.creaseAngles;
       if (this.blendX.length !== start.length) this.blendX = new Float64Array(start.length);
-      this.blendFrames = Math.max(1, Math.ceil(move / this.moveCap));
+      this.blendFrames = Math.max(1, Math.ceil(move / this.polishCap));
       this.blendAt = 0;
     }
     this.finishMs = performance.now() - t0;
@@ -318,7 +350,7 @@ export class SettleSolver implements Solver {
     const t0 = performance.now();
     if (!l.done && l.progress.iterations < LBFGS_SETTLE_MAX_ITERATIONS) l.iterate({ iterations: steps });
     this.lbfgsMs += performance.now() - t0;
-    const cap = this.moveCap * this.diag, shown = this.blendX, target = l.positions;
+    const cap = this.polishCap * this.diag, shown = this.blendX, target = l.positions;
     if (this.x0.length !== shown.length) this.x0 = new Float64Array(shown.length);
     const v = this.x0; // this frame's move of the shown state
     let behind = false;

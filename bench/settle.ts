@@ -4,7 +4,7 @@
 // flat). Contact off, as in the original's comparison. Writes bench/results/settle.json and rebuilds
 // docs/BENCHMARKS.md. `npx tsx bench/settle.ts [--case <short name>] [--rows <id,id,…>] [--budget-ms N]`.
 // The default path is `settle` (the worker's: ramp-in, move cap, L-BFGS polish from FINISH_MIN_NODES nodes);
-// `settle-newton` is the same with the blocking Newton finish it replaced (docs/decisions/lbfgs-polish.md);
+// `settle-gershgorin` is the L-BFGS polish with the diagonal H₀ it had before the Hessian factor; `settle-newton` is the same with the blocking Newton finish it replaced (docs/decisions/lbfgs-polish.md);
 // `settle-ramp` and `settle-cap` are the hand-over options measured (docs/decisions/settle-policy.md).
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -43,7 +43,8 @@ const CASES: (CpuCase & { short: string })[] = [
 ];
 
 const SOLVERS: { id: string; label: string; damping: number; make: () => Steppable }[] = [
-  { id: 'settle', label: `settle (default: ramp-in, cap ${SETTLE_MOVE_CAP}, L-BFGS polish from ${FINISH_MIN_NODES} nodes)`, damping: 0.1, make: () => new SettleSolver({ finish: true }) },
+  { id: 'settle', label: `settle (default: ramp-in, cap ${SETTLE_MOVE_CAP}, L-BFGS polish from ${FINISH_MIN_NODES} nodes, Hessian-factor H₀)`, damping: 0.1, make: () => new SettleSolver({ finish: true }) },
+  { id: 'settle-gershgorin', label: `settle, L-BFGS polish with the Gershgorin diagonal alone (before the Hessian factor)`, damping: 0.1, make: () => new SettleSolver({ finish: true, lbfgsPreconditioner: 'gershgorin' }) },
   { id: 'settle-newton', label: `settle, FIRE + Newton finish from ${FINISH_MIN_NODES} nodes (before L-BFGS)`, damping: 0.1, make: () => new SettleSolver({ finish: true, finishMethod: 'newton' }) },
   { id: 'settle-ramp', label: 'settle, ramp-in only', damping: 0.1, make: () => new SettleSolver({ moveCap: Infinity }) },
   { id: 'settle-cap', label: `settle, cap ${SETTLE_MOVE_CAP} only`, damping: 0.1, make: () => new SettleSolver({ rampDoublings: 0 }) },
@@ -92,7 +93,7 @@ function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, pe
       const err = alignedError(s.positions, ref).max / diag;
       const finish = s instanceof SettleSolver && s.lastFinish ? { accepted: s.lastFinish.accepted, ms: s.lastFinish.ms, move: s.lastFinish.move } : undefined;
       const l = s instanceof SettleSolver ? s.lastLbfgs : null;
-      const lbfgs = l ? { converged: l.converged, iterations: l.iterations, ms: l.ms, move: l.move } : undefined;
+      const lbfgs = l ? { converged: l.converged, iterations: l.iterations, ms: l.ms, move: l.move, factorizations: l.factorizations, factorMs: l.factorMs } : undefined;
       return { solver: spec.id, label: spec.label, steps, frames: frame - RAMP_FRAMES, cpuMs, ms, errorAtRest: err, handOver, finish, lbfgs, loadAverage: load1() };
     }
     if (steps >= MAX_STEPS || cpuMs >= budgetMs) break;

@@ -17,7 +17,7 @@ export interface SettleRow {
   /** Settle with the Newton finish: whether it was kept, its ms and its largest move over the diagonal. */
   finish?: { accepted: boolean; ms: number; move: number };
   /** Settle with the L-BFGS polish: converged or not, its iterations, ms and largest move over the diagonal. */
-  lbfgs?: { converged: boolean; iterations: number; ms: number; move: number };
+  lbfgs?: { converged: boolean; iterations: number; ms: number; move: number; factorizations?: number; factorMs?: number };
   /** The CPU budget this row stopped at when it did not reach rest (default: the result's). */
   budgetMs?: number;
   loadAverage: number;

@@ -60,9 +60,17 @@ export class EnvelopeMatrix {
    * Returns false when a pivot is not positive (matrix not positive definite).
    */
   factorInto(out: EnvelopeMatrix): boolean {
-    const { n, firstCol, rowStart } = this;
+    return this.factorRows(out, 0, this.n);
+  }
+
+  /**
+   * Rows [from, to) of the Cholesky factor into `out`, rows before `from` already there: a factorisation run in
+   * slices is bit for bit the one run in one call. `out` may be this matrix (in place). False on a bad pivot.
+   */
+  factorRows(out: EnvelopeMatrix, from: number, to: number): boolean {
+    const { firstCol, rowStart } = this;
     const a = this.values, l = out.values;
-    for (let r = 0; r < n; r++) {
+    for (let r = from; r < to; r++) {
       const fr = firstCol[r], rr = rowStart[r] - fr;
       for (let c = fr; c <= r; c++) {
         const fc = firstCol[c], rc = rowStart[c] - fc;

@@ -3,12 +3,15 @@
 // Gershgorin masses (nodeMasses.ts): the initial inverse Hessian is γ·M⁻¹, with γ = sᵀy / yᵀM⁻¹y of the newest
 // pair. The line search is backtracking Armijo from the unit step, first shortened so that no node moves more
 // than `maxMove`: a descent from the current state that takes no long jump stays on the branch it started on.
-// Incremental: `iterate` runs a bounded slice (iterations or ms), so a worker can run it between frames.
+// Incremental: `iterate` runs a bounded slice (iterations or ms), so a worker can run it between frames. With
+// `preconditioner: 'hessian'` the initial inverse Hessian is instead a Cholesky factor of H + σD at the start
+// (hessianFactor.ts, γ = 1), made in slices by `factorSlice` and optionally refreshed every `refreshEvery` iterations.
 // Contact and plasticity are not in this energy: the settle solver keeps FIRE for those (settleSolver.ts).
 import type { OrigamiModel, Pin, SolverParams } from './types.ts';
 import { createEvalState, evaluate, type EvalState } from './forces.ts';
 import { gershgorinMasses } from './nodeMasses.ts';
 import { residual } from './metrics.ts';
+import { HessianFactor } from './hessianFactor.ts';
 
 export interface LbfgsOptions {
   /** Correction pairs kept (default LBFGS_MEMORY). */
@@ -22,6 +25,16 @@ export interface LbfgsOptions {
   pins?: readonly Pin[];
   /** Largest node move per iteration, internal units (default: the mean bar length, as solveStatic's maxStep). */
   maxMove?: number;
+  /**
+   * Initial inverse Hessian: 'gershgorin' (default: γ·M⁻¹) or 'hessian' (a Cholesky factor of H + σD at the start,
+   * hessianFactor.ts; the first `iterate` finishes it unless `factorSlice` did). The Gershgorin diagonal stays in use
+   * while a factor is made, and where none can be (σ past its bound).
+   */
+  preconditioner?: 'gershgorin' | 'hessian';
+  /** σ to try first for the Hessian factor (default hessianFactor.ts FACTOR_SIGMA). */
+  sigma?: number;
+  /** With 'hessian': a new factor at the current iterate every this many iterations (default 0: never). */
+  refreshEvery?: number;
 }
 
 /** Where a solve stands after a slice. */
@@ -36,6 +49,8 @@ export interface LbfgsProgress {
   converged: boolean;
   /** No step lowered the energy, even along the preconditioned gradient: a round-off floor above `tol`. */
   stalled: boolean;
+  /** Hessian factors completed (preconditioner 'hessian'; 0 otherwise). */
+  factorizations: number;
 }
 
 /** Armijo's sufficient-decrease constant (Nocedal & Wright's 1e-4). */
@@ -80,6 +95,8 @@ export class Lbfgs {
   private count = 0;
   private newest = -1;
   private gamma = 1;
+  private pre: ((r: Float64Array, z: Float64Array) => void) | null = null;
+  private preOut: Float64Array | null = null;
   energy: number;
   forceNorm: number;
   iterations = 0;
@@ -117,6 +134,15 @@ export class Lbfgs {
 
   get done(): boolean {
     return this.converged || this.stalled;
+  }
+
+  /**
+   * H₀ as an operator z = H₀r (a Hessian factor's solve, used unscaled: γ = 1), or null: γ·diag(invDiag) again. The
+   * curvature pairs are kept: they hold whatever H₀ is.
+   */
+  setPreconditioner(apply: ((r: Float64Array, z: Float64Array) => void) | null): void {
+    this.pre = apply;
+    if (apply && !this.preOut) this.preOut = new Float64Array(this.x.length);
   }
 
   /** One iteration: direction, capped Armijo search, pair update, convergence test. */
@@ -187,6 +213,10 @@ export class Lbfgs {
    * pair's update with the next pair's dot product: half the memory traffic of the textbook loops.
    */
   private direction(): void {
+    if (this.pre) {
+      this.directionWith(this.pre, this.preOut as Float64Array);
+      return;
+    }
     const q = this.dir, m = this.memory, a = this.alpha, rho = this.rho, n = q.length, count = this.count;
     const w = this.invDiag, gamma = this.gamma;
     q.set(this.force);
@@ -232,6 +262,21 @@ export class Lbfgs {
       j = next;
     }
   }
+
+  /** The two-loop recursion with H₀ an operator (textbook loops: the solve dominates the cost). */
+  private directionWith(pre: (r: Float64Array, z: Float64Array) => void, z: Float64Array): void {
+    const q = this.dir, m = this.memory, a = this.alpha, rho = this.rho, count = this.count;
+    q.set(this.force);
+    let j = this.newest;
+    for (let k = 0; k < count; k++, j = (j - 1 + m) % m) {
+      a[j] = rho[j] * dot(this.s[j], q);
+      axpy(-a[j], this.y[j], q);
+    }
+    pre(q, z);
+    q.set(z);
+    j = (this.newest - count + 1 + m) % m;
+    for (let k = 0; k < count; k++, j = (j + 1) % m) axpy(a[j] - rho[j] * dot(this.y[j], q), this.s[j], q);
+  }
 }
 
 /** L-BFGS on a model's total energy (header comment). */
@@ -248,6 +293,20 @@ export class LbfgsSolver {
   private rel = Infinity;
   /** The start (the convergence test runs once before the core exists). */
   private readonly start: Float64Array;
+  private factor: HessianFactor | null = null;
+  private factorPending = false;
+  private factorAt = 0;
+  private readonly refreshEvery: number;
+  private readonly sigma: number | undefined;
+  private readonly solveFactor = (r: Float64Array, z: Float64Array) => (this.factor as HessianFactor).solve(r, z);
+  /** Hessian factors completed. */
+  factorizations = 0;
+  /** ms spent assembling and factoring Hessians. */
+  factorMs = 0;
+  /** ms of one energy-and-force evaluation, timed at the start. */
+  readonly msPerEvaluation: number;
+  /** Smoothed ms per iteration (at first one evaluation's): a worker gives a factor slice a frame's iterations' time. */
+  msPerIteration: number;
 
   constructor(
     private readonly model: OrigamiModel,
@@ -295,11 +354,65 @@ export class LbfgsSolver {
       },
       commit: () => this.state.creaseAngle.set(this.trialState.creaseAngle),
     };
+    const t0 = performance.now();
     this.core = new Lbfgs(objective, x, invMass, {
       memory: opts.memory,
       maxMove: opts.maxMove ?? meanBar,
       converged: (norm) => this.test(norm),
     });
+    this.msPerEvaluation = performance.now() - t0; // one evaluation (and, converged at once, one residual)
+    this.msPerIteration = this.msPerEvaluation;
+    const pre = opts.preconditioner ?? 'gershgorin';
+    if (pre !== 'gershgorin' && pre !== 'hessian') throw new Error(`LbfgsSolver: preconditioner must be 'gershgorin' or 'hessian', got "${String(pre)}"`);
+    this.refreshEvery = opts.refreshEvery ?? 0;
+    if (!(this.refreshEvery >= 0)) throw new Error(`LbfgsSolver: refreshEvery must be ≥ 0, got ${String(opts.refreshEvery)}`);
+    this.sigma = opts.sigma;
+    if (pre === 'hessian' && !this.core.done) this.beginFactor();
+  }
+
+  /** A Hessian factor is being made (`factorSlice` or the next `iterate` goes on with it). */
+  get factoring(): boolean {
+    return this.factorPending;
+  }
+
+  /**
+   * Starts a Hessian factor at the current iterate: assembly now (one pass over the elements), the factorisation
+   * in `factorSlice` calls. The Gershgorin diagonal is H₀ until it is done.
+   */
+  beginFactor(): void {
+    const t0 = performance.now();
+    this.factor ??= new HessianFactor(this.model, this.params, this.ff, this.pulls, this.fixed, this.sigma);
+    this.core.setPreconditioner(null);
+    this.factor.begin(this.core.x, this.state);
+    this.factorPending = true;
+    this.factorMs += performance.now() - t0;
+  }
+
+  /** Goes on with a pending factor for about `budgetMs` (at least one row); returns whether none is pending now. */
+  factorSlice(budgetMs = Infinity): boolean {
+    const f = this.factor;
+    if (!f || !this.factorPending) return true;
+    const t0 = performance.now();
+    const over = f.advance(budgetMs);
+    this.factorMs += performance.now() - t0;
+    if (!over) return false;
+    this.factorPending = false;
+    this.factorAt = this.core.iterations;
+    if (f.ready) {
+      this.factorizations++;
+      this.core.setPreconditioner(this.solveFactor);
+    }
+    return true;
+  }
+
+  /** σ of the last factor made (NaN: none). */
+  get factorSigma(): number {
+    return this.factor?.ready ? this.factor.sigma : NaN;
+  }
+
+  /** Entries stored in the Hessian factor (0: none). */
+  get factorSize(): number {
+    return this.factor?.size ?? 0;
   }
 
   get positions(): Float64Array {
@@ -318,7 +431,7 @@ export class LbfgsSolver {
 
   get progress(): LbfgsProgress {
     const c = this.core;
-    return { iterations: c.iterations, evaluations: c.evaluations, residual: this.rel, energy: c.energy, converged: c.converged, stalled: c.stalled };
+    return { iterations: c.iterations, evaluations: c.evaluations, residual: this.rel, energy: c.energy, converged: c.converged, stalled: c.stalled, factorizations: this.factorizations };
   }
 
   get done(): boolean {
@@ -327,16 +440,27 @@ export class LbfgsSolver {
 
   /**
    * Runs until converged, stalled, `iterations` more steps, or `budgetMs` of wall time (checked after each step, so a
-   * slice overruns by at most one step). Returns where it stands.
+   * slice overruns by at most one step). A Hessian factor due or pending is made first, for at most `factorBudgetMs`
+   * of this call (at least one row; default: to the end), the call returning when that runs out. Returns where it stands.
    */
-  iterate(limit: { iterations?: number; budgetMs?: number } = {}): LbfgsProgress {
-    const maxIt = limit.iterations ?? Infinity, budget = limit.budgetMs ?? Infinity;
-    if (!(maxIt >= 0) || !(budget >= 0)) throw new Error(`LbfgsSolver.iterate: iterations and budgetMs must be ≥ 0, got ${String(limit.iterations)} and ${String(limit.budgetMs)}`);
-    const t0 = performance.now();
+  iterate(limit: { iterations?: number; budgetMs?: number; factorBudgetMs?: number } = {}): LbfgsProgress {
+    const maxIt = limit.iterations ?? Infinity, budget = limit.budgetMs ?? Infinity, factorBudget = limit.factorBudgetMs ?? Infinity;
+    if (!(maxIt >= 0) || !(budget >= 0) || !(factorBudget >= 0)) throw new Error(`LbfgsSolver.iterate: iterations, budgetMs and factorBudgetMs must be ≥ 0, got ${String(limit.iterations)}, ${String(limit.budgetMs)} and ${String(limit.factorBudgetMs)}`);
+    const t0 = performance.now(), f0 = this.factorMs;
+    let stepMs = 0, steps = 0;
     for (let k = 0; k < maxIt && !this.core.done; k++) {
+      if (this.refreshEvery > 0 && this.factor?.ready && !this.factorPending && this.core.iterations - this.factorAt >= this.refreshEvery) this.beginFactor();
+      if (this.factorPending) {
+        const left = Math.min(budget - (performance.now() - t0), factorBudget - (this.factorMs - f0));
+        if (!this.factorSlice(left)) break;
+      }
+      const s0 = performance.now();
       this.core.step();
-      if (performance.now() - t0 >= budget) break;
+      const now = performance.now();
+      stepMs += now - s0; steps++;
+      if (now - t0 >= budget) break;
     }
+    if (steps > 0) this.msPerIteration = 0.5 * (this.msPerIteration + stepMs / steps);
     return this.progress;
   }
 
@@ -369,4 +493,9 @@ function dot(a: Float64Array, b: Float64Array): number {
   let s = 0;
   for (let i = 0; i < a.length; i++) s += a[i] * b[i];
   return s;
+}
+
+/** y += c·x. */
+function axpy(c: number, x: Float64Array, y: Float64Array): void {
+  for (let i = 0; i < y.length; i++) y[i] += c * x[i];
 }

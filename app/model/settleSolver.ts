@@ -5,7 +5,8 @@
 // In the polish no node moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (no visible snap). With
 // `finish`, from FINISH_MIN_NODES nodes: L-BFGS (lbfgs.ts) replaces FIRE, run in slices of a frame's steps (one
 // iteration per step asked), the shown state chasing its iterate under the move cap, and FIRE takes over its
-// result (docs/decisions/lbfgs-polish.md); or, with finishMethod 'newton', a Newton solve from FIRE's state once
+// result (docs/decisions/lbfgs-polish.md), its H₀ a Cholesky factor of the Hessian made in frame slices and
+// refreshed every LBFGS_REFRESH_EVERY iterations (hessianFactor.ts); or, with finishMethod 'newton', a Newton solve from FIRE's state once
 // FIRE's residual is low, if it stays on FIRE's branch, reached over as many frames as the move cap asks
 // (docs/decisions/settle-policy.md). Both leave contact and plasticity to FIRE (not in their energy).
 import type { OrigamiModel, Pin, Solver, SolverParams } from './types.ts';
@@ -33,6 +34,11 @@ export interface SettleOptions {
   finishMethod?: 'lbfgs' | 'newton';
   /** The L-BFGS polish's relative residual to hand over to FIRE at (default LBFGS_SETTLE_TOL). */
   lbfgsTol?: number;
+  /**
+   * The L-BFGS polish's initial inverse Hessian: 'hessian' (default: a Cholesky factor of H + σD, made in frame
+   * slices, refreshed every LBFGS_REFRESH_EVERY iterations) or 'gershgorin' (the diagonal alone, as before).
+   */
+  lbfgsPreconditioner?: 'hessian' | 'gershgorin';
 }
 
 /**
@@ -42,6 +48,12 @@ export interface SettleOptions {
 export const LBFGS_SETTLE_TOL = 1e-7;
 /** An L-BFGS polish that has not converged after this many iterations hands over to FIRE where it is. */
 export const LBFGS_SETTLE_MAX_ITERATIONS = 30_000;
+/**
+ * The polish's Hessian factor is made anew every this many iterations: the hand-over Hessian alone leaves 1,634
+ * iterations on the box pleat; refreshed every 20 / 50 / 100 it takes 162 / 244 / 312 at 9 / 5 / 4 factors, about
+ * the same CPU (bench/experiments/precondProbe.ts, docs/decisions/lbfgs-polish.md).
+ */
+export const LBFGS_REFRESH_EVERY = 50;
 
 /** What the last L-BFGS polish did (for tests and the bench). */
 export interface LbfgsReport {
@@ -51,8 +63,12 @@ export interface LbfgsReport {
   residual: number;
   /** Largest node move from the hand-over state over the sheet diagonal. */
   move: number;
-  /** Worker ms spent in L-BFGS iterations. */
+  /** Worker ms spent in L-BFGS iterations and its Hessian factors. */
   ms: number;
+  /** Hessian factors made (0 with the Gershgorin preconditioner). */
+  factorizations: number;
+  /** Of `ms`, the ms spent assembling and factoring Hessians. */
+  factorMs: number;
 }
 
 /**
@@ -97,6 +113,7 @@ export class SettleSolver implements Solver {
   private readonly finishMinNodes: number;
   private readonly finishMethod: 'lbfgs' | 'newton';
   private readonly lbfgsTol: number;
+  private readonly lbfgsPreconditioner: 'hessian' | 'gershgorin';
   /** The L-BFGS polish under way (null: none); the shown state chases its iterate. */
   private lbfgs: LbfgsSolver | null = null;
   private lbfgsFrom: Float64Array = new Float64Array(0);
@@ -129,6 +146,8 @@ export class SettleSolver implements Solver {
     this.finishMinNodes = o.finishMinNodes ?? FINISH_MIN_NODES;
     this.finishMethod = o.finishMethod ?? 'lbfgs';
     this.lbfgsTol = o.lbfgsTol ?? LBFGS_SETTLE_TOL;
+    this.lbfgsPreconditioner = o.lbfgsPreconditioner ?? 'hessian';
+    if (this.lbfgsPreconditioner !== 'hessian' && this.lbfgsPreconditioner !== 'gershgorin') throw new Error(`SettleSolver: lbfgsPreconditioner must be 'hessian' or 'gershgorin', got "${String(o.lbfgsPreconditioner)}"`);
     if (!(this.lbfgsTol > 0)) throw new Error(`SettleSolver: lbfgsTol must be > 0, got ${String(o.lbfgsTol)}`);
     if (this.finishMethod !== 'lbfgs' && this.finishMethod !== 'newton') throw new Error(`SettleSolver: finishMethod must be 'lbfgs' or 'newton', got "${String(o.finishMethod)}"`);
     if (!(this.moveCap > 0)) throw new Error(`SettleSolver: moveCap must be > 0, got ${String(this.moveCap)}`);
@@ -302,6 +321,8 @@ export class SettleSolver implements Solver {
       initialAngles: this.fire.creaseAngles,
       pins: this.pins,
       tol: this.lbfgsTol,
+      preconditioner: this.lbfgsPreconditioner,
+      refreshEvery: LBFGS_REFRESH_EVERY,
     });
     if (this.blendX.length !== this.lbfgsFrom.length) this.blendX = new Float64Array(this.lbfgsFrom.length);
     this.blendX.set(this.lbfgsFrom);
@@ -309,14 +330,15 @@ export class SettleSolver implements Solver {
   }
 
   /**
-   * One polish frame of L-BFGS: `steps` iterations (each about one force evaluation, as a FIRE step), then the shown
+   * One polish frame of L-BFGS: `steps` iterations (each a force evaluation, and a solve with the Hessian factor; while
+   * a factor is made, its rows for at most as long as `steps` iterations take, then iterations), then the shown
    * state moves toward the iterate by at most the move cap per node; once L-BFGS is done and the shown state has
    * reached it, FIRE starts from its result (at rest there in a few steps, or going on if L-BFGS stalled).
    */
   private lbfgsFrame(steps: number): void {
     const l = this.lbfgs as LbfgsSolver;
     const t0 = performance.now();
-    if (!l.done && l.progress.iterations < LBFGS_SETTLE_MAX_ITERATIONS) l.iterate({ iterations: steps });
+    if (!l.done && l.progress.iterations < LBFGS_SETTLE_MAX_ITERATIONS) l.iterate({ iterations: steps, factorBudgetMs: steps * l.msPerIteration });
     this.lbfgsMs += performance.now() - t0;
     const cap = this.moveCap * this.diag, shown = this.blendX, target = l.positions;
     if (this.x0.length !== shown.length) this.x0 = new Float64Array(shown.length);
@@ -333,7 +355,7 @@ export class SettleSolver implements Solver {
     const finished = l.done || l.progress.iterations >= LBFGS_SETTLE_MAX_ITERATIONS;
     if (finished && !behind && target.every(Number.isFinite)) {
       const p = l.progress;
-      this.lastLbfgs = { converged: p.converged, iterations: p.iterations, evaluations: p.evaluations, residual: p.residual, move: maxNodeMove(this.lbfgsFrom, target) / this.diag, ms: this.lbfgsMs };
+      this.lastLbfgs = { converged: p.converged, iterations: p.iterations, evaluations: p.evaluations, residual: p.residual, move: maxNodeMove(this.lbfgsFrom, target) / this.diag, ms: this.lbfgsMs, factorizations: p.factorizations, factorMs: l.factorMs };
       this.fire.setState(target, l.creaseAngles);
       this.fire.forces.set(l.forces);
       this.lbfgs = null;

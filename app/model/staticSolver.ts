@@ -163,12 +163,13 @@ export function solveStatic(
   };
 }
 
-/** The Hessian in RCM order, its envelope and factor: the direct (Cholesky) backend. */
-class EnvelopeSystem implements StaticLinearSystem {
+/** The Hessian in RCM order, its envelope and factor: the direct (Cholesky) backend (and hessianFactor.ts's store). */
+export class EnvelopeSystem implements StaticLinearSystem {
   readonly linearIterations = 0;
-  private readonly perm: Int32Array;
-  private readonly H: EnvelopeMatrix;
-  private readonly L: EnvelopeMatrix;
+  /** perm[node] = its place in the envelope order. */
+  readonly perm: Int32Array;
+  readonly H: EnvelopeMatrix;
+  readonly L: EnvelopeMatrix;
   private readonly tmp: Float64Array;
 
   constructor(model: OrigamiModel) {

@@ -143,12 +143,42 @@ describe('L-BFGS on the model energy converges to the Newton reference', () => {
     expect(timed.iterate({ budgetMs: 0 }).iterations).toBe(1);
   });
 
+  it('preconditioned by the Hessian factor (refreshed): the same reference, in a fraction of the iterations', () => {
+    const model = miura(3);
+    const ref = solveStatic(model, DEFAULT_PARAMS, 50);
+    const diagonal = new LbfgsSolver(model, DEFAULT_PARAMS, 50);
+    expect(diagonal.iterate({ iterations: 20_000 }).converged).toBe(true);
+    const l = new LbfgsSolver(model, DEFAULT_PARAMS, 50, { preconditioner: 'hessian', refreshEvery: 10 });
+    const p = l.iterate({ iterations: 20_000 });
+    expect(p.converged).toBe(true);
+    expect(p.factorizations).toBeGreaterThan(1); // refreshed, not only the start's
+    expect(alignedError(l.positions, ref.positions).max).toBeLessThan(POS_TOL);
+    // The curvature of the soft modes is in the factor, not in the diagonal: a factor that did nothing (or a solve
+    // that returned the wrong vector) would not halve the iterations.
+    expect(p.iterations).toBeLessThan(0.5 * diagonal.progress.iterations);
+  });
+
+  it('with the Hessian factor, sliced by a 0 ms factor budget it reaches the same iterate as one call', () => {
+    const model = miura(2);
+    const opts = { preconditioner: 'hessian', refreshEvery: 7 } as const;
+    const whole = new LbfgsSolver(model, DEFAULT_PARAMS, 50, opts);
+    whole.iterate({ iterations: 60 });
+    const sliced = new LbfgsSolver(model, DEFAULT_PARAMS, 50, opts);
+    let calls = 0;
+    while (sliced.progress.iterations < 60 && !sliced.done) { sliced.iterate({ iterations: 1, factorBudgetMs: 0 }); calls++; }
+    expect(calls).toBeGreaterThan(60 + 3 * model.nodeCount); // every factor row took a call of its own
+    expect(sliced.progress.factorizations).toBe(whole.progress.factorizations);
+    expect(Array.from(sliced.positions)).toEqual(Array.from(whole.positions));
+  });
+
   it('names what is wrong with bad input', () => {
     const model = miura(1);
     expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { pins: [{ node: 999, x: 0, y: 0, z: 0 }] })).toThrow(/pin node 999/);
     expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { initial: new Float64Array(3) })).toThrow(/initial has 3 values/);
     expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { tol: 0 })).toThrow(/tol/);
     expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50).iterate({ iterations: -1 })).toThrow(/iterations/);
+    expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { preconditioner: 'newton' as 'hessian' })).toThrow(/preconditioner/);
+    expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { refreshEvery: -1 })).toThrow(/refreshEvery/);
   });
 });
 
@@ -196,9 +226,10 @@ describe('L-BFGS stays on the branch it starts on', () => {
     // The two really are distinct mirror images (z → −z), so "the near one" means something.
     for (let i = 2; i < up.positions.length; i += 3) expect(up.positions[i]).toBeCloseTo(-down.positions[i], 9);
     expect(alignedError(up.positions, down.positions).max).toBeGreaterThan(0.05);
-    for (const [amp, near, far] of [[0.06, up, down], [-0.06, down, up]] as const) {
-      // A bow of 0.06 cells: a fifth of the buckled height, nearer to one state than to the other.
-      const l = new LbfgsSolver(model, params, 0, { pins, initial: bowed(amp) });
+    for (const [amp, near, far, preconditioner] of [[0.06, up, down, 'gershgorin'], [-0.06, down, up, 'gershgorin'], [0.06, up, down, 'hessian'], [-0.06, down, up, 'hessian']] as const) {
+      // A bow of 0.06 cells: a fifth of the buckled height, nearer to one state than to the other. With the Hessian
+      // factor too: its σ-shifted Newton-like steps still only descend under the per-node cap.
+      const l = new LbfgsSolver(model, params, 0, { pins, initial: bowed(amp), preconditioner, refreshEvery: 10 });
       expect(l.iterate({ iterations: 20_000 }).converged).toBe(true);
       expect(alignedError(l.positions, near.positions).max).toBeLessThan(POS_TOL);
       expect(alignedError(l.positions, far.positions).max).toBeGreaterThan(0.05);

@@ -1,0 +1,127 @@
+// Preconditioner for the L-BFGS polish (lbfgs.ts): a Cholesky factor of H + σD, H the float64 Hessian of the model's
+// energy at one iterate (hessian.ts), D the Gershgorin masses there (nodeMasses.ts). Off equilibrium H is indefinite,
+// and singular along the rigid motions, so σ starts at `sigma` and grows ×10 until every pivot is positive. RCM order
+// and envelope storage (staticSolver.ts EnvelopeSystem); the factorisation is resumable row by row, so the worker
+// runs it in frame slices, bit for bit the factor of one call (docs/decisions/lbfgs-polish.md).
+import type { OrigamiModel, Pin, SolverParams } from './types.ts';
+import type { EvalState } from './forces.ts';
+import { HessianAssembler } from './hessian.ts';
+import { EnvelopeSystem } from './staticSolver.ts';
+import { gershgorinMasses } from './nodeMasses.ts';
+
+/** σ tried first (bench/experiments/precondProbe.ts). */
+export const FACTOR_SIGMA = 1e-4;
+/** σ past which the factor is given up (H + σD is then mostly D: the diagonal preconditioner does as well). */
+const SIGMA_MAX = 10;
+
+export class HessianFactor {
+  private readonly sys: EnvelopeSystem;
+  private readonly assembler: HessianAssembler;
+  private readonly mass: Float64Array;
+  private readonly tmp: Float64Array;
+  private row = 0;
+  private state: 'idle' | 'factoring' | 'ready' | 'failed' = 'idle';
+  /** σ of the factor under way (or made). */
+  sigma: number;
+  /** Times the factorisation started over at a larger σ since `begin`. */
+  restarts = 0;
+
+  constructor(
+    private readonly model: OrigamiModel,
+    private readonly params: SolverParams,
+    foldFraction: number,
+    private readonly pulls: readonly Pin[],
+    private readonly fixed: Uint8Array,
+    private readonly sigma0 = FACTOR_SIGMA,
+  ) {
+    if (!(sigma0 > 0)) throw new Error(`HessianFactor: sigma must be > 0, got ${String(sigma0)}`);
+    this.sys = new EnvelopeSystem(model);
+    this.assembler = new HessianAssembler(model, params, foldFraction, pulls, fixed);
+    this.mass = new Float64Array(model.nodeCount);
+    this.tmp = new Float64Array(3 * model.nodeCount);
+    this.sigma = sigma0;
+  }
+
+  /** Stored entries of the factor (its envelope). */
+  get size(): number {
+    return this.sys.L.values.length;
+  }
+  get ready(): boolean {
+    return this.state === 'ready';
+  }
+  /** No σ up to SIGMA_MAX gave a positive definite matrix. */
+  get failed(): boolean {
+    return this.state === 'failed';
+  }
+  get pending(): boolean {
+    return this.state === 'factoring';
+  }
+
+  /** Assembles H and D at x (one pass over the elements) and starts the factorisation at σ = sigma. */
+  begin(x: Float64Array, state: EvalState): void {
+    this.assembler.assemble(x, state, this.sys);
+    gershgorinMasses(this.model, this.params, x, this.pulls, this.mass);
+    this.sigma = this.sigma0;
+    this.restarts = 0;
+    this.load();
+  }
+
+  /** L ← H + σD (fixed nodes keep their identity rows), from row 0. */
+  private load(): void {
+    const { H, L, perm } = this.sys;
+    L.values.set(H.values);
+    for (let v = 0; v < perm.length; v++) {
+      if (this.fixed[v]) continue;
+      const add = this.sigma * this.mass[v];
+      for (let d = 0; d < 3; d++) {
+        const r = 3 * perm[v] + d;
+        L.values[L.rowStart[r] + r - L.firstCol[r]] += add;
+      }
+    }
+    this.row = 0;
+    this.state = 'factoring';
+  }
+
+  /**
+   * Factors rows until `budgetMs` is spent (at least one row a call, so every call makes progress); a bad pivot
+   * starts over at 10σ. Returns whether the factorisation is over (ready or failed).
+   */
+  advance(budgetMs = Infinity): boolean {
+    if (this.state !== 'factoring') return true;
+    const L = this.sys.L, n = L.n, t0 = performance.now();
+    do {
+      if (L.factorRows(L, this.row, this.row + 1)) {
+        this.row++;
+      } else if (this.sigma * 10 > SIGMA_MAX) {
+        this.state = 'failed';
+        return true;
+      } else {
+        this.sigma *= 10;
+        this.restarts++;
+        this.load();
+      }
+    } while (this.row < n && performance.now() - t0 < budgetMs);
+    if (this.row === n) this.state = 'ready';
+    return this.state === 'ready';
+  }
+
+  /** z ← (H + σD)⁻¹ r, in the model's node order (z may alias r). Allocates nothing. */
+  solve(r: Float64Array, z: Float64Array): void {
+    if (this.state !== 'ready') throw new Error(`HessianFactor.solve: the factor is ${this.state}, not ready`);
+    const perm = this.sys.perm, t = this.tmp;
+    for (let v = 0; v < perm.length; v++) {
+      const o = 3 * perm[v];
+      t[o] = r[3 * v]; t[o + 1] = r[3 * v + 1]; t[o + 2] = r[3 * v + 2];
+    }
+    this.sys.L.solveFactored(t, t);
+    for (let v = 0; v < perm.length; v++) {
+      const o = 3 * perm[v];
+      z[3 * v] = t[o]; z[3 * v + 1] = t[o + 1]; z[3 * v + 2] = t[o + 2];
+    }
+  }
+
+  /** The factor's stored values (tests compare a sliced factorisation with one in one call). */
+  get values(): Float64Array {
+    return this.sys.L.values;
+  }
+}

@@ -92,6 +92,40 @@ describe('L-BFGS core', () => {
     expect(run(8)).toBeLessThan(0.7 * run(1));
   });
 
+  it('with H₀ an operator: A⁻¹ gives Newton\'s step, with or without pairs in memory', () => {
+    const { n, A, xStar, objective, invDiag } = quadratic(5, 1e-3);
+    // A⁻¹ by Gauss–Jordan (30×30, SPD: no pivoting needed).
+    const m = A.map((r) => [...r]), inv = A.map((_, r) => A.map((__, c) => (r === c ? 1 : 0)));
+    for (let c = 0; c < n; c++) {
+      const d = m[c][c];
+      for (let k = 0; k < n; k++) { m[c][k] /= d; inv[c][k] /= d; }
+      for (let r = 0; r < n; r++) {
+        if (r === c) continue;
+        const f = m[r][c];
+        for (let k = 0; k < n; k++) { m[r][k] -= f * m[c][k]; inv[r][k] -= f * inv[c][k]; }
+      }
+    }
+    const exact = new Lbfgs(objective, new Float64Array(n), invDiag, { maxMove: 1e9, converged: (norm) => norm <= 1e-8 });
+    exact.setPreconditioner((r, z) => { for (let i = 0; i < n; i++) { let s = 0; for (let k = 0; k < n; k++) s += inv[i][k] * r[k]; z[i] = s; } });
+    exact.step();
+    expect(exact.converged).toBe(true);
+    expect(exact.iterations).toBe(1);
+    // κ(A) ~ 1e4 with λ_min ≥ 1e-3: ‖x − x*‖ ≤ 1e-8 / 1e-3 = 1e-5.
+    for (let i = 0; i < n; i++) expect(Math.abs(exact.x[i] - xStar[i])).toBeLessThan(1e-5);
+    // With pairs in memory: on a quadratic every pair has y = A s, and the BFGS update of A⁻¹ by such a pair is A⁻¹
+    // again, so after diagonal steps the operator A⁻¹ with all its pairs still gives Newton's step. A sign or order
+    // slip in either loop of the recursion breaks that (the fallback to the plain gradient hides it elsewhere).
+    const q = quadratic(5, 1e-3);
+    const l = new Lbfgs(q.objective, new Float64Array(n), q.invDiag, { maxMove: 1e9, converged: (norm) => norm <= 1e-8 });
+    for (let k = 0; k < 6; k++) l.step();
+    expect(l.converged).toBe(false);
+    const at = l.iterations;
+    l.setPreconditioner((r, z) => { for (let i = 0; i < n; i++) { let s = 0; for (let k = 0; k < n; k++) s += inv[i][k] * r[k]; z[i] = s; } });
+    l.step();
+    expect(l.iterations).toBe(at + 1);
+    expect(l.converged).toBe(true);
+  });
+
   it('refuses bad options with the option named', () => {
     const { n, objective, invDiag } = quadratic(1);
     expect(() => new Lbfgs(objective, new Float64Array(n), invDiag, { memory: 0, maxMove: 1, converged: () => false })).toThrow(/memory/);

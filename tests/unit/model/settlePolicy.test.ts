@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { DEFAULT_QUIET_FRAMES, RAMP_IN_DOUBLINGS, SETTLE_MOVE_CAP, SettlePolicy } from '../../../app/model/settlePolicy.ts';
-import { FINISH_MAX_MOVE, LBFGS_SETTLE_TOL, SettleSolver } from '../../../app/model/settleSolver.ts';
+import { FINISH_MAX_MOVE, LBFGS_REFRESH_EVERY, LBFGS_SETTLE_TOL, SettleSolver } from '../../../app/model/settleSolver.ts';
 import { importPattern } from '../../../app/fold/import.ts';
 import { compileModel } from '../../../app/model/compile.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';
@@ -191,8 +191,13 @@ describe('SettleSolver on the crane: the move cap, the L-BFGS polish and the New
     expect(l!.converged).toBe(true);
     expect(l!.residual).toBeLessThanOrEqual(LBFGS_SETTLE_TOL);
     expect(s.lastFinish).toBeNull(); // no Newton solve
-    // Sliced: a frame of 50 steps runs at most 50 iterations (the first polish frames fewer: the ramp-in).
-    expect(l!.iterations).toBeGreaterThan(50);
+    // The default H₀ is the Hessian factor, refreshed every LBFGS_REFRESH_EVERY iterations.
+    expect(l!.factorizations).toBeGreaterThanOrEqual(1);
+    expect(l!.factorizations).toBeLessThanOrEqual(1 + Math.floor(l!.iterations / LBFGS_REFRESH_EVERY));
+    // Sliced: a frame of 50 steps runs at most 50 iterations (the first polish frames fewer: the ramp-in), so the
+    // polish spans several frames.
+    expect(l!.iterations).toBeGreaterThan(5);
+    expect(first).toBeLessThan(200 - Math.ceil(l!.iterations / 50));
     const ref = solveStatic(crane, params, 50);
     expect(ref.converged).toBe(true);
     expect(alignedError(crane.restPositions, ref.positions).max / diag).toBeGreaterThan(0.05); // far from flat
@@ -200,6 +205,21 @@ describe('SettleSolver on the crane: the move cap, the L-BFGS polish and the New
     // from Newton's 1e-9 solve; FIRE alone stops at the rest rule ~1e-5 away (bench/settle.ts), so 1e-6 tells them apart.
     expect(alignedError(s.positions, ref.positions).max / diag).toBeLessThan(1e-6);
     expect(first).toBe(30 + DEFAULT_QUIET_FRAMES);
+  });
+
+  it('with the Gershgorin diagonal alone (lbfgsPreconditioner gershgorin) the polish makes no factor and lands there too', () => {
+    const s = new SettleSolver({ finish: true, finishMinNodes: 0, lbfgsPreconditioner: 'gershgorin' });
+    run(s, 200);
+    const l = s.lastLbfgs;
+    expect(l).not.toBeNull();
+    expect(l!.converged).toBe(true);
+    expect(l!.factorizations).toBe(0);
+    expect(l!.factorMs).toBe(0);
+    expect(l!.iterations).toBeGreaterThan(50); // a frame of 50 steps runs at most 50 iterations
+    const ref = solveStatic(crane, params, 50);
+    // Same bound as the default's (1e-6: FIRE from L-BFGS's 1e-7 lands ~1e-8 from Newton's 1e-9 solve).
+    expect(alignedError(s.positions, ref.positions).max / diag).toBeLessThan(1e-6);
+    expect(() => new SettleSolver({ lbfgsPreconditioner: 'lu' as 'hessian' })).toThrow(/lbfgsPreconditioner/);
   });
 
   it('an input during the L-BFGS polish goes back to explicit from the shown state, and L-BFGS is dropped', () => {

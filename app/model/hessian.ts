@@ -57,12 +57,26 @@ export class HessianAssembler {
     private readonly fixed: Uint8Array,
   ) {}
 
+  /** Elements in assembly order: bars, creases, faces (all three corners). */
+  get elementCount(): number {
+    return this.model.beamCount + this.model.creaseCount + this.model.faceCount;
+  }
+
   assemble(x: Float64Array, state: EvalState, sink: BlockSink): void {
-    const { model, params } = this;
     sink.clear();
+    this.assembleRange(x, state, sink, 0, this.elementCount);
+  }
+
+  /**
+   * Adds elements [from, to) (of `elementCount`, in assembly order) to the sink, not clearing it; the range that
+   * reaches the end also adds the pulls and fixes the fixed nodes. Slices in order make the very sums of `assemble`.
+   */
+  assembleRange(x: Float64Array, state: EvalState, sink: BlockSink, from: number, to: number): void {
+    const { model, params } = this;
     const B = this.block, nodes = this.nodes;
+    const nb = model.beamCount, nc = model.creaseCount;
     // Bars: k(ê êᵀ) + k (l − l0)/l (I − ê êᵀ), exact.
-    for (let b = 0; b < model.beamCount; b++) {
+    for (let b = Math.max(from, 0); b < Math.min(to, nb); b++) {
       const p = model.beams[2 * b], q = model.beams[2 * b + 1];
       const d = this.g; // scratch: the bar vector
       d[0] = x[3 * p] - x[3 * q]; d[1] = x[3 * p + 1] - x[3 * q + 1]; d[2] = x[3 * p + 2] - x[3 * q + 2];
@@ -80,7 +94,7 @@ export class HessianAssembler {
       sink.addBlock(nodes, 2, B);
     }
     // Creases: k ∇θ∇θᵀ + k(θ − θ*) ∇²θ.
-    for (let c = 0; c < model.creaseCount; c++) {
+    for (let c = Math.max(from - nb, 0); c < Math.min(to - nb, nc); c++) {
       if (model.creaseKind[c] === CREASE_FREE) continue;
       const k = creaseStiffness(model, params, c);
       if (k === 0) continue;
@@ -92,7 +106,7 @@ export class HessianAssembler {
     // Face-angle springs.
     const kFace = faceStiffness(model, params);
     if (kFace !== 0) {
-      for (let f = 0; f < model.faceCount; f++) {
+      for (let f = Math.max(from - nb - nc, 0); f < Math.min(to - nb - nc, model.faceCount); f++) {
         for (let corner = 0; corner < 3; corner++) {
           nodes[0] = model.faces[3 * f + corner];
           nodes[1] = model.faces[3 * f + ((corner + 1) % 3)];
@@ -109,6 +123,7 @@ export class HessianAssembler {
         }
       }
     }
+    if (to < this.elementCount) return;
     for (const p of this.pulls) sink.addNodeDiagonal(p.node, p.stiffness as number);
     for (let v = 0; v < model.nodeCount; v++) if (this.fixed[v]) sink.fixNode(v);
   }

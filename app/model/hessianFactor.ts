@@ -1,8 +1,9 @@
 // Preconditioner for the L-BFGS polish (lbfgs.ts): a Cholesky factor of H + σD, H the float64 Hessian of the model's
 // energy at one iterate (hessian.ts), D the Gershgorin masses there (nodeMasses.ts). Off equilibrium H is indefinite,
 // and singular along the rigid motions, so σ starts at `sigma` and grows ×10 until every pivot is positive. RCM order
-// and envelope storage (staticSolver.ts EnvelopeSystem); the factorisation is resumable row by row, so the worker
-// runs it in frame slices, bit for bit the factor of one call (docs/decisions/lbfgs-polish.md).
+// and envelope storage (staticSolver.ts EnvelopeSystem); the assembly (element by element) and the factorisation
+// (row by row) are resumable, so the worker runs them in frame slices, bit for bit the factor of one call
+// (docs/decisions/lbfgs-polish.md).
 import type { OrigamiModel, Pin, SolverParams } from './types.ts';
 import type { EvalState } from './forces.ts';
 import { HessianAssembler } from './hessian.ts';
@@ -13,6 +14,8 @@ import { gershgorinMasses } from './nodeMasses.ts';
 export const FACTOR_SIGMA = 1e-4;
 /** σ past which the factor is given up (H + σD is then mostly D: the diagonal preconditioner does as well). */
 const SIGMA_MAX = 10;
+/** Elements assembled between two looks at the clock. */
+export const ELEMENTS_A_LOOK = 64;
 
 export class HessianFactor {
   private readonly sys: EnvelopeSystem;
@@ -20,7 +23,11 @@ export class HessianFactor {
   private readonly mass: Float64Array;
   private readonly tmp: Float64Array;
   private row = 0;
-  private state: 'idle' | 'factoring' | 'ready' | 'failed' = 'idle';
+  private element = 0;
+  private state: 'idle' | 'assembling' | 'factoring' | 'ready' | 'failed' = 'idle';
+  /** The point being factored and its unwrapped fold angles (copied: the caller's may move meanwhile). */
+  private readonly x: Float64Array;
+  private readonly at: EvalState;
   /** σ of the factor under way (or made). */
   sigma: number;
   /** Times the factorisation started over at a larger σ since `begin`. */
@@ -39,6 +46,8 @@ export class HessianFactor {
     this.assembler = new HessianAssembler(model, params, foldFraction, pulls, fixed);
     this.mass = new Float64Array(model.nodeCount);
     this.tmp = new Float64Array(3 * model.nodeCount);
+    this.x = new Float64Array(3 * model.nodeCount);
+    this.at = { creaseAngle: new Float64Array(model.creaseCount) };
     this.sigma = sigma0;
   }
 
@@ -54,16 +63,18 @@ export class HessianFactor {
     return this.state === 'failed';
   }
   get pending(): boolean {
-    return this.state === 'factoring';
+    return this.state === 'assembling' || this.state === 'factoring';
   }
 
-  /** Assembles H and D at x (one pass over the elements) and starts the factorisation at σ = sigma. */
+  /** Starts a factor at x (copied): `advance` assembles H there, then factors H + σD from σ = sigma. */
   begin(x: Float64Array, state: EvalState): void {
-    this.assembler.assemble(x, state, this.sys);
-    gershgorinMasses(this.model, this.params, x, this.pulls, this.mass);
+    this.x.set(x);
+    this.at.creaseAngle.set(state.creaseAngle);
+    this.sys.clear();
+    this.element = 0;
     this.sigma = this.sigma0;
     this.restarts = 0;
-    this.load();
+    this.state = 'assembling';
   }
 
   /** L ← H + σD (fixed nodes keep their identity rows), from row 0. */
@@ -83,12 +94,25 @@ export class HessianFactor {
   }
 
   /**
-   * Factors rows until `budgetMs` is spent (at least one row a call, so every call makes progress); a bad pivot
-   * starts over at 10σ. Returns whether the factorisation is over (ready or failed).
+   * Assembles elements, then factors rows, until `budgetMs` is spent (at least one slice a call, so every call makes
+   * progress); a bad pivot starts over at 10σ. Returns whether the factorisation is over (ready or failed).
    */
   advance(budgetMs = Infinity): boolean {
+    const t0 = performance.now();
+    if (this.state === 'assembling') {
+      const count = this.assembler.elementCount;
+      do {
+        const to = Math.min(count, this.element + ELEMENTS_A_LOOK);
+        this.assembler.assembleRange(this.x, this.at, this.sys, this.element, to);
+        this.element = to;
+      } while (this.element < count && performance.now() - t0 < budgetMs);
+      if (this.element < count) return false;
+      gershgorinMasses(this.model, this.params, this.x, this.pulls, this.mass);
+      this.load();
+      if (performance.now() - t0 >= budgetMs) return false;
+    }
     if (this.state !== 'factoring') return true;
-    const L = this.sys.L, n = L.n, t0 = performance.now();
+    const L = this.sys.L, n = L.n;
     do {
       if (L.factorRows(L, this.row, this.row + 1)) {
         this.row++;

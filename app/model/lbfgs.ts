@@ -376,8 +376,8 @@ export class LbfgsSolver {
   }
 
   /**
-   * Starts a Hessian factor at the current iterate: assembly now (one pass over the elements), the factorisation
-   * in `factorSlice` calls. The Gershgorin diagonal is H₀ until it is done.
+   * Starts a Hessian factor at the current iterate, assembled and factored in `factorSlice` calls (or by the next
+   * `iterate`). The Gershgorin diagonal is H₀ until it is done.
    */
   beginFactor(): void {
     const t0 = performance.now();

@@ -1,9 +1,9 @@
 // The L-BFGS polish's Hessian factor (app/model/hessianFactor.ts): its solve against a dense solve of the same
-// H + σD (assembled densely from the same element blocks, D the Gershgorin masses), a factorisation sliced one row a
-// call against one call (bit for bit), the σ restart where H is indefinite, and fixed nodes.
+// H + σD (assembled densely from the same element blocks, D the Gershgorin masses), an assembly and factorisation
+// sliced one piece a call against one call (bit for bit), the σ restart where H is indefinite, and fixed nodes.
 import { describe, expect, it } from 'vitest';
 import { compileModel } from '../../../app/model/compile.ts';
-import { HessianFactor } from '../../../app/model/hessianFactor.ts';
+import { ELEMENTS_A_LOOK, HessianFactor } from '../../../app/model/hessianFactor.ts';
 import { HessianAssembler, type BlockSink } from '../../../app/model/hessian.ts';
 import { LbfgsSolver } from '../../../app/model/lbfgs.ts';
 import { gershgorinMasses } from '../../../app/model/nodeMasses.ts';
@@ -120,9 +120,11 @@ describe('HessianFactor', () => {
     sliced.begin(x, state);
     let calls = 0;
     while (!sliced.advance(0)) calls++;
-    // A 0 ms budget still takes one row a call: one call per row (σ was not raised: no restart here).
+    // A 0 ms budget still takes one slice a call: ELEMENTS_A_LOOK elements of the assembly, then one row (σ was not
+    // raised: no restart here).
     expect(sliced.restarts).toBe(0);
-    expect(calls + 1).toBe(3 * model.nodeCount);
+    const elements = model.beamCount + model.creaseCount + model.faceCount;
+    expect(calls + 1).toBe(Math.ceil(elements / ELEMENTS_A_LOOK) + 3 * model.nodeCount);
     expect(Array.from(sliced.values)).toEqual(Array.from(whole.values));
     const b = Float64Array.from({ length: 3 * model.nodeCount }, (_, i) => Math.sin(i)), z1 = new Float64Array(b.length), z2 = new Float64Array(b.length);
     whole.solve(b, z1); sliced.solve(b, z2);

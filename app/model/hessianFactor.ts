@@ -16,6 +16,8 @@ export const FACTOR_SIGMA = 1e-4;
 const SIGMA_MAX = 10;
 /** Elements assembled between two looks at the clock. */
 export const ELEMENTS_A_LOOK = 64;
+/** Work (multiply-adds) charged for one element's assembly: 12 gradient pairs of a 4-node hinge, roughly. */
+const ELEMENT_WORK = 2000;
 
 export class HessianFactor {
   private readonly sys: EnvelopeSystem;
@@ -94,27 +96,33 @@ export class HessianFactor {
   }
 
   /**
-   * Assembles elements, then factors rows, until `budgetMs` is spent (at least one slice a call, so every call makes
-   * progress); a bad pivot starts over at 10σ. Returns whether the factorisation is over (ready or failed).
+   * Assembles elements, then factors rows, until `budgetMs` is spent or `work` multiply-adds are done (counted, not
+   * timed: a work budget slices the same way on any machine); at least one slice a call, so every call makes
+   * progress; a bad pivot starts over at 10σ. Returns whether the factorisation is over (ready or failed).
    */
-  advance(budgetMs = Infinity): boolean {
+  advance(budgetMs = Infinity, work = Infinity): boolean {
     const t0 = performance.now();
+    let done = 0;
     if (this.state === 'assembling') {
       const count = this.assembler.elementCount;
       do {
         const to = Math.min(count, this.element + ELEMENTS_A_LOOK);
         this.assembler.assembleRange(this.x, this.at, this.sys, this.element, to);
+        done += (to - this.element) * ELEMENT_WORK;
         this.element = to;
-      } while (this.element < count && performance.now() - t0 < budgetMs);
+      } while (this.element < count && performance.now() - t0 < budgetMs && done < work);
       if (this.element < count) return false;
       gershgorinMasses(this.model, this.params, this.x, this.pulls, this.mass);
       this.load();
-      if (performance.now() - t0 >= budgetMs) return false;
+      done += this.size;
+      if (performance.now() - t0 >= budgetMs || done >= work) return false;
     }
     if (this.state !== 'factoring') return true;
     const L = this.sys.L, n = L.n;
     do {
       if (L.factorRows(L, this.row, this.row + 1)) {
+        const w = this.row - L.firstCol[this.row] + 1;
+        done += 0.5 * w * w;
         this.row++;
       } else if (this.sigma * 10 > SIGMA_MAX) {
         this.state = 'failed';
@@ -124,7 +132,7 @@ export class HessianFactor {
         this.restarts++;
         this.load();
       }
-    } while (this.row < n && performance.now() - t0 < budgetMs);
+    } while (this.row < n && performance.now() - t0 < budgetMs && done < work);
     if (this.row === n) this.state = 'ready';
     return this.state === 'ready';
   }
@@ -142,6 +150,11 @@ export class HessianFactor {
       const o = 3 * perm[v];
       z[3 * v] = t[o]; z[3 * v + 1] = t[o + 1]; z[3 * v + 2] = t[o + 2];
     }
+  }
+
+  /** Work of one L-BFGS iteration with this factor, in `advance`'s units: the solve's two sweeps and an evaluation. */
+  get iterationWork(): number {
+    return 2 * this.size + ELEMENT_WORK * this.assembler.elementCount / 12;
   }
 
   /** The factor's stored values (tests compare a sliced factorisation with one in one call). */

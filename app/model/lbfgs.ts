@@ -388,12 +388,15 @@ export class LbfgsSolver {
     this.factorMs += performance.now() - t0;
   }
 
-  /** Goes on with a pending factor for about `budgetMs` (at least one row); returns whether none is pending now. */
-  factorSlice(budgetMs = Infinity): boolean {
+  /**
+   * Goes on with a pending factor for about `budgetMs`, or `work` (hessianFactor.ts units; at least one slice);
+   * returns whether none is pending now.
+   */
+  factorSlice(budgetMs = Infinity, work = Infinity): boolean {
     const f = this.factor;
     if (!f || !this.factorPending) return true;
     const t0 = performance.now();
-    const over = f.advance(budgetMs);
+    const over = f.advance(budgetMs, work);
     this.factorMs += performance.now() - t0;
     if (!over) return false;
     this.factorPending = false;
@@ -408,6 +411,11 @@ export class LbfgsSolver {
   /** σ of the last factor made (NaN: none). */
   get factorSigma(): number {
     return this.factor?.ready ? this.factor.sigma : NaN;
+  }
+
+  /** Work of one iteration with the Hessian factor, in factor-work units (0: no factor). */
+  get iterationWork(): number {
+    return this.factor?.iterationWork ?? 0;
   }
 
   /** Entries stored in the Hessian factor (0: none). */
@@ -441,9 +449,10 @@ export class LbfgsSolver {
   /**
    * Runs until converged, stalled, `iterations` more steps, or `budgetMs` of wall time (checked after each step, so a
    * slice overruns by at most one step). A Hessian factor due or pending is made first, for at most `factorBudgetMs`
-   * of this call (at least one row; default: to the end), the call returning when that runs out. Returns where it stands.
+   * of this call or `factorWork` (at least one slice; default: to the end), the call returning when that runs out.
+   * Returns where it stands.
    */
-  iterate(limit: { iterations?: number; budgetMs?: number; factorBudgetMs?: number } = {}): LbfgsProgress {
+  iterate(limit: { iterations?: number; budgetMs?: number; factorBudgetMs?: number; factorWork?: number } = {}): LbfgsProgress {
     const maxIt = limit.iterations ?? Infinity, budget = limit.budgetMs ?? Infinity, factorBudget = limit.factorBudgetMs ?? Infinity;
     if (!(maxIt >= 0) || !(budget >= 0) || !(factorBudget >= 0)) throw new Error(`LbfgsSolver.iterate: iterations, budgetMs and factorBudgetMs must be ≥ 0, got ${String(limit.iterations)}, ${String(limit.budgetMs)} and ${String(limit.factorBudgetMs)}`);
     const t0 = performance.now(), f0 = this.factorMs;
@@ -452,7 +461,7 @@ export class LbfgsSolver {
       if (this.refreshEvery > 0 && this.factor?.ready && !this.factorPending && this.core.iterations - this.factorAt >= this.refreshEvery) this.beginFactor();
       if (this.factorPending) {
         const left = Math.min(budget - (performance.now() - t0), factorBudget - (this.factorMs - f0));
-        if (!this.factorSlice(left)) break;
+        if (!this.factorSlice(left, limit.factorWork ?? Infinity)) break;
       }
       const s0 = performance.now();
       this.core.step();

@@ -92,6 +92,40 @@ describe('L-BFGS core', () => {
     expect(run(8)).toBeLessThan(0.7 * run(1));
   });
 
+  it('with H₀ an operator: A⁻¹ gives Newton\'s step, with or without pairs in memory', () => {
+    const { n, A, xStar, objective, invDiag } = quadratic(5, 1e-3);
+    // A⁻¹ by Gauss–Jordan (30×30, SPD: no pivoting needed).
+    const m = A.map((r) => [...r]), inv = A.map((_, r) => A.map((__, c) => (r === c ? 1 : 0)));
+    for (let c = 0; c < n; c++) {
+      const d = m[c][c];
+      for (let k = 0; k < n; k++) { m[c][k] /= d; inv[c][k] /= d; }
+      for (let r = 0; r < n; r++) {
+        if (r === c) continue;
+        const f = m[r][c];
+        for (let k = 0; k < n; k++) { m[r][k] -= f * m[c][k]; inv[r][k] -= f * inv[c][k]; }
+      }
+    }
+    const exact = new Lbfgs(objective, new Float64Array(n), invDiag, { maxMove: 1e9, converged: (norm) => norm <= 1e-8 });
+    exact.setPreconditioner((r, z) => { for (let i = 0; i < n; i++) { let s = 0; for (let k = 0; k < n; k++) s += inv[i][k] * r[k]; z[i] = s; } });
+    exact.step();
+    expect(exact.converged).toBe(true);
+    expect(exact.iterations).toBe(1);
+    // κ(A) ~ 1e4 with λ_min ≥ 1e-3: ‖x − x*‖ ≤ 1e-8 / 1e-3 = 1e-5.
+    for (let i = 0; i < n; i++) expect(Math.abs(exact.x[i] - xStar[i])).toBeLessThan(1e-5);
+    // With pairs in memory: on a quadratic every pair has y = A s, and the BFGS update of A⁻¹ by such a pair is A⁻¹
+    // again, so after diagonal steps the operator A⁻¹ with all its pairs still gives Newton's step. A sign or order
+    // slip in either loop of the recursion breaks that (the fallback to the plain gradient hides it elsewhere).
+    const q = quadratic(5, 1e-3);
+    const l = new Lbfgs(q.objective, new Float64Array(n), q.invDiag, { maxMove: 1e9, converged: (norm) => norm <= 1e-8 });
+    for (let k = 0; k < 6; k++) l.step();
+    expect(l.converged).toBe(false);
+    const at = l.iterations;
+    l.setPreconditioner((r, z) => { for (let i = 0; i < n; i++) { let s = 0; for (let k = 0; k < n; k++) s += inv[i][k] * r[k]; z[i] = s; } });
+    l.step();
+    expect(l.iterations).toBe(at + 1);
+    expect(l.converged).toBe(true);
+  });
+
   it('refuses bad options with the option named', () => {
     const { n, objective, invDiag } = quadratic(1);
     expect(() => new Lbfgs(objective, new Float64Array(n), invDiag, { memory: 0, maxMove: 1, converged: () => false })).toThrow(/memory/);
@@ -143,12 +177,42 @@ describe('L-BFGS on the model energy converges to the Newton reference', () => {
     expect(timed.iterate({ budgetMs: 0 }).iterations).toBe(1);
   });
 
+  it('preconditioned by the Hessian factor (refreshed): the same reference, in a fraction of the iterations', () => {
+    const model = miura(3);
+    const ref = solveStatic(model, DEFAULT_PARAMS, 50);
+    const diagonal = new LbfgsSolver(model, DEFAULT_PARAMS, 50);
+    expect(diagonal.iterate({ iterations: 20_000 }).converged).toBe(true);
+    const l = new LbfgsSolver(model, DEFAULT_PARAMS, 50, { preconditioner: 'hessian', refreshEvery: 10 });
+    const p = l.iterate({ iterations: 20_000 });
+    expect(p.converged).toBe(true);
+    expect(p.factorizations).toBeGreaterThan(1); // refreshed, not only the start's
+    expect(alignedError(l.positions, ref.positions).max).toBeLessThan(POS_TOL);
+    // The curvature of the soft modes is in the factor, not in the diagonal: a factor that did nothing (or a solve
+    // that returned the wrong vector) would not halve the iterations.
+    expect(p.iterations).toBeLessThan(0.5 * diagonal.progress.iterations);
+  });
+
+  it('with the Hessian factor, sliced by a 0 ms factor budget it reaches the same iterate as one call', () => {
+    const model = miura(2);
+    const opts = { preconditioner: 'hessian', refreshEvery: 7 } as const;
+    const whole = new LbfgsSolver(model, DEFAULT_PARAMS, 50, opts);
+    whole.iterate({ iterations: 60 });
+    const sliced = new LbfgsSolver(model, DEFAULT_PARAMS, 50, opts);
+    let calls = 0;
+    while (sliced.progress.iterations < 60 && !sliced.done) { sliced.iterate({ iterations: 1, factorBudgetMs: 0 }); calls++; }
+    expect(calls).toBeGreaterThan(60 + 3 * model.nodeCount); // every factor row took a call of its own
+    expect(sliced.progress.factorizations).toBe(whole.progress.factorizations);
+    expect(Array.from(sliced.positions)).toEqual(Array.from(whole.positions));
+  });
+
   it('names what is wrong with bad input', () => {
     const model = miura(1);
     expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { pins: [{ node: 999, x: 0, y: 0, z: 0 }] })).toThrow(/pin node 999/);
     expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { initial: new Float64Array(3) })).toThrow(/initial has 3 values/);
     expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { tol: 0 })).toThrow(/tol/);
     expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50).iterate({ iterations: -1 })).toThrow(/iterations/);
+    expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { preconditioner: 'newton' as 'hessian' })).toThrow(/preconditioner/);
+    expect(() => new LbfgsSolver(model, DEFAULT_PARAMS, 50, { refreshEvery: -1 })).toThrow(/refreshEvery/);
   });
 });
 
@@ -196,9 +260,10 @@ describe('L-BFGS stays on the branch it starts on', () => {
     // The two really are distinct mirror images (z → −z), so "the near one" means something.
     for (let i = 2; i < up.positions.length; i += 3) expect(up.positions[i]).toBeCloseTo(-down.positions[i], 9);
     expect(alignedError(up.positions, down.positions).max).toBeGreaterThan(0.05);
-    for (const [amp, near, far] of [[0.06, up, down], [-0.06, down, up]] as const) {
-      // A bow of 0.06 cells: a fifth of the buckled height, nearer to one state than to the other.
-      const l = new LbfgsSolver(model, params, 0, { pins, initial: bowed(amp) });
+    for (const [amp, near, far, preconditioner] of [[0.06, up, down, 'gershgorin'], [-0.06, down, up, 'gershgorin'], [0.06, up, down, 'hessian'], [-0.06, down, up, 'hessian']] as const) {
+      // A bow of 0.06 cells: a fifth of the buckled height, nearer to one state than to the other. With the Hessian
+      // factor too: its σ-shifted Newton-like steps still only descend under the per-node cap.
+      const l = new LbfgsSolver(model, params, 0, { pins, initial: bowed(amp), preconditioner, refreshEvery: 10 });
       expect(l.iterate({ iterations: 20_000 }).converged).toBe(true);
       expect(alignedError(l.positions, near.positions).max).toBeLessThan(POS_TOL);
       expect(alignedError(l.positions, far.positions).max).toBeGreaterThan(0.05);

@@ -445,21 +445,24 @@ export class ContactTerm {
   private nodesNearTriangleIn(x: Float64Array, tri: number, from: number, to: number, r: number): void {
     const { faces } = this.model;
     const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
+    for (let k = from; k < to; k++) this.nodeSlotNearTriangle(x, k, tri, a, b, c, r);
+  }
+
+  /** Lists the node in slot k if it is within r of triangle `tri` (corners a, b, c): not a corner, not a rest neighbour. */
+  private nodeSlotNearTriangle(x: Float64Array, k: number, tri: number, a: number, b: number, c: number, r: number): void {
     const lo = this.bounds, pos = this.slotPos;
-    for (let k = from; k < to; k++) {
-      const px = pos[3 * k], py = pos[3 * k + 1], pz = pos[3 * k + 2];
-      if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) continue;
-      const p = this.bucketItems[k];
-      if (p === a || p === b || p === c) continue;
-      const d2 = pointTriangle(x, p, a, b, c, this.w);
-      if (d2 > r * r) continue;
-      if (this.collectingRest) {
-        if (d2 < this.exclude2) this.pt.push(p, tri, d2);
-        continue;
-      }
-      if (ContactTerm.restPair(this.restPtStart, this.restPtTri, p, tri)) continue;
-      this.pt.push(p, tri, Math.sqrt(d2));
+    const px = pos[3 * k], py = pos[3 * k + 1], pz = pos[3 * k + 2];
+    if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) return;
+    const p = this.bucketItems[k];
+    if (p === a || p === b || p === c) return;
+    const d2 = pointTriangle(x, p, a, b, c, this.w);
+    if (d2 > r * r) return;
+    if (this.collectingRest) {
+      if (d2 < this.exclude2) this.pt.push(p, tri, d2);
+      return;
     }
+    if (ContactTerm.restPair(this.restPtStart, this.restPtTri, p, tri)) return;
+    this.pt.push(p, tri, Math.sqrt(d2));
   }
 
   /** Edge–edge pairs within r at x (the beams sorted into cells first). */
@@ -561,23 +564,11 @@ export class ContactTerm {
   private nodesNearTriangle(x: Float64Array, tri: number, cx: number, cy: number, cz: number, r: number): void {
     const { faces } = this.model;
     const a = faces[3 * tri], b = faces[3 * tri + 1], c = faces[3 * tri + 2];
-    const key = cellKey(cx, cy, cz), lo = this.bounds, keys = this.slotKey, pos = this.slotPos;
+    const key = cellKey(cx, cy, cz), keys = this.slotKey;
     const bucket = this.hash(cx, cy, cz);
     for (let k = this.bucketStart[bucket]; k < this.bucketStart[bucket + 1]; k++) {
       // Hash collisions share a bucket: only the nodes of this very cell (each node is then seen once).
-      if (keys[k] !== key) continue;
-      const px = pos[3 * k], py = pos[3 * k + 1], pz = pos[3 * k + 2];
-      if (px < lo[0] || py < lo[1] || pz < lo[2] || px > lo[3] || py > lo[4] || pz > lo[5]) continue;
-      const p = this.bucketItems[k];
-      if (p === a || p === b || p === c) continue;
-      const d2 = pointTriangle(x, p, a, b, c, this.w);
-      if (d2 > r * r) continue;
-      if (this.collectingRest) {
-        if (d2 < this.exclude2) this.pt.push(p, tri, d2);
-        continue;
-      }
-      if (ContactTerm.restPair(this.restPtStart, this.restPtTri, p, tri)) continue;
-      this.pt.push(p, tri, Math.sqrt(d2));
+      if (keys[k] === key) this.nodeSlotNearTriangle(x, k, tri, a, b, c, r);
     }
   }
 

@@ -6,7 +6,7 @@ import type { OrigamiModel, Pin, SolverParams } from './types.ts';
 import { solveStatic } from './staticSolver.ts';
 import { LbfgsSolver } from './lbfgs.ts';
 import { maxNodeMove, residual, sheetDiagonal } from './metrics.ts';
-import { FINISH_CG_NODES, FINISH_MAX_MOVE, FINISH_MIN_NODES, LBFGS_SETTLE_TOL } from './settleSolver.ts';
+import { FINISH_CG_NODES, FINISH_MAX_MOVE, FINISH_MIN_NODES, LBFGS_REFRESH_EVERY, LBFGS_SETTLE_TOL } from './settleSolver.ts';
 
 export interface FinishInput {
   params: SolverParams;
@@ -28,6 +28,8 @@ export interface FinishOutcome {
   residualBefore: number;
   residualAfter: number;
   iterations: number;
+  /** Hessian factors the L-BFGS path made (its H₀, as the CPU settle's polish; 0 on the Newton path). */
+  factorizations: number;
   ms: number;
 }
 
@@ -41,8 +43,11 @@ export const STATIC_FINISH_TOL = 1e-9;
 /** L-BFGS iterations before a finish from 1,000 nodes gives up where it is (then not accepted unless it improved). */
 export const STATIC_FINISH_LBFGS_ITERATIONS = 20_000;
 
-/** The finish of `input` on `model` (throws on positions of the wrong length). */
-export function staticFinish(model: OrigamiModel, input: FinishInput): FinishOutcome {
+/**
+ * The finish of `input` on `model` (throws on positions of the wrong length). `lbfgsFromNodes`: the size from which
+ * it is L-BFGS (FINISH_MIN_NODES; a test lowers it to reach that path on a small sheet).
+ */
+export function staticFinish(model: OrigamiModel, input: FinishInput, lbfgsFromNodes = FINISH_MIN_NODES): FinishOutcome {
   const n = model.nodeCount;
   if (input.positions.length !== 3 * n) {
     throw new Error(`staticFinish: expected ${3 * n} coordinates (xyz for each of ${n} nodes), got ${input.positions.length}`);
@@ -51,8 +56,8 @@ export function staticFinish(model: OrigamiModel, input: FinishInput): FinishOut
   const start = input.positions;
   const ff = input.foldPercent / 100;
   const before = residual(model, input.params, ff, start, { pins: input.pins }).relative;
-  const method = n >= FINISH_MIN_NODES ? 'lbfgs' : 'newton';
-  let x: Float64Array, after: number, energyBefore: number, energyAfter: number, iterations: number;
+  const method = n >= lbfgsFromNodes ? 'lbfgs' : 'newton';
+  let x: Float64Array, after: number, energyBefore: number, energyAfter: number, iterations: number, factorizations = 0;
   if (method === 'newton') {
     const r = solveStatic(model, input.params, input.foldPercent, {
       initial: start, pins: input.pins, tol: STATIC_FINISH_TOL, maxIter: 60, linear: n >= FINISH_CG_NODES ? 'cg' : 'cholesky',
@@ -63,7 +68,10 @@ export function staticFinish(model: OrigamiModel, input: FinishInput): FinishOut
     energyAfter = r.energy;
     iterations = r.iterations;
   } else {
-    const l = new LbfgsSolver(model, input.params, input.foldPercent, { initial: start, pins: input.pins, tol: LBFGS_SETTLE_TOL });
+    // The CPU settle's polish: H₀ a Hessian factor, remade every LBFGS_REFRESH_EVERY iterations (lbfgs-polish.md).
+    const l = new LbfgsSolver(model, input.params, input.foldPercent, {
+      initial: start, pins: input.pins, tol: LBFGS_SETTLE_TOL, preconditioner: 'hessian', refreshEvery: LBFGS_REFRESH_EVERY,
+    });
     energyBefore = l.progress.energy;
     l.iterate({ iterations: STATIC_FINISH_LBFGS_ITERATIONS });
     const p = l.progress;
@@ -71,6 +79,7 @@ export function staticFinish(model: OrigamiModel, input: FinishInput): FinishOut
     after = residual(model, input.params, ff, x, { pins: input.pins }).relative;
     energyAfter = p.energy;
     iterations = p.iterations;
+    factorizations = p.factorizations;
   }
   const move = maxNodeMove(start, x) / (sheetDiagonal(model.restPositions) || 1);
   let reason = '';
@@ -80,6 +89,6 @@ export function staticFinish(model: OrigamiModel, input: FinishInput): FinishOut
   else if (!(after < before)) reason = 'residual did not fall';
   return {
     accepted: reason === '', reason, method, positions: x, move,
-    residualBefore: before, residualAfter: after, iterations, ms: performance.now() - t0,
+    residualBefore: before, residualAfter: after, iterations, factorizations, ms: performance.now() - t0,
   };
 }

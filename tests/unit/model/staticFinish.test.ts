@@ -44,6 +44,20 @@ describe('staticFinish', () => {
     expect(o.reason).toMatch(/moved .* of the diagonal \(another branch\)/);
   });
 
+  // The L-BFGS path (from FINISH_MIN_NODES; reached here with the size rule lowered to 0): the CPU settle's polish,
+  // its H₀ a Hessian factor. It stops at LBFGS_SETTLE_TOL (1e-7), where the 3×3 polish was measured within 1e-6 of
+  // Newton (lbfgs.test.ts), so 1e-5 of the diagonal has margin while the start is ≥ 1e-4 away.
+  test('from 1,000 nodes it is L-BFGS with a Hessian-factor H0, and lands on the reference', () => {
+    const rand = rng(5);
+    const start = Float64Array.from(ref.positions, (v) => Math.fround(v + (rand() - 0.5) * 2e-3 * diag));
+    expect(alignedError(start, ref.positions).max / diag).toBeGreaterThan(1e-4);
+    const o = staticFinish(model, { params, foldPercent: 50, pins: [], positions: start }, 0);
+    expect(o.method).toBe('lbfgs');
+    expect(o.factorizations).toBeGreaterThanOrEqual(1);
+    expect(o.accepted).toBe(true);
+    expect(alignedError(o.positions, ref.positions).max / diag).toBeLessThan(1e-5);
+  });
+
   test('positions of the wrong length are refused by name', () => {
     expect(() => staticFinish(model, { params, foldPercent: 50, pins: [], positions: new Float64Array(6) })).toThrow(
       new RegExp(`expected ${3 * model.nodeCount} coordinates`),

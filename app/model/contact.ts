@@ -456,13 +456,7 @@ export class ContactTerm {
     const p = this.bucketItems[k];
     if (p === a || p === b || p === c) return;
     const d2 = pointTriangle(x, p, a, b, c, this.w);
-    if (d2 > r * r) return;
-    if (this.collectingRest) {
-      if (d2 < this.exclude2) this.pt.push(p, tri, d2);
-      return;
-    }
-    if (ContactTerm.restPair(this.restPtStart, this.restPtTri, p, tri)) return;
-    this.pt.push(p, tri, Math.sqrt(d2));
+    if (!(d2 > r * r)) this.listPair(this.pt, this.restPtStart, this.restPtTri, p, tri, d2);
   }
 
   /** Edge–edge pairs within r at x (the beams sorted into cells first). */
@@ -613,13 +607,20 @@ export class ContactTerm {
     const p0 = beams[2 * e1], p1 = beams[2 * e1 + 1], q0 = beams[2 * e2], q1 = beams[2 * e2 + 1];
     if (q0 === p0 || q0 === p1 || q1 === p0 || q1 === p1) return;
     const d2 = segmentSegment(x, p0, p1, q0, q1, this.w);
-    if (d2 > r * r) return;
+    if (!(d2 > r * r)) this.listPair(this.ee, this.restEeStart, this.restEeOther, e1, e2, d2);
+  }
+
+  /**
+   * Lists pair (i, j) at squared distance d2 (within reach): while the rest neighbours are collected (at load), the
+   * pairs under the exclusion distance, by d2; at a build, the pairs that are not rest neighbours, by distance.
+   */
+  private listPair(list: PairList, restStart: Int32Array, restOther: Int32Array, i: number, j: number, d2: number): void {
     if (this.collectingRest) {
-      if (d2 < this.exclude2) this.ee.push(e1, e2, d2);
+      if (d2 < this.exclude2) list.push(i, j, d2);
       return;
     }
-    if (ContactTerm.restPair(this.restEeStart, this.restEeOther, e1, e2)) return;
-    this.ee.push(e1, e2, Math.sqrt(d2));
+    if (ContactTerm.restPair(restStart, restOther, i, j)) return;
+    list.push(i, j, Math.sqrt(d2));
   }
 
   /** Counting sort of the nodes into hashed buckets by their cells, with each slot's cell key and position. */

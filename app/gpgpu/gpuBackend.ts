@@ -14,27 +14,31 @@ import { HeavyBallMethod } from './methods/heavyBall.ts';
 import { SettleMethod } from './methods/settle.ts';
 import { WorkerFinisher } from '../worker/finishClient.ts';
 
-/**
- * The settle method's float64 finish runs in a worker where there are workers; `?finish=0` turns it off (the polish
- * is FIRE alone), for the benchmark's with-and-without rows and the tests' FIRE-only reference.
- */
-function settleFinisher(): WorkerFinisher | null {
-  if (typeof Worker === 'undefined') return null;
-  const search = typeof location === 'undefined' ? '' : location.search;
-  return new URLSearchParams(search).get('finish') === '0' ? null : new WorkerFinisher();
+/** How the app's GPU solvers are built. */
+export interface GpuBackendOptions {
+  /**
+   * The settle method's float64 finish in a worker (default true, where there are workers). The page turns it off
+   * with `?finish=0` (app/main.tsx): the benchmark's with-and-without rows and the tests' FIRE-only reference.
+   */
+  finish?: boolean;
 }
 
-/** The GPU method object of each method the registry runs on the GPU (app/engine/solvers.ts SOLVERS). */
-const GPU_METHODS: Record<GpuMethodId, () => GpuMethod> = {
-  explicit: () => new ExplicitMethod(),
-  fire: () => new FireMethod(),
-  heavyBall: () => new HeavyBallMethod(),
-  settle: () => new SettleMethod({ finisher: settleFinisher() }),
-};
+/** The GPU method object of `method` (app/engine/solvers.ts SOLVERS: the methods the registry runs on the GPU). */
+function gpuMethod(method: GpuMethodId, options: GpuBackendOptions): GpuMethod {
+  switch (method) {
+    case 'explicit': return new ExplicitMethod();
+    case 'fire': return new FireMethod();
+    case 'heavyBall': return new HeavyBallMethod();
+    case 'settle': {
+      const finish = (options.finish ?? true) && typeof Worker !== 'undefined';
+      return new SettleMethod({ finisher: finish ? new WorkerFinisher() : null });
+    }
+  }
+}
 
 /** The GPU host running `method`; throws where the GPU lacks what it needs (float render targets). */
-export function createGpuSolver(method: GpuMethodId, renderer: WebGLRenderer): GpuSolver {
-  return new GpuSolver(renderer, {}, GPU_METHODS[method]());
+export function createGpuSolver(method: GpuMethodId, renderer: WebGLRenderer, options: GpuBackendOptions = {}): GpuSolver {
+  return new GpuSolver(renderer, {}, gpuMethod(method, options));
 }
 
 export class GpuBackend extends SolverAdapter {
@@ -100,6 +104,6 @@ export class GpuBackend extends SolverAdapter {
 }
 
 /** The engine's `gpu` backend factory, on the renderer `renderer()` gives when a backend is built. */
-export function gpuBackend(renderer: () => WebGLRenderer): BackendFactory {
-  return (method, hooks) => new GpuBackend(createGpuSolver(method as GpuMethodId, renderer()), hooks);
+export function gpuBackend(renderer: () => WebGLRenderer, options: GpuBackendOptions = {}): BackendFactory {
+  return (method, hooks) => new GpuBackend(createGpuSolver(method as GpuMethodId, renderer(), options), hooks);
 }

@@ -6,7 +6,7 @@ import { createContext, useContext, type ReactNode } from 'react';
 import { cpuBackend } from '../engine/cpuBackend.ts';
 import { createEngine, type Engine } from '../engine/engine.ts';
 import type { SettingsStore } from '../engine/settings.ts';
-import { gpuBackend } from '../gpgpu/gpuBackend.ts';
+import { gpuBackend, type GpuBackendOptions } from '../gpgpu/gpuBackend.ts';
 import { useOrigami } from '../store.ts';
 import { workerBackend } from '../worker/workerBackend.ts';
 import { SceneDisplay, type PositionUniforms } from '../display/engineDisplay.ts';
@@ -19,10 +19,10 @@ export interface AppEngine {
 }
 
 /** An engine on the app's backends (GPU on the attached renderer, main-thread CPU, worker where there is one). */
-export function createAppEngine(settings: SettingsStore = useOrigami): AppEngine {
+export function createAppEngine(settings: SettingsStore = useOrigami, gpu: GpuBackendOptions = {}): AppEngine {
   const display = new SceneDisplay();
   const engine = createEngine({
-    backends: { cpu: cpuBackend, gpu: gpuBackend(() => display.renderer), worker: workerBackend },
+    backends: { cpu: cpuBackend, gpu: gpuBackend(() => display.renderer, gpu), worker: workerBackend },
     settings,
     display,
   });
@@ -39,9 +39,9 @@ export function createAppEngine(settings: SettingsStore = useOrigami): AppEngine
 let started: AppEngine | null = null;
 
 /** Makes the page's AppEngine, once (app/main.tsx). */
-export function startAppEngine(): AppEngine {
+export function startAppEngine(gpu: GpuBackendOptions = {}): AppEngine {
   if (started) throw new Error('startAppEngine: the app engine is already started');
-  started = createAppEngine();
+  started = createAppEngine(useOrigami, gpu);
   return started;
 }
 

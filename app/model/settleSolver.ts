@@ -95,6 +95,19 @@ export const FINISH_RESIDUAL = 1e-4;
  * of 1e-4 are ≤ 6.7e-2, bench/experiments/settleFinishProbe.ts).
  */
 export const FINISH_MAX_MOVE = 0.1;
+
+/**
+ * Why a float64 finish from a relaxed state may not be shown ('' when it may): it must be finite, stay on the branch
+ * (no node moved more than FINISH_MAX_MOVE of the diagonal), not raise the energy and lower the residual. The rule of
+ * both finishes: this settle's Newton finish and the GPU settle's (staticFinish.ts).
+ */
+export function finishRefusal(x: Float64Array, move: number, energyBefore: number, energyAfter: number, residualBefore: number, residualAfter: number): string {
+  if (!x.every(Number.isFinite)) return 'not finite';
+  if (!(move <= FINISH_MAX_MOVE)) return `moved ${move.toExponential(2)} of the diagonal (another branch)`;
+  if (!(energyAfter <= energyBefore)) return 'energy rose';
+  if (!(residualAfter < residualBefore)) return 'residual did not fall';
+  return '';
+}
 /** From this many nodes the finish's linear solve is CG (Newton–Krylov), below it envelope Cholesky. */
 export const FINISH_CG_NODES = 4000;
 
@@ -329,7 +342,7 @@ export class SettleSolver implements Solver {
       maxIter: 60,
     });
     const move = maxNodeMove(start, r.positions) / this.diag;
-    const accepted = r.positions.every(Number.isFinite) && move <= FINISH_MAX_MOVE && r.energy <= energyBefore && r.residual < rel.relative;
+    const accepted = finishRefusal(r.positions, move, energyBefore, r.energy, rel.relative, r.residual) === '';
     if (accepted) {
       this.blendFrom = start;
       this.blendTo = r.positions;

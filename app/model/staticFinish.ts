@@ -1,12 +1,13 @@
 // The float64 finish of a float32 relaxation (the GPU settle's polish, app/gpgpu/methods/settle.ts): from positions
 // read back near rest, a static solve on the same model, fold and pins, kept only when it stays on the branch the
 // relaxation was on. Newton (staticSolver.ts) below FINISH_MIN_NODES, L-BFGS (lbfgs.ts, public API) from there, the
-// size rule of the CPU settle (settleSolver.ts); the acceptance rule is its Newton finish's. No contact, no plasticity.
+// size rule of the CPU settle (settleSolver.ts); the acceptance rule is its Newton finish's (finishRefusal). No
+// contact, no plasticity.
 import type { OrigamiModel, Pin, SolverParams } from './types.ts';
 import { solveStatic } from './staticSolver.ts';
 import { LbfgsSolver } from './lbfgs.ts';
 import { maxNodeMove, residual, sheetDiagonal } from './metrics.ts';
-import { FINISH_CG_NODES, FINISH_MAX_MOVE, FINISH_MIN_NODES, LBFGS_REFRESH_EVERY, LBFGS_SETTLE_TOL } from './settleSolver.ts';
+import { FINISH_CG_NODES, FINISH_MIN_NODES, finishRefusal, LBFGS_REFRESH_EVERY, LBFGS_SETTLE_TOL } from './settleSolver.ts';
 
 export interface FinishInput {
   params: SolverParams;
@@ -82,11 +83,7 @@ export function staticFinish(model: OrigamiModel, input: FinishInput, lbfgsFromN
     factorizations = p.factorizations;
   }
   const move = maxNodeMove(start, x) / (sheetDiagonal(model.restPositions) || 1);
-  let reason = '';
-  if (!x.every(Number.isFinite)) reason = 'not finite';
-  else if (!(move <= FINISH_MAX_MOVE)) reason = `moved ${move.toExponential(2)} of the diagonal (another branch)`;
-  else if (!(energyAfter <= energyBefore)) reason = 'energy rose';
-  else if (!(after < before)) reason = 'residual did not fall';
+  const reason = finishRefusal(x, move, energyBefore, energyAfter, before, after);
   return {
     accepted: reason === '', reason, method, positions: x, move,
     residualBefore: before, residualAfter: after, iterations, factorizations, ms: performance.now() - t0,

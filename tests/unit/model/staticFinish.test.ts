@@ -10,7 +10,7 @@ import { compileModel } from '../../../app/model/compile.ts';
 import { staticFinish } from '../../../app/model/staticFinish.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';
 import { alignedError, sheetDiagonal } from '../../../app/model/metrics.ts';
-import { FINISH_MAX_MOVE } from '../../../app/model/settleSolver.ts';
+import { FINISH_MAX_MOVE, finishRefusal } from '../../../app/model/settleSolver.ts';
 import { DEFAULT_PARAMS } from '../../../app/model/types.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { rng } from './rng.ts';
@@ -62,5 +62,16 @@ describe('staticFinish', () => {
     expect(() => staticFinish(model, { params, foldPercent: 50, pins: [], positions: new Float64Array(6) })).toThrow(
       new RegExp(`expected ${3 * model.nodeCount} coordinates`),
     );
+  });
+
+  // The one acceptance rule of both finishes (the CPU settle's Newton finish calls it too): each condition alone refuses.
+  test('finishRefusal: finite, on the branch, energy not raised, residual lowered; each alone refuses', () => {
+    const ok = new Float64Array([0, 1, 2]);
+    expect(finishRefusal(ok, FINISH_MAX_MOVE, 2, 2, 1e-4, 1e-9)).toBe('');
+    expect(finishRefusal(new Float64Array([0, NaN, 2]), 0, 2, 1, 1e-4, 1e-9)).toBe('not finite');
+    expect(finishRefusal(ok, 1.01 * FINISH_MAX_MOVE, 2, 1, 1e-4, 1e-9)).toMatch(/^moved 1\.01e-1 of the diagonal/);
+    expect(finishRefusal(ok, NaN, 2, 1, 1e-4, 1e-9)).toMatch(/^moved NaN/);
+    expect(finishRefusal(ok, 0, 2, 2 + 1e-12, 1e-4, 1e-9)).toBe('energy rose');
+    expect(finishRefusal(ok, 0, 2, 1, 1e-4, 1e-4)).toBe('residual did not fall');
   });
 });

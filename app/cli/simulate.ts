@@ -36,7 +36,7 @@ const HELP = `usage: npm run cli -- simulate IN (--fold-percent P | --frames P1,
   --report R.json      also write {steps, wallTimeMs, converged, residual, maxStrain, meanStrain,
                        maxFoldAngleErrorDeg, …}
   --solver S           explicit (the paper's dynamics, default) or static (Newton on the same energy)
-  --linear L           static: the Newton step's solve, cholesky (envelope, exact) or cg (Newton–Krylov);
+  --linear L           static: the Newton step's solve, cholesky (sparse, exact) or cg (Newton–Krylov);
                        default cg from ${LINEAR_CG_FROM_NODES} nodes (docs/BENCHMARKS.md §Static solvers at scale)
   --steps N            explicit: exactly N steps; static: at most N Newton iterations
   --until-converged    run until the relative residual is ≤ --tol (the default without --steps)

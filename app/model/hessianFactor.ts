@@ -1,13 +1,13 @@
 // Preconditioner for the L-BFGS polish (lbfgs.ts): a Cholesky factor of H + σD, H the float64 Hessian of the model's
 // energy at one iterate (hessian.ts), D the Gershgorin masses there (nodeMasses.ts). Off equilibrium H is indefinite,
-// and singular along the rigid motions, so σ starts at `sigma` and grows ×10 until every pivot is positive. RCM order
-// and envelope storage (staticSolver.ts EnvelopeSystem); the assembly (element by element) and the factorisation
-// (row by row) are resumable, so the worker runs them in frame slices, bit for bit the factor of one call
-// (docs/decisions/lbfgs-polish.md).
+// and singular along the rigid motions, so σ starts at `sigma` and grows ×10 until every pivot is positive. Nested-
+// dissection order and a supernodal sparse Cholesky (sparseCholesky.ts SparseSystem); the assembly (element by
+// element) and the factorisation (supernode by supernode) are resumable, so the worker runs them in frame slices,
+// bit for bit the factor of one call (docs/decisions/lbfgs-polish.md, sparse-cholesky.md).
 import type { OrigamiModel, Pin, SolverParams } from './types.ts';
 import type { EvalState } from './forces.ts';
 import { HessianAssembler } from './hessian.ts';
-import { EnvelopeSystem } from './staticSolver.ts';
+import { SparseSystem } from './sparseCholesky.ts';
 import { gershgorinMasses } from './nodeMasses.ts';
 
 /** σ tried first (bench/experiments/precondProbe.ts). */
@@ -20,11 +20,9 @@ export const ELEMENTS_A_LOOK = 64;
 const ELEMENT_WORK = 2000;
 
 export class HessianFactor {
-  private readonly sys: EnvelopeSystem;
+  private readonly sys: SparseSystem;
   private readonly assembler: HessianAssembler;
   private readonly mass: Float64Array;
-  private readonly tmp: Float64Array;
-  private row = 0;
   private element = 0;
   private state: 'idle' | 'assembling' | 'factoring' | 'ready' | 'failed' = 'idle';
   /** The point being factored and its unwrapped fold angles (copied: the caller's may move meanwhile). */
@@ -44,18 +42,21 @@ export class HessianFactor {
     private readonly sigma0 = FACTOR_SIGMA,
   ) {
     if (!(sigma0 > 0)) throw new Error(`HessianFactor: sigma must be > 0, got ${String(sigma0)}`);
-    this.sys = new EnvelopeSystem(model);
+    this.sys = new SparseSystem(model);
     this.assembler = new HessianAssembler(model, params, foldFraction, pulls, fixed);
     this.mass = new Float64Array(model.nodeCount);
-    this.tmp = new Float64Array(3 * model.nodeCount);
     this.x = new Float64Array(3 * model.nodeCount);
     this.at = { creaseAngle: new Float64Array(model.creaseCount) };
     this.sigma = sigma0;
   }
 
-  /** Stored entries of the factor (its envelope). */
+  /** Stored entries of the factor. */
   get size(): number {
-    return this.sys.L.values.length;
+    return this.sys.size;
+  }
+  /** Slices of the factorisation (its supernodes): `advance` factors at least one a call. */
+  get slices(): number {
+    return this.sys.chol.superCount;
   }
   get ready(): boolean {
     return this.state === 'ready';
@@ -79,24 +80,21 @@ export class HessianFactor {
     this.state = 'assembling';
   }
 
-  /** L ← H + σD (fixed nodes keep their identity rows), from row 0. */
+  /** L ← H + σD (fixed nodes keep their identity rows), from the first supernode. */
   private load(): void {
-    const { H, L, perm } = this.sys;
-    L.values.set(H.values);
-    for (let v = 0; v < perm.length; v++) {
+    const sys = this.sys;
+    sys.load();
+    for (let v = 0; v < this.model.nodeCount; v++) {
       if (this.fixed[v]) continue;
       const add = this.sigma * this.mass[v];
-      for (let d = 0; d < 3; d++) {
-        const r = 3 * perm[v] + d;
-        L.values[L.rowStart[r] + r - L.firstCol[r]] += add;
-      }
+      for (let d = 0; d < 3; d++) sys.addDiagonal(v, d, add);
     }
-    this.row = 0;
+    sys.chol.begin();
     this.state = 'factoring';
   }
 
   /**
-   * Assembles elements, then factors rows, until `budgetMs` is spent or `work` multiply-adds are done (counted, not
+   * Assembles elements, then factors supernodes, until `budgetMs` is spent or `work` multiply-adds are done (counted, not
    * timed: a work budget slices the same way on any machine); at least one slice a call, so every call makes
    * progress; a bad pivot starts over at 10σ. Returns whether the factorisation is over (ready or failed).
    */
@@ -118,13 +116,11 @@ export class HessianFactor {
       if (performance.now() - t0 >= budgetMs || done >= work) return false;
     }
     if (this.state !== 'factoring') return true;
-    const L = this.sys.L, n = L.n;
+    const chol = this.sys.chol;
     do {
-      if (L.factorRows(L, this.row, this.row + 1)) {
-        const w = this.row - L.firstCol[this.row] + 1;
-        done += 0.5 * w * w;
-        this.row++;
-      } else if (this.sigma * 10 > SIGMA_MAX) {
+      const w = chol.factorNext();
+      if (w >= 0) done += w;
+      else if (this.sigma * 10 > SIGMA_MAX) {
         this.state = 'failed';
         return true;
       } else {
@@ -132,24 +128,15 @@ export class HessianFactor {
         this.restarts++;
         this.load();
       }
-    } while (this.row < n && performance.now() - t0 < budgetMs && done < work);
-    if (this.row === n) this.state = 'ready';
+    } while (!chol.done && performance.now() - t0 < budgetMs && done < work);
+    if (chol.done) this.state = 'ready';
     return this.state === 'ready';
   }
 
   /** z ← (H + σD)⁻¹ r, in the model's node order (z may alias r). Allocates nothing. */
   solve(r: Float64Array, z: Float64Array): void {
     if (this.state !== 'ready') throw new Error(`HessianFactor.solve: the factor is ${this.state}, not ready`);
-    const perm = this.sys.perm, t = this.tmp;
-    for (let v = 0; v < perm.length; v++) {
-      const o = 3 * perm[v];
-      t[o] = r[3 * v]; t[o + 1] = r[3 * v + 1]; t[o + 2] = r[3 * v + 2];
-    }
-    this.sys.L.solveFactored(t, t);
-    for (let v = 0; v < perm.length; v++) {
-      const o = 3 * perm[v];
-      z[3 * v] = t[o]; z[3 * v + 1] = t[o + 1]; z[3 * v + 2] = t[o + 2];
-    }
+    this.sys.solveFactored(r, z);
   }
 
   /** Work of one L-BFGS iteration with this factor, in `advance`'s units: the solve's two sweeps and an evaluation. */
@@ -159,6 +146,6 @@ export class HessianFactor {
 
   /** The factor's stored values (tests compare a sliced factorisation with one in one call). */
   get values(): Float64Array {
-    return this.sys.L.values;
+    return this.sys.chol.values;
   }
 }

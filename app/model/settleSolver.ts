@@ -108,7 +108,7 @@ export function finishRefusal(x: Float64Array, move: number, energyBefore: numbe
   if (!(residualAfter < residualBefore)) return 'residual did not fall';
   return '';
 }
-/** From this many nodes the finish's linear solve is CG (Newton–Krylov), below it envelope Cholesky. */
+/** From this many nodes the finish's linear solve is CG (Newton–Krylov), below it sparse Cholesky. */
 export const FINISH_CG_NODES = 4000;
 
 /** What the last Newton finish did (for tests and the bench). */

@@ -1,13 +1,14 @@
 // Converged reference: damped (Levenberg–Marquardt) Newton with Armijo line search on the same energy as the
 // explicit solver. Hessian: bars analytic; creases and face angles k∇θ∇θᵀ analytic plus k(θ − θ*)∇²θ with ∇²θ
 // from central differences of the analytic gradient (per element, 12×12 / 9×9). The rigid-body modes and the
-// indefinite flat state are handled by the λI shift, which shrinks as steps succeed. Linear solve (`linear`): RCM
-// order + envelope Cholesky, or truncated preconditioned CG (newtonKrylov.ts) for large models.
+// indefinite flat state are handled by the λI shift, which shrinks as steps succeed. Linear solve (`linear`): nested-
+// dissection order + supernodal sparse Cholesky (sparseCholesky.ts), or truncated preconditioned CG (newtonKrylov.ts).
 import type { OrigamiModel, Pin, SolverParams } from './types.ts';
 import { createEvalState, evaluate, type EvalState } from './forces.ts';
 import { EnvelopeMatrix, reverseCuthillMcKee } from './envelope.ts';
 import { HessianAssembler, nodeGraph } from './hessian.ts';
 import { KrylovSystem, type LinearOutcome, type StaticLinearSystem } from './newtonKrylov.ts';
+import { SparseSystem } from './sparseCholesky.ts';
 import { residual } from './metrics.ts';
 
 export interface StaticOptions {
@@ -27,7 +28,7 @@ export interface StaticOptions {
   /** Largest node move per Newton step, internal units (default: the mean bar length): keeps to the fold branch. */
   maxStep?: number;
   /**
-   * Newton step solve: 'cholesky' (envelope Cholesky, exact; default) or 'cg' (Newton–Krylov: truncated,
+   * Newton step solve: 'cholesky' (sparse Cholesky, exact; default) or 'cg' (Newton–Krylov: truncated,
    * block-Jacobi preconditioned CG with an Eisenstat–Walker forcing term; scales better on thousands of nodes).
    */
   linear?: 'cholesky' | 'cg';
@@ -78,7 +79,7 @@ export function solveStatic(
   const assembler = new HessianAssembler(model, params, ff, pulls, fixed);
   const linear = opts.linear ?? 'cholesky';
   if (linear !== 'cholesky' && linear !== 'cg') throw new Error(`solveStatic: linear must be 'cholesky' or 'cg', got "${String(linear)}"`);
-  const sys: StaticLinearSystem = linear === 'cg' ? new KrylovSystem(model) : new EnvelopeSystem(model);
+  const sys: StaticLinearSystem = linear === 'cg' ? new KrylovSystem(model) : new SparseSystem(model);
   const force = new Float64Array(ndof);
   const rhs = new Float64Array(ndof);
   const dx = new Float64Array(ndof);
@@ -163,7 +164,7 @@ export function solveStatic(
   };
 }
 
-/** The Hessian in RCM order, its envelope and factor: the direct (Cholesky) backend (and hessianFactor.ts's store). */
+/** The Hessian in RCM order, its envelope and factor: the direct backend before sparseCholesky.ts (kept as its baseline). */
 export class EnvelopeSystem implements StaticLinearSystem {
   readonly linearIterations = 0;
   /** perm[node] = its place in the envelope order. */

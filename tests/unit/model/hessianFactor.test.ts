@@ -110,7 +110,7 @@ describe('HessianFactor', () => {
     expect(res / bn).toBeLessThan(1e-9);
   });
 
-  it('a factorisation sliced one row a call is bit for bit the one made in one call', () => {
+  it('a factorisation sliced one supernode a call is bit for bit the one made in one call', () => {
     const { model, x, state } = midway();
     const fixed = new Uint8Array(model.nodeCount);
     const whole = new HessianFactor(model, DEFAULT_PARAMS, 0.5, [], fixed, 1e-4);
@@ -120,11 +120,12 @@ describe('HessianFactor', () => {
     sliced.begin(x, state);
     let calls = 0;
     while (!sliced.advance(0)) calls++;
-    // A 0 ms budget still takes one slice a call: ELEMENTS_A_LOOK elements of the assembly, then one row (σ was not
+    // A 0 ms budget still takes one slice a call: ELEMENTS_A_LOOK elements of the assembly, then one supernode (σ was not
     // raised: no restart here).
     expect(sliced.restarts).toBe(0);
     const elements = model.beamCount + model.creaseCount + model.faceCount;
-    expect(calls + 1).toBe(Math.ceil(elements / ELEMENTS_A_LOOK) + 3 * model.nodeCount);
+    expect(sliced.slices).toBeGreaterThan(1);
+    expect(calls + 1).toBe(Math.ceil(elements / ELEMENTS_A_LOOK) + sliced.slices);
     expect(Array.from(sliced.values)).toEqual(Array.from(whole.values));
     const b = Float64Array.from({ length: 3 * model.nodeCount }, (_, i) => Math.sin(i)), z1 = new Float64Array(b.length), z2 = new Float64Array(b.length);
     whole.solve(b, z1); sliced.solve(b, z2);

@@ -9,6 +9,7 @@ import { describe, expect, it } from 'vitest';
 import { compileModel } from '../../../app/model/compile.ts';
 import { Lbfgs, LbfgsSolver, type LbfgsObjective } from '../../../app/model/lbfgs.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';
+import { SparseSystem } from '../../../app/model/sparseCholesky.ts';
 import { alignedError } from '../../../app/model/metrics.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../../../app/model/types.ts';
 import type { Assignment } from '../../../app/fold/types.ts';
@@ -200,7 +201,7 @@ describe('L-BFGS on the model energy converges to the Newton reference', () => {
     const sliced = new LbfgsSolver(model, DEFAULT_PARAMS, 50, opts);
     let calls = 0;
     while (sliced.progress.iterations < 60 && !sliced.done) { sliced.iterate({ iterations: 1, factorBudgetMs: 0 }); calls++; }
-    expect(calls).toBeGreaterThan(60 + 3 * model.nodeCount); // every factor row took a call of its own
+    expect(calls).toBeGreaterThan(60 + new SparseSystem(model).chol.superCount); // every factor slice took a call of its own
     expect(sliced.progress.factorizations).toBe(whole.progress.factorizations);
     expect(Array.from(sliced.positions)).toEqual(Array.from(whole.positions));
   });

@@ -9,6 +9,8 @@ import type { LinearOutcome, StaticLinearSystem } from './newtonKrylov.ts';
 
 /** Subsets at or below this many nodes are not split further (bench/experiments/sparseOrder.ts). */
 export const ND_LEAF = 8;
+/** Share of explicit zeros a supernode may take on to grow (bench/experiments/sparseOrder.ts). */
+export const SUPERNODE_RELAX = 0;
 
 /**
  * Nested dissection of a graph (CSR, node graph) by its nodes' flat coordinates `xy` (2 per node): split at the
@@ -156,7 +158,7 @@ export class SparseCholesky {
   /** Next supernode to factor; `superCount` when done. */
   cursor = 0;
 
-  constructor(start: Int32Array, adj: Int32Array, order: Int32Array) {
+  constructor(start: Int32Array, adj: Int32Array, order: Int32Array, relax = SUPERNODE_RELAX) {
     const nodes = order.length;
     // Postorder the elimination tree (same fill, contiguous subtrees: larger supernodes).
     const first = symbolicColumns(start, adj, order);
@@ -178,10 +180,20 @@ export class SparseCholesky {
     for (let v = 0; v < nodes; v++) perm[v] = post[order[v]];
     this.perm = perm;
     const { cols, parent } = symbolicColumns(start, adj, perm);
-    // Fundamental supernodes: j joins j−1's when j−1's column is j's with j on top.
+    // Supernodes: j joins j−1's when j is j−1's parent and the explicit zeros that adds stay within `relax` of the
+    // supernode's entries (0: fundamental supernodes only). Node-level counts; the zeros factor to exact zeros.
     const snFirst: number[] = [];
+    let zeros = 0;
     for (let j = 0; j < nodes; j++) {
-      if (!(j > 0 && parent[j - 1] === j && cols[j - 1].length === cols[j].length + 1)) snFirst.push(j);
+      if (j > 0 && parent[j - 1] === j) {
+        const a = snFirst[snFirst.length - 1], width = j - a + 1, below = cols[j].length;
+        // Column c of a…j holds (j − c) + below rows below its diagonal, of which cols[c].length are its own.
+        const extra = (width - 1) * (below + 1 - cols[j - 1].length);
+        const entries = (width * (width + 1)) / 2 + width * below;
+        if (extra === 0 || zeros + extra <= relax * entries) { zeros += extra; continue; }
+      }
+      snFirst.push(j);
+      zeros = 0;
     }
     snFirst.push(nodes);
     const ns = snFirst.length - 1;
@@ -280,34 +292,80 @@ export class SparseCholesky {
       const p = this.next[d];
       let q = p;
       while (q < ldd && rows[rd + q] < cEnd) q++;
-      for (let j = p; j < q; j++) {
-        const cs = rows[rd + j] - c0, rowJ = offD + j * wd;
-        for (let i = j; i < ldd; i++) {
-          const rowI = offD + i * wd;
-          let sum = 0;
-          for (let m = 0; m < wd; m++) sum += L[rowI + m] * L[rowJ + m];
-          L[off + map[rows[rd + i]] * w + cs] -= sum;
+      // Rows come in a node's triples: three columns of S at a time, sharing each row's loads.
+      for (let j = p; j < q; j += 3) {
+        const cs = rows[rd + j] - c0, rJ0 = offD + j * wd, rJ1 = rJ0 + wd, rJ2 = rJ1 + wd;
+        for (let jj = 0; jj < 3; jj++) {
+          const rJ = rJ0 + jj * wd;
+          for (let i = j + jj; i < j + 3; i++) {
+            const rowI = offD + i * wd;
+            let sum = 0;
+            for (let m = 0; m < wd; m++) sum += L[rowI + m] * L[rJ + m];
+            L[off + map[rows[rd + i]] * w + cs + jj] -= sum;
+          }
         }
-        work += (ldd - j) * wd;
+        let i = j + 3;
+        for (; i + 1 < ldd; i += 2) { // two rows by three columns: 5 loads for 6 multiply-adds
+          const rA = offD + i * wd, rB = rA + wd;
+          let a0 = 0, a1 = 0, a2 = 0, b0 = 0, b1 = 0, b2 = 0;
+          for (let m = 0; m < wd; m++) {
+            const u = L[rA + m], v = L[rB + m], x0 = L[rJ0 + m], x1 = L[rJ1 + m], x2 = L[rJ2 + m];
+            a0 += u * x0; a1 += u * x1; a2 += u * x2; b0 += v * x0; b1 += v * x1; b2 += v * x2;
+          }
+          const ta = off + map[rows[rd + i]] * w + cs, tb = off + map[rows[rd + i + 1]] * w + cs;
+          L[ta] -= a0; L[ta + 1] -= a1; L[ta + 2] -= a2;
+          L[tb] -= b0; L[tb + 1] -= b1; L[tb + 2] -= b2;
+        }
+        for (; i < ldd; i++) {
+          const rowI = offD + i * wd;
+          let s0 = 0, s1 = 0, s2 = 0;
+          for (let m = 0; m < wd; m++) { const v = L[rowI + m]; s0 += v * L[rJ0 + m]; s1 += v * L[rJ1 + m]; s2 += v * L[rJ2 + m]; }
+          const t = off + map[rows[rd + i]] * w + cs;
+          L[t] -= s0; L[t + 1] -= s1; L[t + 2] -= s2;
+        }
+        work += wd * (3 * (ldd - j) - 3);
       }
       this.next[d] = q;
       if (q < ldd) { const t = this.superOf[rows[rd + q]]; this.link[d] = this.head[t]; this.head[t] = d; }
       d = after;
     }
-    for (let i = 0; i < ld; i++) {
-      const rowI = off + i * w, kEnd = Math.min(i, w - 1);
-      for (let k = 0; k <= kEnd; k++) {
+    // The diagonal block, row by row (Cholesky–Crout).
+    for (let i = 0; i < w; i++) {
+      const rowI = off + i * w;
+      for (let k = 0; k <= i; k++) {
         const rowK = off + k * w;
         let sum = L[rowI + k];
         for (let m = 0; m < k; m++) sum -= L[rowI + m] * L[rowK + m];
-        work += k;
         if (k < i) L[rowI + k] = sum / L[rowK + k];
         else {
           if (!(sum > 0)) return -1;
           L[rowI + k] = Math.sqrt(sum);
         }
       }
+      work += (i * (i + 1)) / 2;
     }
+    // The rows below it: L_i ← A_i L_d⁻ᵀ, two rows at a time sharing the diagonal block's loads.
+    let i = w;
+    for (; i + 1 < ld; i += 2) {
+      const rA = off + i * w, rB = rA + w;
+      for (let k = 0; k < w; k++) {
+        const rowK = off + k * w;
+        let a = L[rA + k], b = L[rB + k];
+        for (let m = 0; m < k; m++) { const x = L[rowK + m]; a -= L[rA + m] * x; b -= L[rB + m] * x; }
+        const dk = L[rowK + k];
+        L[rA + k] = a / dk; L[rB + k] = b / dk;
+      }
+    }
+    for (; i < ld; i++) {
+      const rowI = off + i * w;
+      for (let k = 0; k < w; k++) {
+        const rowK = off + k * w;
+        let sum = L[rowI + k];
+        for (let m = 0; m < k; m++) sum -= L[rowI + m] * L[rowK + m];
+        L[rowI + k] = sum / L[rowK + k];
+      }
+    }
+    work += ((ld - w) * (w - 1) * w) / 2;
     if (ld > w) { this.next[s] = w; const t = this.superOf[rows[rs + w]]; this.link[s] = this.head[t]; this.head[t] = s; }
     this.cursor++;
     return work;

@@ -235,6 +235,24 @@ export class SparseCholesky {
     this.flops = this.symbolicWork();
   }
 
+  /**
+   * A factor with `t`'s symbolic analysis (shared, read-only) and its own values and work arrays; with `allocate`
+   * false, none (a pattern kept for later `sharing` calls).
+   */
+  static sharing(t: SparseCholesky, allocate = true): SparseCholesky {
+    const c = Object.create(SparseCholesky.prototype) as SparseCholesky;
+    const size = (k: number) => (allocate ? k : 0);
+    return Object.assign(c, t, {
+      values: new Float64Array(size(t.valueStart[t.superCount])),
+      next: new Int32Array(size(t.superCount)),
+      head: new Int32Array(size(t.superCount)).fill(-1),
+      link: new Int32Array(size(t.superCount)),
+      map: new Int32Array(size(t.n)),
+      tmp: new Float64Array(size(t.superCount > 0 ? Math.max(...t.superWidth) : 0)),
+      cursor: 0,
+    });
+  }
+
   /** Index into `values` of L(r, c), r ≥ c, both in factor order; −1 outside the pattern. */
   position(r: number, c: number): number {
     const s = this.superOf[c], c0 = this.superCol[s], w = this.superWidth[s];
@@ -415,6 +433,43 @@ export class SparseCholesky {
 
 export type NodeOrdering = 'nd' | 'md' | 'rcm';
 
+interface SymbolicSystem {
+  start: Int32Array;
+  adj: Int32Array;
+  chol: SparseCholesky;
+  hToL: Int32Array;
+  diag: Int32Array;
+}
+const SYMBOLIC = new WeakMap<OrigamiModel, SymbolicSystem>();
+
+/** Node graph, order, symbolic factor and the map from H's blocks into L (SparseSystem's fields below). */
+function symbolicSystem(model: OrigamiModel, order: NodeOrdering | Int32Array): SymbolicSystem {
+  const { start, adj } = nodeGraph(model);
+  const n = model.nodeCount;
+  const first = order instanceof Int32Array ? order
+    : order === 'rcm' ? reverseCuthillMcKeeOrder(start, adj)
+      : order === 'md' ? minimumDegree(start, adj)
+        : nestedDissection(start, adj, flatCoordinates(model));
+  if (first.length !== n) throw new Error(`SparseSystem: the order has ${first.length} entries, the model ${n} nodes`);
+  const chol = new SparseCholesky(start, adj, first);
+  const perm = chol.perm;
+  const hToL = new Int32Array(9 * (n + adj.length)).fill(-1);
+  const diag = new Int32Array(3 * n);
+  for (let v = 0; v < n; v++) {
+    const r = 3 * perm[v];
+    for (let a = 0; a < 3; a++) {
+      for (let b = 0; b <= a; b++) hToL[9 * v + 3 * a + b] = chol.position(r + a, r + b);
+      diag[3 * v + a] = chol.position(r + a, r + a);
+    }
+    for (let t = start[v]; t < start[v + 1]; t++) {
+      const c = 3 * perm[adj[t]];
+      if (c > r) continue;
+      for (let a = 0; a < 3; a++) for (let b = 0; b < 3; b++) hToL[9 * (n + t) + 3 * a + b] = chol.position(r + a, c + b);
+    }
+  }
+  return { start, adj, chol, hToL, diag };
+}
+
 /**
  * The Hessian in block storage on the node graph and its sparse factor: the direct (Cholesky) backend of the
  * static solver and hessianFactor.ts's store. Node indices in the BlockSink calls are the model's.
@@ -435,32 +490,18 @@ export class SparseSystem implements StaticLinearSystem {
   private readonly tmp: Float64Array;
 
   constructor(model: OrigamiModel, order: NodeOrdering | Int32Array = 'nd') {
-    const { start, adj } = nodeGraph(model);
-    this.start = start;
-    this.adj = adj;
     const n = model.nodeCount;
-    const first = order instanceof Int32Array ? order
-      : order === 'rcm' ? reverseCuthillMcKeeOrder(start, adj)
-        : order === 'md' ? minimumDegree(start, adj)
-          : nestedDissection(start, adj, flatCoordinates(model));
-    if (first.length !== n) throw new Error(`SparseSystem: the order has ${first.length} entries, the model ${n} nodes`);
-    this.chol = new SparseCholesky(start, adj, first);
-    const perm = (this.perm = this.chol.perm);
-    this.h = new Float64Array(9 * (n + adj.length));
-    this.hToL = new Int32Array(this.h.length).fill(-1);
-    this.diag = new Int32Array(3 * n);
-    for (let v = 0; v < n; v++) {
-      const r = 3 * perm[v];
-      for (let a = 0; a < 3; a++) {
-        for (let b = 0; b <= a; b++) this.hToL[9 * v + 3 * a + b] = this.chol.position(r + a, r + b);
-        this.diag[3 * v + a] = this.chol.position(r + a, r + a);
-      }
-      for (let t = start[v]; t < start[v + 1]; t++) {
-        const c = 3 * perm[adj[t]];
-        if (c > r) continue;
-        for (let a = 0; a < 3; a++) for (let b = 0; b < 3; b++) this.hToL[9 * (n + t) + 3 * a + b] = this.chol.position(r + a, c + b);
-      }
-    }
+    // The default order's symbolic analysis is made once per model (each settle polish and Newton finish reuses it).
+    const cached = order === 'nd' ? SYMBOLIC.get(model) : undefined;
+    const sym = cached ?? symbolicSystem(model, order);
+    if (order === 'nd' && !cached) SYMBOLIC.set(model, { ...sym, chol: SparseCholesky.sharing(sym.chol, false) });
+    this.start = sym.start;
+    this.adj = sym.adj;
+    this.chol = cached ? SparseCholesky.sharing(sym.chol) : sym.chol;
+    this.perm = this.chol.perm;
+    this.hToL = sym.hToL;
+    this.diag = sym.diag;
+    this.h = new Float64Array(9 * (n + sym.adj.length));
     this.tmp = new Float64Array(3 * n);
   }
 

@@ -240,6 +240,23 @@ describe('sparse Cholesky', () => {
     expect(Array.from(sliced.values)).toEqual(Array.from(whole.values));
   });
 
+  it("a second system on the same model reuses the symbolic analysis but not the first one's values", () => {
+    const model = miura(3);
+    const first = randomSystem(model, 5), second = randomSystem(model, 5);
+    expect(second.perm).toBe(first.perm); // the cached analysis
+    expect(second.chol.values).not.toBe(first.chol.values);
+    first.load(); second.load();
+    expect(first.chol.factor() && second.chol.factor()).toBe(true);
+    expect(Array.from(second.chol.values)).toEqual(Array.from(first.chol.values));
+    const other = randomSystem(model, 6);
+    other.load();
+    expect(other.chol.factor()).toBe(true);
+    expect(Array.from(first.chol.values)).toEqual(Array.from(second.chol.values)); // untouched by the third
+    const b = Float64Array.from({ length: 3 * model.nodeCount }, (_, i) => Math.sin(i)), z1 = new Float64Array(b.length), z2 = new Float64Array(b.length);
+    first.solveFactored(b, z1); second.solveFactored(b, z2);
+    expect(Array.from(z2)).toEqual(Array.from(z1));
+  });
+
   it('names a wrong-sized order', () => {
     expect(() => new SparseSystem(miura(1), new Int32Array(2))).toThrow(/order has 2 entries/);
   });

@@ -149,6 +149,8 @@ export class SparseCholesky {
   readonly nnz: number;
   /** Multiply-adds of one factorisation (counted by `symbolicWork`). */
   readonly flops: number;
+  /** Widest supernode (columns). */
+  readonly maxWidth: number;
   private readonly superOf: Int32Array;
   private readonly next: Int32Array;
   private readonly head: Int32Array;
@@ -232,6 +234,7 @@ export class SparseCholesky {
     this.link = new Int32Array(ns);
     this.map = new Int32Array(this.n);
     this.tmp = new Float64Array(maxW);
+    this.maxWidth = maxW;
     this.flops = this.symbolicWork();
   }
 
@@ -248,7 +251,7 @@ export class SparseCholesky {
       head: new Int32Array(size(t.superCount)).fill(-1),
       link: new Int32Array(size(t.superCount)),
       map: new Int32Array(size(t.n)),
-      tmp: new Float64Array(size(t.superCount > 0 ? Math.max(...t.superWidth) : 0)),
+      tmp: new Float64Array(size(t.maxWidth)),
       cursor: 0,
     });
   }

@@ -410,7 +410,15 @@ export class SparseCholesky {
         for (let m = 0; m < k; m++) v -= L[rowK + m] * x[c0 + m];
         x[c0 + k] = v / L[rowK + k];
       }
-      for (let i = w; i < ld; i++) {
+      let i = w;
+      for (; i + 1 < ld; i += 2) { // two rows a pass, sharing the loads of x
+        const rA = off + i * w, rB = rA + w;
+        let a = 0, b = 0;
+        for (let k = 0; k < w; k++) { const xk = x[c0 + k]; a += L[rA + k] * xk; b += L[rB + k] * xk; }
+        x[rows[rs + i]] -= a;
+        x[rows[rs + i + 1]] -= b;
+      }
+      for (; i < ld; i++) {
         const rowI = off + i * w;
         let v = 0;
         for (let k = 0; k < w; k++) v += L[rowI + k] * x[c0 + k];
@@ -420,7 +428,12 @@ export class SparseCholesky {
     for (let s = this.superCount - 1; s >= 0; s--) {
       const c0 = this.superCol[s], w = this.superWidth[s], rs = this.rowStart[s], ld = this.rowStart[s + 1] - rs, off = this.valueStart[s];
       for (let k = 0; k < w; k++) t[k] = x[c0 + k];
-      for (let i = w; i < ld; i++) {
+      let i = w;
+      for (; i + 1 < ld; i += 2) { // two rows a pass, sharing the loads and stores of t
+        const rA = off + i * w, rB = rA + w, xa = x[rows[rs + i]], xb = x[rows[rs + i + 1]];
+        for (let k = 0; k < w; k++) t[k] -= L[rA + k] * xa + L[rB + k] * xb;
+      }
+      for (; i < ld; i++) {
         const rowI = off + i * w, xi = x[rows[rs + i]];
         for (let k = 0; k < w; k++) t[k] -= L[rowI + k] * xi;
       }

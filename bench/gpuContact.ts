@@ -1,11 +1,12 @@
 // `npx vite build && BROWSER_EVALUATE_LIMIT_S=1200 npx tsx bench/gpuContact.ts [--quick] [--case box|miura]`:
 // what self-contact costs on the GPU explicit solver (app/gpgpu/GpuContact.ts), in the solver lab page (bench.html)
 // under this machine's WebGL2 (SwiftShader here). Three solvers on one model and one state: contact off; on with the
-// former list (skin 2 t, no cull: "before"); on with the defaults ("after"). One solver is folded first (box pleat:
+// session-9 list (skin t, culled, leash 0.45 skin, every uploaded pair drawn each step: "before"); on with the defaults
+// (the adaptive leash drawing a prefix of the list ordered by build distance: "after"). One solver is folded first (box pleat:
 // to 50 % and 90 %; Miura: 50 %), with contact on, or off where that would take too long; the others start from its
 // positions (setState). They are then timed in interleaved rounds of frames (a fence after each, so the list's
 // asynchronous reads land as they do in the app), and the pair and gather passes alone are timed per contact
-// solver. Writes bench/results/gpuContact.json (with --case, the other cases' rows are kept); the tables go in
+// solver, and the pair texels drawn per step in the timed rounds counted. Writes bench/results/gpuContact.json (with --case, the other cases' rows are kept); the tables go in
 // bench/results/notes.md and docs/CONTACT.md by hand.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
@@ -46,7 +47,7 @@ const only = process.argv.includes('--case') ? process.argv[process.argv.indexOf
 const run = cases.filter((c) => !only || c.name.toLowerCase().startsWith(only));
 if (run.length === 0) throw new Error(`--case ${String(only)}: no such case (box, miura)`);
 
-/** One contact solver's figures (before: skin 2 t, nothing culled; after: the defaults). */
+/** One contact solver's figures (before: the session-9 list, every pair drawn; after: the defaults). */
 interface Side {
   msOn: number;
   ratio: number;
@@ -56,6 +57,9 @@ interface Side {
   minGap: number;
   listedAtBuild: number;
   uploaded: number;
+  /** Pair-pass texels drawn per step in the timed rounds (mean), and the leash radius at the end, in skins. */
+  drawnPerStep: number;
+  leashSkins: number;
   rebuilds: number;
 }
 interface Row {
@@ -101,10 +105,13 @@ for (const c of run) {
       await warm.fence();
     }
     const x = await warm.readPositions();
-    type Inner = { cull: boolean; listedAtBuild: number; pairCount: number; compute: (fn: () => void) => void; runForces: (p: unknown) => unknown };
+    type Inner = {
+      adaptive: boolean; listedAtBuild: number; pairCount: number; drawnTexels: number; forceRuns: number; leashRadius: number; skin: number;
+      compute: (fn: () => void) => void; runForces: (p: unknown) => unknown;
+    };
     after.setContact({ thickness });
-    before.setContact({ thickness, skin: 2 * thickness });
-    (before as unknown as { contact: Inner }).contact.cull = false;
+    before.setContact({ thickness });
+    (before as unknown as { contact: Inner }).contact.adaptive = false;
     for (const s of [off, before, after]) s.setState(x);
     // A frame each first: the lists of the rebuilds it asks for land before the timing.
     for (const s of [off, before, after]) {
@@ -112,6 +119,8 @@ for (const c of run) {
       await s.fence();
     }
     const rebuilds0 = [before.contactRebuilds, after.contactRebuilds];
+    const inner = [before, after].map((s) => (s as unknown as { contact: Inner }).contact);
+    const drawn0 = inner.map((c) => [c.drawnTexels, c.forceRuns]);
     const best = [Infinity, Infinity, Infinity];
     for (let round = 0; round < 3; round++) {
       for (const [i, s] of [off, before, after].entries()) {
@@ -123,6 +132,7 @@ for (const c of run) {
         best[i] = Math.min(best[i], (performance.now() - t0) / (steps * frames));
       }
     }
+    const drawnPerStep = inner.map((c, i) => (c.drawnTexels - drawn0[i][0]) / Math.max(1, c.forceRuns - drawn0[i][1]));
     // The pair and gather passes alone, at the current positions: 20 of them, then a fence.
     const forcesMs = [0, 0];
     for (const [i, s] of [before, after].entries()) {
@@ -144,7 +154,8 @@ for (const c of run) {
       const st = s.contactStats!, c = (s as unknown as { contact: Inner }).contact;
       return {
         msOn: best[i + 1], ratio: best[i + 1] / best[0], msForces: forcesMs[i], contacts: st.contacts, minGap: st.minGap,
-        listedAtBuild: c.listedAtBuild, uploaded: c.pairCount, rebuilds: s.contactRebuilds - rebuilds0[i],
+        listedAtBuild: c.listedAtBuild, uploaded: c.pairCount, drawnPerStep: drawnPerStep[i], leashSkins: c.leashRadius / c.skin,
+        rebuilds: s.contactRebuilds - rebuilds0[i],
       };
     });
     for (const s of [off, before, after]) s.dispose();
@@ -152,7 +163,7 @@ for (const c of run) {
   }, { pattern: c.pattern, thickness, params: { ...APP_DEFAULT_PARAMS }, percent: c.percent, warmContact: c.warmContact, warmSteps: c.warmSteps, steps: c.steps, frames: c.frames });
   const full: Row = { pattern: c.name, date: new Date().toISOString(), thickness, percent: c.percent, warmContact: c.warmContact, timedSteps: 3 * c.steps * c.frames, ...row, loadAverage: loadavg()[0] };
   for (const [k, v] of [['before', row.before], ['after', row.after]] as const) {
-    console.error(`gpu contact ${k}: ${c.name}: ${row.msOff.toFixed(3)} → ${v.msOn.toFixed(3)} ms/step (${v.ratio.toFixed(2)}×), pair+gather ${v.msForces.toFixed(3)} ms, ${v.listedAtBuild} listed, ${v.uploaded} uploaded, ${v.contacts} in contact, ${v.rebuilds} rebuilds, load ${full.loadAverage.toFixed(2)}`);
+    console.error(`gpu contact ${k}: ${c.name}: ${row.msOff.toFixed(3)} → ${v.msOn.toFixed(3)} ms/step (${v.ratio.toFixed(2)}×), pair+gather ${v.msForces.toFixed(3)} ms, ${v.listedAtBuild} listed, ${v.uploaded} uploaded, ${v.drawnPerStep.toFixed(0)} texels drawn/step, leash ${v.leashSkins.toFixed(2)} skin, ${v.contacts} in contact, ${v.rebuilds} rebuilds, load ${full.loadAverage.toFixed(2)}`);
   }
   rows.push(full);
 }
@@ -164,6 +175,6 @@ const out = { cpu: cpus()[0]?.model, cores: cpus().length, renderer, quick, rows
 writeFileSync(RESULT, JSON.stringify(out, null, 2) + '\n');
 for (const r of rows) {
   for (const [k, v] of [['before', r.before], ['after', r.after]] as const) {
-    console.log(`| ${r.pattern} | ${r.nodes} | ${k} | ${r.msOff.toFixed(3)} | ${v.msOn.toFixed(3)} | ${v.ratio.toFixed(2)}× | ${v.msForces.toFixed(3)} | ${v.contacts} | ${v.listedAtBuild} | ${v.uploaded} | ${v.rebuilds} | ${r.loadAverage.toFixed(2)} |`);
+    console.log(`| ${r.pattern} | ${r.nodes} | ${k} | ${r.msOff.toFixed(3)} | ${v.msOn.toFixed(3)} | ${v.ratio.toFixed(2)}× | ${v.msForces.toFixed(3)} | ${v.contacts} | ${v.listedAtBuild} | ${v.uploaded} | ${v.drawnPerStep.toFixed(0)} | ${v.rebuilds} | ${r.loadAverage.toFixed(2)} |`);
   }
 }

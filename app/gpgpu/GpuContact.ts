@@ -10,6 +10,10 @@
 // new list is complete when it arrives), and no node steps further than CLOSE_SHARE/2 of its smallest listed pair
 // distance (so no listed pair closes by more than CLOSE_SHARE of its gap in one step). A 1×1 check every
 // CHECK_INTERVAL steps (max distance moved, min pair distance; pairs in contact) says when to rebuild.
+//
+// Which pairs are drawn (contactLeash.ts): the list is uploaded in order of build distance, and the leash radius L
+// (at most LEASH·skin) adapts to the sheet's measured speed; only the prefix of pairs nearer than t + 2 L + spare at
+// the build is drawn by the pair pass and read by the gather, since the others cannot be within t.
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { ContactTerm, type ContactOptions, type ContactStats } from '../model/contact.ts';
 import { pointTriangle, segmentSegment } from '../model/contactGeometry.ts';
@@ -24,6 +28,7 @@ import { makeFloatTarget } from './PingPong.ts';
 import { Reduction } from './Reduction.ts';
 import { dataTexture } from './dataTexture.ts';
 import { layoutFor, type TextureLayout } from './textureLayout.ts';
+import { AdaptiveLeash, DistanceOrder, LEASH_MIN, SPARE, growthRate } from './contactLeash.ts';
 import type { ReadbackCounter } from './readback.ts';
 
 /** Nodes stay within this many skins of the positions a list was built from (< ½: the list stays complete). */
@@ -57,7 +62,10 @@ export function withContactLimit(source: string): string {
 
 /** The uniforms the CONTACT variant of an integrating pass reads (bound by GpuContact.bindStep). */
 export function contactStepUniforms(): Record<string, { value: unknown }> {
-  return { uContact: { value: null }, uBuild: { value: null }, uSnap: { value: null }, uLeash: { value: 0 }, uCreaseAngle: { value: null } };
+  return {
+    uContact: { value: null }, uBuild: { value: null }, uSnap: { value: null }, uLeash: { value: 0 }, uSnapLeash: { value: 0 },
+    uCreaseAngle: { value: null },
+  };
 }
 
 interface PairResources {
@@ -125,9 +133,38 @@ export class GpuContact {
   listedAtBuild = 0;
   /** Whether pairs beyond CULL_AT are dropped (bench/gpuContact.ts turns it off to time the list as built). */
   cull = true;
+  /**
+   * Whether the leash adapts and only the pairs it needs are drawn (contactLeash.ts); off: leash LEASH·skin and every
+   * uploaded pair drawn every step (bench/gpuContact.ts's "before"). Takes effect at the next list.
+   */
+  adaptive = true;
+  /** Pair-pass texels drawn, summed over runForces calls, and the calls (bench/gpuContact.ts reads them). */
+  drawnTexels = 0;
+  forceRuns = 0;
   private readonly w3 = new Float64Array(3);
   private keptPt = new Int32Array(0);
   private keptEe = new Int32Array(0);
+  /** Build distance of each kept pair (node–triangle, then edge–edge), its place in the distance order. */
+  private keptDist = new Float64Array(0);
+  private slot = new Int32Array(0);
+  /** The four node ids of each uploaded pair, in upload order (the entries' counting sort). */
+  private nodes4 = new Int32Array(0);
+  private readonly order = new DistanceOrder();
+  /** The leash of the active list, and of the rebuild in flight. */
+  private readonly leash: AdaptiveLeash;
+  private readonly snapLeash: AdaptiveLeash;
+  /** Leash growth per step, from the last check. */
+  private rate = 0;
+  /** Pairs drawn per step: the order's prefix for the active leash (all of them when not adaptive). */
+  private nDrawn = 0;
+  /** Rows of the pair texture that prefix covers. */
+  private rowsDrawn = 0;
+  /** The force target's texels from the previous list are cleared before its first pass. */
+  private clearDue = false;
+  private stepNow = 0;
+  /** Step the active list's build positions were taken at, and the pending snapshot's. */
+  private centerStep = 0;
+  private snapStep = 0;
 
   /**
    * `compute` runs passes with the renderer's state saved (GpuSolver.compute): a check that finds the list due issues
@@ -147,10 +184,10 @@ export class GpuContact {
     this.kappa = this.term.kappa;
     const u = () => ({ value: null as unknown });
     this.pairPass = new FullScreenPass(pairShader, {
-      uPos: u(), uPairs: u(), uCountPt: { value: 0 }, uCount: { value: 0 }, uT: { value: 0 }, uKappa: { value: 0 },
+      uPos: u(), uPairs: u(), uCount: { value: 0 }, uT: { value: 0 }, uKappa: { value: 0 },
     });
     this.gatherPass = new FullScreenPass(gatherShader, {
-      uForce0: u(), uForce1: u(), uForce2: u(), uForce3: u(), uRange: u(), uEntries: u(), uCount: { value: 0 },
+      uForce0: u(), uForce1: u(), uForce2: u(), uForce3: u(), uRange: u(), uEntries: u(), uCount: { value: 0 }, uDrawn: { value: 0 },
     });
     this.movedPass = new FullScreenPass(movedShader, { uPos: u(), uBuild: u(), uContact: u(), uCount: { value: 0 } });
     this.copyPass = new FullScreenPass(copyShader, { uSrc0: u(), uSrc1: u() }, { OUTPUTS: 1 });
@@ -171,6 +208,9 @@ export class GpuContact {
     this.center = this.upload;
     this.snapBuffer = new Float32Array(4 * w * h);
     this.x64 = new Float64Array(3 * model.nodeCount);
+    const skin = this.term.skin;
+    this.leash = new AdaptiveLeash(LEASH_MIN * skin, LEASH * skin);
+    this.snapLeash = new AdaptiveLeash(LEASH_MIN * skin, LEASH * skin);
   }
 
   get thickness(): number {
@@ -189,6 +229,19 @@ export class GpuContact {
   }
   get pairCount(): number {
     return this.nPairs;
+  }
+  /** Pairs the pair pass draws per step now (a prefix of the uploaded ones). */
+  get drawnCount(): number {
+    return this.nDrawn;
+  }
+  /** The active list's leash radius. */
+  get leashRadius(): number {
+    return this.leash.radius;
+  }
+  /** Grows the active leash to r (at most LEASH·skin), drawing the pairs it needs: tests, at positions r away. */
+  leashTo(r: number): void {
+    this.leash.start(Math.max(r, this.leash.radius));
+    this.updateDrawn();
   }
 
   /** The barrier's stiffness follows EA (κ = stiffness · EA / mean bar), as a rebuilt CPU term's does. */
@@ -215,6 +268,8 @@ export class GpuContact {
     this.stale = false;
     this.rebuildDue = false;
     this.center = this.upload;
+    this.centerStep = this.stepNow;
+    this.leash.start(this.startRadius());
     this.uploadList(this.x64);
   }
 
@@ -230,15 +285,25 @@ export class GpuContact {
    */
   runForces(pos: Texture): Texture {
     const p = this.pairRes;
-    if (!p || this.nPairs === 0) return this.idle;
+    if (!p || this.nDrawn === 0) return this.idle;
     const pu = this.pairPass.uniforms;
     pu.uPos.value = pos;
     pu.uPairs.value = p.pairs;
-    pu.uCountPt.value = this.nPt;
-    pu.uCount.value = this.nPairs;
     pu.uT.value = this.term.thickness;
     pu.uKappa.value = this.kappa;
+    const vp = p.forces.viewport, w = p.layout.width;
+    if (this.clearDue) {
+      // The rows no pass of this list has drawn yet hold the last list's values: zero force, out of contact.
+      pu.uCount.value = 0;
+      vp.set(0, 0, w, p.layout.height);
+      this.pairPass.run(this.renderer, p.forces);
+      this.clearDue = false;
+    }
+    pu.uCount.value = this.nDrawn;
+    vp.set(0, 0, w, this.rowsDrawn);
     this.pairPass.run(this.renderer, p.forces);
+    this.drawnTexels += w * this.rowsDrawn;
+    this.forceRuns++;
     const e = this.entryRes as EntryResources;
     const gu = this.gatherPass.uniforms;
     gu.uForce0.value = p.forces.textures[0];
@@ -248,6 +313,7 @@ export class GpuContact {
     gu.uRange.value = this.range;
     gu.uEntries.value = e.entries;
     gu.uCount.value = this.model.nodeCount;
+    gu.uDrawn.value = this.nDrawn;
     this.gatherPass.run(this.renderer, this.gather);
     return this.gather.texture;
   }
@@ -280,23 +346,33 @@ export class GpuContact {
     u.uContact.value = contact;
     u.uBuild.value = this.center;
     u.uSnap.value = this.pending ? this.pending.texture : this.center;
-    u.uLeash.value = this.stale ? 0 : LEASH * this.term.skin;
+    u.uLeash.value = this.stale ? 0 : this.leash.radius;
+    u.uSnapLeash.value = this.stale ? 0 : this.pending ? this.snapLeash.radius : this.leash.radius;
     u.uCreaseAngle.value = creaseAngle;
   }
 
   /** After a step: the list check every CHECK_INTERVAL steps, and a rebuild's snapshot and read when one is due. */
   afterStep(pos: Texture, steps: number): void {
+    this.stepNow = steps;
+    if (this.rate > 0) {
+      // Both leashes grow before the next step's pair pass, which draws the pairs the grown one needs.
+      const before = this.leash.radius;
+      this.leash.grow(this.rate);
+      this.snapLeash.grow(this.rate);
+      if (this.leash.radius !== before) this.updateDrawn();
+    }
     if (this.rebuildDue && !this.pending) this.issueRebuild(pos);
     if (steps % CHECK_INTERVAL !== 0 || this.checkInFlight || this.pending) return;
     const mu = this.movedPass.uniforms;
     mu.uPos.value = pos;
     mu.uBuild.value = this.center;
-    mu.uContact.value = this.nPairs > 0 ? this.gather.texture : this.idle;
+    mu.uContact.value = this.nDrawn > 0 ? this.gather.texture : this.idle;
     mu.uCount.value = this.model.nodeCount;
     this.movedPass.run(this.renderer, this.moved);
     this.movedMax.run(this.renderer, this.moved.texture);
     const p = this.pairRes;
-    const counting = p !== null && this.nPairs > 0;
+    const counting = p !== null && this.nDrawn > 0;
+    const radius = this.leash.radius, since = steps - this.centerStep;
     if (counting) p.count.run(this.renderer, p.forces.textures[1]);
     this.checkInFlight = true;
     const center = this.center;
@@ -306,8 +382,9 @@ export class GpuContact {
       .then(() => {
         this.checkInFlight = false;
         if (this.disposed || this.center !== center) return; // a newer list since: this check measured the old one
-        this.stats.minGap = this.nPairs > 0 ? -this.checkBuffer[1] : Infinity;
+        this.stats.minGap = counting ? -this.checkBuffer[1] : Infinity;
         this.stats.contacts = counting ? Math.round(this.countBuffer[3]) : 0;
+        if (this.adaptive) this.rate = growthRate(this.checkBuffer[0], since, radius, CHECK_INTERVAL);
         if (this.checkBuffer[0] > REBUILD_AT * this.term.skin && !this.pending) {
           this.compute(() => this.issueRebuild(this.positions()));
         }
@@ -324,6 +401,8 @@ export class GpuContact {
     this.copyPass.uniforms.uSrc1.value = pos;
     this.copyPass.run(this.renderer, snap);
     this.pending = snap;
+    this.snapStep = this.stepNow;
+    this.snapLeash.start(this.startRadius());
     this.rebuildDue = false;
     const { width, height } = this.nodeLayout;
     this.readback
@@ -336,8 +415,11 @@ export class GpuContact {
           this.x64[3 * v + 1] = b[4 * v + 1];
           this.x64[3 * v + 2] = b[4 * v + 2];
         }
-        this.uploadList(this.x64);
         this.center = snap.texture;
+        this.centerStep = this.snapStep;
+        // Every node is within the snapshot's leash of it: the new list goes on from that radius.
+        this.leash.start(this.snapLeash.radius);
+        this.uploadList(this.x64);
         this.pending = null;
         this.stale = false;
         this.asyncRebuilds++;
@@ -350,7 +432,24 @@ export class GpuContact {
       });
   }
 
-  /** ContactTerm's broad phase at x, then the pair texture and each node's (pair, role) list, uploaded. */
+  /** A new list's leash radius: the smallest when adaptive, else the full LEASH·skin. */
+  private startRadius(): number {
+    return (this.adaptive ? LEASH_MIN : LEASH) * this.term.skin;
+  }
+
+  /** The pairs the active leash needs drawn (a prefix of the distance order), and the rows that covers. */
+  private updateDrawn(): void {
+    const skin = this.term.skin;
+    const ordered = this.adaptive && this.cull;
+    this.nDrawn = ordered ? this.order.drawnFor(this.term.thickness + 2 * this.leash.radius + SPARE * skin) : this.nPairs;
+    const p = this.pairRes;
+    this.rowsDrawn = p ? Math.ceil(this.nDrawn / p.layout.width) : 0;
+  }
+
+  /**
+   * ContactTerm's broad phase at x, then the pair texture (in order of build distance when adaptive) and each node's
+   * (pair, role) list, uploaded. Edge–edge pairs are told from node–triangle ones by their first id, stored −1 − id.
+   */
   private uploadList(x: Float64Array): void {
     const built = this.term.buildAt(x);
     this.listedAtBuild = built.nPt + built.nEe;
@@ -362,32 +461,52 @@ export class GpuContact {
     this.stats.candidates = n;
     this.stats.rebuilds = this.term.stats.rebuilds;
     if (n === 0) {
+      this.nDrawn = 0;
+      this.rowsDrawn = 0;
       this.stats.contacts = 0;
       this.stats.minGap = Infinity;
       return;
     }
     const p = this.pairsFor(n);
     const d = p.data;
+    if (this.slot.length < n) this.slot = new Int32Array(capacity(n));
+    if (this.nodes4.length < 4 * n) this.nodes4 = new Int32Array(4 * capacity(n));
+    const slot = this.slot, ids = this.nodes4;
+    if (this.adaptive && this.cull) {
+      this.order.order(this.keptDist, n, this.term.thickness, CULL_AT * this.term.skin, slot);
+    } else {
+      for (let k = 0; k < n; k++) slot[k] = k;
+    }
     for (let k = 0; k < nPt; k++) {
-      const tri = pt[2 * k + 1];
-      d[4 * k] = pt[2 * k];
-      d[4 * k + 1] = faces[3 * tri];
-      d[4 * k + 2] = faces[3 * tri + 1];
-      d[4 * k + 3] = faces[3 * tri + 2];
+      const tri = pt[2 * k + 1], o = 4 * slot[k];
+      ids[o] = pt[2 * k];
+      ids[o + 1] = faces[3 * tri];
+      ids[o + 2] = faces[3 * tri + 1];
+      ids[o + 3] = faces[3 * tri + 2];
+      d[o] = ids[o];
     }
     for (let k = 0; k < nEe; k++) {
-      const e1 = ee[2 * k], e2 = ee[2 * k + 1], o = 4 * (nPt + k);
-      d[o] = beams[2 * e1];
-      d[o + 1] = beams[2 * e1 + 1];
-      d[o + 2] = beams[2 * e2];
-      d[o + 3] = beams[2 * e2 + 1];
+      const e1 = ee[2 * k], e2 = ee[2 * k + 1], o = 4 * slot[nPt + k];
+      ids[o] = beams[2 * e1];
+      ids[o + 1] = beams[2 * e1 + 1];
+      ids[o + 2] = beams[2 * e2];
+      ids[o + 3] = beams[2 * e2 + 1];
+      d[o] = -1 - ids[o];
+    }
+    for (let i = 0; i < n; i++) {
+      d[4 * i + 1] = ids[4 * i + 1];
+      d[4 * i + 2] = ids[4 * i + 2];
+      d[4 * i + 3] = ids[4 * i + 3];
     }
     p.pairs.needsUpdate = true;
-    // Counting sort of the 4n (pair, role) entries by node.
+    this.clearDue = true;
+    this.updateDrawn();
+    // Counting sort of the 4n (pair, role) entries by node; each node's entries in ascending pair order (the gather
+    // stops at the first pair not drawn).
     if (this.entryCount.length < nodeCount + 1) this.entryCount = new Int32Array(nodeCount + 1);
     const count = this.entryCount;
     count.fill(0);
-    for (let i = 0; i < 4 * n; i++) count[d[i] + 1]++;
+    for (let i = 0; i < 4 * n; i++) count[ids[i] + 1]++;
     for (let v = 0; v < nodeCount; v++) count[v + 1] += count[v];
     const r = this.rangeData;
     for (let v = 0; v < nodeCount; v++) {
@@ -397,30 +516,38 @@ export class GpuContact {
     this.range.needsUpdate = true;
     const e = this.entriesFor(4 * n);
     for (let i = 0; i < 4 * n; i++) {
-      const at = count[d[i]]++;
+      const at = count[ids[i]]++;
       e.data[4 * at] = i >> 2;
       e.data[4 * at + 1] = i & 3;
     }
     e.entries.needsUpdate = true;
   }
 
-  /** The listed pairs within t + CULL_AT·skin at x (into this class's arrays: the term's stay as built). */
+  /**
+   * The listed pairs within t + CULL_AT·skin at x (into this class's arrays: the term's stay as built), with their
+   * distances at x (keptDist: node–triangle pairs, then edge–edge).
+   */
   private culled(x: Float64Array, l: { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number }): typeof l {
     const { faces, beams } = this.model;
     const r = this.term.thickness + CULL_AT * this.term.skin, r2 = r * r, w = this.w3;
-    if (this.keptPt.length < 2 * l.nPt) this.keptPt = new Int32Array(2 * l.nPt);
-    if (this.keptEe.length < 2 * l.nEe) this.keptEe = new Int32Array(2 * l.nEe);
-    const pt = this.keptPt, ee = this.keptEe;
+    if (this.keptPt.length < 2 * l.nPt) this.keptPt = new Int32Array(2 * capacity(l.nPt));
+    if (this.keptEe.length < 2 * l.nEe) this.keptEe = new Int32Array(2 * capacity(l.nEe));
+    if (this.keptDist.length < l.nPt + l.nEe) this.keptDist = new Float64Array(capacity(l.nPt + l.nEe));
+    const pt = this.keptPt, ee = this.keptEe, dist = this.keptDist;
     let nPt = 0, nEe = 0;
     for (let k = 0; k < l.nPt; k++) {
       const p = l.pt[2 * k], tri = l.pt[2 * k + 1];
-      if (pointTriangle(x, p, faces[3 * tri], faces[3 * tri + 1], faces[3 * tri + 2], w) >= r2) continue;
+      const d2 = pointTriangle(x, p, faces[3 * tri], faces[3 * tri + 1], faces[3 * tri + 2], w);
+      if (d2 >= r2) continue;
+      dist[nPt] = Math.sqrt(d2);
       pt[2 * nPt] = p;
       pt[2 * nPt++ + 1] = tri;
     }
     for (let k = 0; k < l.nEe; k++) {
       const e1 = l.ee[2 * k], e2 = l.ee[2 * k + 1];
-      if (segmentSegment(x, beams[2 * e1], beams[2 * e1 + 1], beams[2 * e2], beams[2 * e2 + 1], w) >= r2) continue;
+      const d2 = segmentSegment(x, beams[2 * e1], beams[2 * e1 + 1], beams[2 * e2], beams[2 * e2 + 1], w);
+      if (d2 >= r2) continue;
+      dist[nPt + nEe] = Math.sqrt(d2);
       ee[2 * nEe] = e1;
       ee[2 * nEe++ + 1] = e2;
     }

@@ -12,6 +12,7 @@ uniform sampler2D uForce3;
 uniform sampler2D uRange;   // per node: entry start, end
 uniform sampler2D uEntries; // pair index, role
 uniform int uCount;         // nodes
+uniform int uDrawn;         // pairs the pair pass drew (a prefix); a node's entries ascend by pair, so it stops there
 
 out vec4 outContact;
 
@@ -27,6 +28,7 @@ void main() {
     for (int e = int(r.x); e < int(r.y); e++) {
       vec4 en = texelFetch(uEntries, ivec2(e % ew, e / ew), 0);
       int k = int(en.x);
+      if (k >= uDrawn) break;
       ivec2 pt = ivec2(k % pw, k / pw);
       int role = int(en.y);
       vec4 f0 = texelFetch(uForce0, pt, 0);

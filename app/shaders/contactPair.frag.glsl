@@ -1,5 +1,5 @@
-// Contact, pass 1 of 2 (app/gpgpu/GpuContact.ts): one texel per listed pair, node–triangle pairs first, then
-// edge–edge. Closest points and barrier as app/model/contactGeometry.ts and contactBarrier.ts (float32): the force on
+// Contact, pass 1 of 2 (app/gpgpu/GpuContact.ts): one texel per listed pair drawn (a prefix of the list, in order
+// of build distance), node–triangle and edge–edge mixed (an edge–edge pair's first id is stored −1 − id). Closest points and barrier as app/model/contactGeometry.ts and contactBarrier.ts (float32): the force on
 // each of the pair's four nodes (the exact negative gradient of b(d)), one attachment per node role, and the pair's
 // distance d in out0.w (the step limit's gap). contactGather.frag.glsl adds them per node.
 precision highp float;
@@ -7,9 +7,8 @@ precision highp int;
 precision highp sampler2D;
 
 uniform sampler2D uPos;    // node positions, xyz
-uniform sampler2D uPairs;  // node indices: (p, a, b, c) for node–triangle, (p0, p1, q0, q1) for edge–edge
-uniform int uCountPt;      // pairs [0, uCountPt) are node–triangle
-uniform int uCount;        // all pairs
+uniform sampler2D uPairs;  // node indices: (p, a, b, c) for node–triangle, (−1 − p0, p1, q0, q1) for edge–edge
+uniform int uCount;        // pairs drawn: those beyond write zero force, distance 1e30
 uniform float uT;          // thickness
 uniform float uKappa;      // barrier stiffness
 
@@ -74,8 +73,9 @@ void main() {
   out0 = vec4(0.0, 0.0, 0.0, 1e30); out1 = vec4(0.0); out2 = vec4(0.0); out3 = vec4(0.0);
   if (k >= uCount) return;
   vec4 ids = texelFetch(uPairs, t, 0);
-  vec3 x0 = node(ids.x), x1 = node(ids.y), x2 = node(ids.z), x3 = node(ids.w);
-  if (k < uCountPt) {
+  bool edges = ids.x < 0.0;
+  vec3 x0 = node(edges ? -1.0 - ids.x : ids.x), x1 = node(ids.y), x2 = node(ids.z), x3 = node(ids.w);
+  if (!edges) {
     vec3 w = pointTriangle(x0, x1, x2, x3);
     vec3 n = x0 - (w.x * x1 + w.y * x2 + w.z * x3);
     float d = length(n);

@@ -103,24 +103,33 @@ function parted(x: Float64Array, d: number): Float64Array {
 }
 
 // The list either built at the very positions, or at positions as far off as the GPU's leash lets a node get from
-// its list's build (LEASH · skin = 0.45 t: 0.44 t here): then most pairs within t at x were beyond t at the build,
-// and a list that dropped them (a cull too tight, a reach too short) loses their force.
-for (const listAt of ['the same positions', 'positions a leash away'] as const) {
+// its list's build: the full leash (LEASH · skin = 0.45 t: 0.44 t here), or a leash grown to 0.2 t (the adaptive
+// leash, contactLeash.ts: only pairs nearer than t + 2 L + spare at the build are drawn). Then most pairs within t
+// at x were beyond t at the build, and a list that dropped them (a cull too tight, a reach too short, a drawn prefix
+// too short: drawing t + L instead of t + 2 L fails the 0.2 t case) loses their force.
+const LIST_AT = { 'the same positions': 0, 'positions the full leash away': 0.44, 'positions a grown leash away': 0.2 } as const;
+for (const [listAt, away] of Object.entries(LIST_AT)) {
   test(`the GPU pair forces match the float64 term, with pairs in contact, the list built at ${listAt}`, async () => {
     // 176°: the nodes a quarter from the crease sit ≈ 0.017 < t from the other half; the noise makes the closest
     // features generic (faces, edges, corners; crossing diagonals give edge–edge pairs).
     const x32 = Float64Array.from(Float32Array.from(foldedState(176, 0.002)));
-    const build = listAt === 'the same positions' ? x32 : Float64Array.from(Float32Array.from(parted(x32, 0.44 * T)));
-    const gpu = await t.page.evaluate(async ({ sheet, x, build, t }) => {
+    const build = away === 0 ? x32 : Float64Array.from(Float32Array.from(parted(x32, away * T)));
+    const { forces: gpu, drawn, uploaded } = await t.page.evaluate(async ({ sheet, x, build, t, leash }) => {
       const lab = window.lab;
       lab.loadPattern(sheet);
       lab.gpu.setContact({ thickness: t });
       lab.gpu.setState(Float64Array.from(x));
-      lab.gpu.contact!.buildFrom(Float64Array.from(build));
+      const c = lab.gpu.contact!;
+      c.buildFrom(Float64Array.from(build));
+      // The leash the nodes are that far from the build within (as the integrating pass would have kept them).
+      if (leash > 0) c.leashTo(leash);
+      const drawn = c.drawnCount, uploaded = c.pairCount;
       const f = await lab.gpu.readContactForces();
       lab.gpu.setContact(null);
-      return Array.from(f as Float64Array);
-    }, { sheet: SHEET, x: Array.from(x32), build: Array.from(build), t: T });
+      return { forces: Array.from(f as Float64Array), drawn, uploaded };
+    }, { sheet: SHEET, x: Array.from(x32), build: Array.from(build), t: T, leash: away * T });
+    // A list just built draws only the pairs its smallest leash needs (the parity below still holds: all within t).
+    if (away === 0) expect(drawn).toBeLessThan(uploaded);
     // The oracle: the CPU term at the same (float32-valued) positions, its hinge part (the GPU's is in the crease pass)
     // taken out.
     const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: T });

@@ -1,8 +1,9 @@
 // `npx vite build && BROWSER_EVALUATE_LIMIT_S=1200 npx tsx bench/gpuContact.ts [--quick] [--case box|miura]`:
 // what self-contact costs on the GPU explicit solver (app/gpgpu/GpuContact.ts), in the solver lab page (bench.html)
 // under this machine's WebGL2 (SwiftShader here). Three solvers on one model and one state: contact off; on with the
-// session-9 list (skin t, culled, leash 0.45 skin, every uploaded pair drawn each step: "before"); on with the defaults
-// (the adaptive leash drawing a prefix of the list ordered by build distance: "after"). One solver is folded first (box pleat:
+// session-9 list (skin t, culled, leash 0.45 skin, every uploaded pair drawn each step, built on the page's main
+// thread: "before"); on with the defaults (the adaptive leash drawing a prefix of the list ordered by build distance,
+// lists built in the worker: "after"). One solver is folded first (box pleat:
 // to 50 % and 90 %; Miura: 50 %), with contact on, or off where that would take too long; the others start from its
 // positions (setState). They are then timed in interleaved rounds of frames (a fence after each, so the list's
 // asynchronous reads land as they do in the app), and the pair and gather passes alone are timed per contact
@@ -106,12 +107,13 @@ for (const c of run) {
     }
     const x = await warm.readPositions();
     type Inner = {
-      adaptive: boolean; listedAtBuild: number; pairCount: number; drawnTexels: number; forceRuns: number; leashRadius: number; skin: number;
+      adaptive: boolean; inWorker: boolean; workerBuilds: number; listedAtBuild: number; pairCount: number; drawnTexels: number; forceRuns: number; leashRadius: number; skin: number;
       compute: (fn: () => void) => void; runForces: (p: unknown) => unknown;
     };
     after.setContact({ thickness });
     before.setContact({ thickness });
     (before as unknown as { contact: Inner }).contact.adaptive = false;
+    (before as unknown as { contact: Inner }).contact.inWorker = false;
     for (const s of [off, before, after]) s.setState(x);
     // A frame each first: the lists of the rebuilds it asks for land before the timing.
     for (const s of [off, before, after]) {

@@ -16,7 +16,8 @@
 // the build is drawn by the pair pass and read by the gather, since the others cannot be within t.
 import type { DataTexture, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { ContactTerm, type ContactOptions, type ContactStats } from '../model/contact.ts';
-import { pointTriangle, segmentSegment } from '../model/contactGeometry.ts';
+import { cullBuffers, cullList, type PairList } from './contactCull.ts';
+import { ContactListClient, type BuiltList } from '../worker/contactListClient.ts';
 import type { OrigamiModel } from '../model/types.ts';
 import pairShader from '../shaders/contactPair.frag.glsl?raw';
 import gatherShader from '../shaders/contactGather.frag.glsl?raw';
@@ -141,11 +142,17 @@ export class GpuContact {
   /** Pair-pass texels drawn, summed over runForces calls, and the calls (bench/gpuContact.ts reads them). */
   drawnTexels = 0;
   forceRuns = 0;
-  private readonly w3 = new Float64Array(3);
-  private keptPt = new Int32Array(0);
-  private keptEe = new Int32Array(0);
-  /** Build distance of each kept pair (node–triangle, then edge–edge), its place in the distance order. */
-  private keptDist = new Float64Array(0);
+  /**
+   * Whether a rebuild's broad phase runs in a worker (contactListClient.ts) rather than on the page's main thread;
+   * the lists are the same (the same ContactTerm and cut). Without Worker, or once it failed, the main thread builds.
+   */
+  inWorker = true;
+  /** Lists built by the worker and uploaded. */
+  workerBuilds = 0;
+  private lists: ContactListClient | null = null;
+  private readonly options: ContactOptions;
+  private readonly EA0: number;
+  private readonly kept = cullBuffers();
   private slot = new Int32Array(0);
   /** The four node ids of each uploaded pair, in upload order (the entries' counting sort). */
   private nodes4 = new Int32Array(0);
@@ -162,6 +169,10 @@ export class GpuContact {
   /** The force target's texels from the previous list are cleared before its first pass. */
   private clearDue = false;
   private stepNow = 0;
+  /** Whether the uploaded list is in distance order (adaptive when it was uploaded). */
+  private ordered = false;
+  /** Counts rebuilds issued and CPU-side builds: a rebuild's list lands only if none came after it. */
+  private generation = 0;
   /** Step the active list's build positions were taken at, and the pending snapshot's. */
   private centerStep = 0;
   private snapStep = 0;
@@ -175,7 +186,9 @@ export class GpuContact {
     nodeLayout: TextureLayout, creaseLayout: TextureLayout, private readonly compute: (fn: () => void) => void,
     private readonly positions: () => Texture,
   ) {
-    this.term = new ContactTerm(model, EA, { ...options, skin: options.skin ?? GPU_SKIN_THICKNESSES * options.thickness });
+    this.options = { ...options, skin: options.skin ?? GPU_SKIN_THICKNESSES * options.thickness };
+    this.EA0 = EA;
+    this.term = new ContactTerm(model, EA, this.options);
     this.model = model;
     this.renderer = renderer;
     this.readback = readback;
@@ -265,6 +278,7 @@ export class GpuContact {
       this.x64[3 * v + 2] = data[4 * v + 2];
     }
     this.pending = null;
+    this.generation++;
     this.stale = false;
     this.rebuildDue = false;
     this.center = this.upload;
@@ -401,35 +415,64 @@ export class GpuContact {
     this.copyPass.uniforms.uSrc1.value = pos;
     this.copyPass.run(this.renderer, snap);
     this.pending = snap;
+    const generation = ++this.generation;
     this.snapStep = this.stepNow;
     this.snapLeash.start(this.startRadius());
     this.rebuildDue = false;
     const { width, height } = this.nodeLayout;
     this.readback
       .read(snap, width, height, this.snapBuffer, 'contact')
-      .then(() => {
-        if (this.disposed || this.pending !== snap) return; // a CPU-side build since (reset, setState)
+      .then(async () => {
+        // A CPU-side build since (reset, setState), or a later rebuild (which may reuse this snapshot target).
+        if (this.disposed || this.generation !== generation) return;
         const b = this.snapBuffer;
         for (let v = 0; v < this.model.nodeCount; v++) {
           this.x64[3 * v] = b[4 * v];
           this.x64[3 * v + 1] = b[4 * v + 1];
           this.x64[3 * v + 2] = b[4 * v + 2];
         }
+        const fromWorker = await this.workerList(this.x64).catch(() => null);
+        if (this.disposed || this.generation !== generation) return;
         this.center = snap.texture;
         this.centerStep = this.snapStep;
         // Every node is within the snapshot's leash of it: the new list goes on from that radius.
         this.leash.start(this.snapLeash.radius);
-        this.uploadList(this.x64);
+        if (fromWorker) {
+          this.workerBuilds++;
+          this.uploadPairs(fromWorker, fromWorker.listed);
+        } else {
+          this.uploadList(this.x64);
+        }
         this.pending = null;
         this.stale = false;
         this.asyncRebuilds++;
       })
       .catch(() => {
-        if (this.pending === snap) {
+        if (this.generation === generation) {
           this.pending = null;
           this.rebuildDue = true;
         }
       });
+  }
+
+  /**
+   * The list at x built by the worker (as uploadList would build it on this thread), or null where there is none:
+   * no Worker, inWorker off, or it failed. Rebuilds and tests.
+   */
+  workerList(x: Float64Array): Promise<BuiltList | null> {
+    if (!this.inWorker || typeof Worker === 'undefined') return Promise.resolve(null);
+    this.lists ??= new ContactListClient(this.model, this.EA0, this.options);
+    if (this.lists.failure) return Promise.resolve(null);
+    const reach = this.cull ? this.term.thickness + CULL_AT * this.term.skin : 0;
+    return this.lists.build(Float64Array.from(x), reach).catch(() => null);
+  }
+
+  /** The list at x as this thread builds it for upload (fresh arrays): tests, against workerList. */
+  mainList(x: Float64Array): BuiltList {
+    const built = this.term.buildAt(x);
+    const listed = built.nPt + built.nEe;
+    if (!this.cull) return { pt: built.pt.slice(0, 2 * built.nPt), nPt: built.nPt, ee: built.ee.slice(0, 2 * built.nEe), nEe: built.nEe, dist: null, listed };
+    return { ...cullList(this.model, x, built, this.term.thickness + CULL_AT * this.term.skin, cullBuffers()), listed };
   }
 
   /** A new list's leash radius: the smallest when adaptive, else the full LEASH·skin. */
@@ -440,8 +483,7 @@ export class GpuContact {
   /** The pairs the active leash needs drawn (a prefix of the distance order), and the rows that covers. */
   private updateDrawn(): void {
     const skin = this.term.skin;
-    const ordered = this.adaptive && this.cull;
-    this.nDrawn = ordered ? this.order.drawnFor(this.term.thickness + 2 * this.leash.radius + SPARE * skin) : this.nPairs;
+    this.nDrawn = this.ordered ? this.order.drawnFor(this.term.thickness + 2 * this.leash.radius + SPARE * skin) : this.nPairs;
     const p = this.pairRes;
     this.rowsDrawn = p ? Math.ceil(this.nDrawn / p.layout.width) : 0;
   }
@@ -452,14 +494,20 @@ export class GpuContact {
    */
   private uploadList(x: Float64Array): void {
     const built = this.term.buildAt(x);
-    this.listedAtBuild = built.nPt + built.nEe;
-    const { pt, nPt, ee, nEe } = this.cull ? this.culled(x, built) : built;
+    const reach = this.term.thickness + CULL_AT * this.term.skin;
+    this.uploadPairs(this.cull ? cullList(this.model, x, built, reach, this.kept) : { ...built, dist: null }, built.nPt + built.nEe);
+  }
+
+  /** A built list (cut, with distances, when `cull`) uploaded: see uploadList. */
+  private uploadPairs(list: PairList, listed: number): void {
+    this.listedAtBuild = listed;
+    const { pt, nPt, ee, nEe, dist } = list;
     const { faces, beams, nodeCount } = this.model;
     const n = nPt + nEe;
     this.nPt = nPt;
     this.nPairs = n;
     this.stats.candidates = n;
-    this.stats.rebuilds = this.term.stats.rebuilds;
+    this.stats.rebuilds = this.term.stats.rebuilds + this.workerBuilds;
     if (n === 0) {
       this.nDrawn = 0;
       this.rowsDrawn = 0;
@@ -472,8 +520,9 @@ export class GpuContact {
     if (this.slot.length < n) this.slot = new Int32Array(capacity(n));
     if (this.nodes4.length < 4 * n) this.nodes4 = new Int32Array(4 * capacity(n));
     const slot = this.slot, ids = this.nodes4;
-    if (this.adaptive && this.cull) {
-      this.order.order(this.keptDist, n, this.term.thickness, CULL_AT * this.term.skin, slot);
+    this.ordered = this.adaptive && dist !== null;
+    if (this.ordered && dist) {
+      this.order.order(dist, n, this.term.thickness, CULL_AT * this.term.skin, slot);
     } else {
       for (let k = 0; k < n; k++) slot[k] = k;
     }
@@ -523,37 +572,6 @@ export class GpuContact {
     e.entries.needsUpdate = true;
   }
 
-  /**
-   * The listed pairs within t + CULL_AT·skin at x (into this class's arrays: the term's stay as built), with their
-   * distances at x (keptDist: node–triangle pairs, then edge–edge).
-   */
-  private culled(x: Float64Array, l: { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number }): typeof l {
-    const { faces, beams } = this.model;
-    const r = this.term.thickness + CULL_AT * this.term.skin, r2 = r * r, w = this.w3;
-    if (this.keptPt.length < 2 * l.nPt) this.keptPt = new Int32Array(2 * capacity(l.nPt));
-    if (this.keptEe.length < 2 * l.nEe) this.keptEe = new Int32Array(2 * capacity(l.nEe));
-    if (this.keptDist.length < l.nPt + l.nEe) this.keptDist = new Float64Array(capacity(l.nPt + l.nEe));
-    const pt = this.keptPt, ee = this.keptEe, dist = this.keptDist;
-    let nPt = 0, nEe = 0;
-    for (let k = 0; k < l.nPt; k++) {
-      const p = l.pt[2 * k], tri = l.pt[2 * k + 1];
-      const d2 = pointTriangle(x, p, faces[3 * tri], faces[3 * tri + 1], faces[3 * tri + 2], w);
-      if (d2 >= r2) continue;
-      dist[nPt] = Math.sqrt(d2);
-      pt[2 * nPt] = p;
-      pt[2 * nPt++ + 1] = tri;
-    }
-    for (let k = 0; k < l.nEe; k++) {
-      const e1 = l.ee[2 * k], e2 = l.ee[2 * k + 1];
-      const d2 = segmentSegment(x, beams[2 * e1], beams[2 * e1 + 1], beams[2 * e2], beams[2 * e2 + 1], w);
-      if (d2 >= r2) continue;
-      dist[nPt + nEe] = Math.sqrt(d2);
-      ee[2 * nEe] = e1;
-      ee[2 * nEe++ + 1] = e2;
-    }
-    return { pt, nPt, ee, nEe };
-  }
-
   /** Pair texture and force target holding at least n pairs (grown by doubling; never per step). */
   private pairsFor(n: number): PairResources {
     const have = this.pairRes;
@@ -591,6 +609,8 @@ export class GpuContact {
 
   dispose(): void {
     this.disposed = true;
+    this.lists?.dispose();
+    this.lists = null;
     this.disposePairs();
     this.entryRes?.entries.dispose();
     this.entryRes = null;

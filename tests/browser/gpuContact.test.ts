@@ -23,6 +23,8 @@ interface Folded {
   positions: number[];
   forces: number[] | null;
   rebuilds: number;
+  /** Of the rebuilds, lists the worker built (the broad phase off the page's main thread). */
+  workerBuilds: number;
   reads: { positions: number; contact: number };
   finite: boolean;
 }
@@ -57,9 +59,10 @@ async function foldNow(solver: 'gpu' | 'gpuFire', steps: number, contact: boolea
     const positions = Array.from(await s.readPositions());
     const forces = await s.readContactForces();
     const rebuilds = s.contactRebuilds;
+    const workerBuilds = s.contact?.workerBuilds ?? 0;
     s.setContact(null);
     return {
-      positions, forces: forces ? Array.from(forces) : null, rebuilds,
+      positions, forces: forces ? Array.from(forces) : null, rebuilds, workerBuilds,
       reads: {
         positions: after.byPurpose.positions - before.byPurpose.positions,
         contact: after.byPurpose.contact - before.byPurpose.contact,
@@ -173,6 +176,32 @@ for (const [listAt, away] of Object.entries(LIST_AT)) {
   }, 120_000);
 }
 
+test('the list worker builds the very list the main thread would, pairs and distances, at the same positions', async () => {
+  const x32 = Float64Array.from(Float32Array.from(foldedState(176, 0.002)));
+  const r = await t.page.evaluate(async ({ sheet, x, t }) => {
+    const lab = window.lab;
+    lab.loadPattern(sheet);
+    lab.gpu.setContact({ thickness: t });
+    const c = lab.gpu.contact!;
+    const key = (l: { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number; dist: Float64Array | null }) => {
+      const rows: string[] = [];
+      for (let k = 0; k < l.nPt; k++) rows.push(`pt ${l.pt[2 * k]} ${l.pt[2 * k + 1]} ${l.dist?.[k]}`);
+      for (let k = 0; k < l.nEe; k++) rows.push(`ee ${l.ee[2 * k]} ${l.ee[2 * k + 1]} ${l.dist?.[l.nPt + k]}`);
+      return rows.sort();
+    };
+    const xs = Float64Array.from(x);
+    const main = c.mainList(xs);
+    const worker = await c.workerList(xs);
+    lab.gpu.setContact(null);
+    return { main: key(main), worker: worker ? key(worker) : null, listed: [main.listed, worker?.listed] };
+  }, { sheet: SHEET, x: Array.from(x32), t: T });
+  // The oracle is the main thread's build (ContactTerm.buildAt and the cut, as uploaded); some pairs are listed.
+  expect(r.main.length).toBeGreaterThan(8);
+  expect(r.worker).toEqual(r.main);
+  expect(r.listed[1]).toBe(r.listed[0]);
+  expect(t.errors).toEqual([]);
+}, 60_000);
+
 for (const solver of ['gpu', 'gpuFire'] as const) {
   test(`${solver}: a single crease folded to 180° keeps its halves ≥ 0.9 t apart, no triangles intersecting; without contact they close`, async () => {
     const on = await fold(solver, 30_000, true);
@@ -186,6 +215,8 @@ for (const solver of ['gpu', 'gpuFire'] as const) {
     expect(on.reads.positions).toBe(0);
     expect(on.reads.contact).toBeGreaterThan(0);
     expect(on.rebuilds).toBeGreaterThan(0);
+    // Every one of them built in the worker (contactListClient.ts), none on the page's main thread.
+    expect(on.workerBuilds).toBe(on.rebuilds);
     const off = await fold(solver, 30_000, false);
     expect(halvesGap(Float64Array.from(off.positions))).toBeLessThan(0.1 * T);
     expect(t.errors).toEqual([]);

@@ -377,6 +377,7 @@ export class GpuContact {
     }
     if (this.rebuildDue && !this.pending) this.issueRebuild(pos);
     if (steps % CHECK_INTERVAL !== 0 || this.checkInFlight || this.pending) return;
+    this.listClient()?.warm();
     const mu = this.movedPass.uniforms;
     mu.uPos.value = pos;
     mu.uBuild.value = this.center;
@@ -460,11 +461,17 @@ export class GpuContact {
    * no Worker, inWorker off, or it failed. Rebuilds and tests.
    */
   workerList(x: Float64Array): Promise<BuiltList | null> {
-    if (!this.inWorker || typeof Worker === 'undefined') return Promise.resolve(null);
-    this.lists ??= new ContactListClient(this.model, this.EA0, this.options);
-    if (this.lists.failure) return Promise.resolve(null);
+    const lists = this.listClient();
+    if (!lists) return Promise.resolve(null);
     const reach = this.cull ? this.term.thickness + CULL_AT * this.term.skin : 0;
-    return this.lists.build(Float64Array.from(x), reach).catch(() => null);
+    return lists.build(Float64Array.from(x), reach).catch(() => null);
+  }
+
+  /** The worker's client (started on the first list check, so its term is ready by the first rebuild), or null. */
+  private listClient(): ContactListClient | null {
+    if (!this.inWorker || typeof Worker === 'undefined') return null;
+    this.lists ??= new ContactListClient(this.model, this.EA0, this.options);
+    return this.lists.failure ? null : this.lists;
   }
 
   /** The list at x as this thread builds it for upload (fresh arrays): tests, against workerList. */

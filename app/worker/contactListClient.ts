@@ -34,6 +34,11 @@ export class ContactListClient {
     });
   }
 
+  /** Starts the worker and sends the term now (it builds its rest neighbours once, before the first list). */
+  warm(): void {
+    if (!this.failure) this.start();
+  }
+
   dispose(): void {
     this.worker?.terminate();
     this.worker = null;

@@ -372,6 +372,22 @@ export function speedup(series: readonly BenchSeries[], ids = { paper: 'paper-ze
 }
 
 /**
+ * The report's Speedup line of one result (undefined: none computed). A paper scheme that never reached 1e-3 gives a
+ * lower bound; when its budget ended before FIRE got there (bound < 1) the bound says nothing about which is faster,
+ * so the line says the paper scheme did not get there within its budget instead of printing "≥ 0.6×".
+ */
+export function speedupLine(source: string, sp: Speedup | null | undefined): string | null {
+  if (sp === null) return `**Speedup** (\`${source}\`): none — FIRE (dt_max 1) did not reach error 1e-3 within its budget, so there is no time to divide by.`;
+  if (!sp) return null;
+  if (!sp.paperReached && sp.value < 1) {
+    return `**Speedup** (\`${source}\`, ${sp.basis}): not reached within the budget — the paper scheme ζ 0.45 did not reach error 1e-3 in its` +
+      ` ${fmtInt(sp.paperMs)} ms, which ended before FIRE reached it (${fmtInt(sp.fireMs)} ms): no ratio.`;
+  }
+  return `**Speedup** (\`${source}\`, ${sp.basis}): paper scheme ζ 0.45 ${fmtInt(sp.paperMs)} ms${sp.paperReached ? '' : ' (never reached: lower bound)'}` +
+    ` / FIRE ${fmtInt(sp.fireMs)} ms = **${sp.paperReached ? '' : '≥ '}${sp.value}×** (wall: ${sp.wall.value}×).`;
+}
+
+/**
  * The hook for other sources: stores `result` as bench/results/<source>-<case>.json and rebuilds the report. A quick
  * result never replaces a full run's file unless `force` (bench/resultGuard.ts).
  */
@@ -561,13 +577,8 @@ export function markdown(
     }
     L.push('');
     for (const r of results) {
-      if (r.speedup === null) {
-        L.push(`**Speedup** (\`${r.source}\`): none — FIRE (dt_max 1) did not reach error 1e-3 within its budget, so there is no time to divide by.`, '');
-      }
-      if (!r.speedup) continue;
-      const sp = r.speedup;
-      L.push(`**Speedup** (\`${r.source}\`, ${sp.basis}): paper scheme ζ 0.45 ${fmtInt(sp.paperMs)} ms${sp.paperReached ? '' : ' (never reached: lower bound)'}` +
-        ` / FIRE ${fmtInt(sp.fireMs)} ms = **${sp.paperReached ? '' : '≥ '}${sp.value}×** (wall: ${sp.wall.value}×).`, '');
+      const line = speedupLine(r.source, r.speedup);
+      if (line) L.push(line, '');
     }
     L.push(`![${name}](../bench/results/${name}.svg)`, '');
   }

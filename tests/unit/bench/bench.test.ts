@@ -5,7 +5,7 @@ import { lineChart } from '../../../bench/chart.ts';
 import { THRESHOLDS, thresholdsOf } from '../../../bench/cpu.ts';
 import { buildIsFresh, isEmulatedRenderer } from '../../../bench/gpu.ts';
 import type { BenchPoint, BenchSeries, CaseResult, Machine } from '../../../bench/run.ts';
-import { markdown, speedup } from '../../../bench/run.ts';
+import { markdown, speedup, speedupLine } from '../../../bench/run.ts';
 import { ISSUE_FIGURES, type ScalingResult, rateRow, scalingChart, scalingMarkdown, stepsFor } from '../../../bench/scaling.ts';
 
 const sample = (steps: number, error: number, ms = steps / 10, cpuMs: number | null = steps / 20) => ({ steps, ms, cpuMs, error });
@@ -130,6 +130,30 @@ describe('speedup', () => {
     );
     expect(s).toMatchObject({ paperMs: 60_000, fireMs: 20_000, value: 3, paperReached: false });
     expect(s?.basis).toMatch(/^wall ms/);
+  });
+
+  // The stiff Miura on the GPU: the paper scheme's budget (8,432 wall ms) ended before FIRE reached 1e-3 (13,440 ms),
+  // so 8,432 / 13,440 = 0.627 bounds nothing useful: the line says so instead of "≥ 0.627×".
+  it('a lower bound under 1 (the paper budget ended before FIRE got there) prints as not reached within the budget', () => {
+    const gpu = speedup(
+      [
+        series('gpu-paper-zeta0.45', { steps: null, ms: null, cpuMs: null }, { steps: 120_000, ms: 8432 }),
+        series('gpu-fire', { steps: 20_000, ms: 13_440, cpuMs: null }, { steps: 20_000, ms: 13_440 }),
+      ],
+      { paper: 'gpu-paper-zeta0.45', fire: 'gpu-fire' },
+    );
+    expect(gpu).toMatchObject({ paperMs: 8432, fireMs: 13_440, value: 0.627, paperReached: false });
+    const line = speedupLine('gpu', gpu)!;
+    expect(line).toContain('not reached within the budget');
+    expect(line).toContain('8,432 ms');
+    expect(line).toContain('(13,440 ms)');
+    expect(line).not.toContain('≥');
+    expect(line).not.toContain('0.627');
+    // A bound of 2.5 (10,000 / 4,000) still prints as one; a reached ratio under 1 (500 / 1,000) prints as it is.
+    const bound = { basis: 'wall ms', paperMs: 10_000, paperReached: false, fireMs: 4000, value: 2.5, wall: { paperMs: 10_000, fireMs: 4000, value: 2.5 } };
+    expect(speedupLine('gpu', bound)).toContain('**≥ 2.5×**');
+    expect(speedupLine('gpu', { ...bound, paperMs: 500, fireMs: 1000, value: 0.5, paperReached: true })).toContain('**0.5×**');
+    expect(speedupLine('gpu', undefined)).toBeNull();
   });
 
   it('no FIRE time to 1e-3, or a missing series: no speedup', () => {

@@ -673,8 +673,9 @@ export class GpuSolver<M extends GpuMethod = GpuMethod> implements Solver, Posit
         res.pending = false;
         if (this.rest !== res || this.restListener !== listener) return; // reloaded or disposed meanwhile
         const k = this.restBuffer[0], f = this.restBuffer[1];
-        const held = this.method.observeRest?.(this, k, f) ?? false;
-        listener.sample(held ? Infinity : k, f, tag);
+        const verdict = this.method.observeRest?.(this, k, f) ?? 'sample';
+        listener.sample(verdict === 'held' ? Infinity : k, f, tag);
+        if (verdict === 'steady') listener.sample(k, f, tag); // a fixed state: the rule's next sample would be this one
       })
       .catch(() => {
         res.pending = false;

@@ -98,7 +98,8 @@ export class GpuBackend extends SolverAdapter {
     return {
       health: { ...this.solver.health },
       gpuReadback: this.solver.readback.snapshot(),
-      ...(m instanceof SettleMethod && m.finisher ? { gpuFinish: { ...m.report } } : {}),
+      // The timeline's entries are reused by the method: copied, so that a report kept stays as it was.
+      ...(m instanceof SettleMethod && m.finisher ? { gpuFinish: { ...m.report, timeline: m.report.timeline.map((e) => ({ ...e })) } } : {}),
     };
   }
 }

@@ -15,6 +15,11 @@ export interface FinishInput {
   pins: readonly Pin[];
   /** xyz per node, internal frame (a float32 state widened). */
   positions: Float64Array;
+  /**
+   * Unwrapped fold angle per crease that goes with `positions` (the relaxation's own). Without them the angles are
+   * unwrapped from the rest angles, which puts a crease folded past ±180° on the other branch (an angle 2π off).
+   */
+  angles?: Float64Array;
 }
 
 export interface FinishOutcome {
@@ -54,14 +59,17 @@ export function staticFinish(model: OrigamiModel, input: FinishInput, lbfgsFromN
     throw new Error(`staticFinish: expected ${3 * n} coordinates (xyz for each of ${n} nodes), got ${input.positions.length}`);
   }
   const t0 = performance.now();
-  const start = input.positions;
+  if (input.angles && input.angles.length !== model.creaseCount) {
+    throw new Error(`staticFinish: expected ${model.creaseCount} crease angles, got ${input.angles.length}`);
+  }
+  const start = input.positions, angles = input.angles;
   const ff = input.foldPercent / 100;
-  const before = residual(model, input.params, ff, start, { pins: input.pins }).relative;
+  const before = residual(model, input.params, ff, start, { pins: input.pins, state: angles ? { creaseAngle: angles } : undefined }).relative;
   const method = n >= lbfgsFromNodes ? 'lbfgs' : 'newton';
   let x: Float64Array, after: number, energyBefore: number, energyAfter: number, iterations: number, factorizations = 0;
   if (method === 'newton') {
     const r = solveStatic(model, input.params, input.foldPercent, {
-      initial: start, pins: input.pins, tol: STATIC_FINISH_TOL, maxIter: 60, linear: n >= FINISH_CG_NODES ? 'cg' : 'cholesky',
+      initial: start, initialAngles: angles, pins: input.pins, tol: STATIC_FINISH_TOL, maxIter: 60, linear: n >= FINISH_CG_NODES ? 'cg' : 'cholesky',
     });
     x = r.positions;
     after = r.residual;
@@ -71,13 +79,13 @@ export function staticFinish(model: OrigamiModel, input: FinishInput, lbfgsFromN
   } else {
     // The CPU settle's polish: H₀ a Hessian factor, remade every LBFGS_REFRESH_EVERY iterations (lbfgs-polish.md).
     const l = new LbfgsSolver(model, input.params, input.foldPercent, {
-      initial: start, pins: input.pins, tol: LBFGS_SETTLE_TOL, preconditioner: 'hessian', refreshEvery: LBFGS_REFRESH_EVERY,
+      initial: start, initialAngles: angles, pins: input.pins, tol: LBFGS_SETTLE_TOL, preconditioner: 'hessian', refreshEvery: LBFGS_REFRESH_EVERY,
     });
     energyBefore = l.progress.energy;
     l.iterate({ iterations: STATIC_FINISH_LBFGS_ITERATIONS });
     const p = l.progress;
     x = Float64Array.from(l.positions);
-    after = residual(model, input.params, ff, x, { pins: input.pins }).relative;
+    after = residual(model, input.params, ff, x, { pins: input.pins, state: { creaseAngle: l.creaseAngles } }).relative;
     energyAfter = p.energy;
     iterations = p.iterations;
     factorizations = p.factorizations;

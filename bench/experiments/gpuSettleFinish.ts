@@ -53,12 +53,14 @@ try {
           await o.load(text, format);
           await o.setParams(params);
           await o.setFoldPercent(0);
+          const tFlat = performance.now();
           await o.resume();
           for (let end = performance.now() + 30_000; !(await o.stats()).asleep && performance.now() < end; ) {
             await new Promise((res) => setTimeout(res, 20));
           }
           const a = await o.stats();
           const t0 = performance.now();
+          const flatMs = t0 - tFlat, flat = a.gpuFinish ? { ...a.gpuFinish, timeline: a.gpuFinish.timeline.slice() } : null;
           await o.setFoldPercent(50);
           for (let end = t0 + capS * 1000; !(await o.stats()).asleep && performance.now() < end; ) {
             await new Promise((res) => setTimeout(res, 20));
@@ -67,7 +69,7 @@ try {
           const b = await o.stats();
           await o.pause();
           const positions = await o.positions();
-          return { ms, steps: b.stepsTotal - a.stepsTotal, asleep: b.asleep, finish: b.gpuFinish ?? null, positions, err: b.lastError };
+          return { ms, t0, tFlat, flatMs, flat, steps: b.stepsTotal - a.stepsTotal, asleep: b.asleep, finish: b.gpuFinish ?? null, positions, err: b.lastError };
         }, { text, capS, format, params });
         const { scale, center } = model;
         const x = new Float64Array(3 * r.positions.length);
@@ -75,9 +77,15 @@ try {
         const error = alignedError(x, ref.positions).max / diag;
         const f = r.finish;
         const fin = f
-          ? `; finish ${f.method} ${f.iterations} it, solve ${f.solveMs.toFixed(0)} ms, read→written ${f.handOverMs.toFixed(0)} ms, move ${f.move.toExponential(2)}, ${f.blendFrames} frame(s), largest frame move ${f.maxFrameMove.toExponential(2)} (started ${f.started}, applied ${f.applied}, refused ${f.refused}${f.error ? `, ${f.error}` : ''})`
+          ? `; finish ${f.method} ${f.iterations} it, solve ${f.solveMs.toFixed(0)} ms, read→written ${f.handOverMs.toFixed(0)} ms, start residual ${f.residualBefore.toExponential(1)}, move ${f.move.toExponential(2)}, ${f.blendFrames} frame(s), largest frame move ${f.maxFrameMove.toExponential(2)} (started ${f.started}, applied ${f.applied}, refused ${f.refused}, unheld ${f.unheld}${f.error ? `, ${f.error}` : ''})`
           : '';
         console.log(`${name} round ${round} ${label}: ${r.asleep ? 'asleep after' : 'NOT asleep (cap) after'} ${(r.ms / 1000).toFixed(2)} s, ${r.steps} steps, error ${error.toExponential(2)} of the diagonal${fin}${r.err ? `; error: ${r.err}` : ''}; load ${load()}`);
+        // The finish's timeline (stage entered: ms after the fold change, host steps run; rest samples' max |F| over the threshold).
+        const fl = r.flat;
+        console.log(`  flat load (0 %) asleep after ${(r.flatMs / 1000).toFixed(2)} s${fl ? `; its finish: ${fl.stage}, ${fl.error ?? ''}; timeline ${fl.timeline.map((e) => `${e.stage} ${(e.at - r.tFlat).toFixed(0)}${Number.isNaN(e.residual) ? '' : ` (${e.residual.toExponential(1)}×)`}`).join(', ')}` : ''}`);
+        if (f?.timeline.length) {
+          console.log(`  timeline: ${f.timeline.map((e) => `${e.stage} ${(e.at - r.t0).toFixed(0)} ms/${e.steps}${Number.isNaN(e.residual) ? '' : ` (|F| ${e.residual.toFixed(2)}×)`}`).join(', ')}`);
+        }
       }
     }
   }

@@ -20,6 +20,7 @@ import { alignedError, sheetDiagonal } from '../../app/model/metrics.ts';
 import type { OrigamiModel } from '../../app/model/types.ts';
 import { APP_DEFAULT_PARAMS } from '../../app/store.ts';
 import { SETTLE_MOVE_CAP } from '../../app/model/settlePolicy.ts';
+import { layoutFor } from '../../app/gpgpu/textureLayout.ts';
 import { useAppPage } from './appPage.ts';
 import { appStats, untilStats } from './appStats.ts';
 import type { Harness, TestPage } from './harness.ts';
@@ -207,9 +208,12 @@ describe('GPU settle: the float64 finish', () => {
     expect(t.errors).toEqual([]);
   });
 
-  test('readback: one finish read of the positions per rest, none asleep, none while the input moves', { timeout: 240_000 }, async () => {
+  test('readback: one finish read of the positions and crease angles per rest, none asleep, none while the input moves', { timeout: 240_000 }, async () => {
     await loadMiura(t.page, 50, true);
-    const n = model.nodeCount, w = Math.ceil(Math.sqrt(n)), texels = w * Math.ceil(n / w);
+    // One finish reads the position texture and the crease texture (the unwrapped angles), each whole.
+    const texelsOf = (count: number) => { const l = layoutFor(count); return l.width * l.height; };
+    const texels = texelsOf(model.nodeCount) + texelsOf(model.creaseCount);
+    expect(model.creaseCount).toBeGreaterThan(0);
     await untilStats(t.page, (s) => s.asleep && s.gpuFinish!.stage === 'holding', 'rest at 50 %', 150_000);
     // Past the reads a rest itself asks for (undo's record of the fold, the camera's framing after a load).
     await new Promise((res) => setTimeout(res, 1000));
@@ -239,7 +243,7 @@ describe('GPU settle: the float64 finish', () => {
     expect(moving.gpuReadback!.byPurpose.finish).toBe(a.gpuReadback!.byPurpose.finish);
     expect(moving.gpuFinish!.started).toBe(a.gpuFinish!.started);
 
-    // Still again: one rest, one finish, one read of the whole position texture.
+    // Still again: one rest, one finish, one read of the whole position and crease textures.
     const b = await untilStats(t.page, (s) => s.asleep && s.gpuFinish!.stage === 'holding', 'rest after the moves', 150_000);
     expect(b.gpuFinish!.started).toBe(a.gpuFinish!.started + 1);
     expect(b.gpuFinish!.applied).toBe(a.gpuFinish!.applied + 1);

@@ -11,6 +11,8 @@ import type { GpuSolver, Loaded } from '../GpuSolver.ts';
 export type GpuChange = 'params' | 'fold' | 'pins' | 'contact' | 'plasticity' | 'restore' | 'reset' | 'state';
 
 export type HostPass = GpuPass<GpuSolver, Loaded>;
+/** How a landed rest sample counts (GpuMethod.observeRest). */
+export type RestVerdict = 'sample' | 'held' | 'steady';
 
 export interface GpuMethod {
   readonly id: GpuMethodId;
@@ -37,10 +39,11 @@ export interface GpuMethod {
   /** Whether rest checks run now (settle's explicit phase: no, its polish comes to rest). */
   readonly restChecks: boolean;
   /**
-   * A rest sample has landed (max ½m|v|², max |F|); true holds it back from the rest rule (reported as not at rest):
-   * settle's finish is under way. Absent: every sample counts as it is.
+   * A rest sample has landed (max ½m|v|², max |F|): 'held' holds it back from the rest rule (reported as not at rest:
+   * settle's finish is under way); 'steady' counts it twice, the state being kept fixed (settle's hold: forces only,
+   * v = 0), so the rule's next sample would read the same forces; 'sample' as it is. Absent: every sample as it is.
    */
-  observeRest?(host: GpuSolver, kinetic: number, residual: number): boolean;
+  observeRest?(host: GpuSolver, kinetic: number, residual: number): RestVerdict;
   /** Per step() call, before stepping: the steps this frame runs (settle's policy); absent: n. */
   frame?(host: GpuSolver, n: number): number;
   dispose(): void;

@@ -12,12 +12,12 @@ import { sheetDiagonal } from '../../model/metrics.ts';
 import type { GpuSolver, Loaded } from '../GpuSolver.ts';
 import { ExplicitMethod } from './explicit.ts';
 import { FireMethod } from './fire.ts';
-import type { GpuChange, GpuMethod, HostPass } from './method.ts';
+import type { GpuChange, GpuMethod, HostPass, RestVerdict } from './method.ts';
 import { CONTACT_PASS, CREASE_PASS } from './hostPasses.ts';
 import { restThresholds } from '../../engine/sleep.ts';
 import {
-  BlendPath, emptyFinishReport, HOLD_MAX_STEPS, HOLD_STEPS_PER_FRAME, wantsFinish,
-  type Finisher, type FinishReport, type FinishStage,
+  BlendPath, emptyFinishReport, HOLD_MAX_STEPS, HOLD_STEPS_PER_FRAME, RUN_ON_NODES, TIMELINE_MAX, wantsFinish,
+  type FinishEvent, type Finisher, type FinishReport, type FinishStage,
 } from './finishHandOver.ts';
 import type { FinishOutcome } from '../../model/staticFinish.ts';
 
@@ -43,10 +43,18 @@ export class SettleMethod implements GpuMethod {
   private residualThreshold = Infinity;
   private readBuffer = new Float32Array(0);
   private readPositions = new Float64Array(0);
+  private creaseBuffer = new Float32Array(0);
+  private readAngles = new Float64Array(0);
   private blend: BlendPath | null = null;
   private blendX = new Float64Array(0);
   private heldSteps = 0;
+  /** FIRE steps on while the solve is out (from RUN_ON_NODES nodes). */
+  private runOn = false;
   private readAt = 0;
+  /** The timeline's entry objects, reused (mark). */
+  private readonly events: FinishEvent[] = [];
+  /** The host of the last load (the timeline's step counts). */
+  private host: GpuSolver | null = null;
 
   constructor(options: { quietFrames?: number; finisher?: Finisher | null } = {}) {
     this.policy = new SettlePolicy(options.quietFrames);
@@ -78,6 +86,8 @@ export class SettleMethod implements GpuMethod {
   }
   load(h: GpuSolver, l: Loaded): void {
     this.fire.load(h, l);
+    this.host = h;
+    this.runOn = l.model.nodeCount >= RUN_ON_NODES;
     this.diag = sheetDiagonal(l.model.restPositions) || 1;
     this.policy.restart();
     this.endFinish('off');
@@ -86,6 +96,9 @@ export class SettleMethod implements GpuMethod {
     const lay = l.packed.restPositions.layout;
     this.readBuffer = new Float32Array(4 * lay.width * lay.height);
     this.readPositions = new Float64Array(3 * l.model.nodeCount);
+    const cl = l.packed.creaseNodes.layout;
+    this.creaseBuffer = new Float32Array(4 * cl.width * cl.height);
+    this.readAngles = new Float64Array(l.model.creaseCount);
     this.blendX = new Float64Array(3 * l.model.nodeCount);
     this.residualThreshold = restThresholds(l.model, h.params, { float32: true }).residual;
   }
@@ -128,12 +141,15 @@ export class SettleMethod implements GpuMethod {
       // Hand-over to the polish: FIRE starts afresh (v = 0, dt_start, α_start) from the explicit positions.
       h.zeroVelocity();
       relax.markRestart();
+      this.report.timeline.length = 0;
+      this.mark('polish');
       this.endFinish(this.finisher ? 'fire' : 'off');
     }
     if (this.policy.method === 'polish' && n > 0 && h.loaded) {
       const stage = this.report.stage;
-      // While the read and the solve are out the state is kept as shown (FIRE was near rest): nothing steps.
-      if (stage === 'reading' || stage === 'solving') return 0;
+      // While the read and the solve are out the state is kept as shown (FIRE was near rest): nothing steps. From
+      // RUN_ON_NODES the solve takes seconds: FIRE runs on, and only the reads keep the state.
+      if (stage === 'reading' || stage === 'rereading' || (stage === 'solving' && !this.runOn)) return 0;
       if (stage === 'blending') return this.blendFrame(h);
       if (stage === 'holding' && this.holdFrame()) return Math.min(n, HOLD_STEPS_PER_FRAME);
     }
@@ -155,35 +171,39 @@ export class SettleMethod implements GpuMethod {
    * A polish sample near rest starts the finish (when it can run: no contact, no plasticity); the samples while it
    * is under way are held back from the rest rule, so the app sleeps only once the result is shown and at rest.
    */
-  observeRest(h: GpuSolver, _kinetic: number, residual: number): boolean {
+  observeRest(h: GpuSolver, _kinetic: number, residual: number): RestVerdict {
     const stage = this.report.stage;
-    if (this.policy.method !== 'polish') return false;
-    if (stage === 'reading' || stage === 'solving' || stage === 'blending') return true;
-    if (!wantsFinish(stage, residual, this.residualThreshold)) return false;
-    if (!this.finisher || h.contact || h.plasticityOn || !h.loaded) return false;
-    this.startFinish(h, h.loaded);
-    return true;
+    if (this.policy.method !== 'polish') return 'sample';
+    if (stage === 'reading' || stage === 'solving' || stage === 'rereading' || stage === 'blending') return 'held';
+    if (stage === 'fire' || stage === 'holding' || stage === 'done' || stage === 'refused') this.mark('rest', residual / this.residualThreshold);
+    if (stage === 'holding') return 'steady';
+    if (!wantsFinish(stage, residual, this.residualThreshold, h.foldFraction === 0 && this.pins.length === 0)) return 'sample';
+    if (!this.finisher || h.contact || h.plasticityOn || !h.loaded) return 'sample';
+    this.startFinish(h, h.loaded, residual / this.residualThreshold);
+    return 'held';
   }
 
-  /** The one read of positions (counted as 'finish'), then the solve; each answer checked against `gen`. */
-  private startFinish(h: GpuSolver, l: Loaded): void {
+  /** The one read of positions and crease angles (counted as 'finish'), then the solve; each answer checked against `gen`. */
+  private startFinish(h: GpuSolver, l: Loaded, trigger: number): void {
     const gen = ++this.gen;
     const finisher = this.finisher as Finisher;
-    this.report.stage = 'reading';
+    this.setStage('reading', trigger);
     this.report.started++;
     this.readAt = performance.now();
-    const lay = l.packed.restPositions.layout;
+    const lay = l.packed.restPositions.layout, cl = l.packed.creaseNodes.layout, creases = l.model.creaseCount;
     const fold = h.foldFraction * 100, params = { ...h.params }, pins = this.pins;
-    h.readback
-      .read(l.state.read, lay.width, lay.height, this.readBuffer, 'finish')
+    // Positions and the unwrapped crease angles (channel 0), read in the same gap between frames: one state. The
+    // angles put the float64 start on the GPU's branch where a crease is folded past ±180°.
+    const reads = [h.readback.read(l.state.read, lay.width, lay.height, this.readBuffer, 'finish')];
+    if (creases > 0) reads.push(h.readback.read(l.crease.read, cl.width, cl.height, this.creaseBuffer, 'finish'));
+    Promise.all(reads)
       .then(() => {
         if (gen !== this.gen || h.loaded !== l) { this.report.dropped++; return null; }
-        const x = this.readPositions, b = this.readBuffer;
-        for (let v = 0; v < l.model.nodeCount; v++) {
-          x[3 * v] = b[4 * v]; x[3 * v + 1] = b[4 * v + 1]; x[3 * v + 2] = b[4 * v + 2];
-        }
-        this.report.stage = 'solving';
-        return finisher.solve({ params, foldPercent: fold, pins, positions: x });
+        this.copyRead(l);
+        const x = this.readPositions, a = this.readAngles, cb = this.creaseBuffer;
+        for (let c = 0; c < creases; c++) a[c] = cb[4 * c];
+        this.setStage('solving');
+        return finisher.solve({ params, foldPercent: fold, pins, positions: x, angles: a });
       })
       .then((o) => {
         if (o) this.landed(gen, l, h, o);
@@ -191,7 +211,7 @@ export class SettleMethod implements GpuMethod {
       .catch((e: unknown) => {
         if (gen !== this.gen) return;
         this.report.error = e instanceof Error ? e.message : String(e);
-        this.report.stage = 'failed'; // FIRE goes on; the next polish tries again
+        this.setStage('failed'); // FIRE goes on; the next polish tries again
       });
   }
 
@@ -200,20 +220,50 @@ export class SettleMethod implements GpuMethod {
     if (gen !== this.gen || h.loaded !== l) { this.report.dropped++; return; }
     const r = this.report;
     r.move = o.move;
+    r.residualBefore = o.residualBefore;
     if (!o.accepted) {
       r.refused++;
       r.error = `finish refused: ${o.reason}`;
-      r.stage = 'refused';
+      this.setStage('refused');
       return;
     }
     r.method = o.method;
     r.iterations = o.iterations;
     r.solveMs = o.ms;
     r.residual = o.residualAfter;
-    this.blend = new BlendPath(this.readPositions, o.positions, SETTLE_MOVE_CAP * this.diag);
+    if (!this.runOn) { this.startBlend(o.positions); return; }
+    // FIRE moved on while the worker solved: the blend starts from where it is now (a second read, same purpose).
+    this.setStage('rereading');
+    const lay = l.packed.restPositions.layout;
+    h.readback
+      .read(l.state.read, lay.width, lay.height, this.readBuffer, 'finish')
+      .then(() => {
+        if (gen !== this.gen || h.loaded !== l) { this.report.dropped++; return; }
+        this.copyRead(l);
+        this.startBlend(o.positions);
+      })
+      .catch((e: unknown) => {
+        if (gen !== this.gen) return;
+        this.report.error = e instanceof Error ? e.message : String(e);
+        this.setStage('failed');
+      });
+  }
+
+  /** readBuffer's positions (RGBA per node) into readPositions (xyz). */
+  private copyRead(l: Loaded): void {
+    const x = this.readPositions, b = this.readBuffer;
+    for (let v = 0; v < l.model.nodeCount; v++) {
+      x[3 * v] = b[4 * v]; x[3 * v + 1] = b[4 * v + 1]; x[3 * v + 2] = b[4 * v + 2];
+    }
+  }
+
+  /** The blend from the state last read (what is shown) to `to`. */
+  private startBlend(to: Float64Array): void {
+    const r = this.report;
+    this.blend = new BlendPath(this.readPositions, to, SETTLE_MOVE_CAP * this.diag);
     r.blendFrames = this.blend.frames;
-    r.maxFrameMove = o.move / this.blend.frames;
-    r.stage = 'blending';
+    r.maxFrameMove = this.blend.distance / this.diag / this.blend.frames;
+    this.setStage('blending');
   }
 
   /** One frame toward the result: an upload of positions (v = 0); the last one is the result itself. */
@@ -225,7 +275,7 @@ export class SettleMethod implements GpuMethod {
       this.blend = null;
       this.report.applied++;
       this.report.handOverMs = performance.now() - this.readAt;
-      this.report.stage = 'holding';
+      this.setStage('holding');
       this.heldSteps = 0;
     }
     return 0;
@@ -238,7 +288,7 @@ export class SettleMethod implements GpuMethod {
   private holdFrame(): boolean {
     if (this.heldSteps >= HOLD_MAX_STEPS) {
       this.report.unheld++;
-      this.report.stage = 'done';
+      this.setStage('done');
       this.fire.relaxation.markRestart();
       return false;
     }
@@ -249,10 +299,24 @@ export class SettleMethod implements GpuMethod {
   /** Ends a finish under way (its read or result is dropped when it lands) and sets the stage. */
   private endFinish(stage: FinishStage): void {
     const s = this.report.stage;
-    if (s === 'reading' || s === 'solving' || s === 'blending') this.gen++;
+    if (s === 'reading' || s === 'solving' || s === 'rereading' || s === 'blending') this.gen++;
     if (s === 'blending') this.report.dropped++;
     this.blend = null;
+    if (stage !== s) this.setStage(stage);
+  }
+
+  private setStage(stage: FinishStage, residual = NaN): void {
     this.report.stage = stage;
+    this.mark(stage, residual);
+  }
+
+  /** A timeline entry (report.timeline): on stage changes and polish rest samples, at most TIMELINE_MAX. */
+  private mark(stage: FinishEvent['stage'], residual = NaN): void {
+    const t = this.report.timeline, i = t.length;
+    if (i >= TIMELINE_MAX) return;
+    const e = (this.events[i] ??= { stage, at: 0, steps: 0, residual: NaN });
+    e.stage = stage; e.at = performance.now(); e.steps = this.host?.steps ?? 0; e.residual = residual;
+    t.push(e);
   }
 
   dispose(): void {

@@ -65,4 +65,10 @@ describe('wantsFinish', () => {
       expect(wantsFinish(stage, 0, 2e-3)).toBe(false);
     }
   });
+
+  test('never at the flat rest (fold 0, no pins): FIRE is already there, and Newton there ran 60 iterations for nothing', () => {
+    expect(wantsFinish('fire', 0, 2e-3, true)).toBe(false);
+    expect(wantsFinish('fire', 1e-3, 2e-3, true)).toBe(false);
+    expect(wantsFinish('fire', 1e-3, 2e-3, false)).toBe(true);
+  });
 });

@@ -14,6 +14,7 @@ import { FINISH_MAX_MOVE, finishRefusal } from '../../../app/model/settleSolver.
 import { DEFAULT_PARAMS } from '../../../app/model/types.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
 import { rng } from './rng.ts';
+import { singleCrease } from './patterns.ts';
 
 const model = compileModel(miuraOri({ cellsX: 3, cellsY: 3, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
 const params = { ...DEFAULT_PARAMS };
@@ -56,6 +57,36 @@ describe('staticFinish', () => {
     expect(o.factorizations).toBeGreaterThanOrEqual(1);
     expect(o.accepted).toBe(true);
     expect(alignedError(o.positions, ref.positions).max / diag).toBeLessThan(1e-5);
+  });
+
+  // A crease folded past 180° (the GPU's relaxation overshoots there): its unwrapped angle is π + δ, but measured
+  // from the positions alone it reads −π + δ, 2π off. With the GPU's angles the finish starts on the GPU's branch and
+  // lands on the reference (θ = π); without them Newton turns the flap the long way round, through flat, onto θ = π
+  // from the other side: half the diagonal away, which the branch check refuses. Start 0.5° past: 9e-4 of the diagonal.
+  test('a crease past 180°: with the unwrapped angles it lands on the reference, without them it is refused', () => {
+    const one = compileModel(singleCrease('V', 180, 0.8), { scale: 1 });
+    const ref1 = solveStatic(one, params, 100);
+    expect(ref1.converged).toBe(true);
+    expect(Math.abs(ref1.creaseAngles[0])).toBeCloseTo(Math.PI, 9); // folded flat: the closed form
+    // Node 2 (the flap) turned on past the reference about the hinge (nodes 0 and 1 on the x axis).
+    const d = (0.5 * Math.PI) / 180, x = Float64Array.from(ref1.positions);
+    const y = x[7], z = x[8];
+    x[7] = y * Math.cos(d) - z * Math.sin(d);
+    x[8] = y * Math.sin(d) + z * Math.cos(d);
+    const past = Float64Array.from(ref1.creaseAngles, (a) => a + Math.sign(a) * d);
+    const input = { params, foldPercent: 100, pins: [], positions: x };
+    const diag1 = sheetDiagonal(one.restPositions);
+    const start = alignedError(x, ref1.positions).max / diag1;
+    expect(start).toBeGreaterThan(5e-4);
+    const withAngles = staticFinish(one, { ...input, angles: past });
+    expect(withAngles.reason).toBe('');
+    expect(withAngles.accepted).toBe(true);
+    expect(alignedError(withAngles.positions, ref1.positions).max / diag1).toBeLessThan(1e-7);
+    const without = staticFinish(one, input);
+    expect(without.residualBefore).toBeGreaterThan(0.5); // the start reads far from rest: θ 2π from its target
+    expect(without.accepted).toBe(false);
+    expect(without.reason).toMatch(/another branch/);
+    expect(() => staticFinish(one, { ...input, angles: new Float64Array(2) })).toThrow(/expected 1 crease angles, got 2/);
   });
 
   test('positions of the wrong length are refused by name', () => {

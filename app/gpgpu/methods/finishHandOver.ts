@@ -52,7 +52,7 @@ export interface FinishReport {
   move: number;
   blendFrames: number;
   maxFrameMove: number;
-  /** The last accepted solve: method, iterations, worker ms, and ms from the read to the write-back. */
+  /** The last solve (accepted or refused): method, iterations, worker ms; ms from the read to the last write-back. */
   method: string;
   iterations: number;
   solveMs: number;

@@ -221,16 +221,16 @@ export class SettleMethod implements GpuMethod {
     const r = this.report;
     r.move = o.move;
     r.residualBefore = o.residualBefore;
+    r.method = o.method;
+    r.iterations = o.iterations;
+    r.solveMs = o.ms;
+    r.residual = o.residualAfter;
     if (!o.accepted) {
       r.refused++;
       r.error = `finish refused: ${o.reason}`;
       this.setStage('refused');
       return;
     }
-    r.method = o.method;
-    r.iterations = o.iterations;
-    r.solveMs = o.ms;
-    r.residual = o.residualAfter;
     if (!this.runOn) { this.startBlend(o.positions); return; }
     // FIRE moved on while the worker solved: the blend starts from where it is now (a second read, same purpose).
     this.setStage('rereading');

@@ -4,6 +4,8 @@
 import { describe, expect, test } from 'vitest';
 import { BlendPath, FINISH_TRIGGER, wantsFinish } from '../../../app/gpgpu/methods/finishHandOver.ts';
 import { rng } from '../model/rng.ts';
+import { SettleMethod } from '../../../app/gpgpu/methods/settle.ts';
+import type { GpuSolver } from '../../../app/gpgpu/GpuSolver.ts';
 
 /** Largest node move between two xyz states (computed here, not by the code under test). */
 function maxMove(a: Float64Array, b: Float64Array): number {
@@ -70,5 +72,23 @@ describe('wantsFinish', () => {
     expect(wantsFinish('fire', 0, 2e-3, true)).toBe(false);
     expect(wantsFinish('fire', 1e-3, 2e-3, true)).toBe(false);
     expect(wantsFinish('fire', 1e-3, 2e-3, false)).toBe(true);
+  });
+});
+
+// How SettleMethod.observeRest tells the host to count a landed rest sample (GpuSolver.runRestCheck feeds the rest
+// rule nothing-at-rest for 'held', the sample twice for 'steady'): held while a finish is out, twice while the result
+// is held fixed (the rule's next sample would read the same forces), as it is otherwise.
+describe('SettleMethod.observeRest verdicts', () => {
+  const host = { foldFraction: 0.5, contact: null, plasticityOn: false, loaded: null } as unknown as GpuSolver;
+  test('explicit phase: as it is; polish: held while out, steady while holding, as it is after', () => {
+    const m = new SettleMethod({ quietFrames: 0 });
+    expect(m.phase).toBe('explicit');
+    expect(m.observeRest(host, 0, 0)).toBe('sample');
+    expect(m.policy.frame()).toBe(true); // no quiet frames: the next frame polishes
+    expect(m.phase).toBe('polish');
+    const verdict = (stage: typeof m.report.stage) => { m.report.stage = stage; return m.observeRest(host, 0, 1e-9); };
+    for (const s of ['reading', 'solving', 'rereading', 'blending'] as const) expect(verdict(s)).toBe('held');
+    expect(verdict('holding')).toBe('steady');
+    for (const s of ['off', 'fire', 'done', 'refused', 'failed'] as const) expect(verdict(s)).toBe('sample'); // 'fire': no model, no finish
   });
 });

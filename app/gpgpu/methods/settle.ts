@@ -3,7 +3,7 @@
 // table; once they have been still for the policy's quiet frames, FIRE's from the current positions. Both share the
 // host's state, so the hand-over is one velocity-zeroing copy pass on the GPU, no readback. In the polish no node
 // moves more than SETTLE_MOVE_CAP of the sheet diagonal a frame (fireUpdate's uMaxMove, per step). With a finisher,
-// once FIRE is near rest: one async read of positions, a float64 solve off the main thread, the result uploaded back
+// once FIRE is near rest: one async read of positions and crease angles, a float64 solve off the main thread, the result uploaded back
 // under the same cap, then forces only until the rest rule agrees (finishHandOver.ts, docs/decisions/gpu-settle-finish.md).
 import type { Texture } from 'three';
 import type { Pin } from '../../model/types.ts';

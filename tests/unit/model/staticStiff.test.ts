@@ -14,7 +14,9 @@ describe('static solver, stiff material', () => {
     const r = solveStatic(model, { ...DEFAULT_PARAMS, EA: 1e5, kFold: 0.1, kFacet: 1e4 }, 50);
     expect(r.converged).toBe(true);
     expect(r.residual).toBeLessThan(1e-9);
-    for (let t = 1; t < r.energies.length; t++) expect(r.energies[t]).toBeLessThanOrEqual(r.energies[t - 1]);
+    // Monotone up to the solver's own round-off allowance: at the minimum a full step may raise E by ≤ 1e-14·|E|
+    // (staticSolver.ts's Armijo test), where E changes by less than its rounding error.
+    for (let t = 1; t < r.energies.length; t++) expect(r.energies[t]).toBeLessThanOrEqual(r.energies[t - 1] + 1e-14 * Math.abs(r.energies[t - 1]));
     // Folded well away from flat, yet bars barely strained: the drive is resisted by geometry, not stretching
     // (EA 1e5 vs kFold 0.1: strain ~kFold/EA·O(10) ≈ 1e-5 at most).
     expect(r.energy).toBeGreaterThan(0);

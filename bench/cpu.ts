@@ -43,6 +43,12 @@ export interface CpuCase {
    */
   referenceFromFireSteps?: number;
   /**
+   * Start Newton from the app's explicit scheme (ζ 0.1) after the settle bench's input instead: the fold ramped
+   * 0 → percent over `rampFrames` frames of `stepsPerFrame` steps, then `steps` more, where the polished states of
+   * later checkpoints agree: the equilibrium the dynamics follows (docs/decisions/settle-branch.md).
+   */
+  referenceFromExplicit?: { rampFrames: number; stepsPerFrame: number; steps: number };
+  /**
    * 'lbfgs': the reference is L-BFGS from flat (app/model/lbfgs.ts) to LBFGS_REFERENCE_TOL instead of Newton, for a
    * case where Newton from flat stalls on another shape (the crane at 100 %: bench/experiments/crane100Reference.ts).
    */
@@ -128,6 +134,15 @@ export function newtonReference(c: CpuCase): Reference {
     f.setFoldPercent(c.percent);
     f.step(c.referenceFromFireSteps);
     start = { initial: Float64Array.from(f.positions), initialAngles: Float64Array.from(f.creaseAngles) };
+  }
+  const dyn = c.referenceFromExplicit;
+  if (dyn) {
+    const e = new CpuSolver();
+    e.load(model);
+    e.setParams({ ...c.params, damping: 0.1 });
+    for (let f = 0; f < dyn.rampFrames; f++) { e.setFoldPercent((c.percent * (f + 1)) / dyn.rampFrames); e.step(dyn.stepsPerFrame); }
+    e.step(dyn.steps);
+    start = { initial: Float64Array.from(e.positions), initialAngles: Float64Array.from(e.creaseAngles) };
   }
   const r = solveStatic(model, c.params, c.percent, start ?? {});
   const ms = performance.now() - t0;

@@ -25,6 +25,8 @@ const STEPS_PER_FRAME = 50; // the app's main-thread CPU default (store.ts DEFAU
 const RAMP_FRAMES = 30;
 const PERCENT = 50;
 const MAX_STEPS = 600_000;
+/** The tessellation's reference: the app's explicit dynamics run this many steps after the input stops, then Newton. */
+const DYNAMICS_REFERENCE_STEPS = 20_000;
 const DEFAULT_MAX_CPU_MS = 90_000;
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -39,7 +41,9 @@ const CASES: (CpuCase & { short: string })[] = [
   { ...base, short: 'huffmanWaterbomb', name: 'huffmanWaterbomb', description: '', file: 'patterns/library/origamisimulator/Tessellations/huffmanWaterbomb.svg' },
   // Multistable at 50 %: Newton from FIRE's state, as bench/run.ts's boxpleat-default does.
   { ...base, short: 'boxpleat', name: 'BoxPleatPyramid', description: '', file: BOX_PLEAT, referenceFromFireSteps: 12_000 },
-  { ...base, short: 'boxpleatTess', name: 'BoxPleatTessellation', description: '', file: 'tests/fixtures/reference/origamisimulator/Pleating/BoxPleatTessellation.fold', referenceFromFireSteps: 12_000 },
+  // Many equilibria: Newton from the app's explicit dynamics after this input, where its polished checkpoints agree
+  // (20,000 and 40,000 steps: 7e-7 of the diagonal apart; FIRE from flat lands elsewhere, docs/decisions/settle-branch.md).
+  { ...base, short: 'boxpleatTess', name: 'BoxPleatTessellation', description: '', file: 'tests/fixtures/reference/origamisimulator/Pleating/BoxPleatTessellation.fold', referenceFromExplicit: { rampFrames: RAMP_FRAMES, stepsPerFrame: STEPS_PER_FRAME, steps: DYNAMICS_REFERENCE_STEPS } },
 ];
 
 const SOLVERS: { id: string; label: string; damping: number; make: () => Steppable }[] = [
@@ -107,6 +111,12 @@ function runRow(model: OrigamiModel, ref: Float64Array, params: SolverParams, pe
   return { solver: spec.id, label: spec.label, steps: null, frames: null, cpuMs: null, ms: null, errorAtRest: null, handOver, budgetMs, loadAverage: load1() };
 }
 
+function referenceStart(c: CpuCase): string | undefined {
+  if (c.referenceFromExplicit) return `from the app's explicit (ζ 0.1) ${c.referenceFromExplicit.steps.toLocaleString('en-US')} steps after the slider's stop`;
+  if (c.referenceFromFireSteps) return `from ${c.referenceFromFireSteps.toLocaleString('en-US')} FIRE steps from flat`;
+  return undefined;
+}
+
 const load1 = () => Math.round(loadavg()[0] * 100) / 100;
 
 function main(argv: string[]): void {
@@ -134,7 +144,7 @@ function main(argv: string[]): void {
       console.error(`${c.name}: ${spec.label}: ${JSON.stringify(row)}`);
       rows.push(row);
     }
-    cases.push({ name: c.name, nodes: ref.model.nodeCount, percent: c.percent, referenceIterations: ref.iterations, reference: { method: ref.method ?? 'newton', residual: ref.residual, energy: ref.energy ?? null, ms: ref.ms }, rows });
+    cases.push({ name: c.name, nodes: ref.model.nodeCount, percent: c.percent, referenceIterations: ref.iterations, reference: { method: ref.method ?? 'newton', residual: ref.residual, energy: ref.energy ?? null, ms: ref.ms, from: referenceStart(c) }, rows });
   }
   const out = join(ROOT, 'bench', 'results', 'settle.json');
   // A run of some cases replaces those cases in settle.json and keeps the others (each row has its load average).

@@ -30,7 +30,7 @@ export interface SettleCase {
   percent?: number;
   referenceIterations: number;
   /** How the reference was solved (older results: Newton), its relative residual, energy and wall ms. */
-  reference?: { method: 'newton' | 'lbfgs'; residual: number; energy: number | null; ms: number };
+  reference?: { method: 'newton' | 'lbfgs'; residual: number; energy: number | null; ms: number; /** Where it started, when not from flat. */ from?: string };
   rows: SettleRow[];
 }
 
@@ -140,8 +140,9 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
       'model and material, app/model/cpuSolver.ts: the original app\'s own time is longer still, issue 19\'s table), the ' +
       "app's explicit (ζ 0.1) and FIRE alone. Contact is off in every row, as in the original's comparison: folded flat, " +
       'the crane\'s layers pass through each other. Error: largest node distance from the reference after rigid ' +
-      'alignment, over the sheet diagonal. The reference is Newton (app/model/staticSolver.ts; from FIRE\'s state on the ' +
-      'multistable box pleats), except for the crane folded flat (100 %): there Newton from flat stalls near a relative ' +
+      'alignment, over the sheet diagonal. The reference is Newton (app/model/staticSolver.ts; on the multistable box ' +
+      'pleats from FIRE\'s state (the box pleat) or from the app\'s explicit dynamics after the same input, where its ' +
+      'polished checkpoints agree (the tessellation, docs/decisions/settle-branch.md)), except for the crane folded flat (100 %): there Newton from flat stalls near a relative ' +
       'residual of 1e-4 on another shape, about half the diagonal away, so the reference is L-BFGS from flat ' +
       '(app/model/lbfgs.ts) to 1e-9, at an energy of about zero: every bar, crease and face at rest, the global minimum ' +
       '(bench/experiments/crane100Reference.ts compares the candidates). Hand-over: the largest per-frame node ' +
@@ -166,7 +167,7 @@ export function settleMarkdown(r: SettleResult, machineLine: string): string[] {
   const refs = r.cases.filter((c) => c.reference).map((c) => {
     const f = c.reference!;
     const how = f.method === 'lbfgs' ? 'L-BFGS from flat (app/model/lbfgs.ts)' : 'Newton (app/model/staticSolver.ts)';
-    return `${c.name}: ${how}, ${int(c.referenceIterations)} it, relative residual ${exp(f.residual)}${f.energy === null ? '' : `, energy ${exp(f.energy)}`}, ${int(f.ms)} ms wall`;
+    return `${c.name}: ${how}${f.from ? `, started ${f.from}` : ''}, ${int(c.referenceIterations)} it, relative residual ${exp(f.residual)}${f.energy === null ? '' : `, energy ${exp(f.energy)}`}, ${int(f.ms)} ms wall`;
   });
   if (refs.length) L.push(`References: ${refs.join('; ')}.`, '');
   L.push('Every row:', '');

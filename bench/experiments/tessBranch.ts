@@ -8,7 +8,8 @@
 //   polish --from NAME [--method newton|lbfgs][-uncapped]: NAME polished to a relative residual of 1e-9 (uncapped:
 //            no per-node step cap, the branch rule off).
 //   --crop i0,j0,size: a piece of the tessellation (tests/fixtures/boxPleatCrop.ts) instead of --case;
-//   settle --finish-min-nodes N: the large-pattern path (L-BFGS polish) from N nodes.
+//   settle --finish-min-nodes N: the large-pattern path (L-BFGS polish) from N nodes; --quiet-frames Q: the polish
+//            after Q still frames (the app's DEFAULT_QUIET_FRAMES otherwise), saved as settle-qQ.
 //   compare NAME… : pairwise aligned distance over the diagonal, energies, creases that differ (count, where).
 // `npx tsx bench/experiments/tessBranch.ts <sub> [--case BoxPleatTessellation] [--dir /tmp/tess-branch] …`
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -39,7 +40,7 @@ const ff = PERCENT / 100;
 const [sub, ...rest] = process.argv.slice(2);
 const { values, positionals } = parseArgs({
   args: rest, allowPositionals: true,
-  options: { case: { type: 'string' }, dir: { type: 'string' }, damping: { type: 'string' }, checkpoints: { type: 'string' }, from: { type: 'string' }, method: { type: 'string' }, tag: { type: 'string' }, crop: { type: 'string' }, 'finish-min-nodes': { type: 'string' }, perturb: { type: 'string' } },
+  options: { case: { type: 'string' }, dir: { type: 'string' }, damping: { type: 'string' }, checkpoints: { type: 'string' }, from: { type: 'string' }, method: { type: 'string' }, tag: { type: 'string' }, crop: { type: 'string' }, 'finish-min-nodes': { type: 'string' }, perturb: { type: 'string' }, 'quiet-frames': { type: 'string' } },
 });
 const crop = values.crop?.split(',').map(Number);
 const caseName = crop ? `crop${crop.join('-')}` : values.case ?? 'BoxPleatTessellation';
@@ -100,7 +101,9 @@ function explicit(): void {
 }
 
 function settle(): void {
-  const s = new SettleSolver({ finish: true, finishMinNodes: values['finish-min-nodes'] ? Number(values['finish-min-nodes']) : undefined });
+  const quietFrames = values['quiet-frames'] ? Number(values['quiet-frames']) : undefined;
+  const tag = quietFrames === undefined ? 'settle' : `settle-q${quietFrames}`;
+  const s = new SettleSolver({ finish: true, finishMinNodes: values['finish-min-nodes'] ? Number(values['finish-min-nodes']) : undefined, quietFrames });
   s.load(model);
   s.setParams({ ...params, damping: 0.1 });
   const thresholds = restThresholds(model, params);
@@ -110,13 +113,13 @@ function settle(): void {
     if (frame < RAMP_FRAMES) s.setFoldPercent((PERCENT * (frame + 1)) / RAMP_FRAMES);
     s.step(STEPS_PER_FRAME);
     const angles = (s.method === 'polish' ? s.fire : s.explicit).creaseAngles;
-    if (frame === RAMP_FRAMES - 1) save('settle-ramp', s.positions, angles);
+    if (frame === RAMP_FRAMES - 1 && quietFrames === undefined) save('settle-ramp', s.positions, angles);
     cpuRestSample(model.nodeMass, s.velocities, s.forces, null, sample);
     streak = isAtRest(sample, thresholds) ? streak + 1 : 0;
     if (frame % 10 === 0) log(`settle frame ${frame}: ${s.method}, residual ${relResidual(s.positions, angles).toExponential(2)}`);
     if (frame >= RAMP_FRAMES && streak >= 2) {
       log(`settle at rest after ${frame + 1 - RAMP_FRAMES} frames; L-BFGS ${JSON.stringify(s.lastLbfgs)}`);
-      save('settle', s.positions, angles);
+      save(tag, s.positions, angles);
       return;
     }
   }

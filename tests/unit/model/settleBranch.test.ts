@@ -57,7 +57,7 @@ describe('the settle stays on the branch the dynamics follows', () => {
     expect(model.nodeCount).toBe(625);
     const diag = sheetDiagonal(model.restPositions);
     const [early, late] = dynamicsBranch(model, [5_000, 10_000]);
-    // The oracle's own check: two checkpoints of the dynamics polish to one shape (measured 1.4e-9 of the diagonal:
+    // The oracle's own check: two checkpoints of the dynamics polish to one shape (5k–40k within 1.4e-9 of the diagonal:
     // Newton's 1e-9 residual over the soft modes' stiffness); the tile is folded well away from flat.
     expect(alignedError(early, late).max / diag).toBeLessThan(1e-6);
     expect(alignedError(model.restPositions, late).max / diag).toBeGreaterThan(0.05);

@@ -98,10 +98,9 @@ for (const name of names) {
   const asm = new HessianAssembler(model, DEFAULT_PARAMS, 0.5, [], new Uint8Array(model.nodeCount));
   const sink = new ListSink();
   // Bars come first in the app's order and are the same in both: compare creases and faces only.
-  const from = model.beamCount, to = asm.elementCount - 1; // `to` short of the end: no pulls / fixes
+  const from = model.beamCount;
   const app = () => { sink.clear(); asm.assembleRange(x, state, sink, from, asm.elementCount); };
   const fd = () => { sink.clear(); fdAssemble(model, 0.5, x, state, sink); };
-  void to;
   sink.record = true;
   app(); const a = sink.values.slice();
   fd(); const b = sink.values.slice();

@@ -31,8 +31,9 @@ export interface ContactStats {
 /** A step may close at most this share of a pair's gap (conservative advancement). */
 const CLOSE_SHARE = 0.9;
 /**
- * The pair list's skin, in thicknesses: pairs within t + skin are listed, and nodes may move skin/2 between builds
- * relative to the sheet's common motion (a translation of the whole sheet never rebuilds).
+ * The pair list's skin, in thicknesses: pairs within t + skin are listed, and nodes may move up to skin/2 between
+ * builds relative to the sheet's common affine motion, less what that motion's shrinking takes (room()): a
+ * translation or a small rotation of the whole sheet never rebuilds.
  * Tied to t, not to the bars: a flat region then lists only its pairs between 1.5 t and 2 t apart at rest.
  */
 export const SKIN_THICKNESSES = 1;
@@ -75,6 +76,13 @@ export class ContactTerm {
   private readonly ee = new PairList();
   /** The largest entry of `moved` at the last evaluation (0 just after a build). */
   private most = 0;
+  /**
+   * A lower bound on how much the affine part of the motion since the build can have shrunk any distance (1 just
+   * after a build): a pair d apart at the build is at least sigma·d less its nodes' residuals apart now.
+   */
+  private sigma = 1;
+  /** At the build: the positions' centroid (3) and the inverse of their regularised second moment (9, row-major). */
+  private readonly fit = new Float64Array(12);
   // Broad phase: positions at the last build and each node's distance from them, per-node cell, hashed buckets.
   private readonly xBuild: Float64Array;
   private readonly moved: Float64Array;
@@ -203,23 +211,24 @@ export class ContactTerm {
   addForces(x: Float64Array, f: Float64Array): number {
     let most = 0;
     if (!this.needBuild) most = this.updateMoved(x);
-    if (most > this.skin / 2) this.needBuild = true;
+    if (most > this.room()) this.needBuild = true;
     if (this.needBuild) {
       this.build(x);
       most = 0;
     }
     this.most = most;
-    const moved = this.moved, w = this.w, t = this.thickness;
-    // Past its cut, a list's pairs were at least t + 2·most apart at the build: none can be within t now.
-    const pt = this.pt, ee = this.ee, ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
+    const moved = this.moved, w = this.w, t = this.thickness, sigma = this.sigma;
+    // Past its cut, a list's pairs were at least (t + 2·most) / sigma apart at the build: none can be within t now.
+    const cut = (t + 2 * most) / sigma;
+    const pt = this.pt, ee = this.ee, ptEnd = pt.cutAt(cut), eeEnd = ee.cutAt(cut);
     let energy = 0, contacts = 0;
-    let minGap = Math.min(pt.tail, ee.tail) - 2 * most;
+    let minGap = sigma * Math.min(pt.tail, ee.tail) - 2 * most;
     // Node–triangle pairs first (p; a, b, c), then edge–edge ones (p0, p1; q0, q1): nodes n0..n3 either way.
     for (let kind = 0; kind < 2; kind++) {
       const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, nodes = list.nodes, isPt = kind === 0;
       for (let k = 0; k < end; k++) {
         const n0 = nodes[4 * k], n1 = nodes[4 * k + 1], n2 = nodes[4 * k + 2], n3 = nodes[4 * k + 3];
-        const bound = list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
+        const bound = sigma * list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
         if (bound >= t) {
           list.gap[k] = bound;
           if (bound < minGap) minGap = bound;
@@ -262,8 +271,8 @@ export class ContactTerm {
   /**
    * Scales the step `delta` (xyz per node, the displacement about to be applied at x) per node so that no listed pair
    * closes more than CLOSE_SHARE of its gap and no node leaves the skin: then no pair, listed or not, reaches zero
-   * distance (an unlisted pair was farther than t + skin at the build, and each node has moved at most skin/2 since,
-   * less the common motion: a pair's relative motion is at most the sum of its nodes' residuals).
+   * distance (an unlisted pair was farther than t + skin at the build, so it is at least sigma·(t + skin) less its
+   * nodes' residuals from the common affine motion apart, and each residual stays within room(): at least t).
    * Call after addForces at the same x. Returns the per-node factors (1: unchanged), valid until the next call.
    */
   limit(x: Float64Array, delta: Float64Array): Float64Array {
@@ -277,10 +286,11 @@ export class ContactTerm {
     }
     // Pairs past a list's cut have a gap of at least tail − 2·most and a reach of at most 2·longest: none of them can
     // need a cap while 2·longest is within half their room (the half covers the rounding of their own bounds).
-    const pt = this.pt, ee = this.ee, t = this.thickness, most = this.most;
-    const ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
-    const ptAll = 2 * longest > 0.5 * CLOSE_SHARE * (pt.tail - 2 * most) ? pt.count : ptEnd;
-    const eeAll = 2 * longest > 0.5 * CLOSE_SHARE * (ee.tail - 2 * most) ? ee.count : eeEnd;
+    const pt = this.pt, ee = this.ee, t = this.thickness, most = this.most, sigma = this.sigma;
+    const cut = (t + 2 * most) / sigma;
+    const ptEnd = pt.cutAt(cut), eeEnd = ee.cutAt(cut);
+    const ptAll = 2 * longest > 0.5 * CLOSE_SHARE * (sigma * pt.tail - 2 * most) ? pt.count : ptEnd;
+    const eeAll = 2 * longest > 0.5 * CLOSE_SHARE * (sigma * ee.tail - 2 * most) ? ee.count : eeEnd;
     for (let kind = 0; kind < 2; kind++) {
       const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, all = kind === 0 ? ptAll : eeAll;
       const nodes = list.nodes, isPt = kind === 0;
@@ -288,13 +298,13 @@ export class ContactTerm {
         const n0 = nodes[4 * k], n1 = nodes[4 * k + 1], n2 = nodes[4 * k + 2], n3 = nodes[4 * k + 3];
         const reach = relativeMotion(len, isPt, n0, n1, n2, n3);
         // Past the cut addForces wrote no gap: its bound, as addForces would have.
-        const gap = k < end ? list.gap[k] : list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
+        const gap = k < end ? list.gap[k] : sigma * list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
         const room = CLOSE_SHARE * gap;
         if (reach > room) this.capAll(room / reach, n0, n1, n2, n3);
       }
     }
     this.hinges.limit(x, delta, alpha, len, longest);
-    const half = this.skin / 2;
+    const half = this.room();
     for (let i = 0; i < this.n; i++) {
       const l = len[i], m = moved[i];
       if (m + alpha[i] * l > half) alpha[i] = Math.min(alpha[i], Math.max(0, half - m) / l);
@@ -321,6 +331,7 @@ export class ContactTerm {
   buildAt(x: Float64Array): { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number } {
     this.build(x);
     this.most = 0;
+    this.sigma = 1;
     return { pt: this.pt.ids, nPt: this.pt.count, ee: this.ee.ids, nEe: this.ee.count };
   }
 
@@ -330,14 +341,45 @@ export class ContactTerm {
   }
 
   /**
-   * Each node's displacement since the last build less the common one (the middle of the displacements' box), its
-   * length into this.moved; returns the largest. Two nodes' relative motion is at most the sum of their entries.
+   * How far each node may be from the common affine motion while every unlisted pair stays at least t apart:
+   * (sigma·(t + skin) − t) / 2, which is skin/2 just after a build.
+   */
+  private room(): number {
+    return (this.sigma * (this.thickness + this.skin) - this.thickness) / 2;
+  }
+
+  /**
+   * Fits an affine map y ↦ c + A y to the displacements since the last build (least squares for A, then c the middle
+   * of the residuals' box), each node's residual length into this.moved; sets sigma = 1 − ‖A‖_F, a lower bound on the
+   * smallest singular value of I + A; returns the largest residual. A pair's distance then shrinks by at most
+   * (1 − sigma)·(its distance at the build) plus the residuals of its nodes (relativeMotion).
    */
   private updateMoved(x: Float64Array): number {
-    const xb = this.xBuild, moved = this.moved, n = this.n;
-    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
+    const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit;
+    const mx = fit[0], my = fit[1], mz = fit[2];
+    // Σ u yᵀ over the nodes, u the displacement and y the build position less the centroid.
+    let uxx = 0, uxy = 0, uxz = 0, uyx = 0, uyy = 0, uyz = 0, uzx = 0, uzy = 0, uzz = 0;
     for (let o = 0; o < 3 * n; o += 3) {
       const ex = x[o] - xb[o], ey = x[o + 1] - xb[o + 1], ez = x[o + 2] - xb[o + 2];
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      uxx += ex * yx; uxy += ex * yy; uxz += ex * yz;
+      uyx += ey * yx; uyy += ey * yy; uyz += ey * yz;
+      uzx += ez * yx; uzy += ez * yy; uzz += ez * yz;
+    }
+    // A = (Σ u yᵀ) S⁻¹.
+    const s0 = fit[3], s1 = fit[4], s2 = fit[5], s3 = fit[6], s4 = fit[7], s5 = fit[8], s6 = fit[9], s7 = fit[10], s8 = fit[11];
+    const a0 = uxx * s0 + uxy * s3 + uxz * s6, a1 = uxx * s1 + uxy * s4 + uxz * s7, a2 = uxx * s2 + uxy * s5 + uxz * s8;
+    const a3 = uyx * s0 + uyy * s3 + uyz * s6, a4 = uyx * s1 + uyy * s4 + uyz * s7, a5 = uyx * s2 + uyy * s5 + uyz * s8;
+    const a6 = uzx * s0 + uzy * s3 + uzz * s6, a7 = uzx * s1 + uzy * s4 + uzz * s7, a8 = uzx * s2 + uzy * s5 + uzz * s8;
+    const norm = Math.sqrt(a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3 + a4 * a4 + a5 * a5 + a6 * a6 + a7 * a7 + a8 * a8);
+    // A hair below 1 − ‖A‖_F, so that its rounding cannot make it an overestimate.
+    this.sigma = Math.max(0, 1 - norm * (1 + 1e-12) - 1e-15);
+    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const ex = x[o] - xb[o] - (a0 * yx + a1 * yy + a2 * yz);
+      const ey = x[o + 1] - xb[o + 1] - (a3 * yx + a4 * yy + a5 * yz);
+      const ez = x[o + 2] - xb[o + 2] - (a6 * yx + a7 * yy + a8 * yz);
       if (ex < lx) lx = ex;
       if (ex > hx) hx = ex;
       if (ey < ly) ly = ey;
@@ -349,12 +391,50 @@ export class ContactTerm {
     let most = 0;
     for (let i = 0; i < n; i++) {
       const o = 3 * i;
-      const ex = x[o] - xb[o] - cx, ey = x[o + 1] - xb[o + 1] - cy, ez = x[o + 2] - xb[o + 2] - cz;
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const ex = x[o] - xb[o] - (a0 * yx + a1 * yy + a2 * yz) - cx;
+      const ey = x[o + 1] - xb[o + 1] - (a3 * yx + a4 * yy + a5 * yz) - cy;
+      const ez = x[o + 2] - xb[o + 2] - (a6 * yx + a7 * yy + a8 * yz) - cz;
       const m = Math.sqrt(ex * ex + ey * ey + ez * ez);
       moved[i] = m;
       if (m > most) most = m;
     }
     return most;
+  }
+
+  /**
+   * The fit's constants at the build positions: their centroid, and the inverse of Σ y yᵀ + λ I (y the positions less
+   * the centroid; λ a millionth of the trace, so that a flat sheet's moment is invertible). Any A bounds correctly;
+   * the least-squares one makes the residuals small.
+   */
+  private setFit(xb: Float64Array): void {
+    const n = this.n, fit = this.fit;
+    fit.fill(0);
+    if (n === 0) return;
+    let mx = 0, my = 0, mz = 0;
+    for (let o = 0; o < 3 * n; o += 3) {
+      mx += xb[o];
+      my += xb[o + 1];
+      mz += xb[o + 2];
+    }
+    mx /= n; my /= n; mz /= n;
+    let sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      sxx += yx * yx; sxy += yx * yy; sxz += yx * yz; syy += yy * yy; syz += yy * yz; szz += yz * yz;
+    }
+    fit[0] = mx; fit[1] = my; fit[2] = mz;
+    const lambda = 1e-6 * (sxx + syy + szz);
+    if (!(lambda > 0) || !Number.isFinite(lambda)) return; // coincident nodes: A = 0, translation only
+    sxx += lambda; syy += lambda; szz += lambda;
+    // Inverse of the symmetric 3 × 3 matrix by cofactors.
+    const c00 = syy * szz - syz * syz, c01 = sxz * syz - sxy * szz, c02 = sxy * syz - sxz * syy;
+    const c11 = sxx * szz - sxz * sxz, c12 = sxy * sxz - sxx * syz, c22 = sxx * syy - sxy * sxy;
+    const det = sxx * c00 + sxy * c01 + sxz * c02;
+    if (!(det > 0) || !Number.isFinite(det)) return;
+    fit[3] = c00 / det; fit[4] = c01 / det; fit[5] = c02 / det;
+    fit[6] = c01 / det; fit[7] = c11 / det; fit[8] = c12 / det;
+    fit[9] = c02 / det; fit[10] = c12 / det; fit[11] = c22 / det;
   }
 
   private cellOf(v: number): number {
@@ -371,6 +451,8 @@ export class ContactTerm {
     const r = this.thickness + this.skin;
     this.xBuild.set(x);
     this.moved.fill(0);
+    this.sigma = 1;
+    this.setFit(x);
     this.search(x, r);
     this.pt.sortByBuilt(r);
     this.ee.sortByBuilt(r);

@@ -282,6 +282,84 @@ describe('between builds', () => {
     for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
   });
 
+  /** x0 mapped by y ↦ c + M (y − c) about its centroid c (M row-major 3 × 3). */
+  const mapped = (x0: Float64Array, M: number[]) => {
+    const n = x0.length / 3, c = [0, 1, 2].map((k) => x0.reduce((s, v, o) => (o % 3 === k ? s + v / n : s), 0));
+    const x = new Float64Array(x0.length);
+    for (let o = 0; o < x0.length; o += 3) {
+      const y = [x0[o] - c[0], x0[o + 1] - c[1], x0[o + 2] - c[2]];
+      for (let k = 0; k < 3; k++) x[o + k] = c[k] + M[3 * k] * y[0] + M[3 * k + 1] * y[1] + M[3 * k + 2] * y[2];
+    }
+    return x;
+  };
+  const rotationZ = (a: number) => [Math.cos(a), -Math.sin(a), 0, Math.sin(a), Math.cos(a), 0, 0, 0, 1];
+
+  it('a small rotation of the whole sheet, which moves its far nodes more than skin/2, keeps the list', () => {
+    const x0 = folded(3, 0.2 * t);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    // 0.04 rad about the centroid: the far corners move about 1.2 t, far past what a translation takes out
+    // (skin/2 = 0.5 t); the rotation's ‖R − I‖_F = 0.057 costs 0.057 (t + skin) = 0.11 t of the room, and a jitter
+    // of at most 0.1 t per axis stays within the 0.44 t left.
+    const r = rng(17), x = mapped(x0, rotationZ(0.04)).map((v) => v + 0.2 * t * (r() - 0.5));
+    let far = 0;
+    for (let i = 0; i < model.nodeCount; i++) far = Math.max(far, Math.hypot(x[3 * i] - x0[3 * i], x[3 * i + 1] - x0[3 * i + 1]));
+    expect(far).toBeGreaterThan(t);
+    expect(expectAsFresh(term, x).stats.contacts).toBeGreaterThan(10);
+  });
+
+  it('a shrinking of the whole sheet (no residual from the affine motion) rebuilds before a pair left out comes within t', () => {
+    // The halves (t + skin)·1.02 apart, then scaled about the centroid by 0.45: 0.92 t apart, with every node exactly
+    // on the affine motion. Only the shrinking's own bound (sigma) can call for the rebuild.
+    const skin = t, x0 = Float64Array.from(model.restPositions);
+    for (let i = 0; i < model.nodeCount; i++) {
+      if (x0[3 * i + 1] > 0) {
+        x0[3 * i + 1] = -x0[3 * i + 1];
+        x0[3 * i + 2] = 1.02 * (t + skin);
+      }
+    }
+    const x = mapped(x0, [0.45, 0, 0, 0, 0.45, 0, 0, 0, 0.45]);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t, skin });
+    term.addForces(x0, new Float64Array(x0.length));
+    term.addForces(x, new Float64Array(x.length));
+    expect(term.stats.rebuilds).toBe(2);
+    const want = bruteForce(model, x, t, t + skin);
+    expect(want.pt.length).toBeGreaterThan(100);
+    expect(term.listedPairs()).toEqual(want);
+  });
+
+  it('random affine motions of two layers just out of reach: energy and forces as a list built afresh', () => {
+    // The layers 1.02 (t + skin) apart: nothing listed between them. Each trial maps them by a rotation of up to
+    // 0.05 rad about a random axis times a stretch (in-plane 0.95–1.05, normal 0.4–1.2: about half the trials bring
+    // the layers within t), plus a jitter of at most 0.05 t per axis.
+    const x0 = folded(7, 0, 1.02 * 2 * t);
+    const r = rng(19);
+    let kept = 0, touching = 0;
+    for (let trial = 0; trial < 24; trial++) {
+      const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+      term.addForces(x0, new Float64Array(x0.length));
+      const axis = [r() - 0.5, r() - 0.5, r() - 0.5], len = Math.hypot(...axis), [ux, uy, uz] = axis.map((v) => v / len);
+      const a = 0.1 * (r() - 0.5), c = Math.cos(a), s = Math.sin(a), k = 1 - c;
+      const R = [c + ux * ux * k, ux * uy * k - uz * s, ux * uz * k + uy * s, uy * ux * k + uz * s, c + uy * uy * k, uy * uz * k - ux * s, uz * ux * k - uy * s, uz * uy * k + ux * s, c + uz * uz * k];
+      const d = [0.95 + 0.1 * r(), 0.95 + 0.1 * r(), 0.4 + 0.8 * r()];
+      const M = R.map((v, o) => v * d[o % 3]);
+      const x = mapped(x0, M).map((v) => v + 0.1 * t * (r() - 0.5));
+      const f = new Float64Array(x.length), fFresh = new Float64Array(x.length);
+      const e = term.addForces(x, f);
+      const fresh = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+      const eFresh = fresh.addForces(x, fFresh);
+      if (term.stats.rebuilds === 1) kept++;
+      if (fresh.stats.contacts > 0) touching++;
+      expect(term.stats.contacts).toBe(fresh.stats.contacts);
+      expect(e).toBeCloseTo(eFresh, 9);
+      const scale = Math.max(1e-300, ...fFresh.map(Math.abs));
+      for (let i = 0; i < f.length; i++) expect(Math.abs(f[i] - fFresh[i])).toBeLessThanOrEqual(1e-12 * scale);
+    }
+    // Both kinds of trial occurred: lists kept across an affine motion, and layers brought within t.
+    expect(kept).toBeGreaterThan(3);
+    expect(touching).toBeGreaterThan(3);
+  });
+
   it('the halves closing on each other by just over a skin rebuild, and the new contacts are there', () => {
     // The upper half lies (t + skin)·1.02 above the lower one: nothing listed between them. It then comes down by
     // 1.05 skin: each half moves 0.525 skin from the common motion (> skin/2), and the halves are 0.97 t apart.

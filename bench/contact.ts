@@ -121,6 +121,9 @@ const miura = compileModel(miuraOri({ cellsX: miuraCells, cellsY: miuraCells, a:
 const costRows = [
   cost('BoxPleatPyramid.fold', fromFile(`${REF}/Pleating/BoxPleatPyramid.fold`), quick ? 500 : 3000, quick ? 50 : 200, 3),
   cost(`Miura ${miuraCells}×${miuraCells}`, miura, quick ? 200 : 1000, quick ? 20 : 50, 3),
+  // The same jump to 50 %, timed once the sheet has settled (bench/experiments/miuraState.ts: by 8,000 steps the
+  // largest node step is under 0.01 t): the state a user looks at, where the row above is a transient.
+  cost(`Miura ${miuraCells}×${miuraCells}, settled`, miura, quick ? 2000 : 8000, quick ? 20 : 50, 3),
 ];
 const pairSeries: PairsSeries[] = [];
 for (const id of ['bird-base', 'frog-base', 'crane']) {
@@ -155,7 +158,12 @@ L.push('barrier well inside a panel (a node meets the paper, not its neighbours)
 L.push('crane, the box pleat: mean bar ≥ 0.02) keep the 0.5 % of the sheet they had. A thickness set in the panel,');
 L.push('the API or `simulate --thickness` is used as given.', '');
 L.push('## Cost per step', '');
-L.push('Each solver was folded to 50 % first. Timings are the best of 3 interleaved rounds in one run, so use the ratio.');
+L.push('Each solver was folded to 50 % first (the slider jumped there in one frame, then 3,000 explicit steps for the box');
+L.push('pleat and 1,000 for the Miura). Timings are the best of 3 interleaved rounds in one run, so use the ratio.');
+L.push('The plain Miura row is a transient: 1,000 steps after the jump its creases overshoot to about 145 % of their');
+L.push('target and the sheet lies collapsed 7.5 t thick, held apart by the barrier; by 1,500 steps it has sprung open');
+L.push('with no pair in contact (bench/experiments/miuraState.ts). The settled row is the same jump timed after');
+L.push('8,000 steps, at rest: what a user sees at 50 %.');
 L.push('The list is rebuilt once a node could leave the skin (t) within two more steps, counting its motion relative to');
 L.push("the sheet's common translation. Earlier runs of this bench: [BENCHMARKS.md](BENCHMARKS.md) §Self-contact.", '');
 L.push('| pattern | nodes | thickness | ms/step, contact off | ms/step, on | on / off | pairs in contact | listed pairs | list rebuilds in the timed steps | load |');

@@ -164,8 +164,9 @@ L.push('The plain Miura row is a transient: 1,000 steps after the jump its creas
 L.push('target and the sheet lies collapsed 7.5 t thick, held apart by the barrier; by 1,500 steps it has sprung open');
 L.push('with no pair in contact (bench/experiments/miuraState.ts). The settled row is the same jump timed after');
 L.push('8,000 steps, at rest: what a user sees at 50 %.');
-L.push('The list is rebuilt once a node could leave the skin (t) within two more steps, counting its motion relative to');
-L.push("the sheet's common translation. Earlier runs of this bench: [BENCHMARKS.md](BENCHMARKS.md) §Self-contact.", '');
+L.push("The list is rebuilt once a node could pass half the skin (t), less what the sheet's shrinking takes, within two");
+L.push("more steps, counting its motion relative to the sheet's common affine motion (NUMERICS.md §Contact). Earlier");
+L.push('runs of this bench: [BENCHMARKS.md](BENCHMARKS.md) §Self-contact.', '');
 L.push('| pattern | nodes | thickness | ms/step, contact off | ms/step, on | on / off | pairs in contact | listed pairs | list rebuilds in the timed steps | load |');
 L.push('|---|---|---|---|---|---|---|---|---|---|');
 for (const r of costRows) {

@@ -204,9 +204,9 @@ export class ContactTerm {
 
   /**
    * Barrier energy at x, its forces added into f (the exact negative gradient). Rebuilds the pair list if due, or if
-   * a node has left the skin since the last build (x set from outside). A pair whose distance at the build, less
-   * how far its nodes have moved since relative to the common motion, is still at least t contributes nothing and
-   * skips the closest-point test.
+   * a node has left its room since the last build (x set from outside). A pair whose bound (sigma times its distance
+   * at the build, less its nodes' residuals from the common affine motion) is still at least t contributes nothing
+   * and skips the closest-point test.
    */
   addForces(x: Float64Array, f: Float64Array): number {
     let most = 0;

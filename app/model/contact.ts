@@ -349,37 +349,25 @@ export class ContactTerm {
   }
 
   /**
-   * Fits an affine map y ↦ c + A y to the displacements since the last build (least squares for A, then c the middle
-   * of the residuals' box), each node's residual length into this.moved; sets sigma = 1 − ‖A‖_F, a lower bound on the
-   * smallest singular value of I + A; returns the largest residual. A pair's distance then shrinks by at most
-   * (1 − sigma)·(its distance at the build) plus the residuals of its nodes (relativeMotion).
+   * Each node's residual from the sheet's common motion since the last build, its length into this.moved; returns
+   * the largest, and sets sigma (see room()). Two fits are tried: an affine map y ↦ c + A y (least squares for A,
+   * then c the middle of the residuals' box), with sigma = 1 − ‖A‖_F, a lower bound on the smallest singular value of
+   * I + A; and a translation alone (the middle of the displacements' box), with sigma = 1. Either bounds every pair
+   * (a pair d apart at the build is at least sigma·d less its nodes' residuals apart), so the one leaving the more
+   * room is kept: a thin sheet whose thickness grows fits badly by an affine map, a turning or breathing one well.
    */
   private updateMoved(x: Float64Array): number {
     const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit;
     const mx = fit[0], my = fit[1], mz = fit[2];
-    // Σ u yᵀ over the nodes, u the displacement and y the build position less the centroid.
+    // Σ u yᵀ over the nodes, u the displacement and y the build position less the centroid; the box of the u.
     let uxx = 0, uxy = 0, uxz = 0, uyx = 0, uyy = 0, uyz = 0, uzx = 0, uzy = 0, uzz = 0;
+    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
     for (let o = 0; o < 3 * n; o += 3) {
       const ex = x[o] - xb[o], ey = x[o + 1] - xb[o + 1], ez = x[o + 2] - xb[o + 2];
       const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
       uxx += ex * yx; uxy += ex * yy; uxz += ex * yz;
       uyx += ey * yx; uyy += ey * yy; uyz += ey * yz;
       uzx += ez * yx; uzy += ez * yy; uzz += ez * yz;
-    }
-    // A = (Σ u yᵀ) S⁻¹.
-    const s0 = fit[3], s1 = fit[4], s2 = fit[5], s3 = fit[6], s4 = fit[7], s5 = fit[8], s6 = fit[9], s7 = fit[10], s8 = fit[11];
-    const a0 = uxx * s0 + uxy * s3 + uxz * s6, a1 = uxx * s1 + uxy * s4 + uxz * s7, a2 = uxx * s2 + uxy * s5 + uxz * s8;
-    const a3 = uyx * s0 + uyy * s3 + uyz * s6, a4 = uyx * s1 + uyy * s4 + uyz * s7, a5 = uyx * s2 + uyy * s5 + uyz * s8;
-    const a6 = uzx * s0 + uzy * s3 + uzz * s6, a7 = uzx * s1 + uzy * s4 + uzz * s7, a8 = uzx * s2 + uzy * s5 + uzz * s8;
-    const norm = Math.sqrt(a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3 + a4 * a4 + a5 * a5 + a6 * a6 + a7 * a7 + a8 * a8);
-    // A hair below 1 − ‖A‖_F, so that its rounding cannot make it an overestimate.
-    this.sigma = Math.max(0, 1 - norm * (1 + 1e-12) - 1e-15);
-    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
-    for (let o = 0; o < 3 * n; o += 3) {
-      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
-      const ex = x[o] - xb[o] - (a0 * yx + a1 * yy + a2 * yz);
-      const ey = x[o + 1] - xb[o + 1] - (a3 * yx + a4 * yy + a5 * yz);
-      const ez = x[o + 2] - xb[o + 2] - (a6 * yx + a7 * yy + a8 * yz);
       if (ex < lx) lx = ex;
       if (ex > hx) hx = ex;
       if (ey < ly) ly = ey;
@@ -387,6 +375,32 @@ export class ContactTerm {
       if (ez < lz) lz = ez;
       if (ez > hz) hz = ez;
     }
+    const tx = n > 0 ? (lx + hx) / 2 : 0, ty = n > 0 ? (ly + hy) / 2 : 0, tz = n > 0 ? (lz + hz) / 2 : 0;
+    // A = (Σ u yᵀ) S⁻¹.
+    const s0 = fit[3], s1 = fit[4], s2 = fit[5], s3 = fit[6], s4 = fit[7], s5 = fit[8], s6 = fit[9], s7 = fit[10], s8 = fit[11];
+    const a0 = uxx * s0 + uxy * s3 + uxz * s6, a1 = uxx * s1 + uxy * s4 + uxz * s7, a2 = uxx * s2 + uxy * s5 + uxz * s8;
+    const a3 = uyx * s0 + uyy * s3 + uyz * s6, a4 = uyx * s1 + uyy * s4 + uyz * s7, a5 = uyx * s2 + uyy * s5 + uyz * s8;
+    const a6 = uzx * s0 + uzy * s3 + uzz * s6, a7 = uzx * s1 + uzy * s4 + uzz * s7, a8 = uzx * s2 + uzy * s5 + uzz * s8;
+    const norm = Math.sqrt(a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3 + a4 * a4 + a5 * a5 + a6 * a6 + a7 * a7 + a8 * a8);
+    // A hair below 1 − ‖A‖_F, so that its rounding cannot make it an overestimate.
+    const sigma = Math.max(0, 1 - norm * (1 + 1e-12) - 1e-15);
+    // The affine residuals' box, and the largest residual from the translation.
+    let mostT = 0;
+    lx = Infinity; ly = Infinity; lz = Infinity; hx = -Infinity; hy = -Infinity; hz = -Infinity;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const ux = x[o] - xb[o], uy = x[o + 1] - xb[o + 1], uz = x[o + 2] - xb[o + 2];
+      const dx = ux - tx, dy = uy - ty, dz = uz - tz, m = dx * dx + dy * dy + dz * dz;
+      if (m > mostT) mostT = m;
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const ex = ux - (a0 * yx + a1 * yy + a2 * yz), ey = uy - (a3 * yx + a4 * yy + a5 * yz), ez = uz - (a6 * yx + a7 * yy + a8 * yz);
+      if (ex < lx) lx = ex;
+      if (ex > hx) hx = ex;
+      if (ey < ly) ly = ey;
+      if (ey > hy) hy = ey;
+      if (ez < lz) lz = ez;
+      if (ez > hz) hz = ez;
+    }
+    mostT = Math.sqrt(mostT);
     const cx = n > 0 ? (lx + hx) / 2 : 0, cy = n > 0 ? (ly + hy) / 2 : 0, cz = n > 0 ? (lz + hz) / 2 : 0;
     let most = 0;
     for (let i = 0; i < n; i++) {
@@ -399,7 +413,19 @@ export class ContactTerm {
       moved[i] = m;
       if (m > most) most = m;
     }
-    return most;
+    const t = this.thickness, r = t + this.skin;
+    if ((sigma * r - t) / 2 - most >= this.skin / 2 - mostT) {
+      this.sigma = sigma;
+      return most;
+    }
+    // The translation leaves more room: its residuals instead.
+    this.sigma = 1;
+    for (let i = 0; i < n; i++) {
+      const o = 3 * i;
+      const ex = x[o] - xb[o] - tx, ey = x[o + 1] - xb[o + 1] - ty, ez = x[o + 2] - xb[o + 2] - tz;
+      moved[i] = Math.sqrt(ex * ex + ey * ey + ez * ez);
+    }
+    return mostT;
   }
 
   /**

@@ -308,6 +308,17 @@ describe('between builds', () => {
     expect(expectAsFresh(term, x).stats.contacts).toBeGreaterThan(10);
   });
 
+  it('two layers drawn apart by 60 % of their gap keep the list (a translation fits it better than an affine map)', () => {
+    const x0 = folded(3, 0.2 * t);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    // z scaled by 1.6 about the centroid: each node moves at most 0.6 · 0.5 t = 0.3 t (the layers 0.8 t apart, jitter
+    // 0.1 t), within skin/2 of the common translation; the affine fit's ‖A‖_F ≥ 0.6 would leave no room
+    // (sigma·2 t − t < 0) and rebuild.
+    const x = mapped(x0, [1, 0, 0, 0, 1, 0, 0, 0, 1.6]);
+    expect(expectAsFresh(term, x).stats.candidates).toBeGreaterThan(100);
+  });
+
   it('a shrinking of the whole sheet (no residual from the affine motion) rebuilds before a pair left out comes within t', () => {
     // The halves (t + skin)·1.02 apart, then scaled about the centroid by 0.45: 0.92 t apart, with every node exactly
     // on the affine motion. Only the shrinking's own bound (sigma) can call for the rebuild.

@@ -304,6 +304,8 @@ export class ContactTerm {
       }
     }
     this.hinges.limit(x, delta, alpha, len, longest);
+    // Where the step is mostly a common affine motion, its residual keeps every node within the room: no cap.
+    if (this.stepFits(delta, alpha)) return alpha;
     const half = this.room();
     for (let i = 0; i < this.n; i++) {
       const l = len[i], m = moved[i];
@@ -313,6 +315,60 @@ export class ContactTerm {
       if (m + (1 + REBUILD_STEPS) * alpha[i] * l > half) this.needBuild = true;
     }
     return alpha;
+  }
+
+  /**
+   * Whether the step (delta scaled by alpha) keeps every unlisted pair at least t apart with no cap, counting each
+   * node's step less a common affine step y ↦ c_B + B y (least squares, as updateMoved): along the step the sheet's
+   * map is I + A + sB, so sigma falls by at most ‖B‖_F, and a node's residual grows by at most
+   * |α δ − c_B − B y| ≤ α |δ − c_B − B y| + (1 − α) |c_B + B y|. If so, the rebuild is due as in limit, with these
+   * residual steps; if not, limit caps by the whole steps (always enough).
+   */
+  private stepFits(delta: Float64Array, alpha: Float64Array): boolean {
+    const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit;
+    const mx = fit[0], my = fit[1], mz = fit[2];
+    let uxx = 0, uxy = 0, uxz = 0, uyx = 0, uyy = 0, uyz = 0, uzx = 0, uzy = 0, uzz = 0;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const ex = delta[o], ey = delta[o + 1], ez = delta[o + 2];
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      uxx += ex * yx; uxy += ex * yy; uxz += ex * yz;
+      uyx += ey * yx; uyy += ey * yy; uyz += ey * yz;
+      uzx += ez * yx; uzy += ez * yy; uzz += ez * yz;
+    }
+    const s0 = fit[3], s1 = fit[4], s2 = fit[5], s3 = fit[6], s4 = fit[7], s5 = fit[8], s6 = fit[9], s7 = fit[10], s8 = fit[11];
+    const b0 = uxx * s0 + uxy * s3 + uxz * s6, b1 = uxx * s1 + uxy * s4 + uxz * s7, b2 = uxx * s2 + uxy * s5 + uxz * s8;
+    const b3 = uyx * s0 + uyy * s3 + uyz * s6, b4 = uyx * s1 + uyy * s4 + uyz * s7, b5 = uyx * s2 + uyy * s5 + uyz * s8;
+    const b6 = uzx * s0 + uzy * s3 + uzz * s6, b7 = uzx * s1 + uzy * s4 + uzz * s7, b8 = uzx * s2 + uzy * s5 + uzz * s8;
+    const norm = Math.sqrt(b0 * b0 + b1 * b1 + b2 * b2 + b3 * b3 + b4 * b4 + b5 * b5 + b6 * b6 + b7 * b7 + b8 * b8) * (1 + 1e-12);
+    const t = this.thickness, r = t + this.skin;
+    const half = ((this.sigma - norm) * r - t) / 2, halfLater = ((this.sigma - (1 + REBUILD_STEPS) * norm) * r - t) / 2;
+    if (!(half > 0)) return false;
+    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const ex = delta[o] - (b0 * yx + b1 * yy + b2 * yz), ey = delta[o + 1] - (b3 * yx + b4 * yy + b5 * yz), ez = delta[o + 2] - (b6 * yx + b7 * yy + b8 * yz);
+      if (ex < lx) lx = ex;
+      if (ex > hx) hx = ex;
+      if (ey < ly) ly = ey;
+      if (ey > hy) hy = ey;
+      if (ez < lz) lz = ez;
+      if (ez > hz) hz = ez;
+    }
+    const cx = n > 0 ? (lx + hx) / 2 : 0, cy = n > 0 ? (ly + hy) / 2 : 0, cz = n > 0 ? (lz + hz) / 2 : 0;
+    let due = false;
+    for (let i = 0; i < n; i++) {
+      const o = 3 * i;
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const wx = cx + b0 * yx + b1 * yy + b2 * yz, wy = cy + b3 * yx + b4 * yy + b5 * yz, wz = cz + b6 * yx + b7 * yy + b8 * yz;
+      const a = alpha[i];
+      let need = Math.sqrt((delta[o] - wx) ** 2 + (delta[o + 1] - wy) ** 2 + (delta[o + 2] - wz) ** 2);
+      if (a < 1) need = a * need + (1 - a) * Math.sqrt(wx * wx + wy * wy + wz * wz);
+      const m = moved[i];
+      if (m + need > half) return false;
+      if (m + (1 + REBUILD_STEPS) * need > halfLater) due = true;
+    }
+    if (due) this.needBuild = true;
+    return true;
   }
 
   private capAll(s: number, a: number, b: number, c: number, d: number): void {

@@ -1,4 +1,4 @@
-// `npx tsx bench/experiments/contactProfile.ts [box|miura] [--steps N]`: where a CPU contact step goes, on the
+// `npx tsx bench/experiments/contactProfile.ts [box|miura] [--steps N] [--warm N]`: where a CPU contact step goes, on the
 // bench/contact.ts state (the pattern folded to 50 % with contact). Prints CPU ms (process.cpuUsage, which a shared
 // machine disturbs less than wall time) per part: list builds (node–triangle and edge–edge passes apart), the pair
 // loop, the step bound, the hinge barrier, against the step with contact off. The warmed state is cached in
@@ -21,7 +21,9 @@ const steps = stepsAt > 0 ? Number(process.argv[stepsAt + 1]) : which === 'box' 
 const model: OrigamiModel = which === 'box'
   ? compileModel(importPattern(readFileSync('tests/fixtures/reference/origamisimulator/Pleating/BoxPleatPyramid.fold', 'utf8'), { filename: 'BoxPleatPyramid.fold' }).fold)
   : compileModel(miuraOri({ cellsX: 50, cellsY: 50, a: 1, b: 1, gamma: Math.PI / 3 }).pattern);
-const warm = which === 'box' ? 3000 : 1000;
+// `--warm N`: the state N steps after the jump to 50 % instead (e.g. the Miura opening again at 1,500).
+const warmAt = process.argv.indexOf('--warm');
+const warm = warmAt > 0 ? Number(process.argv[warmAt + 1]) : which === 'box' ? 3000 : 1000;
 const thickness = defaultThickness(model);
 
 const make = (contact: boolean) => {
@@ -32,7 +34,7 @@ const make = (contact: boolean) => {
   s.setFoldPercent(50);
   return s;
 };
-const cache = `/tmp/contact-profile-${which}.bin`;
+const cache = warmAt > 0 ? `/tmp/contact-profile-${which}-${warm}.bin` : `/tmp/contact-profile-${which}.bin`;
 let state: Float64Array;
 if (existsSync(cache)) {
   state = new Float64Array(readFileSync(cache).buffer.slice(0));

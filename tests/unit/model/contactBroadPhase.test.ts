@@ -371,6 +371,50 @@ describe('between builds', () => {
     expect(touching).toBeGreaterThan(3);
   });
 
+  /** The halves `gap` apart (the lower one flat at z = 0, the upper one mirrored onto it). */
+  const layers = (gap: number) => {
+    const x = Float64Array.from(model.restPositions);
+    for (let i = 0; i < model.nodeCount; i++) {
+      if (x[3 * i + 1] > 0) {
+        x[3 * i + 1] = -x[3 * i + 1];
+        x[3 * i + 2] = gap;
+      }
+    }
+    return x;
+  };
+
+  it('a step that turns and carries the whole sheet many skins is not capped by the skin, and the list stays', () => {
+    // A flat sheet with nothing listed (no pair cap), so any cap would be the skin's.
+    const x0 = Float64Array.from(model.restPositions);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    expect(term.stats.candidates).toBe(0);
+    // 0.03 rad about the centroid plus (3, −2, 5) t: every node moves more than 3 t (skin/2 = 0.5 t), all of it a
+    // common affine step (‖B‖_F = 0.042 takes 0.085 t of the room).
+    const x1 = mapped(x0, rotationZ(0.03)).map((v, o) => v + [3, -2, 5][o % 3] * t);
+    const delta = Float64Array.from(x1, (v, o) => v - x0[o]);
+    const alpha = term.limit(x0, delta);
+    expect(Math.min(...alpha)).toBe(1);
+    expectAsFresh(term, x1);
+  });
+
+  it('a step that closes the layers as one affine map is capped before a pair left out comes within t', () => {
+    // The layers 1.02 (t + skin) apart; the step scales z by 0.45, which would leave them 0.92 t apart with no
+    // residual at all: only the step's own ‖B‖_F (0.55) shows it, and then the whole steps cap it.
+    const x0 = layers(1.02 * 2 * t), target = mapped(x0, [1, 0, 0, 0, 1, 0, 0, 0, 0.45]);
+    const term = new ContactTerm(model, DEFAULT_PARAMS.EA, { thickness: t });
+    term.addForces(x0, new Float64Array(x0.length));
+    const listedAt0 = term.listedPairs();
+    const delta = Float64Array.from(target, (v, o) => v - x0[o]);
+    const alpha = term.limit(x0, delta);
+    const x1 = Float64Array.from(x0, (v, o) => v + alpha[Math.floor(o / 3)] * delta[o]);
+    const within = (x: Float64Array) => bruteForce(model, x, t, t * (1 - 1e-9));
+    // Uncapped, many pairs that were not listed would come within t; capped, none does (listed ones close at most 90 %).
+    const unlisted = (w: { pt: string[]; ee: string[] }) => w.pt.filter((k) => !listedAt0.pt.includes(k)).length + w.ee.filter((k) => !listedAt0.ee.includes(k)).length;
+    expect(unlisted(within(target))).toBeGreaterThan(100);
+    expect(unlisted(within(x1))).toBe(0);
+  });
+
   it('the halves closing on each other by just over a skin rebuild, and the new contacts are there', () => {
     // The upper half lies (t + skin)·1.02 above the lower one: nothing listed between them. It then comes down by
     // 1.05 skin: each half moves 0.525 skin from the common motion (> skin/2), and the halves are 0.97 t apart.

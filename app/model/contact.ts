@@ -83,9 +83,13 @@ export class ContactTerm {
   private sigma = 1;
   /** At the build: the positions' centroid (3) and the inverse of their regularised second moment (9, row-major). */
   private readonly fit = new Float64Array(12);
+  /** The last affine fit (fitAffine): A (9, row-major), then the middle of its residuals' box (3). */
+  private readonly affine = new Float64Array(12);
   // Broad phase: positions at the last build and each node's distance from them, per-node cell, hashed buckets.
   private readonly xBuild: Float64Array;
   private readonly moved: Float64Array;
+  /** Each node's displacement since the build (updateMoved's scratch). */
+  private readonly disp: Float64Array;
   private readonly stepLen: Float64Array;
   private readonly cell: Int32Array;
   private readonly bucketStart: Int32Array;
@@ -173,6 +177,7 @@ export class ContactTerm {
     this.hashShift = 32 - bits;
     this.xBuild = new Float64Array(3 * this.n);
     this.moved = new Float64Array(this.n);
+    this.disp = new Float64Array(3 * this.n);
     this.stepLen = new Float64Array(this.n);
     this.cell = new Int32Array(3 * this.n);
     this.bucketStart = new Int32Array(this.tableSize + 1);
@@ -325,36 +330,15 @@ export class ContactTerm {
    * residual steps; if not, limit caps by the whole steps (always enough).
    */
   private stepFits(delta: Float64Array, alpha: Float64Array): boolean {
-    const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit;
+    const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit, B = this.affine;
     const mx = fit[0], my = fit[1], mz = fit[2];
-    let uxx = 0, uxy = 0, uxz = 0, uyx = 0, uyy = 0, uyz = 0, uzx = 0, uzy = 0, uzz = 0;
-    for (let o = 0; o < 3 * n; o += 3) {
-      const ex = delta[o], ey = delta[o + 1], ez = delta[o + 2];
-      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
-      uxx += ex * yx; uxy += ex * yy; uxz += ex * yz;
-      uyx += ey * yx; uyy += ey * yy; uyz += ey * yz;
-      uzx += ez * yx; uzy += ez * yy; uzz += ez * yz;
-    }
-    const s0 = fit[3], s1 = fit[4], s2 = fit[5], s3 = fit[6], s4 = fit[7], s5 = fit[8], s6 = fit[9], s7 = fit[10], s8 = fit[11];
-    const b0 = uxx * s0 + uxy * s3 + uxz * s6, b1 = uxx * s1 + uxy * s4 + uxz * s7, b2 = uxx * s2 + uxy * s5 + uxz * s8;
-    const b3 = uyx * s0 + uyy * s3 + uyz * s6, b4 = uyx * s1 + uyy * s4 + uyz * s7, b5 = uyx * s2 + uyy * s5 + uyz * s8;
-    const b6 = uzx * s0 + uzy * s3 + uzz * s6, b7 = uzx * s1 + uzy * s4 + uzz * s7, b8 = uzx * s2 + uzy * s5 + uzz * s8;
-    const norm = Math.sqrt(b0 * b0 + b1 * b1 + b2 * b2 + b3 * b3 + b4 * b4 + b5 * b5 + b6 * b6 + b7 * b7 + b8 * b8) * (1 + 1e-12);
+    const norm = this.fitAffine(delta) * (1 + 1e-12);
     const t = this.thickness, r = t + this.skin;
     const half = ((this.sigma - norm) * r - t) / 2, halfLater = ((this.sigma - (1 + REBUILD_STEPS) * norm) * r - t) / 2;
     if (!(half > 0)) return false;
-    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
-    for (let o = 0; o < 3 * n; o += 3) {
-      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
-      const ex = delta[o] - (b0 * yx + b1 * yy + b2 * yz), ey = delta[o + 1] - (b3 * yx + b4 * yy + b5 * yz), ez = delta[o + 2] - (b6 * yx + b7 * yy + b8 * yz);
-      if (ex < lx) lx = ex;
-      if (ex > hx) hx = ex;
-      if (ey < ly) ly = ey;
-      if (ey > hy) hy = ey;
-      if (ez < lz) lz = ez;
-      if (ez > hz) hz = ez;
-    }
-    const cx = n > 0 ? (lx + hx) / 2 : 0, cy = n > 0 ? (ly + hy) / 2 : 0, cz = n > 0 ? (lz + hz) / 2 : 0;
+    this.centreAffine(delta);
+    const b0 = B[0], b1 = B[1], b2 = B[2], b3 = B[3], b4 = B[4], b5 = B[5], b6 = B[6], b7 = B[7], b8 = B[8];
+    const cx = B[9], cy = B[10], cz = B[11];
     let due = false;
     for (let i = 0; i < n; i++) {
       const o = 3 * i;
@@ -413,17 +397,13 @@ export class ContactTerm {
    * room is kept: a thin sheet whose thickness grows fits badly by an affine map, a turning or breathing one well.
    */
   private updateMoved(x: Float64Array): number {
-    const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit;
+    const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit, u = this.disp, A = this.affine;
     const mx = fit[0], my = fit[1], mz = fit[2];
-    // Σ u yᵀ over the nodes, u the displacement and y the build position less the centroid; the box of the u.
-    let uxx = 0, uxy = 0, uxz = 0, uyx = 0, uyy = 0, uyz = 0, uzx = 0, uzy = 0, uzz = 0;
+    // The displacements u and their box, whose middle is the translation.
     let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
     for (let o = 0; o < 3 * n; o += 3) {
       const ex = x[o] - xb[o], ey = x[o + 1] - xb[o + 1], ez = x[o + 2] - xb[o + 2];
-      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
-      uxx += ex * yx; uxy += ex * yy; uxz += ex * yz;
-      uyx += ey * yx; uyy += ey * yy; uyz += ey * yz;
-      uzx += ez * yx; uzy += ez * yy; uzz += ez * yz;
+      u[o] = ex; u[o + 1] = ey; u[o + 2] = ez;
       if (ex < lx) lx = ex;
       if (ex > hx) hx = ex;
       if (ey < ly) ly = ey;
@@ -432,39 +412,26 @@ export class ContactTerm {
       if (ez > hz) hz = ez;
     }
     const tx = n > 0 ? (lx + hx) / 2 : 0, ty = n > 0 ? (ly + hy) / 2 : 0, tz = n > 0 ? (lz + hz) / 2 : 0;
-    // A = (Σ u yᵀ) S⁻¹.
-    const s0 = fit[3], s1 = fit[4], s2 = fit[5], s3 = fit[6], s4 = fit[7], s5 = fit[8], s6 = fit[9], s7 = fit[10], s8 = fit[11];
-    const a0 = uxx * s0 + uxy * s3 + uxz * s6, a1 = uxx * s1 + uxy * s4 + uxz * s7, a2 = uxx * s2 + uxy * s5 + uxz * s8;
-    const a3 = uyx * s0 + uyy * s3 + uyz * s6, a4 = uyx * s1 + uyy * s4 + uyz * s7, a5 = uyx * s2 + uyy * s5 + uyz * s8;
-    const a6 = uzx * s0 + uzy * s3 + uzz * s6, a7 = uzx * s1 + uzy * s4 + uzz * s7, a8 = uzx * s2 + uzy * s5 + uzz * s8;
-    const norm = Math.sqrt(a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3 + a4 * a4 + a5 * a5 + a6 * a6 + a7 * a7 + a8 * a8);
+    const norm = this.fitAffine(u);
     // A hair below 1 − ‖A‖_F, so that its rounding cannot make it an overestimate.
     const sigma = Math.max(0, 1 - norm * (1 + 1e-12) - 1e-15);
-    // The affine residuals' box, and the largest residual from the translation.
+    // The largest residual from the translation.
     let mostT = 0;
-    lx = Infinity; ly = Infinity; lz = Infinity; hx = -Infinity; hy = -Infinity; hz = -Infinity;
     for (let o = 0; o < 3 * n; o += 3) {
-      const ux = x[o] - xb[o], uy = x[o + 1] - xb[o + 1], uz = x[o + 2] - xb[o + 2];
-      const dx = ux - tx, dy = uy - ty, dz = uz - tz, m = dx * dx + dy * dy + dz * dz;
+      const dx = u[o] - tx, dy = u[o + 1] - ty, dz = u[o + 2] - tz, m = dx * dx + dy * dy + dz * dz;
       if (m > mostT) mostT = m;
-      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
-      const ex = ux - (a0 * yx + a1 * yy + a2 * yz), ey = uy - (a3 * yx + a4 * yy + a5 * yz), ez = uz - (a6 * yx + a7 * yy + a8 * yz);
-      if (ex < lx) lx = ex;
-      if (ex > hx) hx = ex;
-      if (ey < ly) ly = ey;
-      if (ey > hy) hy = ey;
-      if (ez < lz) lz = ez;
-      if (ez > hz) hz = ez;
     }
     mostT = Math.sqrt(mostT);
-    const cx = n > 0 ? (lx + hx) / 2 : 0, cy = n > 0 ? (ly + hy) / 2 : 0, cz = n > 0 ? (lz + hz) / 2 : 0;
+    this.centreAffine(u);
+    const a0 = A[0], a1 = A[1], a2 = A[2], a3 = A[3], a4 = A[4], a5 = A[5], a6 = A[6], a7 = A[7], a8 = A[8];
+    const cx = A[9], cy = A[10], cz = A[11];
     let most = 0;
     for (let i = 0; i < n; i++) {
       const o = 3 * i;
       const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
-      const ex = x[o] - xb[o] - (a0 * yx + a1 * yy + a2 * yz) - cx;
-      const ey = x[o + 1] - xb[o + 1] - (a3 * yx + a4 * yy + a5 * yz) - cy;
-      const ez = x[o + 2] - xb[o + 2] - (a6 * yx + a7 * yy + a8 * yz) - cz;
+      const ex = u[o] - (a0 * yx + a1 * yy + a2 * yz) - cx;
+      const ey = u[o + 1] - (a3 * yx + a4 * yy + a5 * yz) - cy;
+      const ez = u[o + 2] - (a6 * yx + a7 * yy + a8 * yz) - cz;
       const m = Math.sqrt(ex * ex + ey * ey + ez * ez);
       moved[i] = m;
       if (m > most) most = m;
@@ -478,10 +445,56 @@ export class ContactTerm {
     this.sigma = 1;
     for (let i = 0; i < n; i++) {
       const o = 3 * i;
-      const ex = x[o] - xb[o] - tx, ey = x[o + 1] - xb[o + 1] - ty, ez = x[o + 2] - xb[o + 2] - tz;
+      const ex = u[o] - tx, ey = u[o + 1] - ty, ez = u[o + 2] - tz;
       moved[i] = Math.sqrt(ex * ex + ey * ey + ez * ez);
     }
     return mostT;
+  }
+
+  /**
+   * The least-squares A of displacements u ≈ c + A y (y the build positions less their centroid): A = (Σ u yᵀ) S⁻¹,
+   * S⁻¹ from setFit, into this.affine[0 … 9); returns ‖A‖_F.
+   */
+  private fitAffine(u: Float64Array): number {
+    const xb = this.xBuild, n = this.n, fit = this.fit, A = this.affine;
+    const mx = fit[0], my = fit[1], mz = fit[2];
+    let uxx = 0, uxy = 0, uxz = 0, uyx = 0, uyy = 0, uyz = 0, uzx = 0, uzy = 0, uzz = 0;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const ex = u[o], ey = u[o + 1], ez = u[o + 2];
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      uxx += ex * yx; uxy += ex * yy; uxz += ex * yz;
+      uyx += ey * yx; uyy += ey * yy; uyz += ey * yz;
+      uzx += ez * yx; uzy += ez * yy; uzz += ez * yz;
+    }
+    const s0 = fit[3], s1 = fit[4], s2 = fit[5], s3 = fit[6], s4 = fit[7], s5 = fit[8], s6 = fit[9], s7 = fit[10], s8 = fit[11];
+    A[0] = uxx * s0 + uxy * s3 + uxz * s6; A[1] = uxx * s1 + uxy * s4 + uxz * s7; A[2] = uxx * s2 + uxy * s5 + uxz * s8;
+    A[3] = uyx * s0 + uyy * s3 + uyz * s6; A[4] = uyx * s1 + uyy * s4 + uyz * s7; A[5] = uyx * s2 + uyy * s5 + uyz * s8;
+    A[6] = uzx * s0 + uzy * s3 + uzz * s6; A[7] = uzx * s1 + uzy * s4 + uzz * s7; A[8] = uzx * s2 + uzy * s5 + uzz * s8;
+    let sq = 0;
+    for (let k = 0; k < 9; k++) sq += A[k] * A[k];
+    return Math.sqrt(sq);
+  }
+
+  /** c of the last fitAffine: the middle of the box of u − A y, into this.affine[9 … 12) (0 with no nodes). */
+  private centreAffine(u: Float64Array): void {
+    const xb = this.xBuild, n = this.n, fit = this.fit, A = this.affine;
+    const mx = fit[0], my = fit[1], mz = fit[2];
+    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const ex = u[o] - (A[0] * yx + A[1] * yy + A[2] * yz);
+      const ey = u[o + 1] - (A[3] * yx + A[4] * yy + A[5] * yz);
+      const ez = u[o + 2] - (A[6] * yx + A[7] * yy + A[8] * yz);
+      if (ex < lx) lx = ex;
+      if (ex > hx) hx = ex;
+      if (ey < ly) ly = ey;
+      if (ey > hy) hy = ey;
+      if (ez < lz) lz = ez;
+      if (ez > hz) hz = ez;
+    }
+    A[9] = n > 0 ? (lx + hx) / 2 : 0;
+    A[10] = n > 0 ? (ly + hy) / 2 : 0;
+    A[11] = n > 0 ? (lz + hz) / 2 : 0;
   }
 
   /**

@@ -399,19 +399,11 @@ export class ContactTerm {
   private updateMoved(x: Float64Array): number {
     const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit, u = this.disp, A = this.affine;
     const mx = fit[0], my = fit[1], mz = fit[2];
-    // The displacements u and their box, whose middle is the translation.
-    let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
-    for (let o = 0; o < 3 * n; o += 3) {
-      const ex = x[o] - xb[o], ey = x[o + 1] - xb[o + 1], ez = x[o + 2] - xb[o + 2];
-      u[o] = ex; u[o + 1] = ey; u[o + 2] = ez;
-      if (ex < lx) lx = ex;
-      if (ex > hx) hx = ex;
-      if (ey < ly) ly = ey;
-      if (ey > hy) hy = ey;
-      if (ez < lz) lz = ez;
-      if (ez > hz) hz = ez;
-    }
-    const tx = n > 0 ? (lx + hx) / 2 : 0, ty = n > 0 ? (ly + hy) / 2 : 0, tz = n > 0 ? (lz + hz) / 2 : 0;
+    for (let o = 0; o < 3 * n; o++) u[o] = x[o] - xb[o];
+    // The translation: the middle of the displacements' box (the centre of the fit with A = 0).
+    A.fill(0);
+    this.centreAffine(u);
+    const tx = A[9], ty = A[10], tz = A[11];
     const norm = this.fitAffine(u);
     // A hair below 1 − ‖A‖_F, so that its rounding cannot make it an overestimate.
     const sigma = Math.max(0, 1 - norm * (1 + 1e-12) - 1e-15);

@@ -31,8 +31,9 @@ export interface ContactStats {
 /** A step may close at most this share of a pair's gap (conservative advancement). */
 const CLOSE_SHARE = 0.9;
 /**
- * The pair list's skin, in thicknesses: pairs within t + skin are listed, and nodes may move skin/2 between builds
- * relative to the sheet's common motion (a translation of the whole sheet never rebuilds).
+ * The pair list's skin, in thicknesses: pairs within t + skin are listed, and nodes may move up to skin/2 between
+ * builds relative to the sheet's common affine motion, less what that motion's shrinking takes (room()): a
+ * translation or a small rotation of the whole sheet never rebuilds.
  * Tied to t, not to the bars: a flat region then lists only its pairs between 1.5 t and 2 t apart at rest.
  */
 export const SKIN_THICKNESSES = 1;
@@ -75,9 +76,20 @@ export class ContactTerm {
   private readonly ee = new PairList();
   /** The largest entry of `moved` at the last evaluation (0 just after a build). */
   private most = 0;
+  /**
+   * A lower bound on how much the affine part of the motion since the build can have shrunk any distance (1 just
+   * after a build): a pair d apart at the build is at least sigma·d less its nodes' residuals apart now.
+   */
+  private sigma = 1;
+  /** At the build: the positions' centroid (3) and the inverse of their regularised second moment (9, row-major). */
+  private readonly fit = new Float64Array(12);
+  /** The last affine fit (fitAffine): A (9, row-major), then the middle of its residuals' box (3). */
+  private readonly affine = new Float64Array(12);
   // Broad phase: positions at the last build and each node's distance from them, per-node cell, hashed buckets.
   private readonly xBuild: Float64Array;
   private readonly moved: Float64Array;
+  /** Each node's displacement since the build (updateMoved's scratch). */
+  private readonly disp: Float64Array;
   private readonly stepLen: Float64Array;
   private readonly cell: Int32Array;
   private readonly bucketStart: Int32Array;
@@ -165,6 +177,7 @@ export class ContactTerm {
     this.hashShift = 32 - bits;
     this.xBuild = new Float64Array(3 * this.n);
     this.moved = new Float64Array(this.n);
+    this.disp = new Float64Array(3 * this.n);
     this.stepLen = new Float64Array(this.n);
     this.cell = new Int32Array(3 * this.n);
     this.bucketStart = new Int32Array(this.tableSize + 1);
@@ -196,30 +209,31 @@ export class ContactTerm {
 
   /**
    * Barrier energy at x, its forces added into f (the exact negative gradient). Rebuilds the pair list if due, or if
-   * a node has left the skin since the last build (x set from outside). A pair whose distance at the build, less
-   * how far its nodes have moved since relative to the common motion, is still at least t contributes nothing and
-   * skips the closest-point test.
+   * a node has left its room since the last build (x set from outside). A pair whose bound (sigma times its distance
+   * at the build, less its nodes' residuals from the common affine motion) is still at least t contributes nothing
+   * and skips the closest-point test.
    */
   addForces(x: Float64Array, f: Float64Array): number {
     let most = 0;
     if (!this.needBuild) most = this.updateMoved(x);
-    if (most > this.skin / 2) this.needBuild = true;
+    if (most > this.room()) this.needBuild = true;
     if (this.needBuild) {
       this.build(x);
       most = 0;
     }
     this.most = most;
-    const moved = this.moved, w = this.w, t = this.thickness;
-    // Past its cut, a list's pairs were at least t + 2·most apart at the build: none can be within t now.
-    const pt = this.pt, ee = this.ee, ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
+    const moved = this.moved, w = this.w, t = this.thickness, sigma = this.sigma;
+    // Past its cut, a list's pairs were at least (t + 2·most) / sigma apart at the build: none can be within t now.
+    const cut = (t + 2 * most) / sigma;
+    const pt = this.pt, ee = this.ee, ptEnd = pt.cutAt(cut), eeEnd = ee.cutAt(cut);
     let energy = 0, contacts = 0;
-    let minGap = Math.min(pt.tail, ee.tail) - 2 * most;
+    let minGap = sigma * Math.min(pt.tail, ee.tail) - 2 * most;
     // Node–triangle pairs first (p; a, b, c), then edge–edge ones (p0, p1; q0, q1): nodes n0..n3 either way.
     for (let kind = 0; kind < 2; kind++) {
       const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, nodes = list.nodes, isPt = kind === 0;
       for (let k = 0; k < end; k++) {
         const n0 = nodes[4 * k], n1 = nodes[4 * k + 1], n2 = nodes[4 * k + 2], n3 = nodes[4 * k + 3];
-        const bound = list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
+        const bound = sigma * list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
         if (bound >= t) {
           list.gap[k] = bound;
           if (bound < minGap) minGap = bound;
@@ -262,8 +276,8 @@ export class ContactTerm {
   /**
    * Scales the step `delta` (xyz per node, the displacement about to be applied at x) per node so that no listed pair
    * closes more than CLOSE_SHARE of its gap and no node leaves the skin: then no pair, listed or not, reaches zero
-   * distance (an unlisted pair was farther than t + skin at the build, and each node has moved at most skin/2 since,
-   * less the common motion: a pair's relative motion is at most the sum of its nodes' residuals).
+   * distance (an unlisted pair was farther than t + skin at the build, so it is at least sigma·(t + skin) less its
+   * nodes' residuals from the common affine motion apart, and each residual stays within room(): at least t).
    * Call after addForces at the same x. Returns the per-node factors (1: unchanged), valid until the next call.
    */
   limit(x: Float64Array, delta: Float64Array): Float64Array {
@@ -277,10 +291,11 @@ export class ContactTerm {
     }
     // Pairs past a list's cut have a gap of at least tail − 2·most and a reach of at most 2·longest: none of them can
     // need a cap while 2·longest is within half their room (the half covers the rounding of their own bounds).
-    const pt = this.pt, ee = this.ee, t = this.thickness, most = this.most;
-    const ptEnd = pt.cutAt(t + 2 * most), eeEnd = ee.cutAt(t + 2 * most);
-    const ptAll = 2 * longest > 0.5 * CLOSE_SHARE * (pt.tail - 2 * most) ? pt.count : ptEnd;
-    const eeAll = 2 * longest > 0.5 * CLOSE_SHARE * (ee.tail - 2 * most) ? ee.count : eeEnd;
+    const pt = this.pt, ee = this.ee, t = this.thickness, most = this.most, sigma = this.sigma;
+    const cut = (t + 2 * most) / sigma;
+    const ptEnd = pt.cutAt(cut), eeEnd = ee.cutAt(cut);
+    const ptAll = 2 * longest > 0.5 * CLOSE_SHARE * (sigma * pt.tail - 2 * most) ? pt.count : ptEnd;
+    const eeAll = 2 * longest > 0.5 * CLOSE_SHARE * (sigma * ee.tail - 2 * most) ? ee.count : eeEnd;
     for (let kind = 0; kind < 2; kind++) {
       const list = kind === 0 ? pt : ee, end = kind === 0 ? ptEnd : eeEnd, all = kind === 0 ? ptAll : eeAll;
       const nodes = list.nodes, isPt = kind === 0;
@@ -288,13 +303,15 @@ export class ContactTerm {
         const n0 = nodes[4 * k], n1 = nodes[4 * k + 1], n2 = nodes[4 * k + 2], n3 = nodes[4 * k + 3];
         const reach = relativeMotion(len, isPt, n0, n1, n2, n3);
         // Past the cut addForces wrote no gap: its bound, as addForces would have.
-        const gap = k < end ? list.gap[k] : list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
+        const gap = k < end ? list.gap[k] : sigma * list.built[k] - relativeMotion(moved, isPt, n0, n1, n2, n3);
         const room = CLOSE_SHARE * gap;
         if (reach > room) this.capAll(room / reach, n0, n1, n2, n3);
       }
     }
     this.hinges.limit(x, delta, alpha, len, longest);
-    const half = this.skin / 2;
+    // Where the step is mostly a common affine motion, its residual keeps every node within the room: no cap.
+    if (this.stepFits(delta, alpha)) return alpha;
+    const half = this.room();
     for (let i = 0; i < this.n; i++) {
       const l = len[i], m = moved[i];
       if (m + alpha[i] * l > half) alpha[i] = Math.min(alpha[i], Math.max(0, half - m) / l);
@@ -303,6 +320,39 @@ export class ContactTerm {
       if (m + (1 + REBUILD_STEPS) * alpha[i] * l > half) this.needBuild = true;
     }
     return alpha;
+  }
+
+  /**
+   * Whether the step (delta scaled by alpha) keeps every unlisted pair at least t apart with no cap, counting each
+   * node's step less a common affine step y ↦ c_B + B y (least squares, as updateMoved): along the step the sheet's
+   * map is I + A + sB, so sigma falls by at most ‖B‖_F, and a node's residual grows by at most
+   * |α δ − c_B − B y| ≤ α |δ − c_B − B y| + (1 − α) |c_B + B y|. If so, the rebuild is due as in limit, with these
+   * residual steps; if not, limit caps by the whole steps (always enough).
+   */
+  private stepFits(delta: Float64Array, alpha: Float64Array): boolean {
+    const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit, B = this.affine;
+    const mx = fit[0], my = fit[1], mz = fit[2];
+    const norm = this.fitAffine(delta) * (1 + 1e-12);
+    const t = this.thickness, r = t + this.skin;
+    const half = ((this.sigma - norm) * r - t) / 2, halfLater = ((this.sigma - (1 + REBUILD_STEPS) * norm) * r - t) / 2;
+    if (!(half > 0)) return false;
+    this.centreAffine(delta);
+    const b0 = B[0], b1 = B[1], b2 = B[2], b3 = B[3], b4 = B[4], b5 = B[5], b6 = B[6], b7 = B[7], b8 = B[8];
+    const cx = B[9], cy = B[10], cz = B[11];
+    let due = false;
+    for (let i = 0; i < n; i++) {
+      const o = 3 * i;
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const wx = cx + b0 * yx + b1 * yy + b2 * yz, wy = cy + b3 * yx + b4 * yy + b5 * yz, wz = cz + b6 * yx + b7 * yy + b8 * yz;
+      const a = alpha[i];
+      let need = Math.sqrt((delta[o] - wx) ** 2 + (delta[o + 1] - wy) ** 2 + (delta[o + 2] - wz) ** 2);
+      if (a < 1) need = a * need + (1 - a) * Math.sqrt(wx * wx + wy * wy + wz * wz);
+      const m = moved[i];
+      if (m + need > half) return false;
+      if (m + (1 + REBUILD_STEPS) * need > halfLater) due = true;
+    }
+    if (due) this.needBuild = true;
+    return true;
   }
 
   private capAll(s: number, a: number, b: number, c: number, d: number): void {
@@ -321,6 +371,7 @@ export class ContactTerm {
   buildAt(x: Float64Array): { pt: Int32Array; nPt: number; ee: Int32Array; nEe: number } {
     this.build(x);
     this.most = 0;
+    this.sigma = 1;
     return { pt: this.pt.ids, nPt: this.pt.count, ee: this.ee.ids, nEe: this.ee.count };
   }
 
@@ -330,14 +381,102 @@ export class ContactTerm {
   }
 
   /**
-   * Each node's displacement since the last build less the common one (the middle of the displacements' box), its
-   * length into this.moved; returns the largest. Two nodes' relative motion is at most the sum of their entries.
+   * How far each node may be from the common affine motion while every unlisted pair stays at least t apart:
+   * (sigma·(t + skin) − t) / 2, which is skin/2 just after a build.
+   */
+  private room(): number {
+    return (this.sigma * (this.thickness + this.skin) - this.thickness) / 2;
+  }
+
+  /**
+   * Each node's residual from the sheet's common motion since the last build, its length into this.moved; returns
+   * the largest, and sets sigma (see room()). Two fits are tried: an affine map y ↦ c + A y (least squares for A,
+   * then c the middle of the residuals' box), with sigma = 1 − ‖A‖_F, a lower bound on the smallest singular value of
+   * I + A; and a translation alone (the middle of the displacements' box), with sigma = 1. Either bounds every pair
+   * (a pair d apart at the build is at least sigma·d less its nodes' residuals apart), so the one leaving the more
+   * room is kept: a thin sheet whose thickness grows fits badly by an affine map, a turning or breathing one well.
    */
   private updateMoved(x: Float64Array): number {
-    const xb = this.xBuild, moved = this.moved, n = this.n;
+    const xb = this.xBuild, moved = this.moved, n = this.n, fit = this.fit, u = this.disp, A = this.affine;
+    const mx = fit[0], my = fit[1], mz = fit[2];
+    for (let o = 0; o < 3 * n; o++) u[o] = x[o] - xb[o];
+    // The translation: the middle of the displacements' box (the centre of the fit with A = 0).
+    A.fill(0);
+    this.centreAffine(u);
+    const tx = A[9], ty = A[10], tz = A[11];
+    const norm = this.fitAffine(u);
+    // A hair below 1 − ‖A‖_F, so that its rounding cannot make it an overestimate.
+    const sigma = Math.max(0, 1 - norm * (1 + 1e-12) - 1e-15);
+    // The largest residual from the translation.
+    let mostT = 0;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const dx = u[o] - tx, dy = u[o + 1] - ty, dz = u[o + 2] - tz, m = dx * dx + dy * dy + dz * dz;
+      if (m > mostT) mostT = m;
+    }
+    mostT = Math.sqrt(mostT);
+    this.centreAffine(u);
+    const a0 = A[0], a1 = A[1], a2 = A[2], a3 = A[3], a4 = A[4], a5 = A[5], a6 = A[6], a7 = A[7], a8 = A[8];
+    const cx = A[9], cy = A[10], cz = A[11];
+    let most = 0;
+    for (let i = 0; i < n; i++) {
+      const o = 3 * i;
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const ex = u[o] - (a0 * yx + a1 * yy + a2 * yz) - cx;
+      const ey = u[o + 1] - (a3 * yx + a4 * yy + a5 * yz) - cy;
+      const ez = u[o + 2] - (a6 * yx + a7 * yy + a8 * yz) - cz;
+      const m = Math.sqrt(ex * ex + ey * ey + ez * ez);
+      moved[i] = m;
+      if (m > most) most = m;
+    }
+    const t = this.thickness, r = t + this.skin;
+    if ((sigma * r - t) / 2 - most >= this.skin / 2 - mostT) {
+      this.sigma = sigma;
+      return most;
+    }
+    // The translation leaves more room: its residuals instead.
+    this.sigma = 1;
+    for (let i = 0; i < n; i++) {
+      const o = 3 * i;
+      const ex = u[o] - tx, ey = u[o + 1] - ty, ez = u[o + 2] - tz;
+      moved[i] = Math.sqrt(ex * ex + ey * ey + ez * ez);
+    }
+    return mostT;
+  }
+
+  /**
+   * The least-squares A of displacements u ≈ c + A y (y the build positions less their centroid): A = (Σ u yᵀ) S⁻¹,
+   * S⁻¹ from setFit, into this.affine[0 … 9); returns ‖A‖_F.
+   */
+  private fitAffine(u: Float64Array): number {
+    const xb = this.xBuild, n = this.n, fit = this.fit, A = this.affine;
+    const mx = fit[0], my = fit[1], mz = fit[2];
+    let uxx = 0, uxy = 0, uxz = 0, uyx = 0, uyy = 0, uyz = 0, uzx = 0, uzy = 0, uzz = 0;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const ex = u[o], ey = u[o + 1], ez = u[o + 2];
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      uxx += ex * yx; uxy += ex * yy; uxz += ex * yz;
+      uyx += ey * yx; uyy += ey * yy; uyz += ey * yz;
+      uzx += ez * yx; uzy += ez * yy; uzz += ez * yz;
+    }
+    const s0 = fit[3], s1 = fit[4], s2 = fit[5], s3 = fit[6], s4 = fit[7], s5 = fit[8], s6 = fit[9], s7 = fit[10], s8 = fit[11];
+    A[0] = uxx * s0 + uxy * s3 + uxz * s6; A[1] = uxx * s1 + uxy * s4 + uxz * s7; A[2] = uxx * s2 + uxy * s5 + uxz * s8;
+    A[3] = uyx * s0 + uyy * s3 + uyz * s6; A[4] = uyx * s1 + uyy * s4 + uyz * s7; A[5] = uyx * s2 + uyy * s5 + uyz * s8;
+    A[6] = uzx * s0 + uzy * s3 + uzz * s6; A[7] = uzx * s1 + uzy * s4 + uzz * s7; A[8] = uzx * s2 + uzy * s5 + uzz * s8;
+    let sq = 0;
+    for (let k = 0; k < 9; k++) sq += A[k] * A[k];
+    return Math.sqrt(sq);
+  }
+
+  /** c of the last fitAffine: the middle of the box of u − A y, into this.affine[9 … 12) (0 with no nodes). */
+  private centreAffine(u: Float64Array): void {
+    const xb = this.xBuild, n = this.n, fit = this.fit, A = this.affine;
+    const mx = fit[0], my = fit[1], mz = fit[2];
     let lx = Infinity, ly = Infinity, lz = Infinity, hx = -Infinity, hy = -Infinity, hz = -Infinity;
     for (let o = 0; o < 3 * n; o += 3) {
-      const ex = x[o] - xb[o], ey = x[o + 1] - xb[o + 1], ez = x[o + 2] - xb[o + 2];
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      const ex = u[o] - (A[0] * yx + A[1] * yy + A[2] * yz);
+      const ey = u[o + 1] - (A[3] * yx + A[4] * yy + A[5] * yz);
+      const ez = u[o + 2] - (A[6] * yx + A[7] * yy + A[8] * yz);
       if (ex < lx) lx = ex;
       if (ex > hx) hx = ex;
       if (ey < ly) ly = ey;
@@ -345,16 +484,44 @@ export class ContactTerm {
       if (ez < lz) lz = ez;
       if (ez > hz) hz = ez;
     }
-    const cx = n > 0 ? (lx + hx) / 2 : 0, cy = n > 0 ? (ly + hy) / 2 : 0, cz = n > 0 ? (lz + hz) / 2 : 0;
-    let most = 0;
-    for (let i = 0; i < n; i++) {
-      const o = 3 * i;
-      const ex = x[o] - xb[o] - cx, ey = x[o + 1] - xb[o + 1] - cy, ez = x[o + 2] - xb[o + 2] - cz;
-      const m = Math.sqrt(ex * ex + ey * ey + ez * ez);
-      moved[i] = m;
-      if (m > most) most = m;
+    A[9] = n > 0 ? (lx + hx) / 2 : 0;
+    A[10] = n > 0 ? (ly + hy) / 2 : 0;
+    A[11] = n > 0 ? (lz + hz) / 2 : 0;
+  }
+
+  /**
+   * The fit's constants at the build positions: their centroid, and the inverse of Σ y yᵀ + λ I (y the positions less
+   * the centroid; λ a millionth of the trace, so that a flat sheet's moment is invertible). Any A bounds correctly;
+   * the least-squares one makes the residuals small.
+   */
+  private setFit(xb: Float64Array): void {
+    const n = this.n, fit = this.fit;
+    fit.fill(0);
+    if (n === 0) return;
+    let mx = 0, my = 0, mz = 0;
+    for (let o = 0; o < 3 * n; o += 3) {
+      mx += xb[o];
+      my += xb[o + 1];
+      mz += xb[o + 2];
     }
-    return most;
+    mx /= n; my /= n; mz /= n;
+    let sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
+    for (let o = 0; o < 3 * n; o += 3) {
+      const yx = xb[o] - mx, yy = xb[o + 1] - my, yz = xb[o + 2] - mz;
+      sxx += yx * yx; sxy += yx * yy; sxz += yx * yz; syy += yy * yy; syz += yy * yz; szz += yz * yz;
+    }
+    fit[0] = mx; fit[1] = my; fit[2] = mz;
+    const lambda = 1e-6 * (sxx + syy + szz);
+    if (!(lambda > 0) || !Number.isFinite(lambda)) return; // coincident nodes: A = 0, translation only
+    sxx += lambda; syy += lambda; szz += lambda;
+    // Inverse of the symmetric 3 × 3 matrix by cofactors.
+    const c00 = syy * szz - syz * syz, c01 = sxz * syz - sxy * szz, c02 = sxy * syz - sxz * syy;
+    const c11 = sxx * szz - sxz * sxz, c12 = sxy * sxz - sxx * syz, c22 = sxx * syy - sxy * sxy;
+    const det = sxx * c00 + sxy * c01 + sxz * c02;
+    if (!(det > 0) || !Number.isFinite(det)) return;
+    fit[3] = c00 / det; fit[4] = c01 / det; fit[5] = c02 / det;
+    fit[6] = c01 / det; fit[7] = c11 / det; fit[8] = c12 / det;
+    fit[9] = c02 / det; fit[10] = c12 / det; fit[11] = c22 / det;
   }
 
   private cellOf(v: number): number {
@@ -371,6 +538,8 @@ export class ContactTerm {
     const r = this.thickness + this.skin;
     this.xBuild.set(x);
     this.moved.fill(0);
+    this.sigma = 1;
+    this.setFit(x);
     this.search(x, r);
     this.pt.sortByBuilt(r);
     this.ee.sortByBuilt(r);

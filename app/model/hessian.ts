@@ -65,11 +65,11 @@ function addOuter(out: Float64Array, off: number, s: number, ax: number, ay: num
 
 /**
  * Fold angle of the hinge (p0, p1, p2, p3) = nodes (i, j, k, l) of foldAngle, with p[0 … 12) local coordinates:
- * writes its gradient (foldAngle's) into g and the exact Jacobian of that gradient into H (12×12, row-major), and
- * returns the angle. With g_i = |e| m/|m|², g_l = |e| n/|n|², g_j = (a−1)g_i − b g_l, g_k = (b−1)g_l − a g_i,
+ * writes its gradient (foldAngle's) into g and k ggᵀ + stress·J into H (12×12, row-major), J the exact Jacobian of
+ * that gradient (the defaults give J itself), and returns the angle. With g_i = |e| m/|m|², g_l = |e| n/|n|², g_j = (a−1)g_i − b g_l, g_k = (b−1)g_l − a g_i,
  * H is the derivative of those four; where foldAngle floors |m|² at (h_min e²)², the floor's own e-dependence.
  */
-export function foldAngleHessian(p: Float64Array, g: Float64Array, H: Float64Array): number {
+export function foldAngleHessian(p: Float64Array, g: Float64Array, H: Float64Array, k = 0, stress = 1): number {
   const theta = foldAngle(p, 0, 1, 2, 3, g);
   const aix = p[0] - p[3], aiy = p[1] - p[4], aiz = p[2] - p[5];
   const ex = p[6] - p[3], ey = p[7] - p[4], ez = p[8] - p[5];
@@ -112,16 +112,16 @@ export function foldAngleHessian(p: Float64Array, g: Float64Array, H: Float64Arr
   dB[6] = ex * inv + bex; dB[7] = ey * inv + bey; dB[8] = ez * inv + bez;
   dB[9] = -ex * inv; dB[10] = -ey * inv; dB[11] = -ez * inv;
   for (let r = 0; r < 3; r++) {
-    const gi = g[r], gl = g[9 + r];
+    const gi = g[r], gl = g[9 + r], ki = k * gi, kj = k * g[3 + r], kk = k * g[6 + r], kl = k * gl;
     const ri = r * 12, rj = ri + 36, rk = ri + 72, rl = ri + 108;
     for (let c = 0; c < 4; c++) {
       for (let s = 0; s < 3; s++) {
-        const col = 3 * c + s, t = 9 * c + 3 * r + s;
+        const col = 3 * c + s, t = 9 * c + 3 * r + s, gc = g[col];
         const di = dGi[t], dl = dGl[t], ia = gi * dA[col], lb = gl * dB[col];
-        H[ri + col] = di;
-        H[rj + col] = (a - 1) * di + ia - b * dl - lb;
-        H[rk + col] = (b - 1) * dl + lb - a * di - ia;
-        H[rl + col] = dl;
+        H[ri + col] = ki * gc + stress * di;
+        H[rj + col] = kj * gc + stress * ((a - 1) * di + ia - b * dl - lb);
+        H[rk + col] = kk * gc + stress * ((b - 1) * dl + lb - a * di - ia);
+        H[rl + col] = kl * gc + stress * dl;
       }
     }
   }
@@ -129,11 +129,11 @@ export function foldAngleHessian(p: Float64Array, g: Float64Array, H: Float64Arr
 }
 
 /**
- * Corner angle α at p0 of (p0, p1, p2), p[0 … 9) local: writes cornerAngle's gradient into g and its exact Jacobian
- * into H (9×9). With u = p1 − p0, v = p2 − p0, N̂ = (u × v)/|u × v|, w = N̂ × u, z = N̂ × v: g1 = −w/|u|²,
+ * Corner angle α at p0 of (p0, p1, p2), p[0 … 9) local: writes cornerAngle's gradient into g and k ggᵀ + stress·J
+ * into H (9×9), J the exact Jacobian of that gradient. With u = p1 − p0, v = p2 − p0, N̂ = (u × v)/|u × v|, w = N̂ × u, z = N̂ × v: g1 = −w/|u|²,
  * g2 = z/|v|², g0 = −g1 − g2, and ∂g1/∂v = ∂g2/∂u = −N̂N̂ᵀ/|N|. A degenerate corner (zero gradient) gets zero.
  */
-export function cornerAngleHessian(p: Float64Array, g: Float64Array, H: Float64Array): number {
+export function cornerAngleHessian(p: Float64Array, g: Float64Array, H: Float64Array, k = 0, stress = 1): number {
   const alpha = cornerAngle(p, 0, 1, 2, g);
   H.fill(0, 0, 81);
   if (g[3] === 0 && g[4] === 0 && g[5] === 0 && g[6] === 0 && g[7] === 0 && g[8] === 0) return alpha;
@@ -162,10 +162,11 @@ export function cornerAngleHessian(p: Float64Array, g: Float64Array, H: Float64A
   for (let r = 0; r < 3; r++) {
     for (let s = 0; s < 3; s++) {
       const t = 3 * r + s;
-      const h11 = A11[t], h12 = A12[t], h21 = A12[t], h22 = A22[t];
-      H[(3 + r) * 9 + 3 + s] = h11; H[(3 + r) * 9 + 6 + s] = h12; H[(3 + r) * 9 + s] = -(h11 + h12);
-      H[(6 + r) * 9 + 3 + s] = h21; H[(6 + r) * 9 + 6 + s] = h22; H[(6 + r) * 9 + s] = -(h21 + h22);
-      H[r * 9 + 3 + s] = -(h11 + h21); H[r * 9 + 6 + s] = -(h12 + h22); H[r * 9 + s] = h11 + h12 + h21 + h22;
+      const h11 = stress * A11[t], h12 = stress * A12[t], h21 = h12, h22 = stress * A22[t];
+      const k0 = k * g[r], k1 = k * g[3 + r], k2 = k * g[6 + r], c0 = g[s], c1 = g[3 + s], c2 = g[6 + s];
+      H[(3 + r) * 9 + 3 + s] = k1 * c1 + h11; H[(3 + r) * 9 + 6 + s] = k1 * c2 + h12; H[(3 + r) * 9 + s] = k1 * c0 - (h11 + h12);
+      H[(6 + r) * 9 + 3 + s] = k2 * c1 + h21; H[(6 + r) * 9 + 6 + s] = k2 * c2 + h22; H[(6 + r) * 9 + s] = k2 * c0 - (h21 + h22);
+      H[r * 9 + 3 + s] = k0 * c1 - (h11 + h21); H[r * 9 + 6 + s] = k0 * c2 - (h12 + h22); H[r * 9 + s] = k0 * c0 + h11 + h12 + h21 + h22;
     }
   }
   return alpha;
@@ -174,7 +175,6 @@ export function cornerAngleHessian(p: Float64Array, g: Float64Array, H: Float64A
 export class HessianAssembler {
   private readonly local = new Float64Array(12);
   private readonly g = new Float64Array(12);
-  private readonly hess = new Float64Array(144);
   private readonly block = new Float64Array(144);
   private readonly nodes = new Int32Array(4);
 
@@ -254,10 +254,9 @@ export class HessianAssembler {
 
   /** Fills this.block with k ∇φ∇φᵀ + stress·∇²φ for φ the fold angle (4 nodes) or the corner angle (3 nodes). */
   private secondOrder(x: Float64Array, nodes: Int32Array, count: number, k: number, stress: number): void {
-    const s = 3 * count, B = this.block, loc = this.local, g = this.g, Hp = this.hess;
+    const loc = this.local;
     for (let t = 0; t < count; t++) for (let d = 0; d < 3; d++) loc[3 * t + d] = x[3 * nodes[t] + d];
-    if (count === 4) foldAngleHessian(loc, g, Hp);
-    else cornerAngleHessian(loc, g, Hp);
-    for (let r = 0; r < s; r++) for (let c = 0; c < s; c++) B[r * s + c] = k * g[r] * g[c] + stress * Hp[r * s + c];
+    if (count === 4) foldAngleHessian(loc, this.g, this.block, k, stress);
+    else cornerAngleHessian(loc, this.g, this.block, k, stress);
   }
 }

@@ -9,12 +9,13 @@ import { compileModel } from '../../../app/model/compile.ts';
 import { foldAngle } from '../../../app/model/creaseForces.ts';
 import { cornerAngle } from '../../../app/model/faceForces.ts';
 import { createEvalState, evaluate } from '../../../app/model/forces.ts';
-import { cornerAngleHessian, foldAngleHessian, HessianAssembler, type BlockSink } from '../../../app/model/hessian.ts';
+import { cornerAngleHessian, foldAngleHessian, HessianAssembler } from '../../../app/model/hessian.ts';
 import { alignedError, sheetDiagonal } from '../../../app/model/metrics.ts';
 import { solveStatic } from '../../../app/model/staticSolver.ts';
 import { DEFAULT_PARAMS, type OrigamiModel } from '../../../app/model/types.ts';
 import { importPattern } from '../../../app/fold/import.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
+import { DenseSink } from './denseSink.ts';
 import { rng } from './rng.ts';
 
 type Grad = (p: Float64Array, g: Float64Array) => number;
@@ -148,17 +149,6 @@ function miura(cells: number): OrigamiModel {
 }
 const crane = () => compileModel(importPattern(readFileSync(resolve('patterns/library/crane.fold'), 'utf8'), { filename: 'crane.fold' }).fold);
 
-class DenseSink implements BlockSink {
-  readonly a: Float64Array;
-  constructor(readonly n: number) { this.a = new Float64Array(n * n); }
-  clear(): void { this.a.fill(0); }
-  addBlock(nodes: ArrayLike<number>, count: number, B: Float64Array): void {
-    const s = 3 * count;
-    for (let p = 0; p < s; p++) for (let q = 0; q < s; q++) this.a[(3 * nodes[Math.floor(p / 3)] + (p % 3)) * this.n + 3 * nodes[Math.floor(q / 3)] + (q % 3)] += B[p * s + q];
-  }
-  addNodeDiagonal(): void {}
-  fixNode(): void {}
-}
 
 describe('assembled Hessian', () => {
   it.each([['crane', crane], ['miura 3×3', () => miura(3)]])('%s: H·v matches central differences of the force along v', (_name, make) => {

@@ -4,11 +4,12 @@
 import { describe, expect, it } from 'vitest';
 import { compileModel } from '../../../app/model/compile.ts';
 import { ELEMENTS_A_LOOK, HessianFactor } from '../../../app/model/hessianFactor.ts';
-import { HessianAssembler, type BlockSink } from '../../../app/model/hessian.ts';
+import { HessianAssembler } from '../../../app/model/hessian.ts';
 import { LbfgsSolver } from '../../../app/model/lbfgs.ts';
 import { gershgorinMasses } from '../../../app/model/nodeMasses.ts';
 import { DEFAULT_PARAMS, type OrigamiModel, type Pin, type SolverParams } from '../../../app/model/types.ts';
 import { miuraOri } from '../../../patterns/generators/miura.ts';
+import { DenseSink } from './denseSink.ts';
 import { rng } from './rng.ts';
 
 function miura(cells: number): OrigamiModel {
@@ -23,26 +24,6 @@ function midway() {
   return { model, x: Float64Array.from(l.positions), state: { creaseAngle: Float64Array.from(l.creaseAngles) } };
 }
 
-/** The same assembly into a dense matrix (symmetrised as the stores do). */
-class DenseSink implements BlockSink {
-  readonly a: Float64Array;
-  constructor(readonly n: number) { this.a = new Float64Array(n * n); }
-  clear(): void { this.a.fill(0); }
-  addBlock(nodes: ArrayLike<number>, count: number, B: Float64Array): void {
-    const s = 3 * count;
-    for (let p = 0; p < s; p++) {
-      for (let q = 0; q < s; q++) this.a[(3 * nodes[Math.floor(p / 3)] + (p % 3)) * this.n + 3 * nodes[Math.floor(q / 3)] + (q % 3)] += 0.5 * (B[p * s + q] + B[q * s + p]);
-    }
-  }
-  addNodeDiagonal(node: number, v: number): void { for (let d = 0; d < 3; d++) this.a[(3 * node + d) * (this.n + 1)] += v; }
-  fixNode(node: number): void {
-    for (let d = 0; d < 3; d++) {
-      const r = 3 * node + d;
-      for (let c = 0; c < this.n; c++) { this.a[r * this.n + c] = 0; this.a[c * this.n + r] = 0; }
-      this.a[r * (this.n + 1)] = 1;
-    }
-  }
-}
 
 /** H + σD densely, as the factor should have it. */
 function denseShifted(model: OrigamiModel, params: SolverParams, x: Float64Array, state: { creaseAngle: Float64Array }, sigma: number, fixed: Uint8Array) {

@@ -3,23 +3,19 @@
 import type { FinishInput, FinishOutcome } from '../model/staticFinish.ts';
 import type { OrigamiModel } from '../model/types.ts';
 import type { FromFinishWorker, ToFinishWorker } from './finishProtocol.ts';
+import { RequestWorker } from './requestWorker.ts';
 
-interface Pending {
-  resolve(o: FinishOutcome): void;
-  reject(e: Error): void;
-}
+type ResultReply = Extract<FromFinishWorker, { type: 'result' }>;
 
 export class WorkerFinisher {
-  private worker: Worker | null = null;
+  private readonly worker: RequestWorker<ToFinishWorker, FromFinishWorker, FinishOutcome>;
   private model: OrigamiModel | null = null;
   private key = 0;
   private sentKey = -1;
-  private nextId = 1;
-  private readonly pending = new Map<number, Pending>();
-  /** Set once the worker failed: later solves reject at once with it. */
-  private failure: Error | null = null;
 
-  constructor(private readonly make: () => Worker = () => new Worker(new URL('./finish.worker.ts', import.meta.url), { type: 'module' })) {}
+  constructor(make: () => Worker = () => new Worker(new URL('./finish.worker.ts', import.meta.url), { type: 'module' })) {
+    this.worker = new RequestWorker('finish worker', make, (m) => (m as ResultReply).outcome);
+  }
 
   load(model: OrigamiModel): void {
     this.model = model;
@@ -27,58 +23,19 @@ export class WorkerFinisher {
   }
 
   solve(input: FinishInput): Promise<FinishOutcome> {
-    if (this.failure) return Promise.reject(this.failure);
+    if (this.worker.failure) return Promise.reject(this.worker.failure);
     if (!this.model) return Promise.reject(new Error('finish worker: no model loaded'));
-    const w = this.start();
     if (this.sentKey !== this.key) {
-      this.post(w, { type: 'model', key: this.key, model: this.model });
+      this.worker.post({ type: 'model', key: this.key, model: this.model });
       this.sentKey = this.key;
     }
-    const id = this.nextId++;
-    return new Promise<FinishOutcome>((resolve, reject) => {
-      this.pending.set(id, { resolve, reject });
-      this.post(w, { type: 'solve', id, key: this.key, input });
-    });
+    const key = this.key;
+    return this.worker.request((id) => ({ type: 'solve', id, key, input }));
   }
 
   dispose(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    this.fail(new Error('finish worker: disposed'), false);
-  }
-
-  private start(): Worker {
-    if (this.worker) return this.worker;
-    const w = this.make();
-    w.onmessage = (ev: MessageEvent<FromFinishWorker>) => {
-      const m = ev.data;
-      const p = this.pending.get(m.id);
-      if (!p) return;
-      this.pending.delete(m.id);
-      if (m.type === 'result') p.resolve(m.outcome);
-      else p.reject(new Error(m.message));
-    };
-    w.onerror = (ev: ErrorEvent) => {
-      ev.preventDefault();
-      this.fail(new Error(`finish worker failed: ${ev.message || 'the script did not load'}`), true);
-    };
-    w.onmessageerror = () => this.fail(new Error('finish worker: a message could not be read'), true);
-    this.worker = w;
-    return w;
-  }
-
-  private post(w: Worker, m: ToFinishWorker): void {
-    w.postMessage(m);
-  }
-
-  /** Every pending solve rejects with `e`; `sticky`: later ones too (a broken worker is not restarted). */
-  private fail(e: Error, sticky: boolean): void {
-    if (sticky) {
-      this.failure = e;
-      this.worker?.terminate();
-      this.worker = null;
-    }
-    for (const p of this.pending.values()) p.reject(e);
-    this.pending.clear();
+    this.worker.dispose(false);
+    // A later solve starts a new worker, which needs the model again.
+    this.sentKey = -1;
   }
 }

@@ -51,7 +51,7 @@ layout(location = 2) out vec4 outFlapL; // τ ∇_l θ, b
 
 const float PI = 3.141592653589793;
 const float TWO_PI = 6.283185307179586;
-const float MIN_FLAP_HEIGHT = 1e-8; // as app/model/creaseForces.ts
+const float MIN_FLAP_HEIGHT = 1e-4; // float32-sized: creaseForces.ts floors at 1e-8 in float64
 const float EASY_YIELD = 0.5;       // as app/model/plasticity.ts
 
 vec3 nodePos(float packedTexel) {

@@ -49,13 +49,12 @@ test('inside the rule (dtFactor ≤ 1, any damping) no run needed a recovery or 
   expect(inside.filter((r) => r.recoveries! > 0 || r.diverged).map((r) => r.id)).toEqual([]);
 });
 
-// FINDING (GPU, float32; not in these files): a start with one node exactly on its opposite side (zero-area
-// triangle, miura2 face 5 corner 0, default material, dtFactor 1, fold target 100 %) makes the GPU health monitor
-// recover once (dt halved) where the float64 CPU runs clean. Likely cause: the flap-height floor MIN_FLAP_HEIGHT
-// = 1e-8 (creaseForces.ts) is below float32 resolution, so a flap of rounding-noise height (~1e-8 of the hinge)
-// gets |∇ρ| = 1/h ~ 1e8 and a huge kick. Nothing non-finite reaches the screen (asserted above). For the owner of
-// app/gpgpu / app/shaders to fix (a float32-sized floor, ~1e-4); then this passes and `.fails` must go.
-test.fails('a collinear (zero-area) start needs no recovery on the GPU (FINDING: it needs one)', () => {
+// A start with one node exactly on its opposite side (zero-area triangle, miura2 face 5 corner 0, default material,
+// dtFactor 1, fold target 100 %). With the float64 flap-height floor (1e-8 of the hinge, creaseForces.ts) in the
+// float32 shader, a flap of rounding-noise height got |∇ρ| ~ 1e8 and the GPU health monitor had to recover (dt
+// halved; GPU FIRE blew up to |x| ≈ 100 first). crease.frag.glsl now floors at 1e-4, above float32's noise: both
+// tests below failed with 1e-8 and pass with 1e-4.
+test('a collinear (zero-area) start needs no recovery on the GPU', () => {
   const r = results.filter((x, i) => insideRule(i) && x.id.includes('collinear'));
   expect(r.length).toBeGreaterThan(0);
   expect(r.filter((x) => x.recoveries! > 0).map((x) => x.id)).toEqual([]);
@@ -79,9 +78,8 @@ test('GPU FIRE: 0 NaN/Inf in the rendered positions in every run; no recovery or
   expect(clean.filter((r) => r.diverged || r.recoveries! > 0).map((r) => r.id)).toEqual([]);
 });
 
-// The same FINDING as above on GPU FIRE, worse: the collinear start at the default material is recovered once but
-// a readback after 100 steps still shows |x| ≈ 100 (past the blow-up bound of 10); the float64 CPU FIRE runs clean.
-test.fails('GPU FIRE: a collinear (zero-area) start needs no recovery (FINDING: it blows up and is recovered)', () => {
+// The same collinear start on GPU FIRE (the float64 CPU FIRE runs clean).
+test('GPU FIRE: a collinear (zero-area) start needs no recovery or blow-up', () => {
   const r = fire.filter((x) => x.id.includes('collinear'));
   expect(r.length).toBeGreaterThan(0);
   expect(r.filter((x) => x.recoveries! > 0 || x.diverged).map((x) => x.id)).toEqual([]);
